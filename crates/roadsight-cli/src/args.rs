@@ -1,0 +1,106 @@
+//! Command-line arguments, as parsed; `commands` validates them into library types.
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+/// Where to mount roadside sensors: lidar occupancy (Kim et al. 2023) over voxel maps.
+#[derive(Debug, Parser)]
+#[command(name = "roadsight", version, about, long_about = None)]
+pub struct Cli {
+    /// Worker threads (default: one per core). Results do not depend on it.
+    #[arg(long, global = true)]
+    pub threads: Option<usize>,
+    /// Refuse to allocate grids above this many MiB (the estimate and a voxel size that fits
+    /// are printed).
+    #[arg(long, global = true, default_value_t = 4096)]
+    pub max_memory_mb: u64,
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Print a map's format, point count, bounds, and CRS and units where the file states them.
+    Inspect {
+        /// A LAS, LAZ, PCD, PLY or XYZ/CSV file.
+        map: PathBuf,
+        /// One JSON object on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// List the built-in sensor presets.
+    Sensors {
+        /// One JSON array on stdout instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Score a scenario's sensors: LO of all together, each one alone and its gain.
+    Evaluate {
+        /// The scenario TOML file.
+        scenario: PathBuf,
+        /// One JSON object on stdout instead of a summary.
+        #[arg(long)]
+        json: bool,
+        /// Score each pose of this CSV (x,y,z,roll_deg,pitch_deg,yaw_deg; a header line
+        /// allowed) on its own beside the scenario's sensors, with the model of `--model`.
+        #[arg(long, value_name = "FILE.csv")]
+        poses: Option<PathBuf>,
+        /// The model of the `--poses` candidates: a preset or a TOML file (default: the
+        /// scenario's first sensor's model).
+        #[arg(long)]
+        model: Option<String>,
+        /// Override the scenario's traversal.
+        #[arg(long, value_enum)]
+        traversal: Option<TraversalArg>,
+        /// Override the scenario's metric.
+        #[arg(long, value_enum)]
+        metric: Option<MetricArg>,
+    },
+    /// Write a synthetic site.
+    Generate {
+        /// Which site.
+        #[command(subcommand)]
+        site: GenerateSite,
+    },
+    /// Run the paper's comparison on the sample site shipped with roadsight.
+    Demo {
+        /// One JSON object on stdout instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// The synthetic sites.
+#[derive(Debug, Subcommand)]
+pub enum GenerateSite {
+    /// A signal-controlled four-way intersection with buildings, poles, trees and parked cars.
+    Intersection {
+        /// The seed: the same seed gives the same site.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// The output file (.laz, .las, .ply or .pcd).
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+/// `--traversal`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum TraversalArg {
+    /// Every voxel the beam passes through (Amanatides & Woo).
+    Exact,
+    /// The paper's 3D Bresenham line.
+    Bresenham,
+}
+
+/// `--metric`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum MetricArg {
+    /// Voxels traversed up to and including the first hit.
+    Lo,
+    /// First-hit voxels only.
+    Surface,
+}

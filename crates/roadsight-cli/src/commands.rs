@@ -1,0 +1,516 @@
+//! The subcommands: validate arguments into library types, run, print.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use roadsight::grid::OccupancySpace;
+use roadsight::map;
+use roadsight::objective::{Beams, Evaluator, Metric};
+use roadsight::raycast::Traversal;
+use roadsight::scenario::{self, Scenario};
+use roadsight::sensor::{self, Pose, SensorModel};
+use serde_json::json;
+
+use crate::args::{Cli, Command, GenerateSite, MetricArg, TraversalArg};
+use crate::output::{Table, thousands};
+
+/// Bad input found by the binary itself (exit code 2).
+#[derive(Debug)]
+pub struct BadInput(pub String);
+
+impl std::fmt::Display for BadInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for BadInput {}
+
+/// The sample site and its scenario, compiled into the binary so `demo` runs anywhere.
+const SAMPLE_SITE: &[u8] = include_bytes!("../../../examples/intersection/site.laz");
+const SAMPLE_SCENARIO: &str = include_str!("../../../examples/intersection/scenario.toml");
+
+/// Runs one command.
+pub fn run(cli: Cli) -> Result<()> {
+    let limit = cli.max_memory_mb.saturating_mul(1 << 20);
+    match cli.command {
+        Command::Inspect { map, json } => inspect(&map, json),
+        Command::Sensors { json } => sensors(json),
+        Command::Evaluate {
+            scenario,
+            json,
+            poses,
+            model,
+            traversal,
+            metric,
+        } => {
+            let mut sc = Scenario::from_file(&scenario)?;
+            if let Some(t) = traversal {
+                sc.traversal = match t {
+                    TraversalArg::Exact => Traversal::Exact,
+                    TraversalArg::Bresenham => Traversal::Bresenham,
+                };
+            }
+            if let Some(m) = metric {
+                sc.metric = match m {
+                    MetricArg::Lo => Metric::Lo,
+                    MetricArg::Surface => Metric::Surface,
+                };
+            }
+            match poses {
+                None => evaluate(&sc, json, limit),
+                Some(p) => evaluate_poses(&sc, &p, model.as_deref(), json, limit),
+            }
+        }
+        Command::Generate {
+            site: GenerateSite::Intersection { seed, out },
+        } => generate(seed, &out),
+        Command::Demo { json } => demo(json, limit),
+    }
+}
+
+fn stdout_text(text: &str) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())?;
+    out.flush()?;
+    Ok(())
+}
+
+fn stdout_json(v: &serde_json::Value) -> Result<()> {
+    stdout_text(&format!("{}\n", serde_json::to_string_pretty(v)?))
+}
+
+fn threads() -> usize {
+    rayon::current_num_threads()
+}
+
+fn inspect(path: &Path, json: bool) -> Result<()> {
+    let cloud = map::read_map(path)?;
+    let b = cloud.bounds();
+    let classes = cloud.classification.as_ref().map(|c| {
+        let mut counts = [0usize; 256];
+        for &k in c {
+            counts[k as usize] += 1;
+        }
+        counts
+            .iter()
+            .enumerate()
+            .filter(|(_, n)| **n > 0)
+            .map(|(k, n)| (k, *n))
+            .collect::<Vec<_>>()
+    });
+    if json {
+        return stdout_json(&json!({
+            "path": cloud.info.path,
+            "format": cloud.info.format.name(),
+            "variant": cloud.info.variant,
+            "points": cloud.points.len(),
+            "bounds": { "min": b.min, "max": b.max },
+            "crs": cloud.info.crs,
+            "units": cloud.info.units,
+            "classes": classes.as_ref().map(|c| c.iter().map(|(k, n)| json!({"class": k, "points": n})).collect::<Vec<_>>()),
+        }));
+    }
+    let mut s = String::new();
+    s += &format!("file     {}\n", path.display());
+    s += &format!("format   {} ({})\n", cloud.info.format.name(), cloud.info.variant);
+    s += &format!("points   {}\n", thousands(cloud.points.len()));
+    s += &format!("min      {:.3} {:.3} {:.3}\n", b.min[0], b.min[1], b.min[2]);
+    s += &format!("max      {:.3} {:.3} {:.3}\n", b.max[0], b.max[1], b.max[2]);
+    s += &format!(
+        "size     {:.3} x {:.3} x {:.3}\n",
+        b.max[0] - b.min[0],
+        b.max[1] - b.min[1],
+        b.max[2] - b.min[2]
+    );
+    let crs = cloud.info.crs.as_deref().unwrap_or("not stated in the file");
+    let crs_line = crs.lines().next().unwrap_or(crs);
+    let crs_short: String = crs_line.chars().take(100).collect();
+    s += &format!(
+        "crs      {}{}\n",
+        crs_short,
+        if crs_short.len() < crs.len() { " ..." } else { "" }
+    );
+    s += &format!(
+        "units    {}\n",
+        cloud.info.units.as_deref().unwrap_or("not stated (roadsight assumes metres)")
+    );
+    if let Some(c) = classes {
+        let list: Vec<String> = c.iter().map(|(k, n)| format!("{k}: {}", thousands(*n))).collect();
+        s += &format!("classes  {}\n", list.join(", "));
+    }
+    stdout_text(&s)
+}
+
+fn sensors(json: bool) -> Result<()> {
+    let all = sensor::presets()?;
+    if json {
+        let v: Vec<_> = all
+            .iter()
+            .map(|m| {
+                json!({
+                    "name": m.name,
+                    "kind": m.kind_name(),
+                    "vendor": m.vendor,
+                    "channels": m.channels(),
+                    "vertical_span_deg": m.vertical_span_deg(),
+                    "range_m": m.range_m,
+                    "min_range_m": m.min_range_m,
+                    "beams_per_revolution": m.beams_per_revolution(),
+                    "source": m.source,
+                })
+            })
+            .collect();
+        return stdout_json(&serde_json::Value::Array(v));
+    }
+    let mut t = Table::new(&["preset", "kind", "vendor", "channels", "vertical deg", "range m", "beams/rev"]);
+    for m in &all {
+        let [lo, hi] = m.vertical_span_deg();
+        t.row(vec![
+            m.name.clone(),
+            m.kind_name().into(),
+            m.vendor.clone().unwrap_or_else(|| "-".into()),
+            m.channels().to_string(),
+            format!("{lo:.2} .. {hi:.2}"),
+            format!("{}", m.range_m),
+            thousands(m.beams_per_revolution()),
+        ]);
+    }
+    stdout_text(&format!(
+        "{}\nA custom sensor is a TOML file of the same shape: `model_file = \"my-lidar.toml\"` in a scenario.\n",
+        t.render()
+    ))
+}
+
+/// The scenario's fixed sensors, prepared for walking.
+struct Fixed {
+    labels: Vec<String>,
+    models: Vec<String>,
+    beams: Vec<Beams>,
+    poses: Vec<Pose>,
+}
+
+fn fixed_sensors(sc: &Scenario, space: &OccupancySpace) -> Result<Fixed> {
+    let fixed = sc.fixed_sensors(space)?;
+    let mut f = Fixed {
+        labels: Vec::new(),
+        models: Vec::new(),
+        beams: Vec::new(),
+        poses: Vec::new(),
+    };
+    for (_, s, p) in fixed {
+        f.labels.push(s.label.clone());
+        f.models.push(s.model.name.clone());
+        f.beams.push(Beams::new(&s.model));
+        f.poses.push(p);
+    }
+    Ok(f)
+}
+
+fn pose_json(p: &Pose) -> serde_json::Value {
+    json!({"x": p.x, "y": p.y, "z": p.z, "roll_deg": p.roll_deg, "pitch_deg": p.pitch_deg, "yaw_deg": p.yaw_deg})
+}
+
+fn percent(n: usize, space: &OccupancySpace) -> f64 {
+    100.0 * n as f64 / space.voxel_count() as f64
+}
+
+fn load(sc: &Scenario, limit: u64) -> Result<(OccupancySpace, f64)> {
+    let t = Instant::now();
+    let (_cloud, space) = sc
+        .load_space(threads(), limit)
+        .with_context(|| format!("scenario {}", sc.path.display()))?;
+    Ok((space, t.elapsed().as_secs_f64() * 1e3))
+}
+
+fn space_json(sc: &Scenario, space: &OccupancySpace) -> serde_json::Value {
+    let (inside, outside) = space.point_counts();
+    json!({
+        "scenario": sc.path,
+        "map": sc.map_path,
+        "traversal": sc.traversal.name(),
+        "metric": sc.metric.name(),
+        "grid": space.dims(),
+        "voxel_m": space.voxel_m(),
+        "space_min": space.spec().min,
+        "space_max": space.grid_max(),
+        "voxels": space.voxel_count(),
+        "weighted_voxels": space.weighted_count(),
+        "points_inside": inside,
+        "points_outside": outside,
+        "threads": threads(),
+    })
+}
+
+fn evaluate(sc: &Scenario, json: bool, limit: u64) -> Result<()> {
+    let (space, load_ms) = load(sc, limit)?;
+    let f = fixed_sensors(sc, &space)?;
+    if f.beams.is_empty() {
+        return Err(BadInput(format!(
+            "{}: no sensor has a fixed `pose`; add a [[sensors]] entry with `model` and `pose`",
+            sc.path.display()
+        ))
+        .into());
+    }
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let placed: Vec<(&Beams, Pose)> = f.beams.iter().zip(&f.poses).map(|(b, p)| (b, *p)).collect();
+    let t = Instant::now();
+    let r = eval.evaluate(&placed);
+    let elapsed_ms = t.elapsed().as_secs_f64() * 1e3;
+    if json {
+        let mut v = space_json(sc, &space);
+        v["lo"] = json!(r.total);
+        v["lo_percent"] = json!(percent(r.total, &space));
+        v["sensors"] = json!((0..f.beams.len())
+            .map(|i| json!({
+                "label": f.labels[i],
+                "model": f.models[i],
+                "pose": pose_json(&f.poses[i]),
+                "lo": r.alone[i],
+                "lo_percent": percent(r.alone[i], &space),
+                "gain": r.gain[i],
+            }))
+            .collect::<Vec<_>>());
+        v["load_ms"] = json!(load_ms);
+        v["elapsed_ms"] = json!(elapsed_ms);
+        return stdout_json(&v);
+    }
+    let [w, d, h] = space.dims();
+    let (inside, outside) = space.point_counts();
+    let name = if sc.metric == Metric::Lo { "LO" } else { "surface" };
+    let mut s = format!(
+        "space    {w} x {d} x {h} voxels of {} m ({} voxels), {} weighted\n\
+         points   {} inside, {} outside the space\n\
+         walk     {}, metric {}\n\n",
+        space.voxel_m(),
+        thousands(space.voxel_count()),
+        thousands(space.weighted_count()),
+        thousands(inside),
+        thousands(outside),
+        sc.traversal.name(),
+        sc.metric.name(),
+    );
+    let mut t = Table::new(&["sensor", "model", "x", "y", "z", "roll", "pitch", "yaw", name, "%", "gain"]);
+    for i in 0..f.beams.len() {
+        let p = f.poses[i];
+        t.row(vec![
+            f.labels[i].clone(),
+            f.models[i].clone(),
+            format!("{:.2}", p.x),
+            format!("{:.2}", p.y),
+            format!("{:.2}", p.z),
+            format!("{:.1}", p.roll_deg),
+            format!("{:.1}", p.pitch_deg),
+            format!("{:.1}", p.yaw_deg),
+            thousands(r.alone[i]),
+            format!("{:.3}", percent(r.alone[i], &space)),
+            thousands(r.gain[i]),
+        ]);
+    }
+    t.row(vec![
+        "all together".into(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        thousands(r.total),
+        format!("{:.3}", percent(r.total, &space)),
+        String::new(),
+    ]);
+    s += &t.render();
+    s += &format!("\nmap read and voxelised in {load_ms:.0} ms, sensors walked in {elapsed_ms:.1} ms\n");
+    stdout_text(&s)
+}
+
+fn candidate_model(sc: &Scenario, model: Option<&str>) -> Result<SensorModel> {
+    match model {
+        Some(m) if m.ends_with(".toml") => Ok(SensorModel::from_file(m)?),
+        Some(m) => Ok(sensor::preset(m)?),
+        None => sc
+            .sensors
+            .first()
+            .map(|s| s.model.clone())
+            .ok_or_else(|| BadInput("--poses needs --model or a scenario with a sensor".into()).into()),
+    }
+}
+
+fn evaluate_poses(sc: &Scenario, poses_path: &PathBuf, model: Option<&str>, json: bool, limit: u64) -> Result<()> {
+    let poses = scenario::read_poses_csv(poses_path)?;
+    let model = candidate_model(sc, model)?;
+    let (space, load_ms) = load(sc, limit)?;
+    for (i, p) in poses.iter().enumerate() {
+        scenario::check_inside(&space, p, &format!("{} line of pose {}", poses_path.display(), i + 1))?;
+    }
+    let f = fixed_sensors(sc, &space)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let placed: Vec<(&Beams, Pose)> = f.beams.iter().zip(&f.poses).map(|(b, p)| (b, *p)).collect();
+    let fixed = eval.union_of(&placed);
+    let base = fixed.count_ones();
+    let beams = Beams::new(&model);
+    let t = Instant::now();
+    let scores = eval.score_all(&fixed, &beams, &poses);
+    let elapsed_ms = t.elapsed().as_secs_f64() * 1e3;
+    let ms_per_pose = elapsed_ms / poses.len() as f64;
+    if json {
+        let mut v = space_json(sc, &space);
+        v["model"] = json!(model.name);
+        v["fixed_lo"] = json!(base);
+        v["fixed_sensors"] = json!(f.labels);
+        v["results"] = json!(poses
+            .iter()
+            .zip(&scores)
+            .map(|(p, s)| json!({
+                "pose": pose_json(p),
+                "lo": s.total,
+                "lo_percent": percent(s.total, &space),
+                "alone": s.alone,
+                "gain": s.gain,
+            }))
+            .collect::<Vec<_>>());
+        v["poses"] = json!(poses.len());
+        v["load_ms"] = json!(load_ms);
+        v["elapsed_ms"] = json!(elapsed_ms);
+        v["ms_per_pose"] = json!(ms_per_pose);
+        return stdout_json(&v);
+    }
+    let name = if sc.metric == Metric::Lo { "LO" } else { "surface" };
+    let mut t = Table::new(&["#", "x", "y", "z", "roll", "pitch", "yaw", name, "alone", "gain"]);
+    for (i, (p, s)) in poses.iter().zip(&scores).enumerate() {
+        t.row(vec![
+            (i + 1).to_string(),
+            format!("{:.2}", p.x),
+            format!("{:.2}", p.y),
+            format!("{:.2}", p.z),
+            format!("{:.1}", p.roll_deg),
+            format!("{:.1}", p.pitch_deg),
+            format!("{:.1}", p.yaw_deg),
+            thousands(s.total),
+            thousands(s.alone),
+            thousands(s.gain),
+        ]);
+    }
+    stdout_text(&format!(
+        "{} candidate {} poses beside {} fixed sensor(s) ({name} {}):\n\n{}\n{:.2} ms per pose on {} thread(s)\n",
+        poses.len(),
+        model.name,
+        f.beams.len(),
+        thousands(base),
+        t.render(),
+        ms_per_pose,
+        threads()
+    ))
+}
+
+fn generate(seed: u64, out: &Path) -> Result<()> {
+    let site = roadsight::synth::intersection(seed);
+    map::write_map(out, &site.points, Some(&site.classification))?;
+    eprintln!(
+        "wrote {} points of the synthetic intersection (seed {seed}) to {}",
+        thousands(site.points.len()),
+        out.display()
+    );
+    Ok(())
+}
+
+/// Writes the embedded sample site to a private temporary folder, removed on drop.
+struct SampleDir(PathBuf);
+
+impl SampleDir {
+    fn new() -> Result<SampleDir> {
+        let dir = std::env::temp_dir().join(format!("roadsight-demo-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+        let d = SampleDir(dir);
+        std::fs::write(d.0.join("site.laz"), SAMPLE_SITE)
+            .with_context(|| format!("writing the sample site into {}", d.0.display()))?;
+        Ok(d)
+    }
+}
+
+impl Drop for SampleDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn demo(json: bool, limit: u64) -> Result<()> {
+    let dir = SampleDir::new()?;
+    let sc = Scenario::from_toml_str(SAMPLE_SCENARIO, &dir.0.join("scenario.toml"))?;
+    let started = Instant::now();
+    let (space, load_ms) = load(&sc, limit)?;
+    let f = fixed_sensors(&sc, &space)?;
+    if f.beams.len() < 3 {
+        anyhow::bail!("the sample scenario must hold three fixed sensors");
+    }
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let vls = Beams::new(&sensor::preset("vls128")?);
+    let reference = f.poses[0];
+    let cases: Vec<(String, Vec<(&Beams, Pose)>)> = vec![
+        ("1 x VLS-128 at the reference pose".into(), vec![(&vls, reference)]),
+        ("1 x Pandar40P (reference)".into(), vec![(&f.beams[0], reference)]),
+        (
+            "2 x Pandar40P (reference + 1)".into(),
+            vec![(&f.beams[0], reference), (&f.beams[1], f.poses[1])],
+        ),
+        (
+            "3 x Pandar40P (reference + 2)".into(),
+            vec![(&f.beams[0], reference), (&f.beams[1], f.poses[1]), (&f.beams[2], f.poses[2])],
+        ),
+    ];
+    let results: Vec<_> = cases.iter().map(|(_, s)| eval.evaluate(s)).collect();
+    let elapsed_s = started.elapsed().as_secs_f64();
+    if json {
+        let mut v = space_json(&sc, &space);
+        v["cases"] = json!(cases
+            .iter()
+            .zip(&results)
+            .map(|((name, s), r)| json!({
+                "case": name,
+                "lo": r.total,
+                "lo_percent": percent(r.total, &space),
+                "beams": s.iter().map(|(b, _)| b.dirs.len()).sum::<usize>(),
+                "sensors": s.iter().zip(&r.gain).map(|((b, p), g)| json!({"model": b.name, "pose": pose_json(p), "gain": g})).collect::<Vec<_>>(),
+            }))
+            .collect::<Vec<_>>());
+        v["load_ms"] = json!(load_ms);
+        v["elapsed_s"] = json!(elapsed_s);
+        return stdout_json(&v);
+    }
+    let [w, d, h] = space.dims();
+    let mut s = format!(
+        "roadsight demo: the comparison of Kim et al. 2023 (one VLS-128 or several Pandar40P?)\n\
+         on the synthetic sample intersection shipped with roadsight\n\n\
+         space  {w} x {d} x {h} voxels of {} m ({} m x {} m x {} m), {} weighted\n\
+         walk   {}, metric {} (voxels traversed up to and including the first hit)\n\n",
+        space.voxel_m(),
+        w as f64 * space.voxel_m(),
+        d as f64 * space.voxel_m(),
+        h as f64 * space.voxel_m(),
+        thousands(space.weighted_count()),
+        sc.traversal.name(),
+        sc.metric.name(),
+    );
+    let mut t = Table::new(&["case", "beams", "LO", "%LO"]);
+    for ((name, set), r) in cases.iter().zip(&results) {
+        t.row(vec![
+            name.clone(),
+            thousands(set.iter().map(|(b, _)| b.dirs.len()).sum()),
+            thousands(r.total),
+            format!("{:.2}", percent(r.total, &space)),
+        ]);
+    }
+    s += &t.render();
+    s += "\nposes (x, y, z m; roll, pitch, yaw deg):\n";
+    for (i, p) in f.poses.iter().enumerate().take(3) {
+        s += &format!(
+            "  {:<22} {:>7.2} {:>7.2} {:>5.2}   {:>5.1} {:>5.1} {:>6.1}\n",
+            f.labels[i], p.x, p.y, p.z, p.roll_deg, p.pitch_deg, p.yaw_deg
+        );
+    }
+    s += &format!("\ndone in {elapsed_s:.1} s (map read and voxelised in {load_ms:.0} ms)\n");
+    stdout_text(&s)
+}

@@ -1,0 +1,45 @@
+//! The `roadsight` command-line tool. This crate is not a library: use the `roadsight` crate.
+//!
+//! Exit codes: 0 success, 1 failure, 2 bad input (a malformed file, an invalid field, a limit).
+
+use std::io::Write;
+use std::process::ExitCode;
+
+use clap::Parser;
+
+mod args;
+mod commands;
+mod output;
+
+fn main() -> ExitCode {
+    let args = args::Cli::parse();
+    if let Some(n) = args.threads
+        && let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n).build_global()
+    {
+        eprintln!("roadsight: cannot start {n} threads: {e}");
+        return ExitCode::from(1);
+    }
+    match commands::run(args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            if is_broken_pipe(&e) {
+                return ExitCode::SUCCESS;
+            }
+            let _ = writeln!(std::io::stderr(), "roadsight: error: {e:#}");
+            if e.chain().any(|c| c.downcast_ref::<roadsight::Error>().is_some())
+                || e.downcast_ref::<commands::BadInput>().is_some()
+            {
+                ExitCode::from(2)
+            } else {
+                ExitCode::from(1)
+            }
+        }
+    }
+}
+
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}

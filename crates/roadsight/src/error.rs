@@ -1,0 +1,99 @@
+//! One error type for the whole library.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong in roadsight. Every variant names what was wrong (a file, a line,
+/// a field) and, where it can, what to do about it.
+#[non_exhaustive]
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A file could not be opened, read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A file was read but its content is malformed.
+    #[error("{path}{}: {message}", line.map(|l| format!(", line {l}")).unwrap_or_default())]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// The 1-based line, for text formats, where known.
+        line: Option<usize>,
+        /// What is wrong and what to do.
+        message: String,
+    },
+    /// The file's format is not one roadsight reads.
+    #[error("{path}: {message}")]
+    UnsupportedFormat {
+        /// The file.
+        path: PathBuf,
+        /// What was found and which formats are read.
+        message: String,
+    },
+    /// A configuration value (scenario key, CLI flag, sensor field) is invalid.
+    #[error("{field}: {message}")]
+    InvalidField {
+        /// The dotted name of the field, e.g. `space.voxel_m` or `sensors[2].pose`.
+        field: String,
+        /// What is wrong and what to do.
+        message: String,
+    },
+    /// A map holds no usable point, or none inside the space.
+    #[error("{path}: {message}")]
+    EmptyMap {
+        /// The file.
+        path: PathBuf,
+        /// What was found and what to do.
+        message: String,
+    },
+    /// An allocation would exceed the memory limit.
+    #[error(
+        "{what} would need about {} MiB, above the limit of {} MiB; {suggestion}",
+        estimate_bytes.div_ceil(1 << 20),
+        limit_bytes / (1 << 20)
+    )]
+    MemoryLimit {
+        /// What was about to be allocated.
+        what: String,
+        /// The estimated size in bytes.
+        estimate_bytes: u64,
+        /// The limit in bytes.
+        limit_bytes: u64,
+        /// What would fit (e.g. a coarser voxel) or how to raise the limit.
+        suggestion: String,
+    },
+}
+
+impl Error {
+    /// An [`Error::Io`] for `path`.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io {
+            path: path.into(),
+            source,
+        }
+    }
+
+    /// An [`Error::Parse`] for `path` at an optional line.
+    pub fn parse(path: impl Into<PathBuf>, line: Option<usize>, message: impl Into<String>) -> Self {
+        Error::Parse {
+            path: path.into(),
+            line,
+            message: message.into(),
+        }
+    }
+
+    /// An [`Error::InvalidField`].
+    pub fn field(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::InvalidField {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+}
+
+/// The library's result type.
+pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,0 +1,118 @@
+//! A dense bit set over voxel indices: 1 bit per voxel.
+
+/// A dense bit set of fixed length, stored in 64-bit words.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct BitGrid {
+    words: Vec<u64>,
+    len: usize,
+}
+
+impl BitGrid {
+    /// `len` bits, all clear.
+    pub fn new(len: usize) -> BitGrid {
+        BitGrid {
+            words: vec![0; len.div_ceil(64)],
+            len,
+        }
+    }
+
+    /// The number of bits.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether the set has no bit at all (length zero).
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Whether bit `i` is set. Panics when `i >= len` only in debug builds; callers index
+    /// within the grid.
+    #[inline]
+    pub fn get(&self, i: usize) -> bool {
+        debug_assert!(i < self.len);
+        (self.words[i >> 6] >> (i & 63)) & 1 == 1
+    }
+
+    /// Sets bit `i`.
+    #[inline]
+    pub fn set(&mut self, i: usize) {
+        debug_assert!(i < self.len);
+        self.words[i >> 6] |= 1 << (i & 63);
+    }
+
+    /// Clears every bit, keeping the allocation.
+    pub fn clear(&mut self) {
+        self.words.fill(0);
+    }
+
+    /// The number of set bits.
+    pub fn count_ones(&self) -> usize {
+        self.words.iter().map(|w| w.count_ones() as usize).sum()
+    }
+
+    /// `self |= other`. Both must have the same length.
+    pub fn union_with(&mut self, other: &BitGrid) {
+        debug_assert_eq!(self.len, other.len);
+        for (a, b) in self.words.iter_mut().zip(&other.words) {
+            *a |= b;
+        }
+    }
+
+    /// The number of bits set in `self | other`, without allocating.
+    pub fn count_union(&self, other: &BitGrid) -> usize {
+        self.words
+            .iter()
+            .zip(&other.words)
+            .map(|(a, b)| (a | b).count_ones() as usize)
+            .sum()
+    }
+
+    /// The set bits in increasing order.
+    pub fn ones(&self) -> impl Iterator<Item = usize> + '_ {
+        self.words.iter().enumerate().flat_map(|(wi, &w)| {
+            let mut w = w;
+            std::iter::from_fn(move || {
+                if w == 0 {
+                    return None;
+                }
+                let b = w.trailing_zeros() as usize;
+                w &= w - 1;
+                Some(wi * 64 + b)
+            })
+        })
+    }
+
+    /// The raw words (bit `i` is bit `i % 64` of word `i / 64`).
+    pub fn words(&self) -> &[u64] {
+        &self.words
+    }
+
+    /// The size of the storage in bytes.
+    pub fn bytes(&self) -> usize {
+        self.words.len() * 8
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn set_get_count_union() {
+        let mut a = BitGrid::new(130);
+        a.set(0);
+        a.set(64);
+        a.set(129);
+        assert!(a.get(64) && !a.get(63));
+        assert_eq!(a.count_ones(), 3);
+        let mut b = BitGrid::new(130);
+        b.set(64);
+        b.set(1);
+        assert_eq!(a.count_union(&b), 4);
+        a.union_with(&b);
+        assert_eq!(a.ones().collect::<Vec<_>>(), vec![0, 1, 64, 129]);
+        a.clear();
+        assert_eq!(a.count_ones(), 0);
+    }
+}

@@ -1,0 +1,233 @@
+//! What a placement is worth: the lidar occupancy LO of Kim et al. 2023 and the `surface` metric.
+//!
+//! - **LO** (Eq. 8) counts the distinct voxels traversed by beams from the sensor up to and
+//!   including their first weighted voxel. A beam that leaves the space (or reaches its range)
+//!   without meeting a weighted voxel counts nothing. **%LO** (Eq. 9) is LO over `W * D * H`.
+//! - **surface** counts the distinct first-hit weighted voxels: what the map's objects receive.
+//!
+//! For several sensors the value is that of the union of their voxel sets, never a sum; each
+//! sensor's *gain* is what it adds to all the others.
+
+use rayon::prelude::*;
+
+use crate::grid::{BitGrid, OccupancySpace};
+use crate::raycast::{self, Ray, Traversal};
+use crate::sensor::{Pose, SensorModel, rotate};
+
+/// Which voxels a beam contributes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Metric {
+    /// Every voxel traversed up to and including the first hit (the paper's LO).
+    #[default]
+    Lo,
+    /// The first-hit voxel only.
+    Surface,
+}
+
+impl Metric {
+    /// The name used in scenario files and JSON output.
+    pub fn name(self) -> &'static str {
+        match self {
+            Metric::Lo => "lo",
+            Metric::Surface => "surface",
+        }
+    }
+}
+
+/// A sensor model prepared for walking: its unit beam directions in the sensor frame and its
+/// ranges.
+#[derive(Debug, Clone)]
+pub struct Beams {
+    /// The model's name.
+    pub name: String,
+    /// Unit directions in the sensor frame, channel-major.
+    pub dirs: Vec<[f64; 3]>,
+    /// Maximum range in metres.
+    pub range_m: f64,
+    /// Minimum range in metres.
+    pub min_range_m: f64,
+}
+
+impl Beams {
+    /// Prepares `model`'s beams.
+    pub fn new(model: &SensorModel) -> Beams {
+        Beams {
+            name: model.name.clone(),
+            dirs: model.beam_directions(),
+            range_m: model.range_m,
+            min_range_m: model.min_range_m,
+        }
+    }
+}
+
+/// Reused per-thread buffers for walking beams: no allocation per beam or per pose.
+#[derive(Debug, Clone)]
+pub struct Scratch {
+    path: Vec<u32>,
+    set: BitGrid,
+}
+
+impl Scratch {
+    /// Buffers for `space`.
+    pub fn new(space: &OccupancySpace) -> Scratch {
+        Scratch {
+            path: Vec::with_capacity(1024),
+            set: BitGrid::new(space.voxel_count()),
+        }
+    }
+}
+
+/// Scores sensor poses in one occupancy space with one traversal and one metric.
+#[derive(Debug, Clone, Copy)]
+pub struct Evaluator<'a> {
+    /// The occupancy space.
+    pub space: &'a OccupancySpace,
+    /// How beams are walked.
+    pub traversal: Traversal,
+    /// What they contribute.
+    pub metric: Metric,
+}
+
+/// The result of scoring a set of sensors together.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Evaluation {
+    /// The value of all sensors together (the size of the union of their voxel sets).
+    pub total: usize,
+    /// Each sensor's value alone.
+    pub alone: Vec<usize>,
+    /// What each sensor adds to all the others: `total - value(all others)`.
+    pub gain: Vec<usize>,
+}
+
+/// The score of one candidate pose beside fixed sensors.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PoseScore {
+    /// The candidate's value alone.
+    pub alone: usize,
+    /// The value of the candidate together with the fixed sensors.
+    pub total: usize,
+    /// What the candidate adds: `total - value(fixed sensors)`.
+    pub gain: usize,
+}
+
+impl<'a> Evaluator<'a> {
+    /// An evaluator over `space`.
+    pub fn new(space: &'a OccupancySpace, traversal: Traversal, metric: Metric) -> Evaluator<'a> {
+        Evaluator {
+            space,
+            traversal,
+            metric,
+        }
+    }
+
+    /// Adds the voxels one sensor at `pose` contributes to `out` (which is not cleared, so
+    /// calling this for several sensors builds their union).
+    pub fn cover_into(&self, beams: &Beams, pose: &Pose, path: &mut Vec<u32>, out: &mut BitGrid) {
+        let inv = 1.0 / self.space.voxel_m();
+        let min = self.space.spec().min;
+        let origin = [
+            (pose.x - min[0]) * inv,
+            (pose.y - min[1]) * inv,
+            (pose.z - min[2]) * inv,
+        ];
+        let r = pose.world_from_sensor();
+        let mut ray = Ray {
+            origin,
+            dir: [0.0; 3],
+            t_max: beams.range_m * inv,
+            t_min_hit: beams.min_range_m * inv,
+        };
+        for d in &beams.dirs {
+            ray.dir = rotate(&r, *d);
+            if let Some(hit) = raycast::walk(self.traversal, self.space, &ray, path) {
+                match self.metric {
+                    Metric::Lo => {
+                        for &i in path.iter() {
+                            out.set(i as usize);
+                        }
+                    }
+                    Metric::Surface => out.set(hit as usize),
+                }
+            }
+        }
+    }
+
+    /// The voxel set of one sensor at `pose`.
+    pub fn cover(&self, beams: &Beams, pose: &Pose) -> BitGrid {
+        let mut out = BitGrid::new(self.space.voxel_count());
+        let mut path = Vec::with_capacity(1024);
+        self.cover_into(beams, pose, &mut path, &mut out);
+        out
+    }
+
+    /// Scores sensors together: the value of the union, each one's value alone and its gain.
+    /// The sensors are walked in parallel; the result does not depend on the thread count.
+    pub fn evaluate(&self, sensors: &[(&Beams, Pose)]) -> Evaluation {
+        let sets: Vec<BitGrid> = sensors
+            .par_iter()
+            .map(|(b, p)| self.cover(b, p))
+            .collect();
+        let mut union = BitGrid::new(self.space.voxel_count());
+        for s in &sets {
+            union.union_with(s);
+        }
+        let total = union.count_ones();
+        let alone = sets.iter().map(BitGrid::count_ones).collect();
+        let gain = (0..sets.len())
+            .into_par_iter()
+            .map(|i| {
+                let mut others = BitGrid::new(self.space.voxel_count());
+                for (j, s) in sets.iter().enumerate() {
+                    if j != i {
+                        others.union_with(s);
+                    }
+                }
+                total - others.count_ones()
+            })
+            .collect();
+        Evaluation { total, alone, gain }
+    }
+
+    /// The union of the voxel sets of `sensors`: the fixed part of a sequential placement.
+    pub fn union_of(&self, sensors: &[(&Beams, Pose)]) -> BitGrid {
+        let mut union = BitGrid::new(self.space.voxel_count());
+        let mut path = Vec::with_capacity(1024);
+        for (b, p) in sensors {
+            self.cover_into(b, p, &mut path, &mut union);
+        }
+        union
+    }
+
+    /// Scores one candidate pose beside the fixed sensors whose union is `fixed`.
+    pub fn score_with(
+        &self,
+        fixed: &BitGrid,
+        beams: &Beams,
+        pose: &Pose,
+        scratch: &mut Scratch,
+    ) -> PoseScore {
+        scratch.set.clear();
+        self.cover_into(beams, pose, &mut scratch.path, &mut scratch.set);
+        let alone = scratch.set.count_ones();
+        let total = scratch.set.count_union(fixed);
+        PoseScore {
+            alone,
+            total,
+            gain: total - fixed.count_ones(),
+        }
+    }
+
+    /// Scores every candidate pose on its own beside the fixed sensors' union `fixed`, in
+    /// parallel (one [`Scratch`] per worker). Results are in the order of `poses` and do not
+    /// depend on the thread count.
+    pub fn score_all(&self, fixed: &BitGrid, beams: &Beams, poses: &[Pose]) -> Vec<PoseScore> {
+        poses
+            .par_iter()
+            .map_init(
+                || Scratch::new(self.space),
+                |scratch, pose| self.score_with(fixed, beams, pose, scratch),
+            )
+            .collect()
+    }
+}

@@ -1,0 +1,111 @@
+//! Beam walks through the occupancy space.
+//!
+//! Two traversals, chosen at the call site with [`Traversal`]:
+//! - [`Traversal::Exact`] (the default): every voxel the beam's segment passes through, in order
+//!   (Amanatides & Woo 1987), see [`exact`].
+//! - [`Traversal::Bresenham`]: the paper's 26-connected 3D Bresenham line between the start voxel
+//!   and the exit voxel, see [`bresenham`].
+//!
+//! A beam starts at the sensor (or where it enters the space when the sensor is outside), ends at
+//! the space's boundary or the sensor's range, and stops at its first *hit*: the first weighted
+//! voxel that is neither the sensor's own voxel nor entered nearer than the minimum range. The
+//! walks write the voxels they traverse, hit included, into a reused buffer; nothing is
+//! allocated per beam.
+
+pub mod bresenham;
+pub mod exact;
+
+use crate::grid::OccupancySpace;
+
+/// Which voxels a beam traverses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Traversal {
+    /// Every voxel the segment passes through (Amanatides & Woo).
+    #[default]
+    Exact,
+    /// The paper's 26-connected Bresenham line from the start voxel to the exit voxel.
+    Bresenham,
+}
+
+impl Traversal {
+    /// The name used in scenario files and JSON output.
+    pub fn name(self) -> &'static str {
+        match self {
+            Traversal::Exact => "exact",
+            Traversal::Bresenham => "bresenham",
+        }
+    }
+}
+
+/// One beam in grid coordinates: positions in voxel units relative to the space's `min`
+/// corner, so voxel `(i, j, k)` spans `[i, i + 1) x [j, j + 1) x [k, k + 1)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ray {
+    /// The sensor position in voxel units.
+    pub origin: [f64; 3],
+    /// The unit direction.
+    pub dir: [f64; 3],
+    /// The range in voxel units: the beam ends there.
+    pub t_max: f64,
+    /// The minimum range in voxel units: weighted voxels entered nearer are passed through.
+    pub t_min_hit: f64,
+}
+
+impl Ray {
+    /// The part of the ray inside the grid `[0, dims)`, as `(t_enter, t_exit)`, or `None` when
+    /// it misses the grid or has no length inside it.
+    #[inline]
+    pub fn clip(&self, dims: [usize; 3]) -> Option<(f64, f64)> {
+        let mut t0: f64 = 0.0;
+        let mut t1 = self.t_max;
+        for a in 0..3 {
+            let o = self.origin[a];
+            let d = self.dir[a];
+            let n = dims[a] as f64;
+            if d == 0.0 {
+                if !(o >= 0.0 && o < n) {
+                    return None;
+                }
+            } else {
+                let inv = 1.0 / d;
+                let (mut ta, mut tb) = (-o * inv, (n - o) * inv);
+                if ta > tb {
+                    std::mem::swap(&mut ta, &mut tb);
+                }
+                t0 = t0.max(ta);
+                t1 = t1.min(tb);
+            }
+        }
+        (t0 < t1).then_some((t0, t1))
+    }
+}
+
+/// The voxel holding grid point `p`, clamped into the grid (for points on its faces).
+#[inline]
+pub(crate) fn clamped_voxel(p: [f64; 3], dims: [usize; 3]) -> [usize; 3] {
+    let mut v = [0usize; 3];
+    for a in 0..3 {
+        let f = p[a].floor();
+        v[a] = if f <= 0.0 {
+            0
+        } else {
+            (f as usize).min(dims[a] - 1)
+        };
+    }
+    v
+}
+
+/// Walks `ray` with `traversal`; see [`exact::walk`] and [`bresenham::walk`].
+#[inline]
+pub fn walk(
+    traversal: Traversal,
+    space: &OccupancySpace,
+    ray: &Ray,
+    path: &mut Vec<u32>,
+) -> Option<u32> {
+    match traversal {
+        Traversal::Exact => exact::walk(space, ray, path),
+        Traversal::Bresenham => bresenham::walk(space, ray, path),
+    }
+}

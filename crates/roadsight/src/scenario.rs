@@ -1,0 +1,411 @@
+//! Scenario files: the map, the occupancy space, the evaluation settings and the sensors, in
+//! TOML. See `examples/intersection/scenario.toml` in the repository for a commented example.
+//!
+//! ```toml
+//! [map]
+//! path = "site.laz"            # relative to the scenario file
+//! [space]
+//! min = [-80.0, -36.0, 0.0]    # optional: the map's bounds when left out
+//! max = [80.0, 36.0, 10.0]
+//! voxel_m = 0.4                # optional: 0.4 (the paper's) when left out
+//! [evaluation]
+//! traversal = "exact"          # or "bresenham"
+//! metric = "lo"                # or "surface"
+//! [[sensors]]
+//! model = "pandar40p"          # a preset, or model_file = "my-lidar.toml"
+//! pose = { x = -7.9, y = -9.1, z = 2.9, roll_deg = -0.4, pitch_deg = 0.5, yaw_deg = 0.0 }
+//! ```
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::grid::{self, OccupancySpace, SpaceSpec};
+use crate::map::{self, PointCloud};
+use crate::objective::Metric;
+use crate::raycast::Traversal;
+use crate::sensor::{self, Pose, SensorModel};
+use crate::{Error, Result};
+
+/// The voxel edge used when a scenario gives none: the paper's 0.4 m.
+pub const DEFAULT_VOXEL_M: f64 = 0.4;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScenario {
+    map: RawMap,
+    space: Option<RawSpace>,
+    #[serde(default)]
+    evaluation: RawEvaluation,
+    #[serde(default)]
+    sensors: Vec<RawSensor>,
+    optimize: Option<toml::Table>,
+    objective: Option<toml::Table>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMap {
+    path: PathBuf,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSpace {
+    min: Option<[f64; 3]>,
+    max: Option<[f64; 3]>,
+    voxel_m: Option<f64>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RawEvaluation {
+    #[serde(default)]
+    traversal: Traversal,
+    #[serde(default)]
+    metric: Metric,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSensor {
+    model: Option<String>,
+    model_file: Option<PathBuf>,
+    pose: Option<Pose>,
+    search: Option<toml::Table>,
+    name: Option<String>,
+}
+
+/// One `[[sensors]]` entry: a model, and a fixed pose or a search space for an optimizer.
+#[derive(Debug, Clone)]
+pub struct ScenarioSensor {
+    /// A label (the entry's `name`, else `MODEL #N`).
+    pub label: String,
+    /// The sensor model.
+    pub model: SensorModel,
+    /// The fixed pose, when the entry has one.
+    pub pose: Option<Pose>,
+    /// The search space for an optimizer, when the entry has one (kept as written).
+    pub search: Option<toml::Table>,
+}
+
+/// A validated scenario.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// The scenario file.
+    pub path: PathBuf,
+    /// The map file, resolved against the scenario's folder.
+    pub map_path: PathBuf,
+    /// The space's corners, when the scenario gives them.
+    pub bounds: Option<([f64; 3], [f64; 3])>,
+    /// The voxel edge in metres.
+    pub voxel_m: f64,
+    /// How beams are walked.
+    pub traversal: Traversal,
+    /// What they count.
+    pub metric: Metric,
+    /// The sensors, in file order.
+    pub sensors: Vec<ScenarioSensor>,
+    /// The `[optimize]` table, kept for the optimizers.
+    pub optimize: Option<toml::Table>,
+    /// The `[objective]` table, kept for the optimizers.
+    pub objective: Option<toml::Table>,
+}
+
+impl Scenario {
+    /// Reads and validates a scenario file. Sensor models are resolved (presets by name,
+    /// `model_file` against the scenario's folder); the map is not read yet.
+    ///
+    /// # Errors
+    /// [`Error::Io`] when the file cannot be read, [`Error::Parse`] for malformed TOML or an
+    /// unknown key (the message has the line), [`Error::InvalidField`] naming the field for
+    /// values that make no sense.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Scenario> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        Scenario::from_toml_str(&text, path)
+    }
+
+    /// Parses a scenario from text; `path` is where it came from (relative paths resolve
+    /// against its folder).
+    ///
+    /// # Errors
+    /// As [`Scenario::from_file`].
+    pub fn from_toml_str(text: &str, path: &Path) -> Result<Scenario> {
+        let raw: RawScenario = toml::from_str(text).map_err(|e| {
+            Error::parse(path, None, format!("invalid scenario: {}", e.to_string().trim_end()))
+        })?;
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let map_path = dir.join(&raw.map.path);
+        let (bounds, voxel_m) = match raw.space {
+            None => (None, DEFAULT_VOXEL_M),
+            Some(s) => {
+                let bounds = match (s.min, s.max) {
+                    (Some(min), Some(max)) => Some((min, max)),
+                    (None, None) => None,
+                    _ => {
+                        return Err(Error::field(
+                            "space",
+                            "give both `min` and `max`, or neither to use the map's bounds",
+                        ));
+                    }
+                };
+                (bounds, s.voxel_m.unwrap_or(DEFAULT_VOXEL_M))
+            }
+        };
+        let probe = SpaceSpec {
+            min: bounds.map(|b| b.0).unwrap_or([0.0; 3]),
+            max: bounds.map(|b| b.1).unwrap_or([voxel_m; 3]),
+            voxel_m,
+        };
+        probe.dims()?;
+        let mut sensors = Vec::with_capacity(raw.sensors.len());
+        for (i, s) in raw.sensors.into_iter().enumerate() {
+            let field = format!("sensors[{i}]");
+            let model = match (s.model, s.model_file) {
+                (Some(name), None) => sensor::preset(&name)
+                    .map_err(|e| Error::field(format!("{field}.model"), strip_field(e)))?,
+                (None, Some(file)) => SensorModel::from_file(dir.join(file))?,
+                (Some(_), Some(_)) => {
+                    return Err(Error::field(&field, "give `model` or `model_file`, not both"));
+                }
+                (None, None) => {
+                    return Err(Error::field(
+                        &field,
+                        "needs `model = \"PRESET\"` (see `roadsight sensors`) or `model_file = \"FILE.toml\"`",
+                    ));
+                }
+            };
+            if s.pose.is_none() && s.search.is_none() {
+                return Err(Error::field(&field, "needs a fixed `pose` or a `search` space"));
+            }
+            if let Some(p) = &s.pose
+                && !p.is_finite()
+            {
+                return Err(Error::field(format!("{field}.pose"), "every component must be a finite number"));
+            }
+            sensors.push(ScenarioSensor {
+                label: s.name.unwrap_or_else(|| format!("{} #{}", model.name, i + 1)),
+                model,
+                pose: s.pose,
+                search: s.search,
+            });
+        }
+        Ok(Scenario {
+            path: path.to_path_buf(),
+            map_path,
+            bounds,
+            voxel_m,
+            traversal: raw.evaluation.traversal,
+            metric: raw.evaluation.metric,
+            sensors,
+            optimize: raw.optimize,
+            objective: raw.objective,
+        })
+    }
+
+    /// The space's spec for a map: the scenario's corners, or the map's bounds widened to
+    /// whole voxels.
+    pub fn space_spec(&self, cloud: &PointCloud) -> SpaceSpec {
+        match self.bounds {
+            Some((min, max)) => SpaceSpec {
+                min,
+                max,
+                voxel_m: self.voxel_m,
+            },
+            None => SpaceSpec::around(cloud.bounds(), self.voxel_m),
+        }
+    }
+
+    /// Reads the map and builds the occupancy space, refusing one that would exceed
+    /// `memory_limit_bytes` for `threads` workers before reading the map when the corners are
+    /// known.
+    ///
+    /// # Errors
+    /// Those of [`map::read_map`], [`grid::check_memory`] and
+    /// [`OccupancySpace::from_cloud`].
+    pub fn load_space(
+        &self,
+        threads: usize,
+        memory_limit_bytes: u64,
+    ) -> Result<(PointCloud, OccupancySpace)> {
+        let sets = self.sensors.len() + 1;
+        if let Some((min, max)) = self.bounds {
+            let spec = SpaceSpec {
+                min,
+                max,
+                voxel_m: self.voxel_m,
+            };
+            grid::check_memory(&spec, threads, sets, memory_limit_bytes)?;
+        }
+        let cloud = map::read_map(&self.map_path)?;
+        let spec = self.space_spec(&cloud);
+        grid::check_memory(&spec, threads, sets, memory_limit_bytes)?;
+        let space = OccupancySpace::from_cloud(spec, &cloud)?;
+        Ok((cloud, space))
+    }
+
+    /// The fixed sensors (those with a `pose`), checked to stand inside `space`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming `sensors[N].pose` for a sensor outside the space.
+    pub fn fixed_sensors(&self, space: &OccupancySpace) -> Result<Vec<(usize, &ScenarioSensor, Pose)>> {
+        let mut out = Vec::new();
+        for (i, s) in self.sensors.iter().enumerate() {
+            if let Some(p) = s.pose {
+                check_inside(space, &p, &format!("sensors[{i}].pose"))?;
+                out.push((i, s, p));
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// Refuses a pose whose position is outside the space.
+///
+/// # Errors
+/// [`Error::InvalidField`] for `field`, with the space's corners.
+pub fn check_inside(space: &OccupancySpace, pose: &Pose, field: &str) -> Result<()> {
+    if space.contains(pose.position()) {
+        return Ok(());
+    }
+    Err(Error::field(
+        field,
+        format!(
+            "position ({}, {}, {}) is outside the space {:?} to {:?}; move the sensor or widen \
+             [space] min/max",
+            pose.x,
+            pose.y,
+            pose.z,
+            space.spec().min,
+            space.grid_max()
+        ),
+    ))
+}
+
+fn strip_field(e: Error) -> String {
+    match e {
+        Error::InvalidField { message, .. } => message,
+        other => other.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn example_keys_parse() {
+        let s = Scenario::from_toml_str(
+            r#"
+[map]
+path = "site.laz"
+[space]
+min = [-80.0, -36.0, 0.0]
+max = [80.0, 36.0, 10.0]
+voxel_m = 0.4
+[evaluation]
+traversal = "bresenham"
+metric = "surface"
+[[sensors]]
+model = "pandar40p"
+pose = { x = -7.9, y = -9.1, z = 2.9, roll_deg = -0.4, pitch_deg = 0.5, yaw_deg = 0.0 }
+[[sensors]]
+model = "pandar40p"
+search = { x = [-35.0, 115.0] }
+"#,
+            Path::new("dir/s.toml"),
+        )
+        .unwrap();
+        assert_eq!(s.map_path, Path::new("dir/site.laz"));
+        assert_eq!(s.traversal, Traversal::Bresenham);
+        assert_eq!(s.metric, Metric::Surface);
+        assert_eq!(s.sensors.len(), 2);
+        assert!(s.sensors[1].search.is_some());
+    }
+
+    #[test]
+    fn errors_name_the_field() {
+        let base = "[map]\npath='a.laz'\n";
+        let err = |t: &str| Scenario::from_toml_str(t, Path::new("s.toml")).unwrap_err().to_string();
+        assert!(err(&format!("{base}[space]\nvoxel_m = 0\n")).contains("space.voxel_m"));
+        assert!(err(&format!("{base}[[sensors]]\nmodel='nope'\npose={{x=0,y=0,z=0}}")).contains("sensors[0].model"));
+        assert!(err(&format!("{base}[evaluation]\ntraversal='dda'")).contains("traversal"));
+        assert!(err(&format!("{base}[spaec]\n")).contains("spaec"));
+        assert!(err(&format!("{base}[[sensors]]\nmodel='vlp16'")).contains("sensors[0]"));
+        assert!(err("[map]\npath = \n").contains("line"));
+    }
+}
+
+/// Reads candidate poses from a CSV file: columns `x,y,z,roll_deg,pitch_deg,yaw_deg` (the
+/// angles may be left out, then they are 0), separated by commas; a header line, blank lines
+/// and `#` comments are allowed.
+///
+/// # Errors
+/// [`Error::Io`] when the file cannot be read, [`Error::Parse`] naming the line for a row that
+/// is not 3 to 6 finite numbers, [`Error::EmptyMap`]-like [`Error::Parse`] when no pose is found.
+pub fn read_poses_csv(path: impl AsRef<Path>) -> Result<Vec<Pose>> {
+    let path = path.as_ref();
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        Error::parse(path, Some(line), "not valid UTF-8 text; save the CSV as UTF-8")
+    })?;
+    let mut poses = Vec::new();
+    let mut seen_data = false;
+    for (n, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        let numbers: std::result::Result<Vec<f64>, _> = fields.iter().map(|f| f.parse::<f64>()).collect();
+        match numbers {
+            Err(_) if !seen_data && poses.is_empty() => {
+                // A header line.
+                seen_data = true;
+                continue;
+            }
+            Err(_) => {
+                return Err(Error::parse(
+                    path,
+                    Some(n + 1),
+                    format!("expected numbers x,y,z,roll_deg,pitch_deg,yaw_deg, found `{line}`"),
+                ));
+            }
+            Ok(v) => {
+                seen_data = true;
+                if !(3..=6).contains(&v.len()) {
+                    return Err(Error::parse(
+                        path,
+                        Some(n + 1),
+                        format!(
+                            "expected 3 to 6 columns (x,y,z,roll_deg,pitch_deg,yaw_deg), found {}",
+                            v.len()
+                        ),
+                    ));
+                }
+                let g = |i: usize| v.get(i).copied().unwrap_or(0.0);
+                let pose = Pose {
+                    x: g(0),
+                    y: g(1),
+                    z: g(2),
+                    roll_deg: g(3),
+                    pitch_deg: g(4),
+                    yaw_deg: g(5),
+                };
+                if !pose.is_finite() {
+                    return Err(Error::parse(path, Some(n + 1), "every value must be a finite number"));
+                }
+                poses.push(pose);
+            }
+        }
+    }
+    if poses.is_empty() {
+        return Err(Error::parse(path, None, "no pose found; write one pose per line as x,y,z,roll_deg,pitch_deg,yaw_deg"));
+    }
+    Ok(poses)
+}

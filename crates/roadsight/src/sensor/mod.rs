@@ -1,0 +1,430 @@
+//! Sensor models (spinning lidars and ray-cast cameras), their beams, poses and the built-in
+//! preset catalogue.
+//!
+//! A sensor is described by a small TOML file; the presets are the files in the crate's
+//! `sensors/` folder, compiled in with their source comments. A custom sensor is a TOML file of
+//! the same shape:
+//!
+//! ```toml
+//! name = "my-lidar"
+//! kind = "spinning_lidar"
+//! range_m = 120.0
+//! min_range_m = 0.5            # optional, default 0.5
+//! horizontal_fov_deg = 360.0
+//! horizontal_resolution_deg = 0.2
+//! elevations_deg = [15, 5, 0, -5, -15]
+//! ```
+
+use std::path::Path;
+
+use serde::Deserialize;
+
+use crate::{Error, Result};
+
+mod pose;
+mod presets;
+
+pub use pose::Pose;
+pub(crate) use pose::rotate;
+pub use presets::{PRESET_NAMES, preset, presets};
+
+/// The default minimum range in metres: nearer weighted voxels are passed through.
+pub const DEFAULT_MIN_RANGE_M: f64 = 0.5;
+
+/// What kind of sensor a model is, with the parameters that shape its beams.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum SensorKind {
+    /// A spinning multi-channel lidar: one beam per channel at every azimuth step.
+    SpinningLidar {
+        /// Channel elevations in degrees, in the file's (laser-id) order.
+        elevations_deg: Vec<f64>,
+        /// Azimuth step in degrees.
+        horizontal_resolution_deg: f64,
+        /// Horizontal field of view in degrees (360 for a full revolution).
+        horizontal_fov_deg: f64,
+    },
+    /// A ray-cast camera: `sample_rays` rays spread over a pinhole image.
+    Camera {
+        /// Horizontal field of view in degrees.
+        horizontal_fov_deg: f64,
+        /// Vertical field of view in degrees.
+        vertical_fov_deg: f64,
+        /// The number of rays requested; the image grid holds about this many.
+        sample_rays: usize,
+        /// Mount height above the ground in metres, where the model states one.
+        mount_height_m: Option<f64>,
+        /// Allowed pitch (down-tilt) in degrees, where the model states one.
+        pitch_range_deg: Option<[f64; 2]>,
+    },
+}
+
+/// A sensor model: its name, beams and ranges.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensorModel {
+    /// The model's name, e.g. `pandar40p`.
+    pub name: String,
+    /// The vendor, where known.
+    pub vendor: Option<String>,
+    /// Maximum range in metres.
+    pub range_m: f64,
+    /// Minimum range in metres: weighted voxels entered nearer are passed through.
+    pub min_range_m: f64,
+    /// The beam pattern.
+    pub kind: SensorKind,
+    /// The comment lines at the top of the model's file: where its numbers come from.
+    pub source: String,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSensor {
+    name: String,
+    kind: String,
+    vendor: Option<String>,
+    range_m: f64,
+    min_range_m: Option<f64>,
+    horizontal_fov_deg: Option<f64>,
+    horizontal_resolution_deg: Option<f64>,
+    elevations_deg: Option<Vec<f64>>,
+    vertical_fov_deg: Option<f64>,
+    sample_rays: Option<usize>,
+    mount_height_m: Option<f64>,
+    pitch_range_deg: Option<[f64; 2]>,
+}
+
+impl SensorModel {
+    /// Parses a model from TOML text; `origin` names the text in errors (a file name or
+    /// `preset NAME`).
+    ///
+    /// # Errors
+    /// [`Error::Parse`] for malformed TOML or a missing key, [`Error::InvalidField`] for values
+    /// out of range.
+    pub fn from_toml_str(text: &str, origin: &Path) -> Result<SensorModel> {
+        let raw: RawSensor = toml::from_str(text)
+            .map_err(|e| Error::parse(origin, None, format!("invalid sensor model: {e}")))?;
+        let source = text
+            .lines()
+            .take_while(|l| l.trim_start().starts_with('#') || l.trim().is_empty())
+            .filter_map(|l| l.trim_start().strip_prefix('#'))
+            .map(|l| l.trim())
+            .collect::<Vec<_>>()
+            .join("\n");
+        let field = |f: &str| format!("{}: {f}", origin.display());
+        let need = |v: Option<f64>, f: &str| {
+            v.ok_or_else(|| Error::field(field(f), format!("required for kind `{}`", raw.kind)))
+        };
+        let positive = |v: f64, f: &str| {
+            if v.is_finite() && v > 0.0 {
+                Ok(v)
+            } else {
+                Err(Error::field(field(f), format!("must be a positive number, got {v}")))
+            }
+        };
+        let range_m = positive(raw.range_m, "range_m")?;
+        let min_range_m = raw.min_range_m.unwrap_or(DEFAULT_MIN_RANGE_M);
+        if !(min_range_m.is_finite() && min_range_m >= 0.0 && min_range_m < range_m) {
+            return Err(Error::field(
+                field("min_range_m"),
+                format!("must be at least 0 and below range_m ({range_m}), got {min_range_m}"),
+            ));
+        }
+        let fov = |v: f64, f: &str, max: f64| {
+            if v.is_finite() && v > 0.0 && v <= max {
+                Ok(v)
+            } else {
+                Err(Error::field(field(f), format!("must be in (0, {max}] degrees, got {v}")))
+            }
+        };
+        let kind = match raw.kind.as_str() {
+            "spinning_lidar" => {
+                let elevations_deg = raw.elevations_deg.ok_or_else(|| {
+                    Error::field(field("elevations_deg"), "required for kind `spinning_lidar`")
+                })?;
+                if elevations_deg.is_empty() {
+                    return Err(Error::field(field("elevations_deg"), "needs at least one channel"));
+                }
+                if let Some(e) = elevations_deg.iter().find(|e| !(e.is_finite() && e.abs() <= 90.0)) {
+                    return Err(Error::field(
+                        field("elevations_deg"),
+                        format!("elevations must be within -90..90 degrees, got {e}"),
+                    ));
+                }
+                let step = positive(
+                    need(raw.horizontal_resolution_deg, "horizontal_resolution_deg")?,
+                    "horizontal_resolution_deg",
+                )?;
+                let hfov = fov(raw.horizontal_fov_deg.unwrap_or(360.0), "horizontal_fov_deg", 360.0)?;
+                if step > hfov {
+                    return Err(Error::field(
+                        field("horizontal_resolution_deg"),
+                        format!("must not exceed horizontal_fov_deg ({hfov})"),
+                    ));
+                }
+                SensorKind::SpinningLidar {
+                    elevations_deg,
+                    horizontal_resolution_deg: step,
+                    horizontal_fov_deg: hfov,
+                }
+            }
+            "camera" => {
+                let sample_rays = raw.sample_rays.unwrap_or(0);
+                if sample_rays == 0 || sample_rays > 100_000_000 {
+                    return Err(Error::field(
+                        field("sample_rays"),
+                        "required for kind `camera`: a positive number of rays (at most 1e8)",
+                    ));
+                }
+                SensorKind::Camera {
+                    horizontal_fov_deg: fov(
+                        need(raw.horizontal_fov_deg, "horizontal_fov_deg")?,
+                        "horizontal_fov_deg",
+                        179.0,
+                    )?,
+                    vertical_fov_deg: fov(
+                        need(raw.vertical_fov_deg, "vertical_fov_deg")?,
+                        "vertical_fov_deg",
+                        179.0,
+                    )?,
+                    sample_rays,
+                    mount_height_m: raw.mount_height_m,
+                    pitch_range_deg: raw.pitch_range_deg,
+                }
+            }
+            other => {
+                return Err(Error::field(
+                    field("kind"),
+                    format!("unknown sensor kind `{other}`; use `spinning_lidar` or `camera`"),
+                ));
+            }
+        };
+        Ok(SensorModel {
+            name: raw.name,
+            vendor: raw.vendor,
+            range_m,
+            min_range_m,
+            kind,
+            source,
+        })
+    }
+
+    /// Reads a model from a TOML file.
+    ///
+    /// # Errors
+    /// [`Error::Io`] when the file cannot be read, else as [`SensorModel::from_toml_str`].
+    pub fn from_file(path: impl AsRef<Path>) -> Result<SensorModel> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        SensorModel::from_toml_str(&text, path)
+    }
+
+    /// The number of channels (rows of the camera image).
+    pub fn channels(&self) -> usize {
+        match &self.kind {
+            SensorKind::SpinningLidar { elevations_deg, .. } => elevations_deg.len(),
+            SensorKind::Camera { .. } => self.camera_grid()[1],
+        }
+    }
+
+    /// The lowest and highest beam elevation in degrees, in the sensor frame.
+    pub fn vertical_span_deg(&self) -> [f64; 2] {
+        match &self.kind {
+            SensorKind::SpinningLidar { elevations_deg, .. } => [
+                elevations_deg.iter().copied().fold(f64::INFINITY, f64::min),
+                elevations_deg.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            ],
+            SensorKind::Camera {
+                vertical_fov_deg, ..
+            } => [-vertical_fov_deg / 2.0, vertical_fov_deg / 2.0],
+        }
+    }
+
+    /// The number of azimuth steps of a spinning lidar (columns of a camera image).
+    pub fn azimuth_steps(&self) -> usize {
+        match &self.kind {
+            SensorKind::SpinningLidar {
+                horizontal_resolution_deg,
+                horizontal_fov_deg,
+                ..
+            } => azimuth_steps(*horizontal_fov_deg, *horizontal_resolution_deg),
+            SensorKind::Camera { .. } => self.camera_grid()[0],
+        }
+    }
+
+    /// The number of beams in one revolution (one camera frame).
+    pub fn beams_per_revolution(&self) -> usize {
+        self.channels() * self.azimuth_steps()
+    }
+
+    /// Columns and rows of a camera's ray grid: `columns * rows` is close to `sample_rays`
+    /// and `columns / rows` follows the image's aspect ratio.
+    fn camera_grid(&self) -> [usize; 2] {
+        match &self.kind {
+            SensorKind::Camera {
+                horizontal_fov_deg,
+                vertical_fov_deg,
+                sample_rays,
+                ..
+            } => {
+                let aspect = (horizontal_fov_deg.to_radians() / 2.0).tan()
+                    / (vertical_fov_deg.to_radians() / 2.0).tan();
+                let cols = ((*sample_rays as f64 * aspect).sqrt().round() as usize).max(1);
+                let rows = (*sample_rays as f64 / cols as f64).round().max(1.0) as usize;
+                [cols, rows]
+            }
+            SensorKind::SpinningLidar { .. } => [0, 0],
+        }
+    }
+
+    /// Unit beam directions in the sensor frame (x forward, y left, z up), channel-major: all
+    /// azimuths of the first channel, then the second, and so on.
+    ///
+    /// A spinning lidar fires elevation `e` at azimuths `a = b * step` for
+    /// `b in 0..round(360 / step)` (a full revolution; a narrower field of view is centred on
+    /// x: `a = -fov / 2 + b * step` for `b in 0..=round(fov / step)`), direction
+    /// `(cos e cos a, cos e sin a, sin e)`. A camera's rays go through the centres of a pinhole
+    /// image grid.
+    pub fn beam_directions(&self) -> Vec<[f64; 3]> {
+        match &self.kind {
+            SensorKind::SpinningLidar {
+                elevations_deg,
+                horizontal_resolution_deg,
+                horizontal_fov_deg,
+            } => {
+                let steps = azimuth_steps(*horizontal_fov_deg, *horizontal_resolution_deg);
+                let start = if is_full_turn(*horizontal_fov_deg) {
+                    0.0
+                } else {
+                    -horizontal_fov_deg / 2.0
+                };
+                let mut dirs = Vec::with_capacity(steps * elevations_deg.len());
+                for e in elevations_deg {
+                    let (se, ce) = e.to_radians().sin_cos();
+                    for b in 0..steps {
+                        let a = (start + b as f64 * horizontal_resolution_deg).to_radians();
+                        let (sa, ca) = a.sin_cos();
+                        dirs.push([ce * ca, ce * sa, se]);
+                    }
+                }
+                dirs
+            }
+            SensorKind::Camera {
+                horizontal_fov_deg,
+                vertical_fov_deg,
+                ..
+            } => {
+                let [cols, rows] = self.camera_grid();
+                let th = (horizontal_fov_deg.to_radians() / 2.0).tan();
+                let tv = (vertical_fov_deg.to_radians() / 2.0).tan();
+                let mut dirs = Vec::with_capacity(cols * rows);
+                for r in 0..rows {
+                    let v = tv * (1.0 - 2.0 * (r as f64 + 0.5) / rows as f64);
+                    for c in 0..cols {
+                        let u = th * (1.0 - 2.0 * (c as f64 + 0.5) / cols as f64);
+                        let n = (1.0 + u * u + v * v).sqrt();
+                        dirs.push([1.0 / n, u / n, v / n]);
+                    }
+                }
+                dirs
+            }
+        }
+    }
+
+    /// A one-word name of the kind, as `roadsight sensors` prints it.
+    pub fn kind_name(&self) -> &'static str {
+        match self.kind {
+            SensorKind::SpinningLidar { .. } => "spinning_lidar",
+            SensorKind::Camera { .. } => "camera",
+        }
+    }
+}
+
+fn is_full_turn(fov_deg: f64) -> bool {
+    (fov_deg - 360.0).abs() < 1e-9
+}
+
+fn azimuth_steps(fov_deg: f64, step_deg: f64) -> usize {
+    if is_full_turn(fov_deg) {
+        ((360.0 / step_deg).round() as usize).max(1)
+    } else {
+        (fov_deg / step_deg).round() as usize + 1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_parses_and_keeps_its_source() {
+        for name in PRESET_NAMES {
+            let m = preset(name).unwrap();
+            assert_eq!(&m.name, name);
+            assert!(!m.source.is_empty(), "{name} lost its source comment");
+            assert!(m.beams_per_revolution() > 0);
+        }
+    }
+
+    #[test]
+    fn pandar40p_fires_72000_beams_channel_major() {
+        let m = preset("pandar40p").unwrap();
+        assert_eq!(m.channels(), 40);
+        assert_eq!(m.azimuth_steps(), 1800);
+        assert_eq!(m.vertical_span_deg(), [-25.0, 15.0]);
+        let d = m.beam_directions();
+        assert_eq!(d.len(), 72_000);
+        // First channel is +15 deg, azimuth 0 then 0.2 deg.
+        let e = 15f64.to_radians();
+        assert!((d[0][0] - e.cos()).abs() < 1e-12 && (d[0][2] - e.sin()).abs() < 1e-12);
+        assert!((d[1][1] - e.cos() * 0.2f64.to_radians().sin()).abs() < 1e-12);
+        // The second channel starts after 1800 azimuths.
+        assert!((d[1800][2] - 11f64.to_radians().sin()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn vls128_fires_230400_beams() {
+        assert_eq!(preset("vls128").unwrap().beams_per_revolution(), 230_400);
+    }
+
+    #[test]
+    fn camera_grid_is_close_to_its_ray_count_and_inside_its_fov() {
+        let m = preset("autoscoop-camera").unwrap();
+        let d = m.beam_directions();
+        assert!((d.len() as f64 - 30720.0).abs() / 30720.0 < 0.01, "{}", d.len());
+        let half = 40f64.to_radians().tan();
+        for v in d {
+            assert!((v[1] / v[0]).abs() <= half + 1e-12 && (v[2] / v[0]).abs() <= half + 1e-12);
+        }
+    }
+
+    #[test]
+    fn bad_models_are_rejected_with_the_field() {
+        let p = Path::new("x.toml");
+        let base = "name='a'\nkind='spinning_lidar'\nrange_m=10\nhorizontal_resolution_deg=1\n";
+        let e = SensorModel::from_toml_str(base, p).unwrap_err().to_string();
+        assert!(e.contains("elevations_deg"), "{e}");
+        let e = SensorModel::from_toml_str(&format!("{base}elevations_deg=[0]\nmin_range_m=20"), p)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("min_range_m"), "{e}");
+        let e = SensorModel::from_toml_str("name='a'\nkind='sonar'\nrange_m=1", p)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("sonar"), "{e}");
+        let e = SensorModel::from_toml_str("name='a'\nkind='camera'\nrange_m=-1", p)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("range_m"), "{e}");
+    }
+
+    #[test]
+    fn narrow_fov_is_centred() {
+        let text = "name='a'\nkind='spinning_lidar'\nrange_m=10\nhorizontal_fov_deg=90\n\
+                    horizontal_resolution_deg=45\nelevations_deg=[0]";
+        let m = SensorModel::from_toml_str(text, Path::new("a.toml")).unwrap();
+        let d = m.beam_directions();
+        assert_eq!(d.len(), 3);
+        assert!((d[0][1] + 45f64.to_radians().sin()).abs() < 1e-12);
+        assert!((d[1][0] - 1.0).abs() < 1e-12);
+    }
+}
