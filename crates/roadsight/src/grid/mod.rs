@@ -35,6 +35,23 @@ impl SpaceSpec {
     /// not positive, corners that are not finite or not ordered, or a grid with no voxel or too
     /// many.
     pub fn dims(&self) -> Result<[usize; 3]> {
+        let dims = self.raw_dims()?;
+        let total = dims.iter().product::<u64>();
+        if total > MAX_VOXELS {
+            return Err(Error::field(
+                "space",
+                format!(
+                    "{} x {} x {} = {total} voxels is more than roadsight indexes ({MAX_VOXELS}); \
+                     use a larger voxel_m or a smaller box",
+                    dims[0], dims[1], dims[2]
+                ),
+            ));
+        }
+        Ok(dims.map(|d| d as usize))
+    }
+
+    /// The dimensions without the index limit, for memory estimates.
+    fn raw_dims(&self) -> Result<[u64; 3]> {
         if !(self.voxel_m.is_finite() && self.voxel_m > 0.0) {
             return Err(Error::field(
                 "space.voxel_m",
@@ -44,7 +61,7 @@ impl SpaceSpec {
                 ),
             ));
         }
-        let mut dims = [0usize; 3];
+        let mut dims = [0u64; 3];
         for a in 0..3 {
             if !(self.min[a].is_finite() && self.max[a].is_finite()) {
                 return Err(Error::field("space.min/max", "corners must be finite numbers"));
@@ -67,18 +84,7 @@ impl SpaceSpec {
             if n > MAX_VOXELS as f64 {
                 return Err(Error::field("space", "the grid has too many voxels; use a larger voxel_m"));
             }
-            dims[a] = n as usize;
-        }
-        let total = dims.iter().map(|&d| d as u64).product::<u64>();
-        if total > MAX_VOXELS {
-            return Err(Error::field(
-                "space",
-                format!(
-                    "{} x {} x {} = {total} voxels is more than roadsight indexes ({MAX_VOXELS}); \
-                     use a larger voxel_m or a smaller box",
-                    dims[0], dims[1], dims[2]
-                ),
-            ));
+            dims[a] = n as u64;
         }
         Ok(dims)
     }
@@ -97,8 +103,8 @@ impl SpaceSpec {
 
 /// How many bytes a space of `dims` needs: the occupancy bits plus, for each of `threads`
 /// workers, two bits of scratch per voxel, plus `sets` result bit sets.
-pub fn estimate_bytes(dims: [usize; 3], threads: usize, sets: usize) -> u64 {
-    let voxels = dims.iter().map(|&d| d as u64).product::<u64>();
+pub fn estimate_bytes(dims: [u64; 3], threads: usize, sets: usize) -> u64 {
+    let voxels = dims.iter().product::<u64>();
     let bitset = voxels.div_ceil(64) * 8;
     bitset * (1 + 2 * threads as u64 + sets as u64)
 }
@@ -109,7 +115,7 @@ pub fn estimate_bytes(dims: [usize; 3], threads: usize, sets: usize) -> u64 {
 /// [`Error::MemoryLimit`] with the estimate and the smallest voxel edge (in centimetres) that
 /// fits the limit.
 pub fn check_memory(spec: &SpaceSpec, threads: usize, sets: usize, limit_bytes: u64) -> Result<()> {
-    let dims = spec.dims()?;
+    let dims = spec.raw_dims()?;
     let estimate = estimate_bytes(dims, threads, sets);
     if estimate <= limit_bytes {
         return Ok(());
@@ -121,7 +127,7 @@ pub fn check_memory(spec: &SpaceSpec, threads: usize, sets: usize, limit_bytes: 
             voxel_m: voxel,
             ..*spec
         };
-        match s.dims() {
+        match s.raw_dims() {
             Ok(d) if estimate_bytes(d, threads, sets) > limit_bytes => voxel += 0.01,
             _ => break,
         }

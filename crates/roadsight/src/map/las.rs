@@ -63,7 +63,8 @@ fn read_points(path: &Path, file: BufReader<File>, laz_chunks: Option<u64>) -> R
             ));
         }
     }
-    let mut points: Vec<[f64; 3]> = Vec::with_capacity(usize::try_from(total.min(CHUNK_POINTS)).unwrap_or(0));
+    let mut points: Vec<[f64; 3]> =
+        Vec::with_capacity(usize::try_from(total.min(CHUNK_POINTS)).unwrap_or(0));
     let mut classes: Vec<u8> = Vec::with_capacity(points.capacity());
     let mut chunk = las::PointDataBuilder::new().for_header(&header).build();
     let mut read_so_far = 0u64;
@@ -182,8 +183,15 @@ fn precheck<R: Read + Seek>(
         && evlr.number_of_evlrs > 0
     {
         let start = evlr.start_of_first_evlr;
-        let bad = || truncated(&format!("the header puts an extended VLR at byte {start}, which the file cannot hold"));
-        if start.checked_add(EVLR_HEADER_LEN).is_none_or(|end| end > file_len) {
+        let bad = || {
+            truncated(&format!(
+                "the header puts an extended VLR at byte {start}, which the file cannot hold"
+            ))
+        };
+        if start
+            .checked_add(EVLR_HEADER_LEN)
+            .is_none_or(|end| end > file_len)
+        {
             return Err(bad());
         }
         read.seek(SeekFrom::Start(start + 20))
@@ -219,7 +227,10 @@ fn check_chunk_table<R: Read + Seek>(
         return Ok(None); // `laz` reports the missing data itself.
     };
     if (table as i64) <= offset as i64 {
-        match file_len.checked_sub(8).and_then(|end| read_u64_at(read, end)) {
+        match file_len
+            .checked_sub(8)
+            .and_then(|end| read_u64_at(read, end))
+        {
             Some(t) if (t as i64) > offset as i64 => table = t,
             _ => return Ok(None),
         }
@@ -276,7 +287,9 @@ fn crs_and_units(header: &las::Header) -> (Option<String>, Option<String>) {
     });
     if let Some(vlr) = wkt_vlr {
         let text = String::from_utf8_lossy(&vlr.data);
-        let wkt = text.trim_matches(|c: char| c == '\0' || c.is_whitespace()).to_string();
+        let wkt = text
+            .trim_matches(|c: char| c == '\0' || c.is_whitespace())
+            .to_string();
         if !wkt.is_empty() {
             let units = wkt_linear_unit(&wkt);
             return (Some(wkt), units);
@@ -391,8 +404,8 @@ pub fn write(path: &Path, points: &[[f64; 3]], classification: Option<&[u8]>) ->
     });
     let scale = 0.001;
     let offset = bounds.min.map(f64::floor);
-    for a in 0..3 {
-        if (bounds.max[a] - offset[a]) / scale > f64::from(i32::MAX) {
+    for (a, &o) in offset.iter().enumerate() {
+        if (bounds.max[a] - o) / scale > f64::from(i32::MAX) {
             return Err(Error::field(
                 "points",
                 format!(
@@ -409,7 +422,8 @@ pub fn write(path: &Path, points: &[[f64; 3]], classification: Option<&[u8]>) ->
         .is_some_and(|e| e.eq_ignore_ascii_case("laz"));
     let mut builder = las::Builder::from((1, 4));
     builder.generating_software = "roadsight".to_string();
-    let las_err = |e: las::Error| Error::parse(path, None, format!("cannot build the LAS header: {e}"));
+    let las_err =
+        |e: las::Error| Error::parse(path, None, format!("cannot build the LAS header: {e}"));
     builder.point_format = las::point::Format::new(6).map_err(las_err)?;
     builder.point_format.is_compressed = compress;
     let t = |o: f64| las::Transform { scale, offset: o };
@@ -470,13 +484,17 @@ pub(crate) fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<
         .ok_or_else(|| {
             Error::io(
                 path,
-                std::io::Error::new(std::io::ErrorKind::InvalidInput, "the path has no file name"),
+                std::io::Error::new(
+                    std::io::ErrorKind::InvalidInput,
+                    "the path has no file name",
+                ),
             )
         })?
         .to_os_string();
     name.push(format!(".tmp-{}", std::process::id()));
     let tmp: PathBuf = path.with_file_name(name);
-    let result = write(&tmp).and_then(|()| std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e)));
+    let result =
+        write(&tmp).and_then(|()| std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e)));
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
@@ -484,6 +502,7 @@ pub(crate) fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used)]
 mod tests {
     use super::*;
 
@@ -491,7 +510,11 @@ mod tests {
         (0..n)
             .map(|i| {
                 let f = i as f64;
-                [500_000.0 + f * 0.25, 4_000_000.0 + (f * 0.7).sin() * 10.0, 12.0 + f * 0.001]
+                [
+                    500_000.0 + f * 0.25,
+                    4_000_000.0 + (f * 0.7).sin() * 10.0,
+                    12.0 + f * 0.001,
+                ]
             })
             .collect()
     }
@@ -510,9 +533,18 @@ mod tests {
         let mut b = las::Builder::from((1, 2));
         b.point_format = las::point::Format::new(1).unwrap();
         b.transforms = las::Vector {
-            x: las::Transform { scale: 0.01, offset: 500_000.0 },
-            y: las::Transform { scale: 0.01, offset: 4_000_000.0 },
-            z: las::Transform { scale: 0.01, offset: 0.0 },
+            x: las::Transform {
+                scale: 0.01,
+                offset: 500_000.0,
+            },
+            y: las::Transform {
+                scale: 0.01,
+                offset: 4_000_000.0,
+            },
+            z: las::Transform {
+                scale: 0.01,
+                offset: 0.0,
+            },
         };
         if let Some(keys) = geokeys {
             b.vlrs.push(las::Vlr {
@@ -548,7 +580,9 @@ mod tests {
             .map(|p| p.map(|c| (c * 100.0).round() / 100.0))
             .collect();
         // version 1.1.0, 3 keys: GTModelType=1, ProjectedCSType=26910, ProjLinearUnits=9001
-        let keys = [1, 1, 0, 3, 1024, 0, 1, 1, 3072, 0, 1, 26910, 3076, 0, 1, 9001];
+        let keys = [
+            1, 1, 0, 3, 1024, 0, 1, 1, 3072, 0, 1, 26910, 3076, 0, 1, 9001,
+        ];
         write_las12(&path, &pts, Some(&keys));
         let pc = read(&path, MapFormat::Las).unwrap();
         assert_eq!(pc.info.variant, "LAS 1.2, point format 1");
@@ -587,7 +621,10 @@ mod tests {
         assert_close(&pc.points, &pts, 0.0005 + 1e-9);
         assert_eq!(pc.classification.unwrap(), classes);
         // no temporary file is left behind
-        let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+        let names: Vec<_> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
         assert_eq!(names.len(), 1, "{names:?}");
     }
 
@@ -641,7 +678,16 @@ mod tests {
             data,
         });
         let mut w = las::Writer::from_path(&path, b.into_header().unwrap()).unwrap();
-        w.write_point(las::Point { x: 1.0, y: 2.0, z: 3.0, return_number: 1, number_of_returns: 1, gps_time: Some(0.0), ..Default::default() }).unwrap();
+        w.write_point(las::Point {
+            x: 1.0,
+            y: 2.0,
+            z: 3.0,
+            return_number: 1,
+            number_of_returns: 1,
+            gps_time: Some(0.0),
+            ..Default::default()
+        })
+        .unwrap();
         w.close().unwrap();
         let pc = read(&path, MapFormat::Las).unwrap();
         assert_eq!(pc.info.crs.as_deref(), Some(wkt));
@@ -673,7 +719,13 @@ mod tests {
         let pc = read(&path, MapFormat::Laz).unwrap();
         assert_eq!(pc.points.len(), 2000);
         assert_eq!(pc.info.variant, "LAZ 1.2, point format 3");
-        assert!(pc.info.crs.as_deref().unwrap().starts_with("PROJCS[\"NAD_1983_HARN_Lambert_Conformal_Conic\""));
+        assert!(
+            pc.info
+                .crs
+                .as_deref()
+                .unwrap()
+                .starts_with("PROJCS[\"NAD_1983_HARN_Lambert_Conformal_Conic\"")
+        );
         assert_eq!(pc.info.units.as_deref(), Some("foot"));
         let b = pc.bounds();
         assert!(b.min[0] > 636_000.0 && b.max[0] < 637_200.0, "{b:?}");
@@ -689,7 +741,9 @@ mod tests {
         let mut header = reader.header().clone();
         header.clear();
         let mut builder = las::Builder::from(header);
-        builder.vlrs.retain(|v| !(v.user_id == "laszip encoded" && v.record_id == 22204));
+        builder
+            .vlrs
+            .retain(|v| !(v.user_id == "laszip encoded" && v.record_id == 22204));
         let out = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/autzen_small.laz");
         std::fs::create_dir_all(out.parent().unwrap()).unwrap();
         let data = reader.read_points(2000).unwrap();
@@ -719,19 +773,39 @@ mod tests {
         write(&good, &cloud(100), None).unwrap();
         let las = std::fs::read(&good).unwrap();
 
-        assert!(matches!(read_bytes(d, "e.las", b""), Err(Error::Parse { .. })));
-        assert!(matches!(read_bytes(d, "g.las", b"hello world, not a las file at all"), Err(Error::Parse { .. })));
-        assert!(matches!(read_bytes(d, "h.las", &las[..100]), Err(Error::Parse { .. })));
+        assert!(matches!(
+            read_bytes(d, "e.las", b""),
+            Err(Error::Parse { .. })
+        ));
+        assert!(matches!(
+            read_bytes(d, "g.las", b"hello world, not a las file at all"),
+            Err(Error::Parse { .. })
+        ));
+        assert!(matches!(
+            read_bytes(d, "h.las", &las[..100]),
+            Err(Error::Parse { .. })
+        ));
         let e = read_bytes(d, "t.las", &las[..las.len() - 10]).unwrap_err();
         assert!(e.to_string().contains("truncated"), "{e}");
         // legacy and 1.4 point counts that lie
         let e = read_bytes(d, "c.las", &patched(&las, 107, &1000u32.to_le_bytes())).unwrap_err();
         assert!(e.to_string().contains("1000 points"), "{e}");
         assert!(read_bytes(d, "c2.las", &patched(&las, 107, &u32::MAX.to_le_bytes())).is_err());
-        let huge = patched(&patched(&las, 107, &0u32.to_le_bytes()), 247, &(u64::MAX / 3).to_le_bytes());
-        assert!(matches!(read_bytes(d, "c3.las", &huge), Err(Error::Parse { .. })));
+        let huge = patched(
+            &patched(&las, 107, &0u32.to_le_bytes()),
+            247,
+            &(u64::MAX / 3).to_le_bytes(),
+        );
+        assert!(matches!(
+            read_bytes(d, "c3.las", &huge),
+            Err(Error::Parse { .. })
+        ));
         // an EVLR that claims to be huge
-        let evlr = patched(&patched(&las, 235, &(las.len() as u64 - 60).to_le_bytes()), 243, &1u32.to_le_bytes());
+        let evlr = patched(
+            &patched(&las, 235, &(las.len() as u64 - 60).to_le_bytes()),
+            243,
+            &1u32.to_le_bytes(),
+        );
         assert!(read_bytes(d, "v.las", &evlr).is_err());
         // point data past the end of the file
         assert!(read_bytes(d, "o.las", &patched(&las, 96, &u32::MAX.to_le_bytes())).is_err());
@@ -741,7 +815,10 @@ mod tests {
         // zero points
         let empty = d.join("empty.las");
         write(&empty, &[], None).unwrap();
-        assert!(matches!(read(&empty, MapFormat::Las), Err(Error::EmptyMap { .. })));
+        assert!(matches!(
+            read(&empty, MapFormat::Las),
+            Err(Error::EmptyMap { .. })
+        ));
     }
 
     #[test]
@@ -753,13 +830,30 @@ mod tests {
             write(&good, &pts, None).unwrap();
             let laz = std::fs::read(&good).unwrap();
             let offset = u32::from_le_bytes(laz[96..100].try_into().unwrap()) as usize;
-            for cut in [offset - 3, offset + 4, offset + 8, offset + 100, laz.len() / 2, laz.len() - 9, laz.len() - 1] {
+            for cut in [
+                offset - 3,
+                offset + 4,
+                offset + 8,
+                offset + 100,
+                laz.len() / 2,
+                laz.len() - 9,
+                laz.len() - 1,
+            ] {
                 assert!(read_bytes(d, "t.laz", &laz[..cut]).is_err(), "cut at {cut}");
             }
-            for count in [pts.len() as u32 + 1, pts.len() as u32 * 2, 200_000, u32::MAX] {
+            for count in [
+                pts.len() as u32 + 1,
+                pts.len() as u32 * 2,
+                200_000,
+                u32::MAX,
+            ] {
                 let lying = patched(&laz, 107, &count.to_le_bytes());
                 assert!(read_bytes(d, "c.laz", &lying).is_err(), "count {count}");
-                let lying = patched(&patched(&laz, 107, &0u32.to_le_bytes()), 247, &u64::from(count).to_le_bytes());
+                let lying = patched(
+                    &patched(&laz, 107, &0u32.to_le_bytes()),
+                    247,
+                    &u64::from(count).to_le_bytes(),
+                );
                 assert!(read_bytes(d, "c.laz", &lying).is_err(), "count {count}");
             }
             // a chunk table that claims billions of chunks
@@ -785,7 +879,8 @@ mod tests {
                     state ^= state << 13;
                     state ^= state >> 7;
                     state ^= state << 17;
-                    let i = (state as usize) % b.len().min(if state % 2 == 0 { 400 } else { usize::MAX });
+                    let i = (state as usize)
+                        % b.len().min(if state % 2 == 0 { 400 } else { usize::MAX });
                     b[i] = (state >> 32) as u8;
                 }
                 let _ = read_bytes(d, name, &b);

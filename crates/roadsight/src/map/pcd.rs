@@ -106,12 +106,18 @@ struct Header {
 impl Header {
     /// Bytes per point in the binary layouts.
     fn record_len(&self) -> Option<usize> {
-        self.fields.iter().try_fold(0usize, |acc, f| acc.checked_add(f.size.checked_mul(f.count)?))
+        self.fields.iter().try_fold(0usize, |acc, f| {
+            acc.checked_add(f.size.checked_mul(f.count)?)
+        })
     }
 
     /// The index in `fields` of x, y and z.
     fn xyz(&self) -> Option<[usize; 3]> {
-        let find = |n: &str| self.fields.iter().position(|f| f.name.eq_ignore_ascii_case(n));
+        let find = |n: &str| {
+            self.fields
+                .iter()
+                .position(|f| f.name.eq_ignore_ascii_case(n))
+        };
         Some([find("x")?, find("y")?, find("z")?])
     }
 }
@@ -127,7 +133,12 @@ pub(crate) fn read(path: &Path) -> Result<PointCloud> {
             format!(
                 "the FIELDS line has no x, y and z (it lists: {}); roadsight needs point \
                  coordinates named x y z",
-                header.fields.iter().map(|f| f.name.as_str()).collect::<Vec<_>>().join(" ")
+                header
+                    .fields
+                    .iter()
+                    .map(|f| f.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(" ")
             ),
         )
     })?;
@@ -169,9 +180,11 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
                 path,
                 None,
                 if line_no == 0 {
-                    "the file is empty; expected a PCD header (VERSION, FIELDS, ..., DATA)".to_string()
+                    "the file is empty; expected a PCD header (VERSION, FIELDS, ..., DATA)"
+                        .to_string()
                 } else {
-                    "the header has no DATA line; the file is truncated or not a PCD file".to_string()
+                    "the header has no DATA line; the file is truncated or not a PCD file"
+                        .to_string()
                 },
             ));
         }
@@ -201,7 +214,10 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
             rest.iter()
                 .map(|t| {
                     t.parse::<usize>().map_err(|_| {
-                        err(line_no, format!("{what} value `{t}` is not a non-negative integer"))
+                        err(
+                            line_no,
+                            format!("{what} value `{t}` is not a non-negative integer"),
+                        )
                     })
                 })
                 .collect()
@@ -215,7 +231,11 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
         match keyword.as_str() {
             "VERSION" => {
                 let v = rest.first().copied().unwrap_or_default();
-                version = Some(if v.starts_with('.') { format!("0{v}") } else { v.to_string() });
+                version = Some(if v.starts_with('.') {
+                    format!("0{v}")
+                } else {
+                    v.to_string()
+                });
             }
             "FIELDS" | "COLUMNS" => names = Some(rest.iter().map(|s| s.to_string()).collect()),
             "SIZE" => sizes = Some(numbers("SIZE")?),
@@ -241,11 +261,17 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
                         ));
                     }
                 };
-                let names = names.ok_or_else(|| err(line_no, "the header has no FIELDS line".into()))?;
-                let sizes = sizes.ok_or_else(|| err(line_no, "the header has no SIZE line".into()))?;
-                let types = types.ok_or_else(|| err(line_no, "the header has no TYPE line".into()))?;
+                let names =
+                    names.ok_or_else(|| err(line_no, "the header has no FIELDS line".into()))?;
+                let sizes =
+                    sizes.ok_or_else(|| err(line_no, "the header has no SIZE line".into()))?;
+                let types =
+                    types.ok_or_else(|| err(line_no, "the header has no TYPE line".into()))?;
                 let counts = counts.unwrap_or_else(|| vec![1; names.len()]);
-                if sizes.len() != names.len() || types.len() != names.len() || counts.len() != names.len() {
+                if sizes.len() != names.len()
+                    || types.len() != names.len()
+                    || counts.len() != names.len()
+                {
                     return Err(err(
                         line_no,
                         format!(
@@ -259,7 +285,9 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
                     ));
                 }
                 let mut fields = Vec::with_capacity(names.len());
-                for (((name, size), letter), count) in names.into_iter().zip(sizes).zip(types).zip(counts) {
+                for (((name, size), letter), count) in
+                    names.into_iter().zip(sizes).zip(types).zip(counts)
+                {
                     let kind = Kind::new(&letter, size).ok_or_else(|| {
                         err(
                             line_no,
@@ -285,7 +313,12 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
                         err(line_no, format!("WIDTH {w} x HEIGHT {h} is too large"))
                     })?,
                     (None, Some(w), None) => w,
-                    _ => return Err(err(line_no, "the header has neither POINTS nor WIDTH".into())),
+                    _ => {
+                        return Err(err(
+                            line_no,
+                            "the header has neither POINTS nor WIDTH".into(),
+                        ));
+                    }
                 };
                 let header = Header {
                     version,
@@ -296,7 +329,10 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
                     lines: line_no,
                 };
                 if header.record_len().is_none() {
-                    return Err(err(line_no, "the SIZE and COUNT values are impossibly large".into()));
+                    return Err(err(
+                        line_no,
+                        "the SIZE and COUNT values are impossibly large".into(),
+                    ));
                 }
                 return Ok(header);
             }
@@ -329,7 +365,12 @@ fn too_short(path: &Path, header: &Header, needed: Option<usize>, have: usize) -
     )
 }
 
-fn read_binary(path: &Path, header: &Header, xyz: [usize; 3], body: &[u8]) -> Result<Vec<[f64; 3]>> {
+fn read_binary(
+    path: &Path,
+    header: &Header,
+    xyz: [usize; 3],
+    body: &[u8],
+) -> Result<Vec<[f64; 3]>> {
     let record = header.record_len().unwrap_or(usize::MAX);
     let needed = header.points.checked_mul(record);
     let data = match needed {
@@ -346,7 +387,11 @@ fn read_binary(path: &Path, header: &Header, xyz: [usize; 3], body: &[u8]) -> Re
     if kinds == [Kind::F4; 3] && offsets == [0, 4, 8] {
         // The common layout (x y z floats first) gets a branch-free loop.
         points.extend(data.chunks_exact(record).map(|r| {
-            [Kind::F4.decode(&r[0..4]), Kind::F4.decode(&r[4..8]), Kind::F4.decode(&r[8..12])]
+            [
+                Kind::F4.decode(&r[0..4]),
+                Kind::F4.decode(&r[4..8]),
+                Kind::F4.decode(&r[8..12]),
+            ]
         }));
     } else {
         points.extend(data.chunks_exact(record).map(|r| {
@@ -360,7 +405,12 @@ fn read_binary(path: &Path, header: &Header, xyz: [usize; 3], body: &[u8]) -> Re
     Ok(points)
 }
 
-fn read_compressed(path: &Path, header: &Header, xyz: [usize; 3], body: &[u8]) -> Result<Vec<[f64; 3]>> {
+fn read_compressed(
+    path: &Path,
+    header: &Header,
+    xyz: [usize; 3],
+    body: &[u8],
+) -> Result<Vec<[f64; 3]>> {
     let corrupt = |msg: String| Error::parse(path, None, msg);
     if body.len() < 8 {
         return Err(corrupt(
@@ -396,13 +446,19 @@ fn read_compressed(path: &Path, header: &Header, xyz: [usize; 3], body: &[u8]) -
         )));
     }
     let mut data = Vec::with_capacity(uncompressed);
-    lzf_decompress(input, &mut data, uncompressed)
-        .map_err(|e| corrupt(format!("the LZF-compressed data is corrupt ({e}); re-export the file")))?;
+    lzf_decompress(input, &mut data, uncompressed).map_err(|e| {
+        corrupt(format!(
+            "the LZF-compressed data is corrupt ({e}); re-export the file"
+        ))
+    })?;
     // The uncompressed block stores fields one after another (all x, then all y, ...).
     let n = header.points;
     let mut columns: [(&[u8], usize, Kind); 3] = [(&[], 1, Kind::F4); 3];
     for (a, &fi) in xyz.iter().enumerate() {
-        let start: usize = header.fields[..fi].iter().map(|f| f.size * f.count * n).sum();
+        let start: usize = header.fields[..fi]
+            .iter()
+            .map(|f| f.size * f.count * n)
+            .sum();
         let f = &header.fields[fi];
         let stride = f.size * f.count;
         columns[a] = (&data[start..start + stride * n], stride, f.kind);
@@ -418,7 +474,11 @@ fn read_compressed(path: &Path, header: &Header, xyz: [usize; 3], body: &[u8]) -
 
 /// Decompresses LZF (liblzf's format, as PCL writes it) into `out`, which must end up exactly
 /// `expected` bytes long.
-fn lzf_decompress(input: &[u8], out: &mut Vec<u8>, expected: usize) -> std::result::Result<(), String> {
+fn lzf_decompress(
+    input: &[u8],
+    out: &mut Vec<u8>,
+    expected: usize,
+) -> std::result::Result<(), String> {
     let mut i = 0usize;
     let eof = || "it ends inside a block".to_string();
     while i < input.len() {
@@ -462,7 +522,10 @@ fn lzf_decompress(input: &[u8], out: &mut Vec<u8>, expected: usize) -> std::resu
         }
     }
     if out.len() != expected {
-        return Err(format!("it expands to {} bytes, not the declared {expected}", out.len()));
+        return Err(format!(
+            "it expands to {} bytes, not the declared {expected}",
+            out.len()
+        ));
     }
     Ok(())
 }
@@ -479,7 +542,10 @@ fn read_ascii(path: &Path, header: &Header, xyz: [usize; 3], body: &[u8]) -> Res
     let mut line_no = header.lines;
     let mut rest = body;
     while points.len() < header.points && !rest.is_empty() {
-        let end = rest.iter().position(|&b| b == b'\n').map_or(rest.len(), |i| i + 1);
+        let end = rest
+            .iter()
+            .position(|&b| b == b'\n')
+            .map_or(rest.len(), |i| i + 1);
         let raw = &rest[..end];
         rest = &rest[end..];
         line_no += 1;
@@ -496,7 +562,10 @@ fn read_ascii(path: &Path, header: &Header, xyz: [usize; 3], body: &[u8]) -> Res
             found = k + 1;
             if let Some(a) = index.iter().position(|&i| i == k) {
                 let v = token.parse::<f64>().map_err(|_| {
-                    err(format!("`{token}` is not a number (field {})", header.fields[xyz[a]].name))
+                    err(format!(
+                        "`{token}` is not a number (field {})",
+                        header.fields[xyz[a]].name
+                    ))
                 })?;
                 if !v.is_finite() {
                     return Err(err(format!(
@@ -568,6 +637,7 @@ pub fn write_binary(path: &Path, points: &[[f64; 3]]) -> Result<()> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used)]
 pub(crate) mod tests {
     use super::*;
 
@@ -585,8 +655,10 @@ pub(crate) mod tests {
         let mut table = vec![usize::MAX; 1 << 14];
         let mut i = 0;
         while i + 2 < input.len() {
-            let h = ((usize::from(input[i]) << 16 | usize::from(input[i + 1]) << 8 | usize::from(input[i + 2]))
-                .wrapping_mul(2_654_435_761)
+            let h = ((usize::from(input[i]) << 16
+                | usize::from(input[i + 1]) << 8
+                | usize::from(input[i + 2]))
+            .wrapping_mul(2_654_435_761)
                 >> 8)
                 & ((1 << 14) - 1);
             let cand = table[h];
@@ -650,7 +722,13 @@ pub(crate) mod tests {
 
     fn grid(n: usize) -> Vec<[f64; 3]> {
         (0..n)
-            .map(|i| [(i % 10) as f64 * 0.5, (i / 10) as f64 * 0.25, 1.0 + (i % 3) as f64])
+            .map(|i| {
+                [
+                    (i % 10) as f64 * 0.5,
+                    (i / 10) as f64 * 0.25,
+                    1.0 + (i % 3) as f64,
+                ]
+            })
             .collect()
     }
 
@@ -660,7 +738,14 @@ pub(crate) mod tests {
         read(&path)
     }
 
-    fn header(fields: &str, size: &str, ty: &str, count: Option<&str>, n: usize, data: &str) -> String {
+    fn header(
+        fields: &str,
+        size: &str,
+        ty: &str,
+        count: Option<&str>,
+        n: usize,
+        data: &str,
+    ) -> String {
         let count = count.map(|c| format!("COUNT {c}\n")).unwrap_or_default();
         format!(
             "# .PCD v0.7 - Point Cloud Data file format\nVERSION .7\nFIELDS {fields}\nSIZE {size}\nTYPE {ty}\n\
@@ -670,7 +755,9 @@ pub(crate) mod tests {
 
     #[test]
     fn lzf_round_trip() {
-        let mut data: Vec<u8> = (0..5000u32).flat_map(|i| ((i / 7) as f32).to_le_bytes()).collect();
+        let mut data: Vec<u8> = (0..5000u32)
+            .flat_map(|i| ((i / 7) as f32).to_le_bytes())
+            .collect();
         data.extend(std::iter::repeat_n(9u8, 1000));
         data.extend((0..300u32).map(|i| (i * 31 % 251) as u8));
         let packed = lzf_compress(&data);
@@ -679,7 +766,10 @@ pub(crate) mod tests {
         lzf_decompress(&packed, &mut out, data.len()).unwrap();
         assert_eq!(out, data);
         // literal-only LZF is valid too
-        let literal: Vec<u8> = data[..100].chunks(32).flat_map(|c| std::iter::once((c.len() - 1) as u8).chain(c.iter().copied())).collect();
+        let literal: Vec<u8> = data[..100]
+            .chunks(32)
+            .flat_map(|c| std::iter::once((c.len() - 1) as u8).chain(c.iter().copied()))
+            .collect();
         let mut out = Vec::new();
         lzf_decompress(&literal, &mut out, 100).unwrap();
         assert_eq!(out, data[..100]);
@@ -694,10 +784,20 @@ pub(crate) mod tests {
     #[test]
     fn ascii_with_other_fields_and_counts() {
         let dir = tempfile::tempdir().unwrap();
-        let mut s = header("rgb x normal y z", "4 4 4 8 4", "U F F F F", Some("1 1 3 1 1"), 3, "ascii");
+        let mut s = header(
+            "rgb x normal y z",
+            "4 4 4 8 4",
+            "U F F F F",
+            Some("1 1 3 1 1"),
+            3,
+            "ascii",
+        );
         s.push_str("7 1.5 0 0 1 2.5 3.5\n\n8 -1 0 0 1 -2 -3\r\n9 1e3 0 0 1 2e3 3e-3\n");
         let pc = read_bytes(dir.path(), s.as_bytes()).unwrap();
-        assert_eq!(pc.points, vec![[1.5, 2.5, 3.5], [-1.0, -2.0, -3.0], [1000.0, 2000.0, 0.003]]);
+        assert_eq!(
+            pc.points,
+            vec![[1.5, 2.5, 3.5], [-1.0, -2.0, -3.0], [1000.0, 2000.0, 0.003]]
+        );
         assert_eq!(pc.info.variant, "PCD v0.7 ascii");
         assert_eq!(pc.info.format, MapFormat::Pcd);
         assert!(pc.classification.is_none());
@@ -708,7 +808,15 @@ pub(crate) mod tests {
         let dir = tempfile::tempdir().unwrap();
         let pts = grid(50);
         // x y z floats first: the fast path
-        let mut b = header("x y z intensity", "4 4 4 4", "F F F F", None, pts.len(), "binary").into_bytes();
+        let mut b = header(
+            "x y z intensity",
+            "4 4 4 4",
+            "F F F F",
+            None,
+            pts.len(),
+            "binary",
+        )
+        .into_bytes();
         for p in &pts {
             for c in p {
                 b.extend_from_slice(&(*c as f32).to_le_bytes());
@@ -719,7 +827,15 @@ pub(crate) mod tests {
         assert_eq!(pc.points, pts);
         assert_eq!(pc.info.variant, "PCD v0.7 binary");
         // doubles behind other fields, one of them a 3-wide u16
-        let mut b = header("t z _ y x", "1 8 2 8 8", "U F U F F", Some("1 1 3 1 1"), pts.len(), "binary").into_bytes();
+        let mut b = header(
+            "t z _ y x",
+            "1 8 2 8 8",
+            "U F U F F",
+            Some("1 1 3 1 1"),
+            pts.len(),
+            "binary",
+        )
+        .into_bytes();
         for p in &pts {
             b.push(1);
             b.extend_from_slice(&p[2].to_le_bytes());
@@ -774,18 +890,26 @@ pub(crate) mod tests {
         let pc = read(&path).unwrap();
         assert_eq!(pc.points, pts);
         // UTM-sized coordinates are written as doubles and keep their millimetres
-        let utm: Vec<[f64; 3]> = pts.iter().map(|p| [p[0] + 500_000.123, p[1] + 4_000_000.456, p[2]]).collect();
+        let utm: Vec<[f64; 3]> = pts
+            .iter()
+            .map(|p| [p[0] + 500_000.123, p[1] + 4_000_000.456, p[2]])
+            .collect();
         write_binary(&path, &utm).unwrap();
         assert_eq!(read(&path).unwrap().points, utm);
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
         assert!(write_binary(&path, &[[f64::NAN, 0.0, 0.0]]).is_err());
-        assert_eq!(read(&path).unwrap().points, utm, "a failed write leaves the old file");
+        assert_eq!(
+            read(&path).unwrap().points,
+            utm,
+            "a failed write leaves the old file"
+        );
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
     }
 
     #[test]
     fn compressed_fixture() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/small_compressed.pcd");
+        let path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/small_compressed.pcd");
         if !path.exists() {
             eprintln!("skipping: {} is missing", path.display());
             return;
@@ -814,7 +938,8 @@ pub(crate) mod tests {
     #[test]
     #[ignore = "writes a fixture; run by hand with --ignored"]
     fn make_compressed_fixture() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/small_compressed.pcd");
+        let path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/small_compressed.pcd");
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
         std::fs::write(&path, compressed_pcd(&fixture_points())).unwrap();
     }
@@ -830,7 +955,13 @@ pub(crate) mod tests {
         parse(b"");
         parse(b"\x00\x01\x02garbage\xff\xfe");
         parse(b"hello\nworld\n");
-        parse(header("x y z", "4 4 4", "F F F", None, 3, "ascii").split("DATA").next().unwrap().as_bytes());
+        parse(
+            header("x y z", "4 4 4", "F F F", None, 3, "ascii")
+                .split("DATA")
+                .next()
+                .unwrap()
+                .as_bytes(),
+        );
         parse(header("x y", "4 4", "F F", None, 1, "ascii").as_bytes());
         parse(header("x y z", "4 4", "F F F", None, 1, "ascii").as_bytes());
         parse(header("x y z", "4 4 3", "F F F", None, 1, "ascii").as_bytes());
@@ -841,14 +972,20 @@ pub(crate) mod tests {
         let lines = h.lines().count();
         assert!(parse(format!("{h}1 2 3\n4 5 6\n").as_bytes()).contains("only 2"));
         let e = read_bytes(d, format!("{h}1 2 3\n4 5\n7 8 9\n").as_bytes()).unwrap_err();
-        assert!(matches!(e, Error::Parse { line: Some(l), .. } if l == lines + 2), "{e}");
+        assert!(
+            matches!(e, Error::Parse { line: Some(l), .. } if l == lines + 2),
+            "{e}"
+        );
         let e = read_bytes(d, format!("{h}1 2 3\nnan 5 6\n7 8 9\n").as_bytes()).unwrap_err();
         assert!(e.to_string().contains("non-finite"), "{e}");
         parse(format!("{h}1 2 3\n4 x 6\n7 8 9\n").as_bytes());
         let mut b = format!("{h}1 2 3\n").into_bytes();
         b.extend_from_slice(b"4 \xff 6\n7 8 9\n");
         let e = read_bytes(d, &b).unwrap_err();
-        assert!(matches!(e, Error::Parse { line: Some(l), .. } if l == lines + 2), "{e}");
+        assert!(
+            matches!(e, Error::Parse { line: Some(l), .. } if l == lines + 2),
+            "{e}"
+        );
         // binary: lying and huge counts, NaN
         let pts = grid(10);
         let mut b = header("x y z", "4 4 4", "F F F", None, 11, "binary").into_bytes();
@@ -858,19 +995,24 @@ pub(crate) mod tests {
             }
         }
         assert!(parse(&b).contains("declares 11 points"));
-        let huge = String::from_utf8_lossy(&b).replace("POINTS 11", &format!("POINTS {}", usize::MAX));
+        let huge =
+            String::from_utf8_lossy(&b).replace("POINTS 11", &format!("POINTS {}", usize::MAX));
         parse(huge.as_bytes());
         let mut b = header("x y z", "4 4 4", "F F F", None, 1, "binary").into_bytes();
         b.extend_from_slice(&[0, 0, 0xc0, 0x7f, 0, 0, 0, 0, 0, 0, 0, 0]);
         assert!(parse(&b).contains("non-finite"));
         // binary_compressed: lying count, truncated block, huge sizes, corrupt stream
         let good = compressed_pcd(&pts);
-        let text = String::from_utf8_lossy(&good).into_owned();
-        let lying = text.replacen("POINTS 10", "POINTS 11", 1);
-        let body_at = good.len() - (text.len() - text.find("DATA binary_compressed\n").unwrap() - 23);
-        let mut b = lying[..lying.find("DATA binary_compressed\n").unwrap() + 23].as_bytes().to_vec();
+        let marker = b"DATA binary_compressed\n";
+        let body_at = good
+            .windows(marker.len())
+            .position(|w| w == marker)
+            .unwrap()
+            + marker.len();
+        let head = std::str::from_utf8(&good[..body_at]).unwrap();
+        let mut b = head.replacen("POINTS 10", "POINTS 11", 1).into_bytes();
         b.extend_from_slice(&good[body_at..]);
-        parse(&b);
+        assert!(parse(&b).contains("declares 11 points"));
         for cut in [body_at, body_at + 3, body_at + 8, good.len() - 1] {
             parse(&good[..cut]);
         }
@@ -884,7 +1026,11 @@ pub(crate) mod tests {
         b[body_at + 8] = 0xff;
         parse(&b);
         // no points
-        let e = read_bytes(d, header("x y z", "4 4 4", "F F F", None, 0, "binary").as_bytes()).unwrap_err();
+        let e = read_bytes(
+            d,
+            header("x y z", "4 4 4", "F F F", None, 0, "binary").as_bytes(),
+        )
+        .unwrap_err();
         assert!(matches!(e, Error::EmptyMap { .. }), "{e}");
     }
 
@@ -899,7 +1045,11 @@ pub(crate) mod tests {
         }
         let path = dir.path().join("b.pcd");
         write_binary(&path, &pts).unwrap();
-        let files = [ascii.into_bytes(), std::fs::read(&path).unwrap(), compressed_pcd(&pts)];
+        let files = [
+            ascii.into_bytes(),
+            std::fs::read(&path).unwrap(),
+            compressed_pcd(&pts),
+        ];
         let mut state = 0x9E37_79B9_7F4A_7C15u64;
         for f in &files {
             for cut in (0..f.len()).step_by(37) {

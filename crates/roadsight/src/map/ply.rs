@@ -149,7 +149,12 @@ pub(crate) fn read(path: &Path) -> Result<PointCloud> {
                     format!(
                         "the vertex element has no `{name}` property (it has: {}); roadsight needs \
                          vertex coordinates x y z",
-                        vertex.props.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>().join(" ")
+                        vertex
+                            .props
+                            .iter()
+                            .map(|(n, _)| n.as_str())
+                            .collect::<Vec<_>>()
+                            .join(" ")
                     ),
                 ));
             }
@@ -206,8 +211,12 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
         let raw = &bytes[pos..end];
         pos = end;
         line_no += 1;
-        let text = std::str::from_utf8(raw)
-            .map_err(|_| err(line_no, "the header line is not text (invalid UTF-8); the header is corrupt".into()))?;
+        let text = std::str::from_utf8(raw).map_err(|_| {
+            err(
+                line_no,
+                "the header line is not text (invalid UTF-8); the header is corrupt".into(),
+            )
+        })?;
         let text = text.trim();
         let mut tokens = text.split_whitespace();
         let keyword = tokens.next().unwrap_or_default();
@@ -244,10 +253,16 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
             }
             "element" => {
                 let (Some(name), Some(count)) = (rest.first(), rest.get(1)) else {
-                    return Err(err(line_no, "an element line needs a name and a count".into()));
+                    return Err(err(
+                        line_no,
+                        "an element line needs a name and a count".into(),
+                    ));
                 };
                 let count = count.parse::<usize>().map_err(|_| {
-                    err(line_no, format!("element `{name}` has count `{count}`, not a non-negative integer"))
+                    err(
+                        line_no,
+                        format!("element `{name}` has count `{count}`, not a non-negative integer"),
+                    )
                 })?;
                 elements.push(Element {
                     name: name.to_string(),
@@ -257,19 +272,26 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
             }
             "property" => {
                 let Some(element) = elements.last_mut() else {
-                    return Err(err(line_no, "a property line comes before any element line".into()));
+                    return Err(err(
+                        line_no,
+                        "a property line comes before any element line".into(),
+                    ));
                 };
                 let ty = |name: &str| {
                     Scalar::parse(name)
                         .ok_or_else(|| err(line_no, format!("unknown property type `{name}`")))
                 };
                 let prop = match rest.as_slice() {
-                    ["list", count, item, name] => (name.to_string(), Prop::List(ty(count)?, ty(item)?)),
+                    ["list", count, item, name] => {
+                        (name.to_string(), Prop::List(ty(count)?, ty(item)?))
+                    }
                     [scalar, name] => (name.to_string(), Prop::Scalar(ty(scalar)?)),
                     _ => {
                         return Err(err(
                             line_no,
-                            format!("malformed property line `{text}`; expected `property <type> <name>` or `property list <count type> <item type> <name>`"),
+                            format!(
+                                "malformed property line `{text}`; expected `property <type> <name>` or `property list <count type> <item type> <name>`"
+                            ),
                         ));
                     }
                 };
@@ -339,7 +361,13 @@ fn truncated(path: &Path, what: &str) -> Error {
 }
 
 /// Skips the records of `element` starting at `data[pos..]`; returns the position after them.
-fn skip_element(path: &Path, element: &Element, data: &[u8], mut pos: usize, big: bool) -> Result<usize> {
+fn skip_element(
+    path: &Path,
+    element: &Element,
+    data: &[u8],
+    mut pos: usize,
+    big: bool,
+) -> Result<usize> {
     let what = || truncated(path, &format!("the `{}` element", element.name));
     match element.fixed_stride() {
         Some(stride) => {
@@ -442,7 +470,8 @@ fn read_vertices(
             let mut points = Vec::with_capacity(vertex.count.min(rest.len() / 3));
             let mut at = 0usize;
             for _ in 0..vertex.count {
-                let len = record_len(vertex, rest, at, big).ok_or_else(|| truncated(path, "the vertex element"))?;
+                let len = record_len(vertex, rest, at, big)
+                    .ok_or_else(|| truncated(path, "the vertex element"))?;
                 let mut p = [0.0; 3];
                 let mut field_at = at;
                 for (i, (_, prop)) in vertex.props.iter().enumerate() {
@@ -467,7 +496,13 @@ fn read_vertices(
     }
 }
 
-fn read_ascii(path: &Path, header: &Header, vi: usize, xyz: [usize; 3], data: &[u8]) -> Result<Vec<[f64; 3]>> {
+fn read_ascii(
+    path: &Path,
+    header: &Header,
+    vi: usize,
+    xyz: [usize; 3],
+    data: &[u8],
+) -> Result<Vec<[f64; 3]>> {
     let mut line_no = header.lines;
     let mut rest = data;
     // The next non-blank line, with its number; `None` at the end of the data.
@@ -476,12 +511,19 @@ fn read_ascii(path: &Path, header: &Header, vi: usize, xyz: [usize; 3], data: &[
             if rest.is_empty() {
                 return Ok(None);
             }
-            let end = rest.iter().position(|&b| b == b'\n').map_or(rest.len(), |i| i + 1);
+            let end = rest
+                .iter()
+                .position(|&b| b == b'\n')
+                .map_or(rest.len(), |i| i + 1);
             let raw = &rest[..end];
             rest = &rest[end..];
             *line_no += 1;
             let text = std::str::from_utf8(raw).map_err(|_| {
-                Error::parse(path, Some(*line_no), "the line is not text (invalid UTF-8); the file is corrupt")
+                Error::parse(
+                    path,
+                    Some(*line_no),
+                    "the line is not text (invalid UTF-8); the file is corrupt",
+                )
             })?;
             let text = text.trim();
             if !text.is_empty() {
@@ -534,9 +576,9 @@ fn read_ascii(path: &Path, header: &Header, vi: usize, xyz: [usize; 3], data: &[
                 Prop::Scalar(_) => {
                     let token = take()?;
                     if let Some(a) = xyz.iter().position(|&x| x == i) {
-                        let v = token
-                            .parse::<f64>()
-                            .map_err(|_| err(format!("`{token}` is not a number (property {name})")))?;
+                        let v = token.parse::<f64>().map_err(|_| {
+                            err(format!("`{token}` is not a number (property {name})"))
+                        })?;
                         if !v.is_finite() {
                             return Err(err(format!(
                                 "non-finite coordinate `{token}`; remove NaN and infinite vertices first"
@@ -548,9 +590,11 @@ fn read_ascii(path: &Path, header: &Header, vi: usize, xyz: [usize; 3], data: &[
                 }
                 Prop::List(..) => {
                     let token = take()?;
-                    let n = token
-                        .parse::<usize>()
-                        .map_err(|_| err(format!("list length `{token}` of property {name} is not a count")))?;
+                    let n = token.parse::<usize>().map_err(|_| {
+                        err(format!(
+                            "list length `{token}` of property {name} is not a count"
+                        ))
+                    })?;
                     for _ in 0..n {
                         take()?;
                     }
@@ -587,10 +631,13 @@ pub fn write_binary_le(path: &Path, points: &[[f64; 3]]) -> Result<()> {
             bytes.extend_from_slice(&c.to_le_bytes());
         }
     }
-    super::las::write_atomically(path, |tmp| std::fs::write(tmp, &bytes).map_err(|e| Error::io(tmp, e)))
+    super::las::write_atomically(path, |tmp| {
+        std::fs::write(tmp, &bytes).map_err(|e| Error::io(tmp, e))
+    })
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used)]
 mod tests {
     use super::*;
 
@@ -610,8 +657,14 @@ mod tests {
     /// `nx` and a `uchar red`), then faces.
     fn binary_ply(points: &[[f64; 3]], double: bool, big: bool, crs: Option<&str>) -> Vec<u8> {
         let ty = if double { "double" } else { "float" };
-        let enc = if big { "binary_big_endian" } else { "binary_little_endian" };
-        let crs = crs.map(|c| format!("comment crs {c}\n")).unwrap_or_default();
+        let enc = if big {
+            "binary_big_endian"
+        } else {
+            "binary_little_endian"
+        };
+        let crs = crs
+            .map(|c| format!("comment crs {c}\n"))
+            .unwrap_or_default();
         let mut b = format!(
             "ply\r\nformat {enc} 1.0\r\ncomment made by a test\r\n{crs}obj_info x\r\nelement material 2\r\n\
              property uchar id\r\nproperty list uchar int tags\r\nelement vertex {}\r\nproperty {ty} nx\r\n\
@@ -620,7 +673,13 @@ mod tests {
             points.len()
         )
         .into_bytes();
-        let int = |v: i32| if big { v.to_be_bytes() } else { v.to_le_bytes() };
+        let int = |v: i32| {
+            if big {
+                v.to_be_bytes()
+            } else {
+                v.to_le_bytes()
+            }
+        };
         b.extend([1, 2]);
         b.extend(int(7));
         b.extend(int(8));
@@ -628,10 +687,18 @@ mod tests {
         for p in points {
             for c in std::iter::once(&0.5).chain(p) {
                 if double {
-                    b.extend(if big { c.to_be_bytes() } else { c.to_le_bytes() });
+                    b.extend(if big {
+                        c.to_be_bytes()
+                    } else {
+                        c.to_le_bytes()
+                    });
                 } else {
                     let c = *c as f32;
-                    b.extend(if big { c.to_be_bytes() } else { c.to_le_bytes() });
+                    b.extend(if big {
+                        c.to_be_bytes()
+                    } else {
+                        c.to_le_bytes()
+                    });
                 }
             }
             b.push(200);
@@ -649,9 +716,14 @@ mod tests {
         let p = pts(20);
         for double in [false, true] {
             for big in [false, true] {
-                let pc = read_bytes(dir.path(), &binary_ply(&p, double, big, Some("EPSG:32633"))).unwrap();
+                let pc = read_bytes(dir.path(), &binary_ply(&p, double, big, Some("EPSG:32633")))
+                    .unwrap();
                 assert_eq!(pc.points, p, "double {double} big {big}");
-                let enc = if big { "binary_big_endian" } else { "binary_little_endian" };
+                let enc = if big {
+                    "binary_big_endian"
+                } else {
+                    "binary_little_endian"
+                };
                 assert_eq!(pc.info.variant, format!("PLY {enc} 1.0"));
                 assert_eq!(pc.info.crs.as_deref(), Some("EPSG:32633"));
                 assert_eq!(pc.info.format, MapFormat::Ply);
@@ -690,7 +762,14 @@ mod tests {
                  property uchar red\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\
                  0 1\n2 5 6 1.5 2.5 3.5 255\n\n0 -1 -2 -3 0\r\n1 9 1e3 2e3 3e3 7\n3 0 1 2\n";
         let pc = read_bytes(dir.path(), s.as_bytes()).unwrap();
-        assert_eq!(pc.points, vec![[1.5, 2.5, 3.5], [-1.0, -2.0, -3.0], [1000.0, 2000.0, 3000.0]]);
+        assert_eq!(
+            pc.points,
+            vec![
+                [1.5, 2.5, 3.5],
+                [-1.0, -2.0, -3.0],
+                [1000.0, 2000.0, 3000.0]
+            ]
+        );
         assert_eq!(pc.info.variant, "PLY ascii 1.0");
         assert_eq!(pc.info.crs.as_deref(), Some("PROJCS[\"x\"]"));
     }
@@ -699,7 +778,10 @@ mod tests {
     fn write_round_trip() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("w.ply");
-        let p: Vec<[f64; 3]> = pts(100).iter().map(|q| [q[0] + 500_000.123, q[1] + 4e6, q[2]]).collect();
+        let p: Vec<[f64; 3]> = pts(100)
+            .iter()
+            .map(|q| [q[0] + 500_000.123, q[1] + 4e6, q[2]])
+            .collect();
         write_binary_le(&path, &p).unwrap();
         let pc = read(&path).unwrap();
         assert_eq!(pc.points, p);
@@ -734,19 +816,28 @@ mod tests {
         let e = read_bytes(d, format!("{h}1 2 3\n4 5\n7 8 9\n").as_bytes()).unwrap_err();
         assert!(matches!(e, Error::Parse { line: Some(9), .. }), "{e}");
         let e = read_bytes(d, format!("{h}1 2 3\n4 NaN 6\n7 8 9\n").as_bytes()).unwrap_err();
-        assert!(matches!(e, Error::Parse { line: Some(9), .. }) && e.to_string().contains("non-finite"), "{e}");
+        assert!(
+            matches!(e, Error::Parse { line: Some(9), .. }) && e.to_string().contains("non-finite"),
+            "{e}"
+        );
         let mut b = format!("{h}1 2 3\n4 5 6\n").into_bytes();
         b.extend(b"7 \xc3\x28 9\n");
         let e = read_bytes(d, &b).unwrap_err();
         assert!(matches!(e, Error::Parse { line: Some(10), .. }), "{e}");
-        // binary: lying counts (vertex, and a face element before the vertices), huge counts, truncation
+        // binary: lying counts (vertices, faces after them, a list element before them), truncation
         let good = binary_ply(&pts(10), false, false, None);
         let text = String::from_utf8_lossy(&good).into_owned();
         for (from, to) in [
             ("element vertex 10", "element vertex 11".to_string()),
-            ("element vertex 10", format!("element vertex {}", usize::MAX)),
-            ("element material 2", "element material 3".to_string()),
-            ("element material 2", format!("element material {}", u64::MAX)),
+            (
+                "element vertex 10",
+                format!("element vertex {}", usize::MAX),
+            ),
+            ("element face 1", "element face 2".to_string()),
+            (
+                "element material 2",
+                format!("element material {}", u64::MAX),
+            ),
         ] {
             let header_len = text.find("end_header\r\n").unwrap() + 12;
             let mut b = text[..header_len].replacen(from, &to, 1).into_bytes();
@@ -754,7 +845,13 @@ mod tests {
             parse(&b);
         }
         let header_len = text.find("end_header\r\n").unwrap() + 12;
-        for cut in [header_len - 5, header_len, header_len + 3, header_len + 12, good.len() - 20] {
+        for cut in [
+            header_len - 5,
+            header_len,
+            header_len + 3,
+            header_len + 12,
+            good.len() - 20,
+        ] {
             parse(&good[..cut]);
         }
         // a binary NaN
@@ -778,7 +875,11 @@ mod tests {
             ascii.push_str(&format!("1 4 {} {} {}\n", q[0], q[1], q[2]));
         }
         ascii.push_str("3 0 1 2\n");
-        let files = [ascii.into_bytes(), binary_ply(&p, false, false, None), binary_ply(&p, true, true, Some("x"))];
+        let files = [
+            ascii.into_bytes(),
+            binary_ply(&p, false, false, None),
+            binary_ply(&p, true, true, Some("x")),
+        ];
         let mut state = 0x1234_5678_9abc_def1u64;
         for f in &files {
             for cut in (0..f.len()).step_by(13) {

@@ -87,10 +87,21 @@ struct RawSensor {
     horizontal_fov_deg: Option<f64>,
     horizontal_resolution_deg: Option<f64>,
     elevations_deg: Option<Vec<f64>>,
+    uniform_elevations_deg: Option<Uniform>,
     vertical_fov_deg: Option<f64>,
     sample_rays: Option<usize>,
     mount_height_m: Option<f64>,
     pitch_range_deg: Option<[f64; 2]>,
+}
+
+/// `uniform_elevations_deg = { min, max, channels }`: channels spread evenly from `max` down
+/// to `min`, both included.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Uniform {
+    min: f64,
+    max: f64,
+    channels: usize,
 }
 
 impl SensorModel {
@@ -138,9 +149,34 @@ impl SensorModel {
         };
         let kind = match raw.kind.as_str() {
             "spinning_lidar" => {
-                let elevations_deg = raw.elevations_deg.ok_or_else(|| {
-                    Error::field(field("elevations_deg"), "required for kind `spinning_lidar`")
-                })?;
+                let elevations_deg = match (raw.elevations_deg, raw.uniform_elevations_deg) {
+                    (Some(e), None) => e,
+                    (None, Some(u)) => {
+                        if u.channels == 0 || u.channels > 4096 || !(u.min <= u.max) {
+                            return Err(Error::field(
+                                field("uniform_elevations_deg"),
+                                "needs 1 to 4096 channels and min <= max",
+                            ));
+                        }
+                        let n = u.channels;
+                        (0..n)
+                            .map(|i| {
+                                if n == 1 {
+                                    u.max
+                                } else {
+                                    u.max - (u.max - u.min) * i as f64 / (n - 1) as f64
+                                }
+                            })
+                            .collect()
+                    }
+                    _ => {
+                        return Err(Error::field(
+                            field("elevations_deg"),
+                            "kind `spinning_lidar` needs exactly one of `elevations_deg` (a list) \
+                             or `uniform_elevations_deg = { min, max, channels }`",
+                        ));
+                    }
+                };
                 if elevations_deg.is_empty() {
                     return Err(Error::field(field("elevations_deg"), "needs at least one channel"));
                 }
@@ -379,6 +415,14 @@ mod tests {
         assert!((d[1][1] - e.cos() * 0.2f64.to_radians().sin()).abs() < 1e-12);
         // The second channel starts after 1800 azimuths.
         assert!((d[1800][2] - 11f64.to_radians().sin()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn uniform_channels_span_min_to_max() {
+        let m = preset("os1-64").unwrap();
+        assert_eq!(m.channels(), 64);
+        assert_eq!(m.vertical_span_deg(), [-22.5, 22.5]);
+        assert_eq!(m.azimuth_steps(), 1024);
     }
 
     #[test]

@@ -1,0 +1,1 @@
+//! Reader fixtures shipped in tests/fixtures.
