@@ -158,7 +158,7 @@ impl Scenario {
             max: bounds.map(|b| b.1).unwrap_or([voxel_m; 3]),
             voxel_m,
         };
-        probe.dims()?;
+        probe.validate()?;
         let mut sensors = Vec::with_capacity(raw.sensors.len());
         for (i, s) in raw.sensors.into_iter().enumerate() {
             let field = format!("sensors[{i}]");

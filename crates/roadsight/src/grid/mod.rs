@@ -50,6 +50,15 @@ impl SpaceSpec {
         Ok(dims.map(|d| d as usize))
     }
 
+    /// Checks the voxel edge and the corners without the limit on the number of voxels (that
+    /// comes with [`SpaceSpec::dims`], after the memory guard has had its say).
+    ///
+    /// # Errors
+    /// As [`SpaceSpec::dims`], but for the number of voxels.
+    pub fn validate(&self) -> Result<()> {
+        self.raw_dims().map(|_| ())
+    }
+
     /// The dimensions without the index limit, for memory estimates.
     fn raw_dims(&self) -> Result<[u64; 3]> {
         if !(self.voxel_m.is_finite() && self.voxel_m > 0.0) {

@@ -224,10 +224,12 @@ fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {
         match keyword {
             "ply" | "" | "obj_info" => {}
             "comment" => {
-                if rest.first().is_some_and(|w| w.eq_ignore_ascii_case("crs")) {
-                    // Keep the text after `comment crs` as written.
+                // `comment crs <text>` (or `comment crs: <text>`): keep the text as written.
+                if let Some(word) = rest.first()
+                    && word.trim_end_matches(':').eq_ignore_ascii_case("crs")
+                {
                     let after = text["comment".len()..].trim_start();
-                    let value = after[3..].trim();
+                    let value = after.get(word.len()..).unwrap_or_default().trim();
                     if !value.is_empty() {
                         crs = Some(value.to_string());
                     }
@@ -757,7 +759,7 @@ mod tests {
     #[test]
     fn ascii_with_faces_and_lists() {
         let dir = tempfile::tempdir().unwrap();
-        let s = "ply\nformat ascii 1.0\ncomment crs  PROJCS[\"x\"]  \nelement edge 1\nproperty int a\nproperty int b\n\
+        let s = "ply\nformat ascii 1.0\ncomment crs  PROJCS[\"x\"]  \ncomment crsx no\nelement edge 1\nproperty int a\nproperty int b\n\
                  element vertex 3\nproperty list uchar int n\nproperty float x\nproperty double y\nproperty float z\n\
                  property uchar red\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\
                  0 1\n2 5 6 1.5 2.5 3.5 255\n\n0 -1 -2 -3 0\r\n1 9 1e3 2e3 3e3 7\n3 0 1 2\n";

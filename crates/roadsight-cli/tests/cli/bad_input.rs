@@ -1,0 +1,129 @@
+//! Bad input: a message naming the file or field, exit code 2, never a panic.
+
+use predicates::str::contains;
+
+use super::*;
+
+fn fails_with(cmd: &mut Command, needle: &str) {
+    let out = cmd.assert().code(2).get_output().clone();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains(needle), "stderr lacks `{needle}`: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn missing_map() {
+    let dir = small_site();
+    write_scenario(dir.path(), "nowhere.laz", "[0.0, 0.0, 0.0]", "[20.0, 20.0, 8.0]", "0.4", "x = 10.1, y = 10.1, z = 4.5");
+    fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), "nowhere.laz");
+}
+
+#[test]
+fn missing_scenario() {
+    fails_with(roadsight().args(["evaluate", "no-such-scenario.toml"]), "no-such-scenario.toml");
+}
+
+#[test]
+fn malformed_maps() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: &[(&str, &[u8], &str)] = &[
+        ("garbage.laz", b"this is not a laz file at all, just text", "garbage.laz"),
+        ("short.las", b"LASF", "short.las"),
+        ("bad.pcd", b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 5\nHEIGHT 1\nPOINTS 5\nDATA binary\n\x00\x00", "bad.pcd"),
+        ("bad.ply", b"ply\nformat binary_little_endian 1.0\nelement vertex 10\nproperty float x\nproperty float y\nproperty float z\nend_header\n\x00\x00\x00", "bad.ply"),
+        ("words.xyz", b"1 2 3\n4 five 6\n", "line 2"),
+        ("nan.xyz", b"1 2 3\nnan 2 3\n", "non-finite"),
+        ("inf.csv", b"x,y,z\n1,2,3\n1,inf,3\n", "non-finite"),
+        ("empty.xyz", b"", "empty.xyz"),
+        ("utf8.xyz", b"1 2 3\n\xff\xfe 1 2\n", "utf8.xyz"),
+        ("map.obj", b"v 1 2 3\n", "unknown extension"),
+    ];
+    for (name, bytes, needle) in cases {
+        let path = dir.path().join(name);
+        std::fs::write(&path, bytes).unwrap();
+        fails_with(roadsight().arg("inspect").arg(&path), needle);
+        write_scenario(dir.path(), name, "[0.0, 0.0, 0.0]", "[20.0, 20.0, 8.0]", "0.4", "x = 10.1, y = 10.1, z = 4.5");
+        fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), needle);
+    }
+}
+
+#[test]
+fn an_empty_crop() {
+    let dir = small_site();
+    write_scenario(dir.path(), "ground.xyz", "[100.0, 100.0, 0.0]", "[120.0, 120.0, 8.0]", "0.4", "x = 110.1, y = 110.1, z = 4.5");
+    fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), "none of its 10000 points");
+}
+
+#[test]
+fn an_unknown_preset() {
+    let dir = small_site();
+    let text = std::fs::read_to_string(dir.path().join("scenario.toml")).unwrap().replace("vlp16", "vlp17");
+    std::fs::write(dir.path().join("scenario.toml"), text).unwrap();
+    fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), "sensors[0].model");
+    roadsight()
+        .arg("evaluate")
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .code(2)
+        .stderr(contains("pandar40p"));
+}
+
+#[test]
+fn a_pose_outside_the_space() {
+    let dir = small_site();
+    write_scenario(dir.path(), "ground.xyz", "[0.0, 0.0, 0.0]", "[20.0, 20.0, 8.0]", "0.4", "x = 10.1, y = 10.1, z = 45.0");
+    fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), "sensors[0].pose");
+    let dir = small_site();
+    std::fs::write(dir.path().join("poses.csv"), "1,1,1\n500,1,1\n").unwrap();
+    fails_with(
+        roadsight().args(["evaluate", "--poses"]).arg(dir.path().join("poses.csv")).arg(dir.path().join("scenario.toml")),
+        "pose 2",
+    );
+    std::fs::write(dir.path().join("poses.csv"), "1,1,1\n1,1\n").unwrap();
+    fails_with(
+        roadsight().args(["evaluate", "--poses"]).arg(dir.path().join("poses.csv")).arg(dir.path().join("scenario.toml")),
+        "line 2",
+    );
+}
+
+#[test]
+fn zero_and_negative_voxels() {
+    for voxel in ["0.0", "-0.4", "nan"] {
+        let dir = small_site();
+        write_scenario(dir.path(), "ground.xyz", "[0.0, 0.0, 0.0]", "[20.0, 20.0, 8.0]", voxel, "x = 10.1, y = 10.1, z = 4.5");
+        fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), "space.voxel_m");
+    }
+}
+
+#[test]
+fn a_space_above_the_memory_limit_is_refused_with_a_voxel_that_fits() {
+    let dir = small_site();
+    write_scenario(dir.path(), "ground.xyz", "[0.0, 0.0, 0.0]", "[2000.0, 2000.0, 100.0]", "0.05", "x = 10.1, y = 10.1, z = 4.5");
+    fails_with(
+        roadsight().args(["--max-memory-mb", "256", "evaluate"]).arg(dir.path().join("scenario.toml")),
+        "use voxel_m = ",
+    );
+}
+
+#[test]
+fn malformed_scenarios() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = dir.path().join("s.toml");
+    for (text, needle) in [
+        ("[map\npath = 1", "line 1"),
+        ("[map]\npath = \"a.laz\"\n[evaluation]\ntraversal = \"dda\"\n", "dda"),
+        ("[map]\npath = \"a.laz\"\n[[sensors]]\nmodel = \"vlp16\"\n", "sensors[0]"),
+        ("[map]\npath = \"a.laz\"\n[[sensors]]\nmodel = \"vlp16\"\npose = { x = 0, y = 0, z = nan }\n", "sensors[0].pose"),
+        ("[map]\npath = \"a.laz\"\n[space]\nmin = [0.0, 0.0, 0.0]\n", "space"),
+        ("[map]\npath = \"a.laz\"\n[[sensors]]\nmodel_file = \"none.toml\"\npose = { x = 0, y = 0, z = 0 }\n", "none.toml"),
+    ] {
+        std::fs::write(&s, text).unwrap();
+        fails_with(roadsight().arg("evaluate").arg(&s), needle);
+    }
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    roadsight().args(["evaluate"]).assert().code(2);
+    roadsight().args(["frobnicate"]).assert().code(2);
+}
