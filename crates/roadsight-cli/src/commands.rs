@@ -115,7 +115,11 @@ fn inspect(path: &Path, json: bool) -> Result<()> {
     }
     let mut s = String::new();
     s += &format!("file     {}\n", path.display());
-    s += &format!("format   {} ({})\n", cloud.info.format.name(), cloud.info.variant);
+    s += &format!(
+        "format   {} ({})\n",
+        cloud.info.format.name(),
+        cloud.info.variant
+    );
     s += &format!("points   {}\n", thousands(cloud.points.len()));
     s += &format!("min      {:.3} {:.3} {:.3}\n", b.min[0], b.min[1], b.min[2]);
     s += &format!("max      {:.3} {:.3} {:.3}\n", b.max[0], b.max[1], b.max[2]);
@@ -125,20 +129,35 @@ fn inspect(path: &Path, json: bool) -> Result<()> {
         b.max[1] - b.min[1],
         b.max[2] - b.min[2]
     );
-    let crs = cloud.info.crs.as_deref().unwrap_or("not stated in the file");
+    let crs = cloud
+        .info
+        .crs
+        .as_deref()
+        .unwrap_or("not stated in the file");
     let crs_line = crs.lines().next().unwrap_or(crs);
     let crs_short: String = crs_line.chars().take(100).collect();
     s += &format!(
         "crs      {}{}\n",
         crs_short,
-        if crs_short.len() < crs.len() { " ..." } else { "" }
+        if crs_short.len() < crs.len() {
+            " ..."
+        } else {
+            ""
+        }
     );
     s += &format!(
         "units    {}\n",
-        cloud.info.units.as_deref().unwrap_or("not stated (roadsight assumes metres)")
+        cloud
+            .info
+            .units
+            .as_deref()
+            .unwrap_or("not stated (roadsight assumes metres)")
     );
     if let Some(c) = classes {
-        let list: Vec<String> = c.iter().map(|(k, n)| format!("{k}: {}", thousands(*n))).collect();
+        let list: Vec<String> = c
+            .iter()
+            .map(|(k, n)| format!("{k}: {}", thousands(*n)))
+            .collect();
         s += &format!("classes  {}\n", list.join(", "));
     }
     stdout_text(&s)
@@ -165,7 +184,15 @@ fn sensors(json: bool) -> Result<()> {
             .collect();
         return stdout_json(&serde_json::Value::Array(v));
     }
-    let mut t = Table::new(&["preset", "kind", "vendor", "channels", "vertical deg", "range m", "beams/rev"]);
+    let mut t = Table::new(&[
+        "preset",
+        "kind",
+        "vendor",
+        "channels",
+        "vertical deg",
+        "range m",
+        "beams/rev",
+    ]);
     for m in &all {
         let [lo, hi] = m.vertical_span_deg();
         t.row(vec![
@@ -263,23 +290,29 @@ fn evaluate(sc: &Scenario, json: bool, limit: u64) -> Result<()> {
         let mut v = space_json(sc, &space);
         v["lo"] = json!(r.total);
         v["lo_percent"] = json!(percent(r.total, &space));
-        v["sensors"] = json!((0..f.beams.len())
-            .map(|i| json!({
-                "label": f.labels[i],
-                "model": f.models[i],
-                "pose": pose_json(&f.poses[i]),
-                "lo": r.alone[i],
-                "lo_percent": percent(r.alone[i], &space),
-                "gain": r.gain[i],
-            }))
-            .collect::<Vec<_>>());
+        v["sensors"] = json!(
+            (0..f.beams.len())
+                .map(|i| json!({
+                    "label": f.labels[i],
+                    "model": f.models[i],
+                    "pose": pose_json(&f.poses[i]),
+                    "lo": r.alone[i],
+                    "lo_percent": percent(r.alone[i], &space),
+                    "gain": r.gain[i],
+                }))
+                .collect::<Vec<_>>()
+        );
         v["load_ms"] = json!(load_ms);
         v["elapsed_ms"] = json!(elapsed_ms);
         return stdout_json(&v);
     }
     let [w, d, h] = space.dims();
     let (inside, outside) = space.point_counts();
-    let name = if sc.metric == Metric::Lo { "LO" } else { "surface" };
+    let name = if sc.metric == Metric::Lo {
+        "LO"
+    } else {
+        "surface"
+    };
     let mut s = format!(
         "space    {w} x {d} x {h} voxels of {} m ({} voxels), {} weighted\n\
          points   {} inside, {} outside the space\n\
@@ -292,7 +325,9 @@ fn evaluate(sc: &Scenario, json: bool, limit: u64) -> Result<()> {
         sc.traversal.name(),
         sc.metric.name(),
     );
-    let mut t = Table::new(&["sensor", "model", "x", "y", "z", "roll", "pitch", "yaw", name, "%", "gain"]);
+    let mut t = Table::new(&[
+        "sensor", "model", "x", "y", "z", "roll", "pitch", "yaw", name, "%", "gain",
+    ]);
     for i in 0..f.beams.len() {
         let p = f.poses[i];
         t.row(vec![
@@ -323,7 +358,9 @@ fn evaluate(sc: &Scenario, json: bool, limit: u64) -> Result<()> {
         String::new(),
     ]);
     s += &t.render();
-    s += &format!("\nmap read and voxelised in {load_ms:.0} ms, sensors walked in {elapsed_ms:.1} ms\n");
+    s += &format!(
+        "\nmap read and voxelised in {load_ms:.0} ms, sensors walked in {elapsed_ms:.1} ms\n"
+    );
     stdout_text(&s)
 }
 
@@ -331,20 +368,28 @@ fn candidate_model(sc: &Scenario, model: Option<&str>) -> Result<SensorModel> {
     match model {
         Some(m) if m.ends_with(".toml") => Ok(SensorModel::from_file(m)?),
         Some(m) => Ok(sensor::preset(m)?),
-        None => sc
-            .sensors
-            .first()
-            .map(|s| s.model.clone())
-            .ok_or_else(|| BadInput("--poses needs --model or a scenario with a sensor".into()).into()),
+        None => sc.sensors.first().map(|s| s.model.clone()).ok_or_else(|| {
+            BadInput("--poses needs --model or a scenario with a sensor".into()).into()
+        }),
     }
 }
 
-fn evaluate_poses(sc: &Scenario, poses_path: &PathBuf, model: Option<&str>, json: bool, limit: u64) -> Result<()> {
+fn evaluate_poses(
+    sc: &Scenario,
+    poses_path: &PathBuf,
+    model: Option<&str>,
+    json: bool,
+    limit: u64,
+) -> Result<()> {
     let poses = scenario::read_poses_csv(poses_path)?;
     let model = candidate_model(sc, model)?;
     let (space, load_ms) = load(sc, limit)?;
     for (i, p) in poses.iter().enumerate() {
-        scenario::check_inside(&space, p, &format!("{} line of pose {}", poses_path.display(), i + 1))?;
+        scenario::check_inside(
+            &space,
+            p,
+            &format!("{} line of pose {}", poses_path.display(), i + 1),
+        )?;
     }
     let f = fixed_sensors(sc, &space)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
@@ -361,25 +406,33 @@ fn evaluate_poses(sc: &Scenario, poses_path: &PathBuf, model: Option<&str>, json
         v["model"] = json!(model.name);
         v["fixed_lo"] = json!(base);
         v["fixed_sensors"] = json!(f.labels);
-        v["results"] = json!(poses
-            .iter()
-            .zip(&scores)
-            .map(|(p, s)| json!({
-                "pose": pose_json(p),
-                "lo": s.total,
-                "lo_percent": percent(s.total, &space),
-                "alone": s.alone,
-                "gain": s.gain,
-            }))
-            .collect::<Vec<_>>());
+        v["results"] = json!(
+            poses
+                .iter()
+                .zip(&scores)
+                .map(|(p, s)| json!({
+                    "pose": pose_json(p),
+                    "lo": s.total,
+                    "lo_percent": percent(s.total, &space),
+                    "alone": s.alone,
+                    "gain": s.gain,
+                }))
+                .collect::<Vec<_>>()
+        );
         v["poses"] = json!(poses.len());
         v["load_ms"] = json!(load_ms);
         v["elapsed_ms"] = json!(elapsed_ms);
         v["ms_per_pose"] = json!(ms_per_pose);
         return stdout_json(&v);
     }
-    let name = if sc.metric == Metric::Lo { "LO" } else { "surface" };
-    let mut t = Table::new(&["#", "x", "y", "z", "roll", "pitch", "yaw", name, "alone", "gain"]);
+    let name = if sc.metric == Metric::Lo {
+        "LO"
+    } else {
+        "surface"
+    };
+    let mut t = Table::new(&[
+        "#", "x", "y", "z", "roll", "pitch", "yaw", name, "alone", "gain",
+    ]);
     for (i, (p, s)) in poses.iter().zip(&scores).enumerate() {
         t.row(vec![
             (i + 1).to_string(),
@@ -450,15 +503,25 @@ fn demo(json: bool, limit: u64) -> Result<()> {
     let vls = Beams::new(&sensor::preset("vls128")?);
     let reference = f.poses[0];
     let cases: Vec<(String, Vec<(&Beams, Pose)>)> = vec![
-        ("1 x VLS-128 at the reference pose".into(), vec![(&vls, reference)]),
-        ("1 x Pandar40P (reference)".into(), vec![(&f.beams[0], reference)]),
+        (
+            "1 x VLS-128 at the reference pose".into(),
+            vec![(&vls, reference)],
+        ),
+        (
+            "1 x Pandar40P (reference)".into(),
+            vec![(&f.beams[0], reference)],
+        ),
         (
             "2 x Pandar40P (reference + 1)".into(),
             vec![(&f.beams[0], reference), (&f.beams[1], f.poses[1])],
         ),
         (
             "3 x Pandar40P (reference + 2)".into(),
-            vec![(&f.beams[0], reference), (&f.beams[1], f.poses[1]), (&f.beams[2], f.poses[2])],
+            vec![
+                (&f.beams[0], reference),
+                (&f.beams[1], f.poses[1]),
+                (&f.beams[2], f.poses[2]),
+            ],
         ),
     ];
     let results: Vec<_> = cases.iter().map(|(_, s)| eval.evaluate(s)).collect();

@@ -14,7 +14,9 @@ mod output;
 fn main() -> ExitCode {
     let args = args::Cli::parse();
     if let Some(n) = args.threads
-        && let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n).build_global()
+        && let Err(e) = rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
     {
         eprintln!("roadsight: cannot start {n} threads: {e}");
         return ExitCode::from(1);
@@ -26,7 +28,8 @@ fn main() -> ExitCode {
                 return ExitCode::SUCCESS;
             }
             let _ = writeln!(std::io::stderr(), "roadsight: error: {e:#}");
-            if e.chain().any(|c| c.downcast_ref::<roadsight::Error>().is_some())
+            if e.chain()
+                .any(|c| c.downcast_ref::<roadsight::Error>().is_some())
                 || e.downcast_ref::<commands::BadInput>().is_some()
             {
                 ExitCode::from(2)

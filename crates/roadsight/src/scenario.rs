@@ -133,7 +133,11 @@ impl Scenario {
     /// As [`Scenario::from_file`].
     pub fn from_toml_str(text: &str, path: &Path) -> Result<Scenario> {
         let raw: RawScenario = toml::from_str(text).map_err(|e| {
-            Error::parse(path, None, format!("invalid scenario: {}", e.to_string().trim_end()))
+            Error::parse(
+                path,
+                None,
+                format!("invalid scenario: {}", e.to_string().trim_end()),
+            )
         })?;
         let dir = path.parent().unwrap_or(Path::new("."));
         let map_path = dir.join(&raw.map.path);
@@ -167,7 +171,10 @@ impl Scenario {
                     .map_err(|e| Error::field(format!("{field}.model"), strip_field(e)))?,
                 (None, Some(file)) => SensorModel::from_file(dir.join(file))?,
                 (Some(_), Some(_)) => {
-                    return Err(Error::field(&field, "give `model` or `model_file`, not both"));
+                    return Err(Error::field(
+                        &field,
+                        "give `model` or `model_file`, not both",
+                    ));
                 }
                 (None, None) => {
                     return Err(Error::field(
@@ -177,15 +184,23 @@ impl Scenario {
                 }
             };
             if s.pose.is_none() && s.search.is_none() {
-                return Err(Error::field(&field, "needs a fixed `pose` or a `search` space"));
+                return Err(Error::field(
+                    &field,
+                    "needs a fixed `pose` or a `search` space",
+                ));
             }
             if let Some(p) = &s.pose
                 && !p.is_finite()
             {
-                return Err(Error::field(format!("{field}.pose"), "every component must be a finite number"));
+                return Err(Error::field(
+                    format!("{field}.pose"),
+                    "every component must be a finite number",
+                ));
             }
             sensors.push(ScenarioSensor {
-                label: s.name.unwrap_or_else(|| format!("{} #{}", model.name, i + 1)),
+                label: s
+                    .name
+                    .unwrap_or_else(|| format!("{} #{}", model.name, i + 1)),
                 model,
                 pose: s.pose,
                 search: s.search,
@@ -249,7 +264,10 @@ impl Scenario {
     ///
     /// # Errors
     /// [`Error::InvalidField`] naming `sensors[N].pose` for a sensor outside the space.
-    pub fn fixed_sensors(&self, space: &OccupancySpace) -> Result<Vec<(usize, &ScenarioSensor, Pose)>> {
+    pub fn fixed_sensors(
+        &self,
+        space: &OccupancySpace,
+    ) -> Result<Vec<(usize, &ScenarioSensor, Pose)>> {
         let mut out = Vec::new();
         for (i, s) in self.sensors.iter().enumerate() {
             if let Some(p) = s.pose {
@@ -290,6 +308,92 @@ fn strip_field(e: Error) -> String {
     }
 }
 
+/// Reads candidate poses from a CSV file: columns `x,y,z,roll_deg,pitch_deg,yaw_deg` (the
+/// angles may be left out, then they are 0), separated by commas; a header line, blank lines
+/// and `#` comments are allowed.
+///
+/// # Errors
+/// [`Error::Io`] when the file cannot be read, [`Error::Parse`] naming the line for a row that
+/// is not 3 to 6 finite numbers, [`Error::EmptyMap`]-like [`Error::Parse`] when no pose is found.
+pub fn read_poses_csv(path: impl AsRef<Path>) -> Result<Vec<Pose>> {
+    let path = path.as_ref();
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        Error::parse(
+            path,
+            Some(line),
+            "not valid UTF-8 text; save the CSV as UTF-8",
+        )
+    })?;
+    let mut poses = Vec::new();
+    let mut seen_data = false;
+    for (n, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        let numbers: std::result::Result<Vec<f64>, _> =
+            fields.iter().map(|f| f.parse::<f64>()).collect();
+        match numbers {
+            Err(_) if !seen_data && poses.is_empty() => {
+                // A header line.
+                seen_data = true;
+                continue;
+            }
+            Err(_) => {
+                return Err(Error::parse(
+                    path,
+                    Some(n + 1),
+                    format!("expected numbers x,y,z,roll_deg,pitch_deg,yaw_deg, found `{line}`"),
+                ));
+            }
+            Ok(v) => {
+                seen_data = true;
+                if !(3..=6).contains(&v.len()) {
+                    return Err(Error::parse(
+                        path,
+                        Some(n + 1),
+                        format!(
+                            "expected 3 to 6 columns (x,y,z,roll_deg,pitch_deg,yaw_deg), found {}",
+                            v.len()
+                        ),
+                    ));
+                }
+                let g = |i: usize| v.get(i).copied().unwrap_or(0.0);
+                let pose = Pose {
+                    x: g(0),
+                    y: g(1),
+                    z: g(2),
+                    roll_deg: g(3),
+                    pitch_deg: g(4),
+                    yaw_deg: g(5),
+                };
+                if !pose.is_finite() {
+                    return Err(Error::parse(
+                        path,
+                        Some(n + 1),
+                        "every value must be a finite number",
+                    ));
+                }
+                poses.push(pose);
+            }
+        }
+    }
+    if poses.is_empty() {
+        return Err(Error::parse(
+            path,
+            None,
+            "no pose found; write one pose per line as x,y,z,roll_deg,pitch_deg,yaw_deg",
+        ));
+    }
+    Ok(poses)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -327,85 +431,21 @@ search = { x = [-35.0, 115.0] }
     #[test]
     fn errors_name_the_field() {
         let base = "[map]\npath='a.laz'\n";
-        let err = |t: &str| Scenario::from_toml_str(t, Path::new("s.toml")).unwrap_err().to_string();
+        let err = |t: &str| {
+            Scenario::from_toml_str(t, Path::new("s.toml"))
+                .unwrap_err()
+                .to_string()
+        };
         assert!(err(&format!("{base}[space]\nvoxel_m = 0\n")).contains("space.voxel_m"));
-        assert!(err(&format!("{base}[[sensors]]\nmodel='nope'\npose={{x=0,y=0,z=0}}")).contains("sensors[0].model"));
+        assert!(
+            err(&format!(
+                "{base}[[sensors]]\nmodel='nope'\npose={{x=0,y=0,z=0}}"
+            ))
+            .contains("sensors[0].model")
+        );
         assert!(err(&format!("{base}[evaluation]\ntraversal='dda'")).contains("traversal"));
         assert!(err(&format!("{base}[spaec]\n")).contains("spaec"));
         assert!(err(&format!("{base}[[sensors]]\nmodel='vlp16'")).contains("sensors[0]"));
         assert!(err("[map]\npath = \n").contains("line"));
     }
-}
-
-/// Reads candidate poses from a CSV file: columns `x,y,z,roll_deg,pitch_deg,yaw_deg` (the
-/// angles may be left out, then they are 0), separated by commas; a header line, blank lines
-/// and `#` comments are allowed.
-///
-/// # Errors
-/// [`Error::Io`] when the file cannot be read, [`Error::Parse`] naming the line for a row that
-/// is not 3 to 6 finite numbers, [`Error::EmptyMap`]-like [`Error::Parse`] when no pose is found.
-pub fn read_poses_csv(path: impl AsRef<Path>) -> Result<Vec<Pose>> {
-    let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let text = String::from_utf8(bytes).map_err(|e| {
-        let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count();
-        Error::parse(path, Some(line), "not valid UTF-8 text; save the CSV as UTF-8")
-    })?;
-    let mut poses = Vec::new();
-    let mut seen_data = false;
-    for (n, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        let numbers: std::result::Result<Vec<f64>, _> = fields.iter().map(|f| f.parse::<f64>()).collect();
-        match numbers {
-            Err(_) if !seen_data && poses.is_empty() => {
-                // A header line.
-                seen_data = true;
-                continue;
-            }
-            Err(_) => {
-                return Err(Error::parse(
-                    path,
-                    Some(n + 1),
-                    format!("expected numbers x,y,z,roll_deg,pitch_deg,yaw_deg, found `{line}`"),
-                ));
-            }
-            Ok(v) => {
-                seen_data = true;
-                if !(3..=6).contains(&v.len()) {
-                    return Err(Error::parse(
-                        path,
-                        Some(n + 1),
-                        format!(
-                            "expected 3 to 6 columns (x,y,z,roll_deg,pitch_deg,yaw_deg), found {}",
-                            v.len()
-                        ),
-                    ));
-                }
-                let g = |i: usize| v.get(i).copied().unwrap_or(0.0);
-                let pose = Pose {
-                    x: g(0),
-                    y: g(1),
-                    z: g(2),
-                    roll_deg: g(3),
-                    pitch_deg: g(4),
-                    yaw_deg: g(5),
-                };
-                if !pose.is_finite() {
-                    return Err(Error::parse(path, Some(n + 1), "every value must be a finite number"));
-                }
-                poses.push(pose);
-            }
-        }
-    }
-    if poses.is_empty() {
-        return Err(Error::parse(path, None, "no pose found; write one pose per line as x,y,z,roll_deg,pitch_deg,yaw_deg"));
-    }
-    Ok(poses)
 }

@@ -105,7 +105,7 @@ impl Builder {
     }
 
     /// A vertical cylinder of radius `r` around `(x, y)`.
-    fn cylinder(&mut self, x: f64, y: f64, r: f64, z0: f64, z1: f64, step: f64, class: u8) {
+    fn cylinder(&mut self, [x, y]: [f64; 2], r: f64, [z0, z1]: [f64; 2], step: f64, class: u8) {
         let around = ((std::f64::consts::TAU * r / step).ceil() as usize).max(6);
         let nz = ((z1 - z0) / step).ceil().max(1.0) as usize;
         for k in 0..=nz {
@@ -123,7 +123,14 @@ impl Builder {
         let n = (len / step).ceil().max(1.0) as usize;
         for i in 0..=n {
             let t = i as f64 / n as f64;
-            self.push([a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t], class);
+            self.push(
+                [
+                    a[0] + (b[0] - a[0]) * t,
+                    a[1] + (b[1] - a[1]) * t,
+                    a[2] + (b[2] - a[2]) * t,
+                ],
+                class,
+            );
         }
     }
 
@@ -137,7 +144,10 @@ impl Builder {
             let a: f64 = self.rng.random_range(0.0..std::f64::consts::TAU);
             let s = (1.0 - z * z).sqrt();
             let d = r * self.rng.random_range(0.8..=1.0);
-            self.push([c[0] + d * s * a.cos(), c[1] + d * s * a.sin(), c[2] + d * z], VEGETATION);
+            self.push(
+                [c[0] + d * s * a.cos(), c[1] + d * s * a.sin(), c[2] + d * z],
+                VEGETATION,
+            );
         }
     }
 }
@@ -166,7 +176,13 @@ pub fn intersection(seed: u64) -> Site {
             let min = [x0.min(x1), y0.min(y1)];
             let max = [x0.max(x1), y0.max(y1)];
             let base = ground_level(min[0], min[1]).min(ground_level(max[0], max[1]));
-            b.block([min[0], min[1], base], [max[0], max[1], base + height], 0.3, BUILDING, false);
+            b.block(
+                [min[0], min[1], base],
+                [max[0], max[1], base + height],
+                0.3,
+                BUILDING,
+                false,
+            );
             footprints.push((min, max));
             along += width + b.rng.random_range(1.5..5.0);
         }
@@ -192,19 +208,39 @@ pub fn intersection(seed: u64) -> Site {
         for sx in [1.0, -1.0] {
             let y = sy * ROAD_A;
             let xs = [sx * ROAD_B, sx * HALF_X];
-            b.wall([xs[0], y], [xs[1], y], road_level(0.0, y), road_level(0.0, y) + KERB_M, 0.25, GROUND);
+            b.wall(
+                [xs[0], y],
+                [xs[1], y],
+                road_level(0.0, y),
+                road_level(0.0, y) + KERB_M,
+                0.25,
+                GROUND,
+            );
             let x = sx * ROAD_B;
             let ys = [sy * ROAD_A, sy * HALF_Y];
-            b.wall([x, ys[0]], [x, ys[1]], road_level(x, 0.0), road_level(x, 0.0) + KERB_M, 0.25, GROUND);
+            b.wall(
+                [x, ys[0]],
+                [x, ys[1]],
+                road_level(x, 0.0),
+                road_level(x, 0.0) + KERB_M,
+                0.25,
+                GROUND,
+            );
         }
     }
     // Traffic signals at the four corners: a 6 m pole with a mast arm over the carriageway.
     for (sx, sy) in [(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)] {
         let (x, y) = (sx * (ROAD_B + 1.0), sy * (ROAD_A + 1.0));
         let g = ground_level(x, y);
-        b.cylinder(x, y, 0.15, g, g + 6.0, 0.2, OTHER);
+        b.cylinder([x, y], 0.15, [g, g + 6.0], 0.2, OTHER);
         b.bar([x, y, g + 5.6], [x - sx * 5.0, y, g + 5.6], 0.2, OTHER);
-        b.block([x - sx * 5.2 - 0.2, y - 0.2, g + 4.6], [x - sx * 5.2 + 0.2, y + 0.2, g + 5.6], 0.2, OTHER, true);
+        b.block(
+            [x - sx * 5.2 - 0.2, y - 0.2, g + 4.6],
+            [x - sx * 5.2 + 0.2, y + 0.2, g + 5.6],
+            0.2,
+            OTHER,
+            true,
+        );
     }
     // Street lamps every 25 m along road A, trees between them.
     let mut x = -HALF_X + 10.0;
@@ -213,13 +249,13 @@ pub fn intersection(seed: u64) -> Site {
             for sy in [1.0, -1.0] {
                 let y = sy * (ROAD_A + WALK - 0.6);
                 let g = ground_level(x, y);
-                b.cylinder(x, y, 0.12, g, g + 8.0, 0.2, OTHER);
+                b.cylinder([x, y], 0.12, [g, g + 8.0], 0.2, OTHER);
                 let tx = x + 12.5;
                 if tx.abs() > ROAD_B + WALK + 4.0 && tx < HALF_X - 3.0 {
                     let ty = sy * (ROAD_A + 1.5);
                     let tg = ground_level(tx, ty);
                     let r = b.rng.random_range(1.8..3.0);
-                    b.cylinder(tx, ty, 0.2, tg, tg + 2.6, 0.2, VEGETATION);
+                    b.cylinder([tx, ty], 0.2, [tg, tg + 2.6], 0.2, VEGETATION);
                     b.crown([tx, ty, tg + 2.6 + r], r, 0.3);
                 }
             }
@@ -231,11 +267,18 @@ pub fn intersection(seed: u64) -> Site {
         let mut x = -HALF_X + 5.0;
         while x < HALF_X - 5.0 {
             let len = b.rng.random_range(4.0..5.0);
-            if x.abs() > ROAD_B + 12.0 && (x + len).abs() > ROAD_B + 12.0 && b.rng.random_bool(0.6) {
+            if x.abs() > ROAD_B + 12.0 && (x + len).abs() > ROAD_B + 12.0 && b.rng.random_bool(0.6)
+            {
                 let y0 = sy * (ROAD_A - 2.4);
                 let y1 = sy * (ROAD_A - 0.6);
                 let g = road_level(x, y0);
-                b.block([x, y0.min(y1), g], [x + len, y0.max(y1), g + 1.5], 0.2, OTHER, true);
+                b.block(
+                    [x, y0.min(y1), g],
+                    [x + len, y0.max(y1), g + 1.5],
+                    0.2,
+                    OTHER,
+                    true,
+                );
             }
             x += len + b.rng.random_range(1.0..6.0);
         }

@@ -14,13 +14,28 @@ fn fails_with(cmd: &mut Command, needle: &str) {
 #[test]
 fn missing_map() {
     let dir = small_site();
-    write_scenario(dir.path(), "nowhere.laz", "[0.0, 0.0, 0.0]", "[20.0, 20.0, 8.0]", "0.4", "x = 10.1, y = 10.1, z = 4.5");
-    fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), "nowhere.laz");
+    write_scenario(
+        dir.path(),
+        "nowhere.laz",
+        "[0.0, 0.0, 0.0]",
+        "[20.0, 20.0, 8.0]",
+        "0.4",
+        "x = 10.1, y = 10.1, z = 4.5",
+    );
+    fails_with(
+        roadsight()
+            .arg("evaluate")
+            .arg(dir.path().join("scenario.toml")),
+        "nowhere.laz",
+    );
 }
 
 #[test]
 fn missing_scenario() {
-    fails_with(roadsight().args(["evaluate", "no-such-scenario.toml"]), "no-such-scenario.toml");
+    fails_with(
+        roadsight().args(["evaluate", "no-such-scenario.toml"]),
+        "no-such-scenario.toml",
+    );
 }
 
 #[test]
@@ -42,24 +57,55 @@ fn malformed_maps() {
         let path = dir.path().join(name);
         std::fs::write(&path, bytes).unwrap();
         fails_with(roadsight().arg("inspect").arg(&path), needle);
-        write_scenario(dir.path(), name, "[0.0, 0.0, 0.0]", "[20.0, 20.0, 8.0]", "0.4", "x = 10.1, y = 10.1, z = 4.5");
-        fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), needle);
+        write_scenario(
+            dir.path(),
+            name,
+            "[0.0, 0.0, 0.0]",
+            "[20.0, 20.0, 8.0]",
+            "0.4",
+            "x = 10.1, y = 10.1, z = 4.5",
+        );
+        fails_with(
+            roadsight()
+                .arg("evaluate")
+                .arg(dir.path().join("scenario.toml")),
+            needle,
+        );
     }
 }
 
 #[test]
 fn an_empty_crop() {
     let dir = small_site();
-    write_scenario(dir.path(), "ground.xyz", "[100.0, 100.0, 0.0]", "[120.0, 120.0, 8.0]", "0.4", "x = 110.1, y = 110.1, z = 4.5");
-    fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), "none of its 10000 points");
+    write_scenario(
+        dir.path(),
+        "ground.xyz",
+        "[100.0, 100.0, 0.0]",
+        "[120.0, 120.0, 8.0]",
+        "0.4",
+        "x = 110.1, y = 110.1, z = 4.5",
+    );
+    fails_with(
+        roadsight()
+            .arg("evaluate")
+            .arg(dir.path().join("scenario.toml")),
+        "none of its 10000 points",
+    );
 }
 
 #[test]
 fn an_unknown_preset() {
     let dir = small_site();
-    let text = std::fs::read_to_string(dir.path().join("scenario.toml")).unwrap().replace("vlp16", "vlp17");
+    let text = std::fs::read_to_string(dir.path().join("scenario.toml"))
+        .unwrap()
+        .replace("vlp16", "vlp17");
     std::fs::write(dir.path().join("scenario.toml"), text).unwrap();
-    fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), "sensors[0].model");
+    fails_with(
+        roadsight()
+            .arg("evaluate")
+            .arg(dir.path().join("scenario.toml")),
+        "sensors[0].model",
+    );
     roadsight()
         .arg("evaluate")
         .arg(dir.path().join("scenario.toml"))
@@ -71,17 +117,35 @@ fn an_unknown_preset() {
 #[test]
 fn a_pose_outside_the_space() {
     let dir = small_site();
-    write_scenario(dir.path(), "ground.xyz", "[0.0, 0.0, 0.0]", "[20.0, 20.0, 8.0]", "0.4", "x = 10.1, y = 10.1, z = 45.0");
-    fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), "sensors[0].pose");
+    write_scenario(
+        dir.path(),
+        "ground.xyz",
+        "[0.0, 0.0, 0.0]",
+        "[20.0, 20.0, 8.0]",
+        "0.4",
+        "x = 10.1, y = 10.1, z = 45.0",
+    );
+    fails_with(
+        roadsight()
+            .arg("evaluate")
+            .arg(dir.path().join("scenario.toml")),
+        "sensors[0].pose",
+    );
     let dir = small_site();
     std::fs::write(dir.path().join("poses.csv"), "1,1,1\n500,1,1\n").unwrap();
     fails_with(
-        roadsight().args(["evaluate", "--poses"]).arg(dir.path().join("poses.csv")).arg(dir.path().join("scenario.toml")),
+        roadsight()
+            .args(["evaluate", "--poses"])
+            .arg(dir.path().join("poses.csv"))
+            .arg(dir.path().join("scenario.toml")),
         "pose 2",
     );
     std::fs::write(dir.path().join("poses.csv"), "1,1,1\n1,1\n").unwrap();
     fails_with(
-        roadsight().args(["evaluate", "--poses"]).arg(dir.path().join("poses.csv")).arg(dir.path().join("scenario.toml")),
+        roadsight()
+            .args(["evaluate", "--poses"])
+            .arg(dir.path().join("poses.csv"))
+            .arg(dir.path().join("scenario.toml")),
         "line 2",
     );
 }
@@ -90,17 +154,38 @@ fn a_pose_outside_the_space() {
 fn zero_and_negative_voxels() {
     for voxel in ["0.0", "-0.4", "nan"] {
         let dir = small_site();
-        write_scenario(dir.path(), "ground.xyz", "[0.0, 0.0, 0.0]", "[20.0, 20.0, 8.0]", voxel, "x = 10.1, y = 10.1, z = 4.5");
-        fails_with(roadsight().arg("evaluate").arg(dir.path().join("scenario.toml")), "space.voxel_m");
+        write_scenario(
+            dir.path(),
+            "ground.xyz",
+            "[0.0, 0.0, 0.0]",
+            "[20.0, 20.0, 8.0]",
+            voxel,
+            "x = 10.1, y = 10.1, z = 4.5",
+        );
+        fails_with(
+            roadsight()
+                .arg("evaluate")
+                .arg(dir.path().join("scenario.toml")),
+            "space.voxel_m",
+        );
     }
 }
 
 #[test]
 fn a_space_above_the_memory_limit_is_refused_with_a_voxel_that_fits() {
     let dir = small_site();
-    write_scenario(dir.path(), "ground.xyz", "[0.0, 0.0, 0.0]", "[2000.0, 2000.0, 100.0]", "0.05", "x = 10.1, y = 10.1, z = 4.5");
+    write_scenario(
+        dir.path(),
+        "ground.xyz",
+        "[0.0, 0.0, 0.0]",
+        "[2000.0, 2000.0, 100.0]",
+        "0.05",
+        "x = 10.1, y = 10.1, z = 4.5",
+    );
     fails_with(
-        roadsight().args(["--max-memory-mb", "256", "evaluate"]).arg(dir.path().join("scenario.toml")),
+        roadsight()
+            .args(["--max-memory-mb", "256", "evaluate"])
+            .arg(dir.path().join("scenario.toml")),
         "use voxel_m = ",
     );
 }
@@ -111,11 +196,26 @@ fn malformed_scenarios() {
     let s = dir.path().join("s.toml");
     for (text, needle) in [
         ("[map\npath = 1", "line 1"),
-        ("[map]\npath = \"a.laz\"\n[evaluation]\ntraversal = \"dda\"\n", "dda"),
-        ("[map]\npath = \"a.laz\"\n[[sensors]]\nmodel = \"vlp16\"\n", "sensors[0]"),
-        ("[map]\npath = \"a.laz\"\n[[sensors]]\nmodel = \"vlp16\"\npose = { x = 0, y = 0, z = nan }\n", "sensors[0].pose"),
-        ("[map]\npath = \"a.laz\"\n[space]\nmin = [0.0, 0.0, 0.0]\n", "space"),
-        ("[map]\npath = \"a.laz\"\n[[sensors]]\nmodel_file = \"none.toml\"\npose = { x = 0, y = 0, z = 0 }\n", "none.toml"),
+        (
+            "[map]\npath = \"a.laz\"\n[evaluation]\ntraversal = \"dda\"\n",
+            "dda",
+        ),
+        (
+            "[map]\npath = \"a.laz\"\n[[sensors]]\nmodel = \"vlp16\"\n",
+            "sensors[0]",
+        ),
+        (
+            "[map]\npath = \"a.laz\"\n[[sensors]]\nmodel = \"vlp16\"\npose = { x = 0, y = 0, z = nan }\n",
+            "sensors[0].pose",
+        ),
+        (
+            "[map]\npath = \"a.laz\"\n[space]\nmin = [0.0, 0.0, 0.0]\n",
+            "space",
+        ),
+        (
+            "[map]\npath = \"a.laz\"\n[[sensors]]\nmodel_file = \"none.toml\"\npose = { x = 0, y = 0, z = 0 }\n",
+            "none.toml",
+        ),
     ] {
         std::fs::write(&s, text).unwrap();
         fails_with(roadsight().arg("evaluate").arg(&s), needle);

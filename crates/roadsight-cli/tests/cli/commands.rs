@@ -12,7 +12,12 @@ fn sensors_lists_every_preset() {
             .and(contains("autoscoop-camera")),
     );
     let v = json_of(roadsight().args(["sensors", "--json"]));
-    let p40 = v.as_array().unwrap().iter().find(|m| m["name"] == "pandar40p").unwrap();
+    let p40 = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["name"] == "pandar40p")
+        .unwrap();
     assert_eq!(p40["channels"], 40);
     assert_eq!(p40["beams_per_revolution"], 72000);
     assert!(p40["source"].as_str().unwrap().contains("Kim et al."));
@@ -21,7 +26,11 @@ fn sensors_lists_every_preset() {
 #[test]
 fn inspect_reports_format_count_bounds() {
     let dir = small_site();
-    let v = json_of(roadsight().args(["inspect", "--json"]).arg(dir.path().join("ground.xyz")));
+    let v = json_of(
+        roadsight()
+            .args(["inspect", "--json"])
+            .arg(dir.path().join("ground.xyz")),
+    );
     assert_eq!(v["format"], "XYZ");
     assert_eq!(v["points"], 10000);
     assert_eq!(v["bounds"]["max"][0], 19.8);
@@ -36,8 +45,21 @@ fn inspect_reports_format_count_bounds() {
 #[test]
 fn evaluate_json_has_the_stable_keys() {
     let dir = small_site();
-    let v = json_of(roadsight().args(["evaluate", "--json"]).arg(dir.path().join("scenario.toml")));
-    for key in ["lo", "lo_percent", "grid", "weighted_voxels", "traversal", "metric", "sensors", "elapsed_ms"] {
+    let v = json_of(
+        roadsight()
+            .args(["evaluate", "--json"])
+            .arg(dir.path().join("scenario.toml")),
+    );
+    for key in [
+        "lo",
+        "lo_percent",
+        "grid",
+        "weighted_voxels",
+        "traversal",
+        "metric",
+        "sensors",
+        "elapsed_ms",
+    ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
     assert_eq!(v["grid"], serde_json::json!([50, 50, 20]));
@@ -70,7 +92,11 @@ fn evaluate_poses_scores_each_pose_beside_the_fixed_sensors() {
         "x,y,z,roll_deg,pitch_deg,yaw_deg\n10.1,10.1,2.0,0,0,0\n3.0,3.0,3.0,0,10,45\n",
     )
     .unwrap();
-    let base = json_of(roadsight().args(["evaluate", "--json"]).arg(dir.path().join("scenario.toml")));
+    let base = json_of(
+        roadsight()
+            .args(["evaluate", "--json"])
+            .arg(dir.path().join("scenario.toml")),
+    );
     let v = json_of(
         roadsight()
             .args(["evaluate", "--json", "--poses"])
@@ -92,8 +118,16 @@ fn evaluate_poses_scores_each_pose_beside_the_fixed_sensors() {
 
 #[test]
 fn thread_count_does_not_change_results() {
-    let a = json_of(roadsight().args(["--threads", "1", "evaluate", "--json"]).arg(sample_scenario()));
-    let b = json_of(roadsight().args(["--threads", "2", "evaluate", "--json"]).arg(sample_scenario()));
+    let a = json_of(
+        roadsight()
+            .args(["--threads", "1", "evaluate", "--json"])
+            .arg(sample_scenario()),
+    );
+    let b = json_of(
+        roadsight()
+            .args(["--threads", "2", "evaluate", "--json"])
+            .arg(sample_scenario()),
+    );
     assert_eq!(a["lo"], b["lo"]);
     assert_eq!(a["sensors"][2]["gain"], b["sensors"][2]["gain"]);
 }
@@ -103,16 +137,34 @@ fn generate_is_deterministic_and_demo_runs() {
     let dir = tempfile::tempdir().unwrap();
     let a = dir.path().join("a.laz");
     let b = dir.path().join("b.laz");
-    roadsight().args(["generate", "intersection", "--seed", "1", "--out"]).arg(&a).assert().success();
-    roadsight().args(["generate", "intersection", "--seed", "1", "--out"]).arg(&b).assert().success();
+    roadsight()
+        .args(["generate", "intersection", "--seed", "1", "--out"])
+        .arg(&a)
+        .assert()
+        .success();
+    roadsight()
+        .args(["generate", "intersection", "--seed", "1", "--out"])
+        .arg(&b)
+        .assert()
+        .success();
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
     // The shipped sample is this very site.
-    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(repo().join("examples/intersection/site.laz")).unwrap());
+    assert_eq!(
+        std::fs::read(&a).unwrap(),
+        std::fs::read(repo().join("examples/intersection/site.laz")).unwrap()
+    );
     let v = json_of(roadsight().args(["demo", "--json"]));
     let cases = v["cases"].as_array().unwrap();
     assert_eq!(cases.len(), 4);
     let lo: Vec<u64> = cases.iter().map(|c| c["lo"].as_u64().unwrap()).collect();
-    assert!(lo[2] > lo[1] && lo[3] > lo[2], "adding Pandar40Ps must add LO: {lo:?}");
+    assert!(
+        lo[2] > lo[1] && lo[3] > lo[2],
+        "adding Pandar40Ps must add LO: {lo:?}"
+    );
     assert_eq!(v["grid"], serde_json::json!([400, 180, 25]));
-    roadsight().arg("demo").assert().success().stdout(contains("VLS-128").and(contains("%LO")));
+    roadsight()
+        .arg("demo")
+        .assert()
+        .success()
+        .stdout(contains("VLS-128").and(contains("%LO")));
 }

@@ -1,4 +1,5 @@
 //! End-to-end tests of the `roadsight` binary.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::path::{Path, PathBuf};
 
@@ -30,7 +31,14 @@ fn small_site() -> tempfile::TempDir {
         }
     }
     std::fs::write(dir.path().join("ground.xyz"), text).unwrap();
-    write_scenario(dir.path(), "ground.xyz", "[0.0, 0.0, 0.0]", "[20.0, 20.0, 8.0]", "0.4", "x = 10.1, y = 10.1, z = 2.0");
+    write_scenario(
+        dir.path(),
+        "ground.xyz",
+        "[0.0, 0.0, 0.0]",
+        "[20.0, 20.0, 8.0]",
+        "0.4",
+        "x = 10.1, y = 10.1, z = 2.0",
+    );
     dir
 }
 
@@ -52,11 +60,11 @@ fn json_of(cmd: &mut Command) -> serde_json::Value {
 
 #[test]
 fn help_names_the_commands() {
-    roadsight()
-        .arg("--help")
-        .assert()
-        .success()
-        .stdout(contains("evaluate").and(contains("inspect")).and(contains("demo")));
+    roadsight().arg("--help").assert().success().stdout(
+        contains("evaluate")
+            .and(contains("inspect"))
+            .and(contains("demo")),
+    );
 }
 
 use predicates::prelude::PredicateBooleanExt;

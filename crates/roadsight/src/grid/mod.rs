@@ -73,7 +73,10 @@ impl SpaceSpec {
         let mut dims = [0u64; 3];
         for a in 0..3 {
             if !(self.min[a].is_finite() && self.max[a].is_finite()) {
-                return Err(Error::field("space.min/max", "corners must be finite numbers"));
+                return Err(Error::field(
+                    "space.min/max",
+                    "corners must be finite numbers",
+                ));
             }
             let n = ((self.max[a] - self.min[a]) / self.voxel_m).round();
             if n < 1.0 {
@@ -91,7 +94,10 @@ impl SpaceSpec {
                 ));
             }
             if n > MAX_VOXELS as f64 {
-                return Err(Error::field("space", "the grid has too many voxels; use a larger voxel_m"));
+                return Err(Error::field(
+                    "space",
+                    "the grid has too many voxels; use a larger voxel_m",
+                ));
             }
             dims[a] = n as u64;
         }
@@ -345,7 +351,12 @@ mod tests {
     fn dims_round_and_points_outside_are_counted() {
         let s = OccupancySpace::from_points(
             spec(),
-            &[[-1.0, -1.0, 0.0], [0.99, 0.99, 0.99], [1.0, 0.0, 0.5], [0.0, 0.0, -0.01]],
+            &[
+                [-1.0, -1.0, 0.0],
+                [0.99, 0.99, 0.99],
+                [1.0, 0.0, 0.5],
+                [0.0, 0.0, -0.01],
+            ],
         )
         .unwrap();
         assert_eq!(s.dims(), [4, 4, 2]);
@@ -365,7 +376,7 @@ mod tests {
                 max: [500_010.0, 6_000_010.0, 2.0],
                 voxel_m: 0.001,
             },
-            &[[500_000.0015, 6_000_000.0025, 0.0005]],
+            &[[500_000.001_5, 6_000_000.002_5, 0.0005]],
         );
         // 10 m x 10 m x 2 m at 1 mm has too many voxels: refused, not overflowed.
         assert!(s.is_err());
@@ -375,7 +386,7 @@ mod tests {
                 max: [500_000.1, 6_000_000.1, 0.1],
                 voxel_m: 0.001,
             },
-            &[[500_000.0015, 6_000_000.0025, 0.0005]],
+            &[[500_000.001_5, 6_000_000.002_5, 0.0005]],
         )
         .unwrap();
         assert!(s.is_weighted(s.index([1, 2, 0])));

@@ -161,8 +161,9 @@ pub fn read_map(path: impl AsRef<Path>) -> Result<PointCloud> {
     let path = path.as_ref();
     let format = MapFormat::from_path(path).ok_or_else(|| Error::UnsupportedFormat {
         path: path.to_path_buf(),
-        message: "unknown extension; roadsight reads .las, .laz, .pcd, .ply, .xyz, .txt, .csv and .pts"
-            .into(),
+        message:
+            "unknown extension; roadsight reads .las, .laz, .pcd, .ply, .xyz, .txt, .csv and .pts"
+                .into(),
     })?;
     if !path.exists() {
         return Err(Error::io(
@@ -185,7 +186,11 @@ pub fn read_map(path: impl AsRef<Path>) -> Result<PointCloud> {
 ///
 /// # Errors
 /// [`Error::UnsupportedFormat`] for another extension, [`Error::Io`] when writing fails.
-pub fn write_map(path: impl AsRef<Path>, points: &[[f64; 3]], classification: Option<&[u8]>) -> Result<()> {
+pub fn write_map(
+    path: impl AsRef<Path>,
+    points: &[[f64; 3]],
+    classification: Option<&[u8]>,
+) -> Result<()> {
     let path = path.as_ref();
     match MapFormat::from_path(path) {
         Some(MapFormat::Las | MapFormat::Laz) => las::write(path, points, classification),

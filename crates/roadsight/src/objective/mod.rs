@@ -164,10 +164,7 @@ impl<'a> Evaluator<'a> {
     /// Scores sensors together: the value of the union, each one's value alone and its gain.
     /// The sensors are walked in parallel; the result does not depend on the thread count.
     pub fn evaluate(&self, sensors: &[(&Beams, Pose)]) -> Evaluation {
-        let sets: Vec<BitGrid> = sensors
-            .par_iter()
-            .map(|(b, p)| self.cover(b, p))
-            .collect();
+        let sets: Vec<BitGrid> = sensors.par_iter().map(|(b, p)| self.cover(b, p)).collect();
         let mut union = BitGrid::new(self.space.voxel_count());
         for s in &sets {
             union.union_with(s);

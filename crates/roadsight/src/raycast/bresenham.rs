@@ -49,7 +49,11 @@ pub fn walk(space: &OccupancySpace, ray: &Ray, path: &mut Vec<u32>) -> Option<u3
 
 /// The 26-connected 3D Bresenham line from `p0` to `p1`, both included; calls `f` on each voxel
 /// in order and stops at the first `Some`.
-pub fn line<T>(p0: [isize; 3], p1: [isize; 3], mut f: impl FnMut([isize; 3]) -> Option<T>) -> Option<T> {
+pub fn line<T>(
+    p0: [isize; 3],
+    p1: [isize; 3],
+    mut f: impl FnMut([isize; 3]) -> Option<T>,
+) -> Option<T> {
     let d = [p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]];
     let s = d.map(|c| c.signum());
     let a = d.map(|c| c.abs());
@@ -102,13 +106,23 @@ mod tests {
         // The classic example: from (0,0,0) to (5,2,1).
         assert_eq!(
             collect([0, 0, 0], [5, 2, 1]),
-            vec![[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 1], [4, 2, 1], [5, 2, 1]]
+            vec![
+                [0, 0, 0],
+                [1, 0, 0],
+                [2, 1, 0],
+                [3, 1, 1],
+                [4, 2, 1],
+                [5, 2, 1]
+            ]
         );
     }
 
     #[test]
     fn single_voxel_and_diagonal() {
         assert_eq!(collect([3, 3, 3], [3, 3, 3]), vec![[3, 3, 3]]);
-        assert_eq!(collect([0, 0, 0], [-2, 2, -2]), vec![[0, 0, 0], [-1, 1, -1], [-2, 2, -2]]);
+        assert_eq!(
+            collect([0, 0, 0], [-2, 2, -2]),
+            vec![[0, 0, 0], [-1, 1, -1], [-2, 2, -2]]
+        );
     }
 }

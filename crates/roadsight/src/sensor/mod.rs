@@ -129,7 +129,10 @@ impl SensorModel {
             if v.is_finite() && v > 0.0 {
                 Ok(v)
             } else {
-                Err(Error::field(field(f), format!("must be a positive number, got {v}")))
+                Err(Error::field(
+                    field(f),
+                    format!("must be a positive number, got {v}"),
+                ))
             }
         };
         let range_m = positive(raw.range_m, "range_m")?;
@@ -144,7 +147,10 @@ impl SensorModel {
             if v.is_finite() && v > 0.0 && v <= max {
                 Ok(v)
             } else {
-                Err(Error::field(field(f), format!("must be in (0, {max}] degrees, got {v}")))
+                Err(Error::field(
+                    field(f),
+                    format!("must be in (0, {max}] degrees, got {v}"),
+                ))
             }
         };
         let kind = match raw.kind.as_str() {
@@ -152,7 +158,12 @@ impl SensorModel {
                 let elevations_deg = match (raw.elevations_deg, raw.uniform_elevations_deg) {
                     (Some(e), None) => e,
                     (None, Some(u)) => {
-                        if u.channels == 0 || u.channels > 4096 || !(u.min <= u.max) {
+                        if u.channels == 0
+                            || u.channels > 4096
+                            || u.min.is_nan()
+                            || u.max.is_nan()
+                            || u.min > u.max
+                        {
                             return Err(Error::field(
                                 field("uniform_elevations_deg"),
                                 "needs 1 to 4096 channels and min <= max",
@@ -178,9 +189,15 @@ impl SensorModel {
                     }
                 };
                 if elevations_deg.is_empty() {
-                    return Err(Error::field(field("elevations_deg"), "needs at least one channel"));
+                    return Err(Error::field(
+                        field("elevations_deg"),
+                        "needs at least one channel",
+                    ));
                 }
-                if let Some(e) = elevations_deg.iter().find(|e| !(e.is_finite() && e.abs() <= 90.0)) {
+                if let Some(e) = elevations_deg
+                    .iter()
+                    .find(|e| !(e.is_finite() && e.abs() <= 90.0))
+                {
                     return Err(Error::field(
                         field("elevations_deg"),
                         format!("elevations must be within -90..90 degrees, got {e}"),
@@ -190,7 +207,11 @@ impl SensorModel {
                     need(raw.horizontal_resolution_deg, "horizontal_resolution_deg")?,
                     "horizontal_resolution_deg",
                 )?;
-                let hfov = fov(raw.horizontal_fov_deg.unwrap_or(360.0), "horizontal_fov_deg", 360.0)?;
+                let hfov = fov(
+                    raw.horizontal_fov_deg.unwrap_or(360.0),
+                    "horizontal_fov_deg",
+                    360.0,
+                )?;
                 if step > hfov {
                     return Err(Error::field(
                         field("horizontal_resolution_deg"),
@@ -267,7 +288,10 @@ impl SensorModel {
         match &self.kind {
             SensorKind::SpinningLidar { elevations_deg, .. } => [
                 elevations_deg.iter().copied().fold(f64::INFINITY, f64::min),
-                elevations_deg.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                elevations_deg
+                    .iter()
+                    .copied()
+                    .fold(f64::NEG_INFINITY, f64::max),
             ],
             SensorKind::Camera {
                 vertical_fov_deg, ..
@@ -434,7 +458,11 @@ mod tests {
     fn camera_grid_is_close_to_its_ray_count_and_inside_its_fov() {
         let m = preset("autoscoop-camera").unwrap();
         let d = m.beam_directions();
-        assert!((d.len() as f64 - 30720.0).abs() / 30720.0 < 0.01, "{}", d.len());
+        assert!(
+            (d.len() as f64 - 30720.0).abs() / 30720.0 < 0.01,
+            "{}",
+            d.len()
+        );
         let half = 40f64.to_radians().tan();
         for v in d {
             assert!((v[1] / v[0]).abs() <= half + 1e-12 && (v[2] / v[0]).abs() <= half + 1e-12);

@@ -93,7 +93,10 @@ mod tests {
             yaw_deg: 90.0,
             ..Pose::default()
         };
-        assert!(close(rotate(&p.world_from_sensor(), [1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]));
+        assert!(close(
+            rotate(&p.world_from_sensor(), [1.0, 0.0, 0.0]),
+            [0.0, 1.0, 0.0]
+        ));
     }
 
     #[test]
@@ -102,7 +105,10 @@ mod tests {
             pitch_deg: 90.0,
             ..Pose::default()
         };
-        assert!(close(rotate(&p.world_from_sensor(), [1.0, 0.0, 0.0]), [0.0, 0.0, -1.0]));
+        assert!(close(
+            rotate(&p.world_from_sensor(), [1.0, 0.0, 0.0]),
+            [0.0, 0.0, -1.0]
+        ));
     }
 
     #[test]
@@ -111,7 +117,10 @@ mod tests {
             roll_deg: 90.0,
             ..Pose::default()
         };
-        assert!(close(rotate(&p.world_from_sensor(), [0.0, 1.0, 0.0]), [0.0, 0.0, 1.0]));
+        assert!(close(
+            rotate(&p.world_from_sensor(), [0.0, 1.0, 0.0]),
+            [0.0, 0.0, 1.0]
+        ));
     }
 
     #[test]

@@ -14,7 +14,10 @@ const FILES: &[(&str, &str)] = &[
     ("hdl64e", include_str!("../../sensors/hdl64e.toml")),
     ("os1-64", include_str!("../../sensors/os1-64.toml")),
     ("os1-128", include_str!("../../sensors/os1-128.toml")),
-    ("autoscoop-camera", include_str!("../../sensors/autoscoop-camera.toml")),
+    (
+        "autoscoop-camera",
+        include_str!("../../sensors/autoscoop-camera.toml"),
+    ),
 ];
 
 /// The names of the built-in presets, in the order `roadsight sensors` lists them.

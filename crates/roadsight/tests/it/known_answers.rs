@@ -181,8 +181,11 @@ fn several_sensors_take_the_union_and_report_gains() {
     let a = Pose::at(8.2, 8.2, 4.5);
     let b = Pose::at(8.2, 8.2, 4.5);
     let c = Pose::at(2.2, 8.2, 4.5);
-    let r = Evaluator::new(&space, Traversal::Exact, Metric::Lo)
-        .evaluate(&[(&beams, a), (&beams, b), (&beams, c)]);
+    let r = Evaluator::new(&space, Traversal::Exact, Metric::Lo).evaluate(&[
+        (&beams, a),
+        (&beams, b),
+        (&beams, c),
+    ]);
     assert_eq!(r.total, 24, "a union, never a sum");
     assert_eq!(r.alone, vec![12, 12, 12]);
     assert_eq!(r.gain, vec![0, 0, 12]);

@@ -1,4 +1,5 @@
 //! Integration tests of the roadsight library: one binary made of modules.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod known_answers;
 mod oracle;

@@ -6,9 +6,17 @@ use roadsight::grid::{OccupancySpace, SpaceSpec};
 use roadsight::raycast::{self, Ray, bresenham};
 
 fn random_space(rng: &mut Pcg64, density: f64) -> OccupancySpace {
-    let dims = [rng.random_range(3..14usize), rng.random_range(3..14usize), rng.random_range(2..9usize)];
+    let dims = [
+        rng.random_range(3..14usize),
+        rng.random_range(3..14usize),
+        rng.random_range(2..9usize),
+    ];
     let spec = SpaceSpec {
-        min: [rng.random_range(-50.0..50.0), rng.random_range(-50.0..50.0), 0.0],
+        min: [
+            rng.random_range(-50.0..50.0),
+            rng.random_range(-50.0..50.0),
+            0.0,
+        ],
         max: [0.0; 3],
         voxel_m: 0.4,
     };

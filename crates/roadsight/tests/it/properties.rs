@@ -26,8 +26,15 @@ fn adding_a_sensor_never_lowers_lo() {
     let vlp = Beams::new(&preset("vlp16").unwrap());
     let poses = [
         Pose::at(-8.6, -9.6, 4.5),
-        Pose { pitch_deg: 8.0, yaw_deg: 30.0, ..Pose::at(8.6, 9.6, 4.7) },
-        Pose { roll_deg: -4.0, ..Pose::at(20.0, -10.0, 3.0) },
+        Pose {
+            pitch_deg: 8.0,
+            yaw_deg: 30.0,
+            ..Pose::at(8.6, 9.6, 4.7)
+        },
+        Pose {
+            roll_deg: -4.0,
+            ..Pose::at(20.0, -10.0, 3.0)
+        },
         Pose::at(-30.0, 0.0, 6.0),
     ];
     for metric in [Metric::Lo, Metric::Surface] {
@@ -53,15 +60,22 @@ fn lo_is_unchanged_when_scene_and_sensors_move_by_whole_voxels() {
     let (b, _) = site_space(shift);
     assert_eq!(a.weighted_count(), b.weighted_count());
     for t in [Traversal::Exact, Traversal::Bresenham] {
-        let pa = Pose { pitch_deg: 3.0, ..Pose::at(-8.6, -9.6, 4.5) };
+        let pa = Pose {
+            pitch_deg: 3.0,
+            ..Pose::at(-8.6, -9.6, 4.5)
+        };
         let pb = Pose {
             x: pa.x + shift[0],
             y: pa.y + shift[1],
             z: pa.z + shift[2],
             ..pa
         };
-        let la = Evaluator::new(&a, t, Metric::Lo).evaluate(&[(&vlp, pa)]).total;
-        let lb = Evaluator::new(&b, t, Metric::Lo).evaluate(&[(&vlp, pb)]).total;
+        let la = Evaluator::new(&a, t, Metric::Lo)
+            .evaluate(&[(&vlp, pa)])
+            .total;
+        let lb = Evaluator::new(&b, t, Metric::Lo)
+            .evaluate(&[(&vlp, pb)])
+            .total;
         // Rounding of the shifted coordinates may move a grazing beam by one voxel; nothing more.
         let diff = la.abs_diff(lb) as f64 / la as f64;
         assert!(diff < 1e-3, "{t:?}: {la} vs {lb}");
@@ -74,9 +88,17 @@ fn results_are_identical_across_thread_counts() {
     let p40 = Beams::new(&preset("pandar40p").unwrap());
     let eval = Evaluator::new(&space, Traversal::Exact, Metric::Lo);
     let fixed = eval.union_of(&[(&p40, Pose::at(-8.6, -9.6, 4.5))]);
-    let poses: Vec<Pose> = (0..6).map(|i| Pose::at(-30.0 + 10.0 * i as f64, 9.6, 4.5)).collect();
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-    let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    let poses: Vec<Pose> = (0..6)
+        .map(|i| Pose::at(-30.0 + 10.0 * i as f64, 9.6, 4.5))
+        .collect();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let two = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
     let a = one.install(|| eval.score_all(&fixed, &p40, &poses));
     let b = two.install(|| eval.score_all(&fixed, &p40, &poses));
     assert_eq!(a, b);
