@@ -181,7 +181,7 @@ pub fn read_map(path: impl AsRef<Path>) -> Result<PointCloud> {
 
 /// Writes points to a map file chosen by extension: `.las` / `.laz` (LAS 1.4, millimetre
 /// scale, with the classes when given), `.ply` (binary little endian, double x y z) or `.pcd`
-/// (binary, float x y z). The file is written to a temporary name beside it and renamed, so a
+/// (binary; float x y z, or double where a coordinate exceeds 65,536). The file is written to a temporary name beside it and renamed, so a
 /// failed write never leaves a half-written file.
 ///
 /// # Errors
