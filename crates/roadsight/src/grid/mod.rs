@@ -4,7 +4,8 @@
 //! # Conventions
 //! `W, D, H = round((max - min) / voxel_m)`; the voxel of a point `p` is
 //! `floor((p - min) / voxel_m)`; points outside `[min, max)` are ignored, counted and reported.
-//! Voxel `(i, j, k)` has the linear index `i + W * (j + D * k)`: x fastest, then y, then z.
+//! Voxel `(i, j, k)` has the linear index `k + H * (i + W * j)`: z fastest, then x, then y, so
+//! a column of voxels is a run of `H` consecutive bits (the column walk reads it at once).
 
 use crate::map::PointCloud;
 use crate::{Error, Result};
@@ -287,14 +288,14 @@ impl OccupancySpace {
     /// The linear index of voxel `(i, j, k)`.
     #[inline]
     pub fn index(&self, v: [usize; 3]) -> usize {
-        v[0] + self.dims[0] * (v[1] + self.dims[1] * v[2])
+        v[2] + self.dims[2] * (v[0] + self.dims[0] * v[1])
     }
 
     /// The voxel `(i, j, k)` of linear index `i`.
     pub fn voxel(&self, i: usize) -> [usize; 3] {
+        let h = self.dims[2];
         let w = self.dims[0];
-        let d = self.dims[1];
-        [i % w, (i / w) % d, i / (w * d)]
+        [(i / h) % w, i / (h * w), i % h]
     }
 
     /// The voxel holding world point `p`, or `None` outside `[min, max)`.

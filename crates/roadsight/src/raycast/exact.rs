@@ -24,7 +24,7 @@ pub fn walk(space: &OccupancySpace, ray: &Ray, path: &mut Vec<u32>) -> Option<u3
         ray.origin[2] + ray.dir[2] * t0,
     ];
     let mut v = clamped_voxel(start, dims);
-    let strides = [1isize, dims[0] as isize, (dims[0] * dims[1]) as isize];
+    let strides = [dims[2] as isize, (dims[2] * dims[0]) as isize, 1isize];
     let mut step = [0isize; 3];
     let mut t_next = [f64::INFINITY; 3];
     let mut t_delta = [f64::INFINITY; 3];
