@@ -9,7 +9,7 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use roadsight::grid::{OccupancySpace, SpaceSpec};
-use roadsight::objective::{Beams, Evaluator, Metric, Scratch};
+use roadsight::objective::{Beams, Evaluator, Kernel, Metric, Scratch};
 use roadsight::raycast::Traversal;
 use roadsight::sensor::{Pose, preset};
 
@@ -56,19 +56,21 @@ fn one_pose(c: &mut Criterion) {
     for (name, model) in [("pandar40p", "pandar40p"), ("vls128", "vls128")] {
         let beams = Beams::new(&preset(model).expect("preset"));
         group.throughput(Throughput::Elements(beams.dirs.len() as u64));
-        for (metric, traversal) in [
-            (Metric::Lo, Traversal::Exact),
-            (Metric::Surface, Traversal::Exact),
-            (Metric::Lo, Traversal::Bresenham),
+        for (metric, traversal, kernel, kname) in [
+            (Metric::Lo, Traversal::Exact, Kernel::Plain, "plain"),
+            (Metric::Lo, Traversal::Exact, Kernel::Auto, "fast"),
+            (Metric::Surface, Traversal::Exact, Kernel::Plain, "plain"),
+            (Metric::Surface, Traversal::Exact, Kernel::Auto, "fast"),
+            (Metric::Lo, Traversal::Bresenham, Kernel::Plain, "plain"),
         ] {
             if name == "vls128" && (metric, traversal) != (Metric::Lo, Traversal::Exact) {
                 continue;
             }
-            let eval = Evaluator::new(&space, traversal, metric);
+            let eval = Evaluator::new(&space, traversal, metric).with_kernel(kernel);
             let fixed = roadsight::grid::BitGrid::new(space.voxel_count());
             let mut scratch = Scratch::new(&space);
             group.bench_function(
-                format!("{name}/{}/{}", metric.name(), traversal.name()),
+                format!("{name}/{}/{}/{kname}", metric.name(), traversal.name()),
                 |b| b.iter(|| eval.score_with(&fixed, &beams, &pose, &mut scratch)),
             );
         }

@@ -83,6 +83,31 @@ impl BitGrid {
         })
     }
 
+    /// The `len` bits (at most 64) from bit `start`, as the low bits of a word.
+    #[inline]
+    pub fn bits(&self, start: usize, len: usize) -> u64 {
+        debug_assert!(len >= 1 && len <= 64 && start + len <= self.len);
+        let (w, off) = (start >> 6, start & 63);
+        let mut v = self.words[w] >> off;
+        if off + len > 64 {
+            v |= self.words[w + 1] << (64 - off);
+        }
+        if len == 64 { v } else { v & ((1u64 << len) - 1) }
+    }
+
+    /// Sets the bits `start ..= end` (at most 64 of them).
+    #[inline]
+    pub fn set_run(&mut self, start: usize, end: usize) {
+        debug_assert!(start <= end && end - start < 64 && end < self.len);
+        let n = end - start + 1;
+        let mask = if n == 64 { u64::MAX } else { (1u64 << n) - 1 };
+        let (w, off) = (start >> 6, start & 63);
+        self.words[w] |= mask << off;
+        if off + n > 64 {
+            self.words[w + 1] |= mask >> (64 - off);
+        }
+    }
+
     /// The raw words (bit `i` is bit `i % 64` of word `i / 64`).
     pub fn words(&self) -> &[u64] {
         &self.words
@@ -114,5 +139,20 @@ mod tests {
         assert_eq!(a.ones().collect::<Vec<_>>(), vec![0, 1, 64, 129]);
         a.clear();
         assert_eq!(a.count_ones(), 0);
+    }
+
+    #[test]
+    fn runs_across_word_boundaries() {
+        for start in [0usize, 5, 60, 63, 64, 100] {
+            for len in [1usize, 2, 7, 25, 63, 64] {
+                let mut a = BitGrid::new(300);
+                a.set_run(start, start + len - 1);
+                assert_eq!(a.count_ones(), len);
+                assert_eq!(a.ones().next(), Some(start));
+                let want = if len == 64 { u64::MAX } else { (1 << len) - 1 };
+                assert_eq!(a.bits(start, len), want);
+                assert_eq!(a.bits(start + 1, len) & 1, u64::from(len > 1));
+            }
+        }
     }
 }

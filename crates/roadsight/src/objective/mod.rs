@@ -11,6 +11,7 @@
 use rayon::prelude::*;
 
 use crate::grid::{BitGrid, OccupancySpace};
+use crate::raycast::column::{self, Run};
 use crate::raycast::{self, Ray, Traversal};
 use crate::sensor::{Pose, SensorModel, rotate};
 
@@ -61,10 +62,40 @@ impl Beams {
     }
 }
 
-/// Reused per-thread buffers for walking beams: no allocation per beam or per pose.
+/// Which implementation walks the beams. Every kernel gives identical results; they differ in
+/// speed only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Kernel {
+    /// The fastest kernel for the traversal and grid: the column walk for `exact` on grids at
+    /// most 64 voxels tall, else the plain walk.
+    #[default]
+    Auto,
+    /// The plain voxel-by-voxel walks of [`raycast::exact`] and [`raycast::bresenham`].
+    Plain,
+}
+
+impl Kernel {
+    /// The kernel the environment asks for: `ROADSIGHT_KERNEL=plain` forces the plain walk
+    /// (for oracle runs in CI); anything else, or nothing, is [`Kernel::Auto`].
+    pub fn from_env() -> Kernel {
+        match std::env::var("ROADSIGHT_KERNEL").as_deref() {
+            Ok("plain") => Kernel::Plain,
+            _ => Kernel::Auto,
+        }
+    }
+}
+
+/// Reused buffers for walking beams: no allocation per beam.
+#[derive(Debug, Clone, Default)]
+pub struct WalkBuffers {
+    path: Vec<u32>,
+    runs: Vec<Run>,
+}
+
+/// Reused per-thread buffers for scoring poses: no allocation per beam or per pose.
 #[derive(Debug, Clone)]
 pub struct Scratch {
-    path: Vec<u32>,
+    bufs: WalkBuffers,
     set: BitGrid,
 }
 
@@ -72,7 +103,7 @@ impl Scratch {
     /// Buffers for `space`.
     pub fn new(space: &OccupancySpace) -> Scratch {
         Scratch {
-            path: Vec::with_capacity(1024),
+            bufs: WalkBuffers::default(),
             set: BitGrid::new(space.voxel_count()),
         }
     }
@@ -87,6 +118,8 @@ pub struct Evaluator<'a> {
     pub traversal: Traversal,
     /// What they contribute.
     pub metric: Metric,
+    /// Which implementation walks the beams.
+    pub kernel: Kernel,
 }
 
 /// The result of scoring a set of sensors together.
@@ -118,12 +151,24 @@ impl<'a> Evaluator<'a> {
             space,
             traversal,
             metric,
+            kernel: Kernel::from_env(),
         }
+    }
+
+    /// The same evaluator with another kernel.
+    pub fn with_kernel(self, kernel: Kernel) -> Evaluator<'a> {
+        Evaluator { kernel, ..self }
+    }
+
+    fn uses_columns(&self) -> bool {
+        self.traversal == Traversal::Exact
+            && self.kernel == Kernel::Auto
+            && self.space.dims()[2] <= column::MAX_HEIGHT
     }
 
     /// Adds the voxels one sensor at `pose` contributes to `out` (which is not cleared, so
     /// calling this for several sensors builds their union).
-    pub fn cover_into(&self, beams: &Beams, pose: &Pose, path: &mut Vec<u32>, out: &mut BitGrid) {
+    pub fn cover_into(&self, beams: &Beams, pose: &Pose, bufs: &mut WalkBuffers, out: &mut BitGrid) {
         let inv = 1.0 / self.space.voxel_m();
         let min = self.space.spec().min;
         let origin = [
@@ -138,6 +183,24 @@ impl<'a> Evaluator<'a> {
             t_max: beams.range_m * inv,
             t_min_hit: beams.min_range_m * inv,
         };
+        if self.uses_columns() {
+            for d in &beams.dirs {
+                ray.dir = rotate(&r, *d);
+                if let Some(hit) = column::walk(self.space, &ray, &mut bufs.runs) {
+                    match self.metric {
+                        Metric::Lo => {
+                            for run in &bufs.runs {
+                                let base = run.base as usize;
+                                out.set_run(base + run.lo as usize, base + run.hi as usize);
+                            }
+                        }
+                        Metric::Surface => out.set(hit as usize),
+                    }
+                }
+            }
+            return;
+        }
+        let path = &mut bufs.path;
         for d in &beams.dirs {
             ray.dir = rotate(&r, *d);
             if let Some(hit) = raycast::walk(self.traversal, self.space, &ray, path) {
@@ -156,8 +219,7 @@ impl<'a> Evaluator<'a> {
     /// The voxel set of one sensor at `pose`.
     pub fn cover(&self, beams: &Beams, pose: &Pose) -> BitGrid {
         let mut out = BitGrid::new(self.space.voxel_count());
-        let mut path = Vec::with_capacity(1024);
-        self.cover_into(beams, pose, &mut path, &mut out);
+        self.cover_into(beams, pose, &mut WalkBuffers::default(), &mut out);
         out
     }
 
@@ -189,9 +251,9 @@ impl<'a> Evaluator<'a> {
     /// The union of the voxel sets of `sensors`: the fixed part of a sequential placement.
     pub fn union_of(&self, sensors: &[(&Beams, Pose)]) -> BitGrid {
         let mut union = BitGrid::new(self.space.voxel_count());
-        let mut path = Vec::with_capacity(1024);
+        let mut bufs = WalkBuffers::default();
         for (b, p) in sensors {
-            self.cover_into(b, p, &mut path, &mut union);
+            self.cover_into(b, p, &mut bufs, &mut union);
         }
         union
     }
@@ -205,7 +267,7 @@ impl<'a> Evaluator<'a> {
         scratch: &mut Scratch,
     ) -> PoseScore {
         scratch.set.clear();
-        self.cover_into(beams, pose, &mut scratch.path, &mut scratch.set);
+        self.cover_into(beams, pose, &mut scratch.bufs, &mut scratch.set);
         let alone = scratch.set.count_ones();
         let total = scratch.set.count_union(fixed);
         PoseScore {

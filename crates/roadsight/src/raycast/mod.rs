@@ -13,6 +13,7 @@
 //! allocated per beam.
 
 pub mod bresenham;
+pub mod column;
 pub mod exact;
 
 use crate::grid::OccupancySpace;

@@ -103,3 +103,29 @@ fn results_are_identical_across_thread_counts() {
     let b = two.install(|| eval.score_all(&fixed, &p40, &poses));
     assert_eq!(a, b);
 }
+
+#[test]
+fn every_kernel_gives_the_plain_walks_lo_on_the_sample_site() {
+    use rand::{RngExt, SeedableRng};
+    use roadsight::objective::Kernel;
+    let (space, _) = site_space([0.0; 3]);
+    let p40 = Beams::new(&preset("pandar40p").unwrap());
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
+    for metric in [Metric::Lo, Metric::Surface] {
+        let plain = Evaluator::new(&space, Traversal::Exact, metric).with_kernel(Kernel::Plain);
+        let auto = plain.with_kernel(Kernel::Auto);
+        for _ in 0..4 {
+            let pose = Pose {
+                x: rng.random_range(-35.0..35.0),
+                y: rng.random_range(-15.0..15.0),
+                z: rng.random_range(1.0..8.0),
+                roll_deg: rng.random_range(-10.0..10.0),
+                pitch_deg: rng.random_range(-10.0..10.0),
+                yaw_deg: rng.random_range(-180.0..180.0),
+            };
+            let a = plain.evaluate(&[(&p40, pose)]);
+            let b = auto.evaluate(&[(&p40, pose)]);
+            assert_eq!(a, b, "{metric:?} {pose:?}");
+        }
+    }
+}
