@@ -58,6 +58,7 @@ fn one_pose(c: &mut Criterion) {
         group.throughput(Throughput::Elements(beams.dirs.len() as u64));
         for (metric, traversal, kernel, kname) in [
             (Metric::Lo, Traversal::Exact, Kernel::Plain, "plain"),
+            (Metric::Lo, Traversal::Exact, Kernel::Column, "column"),
             (Metric::Lo, Traversal::Exact, Kernel::Auto, "fast"),
             (Metric::Surface, Traversal::Exact, Kernel::Plain, "plain"),
             (Metric::Surface, Traversal::Exact, Kernel::Auto, "fast"),

@@ -12,6 +12,7 @@ use rayon::prelude::*;
 
 use crate::grid::{BitGrid, OccupancySpace};
 use crate::raycast::column::{self, Run};
+use crate::raycast::packet::{self, LANES, Packet};
 use crate::raycast::{self, Ray, Traversal};
 use crate::sensor::{Pose, SensorModel, rotate};
 
@@ -66,21 +67,36 @@ impl Beams {
 /// speed only.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Kernel {
-    /// The fastest kernel for the traversal and grid: the column walk for `exact` on grids at
-    /// most 64 voxels tall, else the plain walk.
+    /// The fastest kernel for the traversal and this CPU: AVX-512 packets of 8 beams for
+    /// `exact` where the CPU has them, else the plain walk.
     #[default]
     Auto,
-    /// The plain voxel-by-voxel walks of [`raycast::exact`] and [`raycast::bresenham`].
+    /// The plain voxel-by-voxel walks of [`raycast::exact`] and [`raycast::bresenham`], one
+    /// beam at a time (the scalar fallback and the oracle).
     Plain,
+    /// The column walk of [`raycast::column`] for `exact` on grids at most 64 voxels tall.
+    Column,
 }
 
 impl Kernel {
-    /// The kernel the environment asks for: `ROADSIGHT_KERNEL=plain` forces the plain walk
-    /// (for oracle runs in CI); anything else, or nothing, is [`Kernel::Auto`].
+    /// The kernel the environment asks for: `ROADSIGHT_KERNEL=plain` forces the plain scalar
+    /// walk (CI runs the tests so too), `column` the column walk; anything else, or nothing, is
+    /// [`Kernel::Auto`].
     pub fn from_env() -> Kernel {
         match std::env::var("ROADSIGHT_KERNEL").as_deref() {
             Ok("plain") => Kernel::Plain,
+            Ok("column") => Kernel::Column,
             _ => Kernel::Auto,
+        }
+    }
+
+    /// The name of the kernel that actually runs `traversal` on `space` on this CPU.
+    pub fn resolved(self, traversal: Traversal, space: &OccupancySpace) -> &'static str {
+        match (self, traversal) {
+            (_, Traversal::Bresenham) | (Kernel::Plain, _) => "plain",
+            (Kernel::Column, _) if space.dims()[2] <= column::MAX_HEIGHT => "column",
+            (Kernel::Auto, _) if packet::available() => "avx512-packet",
+            _ => "plain",
         }
     }
 }
@@ -90,6 +106,8 @@ impl Kernel {
 pub struct WalkBuffers {
     path: Vec<u32>,
     runs: Vec<Run>,
+    packet: Packet,
+    rays: Vec<Ray>,
 }
 
 /// Reused per-thread buffers for scoring poses: no allocation per beam or per pose.
@@ -160,10 +178,9 @@ impl<'a> Evaluator<'a> {
         Evaluator { kernel, ..self }
     }
 
-    fn uses_columns(&self) -> bool {
-        self.traversal == Traversal::Exact
-            && self.kernel == Kernel::Auto
-            && self.space.dims()[2] <= column::MAX_HEIGHT
+    /// The name of the kernel that walks the beams.
+    pub fn kernel_name(&self) -> &'static str {
+        self.kernel.resolved(self.traversal, self.space)
     }
 
     /// Adds the voxels one sensor at `pose` contributes to `out` (which is not cleared, so
@@ -183,7 +200,32 @@ impl<'a> Evaluator<'a> {
             t_max: beams.range_m * inv,
             t_min_hit: beams.min_range_m * inv,
         };
-        if self.uses_columns() {
+        let kernel = self.kernel_name();
+        if kernel == "avx512-packet" {
+            let record = self.metric == Metric::Lo;
+            for chunk in beams.dirs.chunks(LANES) {
+                bufs.rays.clear();
+                bufs.rays.extend(chunk.iter().map(|d| Ray {
+                    dir: rotate(&r, *d),
+                    ..ray
+                }));
+                packet::walk(self.space, &bufs.rays, record, true, &mut bufs.packet);
+                for (l, hit) in bufs.packet.hits.iter().enumerate() {
+                    if let Some(hit) = hit {
+                        match self.metric {
+                            Metric::Lo => {
+                                for &i in bufs.packet.path(l) {
+                                    out.set(i as usize);
+                                }
+                            }
+                            Metric::Surface => out.set(*hit as usize),
+                        }
+                    }
+                }
+            }
+            return;
+        }
+        if kernel == "column" {
             for d in &beams.dirs {
                 ray.dir = rotate(&r, *d);
                 if let Some(hit) = column::walk(self.space, &ray, &mut bufs.runs) {

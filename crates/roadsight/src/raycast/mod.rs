@@ -14,6 +14,7 @@
 
 pub mod bresenham;
 pub mod column;
+pub mod packet;
 pub mod exact;
 
 use crate::grid::OccupancySpace;

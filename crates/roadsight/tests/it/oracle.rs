@@ -250,3 +250,39 @@ fn column_walk_visits_the_voxels_of_the_exact_walk() {
     }
     assert!(hits > 1000, "{hits}");
 }
+
+#[test]
+fn packets_report_the_hits_and_paths_of_the_plain_walk() {
+    use roadsight::raycast::packet::{self, LANES, Packet};
+    let mut rng = Pcg64::seed_from_u64(4242);
+    let mut path = Vec::new();
+    let mut pk = Packet::default();
+    let mut hits = 0;
+    for case in 0..300 {
+        let density = rng.random_range(0.0..0.15);
+        let space = random_space(&mut rng, density);
+        let t_min = rng.random_range(0.0..2.0);
+        for _ in 0..6 {
+            let n = rng.random_range(1..=LANES);
+            let rays: Vec<Ray> = (0..n)
+                .map(|r| Ray {
+                    t_min_hit: t_min,
+                    ..random_ray(&mut rng, space.dims(), r % 3 != 0)
+                })
+                .collect();
+            for simd in [true, false] {
+                packet::walk(&space, &rays, true, simd, &mut pk);
+                for (l, ray) in rays.iter().enumerate() {
+                    let want = raycast::exact::walk(&space, ray, &mut path);
+                    assert_eq!(pk.hits[l], want, "case {case} lane {l} simd {simd}: {ray:?}");
+                    if want.is_some() {
+                        hits += 1;
+                        assert_eq!(pk.path(l), &path[..], "case {case} lane {l} simd {simd}");
+                    }
+                }
+            }
+        }
+    }
+    assert!(hits > 1000, "{hits}");
+    eprintln!("AVX-512 packet kernel available: {}", packet::available());
+}
