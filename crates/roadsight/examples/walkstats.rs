@@ -26,6 +26,18 @@ fn main() -> roadsight::Result<()> {
         }
     }
     let n = beams.dirs.len() as f64;
+    let mut iters = 0usize;
+    let mut lane_steps = 0usize;
+    for chunk in beams.dirs.chunks(8) {
+        let lens: Vec<usize> = chunk.iter().map(|d| {
+            let ray = Ray { origin: o, dir: *d, t_max: 500.0, t_min_hit: 1.25 };
+            exact::walk(&space, &ray, &mut path);
+            path.len()
+        }).collect();
+        iters += lens.iter().max().unwrap();
+        lane_steps += lens.iter().sum::<usize>();
+    }
+    println!("packet iterations {iters}, lane utilisation {:.3}", lane_steps as f64 / (8 * iters) as f64);
     for round in 0..3 {
         let t = std::time::Instant::now();
         let mut c = 0usize;
