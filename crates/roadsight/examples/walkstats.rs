@@ -60,6 +60,12 @@ fn main() -> roadsight::Result<()> {
         let r = e.evaluate(&[(&beams, pose)]);
         println!("{k:?}: evaluate {:?} lo {}", t.elapsed(), r.total);
     }
+    if std::env::var_os("FAN_ONLY").is_some() {
+        let e = eval.with_kernel(roadsight::objective::Kernel::Auto);
+        let t = std::time::Instant::now();
+        for _ in 0..5 { e.evaluate(&[(&beams, pose)]); }
+        println!("fan only: {:?} per pose", t.elapsed() / 5);
+    }
     println!("beams {n}, voxels/beam {:.1}, columns/beam {:.1}, hit fraction {:.3}, voxels/hitting beam {:.1}",
         voxels as f64 / n, cols as f64 / n, hits as f64 / n, hit_voxels as f64 / hits as f64);
     Ok(())

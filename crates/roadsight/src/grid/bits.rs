@@ -108,6 +108,21 @@ impl BitGrid {
         }
     }
 
+    /// ORs the low bits of `mask` into the bits from `start` on (`start + 64 - mask.leading_zeros()`
+    /// must not exceed the length).
+    #[inline]
+    pub fn or_bits(&mut self, start: usize, mask: u64) {
+        if mask == 0 {
+            return;
+        }
+        debug_assert!(start + (64 - mask.leading_zeros() as usize) <= self.len);
+        let (w, off) = (start >> 6, start & 63);
+        self.words[w] |= mask << off;
+        if off != 0 && (mask >> (64 - off)) != 0 {
+            self.words[w + 1] |= mask >> (64 - off);
+        }
+    }
+
     /// The raw words (bit `i` is bit `i % 64` of word `i / 64`).
     pub fn words(&self) -> &[u64] {
         &self.words

@@ -12,9 +12,10 @@ use rayon::prelude::*;
 
 use crate::grid::{BitGrid, OccupancySpace};
 use crate::raycast::column::{self, Run};
+use crate::raycast::fan::{self, Fan, FanBuffers};
 use crate::raycast::packet::{self, LANES, Packet};
 use crate::raycast::{self, Ray, Traversal};
-use crate::sensor::{Pose, SensorModel, rotate};
+use crate::sensor::{Pose, SensorKind, SensorModel, rotate};
 
 /// Which voxels a beam contributes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -49,16 +50,26 @@ pub struct Beams {
     pub range_m: f64,
     /// Minimum range in metres.
     pub min_range_m: f64,
+    /// The channels and azimuths of a spinning lidar, for the fan walk.
+    pub fan: Option<Fan>,
 }
 
 impl Beams {
     /// Prepares `model`'s beams.
     pub fn new(model: &SensorModel) -> Beams {
+        let fan = match (&model.kind, model.azimuths_deg()) {
+            (SensorKind::SpinningLidar { elevations_deg, .. }, Some(az)) => Some(Fan {
+                elevations_rad: elevations_deg.iter().map(|e| e.to_radians()).collect(),
+                azimuths_rad: az.iter().map(|a| a.to_radians()).collect(),
+            }),
+            _ => None,
+        };
         Beams {
             name: model.name.clone(),
             dirs: model.beam_directions(),
             range_m: model.range_m,
             min_range_m: model.min_range_m,
+            fan,
         }
     }
 }
@@ -108,6 +119,7 @@ pub struct WalkBuffers {
     runs: Vec<Run>,
     packet: Packet,
     rays: Vec<Ray>,
+    fan: FanBuffers,
 }
 
 /// Reused per-thread buffers for scoring poses: no allocation per beam or per pose.
@@ -201,6 +213,27 @@ impl<'a> Evaluator<'a> {
             t_min_hit: beams.min_range_m * inv,
         };
         let kernel = self.kernel_name();
+        if self.kernel == Kernel::Auto
+            && self.traversal == Traversal::Exact
+            && pose.roll_deg == 0.0
+            && pose.pitch_deg == 0.0
+            && fan::applies(self.space, origin)
+            && let Some(f) = &beams.fan
+        {
+            let record = self.metric == Metric::Lo;
+            fan::cover(
+                self.space,
+                f,
+                origin,
+                pose.yaw_deg.to_radians(),
+                ray.t_max,
+                ray.t_min_hit,
+                record,
+                &mut bufs.fan,
+                out,
+            );
+            return;
+        }
         if kernel == "avx512-packet" {
             let record = self.metric == Metric::Lo;
             for chunk in beams.dirs.chunks(LANES) {

@@ -14,6 +14,7 @@
 
 pub mod bresenham;
 pub mod column;
+pub mod fan;
 pub mod packet;
 pub mod exact;
 

@@ -346,23 +346,13 @@ impl SensorModel {
     /// image grid.
     pub fn beam_directions(&self) -> Vec<[f64; 3]> {
         match &self.kind {
-            SensorKind::SpinningLidar {
-                elevations_deg,
-                horizontal_resolution_deg,
-                horizontal_fov_deg,
-            } => {
-                let steps = azimuth_steps(*horizontal_fov_deg, *horizontal_resolution_deg);
-                let start = if is_full_turn(*horizontal_fov_deg) {
-                    0.0
-                } else {
-                    -horizontal_fov_deg / 2.0
-                };
-                let mut dirs = Vec::with_capacity(steps * elevations_deg.len());
+            SensorKind::SpinningLidar { elevations_deg, .. } => {
+                let azimuths = self.azimuths_deg().unwrap_or_default();
+                let mut dirs = Vec::with_capacity(azimuths.len() * elevations_deg.len());
                 for e in elevations_deg {
                     let (se, ce) = e.to_radians().sin_cos();
-                    for b in 0..steps {
-                        let a = (start + b as f64 * horizontal_resolution_deg).to_radians();
-                        let (sa, ca) = a.sin_cos();
+                    for a in &azimuths {
+                        let (sa, ca) = a.to_radians().sin_cos();
                         dirs.push([ce * ca, ce * sa, se]);
                     }
                 }
@@ -387,6 +377,26 @@ impl SensorModel {
                 }
                 dirs
             }
+        }
+    }
+
+    /// The azimuths of a spinning lidar in degrees, in firing order (`None` for a camera).
+    pub fn azimuths_deg(&self) -> Option<Vec<f64>> {
+        match &self.kind {
+            SensorKind::SpinningLidar {
+                horizontal_resolution_deg,
+                horizontal_fov_deg,
+                ..
+            } => {
+                let steps = azimuth_steps(*horizontal_fov_deg, *horizontal_resolution_deg);
+                let start = if is_full_turn(*horizontal_fov_deg) {
+                    0.0
+                } else {
+                    -horizontal_fov_deg / 2.0
+                };
+                Some((0..steps).map(|b| start + b as f64 * horizontal_resolution_deg).collect())
+            }
+            SensorKind::Camera { .. } => None,
         }
     }
 

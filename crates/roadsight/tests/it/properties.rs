@@ -5,6 +5,7 @@ use roadsight::objective::{Beams, Evaluator, Metric};
 use roadsight::raycast::Traversal;
 use roadsight::sensor::{Pose, preset};
 
+
 fn site_space(shift: [f64; 3]) -> (OccupancySpace, Vec<[f64; 3]>) {
     let site = roadsight::synth::intersection(1);
     let points: Vec<[f64; 3]> = site
@@ -114,18 +115,65 @@ fn every_kernel_gives_the_plain_walks_lo_on_the_sample_site() {
     for metric in [Metric::Lo, Metric::Surface] {
         let plain = Evaluator::new(&space, Traversal::Exact, metric).with_kernel(Kernel::Plain);
         let auto = plain.with_kernel(Kernel::Auto);
-        for _ in 0..4 {
+        for i in 0..8 {
+            // Half of them level (the fan walk), half tilted (the packet walk).
+            let level = i % 2 == 0;
             let pose = Pose {
                 x: rng.random_range(-35.0..35.0),
                 y: rng.random_range(-15.0..15.0),
-                z: rng.random_range(1.0..8.0),
-                roll_deg: rng.random_range(-10.0..10.0),
-                pitch_deg: rng.random_range(-10.0..10.0),
-                yaw_deg: rng.random_range(-180.0..180.0),
+                z: if i == 2 { 4.6 } else { rng.random_range(1.0..8.0) },
+                roll_deg: if level { 0.0 } else { rng.random_range(-10.0..10.0) },
+                pitch_deg: if level { 0.0 } else { rng.random_range(-10.0..10.0) },
+                yaw_deg: if i == 4 { 0.0 } else { rng.random_range(-180.0..180.0) },
             };
             let a = plain.evaluate(&[(&p40, pose)]);
             let b = auto.evaluate(&[(&p40, pose)]);
             assert_eq!(a, b, "{metric:?} {pose:?}");
+        }
+    }
+}
+
+#[test]
+fn the_fan_walk_matches_the_plain_walk_on_random_grids() {
+    use std::path::Path;
+
+    use rand::{RngExt, SeedableRng};
+    use roadsight::objective::Kernel;
+    use roadsight::sensor::SensorModel;
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(11);
+    let text = "name='t'\nkind='spinning_lidar'\nrange_m=9\nmin_range_m=0.7\nhorizontal_resolution_deg=3\n\
+                elevations_deg=[-60, -30, -10, -2, 0, 0.5, 3, 20, 45, 89]\n";
+    let beams = Beams::new(&SensorModel::from_toml_str(text, Path::new("t.toml")).unwrap());
+    for case in 0..60 {
+        let dims = [rng.random_range(4..30usize), rng.random_range(4..30usize), rng.random_range(2..40usize)];
+        let spec = SpaceSpec {
+            min: [0.0; 3],
+            max: [dims[0] as f64 * 0.4, dims[1] as f64 * 0.4, dims[2] as f64 * 0.4],
+            voxel_m: 0.4,
+        };
+        let mut space = OccupancySpace::empty(spec).unwrap();
+        let density = rng.random_range(0.0..0.2);
+        for i in 0..dims[0] {
+            for j in 0..dims[1] {
+                for k in 0..dims[2] {
+                    if k == 0 || rng.random_bool(density) {
+                        space.set_weighted([i, j, k]);
+                    }
+                }
+            }
+        }
+        let pose = Pose {
+            x: rng.random_range(0.0..spec.max[0]),
+            y: rng.random_range(0.0..spec.max[1]),
+            z: rng.random_range(0.0..spec.max[2]),
+            yaw_deg: rng.random_range(-180.0..180.0),
+            ..Pose::default()
+        };
+        for metric in [Metric::Lo, Metric::Surface] {
+            let plain = Evaluator::new(&space, Traversal::Exact, metric).with_kernel(Kernel::Plain);
+            let a = plain.evaluate(&[(&beams, pose)]);
+            let b = plain.with_kernel(Kernel::Auto).evaluate(&[(&beams, pose)]);
+            assert_eq!(a, b, "case {case} {metric:?} {pose:?} dims {dims:?}");
         }
     }
 }
