@@ -58,7 +58,6 @@ fn one_pose(c: &mut Criterion) {
         group.throughput(Throughput::Elements(beams.dirs.len() as u64));
         for (metric, traversal, kernel, kname) in [
             (Metric::Lo, Traversal::Exact, Kernel::Plain, "plain"),
-            (Metric::Lo, Traversal::Exact, Kernel::Column, "column"),
             (Metric::Lo, Traversal::Exact, Kernel::Auto, "fast"),
             (Metric::Surface, Traversal::Exact, Kernel::Plain, "plain"),
             (Metric::Surface, Traversal::Exact, Kernel::Auto, "fast"),
@@ -75,6 +74,23 @@ fn one_pose(c: &mut Criterion) {
                 |b| b.iter(|| eval.score_with(&fixed, &beams, &pose, &mut scratch)),
             );
         }
+    }
+    // A tilted pose: the fan walk does not apply, the packet walk does.
+    let tilted = Pose {
+        roll_deg: 3.0,
+        pitch_deg: -4.0,
+        yaw_deg: 30.0,
+        ..pose
+    };
+    let beams = Beams::new(&preset("pandar40p").expect("preset"));
+    group.throughput(Throughput::Elements(beams.dirs.len() as u64));
+    for (kernel, kname) in [(Kernel::Plain, "plain"), (Kernel::Auto, "fast")] {
+        let eval = Evaluator::new(&space, Traversal::Exact, Metric::Lo).with_kernel(kernel);
+        let fixed = roadsight::grid::BitGrid::new(space.voxel_count());
+        let mut scratch = Scratch::new(&space);
+        group.bench_function(format!("pandar40p-tilted/lo/exact/{kname}"), |b| {
+            b.iter(|| eval.score_with(&fixed, &beams, &tilted, &mut scratch))
+        });
     }
     group.finish();
 }

@@ -7,7 +7,10 @@ use rand::{RngExt, SeedableRng};
 fn main() -> roadsight::Result<()> {
     let mut args = std::env::args().skip(1);
     let out = args.next().unwrap_or_else(|| "big.laz".into());
-    let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(10_000_000);
+    let n: usize = args
+        .next()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10_000_000);
     let site = roadsight::synth::intersection(1);
     let mut rng = rand_pcg::Pcg64::seed_from_u64(1);
     let points: Vec<[f64; 3]> = (0..n)
@@ -20,7 +23,9 @@ fn main() -> roadsight::Result<()> {
             ]
         })
         .collect();
-    let classes: Vec<u8> = (0..n).map(|i| site.classification[i % site.classification.len()]).collect();
+    let classes: Vec<u8> = (0..n)
+        .map(|i| site.classification[i % site.classification.len()])
+        .collect();
     roadsight::map::write_map(&out, &points, Some(&classes))?;
     println!("wrote {n} points to {out}");
     Ok(())

@@ -86,13 +86,17 @@ impl BitGrid {
     /// The `len` bits (at most 64) from bit `start`, as the low bits of a word.
     #[inline]
     pub fn bits(&self, start: usize, len: usize) -> u64 {
-        debug_assert!(len >= 1 && len <= 64 && start + len <= self.len);
+        debug_assert!((1..=64).contains(&len) && start + len <= self.len);
         let (w, off) = (start >> 6, start & 63);
         let mut v = self.words[w] >> off;
         if off + len > 64 {
             v |= self.words[w + 1] << (64 - off);
         }
-        if len == 64 { v } else { v & ((1u64 << len) - 1) }
+        if len == 64 {
+            v
+        } else {
+            v & ((1u64 << len) - 1)
+        }
     }
 
     /// Sets the bits `start ..= end` (at most 64 of them).

@@ -880,7 +880,11 @@ mod tests {
                     state ^= state >> 7;
                     state ^= state << 17;
                     let i = (state as usize)
-                        % b.len().min(if state % 2 == 0 { 400 } else { usize::MAX });
+                        % b.len().min(if state.is_multiple_of(2) {
+                            400
+                        } else {
+                            usize::MAX
+                        });
                     b[i] = (state >> 32) as u8;
                 }
                 let _ = read_bytes(d, name, &b);

@@ -11,7 +11,6 @@
 use rayon::prelude::*;
 
 use crate::grid::{BitGrid, OccupancySpace};
-use crate::raycast::column::{self, Run};
 use crate::raycast::fan::{self, Fan, FanBuffers};
 use crate::raycast::packet::{self, LANES, Packet};
 use crate::raycast::{self, Ray, Traversal};
@@ -85,29 +84,26 @@ pub enum Kernel {
     /// The plain voxel-by-voxel walks of [`raycast::exact`] and [`raycast::bresenham`], one
     /// beam at a time (the scalar fallback and the oracle).
     Plain,
-    /// The column walk of [`raycast::column`] for `exact` on grids at most 64 voxels tall.
-    Column,
 }
 
 impl Kernel {
     /// The kernel the environment asks for: `ROADSIGHT_KERNEL=plain` forces the plain scalar
-    /// walk (CI runs the tests so too), `column` the column walk; anything else, or nothing, is
-    /// [`Kernel::Auto`].
+    /// walk (CI runs the tests so too); anything else, or nothing, is [`Kernel::Auto`].
     pub fn from_env() -> Kernel {
         match std::env::var("ROADSIGHT_KERNEL").as_deref() {
             Ok("plain") => Kernel::Plain,
-            Ok("column") => Kernel::Column,
             _ => Kernel::Auto,
         }
     }
 
-    /// The name of the kernel that actually runs `traversal` on `space` on this CPU.
-    pub fn resolved(self, traversal: Traversal, space: &OccupancySpace) -> &'static str {
+    /// What actually runs `traversal` on this CPU: `plain`, `avx512` (the fan walk for level
+    /// spinning lidars, 8-beam packets for the rest) or `portable` (the fan walk in portable
+    /// code for level spinning lidars, the plain walk for the rest).
+    pub fn resolved(self, traversal: Traversal) -> &'static str {
         match (self, traversal) {
             (_, Traversal::Bresenham) | (Kernel::Plain, _) => "plain",
-            (Kernel::Column, _) if space.dims()[2] <= column::MAX_HEIGHT => "column",
-            (Kernel::Auto, _) if packet::available() => "avx512-packet",
-            _ => "plain",
+            _ if packet::available() && fan::simd_available() => "avx512",
+            _ => "portable",
         }
     }
 }
@@ -116,7 +112,6 @@ impl Kernel {
 #[derive(Debug, Clone, Default)]
 pub struct WalkBuffers {
     path: Vec<u32>,
-    runs: Vec<Run>,
     packet: Packet,
     rays: Vec<Ray>,
     fan: FanBuffers,
@@ -192,12 +187,18 @@ impl<'a> Evaluator<'a> {
 
     /// The name of the kernel that walks the beams.
     pub fn kernel_name(&self) -> &'static str {
-        self.kernel.resolved(self.traversal, self.space)
+        self.kernel.resolved(self.traversal)
     }
 
     /// Adds the voxels one sensor at `pose` contributes to `out` (which is not cleared, so
     /// calling this for several sensors builds their union).
-    pub fn cover_into(&self, beams: &Beams, pose: &Pose, bufs: &mut WalkBuffers, out: &mut BitGrid) {
+    pub fn cover_into(
+        &self,
+        beams: &Beams,
+        pose: &Pose,
+        bufs: &mut WalkBuffers,
+        out: &mut BitGrid,
+    ) {
         let inv = 1.0 / self.space.voxel_m();
         let min = self.space.spec().min;
         let origin = [
@@ -234,7 +235,7 @@ impl<'a> Evaluator<'a> {
             );
             return;
         }
-        if kernel == "avx512-packet" {
+        if kernel == "avx512" {
             let record = self.metric == Metric::Lo;
             for chunk in beams.dirs.chunks(LANES) {
                 bufs.rays.clear();
@@ -253,23 +254,6 @@ impl<'a> Evaluator<'a> {
                             }
                             Metric::Surface => out.set(*hit as usize),
                         }
-                    }
-                }
-            }
-            return;
-        }
-        if kernel == "column" {
-            for d in &beams.dirs {
-                ray.dir = rotate(&r, *d);
-                if let Some(hit) = column::walk(self.space, &ray, &mut bufs.runs) {
-                    match self.metric {
-                        Metric::Lo => {
-                            for run in &bufs.runs {
-                                let base = run.base as usize;
-                                out.set_run(base + run.lo as usize, base + run.hi as usize);
-                            }
-                        }
-                        Metric::Surface => out.set(hit as usize),
                     }
                 }
             }

@@ -12,8 +12,10 @@
 //!
 //! Requires `H <= 64` and the sensor inside the grid; other cases take the packet or plain walk.
 
-use super::column::MAX_HEIGHT;
 use crate::grid::{BitGrid, OccupancySpace};
+
+/// The largest grid height the fan walk handles: a column of voxels fits one word.
+pub const MAX_HEIGHT: usize = 64;
 
 /// The beams of a spinning lidar as channels and azimuths.
 #[derive(Debug, Clone, PartialEq)]
@@ -77,10 +79,32 @@ pub fn cover(
     #[cfg(target_arch = "x86_64")]
     if simd_available() {
         // SAFETY: the CPU has AVX-512F, CD and DQ (checked above).
-        unsafe { avx512::cover(space, fan, origin, yaw_rad, t_max, t_min_hit, record_paths, bufs, out) };
+        unsafe {
+            avx512::cover(
+                space,
+                fan,
+                origin,
+                yaw_rad,
+                t_max,
+                t_min_hit,
+                record_paths,
+                bufs,
+                out,
+            )
+        };
         return;
     }
-    cover_scalar(space, fan, origin, yaw_rad, t_max, t_min_hit, record_paths, bufs, out);
+    cover_scalar(
+        space,
+        fan,
+        origin,
+        yaw_rad,
+        t_max,
+        t_min_hit,
+        record_paths,
+        bufs,
+        out,
+    );
 }
 
 /// Whether the fan walk runs its AVX-512 kernel on this CPU (8 channels per instruction).
@@ -293,9 +317,7 @@ mod avx512 {
         }
         let s_min_max = s_min.iter().copied().fold(0.0, f64::max);
         let start_alive: Vec<u8> = (0..groups)
-            .map(|g| {
-                (0..8).fold(0u8, |m, l| m | (u8::from(s_end[g * 8 + l] > 0.0) << l))
-            })
+            .map(|g| (0..8).fold(0u8, |m, l| m | (u8::from(s_end[g * 8 + l] > 0.0) << l)))
             .collect();
         let mut alive = vec![0u8; groups];
         let mut ka = vec![_mm512_setzero_si512(); groups];
@@ -354,7 +376,11 @@ mod avx512 {
                 let a = if s_next[0] <= s_next[1] { 0 } else { 1 };
                 let nv = v[a] as isize + step[a];
                 let leaves = nv < 0 || nv >= dims[a] as isize;
-                let s_out = if leaves { s_next[0].min(s_next[1]) } else { s_next[a] };
+                let s_out = if leaves {
+                    s_next[0].min(s_next[1])
+                } else {
+                    s_next[a]
+                };
                 let vs_out = _mm512_set1_pd(s_out);
                 let near = m == 0 || s_in < s_min_max;
                 let vm = _mm512_set1_epi64(m as i64);
@@ -383,7 +409,11 @@ mod avx512 {
                             let passed = run(ka[g], km);
                             let trimmed = _mm512_andnot_si512(passed, cand);
                             cand = _mm512_mask_mov_epi64(cand, inside, trimmed);
-                            cand = _mm512_mask_mov_epi64(cand, inside & all_near, _mm512_setzero_si512());
+                            cand = _mm512_mask_mov_epi64(
+                                cand,
+                                inside & all_near,
+                                _mm512_setzero_si512(),
+                            );
                         }
                     }
                     let hit = live & _mm512_test_epi64_mask(cand, cand);
@@ -391,7 +421,8 @@ mod avx512 {
                     if hit != 0 {
                         let down = _mm512_cmp_pd_mask::<_CMP_LT_OQ>(t, zero_d);
                         let highest = _mm512_sub_epi64(c63, _mm512_lzcnt_epi64(cand));
-                        let lowest_bit = _mm512_and_si512(cand, _mm512_sub_epi64(_mm512_setzero_si512(), cand));
+                        let lowest_bit =
+                            _mm512_and_si512(cand, _mm512_sub_epi64(_mm512_setzero_si512(), cand));
                         let lowest = _mm512_sub_epi64(c63, _mm512_lzcnt_epi64(lowest_bit));
                         let k = _mm512_mask_blend_epi64(down, lowest, highest);
                         hit_k[g] = _mm512_mask_mov_epi64(hit_k[g], hit, k);
@@ -447,7 +478,9 @@ mod avx512 {
                     if sel != 0 {
                         // SAFETY: column m of runs_all was written for every group.
                         let r = unsafe {
-                            _mm512_loadu_si512(bufs.runs_all.as_ptr().add(m * lanes + g * 8) as *const _)
+                            _mm512_loadu_si512(
+                                bufs.runs_all.as_ptr().add(m * lanes + g * 8) as *const _
+                            )
                         };
                         acc = _mm512_or_si512(acc, _mm512_maskz_mov_epi64(sel, r));
                     }

@@ -13,10 +13,9 @@
 //! allocated per beam.
 
 pub mod bresenham;
-pub mod column;
+pub mod exact;
 pub mod fan;
 pub mod packet;
-pub mod exact;
 
 use crate::grid::OccupancySpace;
 

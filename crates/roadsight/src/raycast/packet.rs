@@ -44,11 +44,11 @@ impl Packet {
     }
 }
 
-/// Whether this CPU runs the AVX-512 packet kernel.
+/// Whether this CPU runs the AVX-512 packet kernel (and `ROADSIGHT_NO_SIMD` is not set).
 pub fn available() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        std::is_x86_feature_detected!("avx512f")
+        std::env::var_os("ROADSIGHT_NO_SIMD").is_none() && std::is_x86_feature_detected!("avx512f")
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
@@ -140,7 +140,12 @@ mod avx512 {
     /// # Safety
     /// The CPU must support AVX-512F.
     #[target_feature(enable = "avx512f")]
-    pub(super) unsafe fn walk(space: &OccupancySpace, rays: &[Ray], record: bool, packet: &mut Packet) {
+    pub(super) unsafe fn walk(
+        space: &OccupancySpace,
+        rays: &[Ray],
+        record: bool,
+        packet: &mut Packet,
+    ) {
         let mut idx = [0i64; LANES];
         let mut t_entry = [0f64; LANES];
         let mut t_exit = [0f64; LANES];
@@ -204,10 +209,18 @@ mod avx512 {
                 }
                 if record {
                     let at = _mm512_add_epi64(base, len);
-                    _mm512_mask_i64scatter_epi32::<4>(paths_ptr as *mut _, walking, at, _mm512_cvtepi64_epi32(vidx));
+                    _mm512_mask_i64scatter_epi32::<4>(
+                        paths_ptr as *mut _,
+                        walking,
+                        at,
+                        _mm512_cvtepi64_epi32(vidx),
+                    );
                     len = _mm512_mask_add_epi64(len, walking, len, one);
                 }
-                let w = _mm512_i64gather_epi64::<8>(_mm512_srli_epi64::<6>(vidx), words_ptr as *const _);
+                let w = _mm512_i64gather_epi64::<8>(
+                    _mm512_srli_epi64::<6>(vidx),
+                    words_ptr as *const _,
+                );
                 let bit = _mm512_srlv_epi64(w, _mm512_and_si512(vidx, c63));
                 let weighted = _mm512_test_epi64_mask(bit, one);
                 let far = _mm512_cmp_pd_mask::<_CMP_GE_OQ>(vt, vtmin);
@@ -223,7 +236,8 @@ mod avx512 {
                 // Blend picks the second operand where the mask is set.
                 let t = _mm512_mask_blend_pd(ax, _mm512_mask_blend_pd(ay, tz, ty), tx);
                 let l = _mm512_mask_blend_epi64(ax, _mm512_mask_blend_epi64(ay, lz, ly), lx);
-                alive &= _mm512_cmp_pd_mask::<_CMP_LT_OQ>(t, vexit) & !_mm512_cmpeq_epi64_mask(l, zero);
+                alive &=
+                    _mm512_cmp_pd_mask::<_CMP_LT_OQ>(t, vexit) & !_mm512_cmpeq_epi64_mask(l, zero);
                 vt = _mm512_mask_mov_pd(vt, alive, t);
                 let az = alive & !(ax | ay);
                 let ax = alive & ax;

@@ -394,7 +394,11 @@ impl SensorModel {
                 } else {
                     -horizontal_fov_deg / 2.0
                 };
-                Some((0..steps).map(|b| start + b as f64 * horizontal_resolution_deg).collect())
+                Some(
+                    (0..steps)
+                        .map(|b| start + b as f64 * horizontal_resolution_deg)
+                        .collect(),
+                )
             }
             SensorKind::Camera { .. } => None,
         }

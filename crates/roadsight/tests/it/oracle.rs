@@ -216,42 +216,6 @@ fn axis_aligned_beams_agree_between_traversals() {
 }
 
 #[test]
-fn column_walk_visits_the_voxels_of_the_exact_walk() {
-    let mut rng = Pcg64::seed_from_u64(99);
-    let mut path = Vec::new();
-    let mut runs = Vec::new();
-    let mut hits = 0;
-    for case in 0..500 {
-        let density = rng.random_range(0.0..0.15);
-        let space = random_space(&mut rng, density);
-        for r in 0..40 {
-            let mut ray = random_ray(&mut rng, space.dims(), r % 2 == 0);
-            if r % 10 == 0 {
-                // Vertical and horizontal beams too.
-                ray.dir = if r % 20 == 0 { [0.0, 0.0, -1.0] } else { [ray.dir[0], ray.dir[1], 0.0] };
-                let n = (ray.dir[0].powi(2) + ray.dir[1].powi(2) + ray.dir[2].powi(2)).sqrt();
-                ray.dir = ray.dir.map(|c| c / n);
-            }
-            let want = raycast::exact::walk(&space, &ray, &mut path);
-            let got = raycast::column::walk(&space, &ray, &mut runs);
-            assert_eq!(got, want, "case {case} ray {r}: {ray:?}");
-            if want.is_some() {
-                hits += 1;
-                let mut a: Vec<u32> = runs
-                    .iter()
-                    .flat_map(|run| (run.lo..=run.hi).map(move |k| run.base + k as u32))
-                    .collect();
-                let mut b = path.clone();
-                a.sort_unstable();
-                b.sort_unstable();
-                assert_eq!(a, b, "case {case} ray {r}: {ray:?}");
-            }
-        }
-    }
-    assert!(hits > 1000, "{hits}");
-}
-
-#[test]
 fn packets_report_the_hits_and_paths_of_the_plain_walk() {
     use roadsight::raycast::packet::{self, LANES, Packet};
     let mut rng = Pcg64::seed_from_u64(4242);
@@ -274,7 +238,10 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
                 packet::walk(&space, &rays, true, simd, &mut pk);
                 for (l, ray) in rays.iter().enumerate() {
                     let want = raycast::exact::walk(&space, ray, &mut path);
-                    assert_eq!(pk.hits[l], want, "case {case} lane {l} simd {simd}: {ray:?}");
+                    assert_eq!(
+                        pk.hits[l], want,
+                        "case {case} lane {l} simd {simd}: {ray:?}"
+                    );
                     if want.is_some() {
                         hits += 1;
                         assert_eq!(pk.path(l), &path[..], "case {case} lane {l} simd {simd}");

@@ -5,7 +5,6 @@ use roadsight::objective::{Beams, Evaluator, Metric};
 use roadsight::raycast::Traversal;
 use roadsight::sensor::{Pose, preset};
 
-
 fn site_space(shift: [f64; 3]) -> (OccupancySpace, Vec<[f64; 3]>) {
     let site = roadsight::synth::intersection(1);
     let points: Vec<[f64; 3]> = site
@@ -121,10 +120,26 @@ fn every_kernel_gives_the_plain_walks_lo_on_the_sample_site() {
             let pose = Pose {
                 x: rng.random_range(-35.0..35.0),
                 y: rng.random_range(-15.0..15.0),
-                z: if i == 2 { 4.6 } else { rng.random_range(1.0..8.0) },
-                roll_deg: if level { 0.0 } else { rng.random_range(-10.0..10.0) },
-                pitch_deg: if level { 0.0 } else { rng.random_range(-10.0..10.0) },
-                yaw_deg: if i == 4 { 0.0 } else { rng.random_range(-180.0..180.0) },
+                z: if i == 2 {
+                    4.6
+                } else {
+                    rng.random_range(1.0..8.0)
+                },
+                roll_deg: if level {
+                    0.0
+                } else {
+                    rng.random_range(-10.0..10.0)
+                },
+                pitch_deg: if level {
+                    0.0
+                } else {
+                    rng.random_range(-10.0..10.0)
+                },
+                yaw_deg: if i == 4 {
+                    0.0
+                } else {
+                    rng.random_range(-180.0..180.0)
+                },
             };
             let a = plain.evaluate(&[(&p40, pose)]);
             let b = auto.evaluate(&[(&p40, pose)]);
@@ -145,10 +160,18 @@ fn the_fan_walk_matches_the_plain_walk_on_random_grids() {
                 elevations_deg=[-60, -30, -10, -2, 0, 0.5, 3, 20, 45, 89]\n";
     let beams = Beams::new(&SensorModel::from_toml_str(text, Path::new("t.toml")).unwrap());
     for case in 0..60 {
-        let dims = [rng.random_range(4..30usize), rng.random_range(4..30usize), rng.random_range(2..40usize)];
+        let dims = [
+            rng.random_range(4..30usize),
+            rng.random_range(4..30usize),
+            rng.random_range(2..40usize),
+        ];
         let spec = SpaceSpec {
             min: [0.0; 3],
-            max: [dims[0] as f64 * 0.4, dims[1] as f64 * 0.4, dims[2] as f64 * 0.4],
+            max: [
+                dims[0] as f64 * 0.4,
+                dims[1] as f64 * 0.4,
+                dims[2] as f64 * 0.4,
+            ],
             voxel_m: 0.4,
         };
         let mut space = OccupancySpace::empty(spec).unwrap();
