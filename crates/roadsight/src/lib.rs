@@ -38,9 +38,11 @@
 #![deny(missing_docs)]
 
 pub mod error;
+pub mod fsutil;
 pub mod grid;
 pub mod map;
 pub mod objective;
+pub mod optimize;
 pub mod raycast;
 pub mod scenario;
 pub mod sensor;

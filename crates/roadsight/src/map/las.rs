@@ -8,7 +8,7 @@
 use std::fs::File;
 use std::io::{BufReader, BufWriter, Read, Seek, SeekFrom};
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use super::{MapFormat, MapInfo, PointCloud};
 use crate::{Error, Result};
@@ -434,7 +434,7 @@ pub fn write(path: &Path, points: &[[f64; 3]], classification: Option<&[u8]>) ->
     };
     let header = builder.into_header().map_err(las_err)?;
 
-    write_atomically(path, |tmp| {
+    crate::fsutil::write_atomically(path, |tmp| {
         let file = File::create(tmp).map_err(|e| Error::io(tmp, e))?;
         let werr = |e: las::Error| match e {
             las::Error::Io(io) => Error::io(tmp, io),
@@ -474,31 +474,6 @@ pub fn write(path: &Path, points: &[[f64; 3]], classification: Option<&[u8]>) ->
             .sync_all()
             .map_err(|e| Error::io(tmp, e))
     })
-}
-
-/// Runs `write` on a temporary file next to `path` (`<path>.tmp-<pid>`), then renames it onto
-/// `path`; the temporary file is removed when anything fails.
-pub(crate) fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
-    let mut name = path
-        .file_name()
-        .ok_or_else(|| {
-            Error::io(
-                path,
-                std::io::Error::new(
-                    std::io::ErrorKind::InvalidInput,
-                    "the path has no file name",
-                ),
-            )
-        })?
-        .to_os_string();
-    name.push(format!(".tmp-{}", std::process::id()));
-    let tmp: PathBuf = path.with_file_name(name);
-    let result =
-        write(&tmp).and_then(|()| std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e)));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
 }
 
 #[cfg(test)]

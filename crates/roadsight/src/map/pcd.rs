@@ -631,7 +631,7 @@ pub fn write_binary(path: &Path, points: &[[f64; 3]]) -> Result<()> {
             }
         }
     }
-    super::las::write_atomically(path, |tmp| {
+    crate::fsutil::write_atomically(path, |tmp| {
         std::fs::write(tmp, &bytes).map_err(|e| Error::io(tmp, e))
     })
 }

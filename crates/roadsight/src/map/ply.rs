@@ -633,7 +633,7 @@ pub fn write_binary_le(path: &Path, points: &[[f64; 3]]) -> Result<()> {
             bytes.extend_from_slice(&c.to_le_bytes());
         }
     }
-    super::las::write_atomically(path, |tmp| {
+    crate::fsutil::write_atomically(path, |tmp| {
         std::fs::write(tmp, &bytes).map_err(|e| Error::io(tmp, e))
     })
 }

@@ -1,0 +1,331 @@
+//! The genetic algorithm of Kim et al. 2023 for placing one lidar beside fixed ones.
+//!
+//! A chromosome is a binary string of sections, one per searched pose component (see
+//! [`SearchSpace`]); its fitness is the LO of all sensors together (the fixed ones and the
+//! decoded pose). Each generation:
+//!
+//! 1. **selection** by remainder stochastic sampling on fitness
+//!    ([`operators::remainder_stochastic_sampling`]);
+//! 2. **crossover**: the pool is shuffled into pairs, each pair crosses with probability
+//!    `crossover` at a random section boundary;
+//! 3. **mutation**: each chromosome, with probability `mutation`, flips one random bit in each
+//!    section;
+//! 4. the new population is scored; **the best is never lost** (the best so far replaces the
+//!    worst when the new population lacks it);
+//! 5. **2-opt**: `two_opt_samples` neighbours of the best, drawn uniformly from the chromosomes
+//!    that differ from it in exactly two bits of two different sections, are scored; the best of
+//!    them replaces it (and the population's worst) when it is better.
+//!
+//! The run stops after `generations`, or after `stall_generations` without improvement when
+//! that is set. The initial population is random bits. Every random choice comes from one
+//! `Pcg64` seeded with `seed`, in the order above, so a seed gives the same result for any
+//! thread count (poses are scored in parallel, but a score does not depend on the order).
+//! Scores are memoised per chromosome: `evaluations` counts the poses actually walked (2-opt
+//! included), `memo_hits` the scores reused.
+
+pub mod operators;
+
+use std::collections::HashMap;
+use std::time::Instant;
+
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
+use rayon::prelude::*;
+
+use crate::grid::BitGrid;
+use crate::objective::{Beams, Evaluator, Scratch};
+use crate::optimize::search::SearchSpace;
+use crate::sensor::Pose;
+use crate::{Error, Result};
+
+/// The GA's parameters; the defaults are the paper's.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct GaParams {
+    /// Chromosomes per generation (paper: 100).
+    pub population: usize,
+    /// Generations (paper: 300).
+    pub generations: usize,
+    /// Probability that a pair crosses (paper: 0.3).
+    pub crossover: f64,
+    /// Probability that a chromosome mutates (paper: 0.1).
+    pub mutation: f64,
+    /// Neighbours of the best scored by 2-opt each generation.
+    pub two_opt_samples: usize,
+    /// Stop after this many generations without improvement (none by default).
+    pub stall_generations: Option<usize>,
+    /// The seed.
+    pub seed: u64,
+}
+
+impl Default for GaParams {
+    fn default() -> Self {
+        GaParams {
+            population: 100,
+            generations: 300,
+            crossover: 0.3,
+            mutation: 0.1,
+            two_opt_samples: 20,
+            stall_generations: None,
+            seed: 1,
+        }
+    }
+}
+
+impl GaParams {
+    /// Reads the `[optimize]` table of a scenario over the defaults (`method` and other keys
+    /// of other methods are left to the caller).
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming `optimize.KEY` for a value of the wrong type or range.
+    pub fn from_table(t: Option<&toml::Table>) -> Result<GaParams> {
+        let mut p = GaParams::default();
+        let Some(t) = t else { return Ok(p) };
+        let int = |k: &str, min: i64| -> Result<Option<usize>> {
+            match t.get(k) {
+                None => Ok(None),
+                Some(v) => v
+                    .as_integer()
+                    .filter(|&i| i >= min)
+                    .map(|i| Some(i as usize))
+                    .ok_or_else(|| {
+                        Error::field(
+                            format!("optimize.{k}"),
+                            format!("must be an integer of at least {min}"),
+                        )
+                    }),
+            }
+        };
+        let prob = |k: &str| -> Result<Option<f64>> {
+            match t.get(k) {
+                None => Ok(None),
+                Some(v) => v
+                    .as_float()
+                    .or_else(|| v.as_integer().map(|i| i as f64))
+                    .filter(|f| (0.0..=1.0).contains(f))
+                    .map(Some)
+                    .ok_or_else(|| {
+                        Error::field(format!("optimize.{k}"), "must be a probability from 0 to 1")
+                    }),
+            }
+        };
+        if let Some(v) = int("population", 2)? {
+            p.population = v;
+        }
+        if let Some(v) = int("generations", 0)? {
+            p.generations = v;
+        }
+        if let Some(v) = prob("crossover")? {
+            p.crossover = v;
+        }
+        if let Some(v) = prob("mutation")? {
+            p.mutation = v;
+        }
+        if let Some(v) = int("two_opt_samples", 0)? {
+            p.two_opt_samples = v;
+        }
+        p.stall_generations = int("stall_generations", 1)?;
+        if let Some(v) = int("seed", 0)? {
+            p.seed = v as u64;
+        }
+        Ok(p)
+    }
+}
+
+/// One generation's summary.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Generation {
+    /// The generation (0 is the initial population).
+    pub generation: usize,
+    /// The best LO so far.
+    pub best_lo: usize,
+    /// The mean LO of the population.
+    pub mean_lo: f64,
+    /// Poses walked so far.
+    pub evaluations: usize,
+}
+
+/// The outcome of a GA run.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct GaResult {
+    /// The best chromosome.
+    pub chromosome: u64,
+    /// Its pose.
+    pub pose: Pose,
+    /// Its LO together with the fixed sensors.
+    pub lo: usize,
+    /// Poses walked (2-opt included).
+    pub evaluations: usize,
+    /// Scores reused from the memo.
+    pub memo_hits: usize,
+    /// One entry per generation, the initial population first.
+    pub history: Vec<Generation>,
+}
+
+/// What the GA needs to score a pose: the evaluator, the fixed sensors' union and the model.
+pub struct Problem<'a> {
+    /// Walks the beams.
+    pub evaluator: Evaluator<'a>,
+    /// The union of the fixed sensors' voxel sets.
+    pub fixed: &'a BitGrid,
+    /// The model of the sensor being placed.
+    pub beams: &'a Beams,
+    /// Its search space.
+    pub space: &'a SearchSpace,
+}
+
+struct Memo {
+    scores: HashMap<u64, usize>,
+    evaluations: usize,
+    hits: usize,
+}
+
+impl Problem<'_> {
+    fn score(&self, chromosomes: &[u64], memo: &mut Memo) -> Vec<usize> {
+        let mut todo: Vec<u64> = Vec::new();
+        for c in chromosomes {
+            if memo.scores.contains_key(c) || todo.contains(c) {
+                memo.hits += 1;
+            } else {
+                todo.push(*c);
+            }
+        }
+        let occupancy = self.evaluator.space;
+        let scores: Vec<usize> = todo
+            .par_iter()
+            .map_init(
+                || Scratch::new(occupancy),
+                |scratch, c| {
+                    let pose = self.space.decode(*c);
+                    if !self.space.feasible(&pose) || !occupancy.contains(pose.position()) {
+                        return 0;
+                    }
+                    self.evaluator
+                        .score_with(self.fixed, self.beams, &pose, scratch)
+                        .total
+                },
+            )
+            .collect();
+        memo.evaluations += todo.len();
+        for (c, s) in todo.into_iter().zip(scores) {
+            memo.scores.insert(c, s);
+        }
+        chromosomes.iter().map(|c| memo.scores[c]).collect()
+    }
+
+    /// Runs the GA, calling `progress` after every generation.
+    pub fn run(
+        &self,
+        params: &GaParams,
+        mut progress: impl FnMut(&Generation, &Instant),
+    ) -> GaResult {
+        let started = Instant::now();
+        let mut rng = Pcg64::seed_from_u64(params.seed);
+        let mask = self.space.mask();
+        let mut memo = Memo {
+            scores: HashMap::new(),
+            evaluations: 0,
+            hits: 0,
+        };
+        let mut pop: Vec<u64> = (0..params.population)
+            .map(|_| rng.random::<u64>() & mask)
+            .collect();
+        let mut fit = self.score(&pop, &mut memo);
+        let (mut best, mut best_lo) = best_of(&pop, &fit);
+        let mut history = Vec::with_capacity(params.generations + 1);
+        let record = |g: usize, best_lo: usize, fit: &[usize], memo: &Memo| Generation {
+            generation: g,
+            best_lo,
+            mean_lo: fit.iter().sum::<usize>() as f64 / fit.len() as f64,
+            evaluations: memo.evaluations,
+        };
+        history.push(record(0, best_lo, &fit, &memo));
+        progress(&history[0], &started);
+        let mut stall = 0;
+        for g in 1..=params.generations {
+            let mut pool = operators::remainder_stochastic_sampling(&pop, &fit, &mut rng);
+            operators::crossover(&mut pool, self.space, params.crossover, &mut rng);
+            operators::mutate(&mut pool, self.space, params.mutation, &mut rng);
+            pop = pool;
+            fit = self.score(&pop, &mut memo);
+            keep_best(&mut pop, &mut fit, best, best_lo);
+            let (b, b_lo) = best_of(&pop, &fit);
+            if b_lo > best_lo {
+                (best, best_lo) = (b, b_lo);
+            }
+            if params.two_opt_samples > 0 {
+                let neighbours = operators::two_opt_neighbours(
+                    best,
+                    self.space,
+                    params.two_opt_samples,
+                    &mut rng,
+                );
+                let scores = self.score(&neighbours, &mut memo);
+                let (n, n_lo) = best_of(&neighbours, &scores);
+                if n_lo > best_lo {
+                    (best, best_lo) = (n, n_lo);
+                    keep_best(&mut pop, &mut fit, best, best_lo);
+                }
+            }
+            let improved = best_lo > history.last().map_or(0, |h: &Generation| h.best_lo);
+            history.push(record(g, best_lo, &fit, &memo));
+            progress(&history[g], &started);
+            stall = if improved { 0 } else { stall + 1 };
+            if params.stall_generations.is_some_and(|s| stall >= s) {
+                break;
+            }
+        }
+        GaResult {
+            chromosome: best,
+            pose: self.space.decode(best),
+            lo: best_lo,
+            evaluations: memo.evaluations,
+            memo_hits: memo.hits,
+            history,
+        }
+    }
+
+    /// Random search with the same scorer: `n` random chromosomes, the best kept (the baseline
+    /// the GA must beat at an equal budget).
+    pub fn random_search(&self, n: usize, seed: u64) -> (Pose, usize) {
+        let mut rng = Pcg64::seed_from_u64(seed);
+        let mask = self.space.mask();
+        let pop: Vec<u64> = (0..n).map(|_| rng.random::<u64>() & mask).collect();
+        let mut memo = Memo {
+            scores: HashMap::new(),
+            evaluations: 0,
+            hits: 0,
+        };
+        let fit = self.score(&pop, &mut memo);
+        let (b, lo) = best_of(&pop, &fit);
+        (self.space.decode(b), lo)
+    }
+}
+
+/// The fittest chromosome, the first of equals.
+fn best_of(pop: &[u64], fit: &[usize]) -> (u64, usize) {
+    let mut b = 0;
+    for i in 1..pop.len() {
+        if fit[i] > fit[b] {
+            b = i;
+        }
+    }
+    (
+        pop.get(b).copied().unwrap_or(0),
+        fit.get(b).copied().unwrap_or(0),
+    )
+}
+
+/// Puts `best` in place of the worst chromosome unless the population holds something as good.
+fn keep_best(pop: &mut [u64], fit: &mut [usize], best: u64, best_lo: usize) {
+    if fit.iter().any(|&f| f >= best_lo) {
+        return;
+    }
+    let mut w = 0;
+    for i in 1..pop.len() {
+        if fit[i] < fit[w] {
+            w = i;
+        }
+    }
+    pop[w] = best;
+    fit[w] = best_lo;
+}

@@ -1,0 +1,10 @@
+//! Optimizers that place sensors.
+//!
+//! - [`search`]: the search space of one added sensor (bounds, bits, mount areas).
+//! - [`ga`]: the genetic algorithm of Kim et al. 2023.
+//! - [`sequential`]: the paper's sequential placement: the fixed sensors stay, each searched
+//!   sensor is added in turn, maximising the LO of all together.
+
+pub mod ga;
+pub mod search;
+pub mod sequential;

@@ -1,0 +1,120 @@
+//! Sequential placement (Kim et al. 2023): the fixed sensors (those with a `pose`, the reference
+//! lidar first) stay where they are; the sensors with a `search` are added one at a time, in file
+//! order, each placed by the GA to maximise the LO of all sensors placed so far together. Each
+//! added sensor has its own model, so mixed models are fine.
+
+use std::time::Instant;
+
+use crate::grid::OccupancySpace;
+use crate::objective::{Beams, Evaluator};
+use crate::optimize::ga::{GaParams, GaResult, Generation, Problem};
+use crate::optimize::search::SearchSpace;
+use crate::scenario::Scenario;
+use crate::sensor::Pose;
+use crate::{Error, Result};
+
+/// One sensor of a placement.
+#[derive(Debug, Clone)]
+pub struct Placed {
+    /// The index of its `[[sensors]]` entry.
+    pub index: usize,
+    /// Its label.
+    pub label: String,
+    /// Its model's name.
+    pub model: String,
+    /// Its pose (fixed, or found by the GA).
+    pub pose: Pose,
+    /// The GA run that placed it; `None` for a fixed sensor.
+    pub ga: Option<GaResult>,
+    /// The search space it was placed in; `None` for a fixed sensor.
+    pub search: Option<SearchSpace>,
+}
+
+/// Places a scenario's searched sensors beside its fixed ones. `progress(k, generation, start)`
+/// is called after each generation of the `k`-th searched sensor (from 0). The `k`-th searched
+/// sensor's GA runs with seed `params.seed + k`.
+///
+/// # Errors
+/// [`Error::InvalidField`] for a malformed `search` table or a fixed pose outside the space,
+/// and when there is no sensor to place.
+pub fn place(
+    scenario: &Scenario,
+    evaluator: Evaluator<'_>,
+    params: &GaParams,
+    mut progress: impl FnMut(usize, &Generation, &Instant),
+) -> Result<Vec<Placed>> {
+    let space: &OccupancySpace = evaluator.space;
+    let mut placed: Vec<Placed> = Vec::new();
+    let mut beams: Vec<Beams> = Vec::new();
+    for (i, s, pose) in scenario.fixed_sensors(space)? {
+        placed.push(Placed {
+            index: i,
+            label: s.label.clone(),
+            model: s.model.name.clone(),
+            pose,
+            ga: None,
+            search: None,
+        });
+        beams.push(Beams::new(&s.model));
+    }
+    let searched: Vec<(usize, &crate::scenario::ScenarioSensor, SearchSpace)> = scenario
+        .sensors
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.pose.is_none())
+        .map(|(i, s)| {
+            let table = s.search.clone().unwrap_or_default();
+            SearchSpace::from_table(&table, &format!("sensors[{i}].search")).map(|sp| (i, s, sp))
+        })
+        .collect::<Result<_>>()?;
+    if searched.is_empty() {
+        return Err(Error::field(
+            "sensors",
+            "no sensor has a `search` space: give one, e.g. search = { x = [-30.0, 30.0], y = [-10.0, 10.0], z = [3.0, 6.0] }",
+        ));
+    }
+    for (k, (i, s, search)) in searched.into_iter().enumerate() {
+        let set: Vec<(&Beams, Pose)> = beams
+            .iter()
+            .zip(&placed)
+            .map(|(b, p)| (b, p.pose))
+            .collect();
+        let fixed = evaluator.union_of(&set);
+        let model = Beams::new(&s.model);
+        let problem = Problem {
+            evaluator,
+            fixed: &fixed,
+            beams: &model,
+            space: &search,
+        };
+        let run_params = GaParams {
+            seed: params.seed.wrapping_add(k as u64),
+            ..params.clone()
+        };
+        let result = problem.run(&run_params, |g, t| progress(k, g, t));
+        placed.push(Placed {
+            index: i,
+            label: s.label.clone(),
+            model: s.model.name.clone(),
+            pose: result.pose,
+            ga: Some(result),
+            search: Some(search),
+        });
+        beams.push(model);
+    }
+    Ok(placed)
+}
+
+/// The LO of the placed sensors together, each one alone and its gain.
+pub fn evaluate(
+    evaluator: Evaluator<'_>,
+    scenario: &Scenario,
+    placed: &[Placed],
+) -> crate::objective::Evaluation {
+    let beams: Vec<Beams> = placed
+        .iter()
+        .map(|p| Beams::new(&scenario.sensors[p.index].model))
+        .collect();
+    let set: Vec<(&Beams, Pose)> = beams.iter().zip(placed).map(|(b, p)| (b, p.pose)).collect();
+    evaluator.evaluate(&set)
+}
