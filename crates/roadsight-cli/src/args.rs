@@ -59,6 +59,50 @@ pub enum Command {
         #[arg(long, value_enum)]
         metric: Option<MetricArg>,
     },
+    /// Place the scenario's searched sensors beside its fixed ones (Kim et al.'s GA).
+    Optimize {
+        /// The scenario TOML file: sensors with `pose` stay, sensors with `search` are placed.
+        scenario: PathBuf,
+        /// The output folder: result.json, history.csv.
+        #[arg(long)]
+        out: PathBuf,
+        /// The seed (overrides `[optimize] seed`).
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Chromosomes per generation (overrides `[optimize] population`).
+        #[arg(long)]
+        population: Option<usize>,
+        /// Generations (overrides `[optimize] generations`).
+        #[arg(long)]
+        generations: Option<usize>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Run the GA over a grid of crossover and mutation probabilities (the paper's Tables 3
+    /// and 4), in parallel over settings.
+    Sweep {
+        /// The scenario TOML file.
+        scenario: PathBuf,
+        /// Crossover probabilities.
+        #[arg(long, value_delimiter = ',', default_values_t = [0.4, 0.3, 0.2, 0.1])]
+        crossover: Vec<f64>,
+        /// Mutation probabilities.
+        #[arg(long, value_delimiter = ',', default_values_t = [0.2, 0.1, 0.05, 0.02])]
+        mutation: Vec<f64>,
+        /// Seeds per setting (1 ..= K).
+        #[arg(long, default_value_t = 1)]
+        seeds: u64,
+        /// Chromosomes per generation (overrides `[optimize] population`).
+        #[arg(long)]
+        population: Option<usize>,
+        /// Generations (overrides `[optimize] generations`).
+        #[arg(long)]
+        generations: Option<usize>,
+        /// The output folder: sweep.csv, sweep.md.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Write a synthetic site.
     Generate {
         /// Which site.

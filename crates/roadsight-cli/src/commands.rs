@@ -31,6 +31,11 @@ impl std::error::Error for BadInput {}
 /// The sample site and its scenario, compiled into the binary so `demo` runs anywhere.
 const SAMPLE_SITE: &[u8] = include_bytes!("../../../examples/intersection/site.laz");
 const SAMPLE_SCENARIO: &str = include_str!("../../../examples/intersection/scenario.toml");
+const SAMPLE_OPTIMIZE: &str = include_str!("../../../examples/intersection/optimize.toml");
+
+/// The GA budget of the demo: small, so it runs in seconds (the paper's is 100 x 300).
+const DEMO_POPULATION: usize = 24;
+const DEMO_GENERATIONS: usize = 12;
 
 /// Runs one command.
 pub fn run(cli: Cli) -> Result<()> {
@@ -64,6 +69,31 @@ pub fn run(cli: Cli) -> Result<()> {
                 Some(p) => evaluate_poses(&sc, &p, model.as_deref(), json, limit),
             }
         }
+        Command::Optimize {
+            scenario,
+            out,
+            seed,
+            population,
+            generations,
+            quiet,
+        } => {
+            let sc = Scenario::from_file(&scenario)?;
+            let p = crate::optimize::params(&sc, seed, population, generations)?;
+            crate::optimize::optimize(&sc, &out, &p, quiet, limit)
+        }
+        Command::Sweep {
+            scenario,
+            crossover,
+            mutation,
+            seeds,
+            population,
+            generations,
+            out,
+        } => {
+            let sc = Scenario::from_file(&scenario)?;
+            let p = crate::optimize::params(&sc, None, population, generations)?;
+            crate::optimize::sweep(&sc, &out, &p, &crossover, &mutation, seeds, limit)
+        }
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => generate(seed, &out),
@@ -71,7 +101,7 @@ pub fn run(cli: Cli) -> Result<()> {
     }
 }
 
-fn stdout_text(text: &str) -> Result<()> {
+pub fn stdout_text(text: &str) -> Result<()> {
     let mut out = std::io::stdout().lock();
     out.write_all(text.as_bytes())?;
     out.flush()?;
@@ -236,15 +266,15 @@ fn fixed_sensors(sc: &Scenario, space: &OccupancySpace) -> Result<Fixed> {
     Ok(f)
 }
 
-fn pose_json(p: &Pose) -> serde_json::Value {
+pub fn pose_json(p: &Pose) -> serde_json::Value {
     json!({"x": p.x, "y": p.y, "z": p.z, "roll_deg": p.roll_deg, "pitch_deg": p.pitch_deg, "yaw_deg": p.yaw_deg})
 }
 
-fn percent(n: usize, space: &OccupancySpace) -> f64 {
+pub fn percent(n: usize, space: &OccupancySpace) -> f64 {
     100.0 * n as f64 / space.voxel_count() as f64
 }
 
-fn load(sc: &Scenario, limit: u64) -> Result<(OccupancySpace, f64)> {
+pub fn load(sc: &Scenario, limit: u64) -> Result<(OccupancySpace, f64)> {
     let t = Instant::now();
     let (_cloud, space) = sc
         .load_space(threads(), limit)
@@ -524,7 +554,36 @@ fn demo(json: bool, limit: u64) -> Result<()> {
             ],
         ),
     ];
-    let results: Vec<_> = cases.iter().map(|(_, s)| eval.evaluate(s)).collect();
+    let mut results: Vec<_> = cases.iter().map(|(_, s)| eval.evaluate(s)).collect();
+    // The same question with the GA placing the added lidars (Kim et al.'s Table 3).
+    let opt = Scenario::from_toml_str(SAMPLE_OPTIMIZE, &dir.0.join("optimize.toml"))?;
+    let mut params =
+        crate::optimize::params(&opt, None, Some(DEMO_POPULATION), Some(DEMO_GENERATIONS))?;
+    params.seed = 1;
+    let placed = roadsight::optimize::sequential::place(&opt, eval, &params, |_, _, _| {})?;
+    let ga_beams: Vec<Beams> = placed
+        .iter()
+        .map(|p| Beams::new(&opt.sensors[p.index].model))
+        .collect();
+    let mut ga_cases: Vec<(String, Vec<(&Beams, Pose)>)> = Vec::new();
+    for n in 2..=placed.len() {
+        ga_cases.push((
+            format!("{n} x Pandar40P (reference + {} by the GA)", n - 1),
+            ga_beams
+                .iter()
+                .zip(&placed)
+                .take(n)
+                .map(|(b, p)| (b, p.pose))
+                .collect(),
+        ));
+    }
+    let ga_evaluations: usize = placed
+        .iter()
+        .filter_map(|p| p.ga.as_ref())
+        .map(|g| g.evaluations)
+        .sum();
+    results.extend(ga_cases.iter().map(|(_, s)| eval.evaluate(s)));
+    let cases: Vec<(String, Vec<(&Beams, Pose)>)> = cases.into_iter().chain(ga_cases).collect();
     let elapsed_s = started.elapsed().as_secs_f64();
     if json {
         let mut v = space_json(&sc, &space);
@@ -541,6 +600,7 @@ fn demo(json: bool, limit: u64) -> Result<()> {
             .collect::<Vec<_>>());
         v["load_ms"] = json!(load_ms);
         v["elapsed_s"] = json!(elapsed_s);
+        v["ga"] = json!({"population": DEMO_POPULATION, "generations": DEMO_GENERATIONS, "seed": params.seed, "evaluations": ga_evaluations});
         return stdout_json(&v);
     }
     let [w, d, h] = space.dims();
@@ -568,12 +628,19 @@ fn demo(json: bool, limit: u64) -> Result<()> {
     }
     s += &t.render();
     s += "\nposes (x, y, z m; roll, pitch, yaw deg):\n";
-    for (i, p) in f.poses.iter().enumerate().take(3) {
+    let fixed_poses = f.labels.iter().zip(&f.poses).take(3);
+    let ga_poses = placed.iter().skip(1).map(|p| (&p.label, &p.pose));
+    for (label, p) in fixed_poses.chain(ga_poses) {
         s += &format!(
             "  {:<22} {:>7.2} {:>7.2} {:>5.2}   {:>5.1} {:>5.1} {:>6.1}\n",
-            f.labels[i], p.x, p.y, p.z, p.roll_deg, p.pitch_deg, p.yaw_deg
+            label, p.x, p.y, p.z, p.roll_deg, p.pitch_deg, p.yaw_deg
         );
     }
+    s += &format!(
+        "\nthe GA ran with population {DEMO_POPULATION} and {DEMO_GENERATIONS} generations per added lidar \
+         ({ga_evaluations} poses walked; the paper's budget is 100 x 300: `roadsight optimize \
+         examples/intersection/optimize.toml --out DIR`)\n"
+    );
     s += &format!("\ndone in {elapsed_s:.1} s (map read and voxelised in {load_ms:.0} ms)\n");
     stdout_text(&s)
 }

@@ -9,6 +9,7 @@ use clap::Parser;
 
 mod args;
 mod commands;
+mod optimize;
 mod output;
 
 fn main() -> ExitCode {

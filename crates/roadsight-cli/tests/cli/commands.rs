@@ -155,7 +155,7 @@ fn generate_is_deterministic_and_demo_runs() {
     );
     let v = json_of(roadsight().args(["demo", "--json"]));
     let cases = v["cases"].as_array().unwrap();
-    assert_eq!(cases.len(), 4);
+    assert_eq!(cases.len(), 6);
     let lo: Vec<u64> = cases.iter().map(|c| c["lo"].as_u64().unwrap()).collect();
     assert!(
         lo[2] > lo[1] && lo[3] > lo[2],

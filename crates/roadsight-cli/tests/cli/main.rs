@@ -8,6 +8,7 @@ use predicates::str::contains;
 
 mod bad_input;
 mod commands;
+mod optimize;
 
 fn roadsight() -> Command {
     Command::cargo_bin("roadsight").unwrap()

@@ -1,0 +1,405 @@
+//! `roadsight optimize` and `roadsight sweep`: Kim et al.'s GA through sequential placement.
+
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use roadsight::grid::OccupancySpace;
+use roadsight::objective::{Evaluation, Evaluator};
+use roadsight::optimize::ga::{GaParams, Generation};
+use roadsight::optimize::search::COMPONENTS;
+use roadsight::optimize::sequential::{self, Placed};
+use roadsight::scenario::Scenario;
+use serde_json::json;
+
+use crate::commands::{BadInput, load, percent, pose_json, stdout_text};
+use crate::output::{Table, thousands};
+
+/// The GA's parameters from the scenario's `[optimize]`, with the command line's overrides.
+pub fn params(
+    sc: &Scenario,
+    seed: Option<u64>,
+    population: Option<usize>,
+    generations: Option<usize>,
+) -> Result<GaParams> {
+    if let Some(m) = sc.optimize.as_ref().and_then(|t| t.get("method")) {
+        match m.as_str() {
+            Some("ga") => {}
+            Some(other) => {
+                return Err(BadInput(format!(
+                    "{}: optimize.method = \"{other}\" is not available; roadsight optimizes with method = \"ga\"",
+                    sc.path.display()
+                ))
+                .into());
+            }
+            None => {
+                return Err(
+                    BadInput("optimize.method must be a string such as \"ga\"".into()).into(),
+                );
+            }
+        }
+    }
+    let mut p = GaParams::from_table(sc.optimize.as_ref())?;
+    if let Some(s) = seed {
+        p.seed = s;
+    }
+    if let Some(n) = population {
+        if n < 2 {
+            return Err(BadInput("--population must be at least 2".into()).into());
+        }
+        p.population = n;
+    }
+    if let Some(g) = generations {
+        p.generations = g;
+    }
+    Ok(p)
+}
+
+fn bar(quiet: bool, label: &str, generations: usize) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new(generations as u64);
+    pb.set_style(
+        ProgressStyle::with_template(
+            "{prefix} [{bar:30}] generation {pos}/{len}  {msg}  ({elapsed} elapsed, {eta} left)",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    pb.set_prefix(label.to_string());
+    pb
+}
+
+/// Runs sequential placement with a progress bar per searched sensor.
+pub fn place(sc: &Scenario, eval: Evaluator<'_>, p: &GaParams, quiet: bool) -> Result<Vec<Placed>> {
+    let labels: Vec<String> = sc
+        .sensors
+        .iter()
+        .filter(|s| s.pose.is_none())
+        .map(|s| s.label.clone())
+        .collect();
+    let mut bars: Vec<Option<ProgressBar>> = vec![None; labels.len()];
+    let placed = sequential::place(sc, eval, p, |k, g: &Generation, started: &Instant| {
+        let pb = bars[k].get_or_insert_with(|| bar(quiet, &labels[k], p.generations));
+        let secs = started.elapsed().as_secs_f64().max(1e-9);
+        pb.set_position(g.generation as u64);
+        pb.set_message(format!(
+            "best LO {}  {:.0} poses/s",
+            thousands(g.best_lo),
+            g.evaluations as f64 / secs
+        ));
+        if g.generation == p.generations {
+            pb.finish();
+        }
+    })?;
+    for b in bars.into_iter().flatten() {
+        b.finish();
+    }
+    Ok(placed)
+}
+
+fn sensor_json(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> serde_json::Value {
+    let mut v = json!({
+        "label": p.label,
+        "model": p.model,
+        "fixed": p.ga.is_none(),
+        "pose": pose_json(&p.pose),
+        "lo": r.alone[i],
+        "lo_percent": percent(r.alone[i], space),
+        "gain": r.gain[i],
+    });
+    if let (Some(ga), Some(search)) = (&p.ga, &p.search) {
+        v["evaluations"] = json!(ga.evaluations);
+        v["memo_hits"] = json!(ga.memo_hits);
+        v["generations_run"] = json!(ga.history.len().saturating_sub(1));
+        v["lo_with_previous"] = json!(ga.lo);
+        v["search"] = json!(
+            search
+                .sections
+                .iter()
+                .map(|s| json!({
+                    "component": COMPONENTS[s.component],
+                    "range": [s.lo, s.hi],
+                    "bits": s.bits,
+                    "resolution": s.resolution(),
+                }))
+                .collect::<Vec<_>>()
+        );
+        v["mount_areas"] = json!(search.mount_areas);
+    }
+    v
+}
+
+/// `roadsight optimize`.
+pub fn optimize(sc: &Scenario, out: &Path, p: &GaParams, quiet: bool, limit: u64) -> Result<()> {
+    let started = Instant::now();
+    let (space, _load_ms) = load(sc, limit)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let placed = place(sc, eval, p, quiet)?;
+    let r = sequential::evaluate(eval, sc, &placed);
+    let elapsed_s = started.elapsed().as_secs_f64();
+    std::fs::create_dir_all(out)
+        .with_context(|| format!("creating the output folder {}", out.display()))?;
+    let evaluations: usize = placed
+        .iter()
+        .filter_map(|s| s.ga.as_ref())
+        .map(|g| g.evaluations)
+        .sum();
+    let result = json!({
+        "version": env!("CARGO_PKG_VERSION"),
+        "scenario": sc.path,
+        "map": sc.map_path,
+        "method": "ga",
+        "seed": p.seed,
+        "parameters": p,
+        "grid": space.dims(),
+        "voxel_m": space.voxel_m(),
+        "traversal": sc.traversal.name(),
+        "metric": sc.metric.name(),
+        "weighted_voxels": space.weighted_count(),
+        "sensors": placed.iter().enumerate().map(|(i, s)| sensor_json(s, &r, i, &space)).collect::<Vec<_>>(),
+        "lo": r.total,
+        "lo_percent": percent(r.total, &space),
+        "evaluations": evaluations,
+        "elapsed_s": elapsed_s,
+    });
+    roadsight::fsutil::write_file(
+        &out.join("result.json"),
+        format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
+    )?;
+    let mut csv = String::from("sensor,label,generation,best_lo,mean_lo,evaluations\n");
+    for s in &placed {
+        if let Some(ga) = &s.ga {
+            for g in &ga.history {
+                csv += &format!(
+                    "{},{},{},{},{:.1},{}\n",
+                    s.index,
+                    s.label.replace(',', ";"),
+                    g.generation,
+                    g.best_lo,
+                    g.mean_lo,
+                    g.evaluations
+                );
+            }
+        }
+    }
+    roadsight::fsutil::write_file(&out.join("history.csv"), csv.as_bytes())?;
+    let name = if sc.metric == roadsight::objective::Metric::Lo {
+        "LO"
+    } else {
+        "surface"
+    };
+    let mut t = Table::new(&[
+        "sensor",
+        "model",
+        "placed",
+        "x",
+        "y",
+        "z",
+        "roll",
+        "pitch",
+        "yaw",
+        name,
+        "gain",
+        "evaluations",
+    ]);
+    for (i, s) in placed.iter().enumerate() {
+        t.row(vec![
+            s.label.clone(),
+            s.model.clone(),
+            if s.ga.is_some() {
+                "GA".into()
+            } else {
+                "fixed".into()
+            },
+            format!("{:.2}", s.pose.x),
+            format!("{:.2}", s.pose.y),
+            format!("{:.2}", s.pose.z),
+            format!("{:.1}", s.pose.roll_deg),
+            format!("{:.1}", s.pose.pitch_deg),
+            format!("{:.1}", s.pose.yaw_deg),
+            thousands(r.alone[i]),
+            thousands(r.gain[i]),
+            s.ga.as_ref()
+                .map(|g| thousands(g.evaluations))
+                .unwrap_or_default(),
+        ]);
+    }
+    stdout_text(&format!(
+        "{}\nall together: {name} {} ({:.2} % of {} voxels); {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n",
+        t.render(),
+        thousands(r.total),
+        percent(r.total, &space),
+        thousands(space.voxel_count()),
+        thousands(evaluations),
+        elapsed_s,
+        p.seed,
+        out.join("result.json").display(),
+        out.join("history.csv").display(),
+    ))
+}
+
+/// `roadsight sweep`.
+pub fn sweep(
+    sc: &Scenario,
+    out: &Path,
+    base: &GaParams,
+    crossover: &[f64],
+    mutation: &[f64],
+    seeds: u64,
+    limit: u64,
+) -> Result<()> {
+    for &v in crossover.iter().chain(mutation) {
+        if !(0.0..=1.0).contains(&v) {
+            return Err(BadInput(format!(
+                "--crossover and --mutation take probabilities from 0 to 1, got {v}"
+            ))
+            .into());
+        }
+    }
+    if seeds == 0 {
+        return Err(BadInput("--seeds must be at least 1".into()).into());
+    }
+    let started = Instant::now();
+    let (space, _) = load(sc, limit)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let runs: Vec<(f64, f64, u64)> = crossover
+        .iter()
+        .flat_map(|&c| {
+            mutation
+                .iter()
+                .flat_map(move |&m| (1..=seeds).map(move |s| (c, m, s)))
+        })
+        .collect();
+    let pb = ProgressBar::new(runs.len() as u64);
+    pb.set_style(
+        ProgressStyle::with_template(
+            "sweep [{bar:30}] {pos}/{len} runs ({elapsed} elapsed, {eta} left)",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    let results: Vec<(f64, f64, u64, Vec<Placed>, Evaluation)> = runs
+        .par_iter()
+        .map(|&(c, m, s)| {
+            let p = GaParams {
+                crossover: c,
+                mutation: m,
+                seed: s,
+                ..base.clone()
+            };
+            let placed = sequential::place(sc, eval, &p, |_, _, _| {})?;
+            let r = sequential::evaluate(eval, sc, &placed);
+            pb.inc(1);
+            Ok((c, m, s, placed, r))
+        })
+        .collect::<Result<_, roadsight::Error>>()?;
+    pb.finish_and_clear();
+    std::fs::create_dir_all(out)
+        .with_context(|| format!("creating the output folder {}", out.display()))?;
+    let mut csv = String::from("crossover,mutation,seed,lo,lo_percent,evaluations,placed_poses\n");
+    for (c, m, s, placed, r) in &results {
+        let poses: Vec<String> = placed
+            .iter()
+            .filter(|p| p.ga.is_some())
+            .map(|p| {
+                let q = p.pose;
+                format!(
+                    "{:.3} {:.3} {:.3} {:.2} {:.2} {:.2}",
+                    q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg
+                )
+            })
+            .collect();
+        let evals: usize = placed
+            .iter()
+            .filter_map(|p| p.ga.as_ref())
+            .map(|g| g.evaluations)
+            .sum();
+        csv += &format!(
+            "{c},{m},{s},{},{:.4},{evals},{}\n",
+            r.total,
+            percent(r.total, &space),
+            poses.join(";")
+        );
+    }
+    roadsight::fsutil::write_file(&out.join("sweep.csv"), csv.as_bytes())?;
+    // The paper's Table 3 layout: one row per setting, mean and max LO over the seeds and the
+    // best placement; then Table 4: max LO by crossover (rows) and mutation (columns).
+    let mut md = format!(
+        "# GA sweep: {}\n\n{} seeds per setting, population {}, {} generations, metric {}, {} voxels\n\n\
+         | crossover | mutation | mean LO | max LO | max %LO | best placement (x, y, z, roll, pitch, yaw) |\n\
+         | ---: | ---: | ---: | ---: | ---: | --- |\n",
+        sc.path.display(),
+        seeds,
+        base.population,
+        base.generations,
+        sc.metric.name(),
+        space.voxel_count()
+    );
+    let mut table = Table::new(&["crossover", "mutation", "mean LO", "max LO", "max %LO"]);
+    let mut grid = vec![vec![0usize; mutation.len()]; crossover.len()];
+    for (ci, &c) in crossover.iter().enumerate() {
+        for (mi, &m) in mutation.iter().enumerate() {
+            let set: Vec<&(f64, f64, u64, Vec<Placed>, Evaluation)> =
+                results.iter().filter(|r| r.0 == c && r.1 == m).collect();
+            let mean = set.iter().map(|r| r.4.total as f64).sum::<f64>() / set.len() as f64;
+            let Some(best) = set.iter().max_by_key(|r| r.4.total) else {
+                continue;
+            };
+            grid[ci][mi] = best.4.total;
+            let poses: Vec<String> = best
+                .3
+                .iter()
+                .filter(|p| p.ga.is_some())
+                .map(|p| {
+                    let q = p.pose;
+                    format!(
+                        "({:.2}, {:.2}, {:.2}, {:.1}, {:.1}, {:.1})",
+                        q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg
+                    )
+                })
+                .collect();
+            md += &format!(
+                "| {c} | {m} | {mean:.0} | {} | {:.3} | {} |\n",
+                best.4.total,
+                percent(best.4.total, &space),
+                poses.join(" ")
+            );
+            table.row(vec![
+                c.to_string(),
+                m.to_string(),
+                thousands(mean as usize),
+                thousands(best.4.total),
+                format!("{:.3}", percent(best.4.total, &space)),
+            ]);
+        }
+    }
+    md += "\nMax LO by crossover (rows) and mutation (columns):\n\n| crossover |";
+    for m in mutation {
+        md += &format!(" {m} |");
+    }
+    md += "\n| ---: |";
+    for _ in mutation {
+        md += " ---: |";
+    }
+    md += "\n";
+    for (ci, c) in crossover.iter().enumerate() {
+        md += &format!("| {c} |");
+        for v in &grid[ci] {
+            md += &format!(" {v} |");
+        }
+        md += "\n";
+    }
+    roadsight::fsutil::write_file(&out.join("sweep.md"), md.as_bytes())?;
+    stdout_text(&format!(
+        "{}\n{} runs in {:.1} s; wrote {} and {}\n",
+        table.render(),
+        results.len(),
+        started.elapsed().as_secs_f64(),
+        out.join("sweep.csv").display(),
+        out.join("sweep.md").display()
+    ))
+}

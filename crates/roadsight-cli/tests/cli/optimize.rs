@@ -1,0 +1,151 @@
+//! `optimize` and `sweep` on a small site.
+
+use super::*;
+
+fn ga_site() -> tempfile::TempDir {
+    let dir = small_site();
+    let text = std::fs::read_to_string(dir.path().join("scenario.toml")).unwrap()
+        + "[[sensors]]\nname = \"added\"\nmodel = \"vlp16\"\n\
+           search = { x = [1.0, 19.0], y = [1.0, 19.0], z = [1.5, 3.0], pitch_deg = [-10.0, 10.0] }\n\
+           [optimize]\nmethod = \"ga\"\npopulation = 8\ngenerations = 3\nseed = 5\n";
+    std::fs::write(dir.path().join("scenario.toml"), text).unwrap();
+    dir
+}
+
+#[test]
+fn optimize_writes_the_result_and_the_history() {
+    let dir = ga_site();
+    let out = dir.path().join("out");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&out)
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("all together"));
+    let r: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    for key in [
+        "sensors",
+        "lo",
+        "lo_percent",
+        "evaluations",
+        "elapsed_s",
+        "seed",
+        "parameters",
+        "version",
+    ] {
+        assert!(r.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(r["seed"], 5);
+    assert_eq!(r["parameters"]["population"], 8);
+    assert_eq!(r["parameters"]["crossover"], 0.3);
+    let s = r["sensors"].as_array().unwrap();
+    assert_eq!(s.len(), 2);
+    assert_eq!(s[0]["fixed"], true);
+    assert_eq!(s[1]["fixed"], false);
+    assert!(s[1]["search"][0]["resolution"].as_f64().unwrap() > 0.0);
+    let total = r["lo"].as_u64().unwrap();
+    assert!(total >= s[0]["lo"].as_u64().unwrap());
+    assert_eq!(
+        total,
+        s[0]["lo"].as_u64().unwrap() + s[1]["gain"].as_u64().unwrap()
+    );
+    let history = std::fs::read_to_string(out.join("history.csv")).unwrap();
+    assert_eq!(history.lines().count(), 1 + 4, "{history}");
+    assert!(history.starts_with("sensor,label,generation,best_lo,mean_lo,evaluations"));
+    // The same seed, the same placement, on another thread count; another seed differs.
+    let out2 = dir.path().join("out2");
+    roadsight()
+        .args(["--threads", "1", "optimize", "--quiet", "--out"])
+        .arg(&out2)
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .success();
+    let r2: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out2.join("result.json")).unwrap()).unwrap();
+    assert_eq!(r["sensors"][1]["pose"], r2["sensors"][1]["pose"]);
+    assert_eq!(r["lo"], r2["lo"]);
+    assert_eq!(
+        std::fs::read_to_string(out.join("history.csv")).unwrap(),
+        std::fs::read_to_string(out2.join("history.csv")).unwrap()
+    );
+}
+
+#[test]
+fn sweep_writes_the_papers_table_layout() {
+    let dir = ga_site();
+    let out = dir.path().join("sweep");
+    roadsight()
+        .args([
+            "sweep",
+            "--crossover",
+            "0.3,0.1",
+            "--mutation",
+            "0.1,0.02",
+            "--seeds",
+            "2",
+            "--out",
+        ])
+        .arg(&out)
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .success();
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 2 * 2 * 2);
+    let md = std::fs::read_to_string(out.join("sweep.md")).unwrap();
+    assert!(md.contains("| crossover | mutation | mean LO | max LO |"));
+    assert!(md.contains("Max LO by crossover (rows) and mutation (columns)"));
+}
+
+#[test]
+fn optimize_refuses_bad_settings() {
+    let dir = ga_site();
+    let s = dir.path().join("scenario.toml");
+    let text = std::fs::read_to_string(&s).unwrap();
+    std::fs::write(
+        &s,
+        text.replace("method = \"ga\"", "method = \"annealing\""),
+    )
+    .unwrap();
+    let out = roadsight()
+        .args(["optimize", "--out"])
+        .arg(dir.path().join("o"))
+        .arg(&s)
+        .assert()
+        .code(2);
+    assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("annealing"));
+    std::fs::write(
+        &s,
+        text.replace("crossover", "x")
+            .replace("mutation = ", "crossover = 2.0\nmutation = "),
+    )
+    .unwrap();
+    std::fs::write(
+        &s,
+        text.replace("population = 8", "population = 8\ncrossover = 1.5"),
+    )
+    .unwrap();
+    let out = roadsight()
+        .args(["optimize", "--out"])
+        .arg(dir.path().join("o"))
+        .arg(&s)
+        .assert()
+        .code(2);
+    assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("optimize.crossover"));
+    std::fs::write(
+        &s,
+        text.replace("pitch_deg = [-10.0, 10.0]", "pitch_deg = [10.0, -10.0]"),
+    )
+    .unwrap();
+    let out = roadsight()
+        .args(["optimize", "--out"])
+        .arg(dir.path().join("o"))
+        .arg(&s)
+        .assert()
+        .code(2);
+    assert!(
+        String::from_utf8_lossy(&out.get_output().stderr).contains("sensors[1].search.pitch_deg")
+    );
+    assert!(!dir.path().join("o").join("result.json").exists());
+}
