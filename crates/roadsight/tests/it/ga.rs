@@ -129,3 +129,29 @@ fn the_same_seed_gives_the_same_placement_on_1_and_2_threads() {
     let c = two.install(|| problem.run(&params(8), |_, _| {}));
     assert_ne!(a.history, c.history, "another seed, another run");
 }
+
+#[test]
+fn results_per_seed_are_kept() {
+    // Regression values: any change to the operators, the random stream or the walks shows here.
+    let space = two_rooms();
+    let beams = lidar();
+    let eval = Evaluator::new(&space, Traversal::Exact, Metric::Lo);
+    let fixed = eval.union_of(&[(&beams, Pose::at(5.1, 5.1, 1.6))]);
+    let search = search();
+    let problem = Problem {
+        evaluator: eval,
+        fixed: &fixed,
+        beams: &beams,
+        space: &search,
+    };
+    let got: Vec<(usize, usize)> = (1..=3)
+        .map(|seed| {
+            let r = problem.run(&params(seed), |_, _| {});
+            (r.lo, r.evaluations)
+        })
+        .collect();
+    eprintln!("{got:?}");
+    assert_eq!(got, REGRESSION);
+}
+
+const REGRESSION: [(usize, usize); 3] = [(3158, 476), (3162, 404), (3160, 520)];
