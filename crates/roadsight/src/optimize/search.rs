@@ -12,7 +12,13 @@
 //! # search.yaw_deg = [-180.0, 180.0]          # off by default, as in the paper (yaw 0)
 //! # search.fixed = { yaw_deg = 30.0 }          # a component held at a value instead of 0
 //! # search.mount_areas = [[[0.0, -12.0], [40.0, -12.0], [40.0, -9.0], [0.0, -9.0]]]
+//! # search.mount_areas_file = "poles.geojson"  # Polygon / MultiPolygon features, site x, y
 //! ```
+//!
+//! A `mount_areas_file` is GeoJSON whose coordinates are in the site's frame (the map's CRS, as
+//! QGIS writes GeoJSON with a `crs` member): the outer ring of every Polygon and MultiPolygon
+//! is a mount area. A file in WGS84 longitude and latitude (RFC 7946) is refused with a message,
+//! since the site frame is not geo-referenced here.
 //!
 //! A component without bounds is not searched: it is held at its `fixed` value (default 0).
 //! Each searched component is a section of `bits` bits of a binary chromosome (at most 64 bits
@@ -23,6 +29,8 @@
 //! (x, y) lies in none of them is infeasible. Infeasible poses are *penalised*, not repaired:
 //! they score 0 without being walked, so remainder stochastic sampling never selects them while
 //! a feasible one exists. A pose outside the occupancy space is infeasible too.
+
+use std::path::Path;
 
 use crate::sensor::Pose;
 use crate::{Error, Result};
@@ -94,6 +102,16 @@ impl SearchSpace {
     /// bits outside 1..=32, more than 64 bits in all, no searched component, or a polygon with
     /// fewer than three corners.
     pub fn from_table(table: &toml::Table, field: &str) -> Result<SearchSpace> {
+        SearchSpace::from_table_in(table, field, Path::new("."))
+    }
+
+    /// As [`SearchSpace::from_table`], with `mount_areas_file` resolved against `dir` (the
+    /// scenario's folder).
+    ///
+    /// # Errors
+    /// As [`SearchSpace::from_table`], and [`Error::Io`] / [`Error::Parse`] for a mount-area
+    /// file that cannot be read or is not GeoJSON polygons in site coordinates.
+    pub fn from_table_in(table: &toml::Table, field: &str, dir: &Path) -> Result<SearchSpace> {
         let mut sections = Vec::new();
         let mut fixed = [0.0; 6];
         let bits_table = match table.get("bits") {
@@ -122,12 +140,12 @@ impl SearchSpace {
         }
         for key in table.keys() {
             if !(COMPONENTS.contains(&key.as_str())
-                || ["bits", "fixed", "mount_areas"].contains(&key.as_str()))
+                || ["bits", "fixed", "mount_areas", "mount_areas_file"].contains(&key.as_str()))
             {
                 return Err(Error::field(
                     format!("{field}.{key}"),
                     format!(
-                        "unknown key; use {}, bits, fixed or mount_areas",
+                        "unknown key; use {}, bits, fixed, mount_areas or mount_areas_file",
                         COMPONENTS.join(", ")
                     ),
                 ));
@@ -219,6 +237,12 @@ impl SearchSpace {
                 }
             }
         }
+        if let Some(v) = table.get("mount_areas_file") {
+            let name = v.as_str().ok_or_else(|| {
+                Error::field(format!("{field}.mount_areas_file"), "must be a file name")
+            })?;
+            mount_areas.extend(read_geojson_polygons(&dir.join(name))?);
+        }
         Ok(SearchSpace {
             sections,
             fixed,
@@ -276,6 +300,102 @@ impl SearchSpace {
     /// Whether a pose may be used: inside a mount area, when there are any.
     pub fn feasible(&self, pose: &Pose) -> bool {
         self.mount_areas.is_empty() || self.mount_areas.iter().any(|p| inside(p, pose.x, pose.y))
+    }
+}
+
+/// The outer rings of the Polygon and MultiPolygon geometries of a GeoJSON file, in site x, y.
+///
+/// # Errors
+/// [`Error::Io`] when the file cannot be read; [`Error::Parse`] when it is not JSON, holds no
+/// polygon, or looks like WGS84 longitude and latitude.
+pub fn read_geojson_polygons(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let json: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| Error::parse(path, Some(e.line()), format!("not GeoJSON: {e}")))?;
+    let mut rings = Vec::new();
+    collect_polygons(&json, &mut rings);
+    if rings.is_empty() {
+        return Err(Error::parse(
+            path,
+            None,
+            "holds no Polygon or MultiPolygon with three or more corners",
+        ));
+    }
+    let crs84 = json
+        .pointer("/crs/properties/name")
+        .and_then(|n| n.as_str())
+        .is_some_and(|n| n.contains("CRS84") || n.ends_with("4326"));
+    let lon_lat = rings
+        .iter()
+        .flatten()
+        .all(|p| p[0].abs() <= 180.0 && p[1].abs() <= 90.0);
+    if crs84 || (json.get("crs").is_none() && lon_lat) {
+        return Err(Error::parse(
+            path,
+            None,
+            "the polygons look like WGS84 longitude and latitude; export them in the map's CRS \
+             (QGIS: Export > Save Features As, CRS of the map) so they are in site coordinates",
+        ));
+    }
+    Ok(rings)
+}
+
+fn collect_polygons(v: &serde_json::Value, out: &mut Vec<Vec<[f64; 2]>>) {
+    let ring = |r: &serde_json::Value| -> Option<Vec<[f64; 2]>> {
+        let pts: Option<Vec<[f64; 2]>> = r
+            .as_array()?
+            .iter()
+            .map(|p| {
+                let a = p.as_array()?;
+                Some([a.first()?.as_f64()?, a.get(1)?.as_f64()?])
+            })
+            .collect();
+        pts.filter(|p| p.len() >= 3 && p.iter().all(|c| c[0].is_finite() && c[1].is_finite()))
+    };
+    match v.get("type").and_then(|t| t.as_str()) {
+        Some("FeatureCollection") => {
+            for f in v
+                .get("features")
+                .and_then(|f| f.as_array())
+                .into_iter()
+                .flatten()
+            {
+                collect_polygons(f, out);
+            }
+        }
+        Some("Feature") => {
+            if let Some(g) = v.get("geometry") {
+                collect_polygons(g, out);
+            }
+        }
+        Some("GeometryCollection") => {
+            for g in v
+                .get("geometries")
+                .and_then(|g| g.as_array())
+                .into_iter()
+                .flatten()
+            {
+                collect_polygons(g, out);
+            }
+        }
+        Some("Polygon") => {
+            if let Some(r) = v.pointer("/coordinates/0").and_then(ring) {
+                out.push(r);
+            }
+        }
+        Some("MultiPolygon") => {
+            for p in v
+                .get("coordinates")
+                .and_then(|c| c.as_array())
+                .into_iter()
+                .flatten()
+            {
+                if let Some(r) = p.get(0).and_then(ring) {
+                    out.push(r);
+                }
+            }
+        }
+        _ => {}
     }
 }
 
@@ -357,6 +477,34 @@ mod tests {
             err("x = [0.0, 1.0]\nmount_areas = [[[0.0, 0.0], [1.0, 1.0]]]")
                 .contains("mount_areas[0]")
         );
+    }
+
+    #[test]
+    fn mount_areas_from_geojson_in_site_coordinates() {
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("areas.geojson");
+        std::fs::write(
+            &f,
+            r#"{"type":"FeatureCollection","crs":{"type":"name","properties":{"name":"urn:ogc:def:crs:EPSG::28992"}},
+               "features":[{"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":[[[120000,487000],[120010,487000],[120010,487010],[120000,487000]]]}},
+                           {"type":"Feature","properties":{},"geometry":{"type":"MultiPolygon","coordinates":[[[[0,0],[1,0],[1,1],[0,0]]]]}}]}"#,
+        )
+        .unwrap();
+        let t: toml::Table =
+            toml::from_str("x = [0.0, 10.0]\nmount_areas_file = \"areas.geojson\"").unwrap();
+        let s = SearchSpace::from_table_in(&t, "search", dir.path()).unwrap();
+        assert_eq!(s.mount_areas.len(), 2);
+        assert!(s.feasible(&Pose::at(120008.0, 487002.0, 3.0)));
+        std::fs::write(&f, r#"{"type":"Polygon","coordinates":[[[24.9,60.1],[24.95,60.1],[24.95,60.2],[24.9,60.1]]]}"#).unwrap();
+        let e = SearchSpace::from_table_in(&t, "search", dir.path())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("WGS84"), "{e}");
+        std::fs::write(&f, "not json").unwrap();
+        let e = SearchSpace::from_table_in(&t, "search", dir.path())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("areas.geojson") && e.contains("line 1"), "{e}");
     }
 
     #[test]

@@ -64,7 +64,9 @@ pub fn place(
         .filter(|(_, s)| s.pose.is_none())
         .map(|(i, s)| {
             let table = s.search.clone().unwrap_or_default();
-            SearchSpace::from_table(&table, &format!("sensors[{i}].search")).map(|sp| (i, s, sp))
+            let dir = scenario.path.parent().unwrap_or(std::path::Path::new("."));
+            SearchSpace::from_table_in(&table, &format!("sensors[{i}].search"), dir)
+                .map(|sp| (i, s, sp))
         })
         .collect::<Result<_>>()?;
     if searched.is_empty() {
