@@ -242,6 +242,22 @@ pub fn optimize(sc: &Scenario, out: &Path, p: &GaParams, quiet: bool, limit: u64
     ))
 }
 
+/// The GA-placed poses of a run as `(x, y, z, roll, pitch, yaw)` groups joined by `sep`.
+fn placed_poses(placed: &[Placed], sep: &str) -> String {
+    let poses: Vec<String> = placed
+        .iter()
+        .filter(|p| p.ga.is_some())
+        .map(|p| {
+            let q = p.pose;
+            format!(
+                "({:.3}, {:.3}, {:.3}, {:.2}, {:.2}, {:.2})",
+                q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg
+            )
+        })
+        .collect();
+    poses.join(sep)
+}
+
 /// `roadsight sweep`.
 pub fn sweep(
     sc: &Scenario,
@@ -302,27 +318,16 @@ pub fn sweep(
         .with_context(|| format!("creating the output folder {}", out.display()))?;
     let mut csv = String::from("crossover,mutation,seed,lo,lo_percent,evaluations,placed_poses\n");
     for (c, m, s, placed, r) in &results {
-        let poses: Vec<String> = placed
-            .iter()
-            .filter(|p| p.ga.is_some())
-            .map(|p| {
-                let q = p.pose;
-                format!(
-                    "{:.3} {:.3} {:.3} {:.2} {:.2} {:.2}",
-                    q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg
-                )
-            })
-            .collect();
         let evals: usize = placed
             .iter()
             .filter_map(|p| p.ga.as_ref())
             .map(|g| g.evaluations)
             .sum();
         csv += &format!(
-            "{c},{m},{s},{},{:.4},{evals},{}\n",
+            "{c},{m},{s},{},{:.4},{evals},\"{}\"\n",
             r.total,
             percent(r.total, &space),
-            poses.join(";")
+            placed_poses(placed, ";")
         );
     }
     roadsight::fsutil::write_file(&out.join("sweep.csv"), csv.as_bytes())?;
@@ -350,23 +355,12 @@ pub fn sweep(
                 continue;
             };
             grid[ci][mi] = best.4.total;
-            let poses: Vec<String> = best
-                .3
-                .iter()
-                .filter(|p| p.ga.is_some())
-                .map(|p| {
-                    let q = p.pose;
-                    format!(
-                        "({:.2}, {:.2}, {:.2}, {:.1}, {:.1}, {:.1})",
-                        q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg
-                    )
-                })
-                .collect();
+
             md += &format!(
                 "| {c} | {m} | {mean:.0} | {} | {:.3} | {} |\n",
                 best.4.total,
                 percent(best.4.total, &space),
-                poses.join(" ")
+                placed_poses(&best.3, " ")
             );
             table.row(vec![
                 c.to_string(),

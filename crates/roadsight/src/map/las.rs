@@ -392,12 +392,7 @@ pub fn write(path: &Path, points: &[[f64; 3]], classification: Option<&[u8]>) ->
             ),
         ));
     }
-    if let Some(i) = points.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
-        return Err(Error::field(
-            format!("points[{i}]"),
-            "has a non-finite coordinate; LAS stores only finite values",
-        ));
-    }
+    super::check_finite(points)?;
     let bounds = super::Bounds::of(points).unwrap_or(super::Bounds {
         min: [0.0; 3],
         max: [0.0; 3],

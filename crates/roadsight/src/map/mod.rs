@@ -151,6 +151,17 @@ impl PointCloud {
     }
 }
 
+/// Refuses points with a non-finite coordinate before they are written.
+pub(crate) fn check_finite(points: &[[f64; 3]]) -> Result<()> {
+    match points.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
+        None => Ok(()),
+        Some(i) => Err(Error::field(
+            format!("points[{i}]"),
+            "has a non-finite coordinate; remove it before writing",
+        )),
+    }
+}
+
 /// Reads a map, choosing the reader by the file's extension.
 ///
 /// # Errors

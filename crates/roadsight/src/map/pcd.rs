@@ -606,12 +606,7 @@ fn read_ascii(path: &Path, header: &Header, xyz: [usize; 3], body: &[u8]) -> Res
 /// [`Error::InvalidField`] for a non-finite coordinate, [`Error::Io`] when the file cannot be
 /// written.
 pub fn write_binary(path: &Path, points: &[[f64; 3]]) -> Result<()> {
-    if let Some(i) = points.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
-        return Err(Error::field(
-            format!("points[{i}]"),
-            "has a non-finite coordinate; remove it before writing",
-        ));
-    }
+    super::check_finite(points)?;
     let small = points.iter().all(|p| p.iter().all(|c| c.abs() <= 65_536.0));
     let (size, value_len) = if small { (4, 4) } else { (8, 8) };
     let n = points.len();

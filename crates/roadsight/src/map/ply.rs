@@ -615,12 +615,7 @@ fn read_ascii(
 /// [`Error::InvalidField`] for a non-finite coordinate, [`Error::Io`] when the file cannot be
 /// written.
 pub fn write_binary_le(path: &Path, points: &[[f64; 3]]) -> Result<()> {
-    if let Some(i) = points.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
-        return Err(Error::field(
-            format!("points[{i}]"),
-            "has a non-finite coordinate; remove it before writing",
-        ));
-    }
+    super::check_finite(points)?;
     let mut bytes = format!(
         "ply\nformat binary_little_endian 1.0\ncomment written by roadsight\nelement vertex {}\n\
          property double x\nproperty double y\nproperty double z\nend_header\n",

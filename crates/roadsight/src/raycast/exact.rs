@@ -16,37 +16,21 @@ use crate::grid::OccupancySpace;
 /// through an edge or corner steps one axis at a time (ties go to x, then y, then z).
 pub fn walk(space: &OccupancySpace, ray: &Ray, path: &mut Vec<u32>) -> Option<u32> {
     path.clear();
-    let dims = space.dims();
-    let (t0, t1) = ray.clip(dims)?;
-    let start = [
-        ray.origin[0] + ray.dir[0] * t0,
-        ray.origin[1] + ray.dir[1] * t0,
-        ray.origin[2] + ray.dir[2] * t0,
-    ];
-    let mut v = clamped_voxel(start, dims);
-    let strides = [dims[2] as isize, (dims[2] * dims[0]) as isize, 1isize];
-    let mut step = [0isize; 3];
-    let mut t_next = [f64::INFINITY; 3];
-    let mut t_delta = [f64::INFINITY; 3];
-    for a in 0..3 {
-        let d = ray.dir[a];
-        if d > 0.0 {
-            step[a] = 1;
-            t_next[a] = (v[a] as f64 + 1.0 - ray.origin[a]) / d;
-            t_delta[a] = 1.0 / d;
-        } else if d < 0.0 {
-            step[a] = -1;
-            t_next[a] = (v[a] as f64 - ray.origin[a]) / d;
-            t_delta[a] = -1.0 / d;
-        }
-    }
-    let mut idx = space.index(v) as isize;
+    let Start {
+        mut idx,
+        t_entry: mut t,
+        t_exit,
+        mut t_next,
+        t_delta,
+        stride,
+        mut left,
+        own,
+    } = start(space, ray)?;
     // The sensor's own voxel is passed through.
-    let mut skip_first = t0 == 0.0;
-    let mut t_entry = t0;
+    let mut skip_first = own;
     loop {
         path.push(idx as u32);
-        if !skip_first && t_entry >= ray.t_min_hit && space.is_weighted(idx as usize) {
+        if !skip_first && t >= ray.t_min_hit && space.is_weighted(idx as usize) {
             return Some(idx as u32);
         }
         skip_first = false;
@@ -57,16 +41,64 @@ pub fn walk(space: &OccupancySpace, ray: &Ray, path: &mut Vec<u32>) -> Option<u3
         } else {
             2
         };
-        t_entry = t_next[a];
-        if t_entry >= t1 {
+        t = t_next[a];
+        if t >= t_exit || left[a] == 0 {
             return None;
         }
-        let nv = v[a] as isize + step[a];
-        if nv < 0 || nv >= dims[a] as isize {
-            return None;
-        }
-        v[a] = nv as usize;
-        idx += step[a] * strides[a];
+        left[a] -= 1;
+        idx += stride[a];
         t_next[a] += t_delta[a];
     }
+}
+
+/// Where a walk starts: the first voxel, the crossing times and steps per axis, and how many
+/// steps each axis has left inside the grid. Shared by the plain walk and the packet lanes, so
+/// both do the same arithmetic.
+#[derive(Clone, Copy)]
+pub(crate) struct Start {
+    pub(crate) idx: i64,
+    pub(crate) t_entry: f64,
+    pub(crate) t_exit: f64,
+    pub(crate) t_next: [f64; 3],
+    pub(crate) t_delta: [f64; 3],
+    pub(crate) stride: [i64; 3],
+    pub(crate) left: [i64; 3],
+    pub(crate) own: bool,
+}
+
+pub(crate) fn start(space: &OccupancySpace, ray: &Ray) -> Option<Start> {
+    let dims = space.dims();
+    let (t0, t1) = ray.clip(dims)?;
+    let start = [
+        ray.origin[0] + ray.dir[0] * t0,
+        ray.origin[1] + ray.dir[1] * t0,
+        ray.origin[2] + ray.dir[2] * t0,
+    ];
+    let v = clamped_voxel(start, dims);
+    let strides = [dims[2] as i64, (dims[2] * dims[0]) as i64, 1i64];
+    let mut l = Start {
+        idx: space.index(v) as i64,
+        t_entry: t0,
+        t_exit: t1,
+        t_next: [f64::INFINITY; 3],
+        t_delta: [f64::INFINITY; 3],
+        stride: [0; 3],
+        left: [0; 3],
+        own: t0 == 0.0,
+    };
+    for a in 0..3 {
+        let d = ray.dir[a];
+        if d > 0.0 {
+            l.t_next[a] = (v[a] as f64 + 1.0 - ray.origin[a]) / d;
+            l.t_delta[a] = 1.0 / d;
+            l.stride[a] = strides[a];
+            l.left[a] = (dims[a] - 1 - v[a]) as i64;
+        } else if d < 0.0 {
+            l.t_next[a] = (v[a] as f64 - ray.origin[a]) / d;
+            l.t_delta[a] = -1.0 / d;
+            l.stride[a] = -strides[a];
+            l.left[a] = v[a] as i64;
+        }
+    }
+    Some(l)
 }

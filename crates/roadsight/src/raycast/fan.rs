@@ -41,6 +41,39 @@ pub struct FanBuffers {
     runs: Vec<u64>,
 }
 
+/// The start of the 2D walk over the columns a vertical half-plane crosses, from the sensor's
+/// column `v` at grid point `o` along the unit horizontal direction `u` (distances `s` are
+/// horizontal, in voxel units).
+struct Walk2d {
+    v: [usize; 2],
+    step: [isize; 2],
+    s_next: [f64; 2],
+    s_delta: [f64; 2],
+}
+
+impl Walk2d {
+    fn new(v: [usize; 2], o: [f64; 2], u: [f64; 2]) -> Walk2d {
+        let mut w = Walk2d {
+            v,
+            step: [0; 2],
+            s_next: [f64::INFINITY; 2],
+            s_delta: [f64::INFINITY; 2],
+        };
+        for a in 0..2 {
+            if u[a] > 0.0 {
+                w.step[a] = 1;
+                w.s_next[a] = (v[a] as f64 + 1.0 - o[a]) / u[a];
+                w.s_delta[a] = 1.0 / u[a];
+            } else if u[a] < 0.0 {
+                w.step[a] = -1;
+                w.s_next[a] = (v[a] as f64 - o[a]) / u[a];
+                w.s_delta[a] = -1.0 / u[a];
+            }
+        }
+        w
+    }
+}
+
 #[inline]
 fn layer(z: f64, h_max: f64) -> u32 {
     // Clamped in floating point first, so the conversion is a plain truncation.
@@ -145,21 +178,12 @@ pub fn cover_scalar(
     for &az in &fan.azimuths_rad {
         let (uy, ux) = (az + yaw_rad).sin_cos();
         // The 2D walk over the columns the beam plane crosses, once for all channels.
-        let mut v = v0;
-        let mut step = [0isize; 2];
-        let mut s_next = [f64::INFINITY; 2];
-        let mut s_delta = [f64::INFINITY; 2];
-        for (a, (o, u)) in [(ox, ux), (oy, uy)].into_iter().enumerate() {
-            if u > 0.0 {
-                step[a] = 1;
-                s_next[a] = (v[a] as f64 + 1.0 - o) / u;
-                s_delta[a] = 1.0 / u;
-            } else if u < 0.0 {
-                step[a] = -1;
-                s_next[a] = (v[a] as f64 - o) / u;
-                s_delta[a] = -1.0 / u;
-            }
-        }
+        let Walk2d {
+            mut v,
+            step,
+            mut s_next,
+            s_delta,
+        } = Walk2d::new(v0, [ox, oy], [ux, uy]);
         bufs.bases.clear();
         bufs.s_out.clear();
         bufs.cols.clear();
@@ -344,21 +368,12 @@ mod avx512 {
         };
         for &az in &fan.azimuths_rad {
             let (uy, ux) = (az + yaw_rad).sin_cos();
-            let mut v = v0;
-            let mut step = [0isize; 2];
-            let mut s_next = [f64::INFINITY; 2];
-            let mut s_delta = [f64::INFINITY; 2];
-            for (a, (o, u)) in [(ox, ux), (oy, uy)].into_iter().enumerate() {
-                if u > 0.0 {
-                    step[a] = 1;
-                    s_next[a] = (v[a] as f64 + 1.0 - o) / u;
-                    s_delta[a] = 1.0 / u;
-                } else if u < 0.0 {
-                    step[a] = -1;
-                    s_next[a] = (v[a] as f64 - o) / u;
-                    s_delta[a] = -1.0 / u;
-                }
-            }
+            let super::Walk2d {
+                mut v,
+                step,
+                mut s_next,
+                s_delta,
+            } = super::Walk2d::new(v0, [ox, oy], [ux, uy]);
             alive.copy_from_slice(&start_alive);
             for g in 0..groups {
                 ka[g] = _mm512_set1_epi64(k0);

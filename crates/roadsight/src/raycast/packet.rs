@@ -7,7 +7,7 @@
 //! instruction. Beams of one channel at neighbouring azimuths (the order of
 //! [`crate::sensor::SensorModel::beam_directions`]) have similar lengths, so lanes stay busy.
 
-use super::{Ray, clamped_voxel};
+use super::Ray;
 use crate::grid::OccupancySpace;
 
 /// Beams per packet.
@@ -80,62 +80,13 @@ pub fn walk(space: &OccupancySpace, rays: &[Ray], record: bool, simd: bool, pack
     }
 }
 
-/// The per-lane start of a walk, computed in scalar code exactly as the plain walk does.
-#[derive(Clone, Copy)]
-struct Lane {
-    idx: i64,
-    t_entry: f64,
-    t_exit: f64,
-    t_next: [f64; 3],
-    t_delta: [f64; 3],
-    stride: [i64; 3],
-    left: [i64; 3],
-    own: bool,
-}
-
-fn lane(space: &OccupancySpace, ray: &Ray) -> Option<Lane> {
-    let dims = space.dims();
-    let (t0, t1) = ray.clip(dims)?;
-    let start = [
-        ray.origin[0] + ray.dir[0] * t0,
-        ray.origin[1] + ray.dir[1] * t0,
-        ray.origin[2] + ray.dir[2] * t0,
-    ];
-    let v = clamped_voxel(start, dims);
-    let strides = [dims[2] as i64, (dims[2] * dims[0]) as i64, 1i64];
-    let mut l = Lane {
-        idx: space.index(v) as i64,
-        t_entry: t0,
-        t_exit: t1,
-        t_next: [f64::INFINITY; 3],
-        t_delta: [f64::INFINITY; 3],
-        stride: [0; 3],
-        left: [0; 3],
-        own: t0 == 0.0,
-    };
-    for a in 0..3 {
-        let d = ray.dir[a];
-        if d > 0.0 {
-            l.t_next[a] = (v[a] as f64 + 1.0 - ray.origin[a]) / d;
-            l.t_delta[a] = 1.0 / d;
-            l.stride[a] = strides[a];
-            l.left[a] = (dims[a] - 1 - v[a]) as i64;
-        } else if d < 0.0 {
-            l.t_next[a] = (v[a] as f64 - ray.origin[a]) / d;
-            l.t_delta[a] = -1.0 / d;
-            l.stride[a] = -strides[a];
-            l.left[a] = v[a] as i64;
-        }
-    }
-    Some(l)
-}
-
 #[cfg(target_arch = "x86_64")]
 mod avx512 {
     use std::arch::x86_64::*;
 
-    use super::{LANES, Packet, Ray, lane};
+    use super::{LANES, Packet, Ray};
     use crate::grid::OccupancySpace;
+    use crate::raycast::exact::start as lane;
 
     /// # Safety
     /// The CPU must support AVX-512F.
