@@ -246,14 +246,7 @@ impl<'a> Evaluator<'a> {
                 packet::walk(self.space, &bufs.rays, record, true, &mut bufs.packet);
                 for (l, hit) in bufs.packet.hits.iter().enumerate() {
                     if let Some(hit) = hit {
-                        match self.metric {
-                            Metric::Lo => {
-                                for &i in bufs.packet.path(l) {
-                                    out.set(i as usize);
-                                }
-                            }
-                            Metric::Surface => out.set(*hit as usize),
-                        }
+                        self.mark(bufs.packet.path(l), *hit, out);
                     }
                 }
             }
@@ -263,15 +256,21 @@ impl<'a> Evaluator<'a> {
         for d in &beams.dirs {
             ray.dir = rotate(&r, *d);
             if let Some(hit) = raycast::walk(self.traversal, self.space, &ray, path) {
-                match self.metric {
-                    Metric::Lo => {
-                        for &i in path.iter() {
-                            out.set(i as usize);
-                        }
-                    }
-                    Metric::Surface => out.set(hit as usize),
+                self.mark(path, hit, out);
+            }
+        }
+    }
+
+    /// Marks what a beam that hit contributes: its path (LO) or its hit (surface).
+    #[inline]
+    fn mark(&self, path: &[u32], hit: u32, out: &mut BitGrid) {
+        match self.metric {
+            Metric::Lo => {
+                for &i in path {
+                    out.set(i as usize);
                 }
             }
+            Metric::Surface => out.set(hit as usize),
         }
     }
 
