@@ -78,6 +78,14 @@ pub enum Command {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
+        /// Continue the run whose checkpoint is in `--out` (written every generation and on
+        /// Ctrl-C); the result equals an uninterrupted run.
+        #[arg(long)]
+        resume: bool,
+        /// Stop after this many generations in this invocation, leaving a checkpoint to resume
+        /// (for time-boxed runs).
+        #[arg(long, value_name = "N")]
+        stop_after: Option<usize>,
     },
     /// Run the GA over a grid of crossover and mutation probabilities (the paper's Tables 3
     /// and 4), in parallel over settings.

@@ -76,10 +76,12 @@ pub fn run(cli: Cli) -> Result<()> {
             population,
             generations,
             quiet,
+            resume,
+            stop_after,
         } => {
             let sc = Scenario::from_file(&scenario)?;
             let p = crate::optimize::params(&sc, seed, population, generations)?;
-            crate::optimize::optimize(&sc, &out, &p, quiet, limit)
+            crate::optimize::optimize(&sc, &out, &p, quiet, resume, stop_after, limit)
         }
         Command::Sweep {
             scenario,

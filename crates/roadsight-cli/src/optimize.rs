@@ -10,9 +10,10 @@ use roadsight::grid::OccupancySpace;
 use roadsight::objective::{Evaluation, Evaluator};
 use roadsight::optimize::ga::{GaParams, Generation};
 use roadsight::optimize::search::COMPONENTS;
-use roadsight::optimize::sequential::{self, Placed};
+use roadsight::optimize::sequential::{self, Checkpoint, Placed, Placement};
 use roadsight::scenario::Scenario;
 use serde_json::json;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use crate::commands::{BadInput, load, percent, pose_json, stdout_text};
 use crate::output::{Table, thousands};
@@ -73,8 +74,33 @@ fn bar(quiet: bool, label: &str, generations: usize) -> ProgressBar {
     pb
 }
 
-/// Runs sequential placement with a progress bar per searched sensor.
-pub fn place(sc: &Scenario, eval: Evaluator<'_>, p: &GaParams, quiet: bool) -> Result<Vec<Placed>> {
+/// Set by Ctrl-C or SIGTERM: the run stops after the generation in progress.
+static STOP: AtomicBool = AtomicBool::new(false);
+
+const CHECKPOINT: &str = "checkpoint.json";
+
+/// The checkpoint file: what it resumes, and with which parameters. (Serialised directly, not
+/// through `serde_json::Value`, which cannot hold the generator's 128-bit state.)
+#[derive(serde::Serialize, serde::Deserialize)]
+struct CheckpointFile {
+    version: String,
+    scenario: std::path::PathBuf,
+    parameters: serde_json::Value,
+    checkpoint: Checkpoint,
+}
+
+/// Runs sequential placement with a progress bar per searched sensor, saving a checkpoint in
+/// `out` after every generation. Returns `None` when the run stopped (Ctrl-C, `stop_after`).
+fn place(
+    sc: &Scenario,
+    eval: Evaluator<'_>,
+    p: &GaParams,
+    quiet: bool,
+    out: &Path,
+    resume: Option<Checkpoint>,
+    stop_after: Option<usize>,
+) -> Result<Option<Vec<Placed>>> {
+    let _ = ctrlc::set_handler(|| STOP.store(true, Ordering::SeqCst));
     let labels: Vec<String> = sc
         .sensors
         .iter()
@@ -82,23 +108,60 @@ pub fn place(sc: &Scenario, eval: Evaluator<'_>, p: &GaParams, quiet: bool) -> R
         .map(|s| s.label.clone())
         .collect();
     let mut bars: Vec<Option<ProgressBar>> = vec![None; labels.len()];
-    let placed = sequential::place(sc, eval, p, |k, g: &Generation, started: &Instant| {
-        let pb = bars[k].get_or_insert_with(|| bar(quiet, &labels[k], p.generations));
-        let secs = started.elapsed().as_secs_f64().max(1e-9);
-        pb.set_position(g.generation as u64);
-        pb.set_message(format!(
-            "best LO {}  {:.0} poses/s",
-            thousands(g.best_lo),
-            g.evaluations as f64 / secs
-        ));
-        if g.generation == p.generations {
-            pb.finish();
+    let mut generations_here = 0usize;
+    let mut write_error: Option<anyhow::Error> = None;
+    let params_json = serde_json::to_value(p)?;
+    let scenario_path = sc.path.clone();
+    let on_checkpoint = |c: &Checkpoint| -> bool {
+        let file = CheckpointFile {
+            version: env!("CARGO_PKG_VERSION").into(),
+            scenario: scenario_path.clone(),
+            parameters: params_json.clone(),
+            checkpoint: c.clone(),
+        };
+        let written = serde_json::to_vec(&file)
+            .map_err(anyhow::Error::from)
+            .and_then(|b| {
+                roadsight::fsutil::write_file(&out.join(CHECKPOINT), &b)
+                    .map_err(anyhow::Error::from)
+            });
+        if let Err(e) = written {
+            write_error = Some(e);
+            return false;
         }
-    })?;
+        generations_here += 1;
+        !STOP.load(Ordering::SeqCst) && stop_after.is_none_or(|n| generations_here <= n)
+    };
+    let outcome = sequential::place_resumable(
+        sc,
+        eval,
+        p,
+        resume,
+        |k, g: &Generation, started: &Instant| {
+            let pb = bars[k].get_or_insert_with(|| bar(quiet, &labels[k], p.generations));
+            let secs = started.elapsed().as_secs_f64().max(1e-9);
+            pb.set_position(g.generation as u64);
+            pb.set_message(format!(
+                "best LO {}  {:.0} poses/s",
+                thousands(g.best_lo),
+                g.evaluations as f64 / secs
+            ));
+            if g.generation == p.generations {
+                pb.finish();
+            }
+        },
+        on_checkpoint,
+    )?;
     for b in bars.into_iter().flatten() {
         b.finish();
     }
-    Ok(placed)
+    if let Some(e) = write_error {
+        return Err(e.context(format!("writing the checkpoint into {}", out.display())));
+    }
+    Ok(match outcome {
+        Placement::Done(placed) => Some(placed),
+        Placement::Stopped(_) => None,
+    })
 }
 
 fn sensor_json(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> serde_json::Value {
@@ -133,16 +196,73 @@ fn sensor_json(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> 
     v
 }
 
+/// Reads the checkpoint in `out`, checking that it was made with these parameters.
+fn read_checkpoint(p: &GaParams, out: &Path) -> Result<Checkpoint> {
+    let path = out.join(CHECKPOINT);
+    let bytes = std::fs::read(&path).map_err(|e| {
+        BadInput(format!(
+            "--resume: cannot read {}: {e}; run without --resume to start afresh",
+            path.display()
+        ))
+    })?;
+    let file: CheckpointFile = serde_json::from_slice(&bytes).map_err(|e| {
+        BadInput(format!(
+            "{}: not a roadsight checkpoint: {e}",
+            path.display()
+        ))
+    })?;
+    if file.parameters != serde_json::to_value(p)? {
+        return Err(BadInput(format!(
+            "{}: made with other GA parameters ({}); resume with the same scenario and flags",
+            path.display(),
+            file.parameters
+        ))
+        .into());
+    }
+    Ok(file.checkpoint)
+}
+
 /// `roadsight optimize`.
-pub fn optimize(sc: &Scenario, out: &Path, p: &GaParams, quiet: bool, limit: u64) -> Result<()> {
+#[allow(clippy::too_many_arguments)]
+pub fn optimize(
+    sc: &Scenario,
+    out: &Path,
+    p: &GaParams,
+    quiet: bool,
+    resume: bool,
+    stop_after: Option<usize>,
+    limit: u64,
+) -> Result<()> {
     let started = Instant::now();
+    let checkpoint = if resume {
+        Some(read_checkpoint(p, out)?)
+    } else {
+        None
+    };
     let (space, _load_ms) = load(sc, limit)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
-    let placed = place(sc, eval, p, quiet)?;
-    let r = sequential::evaluate(eval, sc, &placed);
-    let elapsed_s = started.elapsed().as_secs_f64();
     std::fs::create_dir_all(out)
         .with_context(|| format!("creating the output folder {}", out.display()))?;
+    let Some(placed) = place(sc, eval, p, quiet, out, checkpoint, stop_after)? else {
+        let interrupted = STOP.load(Ordering::SeqCst);
+        eprintln!(
+            "roadsight: {}; the checkpoint is {}. Continue with: roadsight optimize {} --out {} --resume",
+            if interrupted {
+                "interrupted"
+            } else {
+                "stopped (--stop-after)"
+            },
+            out.join(CHECKPOINT).display(),
+            sc.path.display(),
+            out.display()
+        );
+        if interrupted {
+            std::process::exit(130);
+        }
+        return Ok(());
+    };
+    let r = sequential::evaluate(eval, sc, &placed);
+    let elapsed_s = started.elapsed().as_secs_f64();
     let evaluations: usize = placed
         .iter()
         .filter_map(|s| s.ga.as_ref())
@@ -187,6 +307,8 @@ pub fn optimize(sc: &Scenario, out: &Path, p: &GaParams, quiet: bool, limit: u64
         }
     }
     roadsight::fsutil::write_file(&out.join("history.csv"), csv.as_bytes())?;
+    // The run is complete: its checkpoint has served.
+    let _ = std::fs::remove_file(out.join(CHECKPOINT));
     let name = if sc.metric == roadsight::objective::Metric::Lo {
         "LO"
     } else {

@@ -1,5 +1,7 @@
 //! `optimize` and `sweep` on a small site.
 
+use std::path::Path;
+
 use super::*;
 
 fn ga_site() -> tempfile::TempDir {
@@ -148,4 +150,121 @@ fn optimize_refuses_bad_settings() {
         String::from_utf8_lossy(&out.get_output().stderr).contains("sensors[1].search.pitch_deg")
     );
     assert!(!dir.path().join("o").join("result.json").exists());
+}
+
+fn result_without_timing(dir: &Path) -> serde_json::Value {
+    let mut r: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("result.json")).unwrap()).unwrap();
+    r["elapsed_s"] = serde_json::Value::Null;
+    r
+}
+
+#[test]
+fn a_stopped_run_resumes_to_the_uninterrupted_result() {
+    let dir = ga_site();
+    let s = dir.path().join("scenario.toml");
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace("generations = 3", "generations = 6");
+    std::fs::write(&s, text).unwrap();
+    let whole = dir.path().join("whole");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&whole)
+        .arg(&s)
+        .assert()
+        .success();
+    assert!(
+        !whole.join("checkpoint.json").exists(),
+        "a finished run leaves no checkpoint"
+    );
+    let part = dir.path().join("part");
+    roadsight()
+        .args(["optimize", "--quiet", "--stop-after", "2", "--out"])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .success()
+        .stderr(predicates::str::contains("--resume"));
+    assert!(part.join("checkpoint.json").exists());
+    assert!(!part.join("result.json").exists());
+    roadsight()
+        .args(["--threads", "1", "optimize", "--quiet", "--resume", "--out"])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .success();
+    assert_eq!(result_without_timing(&part), result_without_timing(&whole));
+    assert_eq!(
+        std::fs::read_to_string(part.join("history.csv")).unwrap(),
+        std::fs::read_to_string(whole.join("history.csv")).unwrap()
+    );
+    // Resuming with other parameters is refused.
+    roadsight()
+        .args(["optimize", "--quiet", "--stop-after", "1", "--out"])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .success();
+    roadsight()
+        .args(["optimize", "--quiet", "--resume", "--seed", "9", "--out"])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("other GA parameters"));
+}
+
+#[cfg(unix)]
+#[test]
+fn sigterm_mid_run_leaves_a_checkpoint_that_resumes() {
+    let dir = ga_site();
+    let s = dir.path().join("scenario.toml");
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace("generations = 3", "generations = 400")
+        .replace("population = 8", "population = 30");
+    std::fs::write(&s, text).unwrap();
+    let out = dir.path().join("killed");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("roadsight"))
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while !out.join("checkpoint.json").exists() && start.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(200));
+    std::process::Command::new("kill")
+        .arg("-TERM")
+        .arg(child.id().to_string())
+        .status()
+        .unwrap();
+    let status = child.wait().unwrap();
+    if status.success() {
+        // It finished before the signal arrived: nothing to resume.
+        assert!(out.join("result.json").exists());
+        return;
+    }
+    assert_eq!(status.code(), Some(130));
+    assert!(out.join("checkpoint.json").exists());
+    assert!(!out.join("result.json").exists());
+    roadsight()
+        .args(["optimize", "--quiet", "--resume", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success();
+    let whole = dir.path().join("whole");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&whole)
+        .arg(&s)
+        .assert()
+        .success();
+    assert_eq!(result_without_timing(&out), result_without_timing(&whole));
 }

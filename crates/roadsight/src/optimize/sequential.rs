@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use crate::grid::OccupancySpace;
 use crate::objective::{Beams, Evaluator};
-use crate::optimize::ga::{GaParams, GaResult, Generation, Problem};
+use crate::optimize::ga::{GaParams, GaResult, GaState, Generation, Outcome, Problem};
 use crate::optimize::search::SearchSpace;
 use crate::scenario::Scenario;
 use crate::sensor::Pose;
@@ -30,6 +30,25 @@ pub struct Placed {
     pub search: Option<SearchSpace>,
 }
 
+/// Where a sequential placement stands: the searched sensors already placed, and the state of
+/// the GA placing the next one.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Checkpoint {
+    /// The GA runs of the searched sensors placed so far, in order.
+    pub done: Vec<GaResult>,
+    /// The state of the run in progress, after its last completed generation.
+    pub current: Option<GaState>,
+}
+
+/// How a resumable placement ended.
+#[derive(Debug, Clone)]
+pub enum Placement {
+    /// Every searched sensor is placed.
+    Done(Vec<Placed>),
+    /// The checkpoint callback asked to stop; the checkpoint resumes it.
+    Stopped(Checkpoint),
+}
+
 /// Places a scenario's searched sensors beside its fixed ones. `progress(k, generation, start)`
 /// is called after each generation of the `k`-th searched sensor (from 0). The `k`-th searched
 /// sensor's GA runs with seed `params.seed + k`.
@@ -41,8 +60,28 @@ pub fn place(
     scenario: &Scenario,
     evaluator: Evaluator<'_>,
     params: &GaParams,
-    mut progress: impl FnMut(usize, &Generation, &Instant),
+    progress: impl FnMut(usize, &Generation, &Instant),
 ) -> Result<Vec<Placed>> {
+    match place_resumable(scenario, evaluator, params, None, progress, |_| true)? {
+        Placement::Done(p) => Ok(p),
+        Placement::Stopped(_) => unreachable!("a placement without stops stopped"),
+    }
+}
+
+/// As [`place`], from a checkpoint when `resume` has one; after every generation `checkpoint`
+/// receives where the placement stands and returns whether to go on. A placement resumed from a
+/// checkpoint gives exactly the result of one that never stopped.
+///
+/// # Errors
+/// As [`place`], and [`Error::InvalidField`] for a checkpoint that does not fit the scenario.
+pub fn place_resumable(
+    scenario: &Scenario,
+    evaluator: Evaluator<'_>,
+    params: &GaParams,
+    resume: Option<Checkpoint>,
+    mut progress: impl FnMut(usize, &Generation, &Instant),
+    mut checkpoint: impl FnMut(&Checkpoint) -> bool,
+) -> Result<Placement> {
     let space: &OccupancySpace = evaluator.space;
     let mut placed: Vec<Placed> = Vec::new();
     let mut beams: Vec<Beams> = Vec::new();
@@ -57,6 +96,7 @@ pub fn place(
         });
         beams.push(Beams::new(&s.model));
     }
+    let dir = scenario.path.parent().unwrap_or(std::path::Path::new("."));
     let searched: Vec<(usize, &crate::scenario::ScenarioSensor, SearchSpace)> = scenario
         .sensors
         .iter()
@@ -64,7 +104,6 @@ pub fn place(
         .filter(|(_, s)| s.pose.is_none())
         .map(|(i, s)| {
             let table = s.search.clone().unwrap_or_default();
-            let dir = scenario.path.parent().unwrap_or(std::path::Path::new("."));
             SearchSpace::from_table_in(&table, &format!("sensors[{i}].search"), dir)
                 .map(|sp| (i, s, sp))
         })
@@ -75,25 +114,65 @@ pub fn place(
             "no sensor has a `search` space: give one, e.g. search = { x = [-30.0, 30.0], y = [-10.0, 10.0], z = [3.0, 6.0] }",
         ));
     }
+    let mut state = resume.unwrap_or(Checkpoint {
+        done: Vec::new(),
+        current: None,
+    });
+    if state.done.len() > searched.len()
+        || (state.done.len() == searched.len() && state.current.is_some())
+    {
+        return Err(Error::field(
+            "checkpoint",
+            "it holds more searched sensors than the scenario: resume with the scenario it was made for",
+        ));
+    }
     for (k, (i, s, search)) in searched.into_iter().enumerate() {
-        let set: Vec<(&Beams, Pose)> = beams
-            .iter()
-            .zip(&placed)
-            .map(|(b, p)| (b, p.pose))
-            .collect();
-        let fixed = evaluator.union_of(&set);
         let model = Beams::new(&s.model);
-        let problem = Problem {
-            evaluator,
-            fixed: &fixed,
-            beams: &model,
-            space: &search,
+        let result = if let Some(done) = state.done.get(k) {
+            done.clone()
+        } else {
+            let set: Vec<(&Beams, Pose)> = beams
+                .iter()
+                .zip(&placed)
+                .map(|(b, p)| (b, p.pose))
+                .collect();
+            let fixed = evaluator.union_of(&set);
+            let problem = Problem {
+                evaluator,
+                fixed: &fixed,
+                beams: &model,
+                space: &search,
+            };
+            let run_params = GaParams {
+                seed: params.seed.wrapping_add(k as u64),
+                ..params.clone()
+            };
+            let start = state.current.take();
+            let done_so_far = state.done.clone();
+            let outcome = problem.run_resumable(
+                &run_params,
+                start,
+                |g, t| progress(k, g, t),
+                |st| {
+                    checkpoint(&Checkpoint {
+                        done: done_so_far.clone(),
+                        current: Some(st.clone()),
+                    })
+                },
+            );
+            match outcome {
+                Outcome::Done(r) => {
+                    state.done.push(r.clone());
+                    r
+                }
+                Outcome::Stopped(st) => {
+                    return Ok(Placement::Stopped(Checkpoint {
+                        done: done_so_far,
+                        current: Some(*st),
+                    }));
+                }
+            }
         };
-        let run_params = GaParams {
-            seed: params.seed.wrapping_add(k as u64),
-            ..params.clone()
-        };
-        let result = problem.run(&run_params, |g, t| progress(k, g, t));
         placed.push(Placed {
             index: i,
             label: s.label.clone(),
@@ -104,7 +183,7 @@ pub fn place(
         });
         beams.push(model);
     }
-    Ok(placed)
+    Ok(Placement::Done(placed))
 }
 
 /// The LO of the placed sensors together, each one alone and its gain.

@@ -155,3 +155,37 @@ fn results_per_seed_are_kept() {
 }
 
 const REGRESSION: [(usize, usize); 3] = [(3158, 476), (3162, 404), (3160, 520)];
+
+#[test]
+fn a_stopped_run_resumes_to_the_uninterrupted_result() {
+    use roadsight::optimize::ga::{GaState, Outcome};
+    let space = two_rooms();
+    let beams = lidar();
+    let eval = Evaluator::new(&space, Traversal::Exact, Metric::Lo);
+    let fixed = eval.union_of(&[(&beams, Pose::at(5.1, 5.1, 1.6))]);
+    let search = search();
+    let problem = Problem {
+        evaluator: eval,
+        fixed: &fixed,
+        beams: &beams,
+        space: &search,
+    };
+    let whole = problem.run(&params(3), |_, _| {});
+    for stop_at in [0, 1, 7, 24] {
+        let stopped =
+            problem.run_resumable(&params(3), None, |_, _| {}, |s| s.generation < stop_at);
+        let Outcome::Stopped(state) = stopped else {
+            panic!("did not stop at {stop_at}")
+        };
+        assert_eq!(state.generation, stop_at);
+        // Through a checkpoint file's JSON and back.
+        let json = serde_json::to_string(&*state).unwrap();
+        let state: GaState = serde_json::from_str(&json).unwrap();
+        let Outcome::Done(resumed) =
+            problem.run_resumable(&params(3), Some(state), |_, _| {}, |_| true)
+        else {
+            panic!("a resumed run stopped")
+        };
+        assert_eq!(resumed, whole, "stopped at {stop_at}");
+    }
+}

@@ -132,7 +132,7 @@ impl GaParams {
 }
 
 /// One generation's summary.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Generation {
     /// The generation (0 is the initial population).
     pub generation: usize,
@@ -145,7 +145,7 @@ pub struct Generation {
 }
 
 /// The outcome of a GA run.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct GaResult {
     /// The best chromosome.
     pub chromosome: u64,
@@ -159,6 +159,43 @@ pub struct GaResult {
     pub memo_hits: usize,
     /// One entry per generation, the initial population first.
     pub history: Vec<Generation>,
+}
+
+/// Everything a GA run needs to go on after a generation: saved in checkpoints, so that a
+/// resumed run gives exactly the result of an uninterrupted one.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct GaState {
+    /// The last completed generation.
+    pub generation: usize,
+    /// The random generator, as it stands after that generation.
+    pub rng: Pcg64,
+    /// The population and its fitness.
+    pub pop: Vec<u64>,
+    /// The fitness of `pop`.
+    pub fit: Vec<usize>,
+    /// The best chromosome so far and its LO.
+    pub best: u64,
+    /// Its LO.
+    pub best_lo: usize,
+    /// Generations without improvement.
+    pub stall: usize,
+    /// The summaries so far.
+    pub history: Vec<Generation>,
+    /// Every score so far, sorted by chromosome.
+    pub memo: Vec<(u64, usize)>,
+    /// Poses walked so far.
+    pub evaluations: usize,
+    /// Scores reused so far.
+    pub memo_hits: usize,
+}
+
+/// How a resumable run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// It ran to its end.
+    Done(GaResult),
+    /// The checkpoint callback asked it to stop; the state resumes it.
+    Stopped(Box<GaState>),
 }
 
 /// What the GA needs to score a pose: the evaluator, the fixed sensors' union and the model.
@@ -213,38 +250,78 @@ impl Problem<'_> {
     }
 
     /// Runs the GA, calling `progress` after every generation.
-    pub fn run(
+    pub fn run(&self, params: &GaParams, progress: impl FnMut(&Generation, &Instant)) -> GaResult {
+        match self.run_resumable(params, None, progress, |_| true) {
+            Outcome::Done(r) => r,
+            // The callback never stops the run.
+            Outcome::Stopped(_) => unreachable!("a run without stops stopped"),
+        }
+    }
+
+    /// Runs the GA from `start` (or from a new population), calling `progress` after every
+    /// generation and then `checkpoint` with the state; when `checkpoint` returns `false` the
+    /// run stops and hands the state back. Resuming from that state gives exactly the result of
+    /// a run that never stopped.
+    pub fn run_resumable(
         &self,
         params: &GaParams,
+        start: Option<GaState>,
         mut progress: impl FnMut(&Generation, &Instant),
-    ) -> GaResult {
+        mut checkpoint: impl FnMut(&GaState) -> bool,
+    ) -> Outcome {
         let started = Instant::now();
-        let mut rng = Pcg64::seed_from_u64(params.seed);
         let mask = self.space.mask();
+        let mut st = match start {
+            Some(st) => st,
+            None => {
+                let mut rng = Pcg64::seed_from_u64(params.seed);
+                let pop: Vec<u64> = (0..params.population)
+                    .map(|_| rng.random::<u64>() & mask)
+                    .collect();
+                let mut memo = Memo {
+                    scores: HashMap::new(),
+                    evaluations: 0,
+                    hits: 0,
+                };
+                let fit = self.score(&pop, &mut memo);
+                let (best, best_lo) = best_of(&pop, &fit);
+                let history = vec![summary(0, best_lo, &fit, memo.evaluations)];
+                progress(&history[0], &started);
+                let st = GaState {
+                    generation: 0,
+                    rng,
+                    pop,
+                    fit,
+                    best,
+                    best_lo,
+                    stall: 0,
+                    history,
+                    memo: memo.sorted(),
+                    evaluations: memo.evaluations,
+                    memo_hits: memo.hits,
+                };
+                if !checkpoint(&st) && params.generations > 0 {
+                    return Outcome::Stopped(Box::new(st));
+                }
+                st
+            }
+        };
         let mut memo = Memo {
-            scores: HashMap::new(),
-            evaluations: 0,
-            hits: 0,
+            scores: st.memo.iter().copied().collect(),
+            evaluations: st.evaluations,
+            hits: st.memo_hits,
         };
-        let mut pop: Vec<u64> = (0..params.population)
-            .map(|_| rng.random::<u64>() & mask)
-            .collect();
-        let mut fit = self.score(&pop, &mut memo);
-        let (mut best, mut best_lo) = best_of(&pop, &fit);
-        let mut history = Vec::with_capacity(params.generations + 1);
-        let record = |g: usize, best_lo: usize, fit: &[usize], memo: &Memo| Generation {
-            generation: g,
-            best_lo,
-            mean_lo: fit.iter().sum::<usize>() as f64 / fit.len() as f64,
-            evaluations: memo.evaluations,
-        };
-        history.push(record(0, best_lo, &fit, &memo));
-        progress(&history[0], &started);
-        let mut stall = 0;
-        for g in 1..=params.generations {
-            let mut pool = operators::remainder_stochastic_sampling(&pop, &fit, &mut rng);
-            operators::crossover(&mut pool, self.space, params.crossover, &mut rng);
-            operators::mutate(&mut pool, self.space, params.mutation, &mut rng);
+        let rng = &mut st.rng;
+        let (mut pop, mut fit) = (std::mem::take(&mut st.pop), std::mem::take(&mut st.fit));
+        let (mut best, mut best_lo, mut stall) = (st.best, st.best_lo, st.stall);
+        let mut history = std::mem::take(&mut st.history);
+        let stalled = |stall: usize| params.stall_generations.is_some_and(|s| stall >= s);
+        let mut g = st.generation;
+        while g < params.generations && !stalled(stall) {
+            g += 1;
+            let mut pool = operators::remainder_stochastic_sampling(&pop, &fit, rng);
+            operators::crossover(&mut pool, self.space, params.crossover, rng);
+            operators::mutate(&mut pool, self.space, params.mutation, rng);
             pop = pool;
             fit = self.score(&pop, &mut memo);
             keep_best(&mut pop, &mut fit, best, best_lo);
@@ -253,12 +330,8 @@ impl Problem<'_> {
                 (best, best_lo) = (b, b_lo);
             }
             if params.two_opt_samples > 0 {
-                let neighbours = operators::two_opt_neighbours(
-                    best,
-                    self.space,
-                    params.two_opt_samples,
-                    &mut rng,
-                );
+                let neighbours =
+                    operators::two_opt_neighbours(best, self.space, params.two_opt_samples, rng);
                 let scores = self.score(&neighbours, &mut memo);
                 let (n, n_lo) = best_of(&neighbours, &scores);
                 if n_lo > best_lo {
@@ -267,21 +340,37 @@ impl Problem<'_> {
                 }
             }
             let improved = best_lo > history.last().map_or(0, |h: &Generation| h.best_lo);
-            history.push(record(g, best_lo, &fit, &memo));
-            progress(&history[g], &started);
+            history.push(summary(g, best_lo, &fit, memo.evaluations));
+            progress(&history[history.len() - 1], &started);
             stall = if improved { 0 } else { stall + 1 };
-            if params.stall_generations.is_some_and(|s| stall >= s) {
-                break;
+            let done = g >= params.generations || stalled(stall);
+            if !done {
+                let state = GaState {
+                    generation: g,
+                    rng: rng.clone(),
+                    pop: pop.clone(),
+                    fit: fit.clone(),
+                    best,
+                    best_lo,
+                    stall,
+                    history: history.clone(),
+                    memo: memo.sorted(),
+                    evaluations: memo.evaluations,
+                    memo_hits: memo.hits,
+                };
+                if !checkpoint(&state) {
+                    return Outcome::Stopped(Box::new(state));
+                }
             }
         }
-        GaResult {
+        Outcome::Done(GaResult {
             chromosome: best,
             pose: self.space.decode(best),
             lo: best_lo,
             evaluations: memo.evaluations,
             memo_hits: memo.hits,
             history,
-        }
+        })
     }
 
     /// Random search with the same scorer: `n` random chromosomes, the best kept (the baseline
@@ -298,6 +387,23 @@ impl Problem<'_> {
         let fit = self.score(&pop, &mut memo);
         let (b, lo) = best_of(&pop, &fit);
         (self.space.decode(b), lo)
+    }
+}
+
+fn summary(generation: usize, best_lo: usize, fit: &[usize], evaluations: usize) -> Generation {
+    Generation {
+        generation,
+        best_lo,
+        mean_lo: fit.iter().sum::<usize>() as f64 / fit.len().max(1) as f64,
+        evaluations,
+    }
+}
+
+impl Memo {
+    fn sorted(&self) -> Vec<(u64, usize)> {
+        let mut v: Vec<(u64, usize)> = self.scores.iter().map(|(k, v)| (*k, *v)).collect();
+        v.sort_unstable();
+        v
     }
 }
 
