@@ -8,6 +8,8 @@
 //! For several sensors the value is that of the union of their voxel sets, never a sum; each
 //! sensor's *gain* is what it adds to all the others.
 
+pub mod coverage;
+
 use rayon::prelude::*;
 
 use crate::grid::{BitGrid, OccupancySpace};

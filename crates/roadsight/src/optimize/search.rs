@@ -32,6 +32,7 @@
 
 use std::path::Path;
 
+use crate::objective::coverage::inside;
 use crate::sensor::Pose;
 use crate::{Error, Result};
 
@@ -299,7 +300,7 @@ impl SearchSpace {
 
     /// Whether a pose may be used: inside a mount area, when there are any.
     pub fn feasible(&self, pose: &Pose) -> bool {
-        self.mount_areas.is_empty() || self.mount_areas.iter().any(|p| inside(p, pose.x, pose.y))
+        self.mount_areas.is_empty() || self.mount_areas.iter().any(|p| inside(p, [pose.x, pose.y]))
     }
 }
 
@@ -410,20 +411,6 @@ fn component(name: &str, field: &str) -> Result<usize> {
             format!("unknown component; use {}", COMPONENTS.join(", ")),
         )
     })
-}
-
-/// Even-odd point-in-polygon test.
-fn inside(poly: &[[f64; 2]], x: f64, y: f64) -> bool {
-    let mut c = false;
-    let mut j = poly.len() - 1;
-    for i in 0..poly.len() {
-        let (a, b) = (poly[i], poly[j]);
-        if (a[1] > y) != (b[1] > y) && x < (b[0] - a[0]) * (y - a[1]) / (b[1] - a[1]) + a[0] {
-            c = !c;
-        }
-        j = i;
-    }
-    c
 }
 
 #[cfg(test)]

@@ -15,6 +15,12 @@ use crate::grid::OccupancySpace;
 /// traversed when the segment's length inside it is positive, except that a beam leaving exactly
 /// through an edge or corner steps one axis at a time (ties go to x, then y, then z).
 pub fn walk(space: &OccupancySpace, ray: &Ray, path: &mut Vec<u32>) -> Option<u32> {
+    walk_to_hit(space, ray, path).map(|(i, _)| i)
+}
+
+/// As [`walk`], returning with the hit its entry distance along the beam (voxel units): the hit
+/// point is `ray.origin + ray.dir * t`.
+pub fn walk_to_hit(space: &OccupancySpace, ray: &Ray, path: &mut Vec<u32>) -> Option<(u32, f64)> {
     path.clear();
     let Start {
         mut idx,
@@ -31,7 +37,7 @@ pub fn walk(space: &OccupancySpace, ray: &Ray, path: &mut Vec<u32>) -> Option<u3
     loop {
         path.push(idx as u32);
         if !skip_first && t >= ray.t_min_hit && space.is_weighted(idx as usize) {
-            return Some(idx as u32);
+            return Some((idx as u32, t));
         }
         skip_first = false;
         let a = if t_next[0] <= t_next[1] {

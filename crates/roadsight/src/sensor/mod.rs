@@ -52,10 +52,28 @@ pub enum SensorKind {
         vertical_fov_deg: f64,
         /// The number of rays requested; the image grid holds about this many.
         sample_rays: usize,
-        /// Mount height above the ground in metres, where the model states one.
-        mount_height_m: Option<f64>,
-        /// Allowed pitch (down-tilt) in degrees, where the model states one.
-        pitch_range_deg: Option<[f64; 2]>,
+    },
+    /// A radar: rays every `angular_resolution_deg` over its azimuth and elevation fields of
+    /// view (centred on x).
+    Radar {
+        /// Azimuth field of view in degrees.
+        azimuth_fov_deg: f64,
+        /// Elevation field of view in degrees.
+        elevation_fov_deg: f64,
+        /// The angle between neighbouring rays in degrees.
+        angular_resolution_deg: f64,
+    },
+    /// A solid-state lidar: `rows x columns` beams spread evenly in angle over a rectangular
+    /// field of view (centred on x).
+    SolidStateLidar {
+        /// Horizontal field of view in degrees.
+        horizontal_fov_deg: f64,
+        /// Vertical field of view in degrees.
+        vertical_fov_deg: f64,
+        /// Beam rows (channels).
+        rows: usize,
+        /// Beam columns.
+        columns: usize,
     },
 }
 
@@ -72,6 +90,13 @@ pub struct SensorModel {
     pub min_range_m: f64,
     /// The beam pattern.
     pub kind: SensorKind,
+    /// Mount height above the local ground in metres, where the model states one.
+    pub mount_height_m: Option<f64>,
+    /// Allowed pitch (down-tilt) in degrees, where the model states one.
+    pub pitch_range_deg: Option<[f64; 2]>,
+    /// The detection threshold for ground coverage in hits per square metre (AutoSCOOP's chi),
+    /// where the model states one.
+    pub detection_threshold_per_m2: Option<f64>,
     /// The comment lines at the top of the model's file: where its numbers come from.
     pub source: String,
 }
@@ -92,6 +117,12 @@ struct RawSensor {
     sample_rays: Option<usize>,
     mount_height_m: Option<f64>,
     pitch_range_deg: Option<[f64; 2]>,
+    azimuth_fov_deg: Option<f64>,
+    elevation_fov_deg: Option<f64>,
+    angular_resolution_deg: Option<f64>,
+    rows: Option<usize>,
+    columns: Option<usize>,
+    detection_threshold_per_m2: Option<f64>,
 }
 
 /// `uniform_elevations_deg = { min, max, channels }`: channels spread evenly from `max` down
@@ -244,23 +275,101 @@ impl SensorModel {
                         179.0,
                     )?,
                     sample_rays,
-                    mount_height_m: raw.mount_height_m,
-                    pitch_range_deg: raw.pitch_range_deg,
+                }
+            }
+            "radar" => {
+                let res = positive(
+                    need(raw.angular_resolution_deg, "angular_resolution_deg")?,
+                    "angular_resolution_deg",
+                )?;
+                let az = fov(
+                    need(raw.azimuth_fov_deg, "azimuth_fov_deg")?,
+                    "azimuth_fov_deg",
+                    360.0,
+                )?;
+                let el = fov(
+                    need(raw.elevation_fov_deg, "elevation_fov_deg")?,
+                    "elevation_fov_deg",
+                    179.0,
+                )?;
+                if (az / res) * (el / res) > 1e8 {
+                    return Err(Error::field(
+                        field("angular_resolution_deg"),
+                        "gives more than 1e8 rays; use a coarser one",
+                    ));
+                }
+                SensorKind::Radar {
+                    azimuth_fov_deg: az,
+                    elevation_fov_deg: el,
+                    angular_resolution_deg: res,
+                }
+            }
+            "solid_state_lidar" => {
+                let rows = raw.rows.unwrap_or(0);
+                let columns = raw.columns.unwrap_or(0);
+                if rows == 0 || columns == 0 || rows.saturating_mul(columns) > 100_000_000 {
+                    return Err(Error::field(
+                        field("rows"),
+                        "kind `solid_state_lidar` needs `rows` and `columns`, positive, at most 1e8 beams",
+                    ));
+                }
+                SensorKind::SolidStateLidar {
+                    horizontal_fov_deg: fov(
+                        need(raw.horizontal_fov_deg, "horizontal_fov_deg")?,
+                        "horizontal_fov_deg",
+                        179.0,
+                    )?,
+                    vertical_fov_deg: fov(
+                        need(raw.vertical_fov_deg, "vertical_fov_deg")?,
+                        "vertical_fov_deg",
+                        179.0,
+                    )?,
+                    rows,
+                    columns,
                 }
             }
             other => {
                 return Err(Error::field(
                     field("kind"),
-                    format!("unknown sensor kind `{other}`; use `spinning_lidar` or `camera`"),
+                    format!(
+                        "unknown sensor kind `{other}`; use `spinning_lidar`, `solid_state_lidar`, `camera` or `radar`"
+                    ),
                 ));
             }
         };
+        if let Some([lo, hi]) = raw.pitch_range_deg
+            && !(lo.is_finite() && hi.is_finite() && lo <= hi && lo >= -90.0 && hi <= 90.0)
+        {
+            return Err(Error::field(
+                field("pitch_range_deg"),
+                "must be [lo, hi] degrees within -90..90 with lo <= hi",
+            ));
+        }
+        if let Some(h) = raw.mount_height_m
+            && !(h.is_finite() && h >= 0.0)
+        {
+            return Err(Error::field(
+                field("mount_height_m"),
+                "must be a height of at least 0 m",
+            ));
+        }
+        if let Some(c) = raw.detection_threshold_per_m2
+            && !(c.is_finite() && c > 0.0)
+        {
+            return Err(Error::field(
+                field("detection_threshold_per_m2"),
+                "must be a positive density (hits per square metre)",
+            ));
+        }
         Ok(SensorModel {
             name: raw.name,
             vendor: raw.vendor,
             range_m,
             min_range_m,
             kind,
+            mount_height_m: raw.mount_height_m,
+            pitch_range_deg: raw.pitch_range_deg,
+            detection_threshold_per_m2: raw.detection_threshold_per_m2,
             source,
         })
     }
@@ -280,6 +389,9 @@ impl SensorModel {
         match &self.kind {
             SensorKind::SpinningLidar { elevations_deg, .. } => elevations_deg.len(),
             SensorKind::Camera { .. } => self.camera_grid()[1],
+            SensorKind::Radar { .. } | SensorKind::SolidStateLidar { .. } => {
+                self.angular_grid().1.len()
+            }
         }
     }
 
@@ -295,7 +407,13 @@ impl SensorModel {
             ],
             SensorKind::Camera {
                 vertical_fov_deg, ..
+            }
+            | SensorKind::SolidStateLidar {
+                vertical_fov_deg, ..
             } => [-vertical_fov_deg / 2.0, vertical_fov_deg / 2.0],
+            SensorKind::Radar {
+                elevation_fov_deg, ..
+            } => [-elevation_fov_deg / 2.0, elevation_fov_deg / 2.0],
         }
     }
 
@@ -308,6 +426,44 @@ impl SensorModel {
                 ..
             } => azimuth_steps(*horizontal_fov_deg, *horizontal_resolution_deg),
             SensorKind::Camera { .. } => self.camera_grid()[0],
+            SensorKind::Radar { .. } | SensorKind::SolidStateLidar { .. } => {
+                self.angular_grid().0.len()
+            }
+        }
+    }
+
+    /// Azimuths and elevations in degrees of a radar's or solid-state lidar's angular grid:
+    /// `(azimuths of the columns, elevations of the rows, top row first)`, at cell centres,
+    /// centred on x.
+    fn angular_grid(&self) -> (Vec<f64>, Vec<f64>) {
+        let spread = |fov: f64, n: usize| -> Vec<f64> {
+            (0..n)
+                .map(|i| -fov / 2.0 + (i as f64 + 0.5) * fov / n as f64)
+                .collect()
+        };
+        match &self.kind {
+            SensorKind::Radar {
+                azimuth_fov_deg,
+                elevation_fov_deg,
+                angular_resolution_deg,
+            } => {
+                let na = ((azimuth_fov_deg / angular_resolution_deg).round() as usize).max(1);
+                let ne = ((elevation_fov_deg / angular_resolution_deg).round() as usize).max(1);
+                let mut el = spread(*elevation_fov_deg, ne);
+                el.reverse();
+                (spread(*azimuth_fov_deg, na), el)
+            }
+            SensorKind::SolidStateLidar {
+                horizontal_fov_deg,
+                vertical_fov_deg,
+                rows,
+                columns,
+            } => {
+                let mut el = spread(*vertical_fov_deg, *rows);
+                el.reverse();
+                (spread(*horizontal_fov_deg, *columns), el)
+            }
+            _ => (Vec::new(), Vec::new()),
         }
     }
 
@@ -332,7 +488,7 @@ impl SensorModel {
                 let rows = (*sample_rays as f64 / cols as f64).round().max(1.0) as usize;
                 [cols, rows]
             }
-            SensorKind::SpinningLidar { .. } => [0, 0],
+            _ => [0, 0],
         }
     }
 
@@ -352,6 +508,18 @@ impl SensorModel {
                 for e in elevations_deg {
                     let (se, ce) = e.to_radians().sin_cos();
                     for a in &azimuths {
+                        let (sa, ca) = a.to_radians().sin_cos();
+                        dirs.push([ce * ca, ce * sa, se]);
+                    }
+                }
+                dirs
+            }
+            SensorKind::Radar { .. } | SensorKind::SolidStateLidar { .. } => {
+                let (az, el) = self.angular_grid();
+                let mut dirs = Vec::with_capacity(az.len() * el.len());
+                for e in &el {
+                    let (se, ce) = e.to_radians().sin_cos();
+                    for a in &az {
                         let (sa, ca) = a.to_radians().sin_cos();
                         dirs.push([ce * ca, ce * sa, se]);
                     }
@@ -400,7 +568,7 @@ impl SensorModel {
                         .collect(),
                 )
             }
-            SensorKind::Camera { .. } => None,
+            _ => None,
         }
     }
 
@@ -408,7 +576,9 @@ impl SensorModel {
     pub fn kind_name(&self) -> &'static str {
         match self.kind {
             SensorKind::SpinningLidar { .. } => "spinning_lidar",
+            SensorKind::SolidStateLidar { .. } => "solid_state_lidar",
             SensorKind::Camera { .. } => "camera",
+            SensorKind::Radar { .. } => "radar",
         }
     }
 }
@@ -501,6 +671,44 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("range_m"), "{e}");
+    }
+
+    #[test]
+    fn radar_and_solid_state_grids_span_their_fields_of_view() {
+        let radar = "name='r'\nkind='radar'\nrange_m=150\nazimuth_fov_deg=90\nelevation_fov_deg=10\n\
+                     angular_resolution_deg=1\npitch_range_deg=[0, 20]\n";
+        let m = SensorModel::from_toml_str(radar, Path::new("r.toml")).unwrap();
+        assert_eq!(m.kind_name(), "radar");
+        assert_eq!((m.channels(), m.azimuth_steps()), (10, 90));
+        assert_eq!(m.pitch_range_deg, Some([0.0, 20.0]));
+        let d = m.beam_directions();
+        assert_eq!(d.len(), 900);
+        let az: Vec<f64> = d.iter().map(|v| v[1].atan2(v[0]).to_degrees()).collect();
+        assert!((az[0] + 44.5).abs() < 1e-9 && (az[89] - 44.5).abs() < 1e-9);
+        assert!(
+            (d[0][2].asin().to_degrees() - 4.5).abs() < 1e-9,
+            "first row is the top one"
+        );
+        let ss = "name='s'\nkind='solid_state_lidar'\nrange_m=100\nhorizontal_fov_deg=120\n\
+                  vertical_fov_deg=25\nrows=128\ncolumns=1200\n";
+        let m = SensorModel::from_toml_str(ss, Path::new("s.toml")).unwrap();
+        assert_eq!(m.beams_per_revolution(), 128 * 1200);
+        let [lo, hi] = m.vertical_span_deg();
+        assert_eq!((lo, hi), (-12.5, 12.5));
+        let bad = SensorModel::from_toml_str(
+            "name='s'\nkind='solid_state_lidar'\nrange_m=1\n",
+            Path::new("s.toml"),
+        );
+        assert!(bad.unwrap_err().to_string().contains("rows"));
+        let bad = SensorModel::from_toml_str(
+            &format!("{radar}detection_threshold_per_m2 = -1\n"),
+            Path::new("r.toml"),
+        );
+        assert!(
+            bad.unwrap_err()
+                .to_string()
+                .contains("detection_threshold_per_m2")
+        );
     }
 
     #[test]
