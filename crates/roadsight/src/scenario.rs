@@ -41,6 +41,17 @@ struct RawScenario {
     sensors: Vec<RawSensor>,
     optimize: Option<toml::Table>,
     objective: Option<toml::Table>,
+    #[serde(default)]
+    target_areas: Vec<RawArea>,
+    #[serde(default)]
+    sensor_areas: Vec<RawArea>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawArea {
+    polygon: Option<Vec<[f64; 2]>>,
+    geojson: Option<PathBuf>,
 }
 
 #[derive(Deserialize)]
@@ -110,6 +121,10 @@ pub struct Scenario {
     pub optimize: Option<toml::Table>,
     /// The `[objective]` table, kept for the optimizers.
     pub objective: Option<toml::Table>,
+    /// The `[[target_areas]]` polygons (site x, y): the ground to cover.
+    pub target_areas: Vec<Vec<[f64; 2]>>,
+    /// The `[[sensor_areas]]` polygons (site x, y): where masts may stand.
+    pub sensor_areas: Vec<Vec<[f64; 2]>>,
 }
 
 impl Scenario {
@@ -163,6 +178,12 @@ impl Scenario {
             voxel_m,
         };
         probe.validate()?;
+        let ground_coverage = raw
+            .objective
+            .as_ref()
+            .and_then(|o| o.get("kind"))
+            .and_then(|k| k.as_str())
+            == Some("ground_coverage");
         let mut sensors = Vec::with_capacity(raw.sensors.len());
         for (i, s) in raw.sensors.into_iter().enumerate() {
             let field = format!("sensors[{i}]");
@@ -183,7 +204,7 @@ impl Scenario {
                     ));
                 }
             };
-            if s.pose.is_none() && s.search.is_none() {
+            if s.pose.is_none() && s.search.is_none() && !ground_coverage {
                 return Err(Error::field(
                     &field,
                     "needs a fixed `pose` or a `search` space",
@@ -206,7 +227,41 @@ impl Scenario {
                 search: s.search,
             });
         }
+        let areas = |raw: Vec<RawArea>, name: &str| -> Result<Vec<Vec<[f64; 2]>>> {
+            let mut out = Vec::new();
+            for (i, a) in raw.into_iter().enumerate() {
+                let field = format!("{name}[{i}]");
+                match (a.polygon, a.geojson) {
+                    (Some(p), None) => {
+                        if p.len() < 3 || p.iter().any(|c| !(c[0].is_finite() && c[1].is_finite()))
+                        {
+                            return Err(Error::field(
+                                format!("{field}.polygon"),
+                                "needs three or more finite [x, y] corners",
+                            ));
+                        }
+                        out.push(p);
+                    }
+                    (None, Some(file)) => {
+                        out.extend(crate::optimize::search::read_geojson_polygons(
+                            &dir.join(file),
+                        )?);
+                    }
+                    _ => {
+                        return Err(Error::field(
+                            &field,
+                            "give `polygon = [[x, y], ...]` or `geojson = \"FILE\"`",
+                        ));
+                    }
+                }
+            }
+            Ok(out)
+        };
+        let target_areas = areas(raw.target_areas, "target_areas")?;
+        let sensor_areas = areas(raw.sensor_areas, "sensor_areas")?;
         Ok(Scenario {
+            target_areas,
+            sensor_areas,
             path: path.to_path_buf(),
             map_path,
             bounds,

@@ -5,6 +5,7 @@
 //! - [`sequential`]: the paper's sequential placement: the fixed sensors stay, each searched
 //!   sensor is added in turn, maximising the LO of all together.
 
+pub mod es;
 pub mod ga;
 pub mod search;
 pub mod sequential;

@@ -1,0 +1,615 @@
+//! AutoSCOOP (Hermann et al.): cameras, radars or lidars are added one at a time by a
+//! (mu, lambda) evolution strategy until the target area is covered to the goal rho, then
+//! clustered onto masts.
+//!
+//! **Individual.** `(x, y, pitch, yaw)`; `z` is the local ground under (x, y) plus the model's
+//! mount height (7 m when the model states none); roll is 0.
+//!
+//! **Fitness** of a new sensor `s` beside the sensors already placed (our reading of the paper,
+//! with its weights):
+//! - `f_ca` (coverage): over the target cells `s` covers (hit density `>= chi`), 1 for a cell no
+//!   placed sensor covers and `zeta` for one already covered; plus the mean over all rays of
+//!   `tau = exp(-d^2 / (2 theta^2))` for each hit outside the target (d its distance to the
+//!   nearest target cell centre), at most 1: it pulls a field of view that misses the target
+//!   towards it, and never outweighs one newly covered cell. `f_ca` is in target cells, so it
+//!   dominates the two terms below (each in 0..1), which break ties between views that cover
+//!   alike.
+//! - `f_ds` (distance to the sensors placed): `exp(-d^2 / (2 theta_ds^2))` with `d` the distance
+//!   from `s` to the nearest placed sensor: near ones share masts.
+//! - `f_sc` (spread of the view): `1 - exp(-c^2 / (2 theta_sc^2))` with `c` the distance from the
+//!   centroid of `s`'s ground hits to the nearest placed sensor: look where others are not.
+//! - `f_s = w_ca f_ca` for the first sensor, `w_ca f_ca + w_ds f_ds + w_sc f_sc` after it
+//!   (w_ca 1, w_ds 0.5, w_sc 2.5).
+//!
+//! **Evolution strategy.** A population of `mu` individuals drawn uniformly in the sensor areas
+//! and pitch limits; each epoch the best `lambda` are parents and `mu` offspring replace the
+//! population (comma selection), each a Gaussian mutation of a random parent with widths
+//! `sigma_xy_m`, `sigma_pitch_deg`, `sigma_yaw_deg`; a step that would leave every sensor area is
+//! halved until it stays inside (the parent's position after 8 halvings), pitch is clamped to
+//! its limits: the width saturates at the borders. The best individual ever seen is kept. The
+//! run stops when the spread between the best and the worst fitness of a population falls
+//! under `epsilon` (in target cells: the population agrees to a fraction of a cell), or after
+//! `max_epochs`.
+//!
+//! **Masts.** Sensors within `mast_radius_m` of each other, transitively (single linkage), share
+//! a mast at their centroid.
+
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
+use rayon::prelude::*;
+
+use crate::grid::OccupancySpace;
+use crate::objective::Beams;
+use crate::objective::coverage::{GroundGrid, GroundHits, ground_hits, inside};
+use crate::sensor::Pose;
+use crate::{Error, Result};
+
+/// The parameters of AutoSCOOP; the defaults are the paper's where it gives them.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct EsParams {
+    /// Population size (paper: 40).
+    pub mu: usize,
+    /// Parents per epoch (paper: 20).
+    pub lambda: usize,
+    /// Stop an ES run when best - worst fitness falls under this (paper: 0.2).
+    pub epsilon: f64,
+    /// An ES run's epoch limit.
+    pub max_epochs: usize,
+    /// Stop adding sensors at this covered fraction of the target (paper: 0.97).
+    pub goal: f64,
+    /// Stop adding sensors at this count.
+    pub max_sensors: usize,
+    /// Detection threshold chi in hits per m^2, when the model states none.
+    pub chi_per_m2: f64,
+    /// Weight of a cell already covered (zeta).
+    pub zeta: f64,
+    /// Fall-off of hits outside the target in metres (theta).
+    pub theta_m: f64,
+    /// Fall-off of `f_ds` in metres.
+    pub theta_ds_m: f64,
+    /// Fall-off of `f_sc` in metres.
+    pub theta_sc_m: f64,
+    /// Weights of the terms.
+    pub w_ca: f64,
+    /// Weight of `f_ds`.
+    pub w_ds: f64,
+    /// Weight of `f_sc`.
+    pub w_sc: f64,
+    /// Mutation widths.
+    pub sigma_xy_m: f64,
+    /// Mutation width of pitch.
+    pub sigma_pitch_deg: f64,
+    /// Mutation width of yaw.
+    pub sigma_yaw_deg: f64,
+    /// Sensors closer than this share a mast.
+    pub mast_radius_m: f64,
+    /// Mount height above the ground when the model states none.
+    pub mount_height_m: f64,
+    /// Pitch limits when the model states none.
+    pub pitch_range_deg: [f64; 2],
+    /// The seed.
+    pub seed: u64,
+}
+
+impl Default for EsParams {
+    fn default() -> Self {
+        EsParams {
+            mu: 40,
+            lambda: 20,
+            epsilon: 0.2,
+            max_epochs: 100,
+            goal: 0.97,
+            max_sensors: 50,
+            chi_per_m2: 1.0,
+            zeta: 0.1,
+            theta_m: 5.0,
+            theta_ds_m: 10.0,
+            theta_sc_m: 10.0,
+            w_ca: 1.0,
+            w_ds: 0.5,
+            w_sc: 2.5,
+            sigma_xy_m: 2.0,
+            sigma_pitch_deg: 5.0,
+            sigma_yaw_deg: 20.0,
+            mast_radius_m: 1.5,
+            mount_height_m: 7.0,
+            pitch_range_deg: [31.0, 70.0],
+            seed: 1,
+        }
+    }
+}
+
+impl EsParams {
+    /// Reads `[objective]` (`cell_m` is the caller's; `goal`, `chi_per_m2`, `zeta`, `theta_m`,
+    /// `mast_radius_m`, `max_sensors`) and `[optimize]` (`mu`, `lambda`, `epsilon`,
+    /// `max_epochs`, `seed`, the sigmas) over the defaults.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming the key for a value of the wrong type or range.
+    pub fn from_tables(
+        objective: Option<&toml::Table>,
+        optimize: Option<&toml::Table>,
+    ) -> Result<EsParams> {
+        let mut p = EsParams::default();
+        let num = |t: Option<&toml::Table>,
+                   table: &str,
+                   k: &str,
+                   min: f64,
+                   max: f64|
+         -> Result<Option<f64>> {
+            let Some(v) = t.and_then(|t| t.get(k)) else {
+                return Ok(None);
+            };
+            v.as_float()
+                .or_else(|| v.as_integer().map(|i| i as f64))
+                .filter(|x| x.is_finite() && *x >= min && *x <= max)
+                .map(Some)
+                .ok_or_else(|| {
+                    Error::field(
+                        format!("{table}.{k}"),
+                        format!("must be a number from {min} to {max}"),
+                    )
+                })
+        };
+        let o = objective;
+        let z = optimize;
+        macro_rules! set {
+            ($t:expr, $table:expr, $k:literal, $field:ident, $min:expr, $max:expr) => {
+                if let Some(v) = num($t, $table, $k, $min, $max)? {
+                    p.$field = v;
+                }
+            };
+            ($t:expr, $table:expr, $k:literal, $field:ident as usize, $min:expr, $max:expr) => {
+                if let Some(v) = num($t, $table, $k, $min, $max)? {
+                    p.$field = v as usize;
+                }
+            };
+        }
+        set!(o, "objective", "goal", goal, 0.0, 1.0);
+        set!(o, "objective", "chi_per_m2", chi_per_m2, 1e-9, 1e9);
+        set!(o, "objective", "zeta", zeta, 0.0, 1.0);
+        set!(o, "objective", "theta_m", theta_m, 1e-9, 1e6);
+        set!(o, "objective", "mast_radius_m", mast_radius_m, 0.0, 1e6);
+        set!(
+            o,
+            "objective",
+            "max_sensors",
+            max_sensors as usize,
+            1.0,
+            10_000.0
+        );
+        set!(z, "optimize", "mu", mu as usize, 2.0, 100_000.0);
+        set!(z, "optimize", "lambda", lambda as usize, 1.0, 100_000.0);
+        set!(z, "optimize", "epsilon", epsilon, 0.0, 1e9);
+        set!(z, "optimize", "max_epochs", max_epochs as usize, 1.0, 1e6);
+        set!(z, "optimize", "sigma_xy_m", sigma_xy_m, 0.0, 1e6);
+        set!(
+            z,
+            "optimize",
+            "sigma_pitch_deg",
+            sigma_pitch_deg,
+            0.0,
+            180.0
+        );
+        set!(z, "optimize", "sigma_yaw_deg", sigma_yaw_deg, 0.0, 360.0);
+        if let Some(v) = num(z, "optimize", "seed", 0.0, 9.0e15)? {
+            p.seed = v as u64;
+        }
+        if p.lambda > p.mu {
+            return Err(Error::field("optimize.lambda", "must not exceed mu"));
+        }
+        Ok(p)
+    }
+}
+
+/// One placed sensor of AutoSCOOP.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct EsSensor {
+    /// Its pose.
+    pub pose: Pose,
+    /// Its fitness `f_s` when it was placed.
+    pub fitness: f64,
+    /// The target area it covers alone, in m^2.
+    pub covered_m2: f64,
+    /// Epochs its ES ran.
+    pub epochs: usize,
+    /// Its mast (an index into [`EsResult::masts`]).
+    pub mast: usize,
+}
+
+/// The outcome of AutoSCOOP.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct EsResult {
+    /// The sensors in the order they were added.
+    pub sensors: Vec<EsSensor>,
+    /// Mast positions (site x, y).
+    pub masts: Vec<[f64; 2]>,
+    /// The fraction of target cells covered by all sensors together.
+    pub coverage: f64,
+    /// Masts per sensor.
+    pub cluster_ratio: f64,
+    /// The sum of each sensor's covered target area over the area covered by all together.
+    pub overlap_factor: f64,
+    /// The mean epochs per sensor.
+    pub epochs_per_sensor: f64,
+    /// The number of target cells.
+    pub target_cells: usize,
+}
+
+/// What AutoSCOOP places and where.
+pub struct Problem<'a> {
+    /// The occupancy space.
+    pub space: &'a OccupancySpace,
+    /// The ground model under the sensors: the height of the ground at (x, y).
+    pub ground_z: &'a (dyn Fn(f64, f64) -> f64 + Sync),
+    /// The target grid.
+    pub grid: &'a GroundGrid,
+    /// Where masts may stand.
+    pub sensor_areas: &'a [Vec<[f64; 2]>],
+    /// The model added.
+    pub beams: &'a Beams,
+    /// The model's mount height, pitch limits and chi, where it states them.
+    pub mount_height_m: Option<f64>,
+    /// Pitch limits of the model.
+    pub pitch_range_deg: Option<[f64; 2]>,
+    /// Detection threshold of the model.
+    pub chi_per_m2: Option<f64>,
+}
+
+#[derive(Clone, Copy)]
+struct Individual {
+    x: f64,
+    y: f64,
+    pitch: f64,
+    yaw: f64,
+}
+
+impl Problem<'_> {
+    fn pose(&self, i: &Individual, p: &EsParams) -> Pose {
+        let h = self.mount_height_m.unwrap_or(p.mount_height_m);
+        Pose {
+            x: i.x,
+            y: i.y,
+            z: (self.ground_z)(i.x, i.y) + h,
+            roll_deg: 0.0,
+            pitch_deg: i.pitch,
+            yaw_deg: i.yaw,
+        }
+    }
+
+    fn in_areas(&self, x: f64, y: f64) -> bool {
+        self.sensor_areas.iter().any(|a| inside(a, [x, y]))
+    }
+
+    fn random(&self, rng: &mut Pcg64, p: &EsParams) -> Result<Individual> {
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for c in self.sensor_areas.iter().flatten() {
+            for a in 0..2 {
+                lo[a] = lo[a].min(c[a]);
+                hi[a] = hi[a].max(c[a]);
+            }
+        }
+        let [pl, ph] = self.pitch_range_deg.unwrap_or(p.pitch_range_deg);
+        for _ in 0..100_000 {
+            let x = rng.random_range(lo[0]..=hi[0]);
+            let y = rng.random_range(lo[1]..=hi[1]);
+            if self.in_areas(x, y) {
+                return Ok(Individual {
+                    x,
+                    y,
+                    pitch: rng.random_range(pl..=ph),
+                    yaw: rng.random_range(-180.0..180.0),
+                });
+            }
+        }
+        Err(Error::field(
+            "sensor_areas",
+            "no point found inside the sensor areas; check the polygons",
+        ))
+    }
+
+    fn mutate(&self, parent: &Individual, rng: &mut Pcg64, p: &EsParams) -> Individual {
+        let gauss = |rng: &mut Pcg64| -> f64 {
+            // Box-Muller.
+            let u: f64 = rng.random_range(f64::EPSILON..1.0);
+            let v: f64 = rng.random_range(0.0..1.0);
+            (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+        };
+        let (mut dx, mut dy) = (gauss(rng) * p.sigma_xy_m, gauss(rng) * p.sigma_xy_m);
+        let mut x = parent.x + dx;
+        let mut y = parent.y + dy;
+        let mut tries = 0;
+        while !self.in_areas(x, y) {
+            tries += 1;
+            if tries > 8 {
+                x = parent.x;
+                y = parent.y;
+                break;
+            }
+            dx /= 2.0;
+            dy /= 2.0;
+            x = parent.x + dx;
+            y = parent.y + dy;
+        }
+        let [pl, ph] = self.pitch_range_deg.unwrap_or(p.pitch_range_deg);
+        let pitch = (parent.pitch + gauss(rng) * p.sigma_pitch_deg).clamp(pl, ph);
+        let mut yaw = parent.yaw + gauss(rng) * p.sigma_yaw_deg;
+        yaw = (yaw + 180.0).rem_euclid(360.0) - 180.0;
+        Individual { x, y, pitch, yaw }
+    }
+
+    /// `f_s` of a sensor at `pose` whose hits are `hits`, beside the placed sensors.
+    fn fitness(
+        &self,
+        hits: &GroundHits,
+        pose: &Pose,
+        covered: &[bool],
+        placed: &[EsSensor],
+        p: &EsParams,
+    ) -> f64 {
+        let chi = self.chi_per_m2.unwrap_or(p.chi_per_m2);
+        let g = self.grid;
+        let mine = hits.covered(g, chi);
+        let mut f_ca = 0.0;
+        for c in 0..g.target.len() {
+            if g.target[c] && mine[c] {
+                f_ca += if covered[c] { p.zeta } else { 1.0 };
+            }
+        }
+        let per_hit = 1.0 / self.beams.dirs.len().max(1) as f64;
+        for h in &hits.points {
+            let inside_target = g.cell_of(h[0], h[1]).is_some_and(|c| g.target[c]);
+            if !inside_target {
+                let d = distance_to_target(g, *h);
+                f_ca += per_hit * (-d * d / (2.0 * p.theta_m * p.theta_m)).exp();
+            }
+        }
+        if placed.is_empty() {
+            return p.w_ca * f_ca;
+        }
+        let nearest = |q: [f64; 2]| {
+            placed
+                .iter()
+                .map(|s| ((s.pose.x - q[0]).powi(2) + (s.pose.y - q[1]).powi(2)).sqrt())
+                .fold(f64::INFINITY, f64::min)
+        };
+        let d = nearest([pose.x, pose.y]);
+        let f_ds = (-d * d / (2.0 * p.theta_ds_m * p.theta_ds_m)).exp();
+        let f_sc = if hits.points.is_empty() {
+            0.0
+        } else {
+            let n = hits.points.len() as f64;
+            let c = [
+                hits.points.iter().map(|h| h[0]).sum::<f64>() / n,
+                hits.points.iter().map(|h| h[1]).sum::<f64>() / n,
+            ];
+            let dc = nearest(c);
+            1.0 - (-dc * dc / (2.0 * p.theta_sc_m * p.theta_sc_m)).exp()
+        };
+        p.w_ca * f_ca + p.w_ds * f_ds + p.w_sc * f_sc
+    }
+
+    fn evaluate(
+        &self,
+        pop: &[Individual],
+        covered: &[bool],
+        placed: &[EsSensor],
+        p: &EsParams,
+    ) -> Vec<(f64, GroundHits)> {
+        pop.par_iter()
+            .map(|i| {
+                let pose = self.pose(i, p);
+                let hits = ground_hits(self.space, self.beams, &pose, self.grid);
+                (self.fitness(&hits, &pose, covered, placed, p), hits)
+            })
+            .collect()
+    }
+
+    /// Adds sensors until the goal or the sensor limit, then clusters them onto masts.
+    /// `progress(sensors_placed, coverage)` is called after each sensor.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] when there is no sensor area or target cell.
+    pub fn run(&self, p: &EsParams, mut progress: impl FnMut(usize, f64)) -> Result<EsResult> {
+        if self.sensor_areas.is_empty() {
+            return Err(Error::field(
+                "sensor_areas",
+                "give at least one polygon where masts may stand",
+            ));
+        }
+        let n_target = self.grid.target_cells();
+        if n_target == 0 {
+            return Err(Error::field(
+                "target_areas",
+                "the target polygons hold no cell centre; use smaller cells or larger polygons",
+            ));
+        }
+        let chi = self.chi_per_m2.unwrap_or(p.chi_per_m2);
+        let mut rng = Pcg64::seed_from_u64(p.seed);
+        let mut covered = vec![false; self.grid.target.len()];
+        let mut placed: Vec<EsSensor> = Vec::new();
+        let fraction = |covered: &[bool]| {
+            covered
+                .iter()
+                .zip(&self.grid.target)
+                .filter(|(c, t)| **c && **t)
+                .count() as f64
+                / n_target as f64
+        };
+        while fraction(&covered) < p.goal && placed.len() < p.max_sensors {
+            let mut pop: Vec<Individual> = (0..p.mu)
+                .map(|_| self.random(&mut rng, p))
+                .collect::<Result<_>>()?;
+            let mut scored = self.evaluate(&pop, &covered, &placed, p);
+            let mut best: Option<(f64, Individual, GroundHits)> = None;
+            let mut epochs = 0;
+            loop {
+                epochs += 1;
+                let mut order: Vec<usize> = (0..pop.len()).collect();
+                order.sort_by(|&a, &b| scored[b].0.total_cmp(&scored[a].0));
+                let top = order[0];
+                if best.as_ref().is_none_or(|b| scored[top].0 > b.0) {
+                    best = Some((scored[top].0, pop[top], scored[top].1.clone()));
+                }
+                let spread = scored[top].0 - scored[order[order.len() - 1]].0;
+                if spread < p.epsilon || epochs >= p.max_epochs {
+                    break;
+                }
+                let parents: Vec<Individual> = order[..p.lambda].iter().map(|&i| pop[i]).collect();
+                pop = (0..p.mu)
+                    .map(|_| {
+                        let parent = parents[rng.random_range(0..parents.len())];
+                        self.mutate(&parent, &mut rng, p)
+                    })
+                    .collect();
+                scored = self.evaluate(&pop, &covered, &placed, p);
+            }
+            let Some((fitness, ind, hits)) = best else {
+                break;
+            };
+            let mine = hits.covered(self.grid, chi);
+            let before = fraction(&covered);
+            for (c, m) in covered.iter_mut().zip(&mine) {
+                *c |= *m;
+            }
+            placed.push(EsSensor {
+                pose: self.pose(&ind, p),
+                fitness,
+                covered_m2: hits.covered_target_m2(self.grid, chi),
+                epochs,
+                mast: 0,
+            });
+            progress(placed.len(), fraction(&covered));
+            if fraction(&covered) <= before {
+                // The best new sensor adds nothing: more would not either.
+                break;
+            }
+        }
+        let positions: Vec<[f64; 2]> = placed.iter().map(|s| [s.pose.x, s.pose.y]).collect();
+        let (masts, of) = cluster(&positions, p.mast_radius_m);
+        for (s, m) in placed.iter_mut().zip(of) {
+            s.mast = m;
+        }
+        let union_m2 = fraction(&covered) * n_target as f64 * self.grid.cell_m * self.grid.cell_m;
+        let sum_m2: f64 = placed.iter().map(|s| s.covered_m2).sum();
+        let n = placed.len().max(1) as f64;
+        Ok(EsResult {
+            coverage: fraction(&covered),
+            cluster_ratio: masts.len() as f64 / n,
+            overlap_factor: if union_m2 > 0.0 {
+                sum_m2 / union_m2
+            } else {
+                0.0
+            },
+            epochs_per_sensor: placed.iter().map(|s| s.epochs as f64).sum::<f64>() / n,
+            target_cells: n_target,
+            masts,
+            sensors: placed,
+        })
+    }
+}
+
+fn distance_to_target(g: &GroundGrid, p: [f64; 2]) -> f64 {
+    // The distance to the nearest target cell centre, searched in growing rings of cells.
+    let (ci, cj) = (
+        ((p[0] - g.origin[0]) / g.cell_m).floor() as i64,
+        ((p[1] - g.origin[1]) / g.cell_m).floor() as i64,
+    );
+    let (w, d) = (g.dims[0] as i64, g.dims[1] as i64);
+    let mut best = f64::INFINITY;
+    let max_r = w.max(d) + ci.abs().max(cj.abs());
+    for r in 0..=max_r {
+        if best < (r as f64 - 1.0) * g.cell_m {
+            break;
+        }
+        for i in (ci - r)..=(ci + r) {
+            for j in (cj - r)..=(cj + r) {
+                if (i - ci).abs() != r && (j - cj).abs() != r {
+                    continue;
+                }
+                if i < 0 || j < 0 || i >= w || j >= d || !g.target[(i + w * j) as usize] {
+                    continue;
+                }
+                let c = [
+                    g.origin[0] + (i as f64 + 0.5) * g.cell_m,
+                    g.origin[1] + (j as f64 + 0.5) * g.cell_m,
+                ];
+                best = best.min(((c[0] - p[0]).powi(2) + (c[1] - p[1]).powi(2)).sqrt());
+            }
+        }
+    }
+    best
+}
+
+/// Single-linkage clustering: points within `radius` of each other, transitively, share a
+/// mast at their centroid. Returns the masts and each point's mast.
+pub fn cluster(points: &[[f64; 2]], radius: f64) -> (Vec<[f64; 2]>, Vec<usize>) {
+    let n = points.len();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn root(p: &mut [usize], mut i: usize) -> usize {
+        while p[i] != i {
+            p[i] = p[p[i]];
+            i = p[i];
+        }
+        i
+    }
+    for i in 0..n {
+        for j in i + 1..n {
+            let d = ((points[i][0] - points[j][0]).powi(2) + (points[i][1] - points[j][1]).powi(2))
+                .sqrt();
+            if d <= radius {
+                let (a, b) = (root(&mut parent, i), root(&mut parent, j));
+                if a != b {
+                    parent[b.max(a)] = a.min(b);
+                }
+            }
+        }
+    }
+    let mut mast_of_root = vec![usize::MAX; n];
+    let mut masts: Vec<([f64; 2], usize)> = Vec::new();
+    let mut of = vec![0; n];
+    for i in 0..n {
+        let r = root(&mut parent, i);
+        if mast_of_root[r] == usize::MAX {
+            mast_of_root[r] = masts.len();
+            masts.push(([0.0, 0.0], 0));
+        }
+        let m = mast_of_root[r];
+        masts[m].0[0] += points[i][0];
+        masts[m].0[1] += points[i][1];
+        masts[m].1 += 1;
+        of[i] = m;
+    }
+    (
+        masts
+            .into_iter()
+            .map(|(s, k)| [s[0] / k as f64, s[1] / k as f64])
+            .collect(),
+        of,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clustering_joins_chains_within_the_radius() {
+        let pts = [
+            [0.0, 0.0],
+            [1.0, 0.0],
+            [2.0, 0.0],
+            [10.0, 0.0],
+            [10.5, 0.0],
+            [30.0, 0.0],
+        ];
+        let (masts, of) = cluster(&pts, 1.2);
+        assert_eq!(masts.len(), 3);
+        assert_eq!(of, vec![0, 0, 0, 1, 1, 2]);
+        assert_eq!(masts[0], [1.0, 0.0]);
+        assert_eq!(masts[1], [10.25, 0.0]);
+        let (m, _) = cluster(&pts, 0.0);
+        assert_eq!(m.len(), 6);
+        assert!(cluster(&[], 1.0).0.is_empty());
+    }
+}

@@ -1,0 +1,92 @@
+//! AutoSCOOP's adding loop on flat ground.
+
+use std::path::Path;
+
+use roadsight::grid::{OccupancySpace, SpaceSpec};
+use roadsight::objective::Beams;
+use roadsight::objective::coverage::GroundGrid;
+use roadsight::optimize::es::{EsParams, Problem};
+use roadsight::sensor::SensorModel;
+
+fn flat() -> OccupancySpace {
+    let spec = SpaceSpec {
+        min: [-10.0, -20.0, 0.0],
+        max: [70.0, 20.0, 10.0],
+        voxel_m: 0.4,
+    };
+    let mut s = OccupancySpace::empty(spec).unwrap();
+    let [w, d, _] = s.dims();
+    for i in 0..w {
+        for j in 0..d {
+            s.set_weighted([i, j, 0]);
+        }
+    }
+    s
+}
+
+#[test]
+fn cameras_are_added_until_the_goal_inside_their_areas() {
+    let space = flat();
+    let text = "name='cam'\nkind='camera'\nrange_m=40\nhorizontal_fov_deg=80\nvertical_fov_deg=60\n\
+                sample_rays=2500\nmount_height_m=6.0\npitch_range_deg=[30.0, 70.0]\n";
+    let model = SensorModel::from_toml_str(text, Path::new("cam.toml")).unwrap();
+    let beams = Beams::new(&model);
+    let target = vec![[0.0, -4.0], [60.0, -4.0], [60.0, 4.0], [0.0, 4.0]];
+    let grid = GroundGrid::from_polygons(&[target], 1.0).unwrap();
+    let areas = vec![
+        vec![[0.0, 6.0], [60.0, 6.0], [60.0, 9.0], [0.0, 9.0]],
+        vec![[0.0, -9.0], [60.0, -9.0], [60.0, -6.0], [0.0, -6.0]],
+    ];
+    let ground = |_: f64, _: f64| 0.4;
+    let problem = Problem {
+        space: &space,
+        ground_z: &ground,
+        grid: &grid,
+        sensor_areas: &areas,
+        beams: &beams,
+        mount_height_m: model.mount_height_m,
+        pitch_range_deg: model.pitch_range_deg,
+        chi_per_m2: Some(0.5),
+    };
+    let params = EsParams {
+        mu: 12,
+        lambda: 6,
+        max_epochs: 15,
+        goal: 0.9,
+        max_sensors: 12,
+        ..EsParams::default()
+    };
+    let mut trace = Vec::new();
+    let r = problem.run(&params, |n, c| trace.push((n, c))).unwrap();
+    assert!(
+        r.coverage >= 0.9,
+        "coverage {} {trace:?} {:#?}",
+        r.coverage,
+        r.sensors
+    );
+    // The loop stops at rho: the coverage before the last sensor was below it.
+    assert!(
+        trace.len() >= 2 && trace[trace.len() - 2].1 < 0.9,
+        "{trace:?}"
+    );
+    assert_eq!(trace.len(), r.sensors.len());
+    for s in &r.sensors {
+        let inside = areas.iter().any(|a| {
+            let (lo, hi) = (a[0], a[2]);
+            s.pose.x >= lo[0] && s.pose.x <= hi[0] && s.pose.y >= lo[1] && s.pose.y <= hi[1]
+        });
+        assert!(inside, "{:?} outside the sensor areas", s.pose);
+        assert!((30.0..=70.0).contains(&s.pose.pitch_deg));
+        assert!(
+            (s.pose.z - 6.4).abs() < 1e-9,
+            "mount height above the ground"
+        );
+        assert!(s.covered_m2 > 0.0 && s.epochs >= 1);
+    }
+    assert!(r.overlap_factor >= 1.0);
+    assert!(r.cluster_ratio > 0.0 && r.cluster_ratio <= 1.0);
+    assert_eq!(r.target_cells, 480);
+    // Deterministic for a seed.
+    let again = problem.run(&params, |_, _| {}).unwrap();
+    assert_eq!(again, r);
+}
