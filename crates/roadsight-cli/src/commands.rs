@@ -32,6 +32,7 @@ impl std::error::Error for BadInput {}
 const SAMPLE_SITE: &[u8] = include_bytes!("../../../examples/intersection/site.laz");
 const SAMPLE_SCENARIO: &str = include_str!("../../../examples/intersection/scenario.toml");
 const SAMPLE_OPTIMIZE: &str = include_str!("../../../examples/intersection/optimize.toml");
+const SAMPLE_AUTOSCOOP: &str = include_str!("../../../examples/intersection/autoscoop.toml");
 
 /// The GA budget of the demo: small, so it runs in seconds (the paper's is 100 x 300).
 const DEMO_POPULATION: usize = 24;
@@ -80,8 +81,23 @@ pub fn run(cli: Cli) -> Result<()> {
             stop_after,
         } => {
             let sc = Scenario::from_file(&scenario)?;
-            let p = crate::optimize::params(&sc, seed, population, generations)?;
-            crate::optimize::optimize(&sc, &out, &p, quiet, resume, stop_after, limit)
+            let kind = sc
+                .objective
+                .as_ref()
+                .and_then(|o| o.get("kind"))
+                .and_then(|k| k.as_str());
+            match kind {
+                None | Some("lo") => {
+                    let p = crate::optimize::params(&sc, seed, population, generations)?;
+                    crate::optimize::optimize(&sc, &out, &p, quiet, resume, stop_after, limit)
+                }
+                Some("ground_coverage") => crate::optimize::optimize_es(&sc, &out, seed, quiet, limit),
+                Some(other) => Err(BadInput(format!(
+                    "{}: objective.kind = \"{other}\" is not known; use \"lo\" (Kim et al., method ga) or \"ground_coverage\" (AutoSCOOP, method es)",
+                    sc.path.display()
+                ))
+                .into()),
+            }
         }
         Command::Sweep {
             scenario,
@@ -586,6 +602,7 @@ fn demo(json: bool, limit: u64) -> Result<()> {
         .sum();
     results.extend(ga_cases.iter().map(|(_, s)| eval.evaluate(s)));
     let cases: Vec<(String, Vec<(&Beams, Pose)>)> = cases.into_iter().chain(ga_cases).collect();
+    let autoscoop = demo_autoscoop(&dir.0, &space)?;
     let elapsed_s = started.elapsed().as_secs_f64();
     if json {
         let mut v = space_json(&sc, &space);
@@ -603,6 +620,14 @@ fn demo(json: bool, limit: u64) -> Result<()> {
         v["load_ms"] = json!(load_ms);
         v["elapsed_s"] = json!(elapsed_s);
         v["ga"] = json!({"population": DEMO_POPULATION, "generations": DEMO_GENERATIONS, "seed": params.seed, "evaluations": ga_evaluations});
+        v["autoscoop"] = json!({
+            "coverage": autoscoop.coverage,
+            "sensors": autoscoop.sensors.len(),
+            "masts": autoscoop.masts.len(),
+            "cluster_ratio": autoscoop.cluster_ratio,
+            "overlap_factor": autoscoop.overlap_factor,
+            "epochs_per_sensor": autoscoop.epochs_per_sensor,
+        });
         return stdout_json(&v);
     }
     let [w, d, h] = space.dims();
@@ -643,6 +668,86 @@ fn demo(json: bool, limit: u64) -> Result<()> {
          ({ga_evaluations} poses walked; the paper's budget is 100 x 300: `roadsight optimize \
          examples/intersection/optimize.toml --out DIR`)\n"
     );
-    s += &format!("\ndone in {elapsed_s:.1} s (map read and voxelised in {load_ms:.0} ms)\n");
+    s += &format!(
+        "\nAutoSCOOP (Hermann et al.): autoscoop-camera on masts at the four corners, added by the \
+         evolution strategy (mu {}, lambda {}, at most {} epochs per sensor) until {:.0} % of the \
+         roads is covered:\n\n",
+        DEMO_ES[0],
+        DEMO_ES[1],
+        DEMO_ES[2],
+        100.0 * DEMO_GOAL
+    );
+    let mut t = Table::new(&[
+        "#",
+        "x",
+        "y",
+        "pitch",
+        "yaw",
+        "fitness",
+        "covered m2",
+        "mast",
+    ]);
+    for (i, c) in autoscoop.sensors.iter().enumerate() {
+        t.row(vec![
+            (i + 1).to_string(),
+            format!("{:.2}", c.pose.x),
+            format!("{:.2}", c.pose.y),
+            format!("{:.1}", c.pose.pitch_deg),
+            format!("{:.1}", c.pose.yaw_deg),
+            format!("{:.1}", c.fitness),
+            format!("{:.0}", c.covered_m2),
+            (c.mast + 1).to_string(),
+        ]);
+    }
+    s += &t.render();
+    s += &format!(
+        "\n{:.2} % of {} target cells covered by {} cameras on {} masts (cluster ratio {:.2}), overlap factor {:.2}\n\
+         (the full run: `roadsight optimize examples/intersection/autoscoop.toml --out DIR`)\n",
+        100.0 * autoscoop.coverage,
+        autoscoop.target_cells,
+        autoscoop.sensors.len(),
+        autoscoop.masts.len(),
+        autoscoop.cluster_ratio,
+        autoscoop.overlap_factor
+    );
+    s += &format!(
+        "\ndone in {:.1} s (map read and voxelised in {load_ms:.0} ms)\n",
+        started.elapsed().as_secs_f64()
+    );
     stdout_text(&s)
+}
+
+/// The ES budget of the demo: mu, lambda, epochs (the example scenario's is 40, 20, 30).
+const DEMO_ES: [usize; 3] = [12, 6, 6];
+
+/// The coverage goal of the demo's AutoSCOOP run (the paper's rho).
+const DEMO_GOAL: f64 = 0.97;
+
+/// AutoSCOOP on the sample site at the demo's budget.
+fn demo_autoscoop(dir: &Path, space: &OccupancySpace) -> Result<roadsight::optimize::es::EsResult> {
+    use roadsight::objective::coverage::GroundGrid;
+    use roadsight::optimize::es::{EsParams, Problem};
+    let sc = Scenario::from_toml_str(SAMPLE_AUTOSCOOP, &dir.join("autoscoop.toml"))?;
+    let mut p = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
+    p.goal = DEMO_GOAL;
+    (p.mu, p.lambda, p.max_epochs) = (DEMO_ES[0], DEMO_ES[1], DEMO_ES[2]);
+    let model = sc
+        .sensors
+        .first()
+        .map(|s| s.model.clone())
+        .ok_or_else(|| anyhow::anyhow!("the AutoSCOOP sample has no sensor model"))?;
+    let beams = Beams::new(&model);
+    let grid = GroundGrid::from_polygons(&sc.target_areas, 1.0)?;
+    let ground = |x: f64, y: f64| space.ground_z(x, y);
+    let problem = Problem {
+        space,
+        ground_z: &ground,
+        grid: &grid,
+        sensor_areas: &sc.sensor_areas,
+        beams: &beams,
+        mount_height_m: model.mount_height_m,
+        pitch_range_deg: model.pitch_range_deg,
+        chi_per_m2: model.detection_threshold_per_m2,
+    };
+    Ok(problem.run(&p, |_, _| {})?)
 }

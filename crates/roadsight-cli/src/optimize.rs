@@ -519,3 +519,157 @@ pub fn sweep(
         out.join("sweep.md").display()
     ))
 }
+
+/// `roadsight optimize` for `[objective] kind = "ground_coverage"`, `method = "es"`: AutoSCOOP.
+pub fn optimize_es(
+    sc: &Scenario,
+    out: &Path,
+    seed: Option<u64>,
+    quiet: bool,
+    limit: u64,
+) -> Result<()> {
+    use roadsight::objective::Beams;
+    use roadsight::objective::coverage::GroundGrid;
+    use roadsight::optimize::es::{EsParams, Problem};
+    let started = Instant::now();
+    let method = sc
+        .optimize
+        .as_ref()
+        .and_then(|t| t.get("method"))
+        .and_then(|m| m.as_str())
+        .unwrap_or("es");
+    if method != "es" {
+        return Err(BadInput(format!(
+            "{}: a ground_coverage objective is optimised with method = \"es\", not \"{method}\"",
+            sc.path.display()
+        ))
+        .into());
+    }
+    let mut p = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
+    if let Some(s) = seed {
+        p.seed = s;
+    }
+    let cell_m = match sc.objective.as_ref().and_then(|o| o.get("cell_m")) {
+        None => 1.0,
+        Some(v) => v
+            .as_float()
+            .or_else(|| v.as_integer().map(|i| i as f64))
+            .ok_or_else(|| BadInput("objective.cell_m must be a number of metres".into()))?,
+    };
+    let model = sc
+        .sensors
+        .iter()
+        .find(|s| s.pose.is_none())
+        .or(sc.sensors.first())
+        .map(|s| s.model.clone())
+        .ok_or_else(|| {
+            BadInput("give the model to add as [[sensors]] model = \"autoscoop-camera\"".into())
+        })?;
+    if sc.target_areas.is_empty() || sc.sensor_areas.is_empty() {
+        return Err(BadInput(format!(
+            "{}: a ground_coverage objective needs [[target_areas]] and [[sensor_areas]] polygons",
+            sc.path.display()
+        ))
+        .into());
+    }
+    let grid = GroundGrid::from_polygons(&sc.target_areas, cell_m)?;
+    let (space, _) = load(sc, limit)?;
+    let beams = Beams::new(&model);
+    let ground = |x: f64, y: f64| space.ground_z(x, y);
+    let problem = Problem {
+        space: &space,
+        ground_z: &ground,
+        grid: &grid,
+        sensor_areas: &sc.sensor_areas,
+        beams: &beams,
+        mount_height_m: model.mount_height_m,
+        pitch_range_deg: model.pitch_range_deg,
+        chi_per_m2: model.detection_threshold_per_m2,
+    };
+    let pb = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new_spinner()
+    };
+    let goal = p.goal;
+    let r = problem.run(&p, |n, c| {
+        pb.set_message(format!(
+            "{n} sensors, {:.1} % of the target covered (goal {:.0} %)",
+            100.0 * c,
+            100.0 * goal
+        ));
+        pb.tick();
+    })?;
+    pb.finish_and_clear();
+    let elapsed_s = started.elapsed().as_secs_f64();
+    std::fs::create_dir_all(out)
+        .with_context(|| format!("creating the output folder {}", out.display()))?;
+    let result = json!({
+        "version": env!("CARGO_PKG_VERSION"),
+        "scenario": sc.path,
+        "method": "es",
+        "model": model.name,
+        "parameters": p,
+        "cell_m": cell_m,
+        "target_cells": r.target_cells,
+        "coverage": r.coverage,
+        "sensors": r.sensors.iter().map(|s| json!({
+            "pose": pose_json(&s.pose),
+            "fitness": s.fitness,
+            "covered_m2": s.covered_m2,
+            "epochs": s.epochs,
+            "mast": s.mast,
+        })).collect::<Vec<_>>(),
+        "masts": r.masts,
+        "cluster_ratio": r.cluster_ratio,
+        "overlap_factor": r.overlap_factor,
+        "epochs": r.sensors.iter().map(|s| s.epochs).collect::<Vec<_>>(),
+        "epochs_per_sensor": r.epochs_per_sensor,
+        "elapsed_s": elapsed_s,
+        "seed": p.seed,
+    });
+    roadsight::fsutil::write_file(
+        &out.join("result.json"),
+        format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
+    )?;
+    let mut t = Table::new(&[
+        "#",
+        "x",
+        "y",
+        "pitch",
+        "yaw",
+        "fitness",
+        "covered m2",
+        "epochs",
+        "mast",
+    ]);
+    for (i, s) in r.sensors.iter().enumerate() {
+        t.row(vec![
+            (i + 1).to_string(),
+            format!("{:.2}", s.pose.x),
+            format!("{:.2}", s.pose.y),
+            format!("{:.1}", s.pose.pitch_deg),
+            format!("{:.1}", s.pose.yaw_deg),
+            format!("{:.2}", s.fitness),
+            format!("{:.0}", s.covered_m2),
+            s.epochs.to_string(),
+            (s.mast + 1).to_string(),
+        ]);
+    }
+    stdout_text(&format!(
+        "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
+         overlap factor {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n",
+        t.render(),
+        r.sensors.len(),
+        model.name,
+        100.0 * r.coverage,
+        r.target_cells,
+        100.0 * p.goal,
+        r.masts.len(),
+        r.cluster_ratio,
+        r.overlap_factor,
+        r.epochs_per_sensor,
+        elapsed_s,
+        out.join("result.json").display()
+    ))
+}

@@ -268,3 +268,69 @@ fn sigterm_mid_run_leaves_a_checkpoint_that_resumes() {
         .success();
     assert_eq!(result_without_timing(&out), result_without_timing(&whole));
 }
+
+#[test]
+fn optimize_es_covers_the_target_and_reports_the_papers_metrics() {
+    let dir = small_site();
+    std::fs::write(
+        dir.path().join("cam.toml"),
+        "name='cam'\nkind='camera'\nrange_m=30\nhorizontal_fov_deg=80\nvertical_fov_deg=60\nsample_rays=1200\n\
+         mount_height_m=4.0\npitch_range_deg=[30.0, 70.0]\ndetection_threshold_per_m2=0.5\n",
+    )
+    .unwrap();
+    let s = dir.path().join("es.toml");
+    std::fs::write(
+        &s,
+        "[map]\npath = \"ground.xyz\"\n[space]\nmin = [0.0, 0.0, 0.0]\nmax = [20.0, 20.0, 8.0]\nvoxel_m = 0.4\n\
+         [objective]\nkind = \"ground_coverage\"\ncell_m = 1.0\ngoal = 0.9\nmast_radius_m = 3.0\n\
+         [[target_areas]]\npolygon = [[2.0, 6.0], [18.0, 6.0], [18.0, 14.0], [2.0, 14.0]]\n\
+         [[sensor_areas]]\npolygon = [[2.0, 1.0], [18.0, 1.0], [18.0, 3.0], [2.0, 3.0]]\n\
+         [[sensor_areas]]\npolygon = [[2.0, 17.0], [18.0, 17.0], [18.0, 19.0], [2.0, 19.0]]\n\
+         [[sensors]]\nmodel_file = \"cam.toml\"\n[optimize]\nmethod = \"es\"\nmu = 8\nlambda = 4\nmax_epochs = 5\nseed = 2\n",
+    )
+    .unwrap();
+    let out = dir.path().join("es-out");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("target cells covered"));
+    let r: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    for key in [
+        "coverage",
+        "sensors",
+        "masts",
+        "cluster_ratio",
+        "overlap_factor",
+        "epochs",
+    ] {
+        assert!(r.get(key).is_some(), "missing {key}");
+    }
+    assert!(r["coverage"].as_f64().unwrap() >= 0.9, "{r}");
+    let sensors = r["sensors"].as_array().unwrap();
+    assert!(!sensors.is_empty());
+    for c in sensors {
+        assert!(c["covered_m2"].as_f64().unwrap() > 0.0);
+        let y = c["pose"]["y"].as_f64().unwrap();
+        assert!(
+            (1.0..=3.0).contains(&y) || (17.0..=19.0).contains(&y),
+            "outside the sensor areas: {c}"
+        );
+        assert!(c.get("fitness").is_some());
+    }
+    // Without areas: a clear refusal.
+    let text = std::fs::read_to_string(&s).unwrap();
+    let cut = text.find("[[sensor_areas]]").unwrap();
+    let end = text.find("[[sensors]]").unwrap();
+    std::fs::write(&s, format!("{}{}", &text[..cut], &text[end..])).unwrap();
+    roadsight()
+        .args(["optimize", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("sensor_areas"));
+}

@@ -325,6 +325,27 @@ impl OccupancySpace {
         self.voxel_of(p).is_some()
     }
 
+    /// The height of the ground at world (x, y): the top of the lowest run of weighted voxels in
+    /// that column, or the space's bottom when the column holds none (or (x, y) is outside).
+    pub fn ground_z(&self, x: f64, y: f64) -> f64 {
+        let min = self.spec.min;
+        let vm = self.spec.voxel_m;
+        let (i, j) = (((x - min[0]) / vm).floor(), ((y - min[1]) / vm).floor());
+        if !(i >= 0.0 && j >= 0.0 && i < self.dims[0] as f64 && j < self.dims[1] as f64) {
+            return min[2];
+        }
+        let (i, j) = (i as usize, j as usize);
+        let h = self.dims[2];
+        let Some(first) = (0..h).find(|&k| self.is_weighted(self.index([i, j, k]))) else {
+            return min[2];
+        };
+        let top = (first..h)
+            .take_while(|&k| self.is_weighted(self.index([i, j, k])))
+            .last()
+            .unwrap_or(first);
+        min[2] + (top + 1) as f64 * vm
+    }
+
     /// The highest corner of the grid in world metres (`min + dims * voxel_m`, which may differ
     /// from the spec's `max` by less than half a voxel).
     pub fn grid_max(&self) -> [f64; 3] {
@@ -391,6 +412,17 @@ mod tests {
         )
         .unwrap();
         assert!(s.is_weighted(s.index([1, 2, 0])));
+    }
+
+    #[test]
+    fn ground_is_the_top_of_the_lowest_weighted_run() {
+        let mut s = OccupancySpace::empty(spec()).unwrap();
+        assert_eq!(s.ground_z(0.1, 0.1), 0.0);
+        s.set_weighted([2, 2, 0]);
+        assert_eq!(s.ground_z(0.1, 0.1), 0.5);
+        s.set_weighted([2, 2, 1]);
+        assert_eq!(s.ground_z(0.1, 0.1), 1.0);
+        assert_eq!(s.ground_z(50.0, 0.1), 0.0);
     }
 
     #[test]
