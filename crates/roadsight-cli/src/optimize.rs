@@ -619,7 +619,9 @@ pub fn optimize_es(
             "covered_m2": s.covered_m2,
             "epochs": s.epochs,
             "mast": s.mast,
+            "relative_coverage": s.relative_coverage,
         })).collect::<Vec<_>>(),
+        "relative_coverage": r.relative_coverage,
         "masts": r.masts,
         "cluster_ratio": r.cluster_ratio,
         "overlap_factor": r.overlap_factor,
@@ -658,7 +660,7 @@ pub fn optimize_es(
     }
     stdout_text(&format!(
         "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
-         overlap factor {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n",
+         overlap factor {:.2}, relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n",
         t.render(),
         r.sensors.len(),
         model.name,
@@ -668,6 +670,7 @@ pub fn optimize_es(
         r.masts.len(),
         r.cluster_ratio,
         r.overlap_factor,
+        r.relative_coverage,
         r.epochs_per_sensor,
         elapsed_s,
         out.join("result.json").display()

@@ -215,6 +215,9 @@ pub struct EsSensor {
     pub epochs: usize,
     /// Its mast (an index into [`EsResult::masts`]).
     pub mast: usize,
+    /// The ground area of the grid it covers on the site over what the same sensor covers over
+    /// a flat, empty ground at its local ground height (AutoSCOOP's relative sensor coverage).
+    pub relative_coverage: f64,
 }
 
 /// The outcome of AutoSCOOP.
@@ -232,6 +235,8 @@ pub struct EsResult {
     pub overlap_factor: f64,
     /// The mean epochs per sensor.
     pub epochs_per_sensor: f64,
+    /// The mean relative sensor coverage.
+    pub relative_coverage: f64,
     /// The number of target cells.
     pub target_cells: usize,
 }
@@ -405,6 +410,32 @@ impl Problem<'_> {
             .collect()
     }
 
+    /// Covered grid area on the site over covered grid area on a flat empty ground at the
+    /// sensor's local ground height.
+    fn relative_coverage(&self, hits: &GroundHits, pose: &Pose, chi: f64) -> Result<f64> {
+        let mut flat = OccupancySpace::empty(*self.space.spec())?;
+        let ground = (self.ground_z)(pose.x, pose.y) - self.space.voxel_m() / 2.0;
+        let [w, d, _] = flat.dims();
+        if let Some(v) =
+            self.space
+                .voxel_of([self.space.spec().min[0], self.space.spec().min[1], ground])
+        {
+            for i in 0..w {
+                for j in 0..d {
+                    flat.set_weighted([i, j, v[2]]);
+                }
+            }
+        }
+        let on_flat = ground_hits(&flat, self.beams, pose, self.grid);
+        let area = |h: &GroundHits| h.covered(self.grid, chi).iter().filter(|c| **c).count() as f64;
+        let flat_area = area(&on_flat);
+        Ok(if flat_area > 0.0 {
+            area(hits) / flat_area
+        } else {
+            0.0
+        })
+    }
+
     /// Adds sensors until the goal or the sensor limit, then clusters them onto masts.
     /// `progress(sensors_placed, coverage)` is called after each sensor.
     ///
@@ -478,7 +509,11 @@ impl Problem<'_> {
                 covered_m2: hits.covered_target_m2(self.grid, chi),
                 epochs,
                 mast: 0,
+                relative_coverage: 0.0,
             });
+            let last = placed.len() - 1;
+            placed[last].relative_coverage =
+                self.relative_coverage(&hits, &placed[last].pose, chi)?;
             progress(placed.len(), fraction(&covered));
             if fraction(&covered) <= before {
                 // The best new sensor adds nothing: more would not either.
@@ -502,6 +537,7 @@ impl Problem<'_> {
                 0.0
             },
             epochs_per_sensor: placed.iter().map(|s| s.epochs as f64).sum::<f64>() / n,
+            relative_coverage: placed.iter().map(|s| s.relative_coverage).sum::<f64>() / n,
             target_cells: n_target,
             masts,
             sensors: placed,

@@ -82,6 +82,12 @@ fn cameras_are_added_until_the_goal_inside_their_areas() {
             "mount height above the ground"
         );
         assert!(s.covered_m2 > 0.0 && s.epochs >= 1);
+        // On flat empty ground the site is its own flat reference.
+        assert!(
+            (s.relative_coverage - 1.0).abs() < 0.05,
+            "{}",
+            s.relative_coverage
+        );
     }
     assert!(r.overlap_factor >= 1.0);
     assert!(r.cluster_ratio > 0.0 && r.cluster_ratio <= 1.0);
