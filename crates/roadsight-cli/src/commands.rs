@@ -725,8 +725,7 @@ const DEMO_GOAL: f64 = 0.97;
 
 /// AutoSCOOP on the sample site at the demo's budget.
 fn demo_autoscoop(dir: &Path, space: &OccupancySpace) -> Result<roadsight::optimize::es::EsResult> {
-    use roadsight::objective::coverage::GroundGrid;
-    use roadsight::optimize::es::{EsParams, Problem};
+    use roadsight::optimize::es::EsParams;
     let sc = Scenario::from_toml_str(SAMPLE_AUTOSCOOP, &dir.join("autoscoop.toml"))?;
     let mut p = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
     p.goal = DEMO_GOAL;
@@ -736,18 +735,5 @@ fn demo_autoscoop(dir: &Path, space: &OccupancySpace) -> Result<roadsight::optim
         .first()
         .map(|s| s.model.clone())
         .ok_or_else(|| anyhow::anyhow!("the AutoSCOOP sample has no sensor model"))?;
-    let beams = Beams::new(&model);
-    let grid = GroundGrid::from_polygons(&sc.target_areas, 1.0)?;
-    let ground = |x: f64, y: f64| space.ground_z(x, y);
-    let problem = Problem {
-        space,
-        ground_z: &ground,
-        grid: &grid,
-        sensor_areas: &sc.sensor_areas,
-        beams: &beams,
-        mount_height_m: model.mount_height_m,
-        pitch_range_deg: model.pitch_range_deg,
-        chi_per_m2: model.detection_threshold_per_m2,
-    };
-    Ok(problem.run(&p, |_, _| {})?)
+    crate::optimize::run_autoscoop(&sc, space, &p, 1.0, &model, |_, _| {})
 }

@@ -520,6 +520,34 @@ pub fn sweep(
     ))
 }
 
+/// AutoSCOOP over a scenario's target and sensor areas with `model`.
+pub fn run_autoscoop(
+    sc: &Scenario,
+    space: &roadsight::grid::OccupancySpace,
+    p: &roadsight::optimize::es::EsParams,
+    cell_m: f64,
+    model: &roadsight::sensor::SensorModel,
+    progress: impl FnMut(usize, f64),
+) -> Result<roadsight::optimize::es::EsResult> {
+    use roadsight::objective::Beams;
+    use roadsight::objective::coverage::GroundGrid;
+    use roadsight::optimize::es::Problem;
+    let grid = GroundGrid::from_polygons(&sc.target_areas, cell_m)?;
+    let beams = Beams::new(model);
+    let ground = |x: f64, y: f64| space.ground_z(x, y);
+    let problem = Problem {
+        space,
+        ground_z: &ground,
+        grid: &grid,
+        sensor_areas: &sc.sensor_areas,
+        beams: &beams,
+        mount_height_m: model.mount_height_m,
+        pitch_range_deg: model.pitch_range_deg,
+        chi_per_m2: model.detection_threshold_per_m2,
+    };
+    Ok(problem.run(p, progress)?)
+}
+
 /// `roadsight optimize` for `[objective] kind = "ground_coverage"`, `method = "es"`: AutoSCOOP.
 pub fn optimize_es(
     sc: &Scenario,
@@ -528,9 +556,7 @@ pub fn optimize_es(
     quiet: bool,
     limit: u64,
 ) -> Result<()> {
-    use roadsight::objective::Beams;
-    use roadsight::objective::coverage::GroundGrid;
-    use roadsight::optimize::es::{EsParams, Problem};
+    use roadsight::optimize::es::EsParams;
     let started = Instant::now();
     let method = sc
         .optimize
@@ -572,27 +598,14 @@ pub fn optimize_es(
         ))
         .into());
     }
-    let grid = GroundGrid::from_polygons(&sc.target_areas, cell_m)?;
     let (space, _) = load(sc, limit)?;
-    let beams = Beams::new(&model);
-    let ground = |x: f64, y: f64| space.ground_z(x, y);
-    let problem = Problem {
-        space: &space,
-        ground_z: &ground,
-        grid: &grid,
-        sensor_areas: &sc.sensor_areas,
-        beams: &beams,
-        mount_height_m: model.mount_height_m,
-        pitch_range_deg: model.pitch_range_deg,
-        chi_per_m2: model.detection_threshold_per_m2,
-    };
     let pb = if quiet {
         ProgressBar::hidden()
     } else {
         ProgressBar::new_spinner()
     };
     let goal = p.goal;
-    let r = problem.run(&p, |n, c| {
+    let r = run_autoscoop(sc, &space, &p, cell_m, &model, |n, c| {
         pb.set_message(format!(
             "{n} sensors, {:.1} % of the target covered (goal {:.0} %)",
             100.0 * c,

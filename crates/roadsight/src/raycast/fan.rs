@@ -74,6 +74,32 @@ impl Walk2d {
     }
 }
 
+/// One channel in the beam plane: its slope, and the horizontal distances (voxel units) where it
+/// ends (its range, or the top or bottom of the grid) and where its minimum range ends.
+struct Channel {
+    tan: f64,
+    s_end: f64,
+    s_min: f64,
+}
+
+impl Channel {
+    fn new(elevation_rad: f64, t_max: f64, t_min_hit: f64, oz: f64, h: usize) -> Channel {
+        let (sin_e, cos_e) = elevation_rad.sin_cos();
+        let tan = sin_e / cos_e;
+        let mut s_end = t_max * cos_e;
+        if tan > 0.0 {
+            s_end = s_end.min((h as f64 - oz) / tan);
+        } else if tan < 0.0 {
+            s_end = s_end.min(-oz / tan);
+        }
+        Channel {
+            tan,
+            s_end,
+            s_min: t_min_hit * cos_e,
+        }
+    }
+}
+
 #[inline]
 fn layer(z: f64, h_max: f64) -> u32 {
     // Clamped in floating point first, so the conversion is a plain truncation.
@@ -211,19 +237,10 @@ pub fn cover_scalar(
         bufs.marks.clear();
         let mut marked = 0usize;
         for &e in &fan.elevations_rad {
-            let (sin_e, cos_e) = e.sin_cos();
-            let tan = sin_e / cos_e;
-            // Where the channel ends: its range, the top or bottom of the grid.
-            let mut s_end = t_max * cos_e;
-            if tan > 0.0 {
-                s_end = s_end.min((h as f64 - oz) / tan);
-            } else if tan < 0.0 {
-                s_end = s_end.min(-oz / tan);
-            }
+            let Channel { tan, s_end, s_min } = Channel::new(e, t_max, t_min_hit, oz, h);
             if s_end <= 0.0 {
                 continue;
             }
-            let s_min = t_min_hit * cos_e;
             bufs.runs.clear();
             let mut ka = k0;
             let mut s_in = 0.0;
@@ -328,16 +345,8 @@ mod avx512 {
         let mut s_end = vec![-1.0f64; lanes];
         let mut s_min = vec![0.0f64; lanes];
         for (c, &e) in fan.elevations_rad.iter().enumerate() {
-            let (sin_e, cos_e) = e.sin_cos();
-            tan[c] = sin_e / cos_e;
-            let mut end = t_max * cos_e;
-            if tan[c] > 0.0 {
-                end = end.min((h as f64 - oz) / tan[c]);
-            } else if tan[c] < 0.0 {
-                end = end.min(-oz / tan[c]);
-            }
-            s_end[c] = end;
-            s_min[c] = t_min_hit * cos_e;
+            let ch = super::Channel::new(e, t_max, t_min_hit, oz, h);
+            (tan[c], s_end[c], s_min[c]) = (ch.tan, ch.s_end, ch.s_min);
         }
         let s_min_max = s_min.iter().copied().fold(0.0, f64::max);
         let start_alive: Vec<u8> = (0..groups)
