@@ -41,10 +41,17 @@ struct RawScenario {
     sensors: Vec<RawSensor>,
     optimize: Option<toml::Table>,
     objective: Option<toml::Table>,
+    site: Option<RawSite>,
     #[serde(default)]
     target_areas: Vec<RawArea>,
     #[serde(default)]
     sensor_areas: Vec<RawArea>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSite {
+    origin: Option<crate::geo::Origin>,
 }
 
 #[derive(Deserialize)]
@@ -125,6 +132,8 @@ pub struct Scenario {
     pub target_areas: Vec<Vec<[f64; 2]>>,
     /// The `[[sensor_areas]]` polygons (site x, y): where masts may stand.
     pub sensor_areas: Vec<Vec<[f64; 2]>>,
+    /// Where the site frame sits on the Earth (`[site] origin`), if stated.
+    pub origin: Option<crate::geo::Origin>,
 }
 
 impl Scenario {
@@ -227,6 +236,10 @@ impl Scenario {
                 search: s.search,
             });
         }
+        let origin = raw.site.and_then(|s| s.origin);
+        if let Some(o) = &origin {
+            o.validate()?;
+        }
         let areas = |raw: Vec<RawArea>, name: &str| -> Result<Vec<Vec<[f64; 2]>>> {
             let mut out = Vec::new();
             for (i, a) in raw.into_iter().enumerate() {
@@ -245,6 +258,7 @@ impl Scenario {
                     (None, Some(file)) => {
                         out.extend(crate::optimize::search::read_geojson_polygons(
                             &dir.join(file),
+                            origin.as_ref(),
                         )?);
                     }
                     _ => {
@@ -260,6 +274,7 @@ impl Scenario {
         let target_areas = areas(raw.target_areas, "target_areas")?;
         let sensor_areas = areas(raw.sensor_areas, "sensor_areas")?;
         Ok(Scenario {
+            origin,
             target_areas,
             sensor_areas,
             path: path.to_path_buf(),

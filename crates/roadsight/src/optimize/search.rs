@@ -32,6 +32,7 @@
 
 use std::path::Path;
 
+use crate::geo::Origin;
 use crate::objective::coverage::inside;
 use crate::sensor::Pose;
 use crate::{Error, Result};
@@ -103,16 +104,21 @@ impl SearchSpace {
     /// bits outside 1..=32, more than 64 bits in all, no searched component, or a polygon with
     /// fewer than three corners.
     pub fn from_table(table: &toml::Table, field: &str) -> Result<SearchSpace> {
-        SearchSpace::from_table_in(table, field, Path::new("."))
+        SearchSpace::from_table_in(table, field, Path::new("."), None)
     }
 
     /// As [`SearchSpace::from_table`], with `mount_areas_file` resolved against `dir` (the
-    /// scenario's folder).
+    /// scenario's folder) and WGS84 files projected with the site's `origin`.
     ///
     /// # Errors
     /// As [`SearchSpace::from_table`], and [`Error::Io`] / [`Error::Parse`] for a mount-area
     /// file that cannot be read or is not GeoJSON polygons in site coordinates.
-    pub fn from_table_in(table: &toml::Table, field: &str, dir: &Path) -> Result<SearchSpace> {
+    pub fn from_table_in(
+        table: &toml::Table,
+        field: &str,
+        dir: &Path,
+        origin: Option<&Origin>,
+    ) -> Result<SearchSpace> {
         let mut sections = Vec::new();
         let mut fixed = [0.0; 6];
         let bits_table = match table.get("bits") {
@@ -242,7 +248,7 @@ impl SearchSpace {
             let name = v.as_str().ok_or_else(|| {
                 Error::field(format!("{field}.mount_areas_file"), "must be a file name")
             })?;
-            mount_areas.extend(read_geojson_polygons(&dir.join(name))?);
+            mount_areas.extend(read_geojson_polygons(&dir.join(name), origin)?);
         }
         Ok(SearchSpace {
             sections,
@@ -306,10 +312,15 @@ impl SearchSpace {
 
 /// The outer rings of the Polygon and MultiPolygon geometries of a GeoJSON file, in site x, y.
 ///
+/// A file in WGS84 (RFC 7946; a `crs` naming CRS84 or EPSG:4326, or no `crs` and every
+/// coordinate within longitude and latitude ranges) is projected into the site frame with
+/// `origin` (see [`crate::geo`]); any other file is taken to be in site coordinates already
+/// (the map's CRS, as QGIS writes GeoJSON with a `crs` member).
+///
 /// # Errors
 /// [`Error::Io`] when the file cannot be read; [`Error::Parse`] when it is not JSON, holds no
-/// polygon, or looks like WGS84 longitude and latitude.
-pub fn read_geojson_polygons(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
+/// polygon, or is in WGS84 while the scenario states no `[site] origin`.
+pub fn read_geojson_polygons(path: &Path, origin: Option<&Origin>) -> Result<Vec<Vec<[f64; 2]>>> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
     let json: serde_json::Value = serde_json::from_str(&text)
         .map_err(|e| Error::parse(path, Some(e.line()), format!("not GeoJSON: {e}")))?;
@@ -331,12 +342,19 @@ pub fn read_geojson_polygons(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
         .flatten()
         .all(|p| p[0].abs() <= 180.0 && p[1].abs() <= 90.0);
     if crs84 || (json.get("crs").is_none() && lon_lat) {
-        return Err(Error::parse(
-            path,
-            None,
-            "the polygons look like WGS84 longitude and latitude; export them in the map's CRS \
-             (QGIS: Export > Save Features As, CRS of the map) so they are in site coordinates",
-        ));
+        let Some(o) = origin else {
+            return Err(Error::parse(
+                path,
+                None,
+                "the polygons are WGS84 longitude and latitude, but the scenario states no \
+                 `[site] origin = { lat = .., lon = .. }` to place them in the site frame; add \
+                 one, or export them in the map's CRS (QGIS: Export > Save Features As)",
+            ));
+        };
+        return Ok(rings
+            .into_iter()
+            .map(|r| r.into_iter().map(|p| o.to_site(p[0], p[1])).collect())
+            .collect());
     }
     Ok(rings)
 }
@@ -479,16 +497,34 @@ mod tests {
         .unwrap();
         let t: toml::Table =
             toml::from_str("x = [0.0, 10.0]\nmount_areas_file = \"areas.geojson\"").unwrap();
-        let s = SearchSpace::from_table_in(&t, "search", dir.path()).unwrap();
+        let s = SearchSpace::from_table_in(&t, "search", dir.path(), None).unwrap();
         assert_eq!(s.mount_areas.len(), 2);
         assert!(s.feasible(&Pose::at(120008.0, 487002.0, 3.0)));
         std::fs::write(&f, r#"{"type":"Polygon","coordinates":[[[24.9,60.1],[24.95,60.1],[24.95,60.2],[24.9,60.1]]]}"#).unwrap();
-        let e = SearchSpace::from_table_in(&t, "search", dir.path())
+        let e = SearchSpace::from_table_in(&t, "search", dir.path(), None)
             .unwrap_err()
             .to_string();
-        assert!(e.contains("WGS84"), "{e}");
+        assert!(e.contains("WGS84") && e.contains("[site] origin"), "{e}");
+        // With an origin the WGS84 polygon lands in the site frame around it.
+        let o = Origin {
+            lat: 60.1,
+            lon: 24.9,
+            height_m: 0.0,
+        };
+        let s = SearchSpace::from_table_in(&t, "search", dir.path(), Some(&o)).unwrap();
+        let ring = &s.mount_areas[0];
+        assert!(
+            ring[0][0].abs() < 1e-6 && ring[0][1].abs() < 1e-6,
+            "{ring:?}"
+        );
+        // 0.05 deg of longitude at 60.1 N is about 2.78 km east; the parallel curves away from
+        // the tangent plane by x^2 tan(lat) / 2R, about 1 m, to the north.
+        assert!(
+            (ring[1][0] - 2780.0).abs() < 20.0 && (ring[1][1] - 1.05).abs() < 0.1,
+            "{ring:?}"
+        );
         std::fs::write(&f, "not json").unwrap();
-        let e = SearchSpace::from_table_in(&t, "search", dir.path())
+        let e = SearchSpace::from_table_in(&t, "search", dir.path(), None)
             .unwrap_err()
             .to_string();
         assert!(e.contains("areas.geojson") && e.contains("line 1"), "{e}");

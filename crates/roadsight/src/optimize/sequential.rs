@@ -104,8 +104,13 @@ pub fn place_resumable(
         .filter(|(_, s)| s.pose.is_none())
         .map(|(i, s)| {
             let table = s.search.clone().unwrap_or_default();
-            SearchSpace::from_table_in(&table, &format!("sensors[{i}].search"), dir)
-                .map(|sp| (i, s, sp))
+            SearchSpace::from_table_in(
+                &table,
+                &format!("sensors[{i}].search"),
+                dir,
+                scenario.origin.as_ref(),
+            )
+            .map(|sp| (i, s, sp))
         })
         .collect::<Result<_>>()?;
     if searched.is_empty() {
