@@ -633,6 +633,7 @@ pub fn optimize_es(
             "epochs": s.epochs,
             "mast": s.mast,
             "relative_coverage": s.relative_coverage,
+            "fov_outline": s.fov_outline,
         })).collect::<Vec<_>>(),
         "relative_coverage": r.relative_coverage,
         "masts": r.masts,

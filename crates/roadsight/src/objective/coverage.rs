@@ -171,6 +171,126 @@ pub fn ground_hits(
     GroundHits { counts, points }
 }
 
+/// The alpha shape (Edelsbrunner) of `points`: the edges `pq` no longer than `2 alpha` for which
+/// one of the two circles of radius `alpha` through `p` and `q` holds no other point, chained
+/// into closed rings, the largest area first. Points are first merged onto a lattice of `alpha / 2`, which
+/// keeps the outline to within `alpha / 4` and the work small.
+pub fn alpha_shape(points: &[[f64; 2]], alpha: f64) -> Vec<Vec<[f64; 2]>> {
+    use std::collections::HashMap;
+    if !(alpha.is_finite() && alpha > 0.0) || points.len() < 3 {
+        return Vec::new();
+    }
+    // Merge near-duplicates on a lattice of alpha / 2.
+    let q = alpha / 2.0;
+    let mut seen: HashMap<(i64, i64), usize> = HashMap::new();
+    let mut pts: Vec<[f64; 2]> = Vec::new();
+    for p in points {
+        let key = ((p[0] / q).round() as i64, (p[1] / q).round() as i64);
+        seen.entry(key).or_insert_with(|| {
+            pts.push([key.0 as f64 * q, key.1 as f64 * q]);
+            pts.len() - 1
+        });
+    }
+    // A spatial hash of cells of 2 alpha.
+    let c = 2.0 * alpha;
+    let cell = |p: &[f64; 2]| ((p[0] / c).floor() as i64, (p[1] / c).floor() as i64);
+    let mut hash: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
+    for (i, p) in pts.iter().enumerate() {
+        hash.entry(cell(p)).or_default().push(i);
+    }
+    let near = |p: &[f64; 2]| {
+        let (cx, cy) = cell(p);
+        (-1..=1).flat_map(move |dx| (-1..=1).map(move |dy| (cx + dx, cy + dy)))
+    };
+    let eps = 1e-9 * alpha;
+    let mut edges: Vec<(usize, usize)> = Vec::new();
+    for (i, p) in pts.iter().enumerate() {
+        for key in near(p) {
+            let Some(list) = hash.get(&key) else { continue };
+            for &j in list {
+                if j <= i {
+                    continue;
+                }
+                let r = pts[j];
+                let (dx, dy) = (r[0] - p[0], r[1] - p[1]);
+                let d2 = dx * dx + dy * dy;
+                if d2 > c * c || d2 == 0.0 {
+                    continue;
+                }
+                let h = (alpha * alpha - d2 / 4.0).max(0.0).sqrt();
+                let d = d2.sqrt();
+                let m = [(p[0] + r[0]) / 2.0, (p[1] + r[1]) / 2.0];
+                for sign in [1.0, -1.0] {
+                    let centre = [m[0] - sign * h * dy / d, m[1] + sign * h * dx / d];
+                    let empty = near(&centre).all(|k| {
+                        hash.get(&k).is_none_or(|l| {
+                            l.iter().all(|&n| {
+                                n == i || n == j || {
+                                    let (ex, ey) = (pts[n][0] - centre[0], pts[n][1] - centre[1]);
+                                    ex * ex + ey * ey >= alpha * alpha - eps
+                                }
+                            })
+                        })
+                    });
+                    if empty {
+                        edges.push((i, j));
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    // Chain the boundary edges into rings.
+    let mut adj: HashMap<usize, Vec<usize>> = HashMap::new();
+    for &(a, b) in &edges {
+        adj.entry(a).or_default().push(b);
+        adj.entry(b).or_default().push(a);
+    }
+    let mut used: std::collections::HashSet<(usize, usize)> = std::collections::HashSet::new();
+    let mut rings = Vec::new();
+    let mut starts: Vec<usize> = adj.keys().copied().collect();
+    starts.sort_unstable();
+    for start in starts {
+        for &next in &adj[&start] {
+            if used.contains(&(start.min(next), start.max(next))) {
+                continue;
+            }
+            let mut ring = vec![pts[start]];
+            let (mut prev, mut cur) = (start, next);
+            used.insert((start.min(next), start.max(next)));
+            while cur != start && ring.len() <= edges.len() {
+                ring.push(pts[cur]);
+                let Some(&n) = adj[&cur]
+                    .iter()
+                    .find(|&&n| n != prev && !used.contains(&(cur.min(n), cur.max(n))))
+                else {
+                    break;
+                };
+                used.insert((cur.min(n), cur.max(n)));
+                (prev, cur) = (cur, n);
+            }
+            if cur == start && ring.len() >= 3 {
+                rings.push(ring);
+            }
+        }
+    }
+    rings.sort_by(|a, b| ring_area(b).total_cmp(&ring_area(a)));
+    rings
+}
+
+/// The area enclosed by a ring (shoelace formula), in square metres.
+pub fn ring_area(ring: &[[f64; 2]]) -> f64 {
+    let n = ring.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (ring[i], ring[(i + 1) % n]);
+            a[0] * b[1] - b[0] * a[1]
+        })
+        .sum::<f64>()
+        .abs()
+        / 2.0
+}
+
 /// Even-odd point-in-polygon test.
 pub(crate) fn inside(poly: &[[f64; 2]], p: [f64; 2]) -> bool {
     let mut c = false;
@@ -318,6 +438,36 @@ mod tests {
         );
         // A threshold above any cell's density covers nothing.
         assert_eq!(hits.covered_target_m2(&grid, 1e6), 0.0);
+    }
+
+    #[test]
+    fn the_alpha_shape_of_a_filled_square_is_its_outline() {
+        let pts: Vec<[f64; 2]> = (0..=20)
+            .flat_map(|i| (0..=20).map(move |j| [i as f64, j as f64]))
+            .collect();
+        let rings = alpha_shape(&pts, 1.0);
+        assert_eq!(rings.len(), 1, "{rings:?}");
+        assert_eq!(
+            rings[0].len(),
+            80,
+            "the 80 lattice points on the square's edge"
+        );
+        assert!((ring_area(&rings[0]) - 400.0).abs() < 1e-9);
+        // An L shape keeps its notch, which a convex hull would fill (400 - 100 + 50 for a hull
+        // over the notch): only the inner corner's lattice point falls inside, cut by the
+        // diagonal edge whose empty circle of radius 1 lies in the notch: 300 + 0.5.
+        let l: Vec<[f64; 2]> = pts
+            .iter()
+            .copied()
+            .filter(|p| p[0] <= 10.0 || p[1] <= 10.0)
+            .collect();
+        let rings = alpha_shape(&l, 1.0);
+        assert!(
+            (ring_area(&rings[0]) - 300.5).abs() < 1e-9,
+            "{}",
+            ring_area(&rings[0])
+        );
+        assert!(alpha_shape(&pts[..2], 1.0).is_empty());
     }
 
     #[test]

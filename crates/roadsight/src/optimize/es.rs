@@ -31,6 +31,9 @@
 //! under `epsilon` (in target cells: the population agrees to a fraction of a cell), or after
 //! `max_epochs`.
 //!
+//! **Field of view.** Each placed sensor's outline on the ground is the alpha shape of its
+//! ground hits with alpha three target cells ([`crate::objective::coverage::alpha_shape`]).
+//!
 //! **Masts.** Sensors within `mast_radius_m` of each other, transitively (single linkage), share
 //! a mast at their centroid.
 
@@ -40,7 +43,7 @@ use rayon::prelude::*;
 
 use crate::grid::OccupancySpace;
 use crate::objective::Beams;
-use crate::objective::coverage::{GroundGrid, GroundHits, ground_hits, inside};
+use crate::objective::coverage::{GroundGrid, GroundHits, alpha_shape, ground_hits, inside};
 use crate::sensor::Pose;
 use crate::{Error, Result};
 
@@ -215,6 +218,9 @@ pub struct EsSensor {
     pub epochs: usize,
     /// Its mast (an index into [`EsResult::masts`]).
     pub mast: usize,
+    /// The outline of its field of view on the ground: the ring of largest area of the alpha
+    /// shape of its ground hits, with alpha three target cells (site x, y).
+    pub fov_outline: Vec<[f64; 2]>,
     /// The ground area of the grid it covers on the site over what the same sensor covers over
     /// a flat, empty ground at its local ground height (AutoSCOOP's relative sensor coverage).
     pub relative_coverage: f64,
@@ -510,6 +516,10 @@ impl Problem<'_> {
                 epochs,
                 mast: 0,
                 relative_coverage: 0.0,
+                fov_outline: alpha_shape(&hits.points, 3.0 * self.grid.cell_m)
+                    .into_iter()
+                    .next()
+                    .unwrap_or_default(),
             });
             let last = placed.len() - 1;
             placed[last].relative_coverage =

@@ -82,6 +82,13 @@ fn cameras_are_added_until_the_goal_inside_their_areas() {
             "mount height above the ground"
         );
         assert!(s.covered_m2 > 0.0 && s.epochs >= 1);
+        // The outline encloses about the covered ground (all of it, target or not).
+        let outline = roadsight::objective::coverage::ring_area(&s.fov_outline);
+        assert!(
+            outline >= 0.8 * s.covered_m2,
+            "{outline} vs {}",
+            s.covered_m2
+        );
         // On flat empty ground the site is its own flat reference.
         assert!(
             (s.relative_coverage - 1.0).abs() < 0.05,
