@@ -640,6 +640,68 @@ mod tests {
     use super::*;
 
     #[test]
+    fn mutants_never_leave_the_sensor_areas_or_pitch_limits() {
+        use crate::grid::SpaceSpec;
+        let space = OccupancySpace::empty(SpaceSpec {
+            min: [0.0, 0.0, 0.0],
+            max: [40.0, 40.0, 4.0],
+            voxel_m: 0.5,
+        })
+        .unwrap();
+        let text = "name='c'\nkind='camera'\nrange_m=10\nhorizontal_fov_deg=60\nvertical_fov_deg=40\nsample_rays=16\n";
+        let beams = Beams::new(
+            &crate::sensor::SensorModel::from_toml_str(text, std::path::Path::new("c.toml"))
+                .unwrap(),
+        );
+        let grid =
+            GroundGrid::from_polygons(&[vec![[10.0, 10.0], [30.0, 10.0], [30.0, 30.0]]], 1.0)
+                .unwrap();
+        // An L-shaped area and a small square apart from it.
+        let areas = vec![
+            vec![
+                [0.0, 0.0],
+                [10.0, 0.0],
+                [10.0, 2.0],
+                [2.0, 2.0],
+                [2.0, 10.0],
+                [0.0, 10.0],
+            ],
+            vec![[35.0, 35.0], [37.0, 35.0], [37.0, 37.0], [35.0, 37.0]],
+        ];
+        let ground = |_: f64, _: f64| 0.0;
+        let problem = Problem {
+            space: &space,
+            ground_z: &ground,
+            grid: &grid,
+            sensor_areas: &areas,
+            beams: &beams,
+            mount_height_m: None,
+            pitch_range_deg: Some([31.0, 70.0]),
+            chi_per_m2: None,
+        };
+        let p = EsParams {
+            sigma_xy_m: 6.0,
+            sigma_pitch_deg: 40.0,
+            ..EsParams::default()
+        };
+        let mut rng = Pcg64::seed_from_u64(3);
+        for _ in 0..200 {
+            let mut ind = problem.random(&mut rng, &p).unwrap();
+            for _ in 0..50 {
+                ind = problem.mutate(&ind, &mut rng, &p);
+                assert!(
+                    areas.iter().any(|a| inside(a, [ind.x, ind.y])),
+                    "({}, {})",
+                    ind.x,
+                    ind.y
+                );
+                assert!((31.0..=70.0).contains(&ind.pitch));
+                assert!((-180.0..180.0).contains(&ind.yaw));
+            }
+        }
+    }
+
+    #[test]
     fn clustering_joins_chains_within_the_radius() {
         let pts = [
             [0.0, 0.0],
