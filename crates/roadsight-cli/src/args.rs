@@ -59,11 +59,13 @@ pub enum Command {
         #[arg(long, value_enum)]
         metric: Option<MetricArg>,
     },
-    /// Place the scenario's searched sensors beside its fixed ones (Kim et al.'s GA).
+    /// Place sensors: the scenario's searched lidars beside its fixed ones (Kim et al.'s GA), or,
+    /// for a ground_coverage objective, cameras or radars until the target is covered (AutoSCOOP).
     Optimize {
         /// The scenario TOML file: sensors with `pose` stay, sensors with `search` are placed.
         scenario: PathBuf,
-        /// The output folder: result.json, history.csv.
+        /// The output folder: result.json and history.csv (per generation for the GA, per added
+        /// sensor for AutoSCOOP).
         #[arg(long)]
         out: PathBuf,
         /// The seed (overrides `[optimize] seed`).

@@ -632,6 +632,7 @@ pub fn optimize_es(
             "covered_m2": s.covered_m2,
             "epochs": s.epochs,
             "mast": s.mast,
+            "coverage_after": s.coverage_after,
             "relative_coverage": s.relative_coverage,
             "fov_outline": s.fov_outline,
         })).collect::<Vec<_>>(),

@@ -218,6 +218,8 @@ pub struct EsSensor {
     pub epochs: usize,
     /// Its mast (an index into [`EsResult::masts`]).
     pub mast: usize,
+    /// The fraction of the target covered by the sensors up to and including this one.
+    pub coverage_after: f64,
     /// The outline of its field of view on the ground: the ring of largest area of the alpha
     /// shape of its ground hits, with alpha three target cells (site x, y).
     pub fov_outline: Vec<[f64; 2]>,
@@ -515,6 +517,7 @@ impl Problem<'_> {
                 covered_m2: hits.covered_target_m2(self.grid, chi),
                 epochs,
                 mast: 0,
+                coverage_after: fraction(&covered),
                 relative_coverage: 0.0,
                 fov_outline: alpha_shape(&hits.points, 3.0 * self.grid.cell_m)
                     .into_iter()
