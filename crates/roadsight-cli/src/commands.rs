@@ -677,28 +677,7 @@ fn demo(json: bool, limit: u64) -> Result<()> {
         DEMO_ES[2],
         100.0 * DEMO_GOAL
     );
-    let mut t = Table::new(&[
-        "#",
-        "x",
-        "y",
-        "pitch",
-        "yaw",
-        "fitness",
-        "covered m2",
-        "mast",
-    ]);
-    for (i, c) in autoscoop.sensors.iter().enumerate() {
-        t.row(vec![
-            (i + 1).to_string(),
-            format!("{:.2}", c.pose.x),
-            format!("{:.2}", c.pose.y),
-            format!("{:.1}", c.pose.pitch_deg),
-            format!("{:.1}", c.pose.yaw_deg),
-            format!("{:.1}", c.fitness),
-            format!("{:.0}", c.covered_m2),
-            (c.mast + 1).to_string(),
-        ]);
-    }
+    let t = crate::optimize::table_iii(&autoscoop.sensors);
     s += &t.render();
     s += &format!(
         "\n{:.2} % of {} target cells covered by {} cameras on {} masts (cluster ratio {:.2}), overlap factor {:.2}\n\

@@ -548,6 +548,35 @@ pub fn run_autoscoop(
     Ok(problem.run(p, progress)?)
 }
 
+/// The placed sensors like AutoSCOOP's Table III: pose, fitness, covered area, epochs, mast.
+pub fn table_iii(sensors: &[roadsight::optimize::es::EsSensor]) -> Table {
+    let mut t = Table::new(&[
+        "#",
+        "x",
+        "y",
+        "pitch",
+        "yaw",
+        "fitness",
+        "covered m2",
+        "epochs",
+        "mast",
+    ]);
+    for (i, s) in sensors.iter().enumerate() {
+        t.row(vec![
+            (i + 1).to_string(),
+            format!("{:.2}", s.pose.x),
+            format!("{:.2}", s.pose.y),
+            format!("{:.1}", s.pose.pitch_deg),
+            format!("{:.1}", s.pose.yaw_deg),
+            format!("{:.2}", s.fitness),
+            format!("{:.0}", s.covered_m2),
+            s.epochs.to_string(),
+            (s.mast + 1).to_string(),
+        ]);
+    }
+    t
+}
+
 /// `roadsight optimize` for `[objective] kind = "ground_coverage"`, `method = "es"`: AutoSCOOP.
 pub fn optimize_es(
     sc: &Scenario,
@@ -649,30 +678,7 @@ pub fn optimize_es(
         &out.join("result.json"),
         format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
     )?;
-    let mut t = Table::new(&[
-        "#",
-        "x",
-        "y",
-        "pitch",
-        "yaw",
-        "fitness",
-        "covered m2",
-        "epochs",
-        "mast",
-    ]);
-    for (i, s) in r.sensors.iter().enumerate() {
-        t.row(vec![
-            (i + 1).to_string(),
-            format!("{:.2}", s.pose.x),
-            format!("{:.2}", s.pose.y),
-            format!("{:.1}", s.pose.pitch_deg),
-            format!("{:.1}", s.pose.yaw_deg),
-            format!("{:.2}", s.fitness),
-            format!("{:.0}", s.covered_m2),
-            s.epochs.to_string(),
-            (s.mast + 1).to_string(),
-        ]);
-    }
+    let t = table_iii(&r.sensors);
     stdout_text(&format!(
         "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
          overlap factor {:.2}, relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n",
