@@ -44,6 +44,7 @@ pub mod grid;
 pub mod map;
 pub mod objective;
 pub mod optimize;
+pub mod placement;
 pub mod raycast;
 pub mod scenario;
 pub mod sensor;

@@ -5,5 +5,6 @@ mod es;
 mod ga;
 mod known_answers;
 mod oracle;
+mod placement;
 mod properties;
 mod readers;

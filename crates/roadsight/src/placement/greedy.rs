@@ -1,0 +1,518 @@
+//! Lazy greedy (CELF) with a data-dependent optimality bound, swap search, and greedy set cover.
+//!
+//! Coverage is monotone and submodular, so a candidate's marginal gain can only shrink as the
+//! selection grows. CELF (Leskovec et al. 2007) keeps every candidate's last computed gain as
+//! an upper bound and recomputes only the top of the queue.
+//!
+//! **The bound** (Minoux 1978; Krause & Golovin 2014): for any selection `S` and any feasible
+//! `T`, `f(T) <= f(S) + sum over t in T of gain(t | S)`. So the optimum is at most `f(S)` plus
+//! the largest sum of gains a feasible set could collect: per group, its `count` largest gains;
+//! within a budget, the fractional knapsack of gains over costs (the smaller of the two when
+//! both apply). Stale CELF gains are upper bounds of the true gains, so the bound holds at every
+//! step of the greedy; the smallest one seen is reported.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use rayon::prelude::*;
+
+use super::sets::CoverageSets;
+use crate::{Error, Result};
+
+/// What a selection may hold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Constraints {
+    /// The group (sensor model entry) of each candidate.
+    pub group: Vec<usize>,
+    /// At most this many candidates of each group.
+    pub max_per_group: Vec<usize>,
+    /// The price of each candidate.
+    pub cost: Vec<f64>,
+    /// At most this much in all, if set.
+    pub budget: Option<f64>,
+}
+
+impl Constraints {
+    /// Choose at most `k` of `n` candidates of one group, each of cost 1.
+    pub fn cardinality(n: usize, k: usize) -> Constraints {
+        Constraints {
+            group: vec![0; n],
+            max_per_group: vec![k],
+            cost: vec![1.0; n],
+            budget: None,
+        }
+    }
+
+    /// Checks that the constraints describe `n` candidates.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] for lengths that differ, a group without a cap, or a negative or
+    /// non-finite cost or budget.
+    pub fn validate(&self, n: usize) -> Result<()> {
+        if self.group.len() != n || self.cost.len() != n {
+            return Err(Error::field(
+                "candidates",
+                format!(
+                    "{n} candidates but {} groups and {} costs",
+                    self.group.len(),
+                    self.cost.len()
+                ),
+            ));
+        }
+        if self.group.iter().any(|&g| g >= self.max_per_group.len()) {
+            return Err(Error::field("candidates", "a candidate's group has no count"));
+        }
+        if self.cost.iter().any(|c| !(c.is_finite() && *c >= 0.0)) {
+            return Err(Error::field(
+                "sensors.price",
+                "prices must be finite and not negative",
+            ));
+        }
+        if let Some(b) = self.budget
+            && !(b.is_finite() && b >= 0.0)
+        {
+            return Err(Error::field(
+                "optimize.budget",
+                "must be a finite, non-negative number",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Whether `c` may join a selection with `counts` per group that spent `spent`.
+    fn fits(&self, counts: &[usize], spent: f64, c: usize) -> bool {
+        counts[self.group[c]] < self.max_per_group[self.group[c]]
+            && self
+                .budget
+                .is_none_or(|b| spent + self.cost[c] <= b + 1e-9 * b.abs().max(1.0))
+    }
+
+    /// The largest sum of `gains` a feasible selection could collect (see the module docs).
+    pub fn gain_bound(&self, gains: &[u64]) -> f64 {
+        let mut per_group: Vec<Vec<u64>> = vec![Vec::new(); self.max_per_group.len()];
+        for (c, &g) in gains.iter().enumerate() {
+            per_group[self.group[c]].push(g);
+        }
+        let mut by_groups = 0.0;
+        for (g, mut v) in per_group.into_iter().enumerate() {
+            v.sort_unstable_by(|a, b| b.cmp(a));
+            by_groups += v.iter().take(self.max_per_group[g]).sum::<u64>() as f64;
+        }
+        let Some(budget) = self.budget else {
+            return by_groups;
+        };
+        let mut items: Vec<(f64, f64)> = gains
+            .iter()
+            .zip(&self.cost)
+            .filter(|(g, _)| **g > 0)
+            .map(|(&g, &c)| (g as f64, c))
+            .collect();
+        // Free candidates first, then by gain per cost.
+        items.sort_by(|a, b| {
+            let ra = if a.1 > 0.0 { a.0 / a.1 } else { f64::INFINITY };
+            let rb = if b.1 > 0.0 { b.0 / b.1 } else { f64::INFINITY };
+            rb.total_cmp(&ra)
+        });
+        let (mut left, mut knapsack) = (budget, 0.0);
+        for (g, c) in items {
+            if c <= left {
+                knapsack += g;
+                left -= c;
+            } else {
+                knapsack += g * left / c;
+                break;
+            }
+        }
+        by_groups.min(knapsack)
+    }
+}
+
+/// A selection and how good it is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Selection {
+    /// The chosen candidates, in the order they were chosen.
+    pub chosen: Vec<usize>,
+    /// The weight they cover.
+    pub value: u64,
+    /// No feasible selection covers more than this (for a cover, no feasible selection costs
+    /// less than this).
+    pub bound: f64,
+    /// Marginal gains computed.
+    pub evaluations: u64,
+}
+
+impl Selection {
+    /// The relative gap to the bound: 0 when proven optimal.
+    pub fn gap(&self) -> f64 {
+        relative_gap(self.value as f64, self.bound)
+    }
+}
+
+/// `(bound - value) / bound` for a maximisation, clamped at 0.
+pub fn relative_gap(value: f64, bound: f64) -> f64 {
+    if bound <= 0.0 {
+        0.0
+    } else {
+        ((bound - value) / bound).max(0.0)
+    }
+}
+
+/// A queue entry: a candidate's last computed gain, and in which round it was computed.
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    key: f64,
+    gain: u64,
+    cand: usize,
+    round: usize,
+}
+
+impl PartialEq for Entry {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Entry {
+    /// The larger key first; among equal keys the lower candidate index (determinism).
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.key
+            .total_cmp(&other.key)
+            .then_with(|| other.cand.cmp(&self.cand))
+    }
+}
+
+/// The state of a growing selection: which elements are covered.
+struct Cover<'a> {
+    sets: &'a CoverageSets,
+    covered: Vec<bool>,
+    value: u64,
+}
+
+impl<'a> Cover<'a> {
+    fn new(sets: &'a CoverageSets) -> Cover<'a> {
+        Cover {
+            sets,
+            covered: vec![false; sets.elements()],
+            value: 0,
+        }
+    }
+
+    fn gain(&self, c: usize) -> u64 {
+        self.sets.sets[c]
+            .iter()
+            .filter(|&&e| !self.covered[e as usize])
+            .map(|&e| self.sets.weights[e as usize])
+            .sum()
+    }
+
+    fn add(&mut self, c: usize) {
+        for &e in &self.sets.sets[c] {
+            if !self.covered[e as usize] {
+                self.covered[e as usize] = true;
+                self.value += self.sets.weights[e as usize];
+            }
+        }
+    }
+}
+
+fn key(gain: u64, cost: f64, by_ratio: bool) -> f64 {
+    if !by_ratio {
+        gain as f64
+    } else if cost > 0.0 {
+        gain as f64 / cost
+    } else if gain > 0 {
+        f64::INFINITY
+    } else {
+        0.0
+    }
+}
+
+/// The best selection CELF finds under `cons`, with the bound. Under a budget the greedy picks
+/// by gain per cost and the answer is the better of that and the best single candidate
+/// (Khuller, Moss & Naor 1999).
+///
+/// # Errors
+/// [`Error::InvalidField`] when `cons` does not describe the candidates.
+pub fn lazy_greedy(sets: &CoverageSets, cons: &Constraints) -> Result<Selection> {
+    let n = sets.candidates();
+    cons.validate(n)?;
+    let by_ratio = cons.budget.is_some();
+    let alone = sets.alone();
+    let mut upper = alone.clone();
+    let mut heap: BinaryHeap<Entry> = (0..n)
+        .map(|c| Entry {
+            key: key(alone[c], cons.cost[c], by_ratio),
+            gain: alone[c],
+            cand: c,
+            round: 0,
+        })
+        .collect();
+    let mut evaluations = n as u64;
+    let mut cover = Cover::new(sets);
+    let mut counts = vec![0usize; cons.max_per_group.len()];
+    let mut spent = 0.0;
+    let mut chosen = Vec::new();
+    let mut bound = cons.gain_bound(&upper);
+    while let Some(top) = heap.pop() {
+        if !cons.fits(&counts, spent, top.cand) {
+            continue;
+        }
+        if top.round != chosen.len() {
+            let g = cover.gain(top.cand);
+            evaluations += 1;
+            upper[top.cand] = g;
+            heap.push(Entry {
+                key: key(g, cons.cost[top.cand], by_ratio),
+                gain: g,
+                round: chosen.len(),
+                ..top
+            });
+            continue;
+        }
+        if top.gain == 0 {
+            break;
+        }
+        cover.add(top.cand);
+        upper[top.cand] = 0;
+        counts[cons.group[top.cand]] += 1;
+        spent += cons.cost[top.cand];
+        chosen.push(top.cand);
+        bound = bound.min(cover.value as f64 + cons.gain_bound(&upper));
+    }
+    let mut value = cover.value;
+    if by_ratio {
+        // The best single feasible candidate can beat a ratio greedy under a budget.
+        let none = vec![0usize; cons.max_per_group.len()];
+        if let Some(best) = (0..n)
+            .filter(|&c| cons.fits(&none, 0.0, c))
+            .max_by(|&a, &b| alone[a].cmp(&alone[b]).then_with(|| b.cmp(&a)))
+            && alone[best] > value
+        {
+            chosen = vec![best];
+            value = alone[best];
+        }
+    }
+    // The bound at the final selection, with exact gains.
+    let mut last = Cover::new(sets);
+    for &c in &chosen {
+        last.add(c);
+    }
+    let gains: Vec<u64> = (0..n).into_par_iter().map(|c| last.gain(c)).collect();
+    evaluations += n as u64;
+    bound = bound.min(value as f64 + cons.gain_bound(&gains));
+    Ok(Selection {
+        chosen,
+        value,
+        bound: bound.max(value as f64),
+        evaluations,
+    })
+}
+
+/// Swap search: replaces one chosen candidate by one unchosen one while that covers more and
+/// `cons` allows it, the best swap for each chosen candidate in turn, until no swap improves.
+/// Returns the number of swaps tried. `sel.value` is updated; `sel.bound` is kept (it does not
+/// depend on the selection).
+pub fn swap_search(sets: &CoverageSets, cons: &Constraints, sel: &mut Selection) -> u64 {
+    let n = sets.candidates();
+    let mut count = vec![0u32; sets.elements()];
+    for &c in &sel.chosen {
+        for &e in &sets.sets[c] {
+            count[e as usize] += 1;
+        }
+    }
+    let mut in_sel = vec![false; n];
+    for &c in &sel.chosen {
+        in_sel[c] = true;
+    }
+    let mut tried = 0u64;
+    let mut mark = vec![false; sets.elements()];
+    loop {
+        let mut improved = false;
+        for slot in 0..sel.chosen.len() {
+            let out = sel.chosen[slot];
+            let loss: u64 = sets.sets[out]
+                .iter()
+                .filter(|&&e| count[e as usize] == 1)
+                .map(|&e| sets.weights[e as usize])
+                .sum();
+            for &e in &sets.sets[out] {
+                mark[e as usize] = true;
+            }
+            let mut counts = vec![0usize; cons.max_per_group.len()];
+            let mut spent = 0.0;
+            for &c in &sel.chosen {
+                if c != out {
+                    counts[cons.group[c]] += 1;
+                    spent += cons.cost[c];
+                }
+            }
+            let best = (0..n)
+                .into_par_iter()
+                .filter(|&c| !in_sel[c] && cons.fits(&counts, spent, c))
+                .map(|c| {
+                    let gain: u64 = sets.sets[c]
+                        .iter()
+                        .filter(|&&e| {
+                            let k = count[e as usize];
+                            k == 0 || (k == 1 && mark[e as usize])
+                        })
+                        .map(|&e| sets.weights[e as usize])
+                        .sum();
+                    (gain, c)
+                })
+                .max_by(|a, b| a.0.cmp(&b.0).then_with(|| b.1.cmp(&a.1)));
+            tried += n as u64;
+            for &e in &sets.sets[out] {
+                mark[e as usize] = false;
+            }
+            if let Some((gain, into)) = best
+                && gain > loss
+            {
+                for &e in &sets.sets[out] {
+                    count[e as usize] -= 1;
+                }
+                for &e in &sets.sets[into] {
+                    count[e as usize] += 1;
+                }
+                in_sel[out] = false;
+                in_sel[into] = true;
+                sel.chosen[slot] = into;
+                sel.value = sel.value + gain - loss;
+                improved = true;
+            }
+        }
+        if !improved {
+            break;
+        }
+    }
+    sel.evaluations += tried;
+    tried
+}
+
+/// The cheapest selection greedy finds that covers at least `goal`: by gain per cost until the
+/// goal, then without every chosen candidate (dearest first) the goal can do without. `bound`
+/// is a lower bound on the cost of any cover (the fractional knapsack of the candidates'
+/// values alone), and `value` the weight covered.
+///
+/// # Errors
+/// [`Error::InvalidField`] when even every allowed candidate together falls short of `goal`.
+pub fn greedy_cover(sets: &CoverageSets, cons: &Constraints, goal: u64) -> Result<Selection> {
+    let n = sets.candidates();
+    cons.validate(n)?;
+    let mut cover = Cover::new(sets);
+    let mut counts = vec![0usize; cons.max_per_group.len()];
+    let mut chosen = Vec::new();
+    let mut evaluations = 0u64;
+    let mut heap: BinaryHeap<Entry> = (0..n)
+        .map(|c| {
+            let g = cover.gain(c);
+            Entry {
+                key: key(g, cons.cost[c], true),
+                gain: g,
+                cand: c,
+                round: 0,
+            }
+        })
+        .collect();
+    evaluations += n as u64;
+    while cover.value < goal {
+        let Some(top) = heap.pop() else { break };
+        if !cons.fits(&counts, 0.0, top.cand) {
+            continue;
+        }
+        if top.round != chosen.len() {
+            let g = cover.gain(top.cand);
+            evaluations += 1;
+            heap.push(Entry {
+                key: key(g, cons.cost[top.cand], true),
+                gain: g,
+                round: chosen.len(),
+                ..top
+            });
+            continue;
+        }
+        if top.gain == 0 {
+            break;
+        }
+        cover.add(top.cand);
+        counts[cons.group[top.cand]] += 1;
+        chosen.push(top.cand);
+    }
+    if cover.value < goal {
+        return Err(Error::field(
+            "optimize.goal",
+            format!(
+                "cannot be reached: all the candidates allowed together cover {} of the {} asked \
+                 for; lower the goal, add candidates or allow more sensors",
+                cover.value, goal
+            ),
+        ));
+    }
+    // Drop what the goal can do without, the dearest first.
+    let mut order: Vec<usize> = (0..chosen.len()).collect();
+    order.sort_by(|&a, &b| {
+        cons.cost[chosen[b]]
+            .total_cmp(&cons.cost[chosen[a]])
+            .then_with(|| b.cmp(&a))
+    });
+    let mut keep = vec![true; chosen.len()];
+    for i in order {
+        keep[i] = false;
+        let rest: Vec<usize> = (0..chosen.len())
+            .filter(|&j| keep[j])
+            .map(|j| chosen[j])
+            .collect();
+        evaluations += 1;
+        if sets.value(&rest) < goal {
+            keep[i] = true;
+        }
+    }
+    let chosen: Vec<usize> = (0..chosen.len())
+        .filter(|&j| keep[j])
+        .map(|j| chosen[j])
+        .collect();
+    let value = sets.value(&chosen);
+    Ok(Selection {
+        bound: cost_lower_bound(sets, cons, goal),
+        chosen,
+        value,
+        evaluations,
+    })
+}
+
+/// A lower bound on the cost of covering `goal`: the cheapest fractional choice of candidates
+/// whose values alone sum to `goal`.
+pub fn cost_lower_bound(sets: &CoverageSets, cons: &Constraints, goal: u64) -> f64 {
+    let alone = sets.alone();
+    let mut items: Vec<(f64, f64)> = alone
+        .iter()
+        .zip(&cons.cost)
+        .filter(|(a, _)| **a > 0)
+        .map(|(&a, &c)| (a as f64, c))
+        .collect();
+    items.sort_by(|a, b| (b.0 / b.1.max(1e-300)).total_cmp(&(a.0 / a.1.max(1e-300))));
+    let (mut need, mut cost) = (goal as f64, 0.0);
+    for (a, c) in items {
+        if need <= 0.0 {
+            break;
+        }
+        if a <= need {
+            cost += c;
+            need -= a;
+        } else {
+            cost += c * need / a;
+            need = 0.0;
+        }
+    }
+    cost
+}
+
+/// The cost of a selection.
+pub fn cost_of(cons: &Constraints, chosen: &[usize]) -> f64 {
+    chosen.iter().map(|&c| cons.cost[c]).sum()
+}

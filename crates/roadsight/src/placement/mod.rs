@@ -1,0 +1,260 @@
+//! Placements with proof: candidate sets, lazy greedy with an optimality bound, exact MILPs,
+//! joint refinement, and the robustness of the answer.
+//!
+//! The pipeline:
+//! 1. [`candidates`]: poses on a lattice over a search space or sensor areas, or from a list of
+//!    existing poles.
+//! 2. [`lo_items`] / [`ground_items`]: what each candidate sees (voxels for LO and surface,
+//!    target cells for ground coverage), walked in parallel with the fast engine and stored as
+//!    compressed bitmaps; [`sets::CoverageSets`] then merges the items seen by the same
+//!    candidates into weighted elements.
+//! 3. [`max_coverage`] (the best `count` sensors, or the best within a budget) or
+//!    [`min_cost`] (the cheapest set reaching a goal): lazy greedy and swap search with a
+//!    data-dependent bound ([`greedy`]), and the MILP ([`exact`]) warm-started from it.
+//! 4. [`refine`]: a coordinate search of the continuous poses from the discrete answer.
+//! 5. [`robust`]: k-coverage and the loss when any one sensor fails.
+//!
+//! Bounds and gaps are over the candidate set: they say how far the answer is from the best
+//! choice among the candidates, not from every pose in the continuum.
+
+pub mod candidates;
+pub mod exact;
+pub mod greedy;
+pub mod refine;
+pub mod robust;
+pub mod sets;
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use rayon::prelude::*;
+use roaring::RoaringBitmap;
+
+use crate::grid::{BitGrid, OccupancySpace};
+use crate::objective::coverage::{GroundGrid, ground_hits};
+use crate::objective::{Beams, Evaluator, WalkBuffers};
+use crate::sensor::Pose;
+use crate::{Error, Result};
+use exact::MilpSolver;
+use greedy::Constraints;
+use sets::CoverageSets;
+
+/// What each candidate sees beyond `fixed`: its voxel set under the evaluator's metric.
+/// `progress(done)` is called as candidates finish. The result does not depend on the thread
+/// count.
+pub fn lo_items(
+    eval: &Evaluator<'_>,
+    fixed: &BitGrid,
+    candidates: &[(&Beams, Pose)],
+    progress: impl Fn(usize) + Sync,
+) -> Vec<RoaringBitmap> {
+    let done = AtomicUsize::new(0);
+    candidates
+        .par_iter()
+        .map_init(
+            || (WalkBuffers::default(), BitGrid::new(eval.space.voxel_count())),
+            |(bufs, set), (beams, pose)| {
+                set.clear();
+                eval.cover_into(beams, pose, bufs, set);
+                let items = sets::roaring_of(set, Some(fixed));
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                items
+            },
+        )
+        .collect()
+}
+
+/// The target cells each candidate covers (its own hits reach `chi` per square metre there),
+/// as in AutoSCOOP.
+pub fn ground_items(
+    space: &OccupancySpace,
+    grid: &GroundGrid,
+    chi: f64,
+    candidates: &[(&Beams, Pose)],
+    progress: impl Fn(usize) + Sync,
+) -> Vec<RoaringBitmap> {
+    let done = AtomicUsize::new(0);
+    candidates
+        .par_iter()
+        .map(|(beams, pose)| {
+            let hits = ground_hits(space, beams, pose, grid);
+            let covered = hits.covered(grid, chi);
+            let items: RoaringBitmap = (0..covered.len())
+                .filter(|&c| covered[c] && grid.target[c])
+                .map(|c| c as u32)
+                .collect();
+            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+            items
+        })
+        .collect()
+}
+
+/// How the selection is made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Lazy greedy, then swap search.
+    Greedy,
+    /// Greedy, then the MILP warm-started from it.
+    Exact,
+    /// The MILP when the model is small enough (at most [`AUTO_NONZEROS`] candidate-element
+    /// pairs), else greedy.
+    Auto,
+}
+
+/// The largest model (candidate-element pairs) that [`Method::Auto`] hands to the MILP.
+pub const AUTO_NONZEROS: usize = 2_000_000;
+
+/// A selection with its proof.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Plan {
+    /// The chosen candidates, ascending.
+    pub chosen: Vec<usize>,
+    /// The weight they cover (beyond the fixed sensors).
+    pub value: u64,
+    /// Their cost.
+    pub cost: f64,
+    /// Maximum coverage: an upper bound on any selection's value. Minimum cost: a lower bound
+    /// on any cover's cost.
+    pub bound: f64,
+    /// The relative gap between the answer and the bound: 0 when proven optimal.
+    pub gap: f64,
+    /// Whether the answer is proven optimal over the candidates.
+    pub optimal: bool,
+    /// `greedy` or `exact`: what produced the answer.
+    pub method: &'static str,
+    /// The MILP solver, when one ran.
+    pub solver: Option<&'static str>,
+    /// Marginal gains and swaps computed by the greedy.
+    pub evaluations: u64,
+    /// Wall time in seconds.
+    pub seconds: f64,
+}
+
+fn use_milp(method: Method, sets: &CoverageSets) -> bool {
+    match method {
+        Method::Greedy => false,
+        Method::Exact => true,
+        Method::Auto => sets.nonzeros() <= AUTO_NONZEROS,
+    }
+}
+
+/// The best selection under `cons` (group counts, budget).
+///
+/// # Errors
+/// [`Error::InvalidField`] when `cons` does not describe the candidates.
+pub fn max_coverage(
+    sets: &CoverageSets,
+    cons: &Constraints,
+    method: Method,
+    solver: MilpSolver,
+    time_limit_s: f64,
+) -> Result<Plan> {
+    let started = Instant::now();
+    let mut sel = greedy::lazy_greedy(sets, cons)?;
+    greedy::swap_search(sets, cons, &mut sel);
+    let optimal_greedy = sel.value as f64 >= sel.bound;
+    let mut plan = Plan {
+        chosen: {
+            let mut c = sel.chosen.clone();
+            c.sort_unstable();
+            c
+        },
+        value: sel.value,
+        cost: greedy::cost_of(cons, &sel.chosen),
+        bound: sel.bound,
+        gap: sel.gap(),
+        optimal: optimal_greedy,
+        method: "greedy",
+        solver: None,
+        evaluations: sel.evaluations,
+        seconds: 0.0,
+    };
+    if use_milp(method, sets) && !optimal_greedy {
+        let ex = exact::max_coverage(sets, cons, solver, time_limit_s, &sel.chosen, sel.bound)?;
+        plan.chosen = ex.chosen;
+        plan.value = ex.value;
+        plan.cost = ex.cost;
+        plan.bound = ex.bound;
+        plan.optimal = ex.optimal;
+        plan.gap = greedy::relative_gap(ex.value as f64, ex.bound);
+        plan.method = "exact";
+        plan.solver = Some(solver.name());
+    }
+    plan.seconds = started.elapsed().as_secs_f64();
+    Ok(plan)
+}
+
+/// The cheapest selection covering at least `goal` under the group caps of `cons`.
+///
+/// # Errors
+/// [`Error::InvalidField`] when the goal cannot be reached with the candidates allowed.
+pub fn min_cost(
+    sets: &CoverageSets,
+    cons: &Constraints,
+    goal: u64,
+    method: Method,
+    solver: MilpSolver,
+    time_limit_s: f64,
+) -> Result<Plan> {
+    let started = Instant::now();
+    let sel = greedy::greedy_cover(sets, cons, goal)?;
+    let cost = greedy::cost_of(cons, &sel.chosen);
+    let cover_gap = |cost: f64, bound: f64| {
+        if cost <= 0.0 {
+            0.0
+        } else {
+            ((cost - bound) / cost).max(0.0)
+        }
+    };
+    let mut chosen = sel.chosen.clone();
+    chosen.sort_unstable();
+    let mut plan = Plan {
+        chosen,
+        value: sel.value,
+        cost,
+        bound: sel.bound,
+        gap: cover_gap(cost, sel.bound),
+        optimal: cost <= sel.bound,
+        method: "greedy",
+        solver: None,
+        evaluations: sel.evaluations,
+        seconds: 0.0,
+    };
+    if use_milp(method, sets) && !plan.optimal {
+        let ex = exact::min_cost(
+            sets,
+            cons,
+            goal,
+            solver,
+            time_limit_s,
+            &sel.chosen,
+            sel.bound,
+        )?;
+        plan.gap = cover_gap(ex.cost, ex.bound);
+        plan.chosen = ex.chosen;
+        plan.value = ex.value;
+        plan.cost = ex.cost;
+        plan.bound = ex.bound;
+        plan.optimal = ex.optimal;
+        plan.method = "exact";
+        plan.solver = Some(solver.name());
+    }
+    plan.seconds = started.elapsed().as_secs_f64();
+    Ok(plan)
+}
+
+/// Checks that a goal ratio is a fraction in (0, 1].
+///
+/// # Errors
+/// [`Error::InvalidField`] naming `field` otherwise.
+pub fn check_ratio(ratio: f64, field: &str) -> Result<()> {
+    if ratio.is_finite() && ratio > 0.0 && ratio <= 1.0 {
+        Ok(())
+    } else {
+        Err(Error::field(
+            field,
+            format!("must be a fraction above 0 and at most 1 (0.97 for 97 %), got {ratio}"),
+        ))
+    }
+}

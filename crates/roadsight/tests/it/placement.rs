@@ -1,0 +1,205 @@
+//! Greedy, swap search and the MILPs against brute force on small random instances. Objective
+//! values are compared, not chosen sets: equal optima may differ.
+
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
+use roadsight::placement::exact::{self, MilpSolver};
+use roadsight::placement::greedy::{self, Constraints};
+use roadsight::placement::sets::CoverageSets;
+use roadsight::placement::{self, Method};
+use roaring::RoaringBitmap;
+
+/// `n` candidates over `items` items, each seeing a random run and a few random items, as
+/// sensors on a line would.
+fn instance(seed: u64, n: usize, items: u32) -> Vec<RoaringBitmap> {
+    let mut rng = Pcg64::seed_from_u64(seed);
+    (0..n)
+        .map(|_| {
+            let start = rng.random_range(0..items);
+            let len = rng.random_range(1..items / 3);
+            let mut s: RoaringBitmap = (start..(start + len).min(items)).collect();
+            for _ in 0..rng.random_range(0..6) {
+                s.insert(rng.random_range(0..items));
+            }
+            s
+        })
+        .collect()
+}
+
+fn constraints(seed: u64, n: usize, groups: usize) -> Constraints {
+    let mut rng = Pcg64::seed_from_u64(seed ^ 0xABCD);
+    Constraints {
+        group: (0..n).map(|c| c % groups).collect(),
+        max_per_group: (0..groups).map(|_| rng.random_range(1..3)).collect(),
+        cost: (0..n).map(|_| rng.random_range(1..5) as f64).collect(),
+        budget: None,
+    }
+}
+
+/// Every subset of candidates that `keep` accepts, and the best value among them.
+fn brute_force(sets: &CoverageSets, keep: impl Fn(&[usize]) -> bool) -> Option<(u64, f64)> {
+    let n = sets.candidates();
+    let mut best: Option<(u64, f64)> = None;
+    for mask in 0u32..(1 << n) {
+        let chosen: Vec<usize> = (0..n).filter(|&c| mask & (1 << c) != 0).collect();
+        if keep(&chosen) {
+            let v = sets.value(&chosen);
+            if best.is_none_or(|b| v > b.0) {
+                best = Some((v, 0.0));
+            }
+        }
+    }
+    best
+}
+
+fn fits(cons: &Constraints, chosen: &[usize]) -> bool {
+    let mut counts = vec![0usize; cons.max_per_group.len()];
+    for &c in chosen {
+        counts[cons.group[c]] += 1;
+    }
+    counts.iter().zip(&cons.max_per_group).all(|(a, b)| a <= b)
+        && cons
+            .budget
+            .is_none_or(|b| greedy::cost_of(cons, chosen) <= b + 1e-9)
+}
+
+#[test]
+fn merged_elements_keep_every_value() {
+    let items = instance(3, 10, 60);
+    let sets = CoverageSets::from_items(&items);
+    assert!(sets.elements() < 60);
+    for mask in [0b1u32, 0b101, 0b1111_0000, 0b11_1111_1111] {
+        let chosen: Vec<usize> = (0..10).filter(|&c| mask & (1 << c) != 0).collect();
+        let mut u = RoaringBitmap::new();
+        for &c in &chosen {
+            u |= &items[c];
+        }
+        assert_eq!(sets.value(&chosen), u.len());
+    }
+}
+
+#[test]
+fn greedy_swap_and_exact_against_brute_force_with_group_counts() {
+    for seed in 0..25 {
+        let n = 11;
+        let sets = CoverageSets::from_items(&instance(seed, n, 80));
+        let cons = constraints(seed, n, 2);
+        let (opt, _) = brute_force(&sets, |c| fits(&cons, c)).unwrap();
+        let mut sel = greedy::lazy_greedy(&sets, &cons).unwrap();
+        assert!(fits(&cons, &sel.chosen), "seed {seed}");
+        assert!(sel.value <= opt);
+        assert!(sel.bound >= opt as f64, "seed {seed}: bound {} < {opt}", sel.bound);
+        // The greedy on a partition matroid is at least half the optimum.
+        assert!(2 * sel.value >= opt, "seed {seed}");
+        let before = sel.value;
+        greedy::swap_search(&sets, &cons, &mut sel);
+        assert!(sel.value >= before);
+        assert_eq!(sel.value, sets.value(&sel.chosen));
+        assert!(fits(&cons, &sel.chosen));
+        let ex = exact::max_coverage(&sets, &cons, MilpSolver::Microlp, 30.0, &sel.chosen, sel.bound)
+            .unwrap();
+        assert!(ex.optimal, "seed {seed}");
+        assert_eq!(ex.value, opt, "seed {seed}");
+        assert!(fits(&cons, &ex.chosen));
+        assert!(ex.bound >= opt as f64);
+    }
+}
+
+#[test]
+fn budgeted_coverage_against_brute_force() {
+    for seed in 0..20 {
+        let n = 10;
+        let sets = CoverageSets::from_items(&instance(100 + seed, n, 70));
+        let mut cons = constraints(seed, n, 1);
+        cons.max_per_group = vec![n];
+        cons.budget = Some(6.0);
+        let (opt, _) = brute_force(&sets, |c| fits(&cons, c)).unwrap();
+        let plan =
+            placement::max_coverage(&sets, &cons, Method::Exact, MilpSolver::Microlp, 30.0).unwrap();
+        assert_eq!(plan.value, opt, "seed {seed}");
+        assert!(plan.cost <= 6.0 + 1e-9);
+        let g = placement::max_coverage(&sets, &cons, Method::Greedy, MilpSolver::Microlp, 30.0)
+            .unwrap();
+        assert!(g.bound >= opt as f64, "seed {seed}");
+        assert!(g.value <= opt && g.cost <= 6.0 + 1e-9);
+    }
+}
+
+#[test]
+fn minimum_cost_cover_against_brute_force() {
+    for seed in 0..20 {
+        let n = 10;
+        let sets = CoverageSets::from_items(&instance(200 + seed, n, 60));
+        let mut cons = constraints(seed, n, 1);
+        cons.max_per_group = vec![n];
+        let goal = (sets.total() as f64 * 0.8).ceil() as u64;
+        let mut best = f64::INFINITY;
+        for mask in 0u32..(1 << n) {
+            let chosen: Vec<usize> = (0..n).filter(|&c| mask & (1 << c) != 0).collect();
+            if sets.value(&chosen) >= goal {
+                best = best.min(greedy::cost_of(&cons, &chosen));
+            }
+        }
+        let g = greedy::greedy_cover(&sets, &cons, goal).unwrap();
+        assert!(g.value >= goal);
+        assert!(g.bound <= best + 1e-9, "seed {seed}: lower bound {} > {best}", g.bound);
+        let plan =
+            placement::min_cost(&sets, &cons, goal, Method::Exact, MilpSolver::Microlp, 30.0)
+                .unwrap();
+        assert!(plan.value >= goal);
+        assert!((plan.cost - best).abs() < 1e-9, "seed {seed}: {} vs {best}", plan.cost);
+        assert!(plan.optimal);
+        assert!(plan.bound <= best + 1e-9);
+    }
+}
+
+#[test]
+fn an_unreachable_goal_is_a_clear_error() {
+    let sets = CoverageSets::from_items(&instance(1, 6, 50));
+    let cons = Constraints::cardinality(6, 2);
+    let e = greedy::greedy_cover(&sets, &cons, sets.total()).err();
+    if let Some(e) = e {
+        assert!(e.to_string().contains("cannot be reached"), "{e}");
+    }
+    let e = greedy::greedy_cover(&sets, &cons, sets.total() + 1).unwrap_err();
+    assert!(e.to_string().contains("optimize.goal"), "{e}");
+}
+
+#[test]
+fn a_time_limited_milp_still_returns_a_valid_bound() {
+    let n = 40;
+    let sets = CoverageSets::from_items(&instance(9, n, 400));
+    let cons = Constraints::cardinality(n, 5);
+    let sel = greedy::lazy_greedy(&sets, &cons).unwrap();
+    let ex = exact::max_coverage(&sets, &cons, MilpSolver::Microlp, 0.01, &sel.chosen, sel.bound)
+        .unwrap();
+    assert!(ex.value >= sel.value);
+    assert!(ex.bound >= ex.value as f64);
+    assert!(ex.bound <= sel.bound);
+}
+
+#[cfg(feature = "highs")]
+#[test]
+fn highs_and_microlp_agree() {
+    for seed in 0..10 {
+        let n = 12;
+        let sets = CoverageSets::from_items(&instance(300 + seed, n, 90));
+        let cons = constraints(seed, n, 3);
+        let sel = greedy::lazy_greedy(&sets, &cons).unwrap();
+        let a = exact::max_coverage(&sets, &cons, MilpSolver::Microlp, 30.0, &sel.chosen, sel.bound)
+            .unwrap();
+        let b = exact::max_coverage(&sets, &cons, MilpSolver::Highs, 30.0, &sel.chosen, sel.bound)
+            .unwrap();
+        assert!(a.optimal && b.optimal);
+        assert_eq!(a.value, b.value, "seed {seed}");
+        let goal = sets.total() * 9 / 10;
+        let g = greedy::greedy_cover(&sets, &cons, goal);
+        if let Ok(g) = g {
+            let a = exact::min_cost(&sets, &cons, goal, MilpSolver::Microlp, 30.0, &g.chosen, g.bound)
+                .unwrap();
+            let b = exact::min_cost(&sets, &cons, goal, MilpSolver::Highs, 30.0, &g.chosen, g.bound)
+                .unwrap();
+            assert!((a.cost - b.cost).abs() < 1e-9, "seed {seed}");
+        }
+    }
+}
