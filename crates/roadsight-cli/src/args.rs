@@ -88,6 +88,19 @@ pub enum Command {
         /// (for time-boxed runs).
         #[arg(long, value_name = "N")]
         stop_after: Option<usize>,
+        /// The method (overrides `[optimize] method`): `ga` (Kim et al.), `es` (AutoSCOOP),
+        /// `greedy` (lazy greedy and swaps over candidates, with a bound), `exact` (the MILP,
+        /// warm-started from greedy) or `auto` (exact when the model is small).
+        #[arg(long, value_enum)]
+        method: Option<MethodArg>,
+        /// The MILP solver for `exact` and `auto`: `microlp` or `highs` (overrides
+        /// `[optimize] solver`).
+        #[arg(long)]
+        solver: Option<String>,
+        /// The MILP's time limit in seconds (overrides `[optimize] time_limit_s`); the best
+        /// answer and bound found are returned.
+        #[arg(long, value_name = "SECONDS")]
+        time_limit: Option<f64>,
     },
     /// Run the GA over a grid of crossover and mutation probabilities (the paper's Tables 3
     /// and 4), in parallel over settings.
@@ -157,4 +170,19 @@ pub enum MetricArg {
     Lo,
     /// First-hit voxels only.
     Surface,
+}
+
+/// `--method`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Kim et al.'s genetic algorithm, one searched sensor after another.
+    Ga,
+    /// AutoSCOOP's evolution strategy, one sensor at a time until the goal.
+    Es,
+    /// Lazy greedy and swap search over candidates, with an optimality bound.
+    Greedy,
+    /// The MILP over candidates, warm-started from greedy.
+    Exact,
+    /// `exact` when the model is small, else `greedy`.
+    Auto,
 }

@@ -13,8 +13,9 @@ use roadsight::scenario::{self, Scenario};
 use roadsight::sensor::{self, Pose, SensorModel};
 use serde_json::json;
 
-use crate::args::{Cli, Command, GenerateSite, MetricArg, TraversalArg};
+use crate::args::{Cli, Command, GenerateSite, MethodArg, MetricArg, TraversalArg};
 use crate::output::{Table, thousands};
+use roadsight::placement::Method;
 
 /// Bad input found by the binary itself (exit code 2).
 #[derive(Debug)]
@@ -79,6 +80,9 @@ pub fn run(cli: Cli) -> Result<()> {
             quiet,
             resume,
             stop_after,
+            method,
+            solver,
+            time_limit,
         } => {
             let sc = Scenario::from_file(&scenario)?;
             let kind = sc
@@ -86,17 +90,69 @@ pub fn run(cli: Cli) -> Result<()> {
                 .as_ref()
                 .and_then(|o| o.get("kind"))
                 .and_then(|k| k.as_str());
-            match kind {
-                None | Some("lo") => {
+            let ground = match kind {
+                None | Some("lo") => false,
+                Some("ground_coverage") => true,
+                Some(other) => {
+                    return Err(BadInput(format!(
+                        "{}: objective.kind = \"{other}\" is not known; use \"lo\" (Kim et al.) or \"ground_coverage\" (AutoSCOOP)",
+                        sc.path.display()
+                    ))
+                    .into());
+                }
+            };
+            let method = match method {
+                Some(m) => m,
+                None => match sc.optimize.as_ref().and_then(|t| t.get("method")) {
+                    None => {
+                        if ground {
+                            MethodArg::Es
+                        } else {
+                            MethodArg::Ga
+                        }
+                    }
+                    Some(v) => match v.as_str() {
+                        Some("ga") => MethodArg::Ga,
+                        Some("es") => MethodArg::Es,
+                        Some("greedy") => MethodArg::Greedy,
+                        Some("exact") => MethodArg::Exact,
+                        Some("auto") => MethodArg::Auto,
+                        _ => {
+                            return Err(BadInput(format!(
+                                "{}: optimize.method must be one of \"ga\", \"es\", \"greedy\", \"exact\", \"auto\"",
+                                sc.path.display()
+                            ))
+                            .into());
+                        }
+                    },
+                },
+            };
+            let placement = |m| {
+                crate::placement::optimize(
+                    &sc,
+                    &out,
+                    m,
+                    seed,
+                    solver.as_deref(),
+                    time_limit,
+                    quiet,
+                    limit,
+                )
+            };
+            match (method, ground) {
+                (MethodArg::Ga, false) => {
                     let p = crate::optimize::params(&sc, seed, population, generations)?;
                     crate::optimize::optimize(&sc, &out, &p, quiet, resume, stop_after, limit)
                 }
-                Some("ground_coverage") => crate::optimize::optimize_es(&sc, &out, seed, quiet, limit),
-                Some(other) => Err(BadInput(format!(
-                    "{}: objective.kind = \"{other}\" is not known; use \"lo\" (Kim et al., method ga) or \"ground_coverage\" (AutoSCOOP, method es)",
+                (MethodArg::Es, true) => crate::optimize::optimize_es(&sc, &out, seed, quiet, limit),
+                (MethodArg::Ga, true) | (MethodArg::Es, false) => Err(BadInput(format!(
+                    "{}: method ga places lidars for LO (objective kind \"lo\"), method es sensors for ground_coverage; use greedy, exact or auto for either",
                     sc.path.display()
                 ))
                 .into()),
+                (MethodArg::Greedy, _) => placement(Method::Greedy),
+                (MethodArg::Exact, _) => placement(Method::Exact),
+                (MethodArg::Auto, _) => placement(Method::Auto),
             }
         }
         Command::Sweep {

@@ -11,6 +11,7 @@ mod args;
 mod commands;
 mod optimize;
 mod output;
+mod placement;
 
 fn main() -> ExitCode {
     let args = args::Cli::parse();

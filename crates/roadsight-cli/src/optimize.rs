@@ -25,23 +25,6 @@ pub fn params(
     population: Option<usize>,
     generations: Option<usize>,
 ) -> Result<GaParams> {
-    if let Some(m) = sc.optimize.as_ref().and_then(|t| t.get("method")) {
-        match m.as_str() {
-            Some("ga") => {}
-            Some(other) => {
-                return Err(BadInput(format!(
-                    "{}: optimize.method = \"{other}\" is not available; roadsight optimizes with method = \"ga\"",
-                    sc.path.display()
-                ))
-                .into());
-            }
-            None => {
-                return Err(
-                    BadInput("optimize.method must be a string such as \"ga\"".into()).into(),
-                );
-            }
-        }
-    }
     let mut p = GaParams::from_table(sc.optimize.as_ref())?;
     if let Some(s) = seed {
         p.seed = s;
@@ -587,19 +570,6 @@ pub fn optimize_es(
 ) -> Result<()> {
     use roadsight::optimize::es::EsParams;
     let started = Instant::now();
-    let method = sc
-        .optimize
-        .as_ref()
-        .and_then(|t| t.get("method"))
-        .and_then(|m| m.as_str())
-        .unwrap_or("es");
-    if method != "es" {
-        return Err(BadInput(format!(
-            "{}: a ground_coverage objective is optimised with method = \"es\", not \"{method}\"",
-            sc.path.display()
-        ))
-        .into());
-    }
     let mut p = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
     if let Some(s) = seed {
         p.seed = s;

@@ -92,6 +92,9 @@ struct RawSensor {
     pose: Option<Pose>,
     search: Option<toml::Table>,
     name: Option<String>,
+    candidates: Option<PathBuf>,
+    count: Option<i64>,
+    price: Option<f64>,
 }
 
 /// One `[[sensors]]` entry: a model, and a fixed pose or a search space for an optimizer.
@@ -105,6 +108,15 @@ pub struct ScenarioSensor {
     pub pose: Option<Pose>,
     /// The search space for an optimizer, when the entry has one (kept as written).
     pub search: Option<toml::Table>,
+    /// A list of candidate poses for the placement methods (`candidates = "poles.csv"`:
+    /// `x,y,z,roll_deg,pitch_deg,yaw_deg` per line, or GeoJSON points), resolved against the
+    /// scenario's folder.
+    pub candidates: Option<PathBuf>,
+    /// How many of this entry the placement methods choose (`count`): 1 by default for LO,
+    /// `[objective] max_sensors` for ground coverage.
+    pub count: Option<usize>,
+    /// The price of one sensor of this entry (`price`), for cost-aware placement.
+    pub price: Option<f64>,
 }
 
 /// A validated scenario.
@@ -213,10 +225,29 @@ impl Scenario {
                     ));
                 }
             };
-            if s.pose.is_none() && s.search.is_none() && !ground_coverage {
+            if s.pose.is_none() && s.search.is_none() && s.candidates.is_none() && !ground_coverage
+            {
                 return Err(Error::field(
                     &field,
-                    "needs a fixed `pose` or a `search` space",
+                    "needs a fixed `pose`, a `search` space or a `candidates` file",
+                ));
+            }
+            let count = match s.count {
+                None => None,
+                Some(n) if n >= 1 => Some(n as usize),
+                Some(n) => {
+                    return Err(Error::field(
+                        format!("{field}.count"),
+                        format!("must be at least 1, got {n}"),
+                    ));
+                }
+            };
+            if let Some(p) = s.price
+                && !(p.is_finite() && p >= 0.0)
+            {
+                return Err(Error::field(
+                    format!("{field}.price"),
+                    "must be a finite, non-negative number",
                 ));
             }
             if let Some(p) = &s.pose
@@ -234,6 +265,9 @@ impl Scenario {
                 model,
                 pose: s.pose,
                 search: s.search,
+                candidates: s.candidates.map(|c| dir.join(c)),
+                count,
+                price: s.price,
             });
         }
         let origin = raw.site.and_then(|s| s.origin);

@@ -136,12 +136,7 @@ pub fn area_lattice(
     }
     let xs = axis(lo[0], hi[0], steps[0], offsets[0]);
     let ys = axis(lo[1], hi[1], steps[1], offsets[1]);
-    let pitches = axis(
-        pitch_range_deg[0],
-        pitch_range_deg[1],
-        steps[4],
-        offsets[4],
-    );
+    let pitches = axis(pitch_range_deg[0], pitch_range_deg[1], steps[4], offsets[4]);
     let yaw_step = if steps[5] > 0.0 { steps[5] } else { 360.0 };
     let yaws = axis(-180.0, 180.0 - 1e-6, yaw_step, offsets[5]);
     let spots: Vec<[f64; 2]> = xs
@@ -252,8 +247,8 @@ fn collect_points(v: &serde_json::Value, props: Option<&serde_json::Value>, out:
             prop("pitch_deg").unwrap_or(0.0),
             prop("yaw_deg").unwrap_or(0.0),
         ];
-        let finite = xy.iter().chain(&angles_deg).all(|x| x.is_finite())
-            && z.is_none_or(f64::is_finite);
+        let finite =
+            xy.iter().chain(&angles_deg).all(|x| x.is_finite()) && z.is_none_or(f64::is_finite);
         finite.then_some(Pole { xy, z, angles_deg })
     };
     match v.get("type").and_then(|t| t.as_str()) {

@@ -218,12 +218,11 @@ fn run(
     for &c in warm {
         start[c] = true;
     }
-    let initial: Vec<(Variable, f64)> = m
-        .x
-        .iter()
-        .zip(&start)
-        .map(|(v, &on)| (*v, if on { 1.0 } else { 0.0 }))
-        .collect();
+    let initial: Vec<(Variable, f64)> =
+        m.x.iter()
+            .zip(&start)
+            .map(|(v, &on)| (*v, if on { 1.0 } else { 0.0 }))
+            .collect();
     let limit = time_limit_s.max(0.01);
     match solver {
         MilpSolver::Microlp => {
@@ -385,10 +384,13 @@ fn feasible(cons: &Constraints, chosen: &[usize]) -> bool {
     for &c in chosen {
         counts[cons.group[c]] += 1;
     }
-    counts.iter().zip(&cons.max_per_group).all(|(n, cap)| n <= cap)
-        && cons.budget.is_none_or(|b| {
-            super::greedy::cost_of(cons, chosen) <= b + 1e-9 * b.abs().max(1.0)
-        })
+    counts
+        .iter()
+        .zip(&cons.max_per_group)
+        .all(|(n, cap)| n <= cap)
+        && cons
+            .budget
+            .is_none_or(|b| super::greedy::cost_of(cons, chosen) <= b + 1e-9 * b.abs().max(1.0))
 }
 
 /// The LP relaxation's covered weight at fractional `x`: each element counts

@@ -60,7 +60,10 @@ impl Constraints {
             ));
         }
         if self.group.iter().any(|&g| g >= self.max_per_group.len()) {
-            return Err(Error::field("candidates", "a candidate's group has no count"));
+            return Err(Error::field(
+                "candidates",
+                "a candidate's group has no count",
+            ));
         }
         if self.cost.iter().any(|c| !(c.is_finite() && *c >= 0.0)) {
             return Err(Error::field(

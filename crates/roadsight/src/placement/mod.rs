@@ -17,9 +17,11 @@
 //! Bounds and gaps are over the candidate set: they say how far the answer is from the best
 //! choice among the candidates, not from every pose in the continuum.
 
+pub mod bnb;
 pub mod candidates;
 pub mod exact;
 pub mod greedy;
+pub mod params;
 pub mod refine;
 pub mod robust;
 pub mod sets;
@@ -52,7 +54,12 @@ pub fn lo_items(
     candidates
         .par_iter()
         .map_init(
-            || (WalkBuffers::default(), BitGrid::new(eval.space.voxel_count())),
+            || {
+                (
+                    WalkBuffers::default(),
+                    BitGrid::new(eval.space.voxel_count()),
+                )
+            },
             |(bufs, set), (beams, pose)| {
                 set.clear();
                 eval.cover_into(beams, pose, bufs, set);
@@ -95,15 +102,20 @@ pub fn ground_items(
 pub enum Method {
     /// Lazy greedy, then swap search.
     Greedy,
-    /// Greedy, then the MILP warm-started from it.
+    /// Greedy, then an exact search warm-started from it: the MILP for models of at most
+    /// [`MILP_NONZEROS`] candidate-element pairs, else branch and bound over the candidates'
+    /// bitmaps ([`bnb`]); both within the time limit.
     Exact,
-    /// The MILP when the model is small enough (at most [`AUTO_NONZEROS`] candidate-element
-    /// pairs), else greedy.
+    /// Greedy, then `exact` only when the greedy's gap is above [`AUTO_GAP`].
     Auto,
 }
 
-/// The largest model (candidate-element pairs) that [`Method::Auto`] hands to the MILP.
-pub const AUTO_NONZEROS: usize = 2_000_000;
+/// The largest model (candidate-element pairs) handed to the MILP; larger ones go to
+/// branch and bound.
+pub const MILP_NONZEROS: usize = 2_000_000;
+
+/// The greedy gap above which [`Method::Auto`] runs the exact search.
+pub const AUTO_GAP: f64 = 0.01;
 
 /// A selection with its proof.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -131,20 +143,23 @@ pub struct Plan {
     pub seconds: f64,
 }
 
-fn use_milp(method: Method, sets: &CoverageSets) -> bool {
+fn use_exact(method: Method, greedy_gap: f64) -> bool {
     match method {
         Method::Greedy => false,
         Method::Exact => true,
-        Method::Auto => sets.nonzeros() <= AUTO_NONZEROS,
+        Method::Auto => greedy_gap > AUTO_GAP,
     }
 }
 
-/// The best selection under `cons` (group counts, budget).
+/// The best selection under `cons` (group counts, budget). `items` are the candidates' raw
+/// item bitmaps, for branch and bound on models too large for the MILP (without them such
+/// models keep the greedy answer).
 ///
 /// # Errors
 /// [`Error::InvalidField`] when `cons` does not describe the candidates.
 pub fn max_coverage(
     sets: &CoverageSets,
+    items: Option<&[RoaringBitmap]>,
     cons: &Constraints,
     method: Method,
     solver: MilpSolver,
@@ -170,7 +185,21 @@ pub fn max_coverage(
         evaluations: sel.evaluations,
         seconds: 0.0,
     };
-    if use_milp(method, sets) && !optimal_greedy {
+    let big = sets.nonzeros() > MILP_NONZEROS;
+    if use_exact(method, plan.gap) && !optimal_greedy && big {
+        if let Some(items) = items {
+            let left = (time_limit_s - started.elapsed().as_secs_f64()).max(0.0);
+            let b = bnb::max_coverage(items, cons, &sel.chosen, left);
+            plan.value = sets.value(&b.chosen);
+            plan.cost = greedy::cost_of(cons, &b.chosen);
+            plan.chosen = b.chosen;
+            plan.bound = plan.bound.min(b.bound).max(plan.value as f64);
+            plan.optimal = b.optimal;
+            plan.gap = greedy::relative_gap(plan.value as f64, plan.bound);
+            plan.method = "exact";
+            plan.solver = Some("branch-and-bound");
+        }
+    } else if use_exact(method, plan.gap) && !optimal_greedy {
         let ex = exact::max_coverage(sets, cons, solver, time_limit_s, &sel.chosen, sel.bound)?;
         plan.chosen = ex.chosen;
         plan.value = ex.value;
@@ -221,7 +250,7 @@ pub fn min_cost(
         evaluations: sel.evaluations,
         seconds: 0.0,
     };
-    if use_milp(method, sets) && !plan.optimal {
+    if use_exact(method, plan.gap) && !plan.optimal {
         let ex = exact::min_cost(
             sets,
             cons,
@@ -239,6 +268,12 @@ pub fn min_cost(
         plan.optimal = ex.optimal;
         plan.method = "exact";
         plan.solver = Some(solver.name());
+    }
+    if cons.cost.iter().all(|c| c.fract() == 0.0) {
+        // Integral prices (a count): no cover costs less than the bound rounded up.
+        plan.bound = (plan.bound - 1e-6).ceil().max(0.0);
+        plan.gap = cover_gap(plan.cost, plan.bound);
+        plan.optimal = plan.optimal || plan.cost <= plan.bound;
     }
     plan.seconds = started.elapsed().as_secs_f64();
     Ok(plan)

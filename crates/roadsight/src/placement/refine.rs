@@ -88,7 +88,12 @@ pub fn refine(
             let others = union(&sets, Some(i));
             let neighbours: Vec<Pose> = (0..6)
                 .filter(|&c| steps[c] > 0.0)
-                .flat_map(|c| [moved(&poses[i], c, steps[c]), moved(&poses[i], c, -steps[c])])
+                .flat_map(|c| {
+                    [
+                        moved(&poses[i], c, steps[c]),
+                        moved(&poses[i], c, -steps[c]),
+                    ]
+                })
                 .filter(|q| feasible(i, q))
                 .collect();
             if neighbours.is_empty() {
@@ -114,7 +119,11 @@ pub fn refine(
             if let Some(b) = best {
                 value = scored[b].0;
                 poses[i] = neighbours[b];
-                sets[i] = scored.into_iter().nth(b).map(|(_, s)| s).unwrap_or_default();
+                sets[i] = scored
+                    .into_iter()
+                    .nth(b)
+                    .map(|(_, s)| s)
+                    .unwrap_or_default();
                 improved = true;
             }
         }

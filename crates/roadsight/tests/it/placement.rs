@@ -88,7 +88,11 @@ fn greedy_swap_and_exact_against_brute_force_with_group_counts() {
         let mut sel = greedy::lazy_greedy(&sets, &cons).unwrap();
         assert!(fits(&cons, &sel.chosen), "seed {seed}");
         assert!(sel.value <= opt);
-        assert!(sel.bound >= opt as f64, "seed {seed}: bound {} < {opt}", sel.bound);
+        assert!(
+            sel.bound >= opt as f64,
+            "seed {seed}: bound {} < {opt}",
+            sel.bound
+        );
         // The greedy on a partition matroid is at least half the optimum.
         assert!(2 * sel.value >= opt, "seed {seed}");
         let before = sel.value;
@@ -96,8 +100,15 @@ fn greedy_swap_and_exact_against_brute_force_with_group_counts() {
         assert!(sel.value >= before);
         assert_eq!(sel.value, sets.value(&sel.chosen));
         assert!(fits(&cons, &sel.chosen));
-        let ex = exact::max_coverage(&sets, &cons, MilpSolver::Microlp, 30.0, &sel.chosen, sel.bound)
-            .unwrap();
+        let ex = exact::max_coverage(
+            &sets,
+            &cons,
+            MilpSolver::Microlp,
+            30.0,
+            &sel.chosen,
+            sel.bound,
+        )
+        .unwrap();
         assert!(ex.optimal, "seed {seed}");
         assert_eq!(ex.value, opt, "seed {seed}");
         assert!(fits(&cons, &ex.chosen));
@@ -115,11 +126,19 @@ fn budgeted_coverage_against_brute_force() {
         cons.budget = Some(6.0);
         let (opt, _) = brute_force(&sets, |c| fits(&cons, c)).unwrap();
         let plan =
-            placement::max_coverage(&sets, &cons, Method::Exact, MilpSolver::Microlp, 30.0).unwrap();
+            placement::max_coverage(&sets, None, &cons, Method::Exact, MilpSolver::Microlp, 30.0)
+                .unwrap();
         assert_eq!(plan.value, opt, "seed {seed}");
         assert!(plan.cost <= 6.0 + 1e-9);
-        let g = placement::max_coverage(&sets, &cons, Method::Greedy, MilpSolver::Microlp, 30.0)
-            .unwrap();
+        let g = placement::max_coverage(
+            &sets,
+            None,
+            &cons,
+            Method::Greedy,
+            MilpSolver::Microlp,
+            30.0,
+        )
+        .unwrap();
         assert!(g.bound >= opt as f64, "seed {seed}");
         assert!(g.value <= opt && g.cost <= 6.0 + 1e-9);
     }
@@ -142,12 +161,20 @@ fn minimum_cost_cover_against_brute_force() {
         }
         let g = greedy::greedy_cover(&sets, &cons, goal).unwrap();
         assert!(g.value >= goal);
-        assert!(g.bound <= best + 1e-9, "seed {seed}: lower bound {} > {best}", g.bound);
+        assert!(
+            g.bound <= best + 1e-9,
+            "seed {seed}: lower bound {} > {best}",
+            g.bound
+        );
         let plan =
             placement::min_cost(&sets, &cons, goal, Method::Exact, MilpSolver::Microlp, 30.0)
                 .unwrap();
         assert!(plan.value >= goal);
-        assert!((plan.cost - best).abs() < 1e-9, "seed {seed}: {} vs {best}", plan.cost);
+        assert!(
+            (plan.cost - best).abs() < 1e-9,
+            "seed {seed}: {} vs {best}",
+            plan.cost
+        );
         assert!(plan.optimal);
         assert!(plan.bound <= best + 1e-9);
     }
@@ -171,8 +198,15 @@ fn a_time_limited_milp_still_returns_a_valid_bound() {
     let sets = CoverageSets::from_items(&instance(9, n, 400));
     let cons = Constraints::cardinality(n, 5);
     let sel = greedy::lazy_greedy(&sets, &cons).unwrap();
-    let ex = exact::max_coverage(&sets, &cons, MilpSolver::Microlp, 0.01, &sel.chosen, sel.bound)
-        .unwrap();
+    let ex = exact::max_coverage(
+        &sets,
+        &cons,
+        MilpSolver::Microlp,
+        0.01,
+        &sel.chosen,
+        sel.bound,
+    )
+    .unwrap();
     assert!(ex.value >= sel.value);
     assert!(ex.bound >= ex.value as f64);
     assert!(ex.bound <= sel.bound);
@@ -186,20 +220,74 @@ fn highs_and_microlp_agree() {
         let sets = CoverageSets::from_items(&instance(300 + seed, n, 90));
         let cons = constraints(seed, n, 3);
         let sel = greedy::lazy_greedy(&sets, &cons).unwrap();
-        let a = exact::max_coverage(&sets, &cons, MilpSolver::Microlp, 30.0, &sel.chosen, sel.bound)
-            .unwrap();
-        let b = exact::max_coverage(&sets, &cons, MilpSolver::Highs, 30.0, &sel.chosen, sel.bound)
-            .unwrap();
+        let a = exact::max_coverage(
+            &sets,
+            &cons,
+            MilpSolver::Microlp,
+            30.0,
+            &sel.chosen,
+            sel.bound,
+        )
+        .unwrap();
+        let b = exact::max_coverage(
+            &sets,
+            &cons,
+            MilpSolver::Highs,
+            30.0,
+            &sel.chosen,
+            sel.bound,
+        )
+        .unwrap();
         assert!(a.optimal && b.optimal);
         assert_eq!(a.value, b.value, "seed {seed}");
         let goal = sets.total() * 9 / 10;
         let g = greedy::greedy_cover(&sets, &cons, goal);
         if let Ok(g) = g {
-            let a = exact::min_cost(&sets, &cons, goal, MilpSolver::Microlp, 30.0, &g.chosen, g.bound)
-                .unwrap();
-            let b = exact::min_cost(&sets, &cons, goal, MilpSolver::Highs, 30.0, &g.chosen, g.bound)
-                .unwrap();
+            let a = exact::min_cost(
+                &sets,
+                &cons,
+                goal,
+                MilpSolver::Microlp,
+                30.0,
+                &g.chosen,
+                g.bound,
+            )
+            .unwrap();
+            let b = exact::min_cost(
+                &sets,
+                &cons,
+                goal,
+                MilpSolver::Highs,
+                30.0,
+                &g.chosen,
+                g.bound,
+            )
+            .unwrap();
             assert!((a.cost - b.cost).abs() < 1e-9, "seed {seed}");
         }
+    }
+}
+
+#[test]
+fn branch_and_bound_against_brute_force() {
+    use roadsight::placement::bnb;
+    for seed in 0..25 {
+        let n = 12;
+        let items = instance(400 + seed, n, 90);
+        let sets = CoverageSets::from_items(&items);
+        let mut cons = constraints(seed, n, 2);
+        if seed % 3 == 0 {
+            cons.budget = Some(5.0);
+        }
+        let (opt, _) = brute_force(&sets, |c| fits(&cons, c)).unwrap();
+        let sel = greedy::lazy_greedy(&sets, &cons).unwrap();
+        let b = bnb::max_coverage(&items, &cons, &sel.chosen, 30.0);
+        assert!(b.optimal);
+        assert_eq!(b.value, opt, "seed {seed}");
+        assert!(fits(&cons, &b.chosen));
+        assert_eq!(sets.value(&b.chosen), opt);
+        // Out of time at once: the greedy answer and a bound that still holds.
+        let t = bnb::max_coverage(&items, &cons, &sel.chosen, 0.0);
+        assert!(t.value >= sel.value && t.bound >= opt as f64, "seed {seed}");
     }
 }

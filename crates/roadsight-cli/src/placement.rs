@@ -1,0 +1,670 @@
+//! `roadsight optimize --method greedy|exact|auto`: placements over candidate sets, with a bound.
+
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use roadsight::grid::{BitGrid, OccupancySpace};
+use roadsight::objective::coverage::GroundGrid;
+use roadsight::objective::{Beams, Evaluator};
+use roadsight::optimize::es::{EsParams, cluster};
+use roadsight::optimize::search::SearchSpace;
+use roadsight::placement::candidates::{self, area_lattice, lattice, offsets};
+use roadsight::placement::greedy::Constraints;
+use roadsight::placement::params::PlacementParams;
+use roadsight::placement::refine::{RefineParams, refine};
+use roadsight::placement::robust::{Robustness, robustness};
+use roadsight::placement::sets::{CoverageSets, roaring_of};
+use roadsight::placement::{self, Method, Plan};
+use roadsight::scenario::{Scenario, check_inside, read_poses_csv};
+use roadsight::sensor::Pose;
+use roaring::RoaringBitmap;
+use serde_json::json;
+
+use crate::commands::{BadInput, load, percent, pose_json, stdout_text};
+use crate::output::{Table, thousands};
+
+/// One `[[sensors]]` entry the methods choose from.
+struct Group {
+    label: String,
+    model: String,
+    beams: Beams,
+    search: Option<SearchSpace>,
+    count: usize,
+    price: f64,
+}
+
+/// The candidates of a scenario: their groups and poses.
+struct Candidates {
+    groups: Vec<Group>,
+    of: Vec<(usize, Pose)>,
+}
+
+fn spinner(quiet: bool, len: usize, what: &str) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new(len as u64);
+    pb.set_style(
+        ProgressStyle::with_template(&format!(
+            "{what} [{{bar:30}}] {{pos}}/{{len}} candidates ({{elapsed}} elapsed, {{eta}} left)"
+        ))
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    pb
+}
+
+/// The poses in a candidates file: CSV rows, or GeoJSON points (at the point's z, else the
+/// model's mount height above the local ground).
+fn read_list(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    path: &Path,
+    mount_height_m: Option<f64>,
+) -> Result<Vec<Pose>> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    if ext != "geojson" && ext != "json" {
+        return Ok(read_poses_csv(path)?);
+    }
+    let poles = candidates::read_geojson_points(path, sc.origin.as_ref())?;
+    poles
+        .iter()
+        .map(|p| {
+            let z = match (p.z, mount_height_m) {
+                (Some(z), _) => z,
+                (None, Some(h)) => space.ground_z(p.xy[0], p.xy[1]) + h,
+                (None, None) => {
+                    return Err(BadInput(format!(
+                        "{}: a point has no height; give it a third coordinate or a `z` property, or use a model with mount_height_m",
+                        path.display()
+                    ))
+                    .into());
+                }
+            };
+            Ok(Pose {
+                x: p.xy[0],
+                y: p.xy[1],
+                z,
+                roll_deg: p.angles_deg[0],
+                pitch_deg: p.angles_deg[1],
+                yaw_deg: p.angles_deg[2],
+            })
+        })
+        .collect()
+}
+
+/// The candidates of an LO scenario: every entry with `candidates` or `search`.
+fn lo_candidates(sc: &Scenario, space: &OccupancySpace, p: &PlacementParams) -> Result<Candidates> {
+    let dir = sc.path.parent().unwrap_or(Path::new("."));
+    let mut groups = Vec::new();
+    let mut of = Vec::new();
+    for (i, s) in sc.sensors.iter().enumerate() {
+        if s.candidates.is_none() && s.search.is_none() {
+            continue;
+        }
+        let g = groups.len();
+        let search = match &s.search {
+            Some(t) => Some(SearchSpace::from_table_in(
+                t,
+                &format!("sensors[{i}].search"),
+                dir,
+                sc.origin.as_ref(),
+            )?),
+            None => None,
+        };
+        let poses = match &s.candidates {
+            Some(path) => {
+                let poses = read_list(sc, space, path, s.model.mount_height_m)?;
+                for (n, pose) in poses.iter().enumerate() {
+                    check_inside(
+                        space,
+                        pose,
+                        &format!("{} (candidate {})", path.display(), n + 1),
+                    )?;
+                }
+                poses
+            }
+            None => {
+                let field = "optimize.candidate_step";
+                let all = lattice(
+                    search.as_ref().context("a search space")?,
+                    p.candidate_step,
+                    offsets(p.seed),
+                    p.max_candidates,
+                    field,
+                )?;
+                all.into_iter()
+                    .filter(|q| space.contains(q.position()))
+                    .collect()
+            }
+        };
+        if poses.is_empty() {
+            return Err(BadInput(format!(
+                "sensors[{i}]: no candidate pose lies inside the occupancy space"
+            ))
+            .into());
+        }
+        of.extend(poses.into_iter().map(|q| (g, q)));
+        groups.push(Group {
+            label: s.label.clone(),
+            model: s.model.name.clone(),
+            beams: Beams::new(&s.model),
+            search,
+            count: s.count.unwrap_or(1),
+            price: s.price.unwrap_or(1.0),
+        });
+    }
+    if groups.is_empty() {
+        return Err(BadInput(format!(
+            "{}: no sensor to place; give a [[sensors]] entry a `search` space or a `candidates` file",
+            sc.path.display()
+        ))
+        .into());
+    }
+    Ok(Candidates { groups, of })
+}
+
+fn constraints(c: &Candidates, p: &PlacementParams) -> Constraints {
+    Constraints {
+        group: c.of.iter().map(|(g, _)| *g).collect(),
+        max_per_group: c.groups.iter().map(|g| g.count).collect(),
+        cost: c.of.iter().map(|(g, _)| c.groups[*g].price).collect(),
+        budget: p.budget,
+    }
+}
+
+/// Whether a refined pose stays where the group allows: inside its search bounds and mount
+/// areas (components not searched unchanged), or, for a pole list, on its pole.
+fn allowed(group: &Group, start: &Pose, q: &Pose, space: &OccupancySpace) -> bool {
+    let v = |p: &Pose| [p.x, p.y, p.z, p.roll_deg, p.pitch_deg, p.yaw_deg];
+    let (a, b) = (v(start), v(q));
+    if !space.contains(q.position()) {
+        return false;
+    }
+    match &group.search {
+        None => (0..3).all(|c| a[c] == b[c]),
+        Some(s) => {
+            (0..6).all(|c| match s.sections.iter().find(|x| x.component == c) {
+                Some(sec) => b[c] >= sec.lo && b[c] <= sec.hi,
+                None => b[c] == a[c],
+            }) && s.feasible(q)
+        }
+    }
+}
+
+/// An LO placement and everything reported about it.
+pub struct LoPlacement {
+    /// Fixed sensors first, then the chosen ones: (label, model, pose, how placed).
+    pub sensors: Vec<(String, String, Pose, &'static str)>,
+    /// The plan over the candidates.
+    pub plan: Plan,
+    /// LO of the fixed sensors alone.
+    pub fixed_lo: u64,
+    /// LO of everything after refinement.
+    pub lo: usize,
+    /// Per sensor: alone and gain.
+    pub alone: Vec<usize>,
+    /// What each sensor adds to all others.
+    pub gain: Vec<usize>,
+    /// Robustness of the final set.
+    pub robust: Robustness,
+    /// Candidates, merged elements, matrix size.
+    pub sizes: [usize; 3],
+    /// Poses walked: candidates, then refinement.
+    pub walked: [usize; 2],
+    /// Wall time.
+    pub seconds: f64,
+}
+
+/// Runs a placement method on an LO scenario.
+pub fn place_lo(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    method: Method,
+    p: &PlacementParams,
+    quiet: bool,
+) -> Result<LoPlacement> {
+    let started = Instant::now();
+    let eval = Evaluator::new(space, sc.traversal, sc.metric);
+    let fixed: Vec<(usize, &roadsight::scenario::ScenarioSensor, Pose)> = sc
+        .fixed_sensors(space)?
+        .into_iter()
+        .filter(|(_, s, _)| s.candidates.is_none() && s.search.is_none())
+        .collect();
+    let fixed_beams: Vec<Beams> = fixed.iter().map(|(_, s, _)| Beams::new(&s.model)).collect();
+    let fixed_pairs: Vec<(&Beams, Pose)> = fixed_beams
+        .iter()
+        .zip(&fixed)
+        .map(|(b, (_, _, pose))| (b, *pose))
+        .collect();
+    let fixed_union = eval.union_of(&fixed_pairs);
+    let fixed_lo = fixed_union.count_ones() as u64;
+    let cands = lo_candidates(sc, space, p)?;
+    let pairs: Vec<(&Beams, Pose)> = cands
+        .of
+        .iter()
+        .map(|(g, q)| (&cands.groups[*g].beams, *q))
+        .collect();
+    let pb = spinner(quiet, pairs.len(), "walking");
+    let items = placement::lo_items(&eval, &fixed_union, &pairs, |d| pb.set_position(d as u64));
+    pb.finish_and_clear();
+    let sets = CoverageSets::from_items(&items);
+    let cons = constraints(&cands, p);
+    let plan = match p.goal_lo {
+        None => {
+            placement::max_coverage(&sets, Some(&items), &cons, method, p.solver, p.time_limit_s)?
+        }
+        Some(goal) => {
+            let need = goal.saturating_sub(fixed_lo);
+            placement::min_cost(&sets, &cons, need, method, p.solver, p.time_limit_s)?
+        }
+    };
+    let chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
+    let start: Vec<Pose> = chosen.iter().map(|(_, q)| *q).collect();
+    let mut poses = start.clone();
+    let mut refine_walked = 0;
+    if p.refine && !chosen.is_empty() && p.refine_evaluations > 0 {
+        let steps = p.candidate_step.map(|s| s / 2.0);
+        let r = refine(
+            &start,
+            &vec![true; start.len()],
+            &RefineParams {
+                steps,
+                halvings: 3,
+                max_evaluations: p.refine_evaluations,
+            },
+            &RoaringBitmap::new(),
+            |i, q| allowed(&cands.groups[chosen[i].0], &start[i], q, space),
+            |i, q| {
+                roaring_of(
+                    &eval.cover(&cands.groups[chosen[i].0].beams, q),
+                    Some(&fixed_union),
+                )
+            },
+        );
+        refine_walked = r.evaluations;
+        poses = r.poses;
+    }
+    let mut sensors: Vec<(String, String, Pose, &'static str)> = fixed
+        .iter()
+        .map(|(_, s, q)| (s.label.clone(), s.model.name.clone(), *q, "fixed"))
+        .collect();
+    let mut all: Vec<(&Beams, Pose)> = fixed_pairs.clone();
+    let mut per_group = vec![0usize; cands.groups.len()];
+    for ((g, _), q) in chosen.iter().zip(&poses) {
+        per_group[*g] += 1;
+        let grp = &cands.groups[*g];
+        let label = if grp.count > 1 {
+            format!("{} ({})", grp.label, per_group[*g])
+        } else {
+            grp.label.clone()
+        };
+        sensors.push((label, grp.model.clone(), *q, plan.method));
+        all.push((&grp.beams, *q));
+    }
+    let r = eval.evaluate(&all);
+    let sets_of: Vec<RoaringBitmap> = all
+        .iter()
+        .map(|(b, q)| roaring_of(&eval.cover(b, q), None::<&BitGrid>))
+        .collect();
+    Ok(LoPlacement {
+        sensors,
+        fixed_lo,
+        lo: r.total,
+        alone: r.alone,
+        gain: r.gain,
+        robust: robustness(&sets_of),
+        sizes: [sets.candidates(), sets.elements(), sets.nonzeros()],
+        walked: [pairs.len(), refine_walked],
+        plan,
+        seconds: started.elapsed().as_secs_f64(),
+    })
+}
+
+fn robust_json(r: &Robustness, labels: &[String]) -> serde_json::Value {
+    json!({
+        "k_coverage": r.k_coverage.iter().enumerate().map(|(k, v)| json!({"k": k + 1, "value": v})).collect::<Vec<_>>(),
+        "failure_loss": r.failure_loss.iter().zip(labels).map(|(v, l)| json!({"sensor": l, "loss": v})).collect::<Vec<_>>(),
+        "worst_failure": r.worst_failure.map(|(i, v)| json!({"sensor": labels[i], "loss": v})),
+    })
+}
+
+/// `roadsight optimize --method greedy|exact|auto`.
+#[allow(clippy::too_many_arguments)]
+pub fn optimize(
+    sc: &Scenario,
+    out: &Path,
+    method: Method,
+    seed: Option<u64>,
+    solver: Option<&str>,
+    time_limit_s: Option<f64>,
+    quiet: bool,
+    limit: u64,
+) -> Result<()> {
+    let mut p = PlacementParams::from_table(sc.optimize.as_ref())?;
+    if let Some(s) = seed {
+        p.seed = s;
+    }
+    if let Some(name) = solver {
+        p.solver = roadsight::placement::exact::MilpSolver::from_name(name)?;
+    }
+    if let Some(t) = time_limit_s {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(BadInput("--time-limit takes a positive number of seconds".into()).into());
+        }
+        p.time_limit_s = t;
+    }
+    let ground = sc
+        .objective
+        .as_ref()
+        .and_then(|o| o.get("kind"))
+        .and_then(|k| k.as_str())
+        == Some("ground_coverage");
+    let (space, _) = load(sc, limit)?;
+    std::fs::create_dir_all(out)
+        .with_context(|| format!("creating the output folder {}", out.display()))?;
+    if ground {
+        return optimize_ground(sc, &space, out, method, &p, quiet);
+    }
+    let r = place_lo(sc, &space, method, &p, quiet)?;
+    let labels: Vec<String> = r.sensors.iter().map(|s| s.0.clone()).collect();
+    let discrete = r.fixed_lo + r.plan.value;
+    let mut result = json!({
+        "version": env!("CARGO_PKG_VERSION"),
+        "scenario": sc.path,
+        "map": sc.map_path,
+        "method": method_name(method),
+        "answered_by": r.plan.method,
+        "solver": r.plan.solver,
+        "parameters": p,
+        "grid": space.dims(),
+        "voxel_m": space.voxel_m(),
+        "traversal": sc.traversal.name(),
+        "metric": sc.metric.name(),
+        "candidates": r.sizes[0],
+        "elements": r.sizes[1],
+        "nonzeros": r.sizes[2],
+        "sensors": r.sensors.iter().enumerate().map(|(i, (label, model, pose, how))| json!({
+            "label": label, "model": model, "placed": how, "pose": pose_json(pose),
+            "alone": r.alone[i], "gain": r.gain[i],
+        })).collect::<Vec<_>>(),
+        "lo": r.lo,
+        "lo_percent": percent(r.lo, &space),
+        "discrete_lo": discrete,
+        "gap": r.plan.gap,
+        "optimal": r.plan.optimal,
+        "cost": r.plan.cost,
+        "robustness": robust_json(&r.robust, &labels),
+        "poses_walked": r.walked[0] + r.walked[1],
+        "refine_poses": r.walked[1],
+        "elapsed_s": r.seconds,
+    });
+    if p.goal_lo.is_some() {
+        result["cost_lower_bound"] = json!(r.plan.bound);
+    } else {
+        result["upper_bound"] = json!(r.fixed_lo as f64 + r.plan.bound);
+    }
+    roadsight::fsutil::write_file(
+        &out.join("result.json"),
+        format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
+    )?;
+    let name = if sc.metric == roadsight::objective::Metric::Lo {
+        "LO"
+    } else {
+        "surface"
+    };
+    let mut t = Table::new(&[
+        "sensor",
+        "model",
+        "placed",
+        "x",
+        "y",
+        "z",
+        "roll",
+        "pitch",
+        "yaw",
+        name,
+        "gain",
+        "alone-loss",
+    ]);
+    for (i, (label, model, q, how)) in r.sensors.iter().enumerate() {
+        t.row(vec![
+            label.clone(),
+            model.clone(),
+            (*how).into(),
+            format!("{:.2}", q.x),
+            format!("{:.2}", q.y),
+            format!("{:.2}", q.z),
+            format!("{:.1}", q.roll_deg),
+            format!("{:.1}", q.pitch_deg),
+            format!("{:.1}", q.yaw_deg),
+            thousands(r.alone[i]),
+            thousands(r.gain[i]),
+            thousands(r.robust.failure_loss[i] as usize),
+        ]);
+    }
+    let bound_line = if p.goal_lo.is_some() {
+        format!(
+            "cost {:.2}; no cover of the candidates costs less than {:.2} (gap {:.2} %{})",
+            r.plan.cost,
+            r.plan.bound,
+            100.0 * r.plan.gap,
+            if r.plan.optimal {
+                ", proven optimal"
+            } else {
+                ""
+            }
+        )
+    } else {
+        format!(
+            "over the {} candidates: {name} {} chosen, at most {} possible (gap {:.2} %{}); refined to {}",
+            thousands(r.sizes[0]),
+            thousands(discrete as usize),
+            thousands((r.fixed_lo as f64 + r.plan.bound).floor() as usize),
+            100.0 * r.plan.gap,
+            if r.plan.optimal {
+                ", proven optimal"
+            } else {
+                ""
+            },
+            thousands(r.lo),
+        )
+    };
+    stdout_text(&format!(
+        "{}\nall together: {name} {} ({:.2} % of {} voxels); seen by 2 or more: {}\n{bound_line}\n{} poses walked in {:.1} s ({} by {}{})\nwrote {}\n",
+        t.render(),
+        thousands(r.lo),
+        percent(r.lo, &space),
+        thousands(space.voxel_count()),
+        thousands(r.robust.k_coverage.get(1).copied().unwrap_or(0) as usize),
+        thousands(r.walked[0] + r.walked[1]),
+        r.seconds,
+        method_name(method),
+        r.plan.method,
+        r.plan.solver.map(|s| format!(", {s}")).unwrap_or_default(),
+        out.join("result.json").display(),
+    ))
+}
+
+/// The method's name in files.
+pub fn method_name(m: Method) -> &'static str {
+    match m {
+        Method::Greedy => "greedy",
+        Method::Exact => "exact",
+        Method::Auto => "auto",
+    }
+}
+
+/// The AutoSCOOP question on a candidate set: the fewest (cheapest) sensors that cover the
+/// goal, then clustered onto masts.
+fn optimize_ground(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    out: &Path,
+    method: Method,
+    p: &PlacementParams,
+    quiet: bool,
+) -> Result<()> {
+    let started = Instant::now();
+    let es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
+    let cell_m = sc
+        .objective
+        .as_ref()
+        .and_then(|o| o.get("cell_m"))
+        .and_then(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
+        .unwrap_or(1.0);
+    if sc.target_areas.is_empty() || sc.sensor_areas.is_empty() {
+        return Err(BadInput(format!(
+            "{}: a ground_coverage objective needs [[target_areas]] and [[sensor_areas]] polygons",
+            sc.path.display()
+        ))
+        .into());
+    }
+    let grid = GroundGrid::from_polygons(&sc.target_areas, cell_m)?;
+    let mut groups = Vec::new();
+    let mut of = Vec::new();
+    let mut chis = Vec::new();
+    for s in sc.sensors.iter().filter(|s| s.pose.is_none()) {
+        let g = groups.len();
+        let h = s.model.mount_height_m.unwrap_or(es.mount_height_m);
+        let poses = match &s.candidates {
+            Some(path) => read_list(sc, space, path, Some(h))?,
+            None => area_lattice(
+                &sc.sensor_areas,
+                s.model.pitch_range_deg.unwrap_or(es.pitch_range_deg),
+                p.candidate_step,
+                offsets(p.seed),
+                p.max_candidates,
+                |x, y| space.ground_z(x, y) + h,
+            )?,
+        };
+        of.extend(poses.into_iter().map(|q| (g, q)));
+        chis.push(s.model.detection_threshold_per_m2.unwrap_or(es.chi_per_m2));
+        groups.push(Group {
+            label: s.label.clone(),
+            model: s.model.name.clone(),
+            beams: Beams::new(&s.model),
+            search: None,
+            count: s.count.unwrap_or(es.max_sensors),
+            price: s.price.unwrap_or(1.0),
+        });
+    }
+    if groups.is_empty() {
+        return Err(BadInput(
+            "give the model to add as [[sensors]] model = \"autoscoop-camera\"".into(),
+        )
+        .into());
+    }
+    let pb = spinner(quiet, of.len(), "casting");
+    let mut items = Vec::with_capacity(of.len());
+    for (g, grp) in groups.iter().enumerate() {
+        let pairs: Vec<(&Beams, Pose)> = of
+            .iter()
+            .filter(|(h, _)| *h == g)
+            .map(|(_, q)| (&grp.beams, *q))
+            .collect();
+        let base = items.len();
+        items.extend(placement::ground_items(
+            space,
+            &grid,
+            chis[g],
+            &pairs,
+            |d| pb.set_position((base + d) as u64),
+        ));
+    }
+    pb.finish_and_clear();
+    let sets = CoverageSets::from_items(&items);
+    let cands = Candidates { groups, of };
+    let cons = constraints(
+        &cands,
+        &PlacementParams {
+            budget: None,
+            ..p.clone()
+        },
+    );
+    let target = grid.target_cells();
+    let goal = (es.goal * target as f64).ceil() as u64;
+    if sets.total() < goal {
+        return Err(BadInput(format!(
+            "{}: all {} candidates together cover {:.1} % of the target, short of the goal {:.1} %; lower [objective] goal, widen the sensor areas or use smaller candidate steps",
+            sc.path.display(),
+            sets.candidates(),
+            100.0 * sets.total() as f64 / target as f64,
+            100.0 * es.goal
+        ))
+        .into());
+    }
+    let plan = placement::min_cost(&sets, &cons, goal, method, p.solver, p.time_limit_s)?;
+    let chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
+    let points: Vec<[f64; 2]> = chosen.iter().map(|(_, q)| [q.x, q.y]).collect();
+    let (masts, mast_of) = cluster(&points, es.mast_radius_m);
+    let per: Vec<RoaringBitmap> = plan.chosen.iter().map(|&c| items[c].clone()).collect();
+    let robust = robustness(&per);
+    let labels: Vec<String> = (1..=chosen.len()).map(|i| format!("sensor {i}")).collect();
+    let coverage = plan.value as f64 / target as f64;
+    let result = json!({
+        "version": env!("CARGO_PKG_VERSION"),
+        "scenario": sc.path,
+        "method": method_name(method),
+        "answered_by": plan.method,
+        "solver": plan.solver,
+        "parameters": p,
+        "goal": es.goal,
+        "target_cells": target,
+        "cell_m": cell_m,
+        "candidates": sets.candidates(),
+        "elements": sets.elements(),
+        "sensors": chosen.iter().enumerate().map(|(i, (g, q))| json!({
+            "label": labels[i], "model": cands.groups[*g].model, "pose": pose_json(q),
+            "covered_cells": per[i].len(), "mast": mast_of[i],
+        })).collect::<Vec<_>>(),
+        "masts": masts,
+        "count": chosen.len(),
+        "cost": plan.cost,
+        "cost_lower_bound": plan.bound,
+        "gap": plan.gap,
+        "optimal": plan.optimal,
+        "coverage": coverage,
+        "robustness": robust_json(&robust, &labels),
+        "elapsed_s": started.elapsed().as_secs_f64(),
+    });
+    roadsight::fsutil::write_file(
+        &out.join("result.json"),
+        format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
+    )?;
+    let mut t = Table::new(&[
+        "sensor", "model", "x", "y", "z", "pitch", "yaw", "cells", "mast",
+    ]);
+    for (i, (g, q)) in chosen.iter().enumerate() {
+        t.row(vec![
+            labels[i].clone(),
+            cands.groups[*g].model.clone(),
+            format!("{:.2}", q.x),
+            format!("{:.2}", q.y),
+            format!("{:.2}", q.z),
+            format!("{:.1}", q.pitch_deg),
+            format!("{:.1}", q.yaw_deg),
+            per[i].len().to_string(),
+            (mast_of[i] + 1).to_string(),
+        ]);
+    }
+    stdout_text(&format!(
+        "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\nwrote {}\n",
+        t.render(),
+        chosen.len(),
+        masts.len(),
+        100.0 * coverage,
+        100.0 * es.goal,
+        thousands(sets.candidates()),
+        plan.bound,
+        100.0 * plan.gap,
+        if plan.optimal { ", proven optimal" } else { "" },
+        out.join("result.json").display()
+    ))
+}

@@ -1,0 +1,177 @@
+//! The placement methods' settings, from a scenario's `[optimize]` table.
+//!
+//! ```toml
+//! [optimize]
+//! method = "exact"           # "greedy", "exact" or "auto"
+//! candidate_step = { x = 4.0, y = 4.0, z = 1.5, roll_deg = 10.0, pitch_deg = 10.0, yaw_deg = 45.0 }
+//! max_candidates = 20000
+//! solver = "highs"           # or "microlp"; HiGHS when built in
+//! time_limit_s = 60.0        # for the MILP; the best answer and bound are returned
+//! budget = 30000.0           # optional: the most the chosen sensors may cost (their `price`)
+//! goal_lo = 150000           # optional: the cheapest set reaching this LO instead
+//! refine = true              # joint coordinate search from the discrete answer
+//! refine_evaluations = 400
+//! seed = 1                   # shifts the candidate lattice within a step
+//! ```
+
+use super::candidates::DEFAULT_STEPS;
+use super::exact::MilpSolver;
+use crate::optimize::search::COMPONENTS;
+use crate::{Error, Result};
+
+/// The placement settings.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct PlacementParams {
+    /// Lattice steps per pose component.
+    pub candidate_step: [f64; 6],
+    /// The most candidates a lattice may hold.
+    pub max_candidates: usize,
+    /// The MILP solver.
+    pub solver: MilpSolver,
+    /// The MILP's time limit in seconds.
+    pub time_limit_s: f64,
+    /// The most the chosen sensors may cost.
+    pub budget: Option<f64>,
+    /// Find the cheapest set whose LO reaches this, instead of the best set of `count`.
+    pub goal_lo: Option<u64>,
+    /// Whether to refine the discrete answer's poses.
+    pub refine: bool,
+    /// The refinement's budget of poses.
+    pub refine_evaluations: usize,
+    /// The seed of the lattice's offsets.
+    pub seed: u64,
+}
+
+impl Default for PlacementParams {
+    fn default() -> PlacementParams {
+        PlacementParams {
+            candidate_step: DEFAULT_STEPS,
+            max_candidates: 20_000,
+            solver: MilpSolver::best_available(),
+            time_limit_s: 60.0,
+            budget: None,
+            goal_lo: None,
+            refine: true,
+            refine_evaluations: 400,
+            seed: 1,
+        }
+    }
+}
+
+fn number(v: &toml::Value) -> Option<f64> {
+    v.as_float().or_else(|| v.as_integer().map(|i| i as f64))
+}
+
+impl PlacementParams {
+    /// Reads the settings from `[optimize]`, the defaults for what it leaves out. Keys of the
+    /// other methods (GA, ES) are ignored.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming the key for a value of the wrong type or range.
+    pub fn from_table(t: Option<&toml::Table>) -> Result<PlacementParams> {
+        let mut p = PlacementParams::default();
+        let Some(t) = t else { return Ok(p) };
+        let positive = |k: &str| -> Result<Option<f64>> {
+            t.get(k)
+                .map(|v| {
+                    number(v)
+                        .filter(|x| x.is_finite() && *x >= 0.0)
+                        .ok_or_else(|| {
+                            Error::field(
+                                format!("optimize.{k}"),
+                                "must be a finite, non-negative number",
+                            )
+                        })
+                })
+                .transpose()
+        };
+        let integer = |k: &str, min: i64| -> Result<Option<i64>> {
+            t.get(k)
+                .map(|v| {
+                    v.as_integer().filter(|i| *i >= min).ok_or_else(|| {
+                        Error::field(
+                            format!("optimize.{k}"),
+                            format!("must be an integer of at least {min}"),
+                        )
+                    })
+                })
+                .transpose()
+        };
+        if let Some(v) = t.get("candidate_step") {
+            let table = v.as_table().ok_or_else(|| {
+                Error::field(
+                    "optimize.candidate_step",
+                    "must be a table such as { x = 4.0, y = 4.0, z = 1.5 }",
+                )
+            })?;
+            for (k, v) in table {
+                let Some(c) = COMPONENTS.iter().position(|n| n == k) else {
+                    return Err(Error::field(
+                        format!("optimize.candidate_step.{k}"),
+                        format!("is not a pose component; use {}", COMPONENTS.join(", ")),
+                    ));
+                };
+                p.candidate_step[c] =
+                    number(v)
+                        .filter(|x| x.is_finite() && *x > 0.0)
+                        .ok_or_else(|| {
+                            Error::field(
+                                format!("optimize.candidate_step.{k}"),
+                                "must be a positive number",
+                            )
+                        })?;
+            }
+        }
+        if let Some(n) = integer("max_candidates", 1)? {
+            p.max_candidates = n as usize;
+        }
+        if let Some(v) = t.get("solver") {
+            let name = v.as_str().ok_or_else(|| {
+                Error::field("optimize.solver", "must be \"microlp\" or \"highs\"")
+            })?;
+            p.solver = MilpSolver::from_name(name)?;
+        }
+        if let Some(v) = positive("time_limit_s")? {
+            p.time_limit_s = v;
+        }
+        p.budget = positive("budget")?;
+        p.goal_lo = integer("goal_lo", 1)?.map(|g| g as u64);
+        if let Some(v) = t.get("refine") {
+            p.refine = v
+                .as_bool()
+                .ok_or_else(|| Error::field("optimize.refine", "must be true or false"))?;
+        }
+        if let Some(n) = integer("refine_evaluations", 0)? {
+            p.refine_evaluations = n as usize;
+        }
+        if let Some(n) = integer("seed", 0)? {
+            p.seed = n as u64;
+        }
+        Ok(p)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_the_keys_and_names_a_bad_one() {
+        let t: toml::Table = toml::from_str(
+            "candidate_step = { x = 2.0, pitch_deg = 5 }\nbudget = 100\nrefine = false\nseed = 4",
+        )
+        .unwrap();
+        let p = PlacementParams::from_table(Some(&t)).unwrap();
+        assert_eq!(p.candidate_step[0], 2.0);
+        assert_eq!(p.candidate_step[4], 5.0);
+        assert_eq!(p.candidate_step[1], DEFAULT_STEPS[1]);
+        assert_eq!(p.budget, Some(100.0));
+        assert!(!p.refine);
+        assert_eq!(p.seed, 4);
+        let t: toml::Table = toml::from_str("candidate_step = { height = 2.0 }").unwrap();
+        let e = PlacementParams::from_table(Some(&t))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("optimize.candidate_step.height"), "{e}");
+    }
+}
