@@ -126,6 +126,28 @@ pub enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Compare the optimizers on one scenario: the paper GA over its 16 crossover and mutation
+    /// settings, greedy and exact, over several seeds at equal budgets of walked poses, with
+    /// the best bound.
+    Compare {
+        /// The scenario TOML file: sensors with `search` spaces beside fixed ones.
+        scenario: PathBuf,
+        /// Seeds per method and setting (1 ..= K).
+        #[arg(long, default_value_t = 3)]
+        seeds: u64,
+        /// Chromosomes per generation (overrides `[optimize] population`).
+        #[arg(long)]
+        population: Option<usize>,
+        /// Generations (overrides `[optimize] generations`).
+        #[arg(long)]
+        generations: Option<usize>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+        /// The output folder: compare.md, compare.csv.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Write a synthetic site.
     Generate {
         /// Which site.

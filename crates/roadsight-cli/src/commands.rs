@@ -168,6 +168,18 @@ pub fn run(cli: Cli) -> Result<()> {
             let p = crate::optimize::params(&sc, None, population, generations)?;
             crate::optimize::sweep(&sc, &out, &p, &crossover, &mutation, seeds, limit)
         }
+        Command::Compare {
+            scenario,
+            seeds,
+            population,
+            generations,
+            quiet,
+            out,
+        } => {
+            let sc = Scenario::from_file(&scenario)?;
+            let p = crate::optimize::params(&sc, None, population, generations)?;
+            crate::placement::compare(&sc, &out, &p, seeds, quiet, limit)
+        }
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => generate(seed, &out),

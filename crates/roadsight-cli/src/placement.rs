@@ -668,3 +668,188 @@ fn optimize_ground(
         out.join("result.json").display()
     ))
 }
+
+/// One row of the `compare` table: a method (and setting) over several seeds.
+struct Row {
+    method: String,
+    values: Vec<f64>,
+    walked: Vec<usize>,
+    seconds: Vec<f64>,
+    bound: Option<f64>,
+}
+
+/// `roadsight compare`: the paper GA over its 16 settings, greedy and exact, over seeds, in one
+/// table with the best bound. The GA's budget per searched sensor is population x generations;
+/// greedy and exact get the same number of walked poses in all (their lattice, then refinement
+/// with what is left).
+pub fn compare(
+    sc: &Scenario,
+    out: &Path,
+    ga: &roadsight::optimize::ga::GaParams,
+    seeds: u64,
+    quiet: bool,
+    limit: u64,
+) -> Result<()> {
+    use rayon::prelude::*;
+    use roadsight::optimize::sequential;
+    if seeds == 0 {
+        return Err(BadInput("--seeds must be at least 1".into()).into());
+    }
+    let (space, _) = load(sc, limit)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    std::fs::create_dir_all(out)
+        .with_context(|| format!("creating the output folder {}", out.display()))?;
+    let searched = sc.sensors.iter().filter(|s| s.search.is_some()).count();
+    if searched == 0
+        || sc
+            .sensors
+            .iter()
+            .any(|s| s.candidates.is_some() || s.count.is_some_and(|c| c > 1))
+    {
+        return Err(BadInput(format!(
+            "{}: compare needs sensors with a `search` space each (the GA places one per entry), without `candidates` or `count`",
+            sc.path.display()
+        ))
+        .into());
+    }
+    let budget = ga.population * (ga.generations + 1) * searched;
+    let settings: Vec<(f64, f64)> = [0.4, 0.3, 0.2, 0.1]
+        .iter()
+        .flat_map(|&c| [0.2, 0.1, 0.05, 0.02].map(|m| (c, m)))
+        .collect();
+    let runs: Vec<(usize, u64)> = (0..settings.len())
+        .flat_map(|i| (1..=seeds).map(move |s| (i, s)))
+        .collect();
+    let pb = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(runs.len() as u64)
+    };
+    let ga_runs: Vec<(usize, f64, usize, f64)> = runs
+        .par_iter()
+        .map(|&(i, s)| {
+            let started = Instant::now();
+            let p = roadsight::optimize::ga::GaParams {
+                crossover: settings[i].0,
+                mutation: settings[i].1,
+                seed: s,
+                ..ga.clone()
+            };
+            let placed = sequential::place(sc, eval, &p, |_, _, _| {})?;
+            let r = sequential::evaluate(eval, sc, &placed);
+            let walked: usize = placed
+                .iter()
+                .filter_map(|x| x.ga.as_ref())
+                .map(|g| g.evaluations)
+                .sum();
+            pb.inc(1);
+            Ok((i, r.total as f64, walked, started.elapsed().as_secs_f64()))
+        })
+        .collect::<std::result::Result<_, roadsight::Error>>()?;
+    pb.finish_and_clear();
+    let mut rows: Vec<Row> = settings
+        .iter()
+        .enumerate()
+        .map(|(i, (c, m))| {
+            let mine: Vec<&(usize, f64, usize, f64)> =
+                ga_runs.iter().filter(|r| r.0 == i).collect();
+            Row {
+                method: format!("GA c={c} m={m}"),
+                values: mine.iter().map(|r| r.1).collect(),
+                walked: mine.iter().map(|r| r.2).collect(),
+                seconds: mine.iter().map(|r| r.3).collect(),
+                bound: None,
+            }
+        })
+        .collect();
+    let base = PlacementParams::from_table(sc.optimize.as_ref())?;
+    for method in [Method::Greedy, Method::Exact] {
+        let mut row = Row {
+            method: method_name(method).into(),
+            values: Vec::new(),
+            walked: Vec::new(),
+            seconds: Vec::new(),
+            bound: None,
+        };
+        for s in 1..=seeds {
+            let mut p = base.clone();
+            p.seed = s;
+            p.refine_evaluations = usize::MAX;
+            // Equal budgets: what the lattice leaves of the GA's walked poses goes to refinement.
+            let probe = lo_candidates(sc, &space, &p)?.of.len();
+            p.refine_evaluations = budget.saturating_sub(probe);
+            p.refine = p.refine_evaluations > 0;
+            let r = place_lo(sc, &space, method, &p, true)?;
+            row.values.push(r.lo as f64);
+            row.walked.push(r.walked[0] + r.walked[1]);
+            row.seconds.push(r.seconds);
+            let b = r.fixed_lo as f64 + r.plan.bound;
+            row.bound = Some(row.bound.map_or(b, |x: f64| x.min(b)));
+        }
+        rows.push(row);
+    }
+    let best_bound = rows
+        .iter()
+        .filter_map(|r| r.bound)
+        .fold(f64::INFINITY, f64::min);
+    let mut t = Table::new(&[
+        "method", "runs", "best", "mean", "spread %", "walked", "time s", "gap %",
+    ]);
+    let mut md = format!(
+        "| method | runs | best | mean | spread % | poses walked | time s | gap to bound % |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n"
+    );
+    let mut csv = String::from("method,seed,value,walked,seconds\n");
+    for r in &rows {
+        let n = r.values.len() as f64;
+        let best = r.values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let worst = r.values.iter().copied().fold(f64::INFINITY, f64::min);
+        let mean = r.values.iter().sum::<f64>() / n;
+        let spread = 100.0 * (best - worst) / best.max(1.0);
+        let walked = r.walked.iter().sum::<usize>() as f64 / n;
+        let secs = r.seconds.iter().sum::<f64>() / n;
+        let gap = 100.0 * (best_bound - best) / best_bound;
+        t.row(vec![
+            r.method.clone(),
+            r.values.len().to_string(),
+            thousands(best as usize),
+            thousands(mean.round() as usize),
+            format!("{spread:.2}"),
+            thousands(walked.round() as usize),
+            format!("{secs:.1}"),
+            format!("{gap:.2}"),
+        ]);
+        md += &format!(
+            "| {} | {} | {} | {:.0} | {spread:.2} | {:.0} | {secs:.1} | {gap:.2} |\n",
+            r.method,
+            r.values.len(),
+            best,
+            mean,
+            walked
+        );
+        for (k, v) in r.values.iter().enumerate() {
+            csv += &format!(
+                "{},{},{v},{},{:.3}\n",
+                r.method,
+                k + 1,
+                r.walked[k],
+                r.seconds[k]
+            );
+        }
+    }
+    let note = format!(
+        "GA: population {}, {} generations per searched sensor ({} sensors), seeds 1..={seeds}; greedy and exact: the [optimize] lattice shifted by each seed, refined with the rest of the same budget ({} poses). The bound {} is the best upper bound over the candidate lattices (a negative gap: a method found more than the lattice allows).\n",
+        ga.population,
+        ga.generations,
+        searched,
+        thousands(budget),
+        thousands(best_bound.floor() as usize),
+    );
+    roadsight::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
+    roadsight::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
+    stdout_text(&format!(
+        "{}\n{note}wrote {} and {}\n",
+        t.render(),
+        out.join("compare.md").display(),
+        out.join("compare.csv").display()
+    ))
+}

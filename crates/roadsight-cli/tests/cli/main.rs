@@ -9,6 +9,7 @@ use predicates::str::contains;
 mod bad_input;
 mod commands;
 mod optimize;
+mod placement;
 
 fn roadsight() -> Command {
     Command::cargo_bin("roadsight").unwrap()

@@ -1,0 +1,123 @@
+//! `optimize --method greedy|exact|auto` and `compare` on a small site.
+
+use super::*;
+use predicates::prelude::PredicateBooleanExt;
+
+fn placement_site(extra: &str) -> tempfile::TempDir {
+    let dir = small_site();
+    let text = std::fs::read_to_string(dir.path().join("scenario.toml")).unwrap()
+        + "[[sensors]]\nname = \"added\"\nmodel = \"vlp16\"\ncount = 2\n\
+           search = { x = [1.0, 19.0], y = [1.0, 19.0], z = [1.5, 3.0], pitch_deg = [-10.0, 10.0] }\n"
+        + extra;
+    std::fs::write(dir.path().join("scenario.toml"), text).unwrap();
+    dir
+}
+
+fn result(out: &std::path::Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn greedy_and_exact_report_a_bound_and_exact_is_never_worse() {
+    let dir = placement_site(
+        "[optimize]\ncandidate_step = { x = 6.0, y = 6.0, z = 1.5, pitch_deg = 10.0 }\nrefine = false\n",
+    );
+    let mut lo = Vec::new();
+    for method in ["greedy", "exact"] {
+        let out = dir.path().join(method);
+        roadsight()
+            .args(["optimize", "--quiet", "--method", method, "--out"])
+            .arg(&out)
+            .arg(dir.path().join("scenario.toml"))
+            .assert()
+            .success()
+            .stdout(predicates::str::contains("at most"));
+        let r = result(&out);
+        for key in ["upper_bound", "gap", "optimal", "robustness", "candidates", "elements"] {
+            assert!(r.get(key).is_some(), "{method}: missing {key}");
+        }
+        let value = r["discrete_lo"].as_f64().unwrap();
+        assert!(r["upper_bound"].as_f64().unwrap() >= value);
+        assert_eq!(r["sensors"].as_array().unwrap().len(), 3);
+        assert_eq!(r["robustness"]["failure_loss"].as_array().unwrap().len(), 3);
+        lo.push(value);
+    }
+    assert!(lo[1] >= lo[0]);
+    let r = result(&dir.path().join("exact"));
+    assert_eq!(r["optimal"], true);
+    assert_eq!(r["gap"].as_f64().unwrap(), 0.0);
+}
+
+#[test]
+fn a_pole_list_gives_the_candidates() {
+    let dir = placement_site("[optimize]\nmethod = \"exact\"\nrefine = false\n");
+    let text = std::fs::read_to_string(dir.path().join("scenario.toml"))
+        .unwrap()
+        .replace(
+            "search = { x = [1.0, 19.0], y = [1.0, 19.0], z = [1.5, 3.0], pitch_deg = [-10.0, 10.0] }",
+            "candidates = \"poles.csv\"",
+        );
+    std::fs::write(dir.path().join("scenario.toml"), text).unwrap();
+    std::fs::write(
+        dir.path().join("poles.csv"),
+        "x,y,z,roll_deg,pitch_deg,yaw_deg\n3,3,2,0,0,0\n17,17,2,0,0,0\n10,3,2,0,5,0\n3,17,2.5,0,0,0\n",
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&out)
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .success();
+    let r = result(&out);
+    assert_eq!(r["candidates"], 4);
+    assert_eq!(r["optimal"], true);
+}
+
+#[test]
+fn a_bad_pole_list_names_the_line() {
+    let dir = placement_site("[optimize]\nmethod = \"greedy\"\n");
+    let text = std::fs::read_to_string(dir.path().join("scenario.toml"))
+        .unwrap()
+        .replace(
+            "search = { x = [1.0, 19.0], y = [1.0, 19.0], z = [1.5, 3.0], pitch_deg = [-10.0, 10.0] }",
+            "candidates = \"poles.csv\"",
+        );
+    std::fs::write(dir.path().join("scenario.toml"), text).unwrap();
+    std::fs::write(dir.path().join("poles.csv"), "x,y,z\n3,3,2\n3,three,2\n").unwrap();
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(dir.path().join("out"))
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("poles.csv").and(predicates::str::contains("line 3")));
+    assert!(!dir.path().join("out").join("result.json").exists());
+}
+
+#[test]
+fn too_many_candidates_is_a_clear_error() {
+    let dir = placement_site(
+        "[optimize]\nmethod = \"greedy\"\ncandidate_step = { x = 0.1, y = 0.1 }\nmax_candidates = 1000\n",
+    );
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(dir.path().join("out"))
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("max_candidates"));
+}
+
+#[test]
+fn an_unknown_method_is_refused() {
+    let dir = placement_site("[optimize]\nmethod = \"annealing\"\n");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(dir.path().join("out"))
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("optimize.method"));
+}
