@@ -795,8 +795,8 @@ pub fn compare(
     let mut t = Table::new(&[
         "method", "runs", "best", "mean", "spread %", "walked", "time s", "gap %",
     ]);
-    let mut md = format!(
-        "| method | runs | best | mean | spread % | poses walked | time s | gap to bound % |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n"
+    let mut md = String::from(
+        "| method | runs | best | mean | spread % | poses walked | time s | gap to bound % |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
     );
     let mut csv = String::from("method,seed,value,walked,seconds\n");
     for r in &rows {

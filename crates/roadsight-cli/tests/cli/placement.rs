@@ -33,7 +33,14 @@ fn greedy_and_exact_report_a_bound_and_exact_is_never_worse() {
             .success()
             .stdout(predicates::str::contains("at most"));
         let r = result(&out);
-        for key in ["upper_bound", "gap", "optimal", "robustness", "candidates", "elements"] {
+        for key in [
+            "upper_bound",
+            "gap",
+            "optimal",
+            "robustness",
+            "candidates",
+            "elements",
+        ] {
             assert!(r.get(key).is_some(), "{method}: missing {key}");
         }
         let value = r["discrete_lo"].as_f64().unwrap();
