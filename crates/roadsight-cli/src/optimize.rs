@@ -267,6 +267,7 @@ pub fn optimize(
         "lo": r.total,
         "lo_percent": percent(r.total, &space),
         "evaluations": evaluations,
+        "robustness": crate::placement::robustness_lo(sc, eval, placed.iter().map(|s| (s.index, s.label.clone(), s.pose))),
         "elapsed_s": elapsed_s,
     });
     roadsight::fsutil::write_file(
@@ -641,6 +642,7 @@ pub fn optimize_es(
         "overlap_factor": r.overlap_factor,
         "epochs": r.sensors.iter().map(|s| s.epochs).collect::<Vec<_>>(),
         "epochs_per_sensor": r.epochs_per_sensor,
+        "robustness": crate::placement::robustness_ground(sc, &space, &model, &p, cell_m, &r.sensors)?,
         "elapsed_s": elapsed_s,
         "seed": p.seed,
     });

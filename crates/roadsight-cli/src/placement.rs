@@ -251,9 +251,27 @@ pub fn place_lo(
         .iter()
         .map(|(g, q)| (&cands.groups[*g].beams, *q))
         .collect();
-    let pb = spinner(quiet, pairs.len(), "walking");
-    let items = placement::lo_items(&eval, &fixed_union, &pairs, |d| pb.set_position(d as u64));
+    // Entries with the same model and search space share their candidates: walk each once.
+    let mut first: std::collections::HashMap<(String, [u64; 6]), usize> = Default::default();
+    let mut unique: Vec<(&Beams, Pose)> = Vec::new();
+    let slot: Vec<usize> = pairs
+        .iter()
+        .map(|(b, q)| {
+            let key = (
+                b.name.clone(),
+                [q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg].map(f64::to_bits),
+            );
+            *first.entry(key).or_insert_with(|| {
+                unique.push((*b, *q));
+                unique.len() - 1
+            })
+        })
+        .collect();
+    let pb = spinner(quiet, unique.len(), "walking");
+    let walked = placement::lo_items(&eval, &fixed_union, &unique, |d| pb.set_position(d as u64));
     pb.finish_and_clear();
+    let items: Vec<RoaringBitmap> = slot.iter().map(|&u| walked[u].clone()).collect();
+    drop(walked);
     let sets = CoverageSets::from_items(&items);
     let cons = constraints(&cands, p);
     let plan = match p.goal_lo {
@@ -276,7 +294,7 @@ pub fn place_lo(
             &vec![true; start.len()],
             &RefineParams {
                 steps,
-                halvings: 3,
+                halvings: p.refine_halvings,
                 max_evaluations: p.refine_evaluations,
             },
             &RoaringBitmap::new(),
@@ -321,7 +339,7 @@ pub fn place_lo(
         gain: r.gain,
         robust: robustness(&sets_of),
         sizes: [sets.candidates(), sets.elements(), sets.nonzeros()],
-        walked: [pairs.len(), refine_walked],
+        walked: [unique.len(), refine_walked],
         plan,
         seconds: started.elapsed().as_secs_f64(),
     })
@@ -333,6 +351,39 @@ fn robust_json(r: &Robustness, labels: &[String]) -> serde_json::Value {
         "failure_loss": r.failure_loss.iter().zip(labels).map(|(v, l)| json!({"sensor": l, "loss": v})).collect::<Vec<_>>(),
         "worst_failure": r.worst_failure.map(|(i, v)| json!({"sensor": labels[i], "loss": v})),
     })
+}
+
+/// The robustness of placed lidars (`(entry index, label, pose)`), as JSON.
+pub fn robustness_lo(
+    sc: &Scenario,
+    eval: Evaluator<'_>,
+    sensors: impl Iterator<Item = (usize, String, Pose)>,
+) -> serde_json::Value {
+    let (labels, sets): (Vec<String>, Vec<RoaringBitmap>) = sensors
+        .map(|(i, label, pose)| {
+            let beams = Beams::new(&sc.sensors[i].model);
+            (label, roaring_of(&eval.cover(&beams, &pose), None))
+        })
+        .unzip();
+    robust_json(&robustness(&sets), &labels)
+}
+
+/// The robustness of AutoSCOOP's sensors over the target cells, as JSON.
+pub fn robustness_ground(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    model: &roadsight::sensor::SensorModel,
+    es: &EsParams,
+    cell_m: f64,
+    sensors: &[roadsight::optimize::es::EsSensor],
+) -> Result<serde_json::Value> {
+    let grid = GroundGrid::from_polygons(&sc.target_areas, cell_m)?;
+    let beams = Beams::new(model);
+    let chi = model.detection_threshold_per_m2.unwrap_or(es.chi_per_m2);
+    let pairs: Vec<(&Beams, Pose)> = sensors.iter().map(|s| (&beams, s.pose)).collect();
+    let sets = placement::ground_items(space, &grid, chi, &pairs, |_| {});
+    let labels: Vec<String> = (1..=sensors.len()).map(|i| format!("sensor {i}")).collect();
+    Ok(robust_json(&robustness(&sets), &labels))
 }
 
 /// `roadsight optimize --method greedy|exact|auto`.
@@ -675,7 +726,8 @@ struct Row {
     values: Vec<f64>,
     walked: Vec<usize>,
     seconds: Vec<f64>,
-    bound: Option<f64>,
+    /// The gaps the method proved to its bound over its own candidates.
+    gaps: Vec<f64>,
 }
 
 /// `roadsight compare`: the paper GA over its 16 settings, greedy and exact, over seeds, in one
@@ -712,7 +764,6 @@ pub fn compare(
         ))
         .into());
     }
-    let budget = ga.population * (ga.generations + 1) * searched;
     let settings: Vec<(f64, f64)> = [0.4, 0.3, 0.2, 0.1]
         .iter()
         .flat_map(|&c| [0.2, 0.1, 0.05, 0.02].map(|m| (c, m)))
@@ -758,10 +809,12 @@ pub fn compare(
                 values: mine.iter().map(|r| r.1).collect(),
                 walked: mine.iter().map(|r| r.2).collect(),
                 seconds: mine.iter().map(|r| r.3).collect(),
-                bound: None,
+                gaps: Vec::new(),
             }
         })
         .collect();
+    // Equal budgets: the placement methods may walk as many poses as a GA run did on average.
+    let budget = ga_runs.iter().map(|r| r.2).sum::<usize>() / ga_runs.len().max(1);
     let base = PlacementParams::from_table(sc.optimize.as_ref())?;
     for method in [Method::Greedy, Method::Exact] {
         let mut row = Row {
@@ -769,7 +822,7 @@ pub fn compare(
             values: Vec::new(),
             walked: Vec::new(),
             seconds: Vec::new(),
-            bound: None,
+            gaps: Vec::new(),
         };
         for s in 1..=seeds {
             let mut p = base.clone();
@@ -783,20 +836,27 @@ pub fn compare(
             row.values.push(r.lo as f64);
             row.walked.push(r.walked[0] + r.walked[1]);
             row.seconds.push(r.seconds);
-            let b = r.fixed_lo as f64 + r.plan.bound;
-            row.bound = Some(row.bound.map_or(b, |x: f64| x.min(b)));
+            row.gaps.push(r.plan.gap);
         }
         rows.push(row);
     }
-    let best_bound = rows
+    let overall = rows
         .iter()
-        .filter_map(|r| r.bound)
-        .fold(f64::INFINITY, f64::min);
+        .flat_map(|r| r.values.iter().copied())
+        .fold(0.0f64, f64::max);
     let mut t = Table::new(&[
-        "method", "runs", "best", "mean", "spread %", "walked", "time s", "gap %",
+        "method",
+        "runs",
+        "best",
+        "mean",
+        "spread %",
+        "below best %",
+        "walked",
+        "time s",
+        "gap %",
     ]);
     let mut md = String::from(
-        "| method | runs | best | mean | spread % | poses walked | time s | gap to bound % |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
+        "| method | runs | best | mean | spread % | below the best % | poses walked | time s | proven gap % |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
     );
     let mut csv = String::from("method,seed,value,walked,seconds\n");
     for r in &rows {
@@ -807,19 +867,25 @@ pub fn compare(
         let spread = 100.0 * (best - worst) / best.max(1.0);
         let walked = r.walked.iter().sum::<usize>() as f64 / n;
         let secs = r.seconds.iter().sum::<f64>() / n;
-        let gap = 100.0 * (best_bound - best) / best_bound;
+        let below = 100.0 * (overall - best) / overall.max(1.0);
+        let gap = if r.gaps.is_empty() {
+            "-".to_string()
+        } else {
+            format!("{:.2}", 100.0 * r.gaps.iter().copied().fold(0.0, f64::max))
+        };
         t.row(vec![
             r.method.clone(),
             r.values.len().to_string(),
             thousands(best as usize),
             thousands(mean.round() as usize),
             format!("{spread:.2}"),
+            format!("{below:.2}"),
             thousands(walked.round() as usize),
             format!("{secs:.1}"),
-            format!("{gap:.2}"),
+            gap.clone(),
         ]);
         md += &format!(
-            "| {} | {} | {} | {:.0} | {spread:.2} | {:.0} | {secs:.1} | {gap:.2} |\n",
+            "| {} | {} | {} | {:.0} | {spread:.2} | {below:.2} | {:.0} | {secs:.1} | {gap} |\n",
             r.method,
             r.values.len(),
             best,
@@ -837,12 +903,11 @@ pub fn compare(
         }
     }
     let note = format!(
-        "GA: population {}, {} generations per searched sensor ({} sensors), seeds 1..={seeds}; greedy and exact: the [optimize] lattice shifted by each seed, refined with the rest of the same budget ({} poses). The bound {} is the best upper bound over the candidate lattices (a negative gap: a method found more than the lattice allows).\n",
+        "GA: population {}, {} generations per searched sensor ({} sensors), seeds 1..={seeds}; greedy and exact: the [optimize] lattice shifted by each seed, then refined, within the GA's mean of {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
         ga.population,
         ga.generations,
         searched,
         thousands(budget),
-        thousands(best_bound.floor() as usize),
     );
     roadsight::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
     roadsight::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;

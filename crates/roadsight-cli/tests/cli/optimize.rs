@@ -32,6 +32,7 @@ fn optimize_writes_the_result_and_the_history() {
         "lo",
         "lo_percent",
         "evaluations",
+        "robustness",
         "elapsed_s",
         "seed",
         "parameters",

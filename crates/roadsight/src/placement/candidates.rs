@@ -22,6 +22,18 @@ pub fn offsets(seed: u64) -> [f64; 6] {
     std::array::from_fn(|_| rng.random_range(0.0..1.0))
 }
 
+/// The values from `lo` to `hi` inclusive, evenly spaced, at most `step` apart: both ends
+/// stay candidates (sensors often do best at the top of their height range or tilt limits).
+fn span(lo: f64, hi: f64, step: f64) -> Vec<f64> {
+    if step <= 0.0 || hi <= lo {
+        return vec![lo];
+    }
+    let n = ((hi - lo) / step - 1e-9).ceil().max(1.0) as usize;
+    (0..=n)
+        .map(|k| lo + (hi - lo) * k as f64 / n as f64)
+        .collect()
+}
+
 /// The values `lo + (offset + k) * step` within `[lo, hi]`; the point `offset` of the way
 /// along when the step is wider than the range.
 fn axis(lo: f64, hi: f64, step: f64, offset: f64) -> Vec<f64> {
@@ -56,7 +68,13 @@ pub fn lattice(
 ) -> Result<Vec<Pose>> {
     let mut values: Vec<Vec<f64>> = (0..6).map(|c| vec![space.fixed[c]]).collect();
     for s in &space.sections {
-        values[s.component] = axis(s.lo, s.hi, steps[s.component], offsets[s.component]);
+        let c = s.component;
+        // Positions on a lattice the seed shifts; heights and angles from end to end.
+        values[c] = if c < 2 {
+            axis(s.lo, s.hi, steps[c], offsets[c])
+        } else {
+            span(s.lo, s.hi, steps[c])
+        };
     }
     let total: usize = values.iter().map(Vec::len).product();
     if total > max {
@@ -293,11 +311,40 @@ mod tests {
         b[2] = Some([3.0, 6.0]);
         let space = SearchSpace::new(b).unwrap();
         let poses = lattice(&space, DEFAULT_STEPS, [0.0; 6], 1000, "f").unwrap();
-        // x at 0, 4, 8; z at 3, 4.5, 6.
+        // x at 0, 4, 8; z at 3, 4.5, 6 (both ends).
         assert_eq!(poses.len(), 9);
+        assert!(poses.iter().any(|p| p.z == 6.0));
+        assert_eq!(span(-10.0, 10.0, 10.0), vec![-10.0, 0.0, 10.0]);
+        assert_eq!(span(3.0, 6.0, 2.0).len(), 3);
         assert!(poses.iter().all(|p| p.y == 0.0 && p.roll_deg == 0.0));
         let e = lattice(&space, [0.1, 0.1, 0.1, 1.0, 1.0, 1.0], [0.0; 6], 100, "f");
         assert!(e.unwrap_err().to_string().contains("max_candidates"));
+    }
+
+    #[test]
+    fn geojson_points_carry_their_height_and_angles() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("poles.geojson");
+        std::fs::write(
+            &path,
+            r#"{"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:28992"}},
+               "features": [
+                 {"type": "Feature", "properties": {"yaw_deg": 30}, "geometry": {"type": "Point", "coordinates": [1000.0, 2000.0, 6.5]}},
+                 {"type": "Feature", "properties": {"z": 4.0}, "geometry": {"type": "MultiPoint", "coordinates": [[1010.0, 2000.0], [1020.0, 2000.0]]}},
+                 {"type": "Feature", "properties": {}, "geometry": {"type": "LineString", "coordinates": [[0, 0], [1, 1]]}}
+               ]}"#,
+        )
+        .unwrap();
+        let poles = read_geojson_points(&path, None).unwrap();
+        assert_eq!(poles.len(), 3);
+        assert_eq!(poles[0].z, Some(6.5));
+        assert_eq!(poles[0].angles_deg, [0.0, 0.0, 30.0]);
+        assert_eq!(poles[2].xy, [1020.0, 2000.0]);
+        assert_eq!(poles[2].z, Some(4.0));
+        // Longitude and latitude need the site's origin.
+        std::fs::write(&path, r#"{"type": "Point", "coordinates": [24.94, 60.17]}"#).unwrap();
+        let e = read_geojson_points(&path, None).unwrap_err().to_string();
+        assert!(e.contains("origin"), "{e}");
     }
 
     #[test]

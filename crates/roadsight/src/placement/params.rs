@@ -11,6 +11,7 @@
 //! goal_lo = 150000           # optional: the cheapest set reaching this LO instead
 //! refine = true              # joint coordinate search from the discrete answer
 //! refine_evaluations = 400
+//! refine_halvings = 4
 //! seed = 1                   # shifts the candidate lattice within a step
 //! ```
 
@@ -38,6 +39,8 @@ pub struct PlacementParams {
     pub refine: bool,
     /// The refinement's budget of poses.
     pub refine_evaluations: usize,
+    /// How many times the refinement halves its steps (the first are half the lattice's).
+    pub refine_halvings: u32,
     /// The seed of the lattice's offsets.
     pub seed: u64,
 }
@@ -53,6 +56,7 @@ impl Default for PlacementParams {
             goal_lo: None,
             refine: true,
             refine_evaluations: 400,
+            refine_halvings: 4,
             seed: 1,
         }
     }
@@ -143,6 +147,9 @@ impl PlacementParams {
         }
         if let Some(n) = integer("refine_evaluations", 0)? {
             p.refine_evaluations = n as usize;
+        }
+        if let Some(n) = integer("refine_halvings", 0)? {
+            p.refine_halvings = n.min(30) as u32;
         }
         if let Some(n) = integer("seed", 0)? {
             p.seed = n as u64;
