@@ -148,6 +148,12 @@ pub enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Build a site from open data: its map, roads, mount candidates, a scenario and a preview.
+    Site {
+        /// Where the site comes from.
+        #[command(subcommand)]
+        source: SiteSource,
+    },
     /// Write a synthetic site.
     Generate {
         /// Which site.
@@ -159,6 +165,38 @@ pub enum Command {
         /// One JSON object on stdout instead of a table.
         #[arg(long)]
         json: bool,
+    },
+}
+
+/// Sources of `roadsight site`.
+#[derive(Debug, Subcommand)]
+pub enum SiteSource {
+    /// From an OpenStreetMap extract (.osm.pbf or .osm XML): buildings extruded from their
+    /// height or levels, street furniture as poles and mount candidates, roads as target areas.
+    FromOsm {
+        /// The OSM file.
+        file: PathBuf,
+        /// The site's centre, `LAT,LON` in WGS84 degrees.
+        #[arg(long, value_name = "LAT,LON")]
+        center: String,
+        /// Half the side of the square cut around the centre, metres.
+        #[arg(long, default_value_t = 80.0)]
+        radius: f64,
+        /// Point spacing on every surface, metres.
+        #[arg(long, default_value_t = 0.2)]
+        spacing: f64,
+        /// The scenario's voxel edge, metres.
+        #[arg(long, default_value_t = 0.4)]
+        voxel: f64,
+        /// The sensor model the scenario places on the poles.
+        #[arg(long, default_value = "pandar40p")]
+        model: String,
+        /// How many of it.
+        #[arg(long, default_value_t = 2)]
+        count: usize,
+        /// The output folder.
+        #[arg(long)]
+        out: PathBuf,
     },
 }
 

@@ -13,7 +13,7 @@ use roadsight::scenario::{self, Scenario};
 use roadsight::sensor::{self, Pose, SensorModel};
 use serde_json::json;
 
-use crate::args::{Cli, Command, GenerateSite, MethodArg, MetricArg, TraversalArg};
+use crate::args::{Cli, Command, GenerateSite, MethodArg, MetricArg, SiteSource, TraversalArg};
 use crate::output::{Table, thousands};
 use roadsight::placement::Method;
 
@@ -119,7 +119,7 @@ pub fn run(cli: Cli) -> Result<()> {
                         Some("auto") => MethodArg::Auto,
                         _ => {
                             return Err(BadInput(format!(
-                                "{}: optimize.method must be one of \"ga\", \"es\", \"greedy\", \"exact\", \"auto\"",
+                                "{}: optimize.method = {v} is not known; use one of \"ga\", \"es\", \"greedy\", \"exact\", \"auto\"",
                                 sc.path.display()
                             ))
                             .into());
@@ -179,6 +179,25 @@ pub fn run(cli: Cli) -> Result<()> {
             let sc = Scenario::from_file(&scenario)?;
             let p = crate::optimize::params(&sc, None, population, generations)?;
             crate::placement::compare(&sc, &out, &p, seeds, quiet, limit)
+        }
+        Command::Site {
+            source:
+                SiteSource::FromOsm {
+                    file,
+                    center,
+                    radius,
+                    spacing,
+                    voxel,
+                    model,
+                    count,
+                    out,
+                },
+        } => {
+            if count == 0 {
+                return Err(BadInput("--count must be at least 1".into()).into());
+            }
+            let origin = crate::site::parse_center(&center)?;
+            crate::site::from_osm(&file, origin, radius, spacing, voxel, &model, count, &out)
         }
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },

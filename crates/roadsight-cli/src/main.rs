@@ -12,6 +12,7 @@ mod commands;
 mod optimize;
 mod output;
 mod placement;
+mod site;
 
 fn main() -> ExitCode {
     let args = args::Cli::parse();

@@ -275,39 +275,58 @@ pub fn place_lo(
     let sets = CoverageSets::from_items(&items);
     let cons = constraints(&cands, p);
     let plan = match p.goal_lo {
-        None => {
-            placement::max_coverage(&sets, Some(&items), &cons, method, p.solver, p.time_limit_s)?
-        }
+        None => placement::max_coverage_starts(
+            &sets,
+            Some(&items),
+            &cons,
+            method,
+            p.solver,
+            p.time_limit_s,
+            p.refine_starts,
+        )?,
         Some(goal) => {
             let need = goal.saturating_sub(fixed_lo);
             placement::min_cost(&sets, &cons, need, method, p.solver, p.time_limit_s)?
         }
     };
-    let chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
-    let start: Vec<Pose> = chosen.iter().map(|(_, q)| *q).collect();
-    let mut poses = start.clone();
+    // Refine from each of the best discrete selections while the budget lasts; keep the best.
+    let mut chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
+    let mut poses: Vec<Pose> = chosen.iter().map(|(_, q)| *q).collect();
     let mut refine_walked = 0;
     if p.refine && !chosen.is_empty() && p.refine_evaluations > 0 {
-        let steps = p.candidate_step.map(|s| s / 2.0);
-        let r = refine(
-            &start,
-            &vec![true; start.len()],
-            &RefineParams {
-                steps,
-                halvings: p.refine_halvings,
-                max_evaluations: p.refine_evaluations,
-            },
-            &RoaringBitmap::new(),
-            |i, q| allowed(&cands.groups[chosen[i].0], &start[i], q, space),
-            |i, q| {
-                roaring_of(
-                    &eval.cover(&cands.groups[chosen[i].0].beams, q),
-                    Some(&fixed_union),
-                )
-            },
-        );
-        refine_walked = r.evaluations;
-        poses = r.poses;
+        let steps = p.candidate_step.map(|s| s * p.refine_first_step);
+        let mut best_value = 0u64;
+        for start_set in plan.starts.iter().take(p.refine_starts.max(1)) {
+            let left = p.refine_evaluations.saturating_sub(refine_walked);
+            if left <= start_set.len() {
+                break;
+            }
+            let these: Vec<(usize, Pose)> = start_set.iter().map(|&c| cands.of[c]).collect();
+            let start: Vec<Pose> = these.iter().map(|(_, q)| *q).collect();
+            let r = refine(
+                &start,
+                &vec![true; start.len()],
+                &RefineParams {
+                    steps,
+                    halvings: p.refine_halvings,
+                    max_evaluations: left,
+                },
+                &RoaringBitmap::new(),
+                |i, q| allowed(&cands.groups[these[i].0], &start[i], q, space),
+                |i, q| {
+                    roaring_of(
+                        &eval.cover(&cands.groups[these[i].0].beams, q),
+                        Some(&fixed_union),
+                    )
+                },
+            );
+            refine_walked += r.evaluations;
+            if r.value > best_value {
+                best_value = r.value;
+                chosen = these;
+                poses = r.poses;
+            }
+        }
     }
     let mut sensors: Vec<(String, String, Pose, &'static str)> = fixed
         .iter()

@@ -48,6 +48,7 @@ pub mod placement;
 pub mod raycast;
 pub mod scenario;
 pub mod sensor;
+pub mod site;
 pub mod synth;
 
 pub use error::{Error, Result};

@@ -29,6 +29,9 @@ pub struct BnbResult {
     pub optimal: bool,
     /// Nodes expanded.
     pub nodes: u64,
+    /// The best selections found, best first (at most the `keep` asked for; the first is
+    /// `chosen`): starting points for refinement.
+    pub top: Vec<(u64, Vec<usize>)>,
 }
 
 struct Search<'a> {
@@ -40,9 +43,46 @@ struct Search<'a> {
     nodes: u64,
     /// The largest bound of a subtree left unexplored at the deadline.
     open_bound: f64,
+    /// The best selections seen, best first, at most `keep`.
+    top: Vec<(u64, Vec<usize>)>,
+    keep: usize,
 }
 
 impl Search<'_> {
+    /// Subtrees that cannot beat this are cut: the best value, or with `keep` selections to
+    /// remember, the worst of them once there are that many.
+    fn cut(&self) -> f64 {
+        if self.keep <= 1 || self.top.len() < self.keep {
+            if self.keep <= 1 {
+                self.best_value as f64
+            } else {
+                f64::NEG_INFINITY
+            }
+        } else {
+            self.top.last().map_or(f64::NEG_INFINITY, |t| t.0 as f64)
+        }
+    }
+
+    fn remember(&mut self, value: u64, chosen: &[usize]) {
+        if self.keep <= 1 || chosen.is_empty() {
+            return;
+        }
+        let mut sel = chosen.to_vec();
+        sel.sort_unstable();
+        if self.top.iter().any(|t| t.1 == sel) {
+            return;
+        }
+        let at = self
+            .top
+            .iter()
+            .position(|t| t.0 < value)
+            .unwrap_or(self.top.len());
+        if at < self.keep {
+            self.top.insert(at, (value, sel));
+            self.top.truncate(self.keep);
+        }
+    }
+
     /// Explores the selections extending `chosen` (covering `union`) with candidates from
     /// `allowed`.
     fn node(
@@ -59,6 +99,7 @@ impl Search<'_> {
             self.best_value = value;
             self.best = chosen.clone();
         }
+        self.remember(value, chosen);
         let cons = self.cons;
         let items = self.items;
         let mut scored: Vec<(u64, usize)> = allowed
@@ -72,11 +113,13 @@ impl Search<'_> {
             let (g, c) = scored[p];
             let bound =
                 value as f64 + g as f64 + rest_bound(cons, &scored[p + 1..], counts, spent, c);
-            if bound <= self.best_value as f64 {
+            if bound <= self.cut() {
                 continue;
             }
             if Instant::now() >= self.deadline {
-                self.open_bound = self.open_bound.max(bound);
+                if bound > self.best_value as f64 {
+                    self.open_bound = self.open_bound.max(bound);
+                }
                 continue;
             }
             let rest: Vec<usize> = scored[p + 1..].iter().map(|x| x.1).collect();
@@ -147,6 +190,18 @@ pub fn max_coverage(
     incumbent: &[usize],
     time_limit_s: f64,
 ) -> BnbResult {
+    max_coverage_top(items, cons, incumbent, time_limit_s, 1)
+}
+
+/// As [`max_coverage`], also remembering the `keep` best selections it meets (fewer subtrees
+/// are cut, so the search is slower): several starting points for refinement.
+pub fn max_coverage_top(
+    items: &[RoaringBitmap],
+    cons: &Constraints,
+    incumbent: &[usize],
+    time_limit_s: f64,
+    keep: usize,
+) -> BnbResult {
     let mut start = RoaringBitmap::new();
     for &c in incumbent {
         start |= &items[c];
@@ -159,7 +214,10 @@ pub fn max_coverage(
         deadline: Instant::now() + std::time::Duration::from_secs_f64(time_limit_s.max(0.0)),
         nodes: 0,
         open_bound: f64::NEG_INFINITY,
+        top: Vec::new(),
+        keep,
     };
+    s.remember(s.best_value, incumbent);
     let all: Vec<usize> = (0..items.len()).collect();
     let mut counts = vec![0usize; cons.max_per_group.len()];
     s.node(
@@ -172,11 +230,16 @@ pub fn max_coverage(
     let optimal = s.open_bound == f64::NEG_INFINITY;
     let mut chosen = s.best;
     chosen.sort_unstable();
+    let mut top = s.top;
+    if top.is_empty() {
+        top.push((s.best_value, chosen.clone()));
+    }
     BnbResult {
         chosen,
         value: s.best_value,
         bound: s.open_bound.max(s.best_value as f64),
         optimal,
         nodes: s.nodes,
+        top,
     }
 }

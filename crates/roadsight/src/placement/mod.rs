@@ -141,6 +141,8 @@ pub struct Plan {
     pub evaluations: u64,
     /// Wall time in seconds.
     pub seconds: f64,
+    /// Good selections to refine from, best first (the first is `chosen`).
+    pub starts: Vec<Vec<usize>>,
 }
 
 fn use_exact(method: Method, greedy_gap: f64) -> bool {
@@ -165,6 +167,23 @@ pub fn max_coverage(
     solver: MilpSolver,
     time_limit_s: f64,
 ) -> Result<Plan> {
+    max_coverage_starts(sets, items, cons, method, solver, time_limit_s, 1)
+}
+
+/// As [`max_coverage`], with up to `starts` good selections in [`Plan::starts`] (branch and
+/// bound remembers them; the other methods give their answer only).
+///
+/// # Errors
+/// As [`max_coverage`].
+pub fn max_coverage_starts(
+    sets: &CoverageSets,
+    items: Option<&[RoaringBitmap]>,
+    cons: &Constraints,
+    method: Method,
+    solver: MilpSolver,
+    time_limit_s: f64,
+    starts: usize,
+) -> Result<Plan> {
     let started = Instant::now();
     let mut sel = greedy::lazy_greedy(sets, cons)?;
     greedy::swap_search(sets, cons, &mut sel);
@@ -184,12 +203,14 @@ pub fn max_coverage(
         solver: None,
         evaluations: sel.evaluations,
         seconds: 0.0,
+        starts: Vec::new(),
     };
     let big = sets.nonzeros() > MILP_NONZEROS;
     if use_exact(method, plan.gap) && !optimal_greedy && big {
         if let Some(items) = items {
             let left = (time_limit_s - started.elapsed().as_secs_f64()).max(0.0);
-            let b = bnb::max_coverage(items, cons, &sel.chosen, left);
+            let b = bnb::max_coverage_top(items, cons, &sel.chosen, left, starts.max(1));
+            plan.starts = b.top.iter().map(|t| t.1.clone()).collect();
             plan.value = sets.value(&b.chosen);
             plan.cost = greedy::cost_of(cons, &b.chosen);
             plan.chosen = b.chosen;
@@ -209,6 +230,10 @@ pub fn max_coverage(
         plan.gap = greedy::relative_gap(ex.value as f64, ex.bound);
         plan.method = "exact";
         plan.solver = Some(solver.name());
+    }
+    if plan.starts.first() != Some(&plan.chosen) {
+        plan.starts.retain(|s| *s != plan.chosen);
+        plan.starts.insert(0, plan.chosen.clone());
     }
     plan.seconds = started.elapsed().as_secs_f64();
     Ok(plan)
@@ -249,6 +274,7 @@ pub fn min_cost(
         solver: None,
         evaluations: sel.evaluations,
         seconds: 0.0,
+        starts: Vec::new(),
     };
     if use_exact(method, plan.gap) && !plan.optimal {
         let ex = exact::min_cost(
@@ -269,6 +295,7 @@ pub fn min_cost(
         plan.method = "exact";
         plan.solver = Some(solver.name());
     }
+    plan.starts = vec![plan.chosen.clone()];
     if cons.cost.iter().all(|c| c.fract() == 0.0) {
         // Integral prices (a count): no cover costs less than the bound rounded up.
         plan.bound = (plan.bound - 1e-6).ceil().max(0.0);

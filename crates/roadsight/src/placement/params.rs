@@ -12,6 +12,8 @@
 //! refine = true              # joint coordinate search from the discrete answer
 //! refine_evaluations = 400
 //! refine_halvings = 4
+//! refine_first_step = 0.5    # the refinement's first steps, as a fraction of the lattice's
+//! refine_starts = 4          # refine from the 4 best discrete selections, keep the best
 //! seed = 1                   # shifts the candidate lattice within a step
 //! ```
 
@@ -39,8 +41,13 @@ pub struct PlacementParams {
     pub refine: bool,
     /// The refinement's budget of poses.
     pub refine_evaluations: usize,
-    /// How many times the refinement halves its steps (the first are half the lattice's).
+    /// How many times the refinement halves its steps.
     pub refine_halvings: u32,
+    /// The refinement's first steps, as a fraction of the lattice's.
+    pub refine_first_step: f64,
+    /// How many of the best discrete selections the refinement starts from (branch and bound
+    /// remembers them); the best refined one is kept.
+    pub refine_starts: usize,
     /// The seed of the lattice's offsets.
     pub seed: u64,
 }
@@ -57,6 +64,8 @@ impl Default for PlacementParams {
             refine: true,
             refine_evaluations: 400,
             refine_halvings: 4,
+            refine_first_step: 0.5,
+            refine_starts: 4,
             seed: 1,
         }
     }
@@ -150,6 +159,12 @@ impl PlacementParams {
         }
         if let Some(n) = integer("refine_halvings", 0)? {
             p.refine_halvings = n.min(30) as u32;
+        }
+        if let Some(v) = positive("refine_first_step")? {
+            p.refine_first_step = v;
+        }
+        if let Some(n) = integer("refine_starts", 1)? {
+            p.refine_starts = n.min(64) as usize;
         }
         if let Some(n) = integer("seed", 0)? {
             p.seed = n as u64;

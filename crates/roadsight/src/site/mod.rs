@@ -1,0 +1,362 @@
+//! Sites from open data: OpenStreetMap becomes a point cloud of the same kind a lidar scan gives
+//! (so the rest of the pipeline is unchanged), road polygons to cover, and the street furniture
+//! sensors are mounted on.
+//!
+//! **Frame.** The site frame is the east-north-up plane tangent to WGS84 at the chosen centre
+//! ([`crate::geo::Origin`]): x east, y north, metres, z up from the ground at 0.
+//!
+//! **What is built** (every choice documented here and in the README):
+//! - the ground: a flat plane at z = 0 over the crop square (class 2);
+//! - buildings (closed ways tagged `building`): walls and a flat roof at `height` (metres, a
+//!   trailing ` m` allowed), else `building:levels` x 3 m, else 9 m (three levels); surfaces
+//!   only, since beams stop at the first occupied voxel (class 6);
+//! - street furniture as vertical poles: `highway=traffic_signals` 6 m, `highway=street_lamp`
+//!   8 m, `power=pole` 10 m, `man_made=mast` its `height` or 15 m (class 64); each is also a
+//!   mount candidate, 0.5 m above its top;
+//! - trees (`natural=tree`): a trunk to 3 m and a spherical crown of radius 3 m (or half of
+//!   `diameter_crown`) around 6 m, or `height` less the radius (class 5);
+//! - roads to cover: `area:highway` polygons, and the centrelines of carriageway `highway`
+//!   ways buffered by `lanes` (default 2, 1 for links and service roads, and 1 per direction on
+//!   one-way roads) x 3.25 m.
+//!
+//! Surfaces are sampled every `spacing_m` (default 0.2 m, half the paper's voxel), so that every
+//! voxel a surface crosses holds a point. Relations (multipolygons) are not read.
+
+pub mod osm;
+pub mod preview;
+
+use crate::geo::Origin;
+use crate::objective::coverage::inside;
+use crate::{Error, Result};
+use osm::{Osm, Tags};
+
+/// How a site is cut and built from OSM.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SiteOptions {
+    /// The centre (WGS84): the origin of the site frame.
+    pub origin: Origin,
+    /// Half the side of the crop square, metres.
+    pub radius_m: f64,
+    /// Point spacing on every surface, metres.
+    pub spacing_m: f64,
+}
+
+/// A mount candidate: a pole of the street furniture.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mount {
+    /// Site x, y, and the mount height (0.5 m above the pole).
+    pub position: [f64; 3],
+    /// What it is (`traffic_signals`, `street_lamp`, `mast`, `pole`).
+    pub kind: String,
+    /// The OSM node id.
+    pub osm_id: i64,
+}
+
+/// A site built from OSM.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Site {
+    /// Sampled surface points, site frame.
+    pub points: Vec<[f64; 3]>,
+    /// Their LAS classes (2 ground, 5 high vegetation, 6 building, 64 pole).
+    pub classes: Vec<u8>,
+    /// Road polygons to cover, site x, y.
+    pub roads: Vec<Vec<[f64; 2]>>,
+    /// Mount candidates.
+    pub mounts: Vec<Mount>,
+    /// Buildings kept, with their footprint area and height: `(area_m2, height_m)`.
+    pub buildings: Vec<(f64, f64)>,
+    /// Trees kept.
+    pub trees: usize,
+}
+
+/// The default building height when OSM gives neither `height` nor `building:levels`.
+pub const DEFAULT_BUILDING_HEIGHT_M: f64 = 9.0;
+/// Metres per building level.
+pub const LEVEL_HEIGHT_M: f64 = 3.0;
+/// The width of one lane.
+pub const LANE_WIDTH_M: f64 = 3.25;
+
+/// A length tag in metres (`12`, `12.5`, `12 m`); `None` for anything else.
+pub fn metres(v: &str) -> Option<f64> {
+    let v = v.trim().trim_end_matches('m').trim();
+    v.parse::<f64>().ok().filter(|x| x.is_finite() && *x > 0.0)
+}
+
+/// The height of a building from its tags.
+pub fn building_height(t: &Tags) -> f64 {
+    if let Some(h) = t.get("height").and_then(|v| metres(v)) {
+        return h;
+    }
+    if let Some(l) = t
+        .get("building:levels")
+        .and_then(|v| v.trim().parse::<f64>().ok())
+        .filter(|l| l.is_finite() && *l > 0.0)
+    {
+        return l * LEVEL_HEIGHT_M;
+    }
+    DEFAULT_BUILDING_HEIGHT_M
+}
+
+/// The shoelace area of a ring.
+fn area(ring: &[[f64; 2]]) -> f64 {
+    crate::objective::coverage::ring_area(ring).abs()
+}
+
+struct Builder {
+    site: Site,
+    half: f64,
+    spacing: f64,
+}
+
+impl Builder {
+    fn keep(&self, p: [f64; 3]) -> bool {
+        p[0].abs() <= self.half && p[1].abs() <= self.half
+    }
+
+    fn push(&mut self, p: [f64; 3], class: u8) {
+        if self.keep(p) {
+            self.site.points.push(p);
+            self.site.classes.push(class);
+        }
+    }
+
+    /// Points along a segment, every `spacing` (both ends included).
+    fn line(&mut self, a: [f64; 3], b: [f64; 3], class: u8) {
+        let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt();
+        let n = (len / self.spacing).ceil().max(1.0) as usize;
+        for k in 0..=n {
+            let t = k as f64 / n as f64;
+            self.push(
+                [
+                    a[0] + t * (b[0] - a[0]),
+                    a[1] + t * (b[1] - a[1]),
+                    a[2] + t * (b[2] - a[2]),
+                ],
+                class,
+            );
+        }
+    }
+
+    /// Walls from z = 0 to `h` along the ring, and a flat roof at `h`.
+    fn prism(&mut self, ring: &[[f64; 2]], h: f64, class: u8) {
+        let levels = (h / self.spacing).ceil().max(1.0) as usize;
+        for w in ring.windows(2) {
+            for k in 0..=levels {
+                let z = h * k as f64 / levels as f64;
+                self.line([w[0][0], w[0][1], z], [w[1][0], w[1][1], z], class);
+            }
+        }
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in ring {
+            for a in 0..2 {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+        }
+        let mut x = lo[0];
+        while x <= hi[0] {
+            let mut y = lo[1];
+            while y <= hi[1] {
+                if inside(ring, [x, y]) {
+                    self.push([x, y, h], class);
+                }
+                y += self.spacing;
+            }
+            x += self.spacing;
+        }
+    }
+
+    fn sphere(&mut self, c: [f64; 3], r: f64, class: u8) {
+        let rings = (std::f64::consts::PI * r / self.spacing).ceil().max(2.0) as usize;
+        for i in 0..=rings {
+            let phi = std::f64::consts::PI * i as f64 / rings as f64;
+            let (rz, rr) = (r * phi.cos(), r * phi.sin());
+            let around = (std::f64::consts::TAU * rr / self.spacing).ceil().max(1.0) as usize;
+            for j in 0..around {
+                let th = std::f64::consts::TAU * j as f64 / around as f64;
+                self.push(
+                    [c[0] + rr * th.cos(), c[1] + rr * th.sin(), c[2] + rz],
+                    class,
+                );
+            }
+        }
+    }
+}
+
+/// The carriageway `highway` values, with their default lane count.
+fn carriageway_lanes(kind: &str) -> Option<f64> {
+    match kind {
+        "motorway" | "trunk" | "primary" | "secondary" | "tertiary" | "unclassified"
+        | "residential" | "living_street" => Some(2.0),
+        "motorway_link" | "trunk_link" | "primary_link" | "secondary_link" | "tertiary_link"
+        | "service" => Some(1.0),
+        _ => None,
+    }
+}
+
+/// The lanes a road way carries.
+pub fn lanes(t: &Tags) -> Option<f64> {
+    let kind = t.get("highway")?;
+    let default = carriageway_lanes(kind)?;
+    let oneway = t.get("oneway").is_some_and(|v| v == "yes" || v == "1");
+    Some(
+        t.get("lanes")
+            .and_then(|v| v.trim().parse::<f64>().ok())
+            .filter(|l| l.is_finite() && *l > 0.0)
+            .unwrap_or(if oneway { 1.0 } else { default }),
+    )
+}
+
+/// A polygon around the segment `a`-`b`, `half` metres to each side.
+fn buffer(a: [f64; 2], b: [f64; 2], half: f64) -> Option<Vec<[f64; 2]>> {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len = (dx * dx + dy * dy).sqrt();
+    if len < 1e-6 {
+        return None;
+    }
+    let (nx, ny) = (-dy / len * half, dx / len * half);
+    Some(vec![
+        [a[0] + nx, a[1] + ny],
+        [b[0] + nx, b[1] + ny],
+        [b[0] - nx, b[1] - ny],
+        [a[0] - nx, a[1] - ny],
+    ])
+}
+
+/// Builds the site around `opts.origin` from `osm`.
+///
+/// # Errors
+/// [`Error::InvalidField`] for a non-positive radius or spacing, or when the crop holds no
+/// building, furniture or road (the centre is probably wrong).
+pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
+    if !(opts.radius_m.is_finite() && opts.radius_m > 0.0) {
+        return Err(Error::field(
+            "--radius",
+            "must be a positive number of metres",
+        ));
+    }
+    if !(opts.spacing_m.is_finite() && opts.spacing_m > 0.0) {
+        return Err(Error::field(
+            "--spacing",
+            "must be a positive number of metres",
+        ));
+    }
+    let mut b = Builder {
+        site: Site::default(),
+        half: opts.radius_m,
+        spacing: opts.spacing_m,
+    };
+    let o = &opts.origin;
+    let xy = |p: [f64; 2]| o.to_site(p[0], p[1]);
+    let near = |r: &[[f64; 2]], margin: f64| {
+        r.iter()
+            .any(|p| p[0].abs() <= opts.radius_m + margin && p[1].abs() <= opts.radius_m + margin)
+    };
+    // Ground.
+    let n = (2.0 * opts.radius_m / opts.spacing_m).floor() as usize;
+    for i in 0..=n {
+        for j in 0..=n {
+            let x = -opts.radius_m + i as f64 * opts.spacing_m;
+            let y = -opts.radius_m + j as f64 * opts.spacing_m;
+            b.push([x, y, 0.0], 2);
+        }
+    }
+    for w in &osm.ways {
+        let ring: Vec<[f64; 2]> = osm.way_coords(w).into_iter().map(xy).collect();
+        if ring.len() < 2 || !near(&ring, 100.0) {
+            continue;
+        }
+        let closed = ring.len() >= 4 && w.refs.first() == w.refs.last();
+        if closed && w.tags.contains_key("building") {
+            let h = building_height(&w.tags);
+            b.prism(&ring, h, 6);
+            if near(&ring, 0.0) {
+                b.site.buildings.push((area(&ring), h));
+            }
+        } else if closed && w.tags.contains_key("area:highway") {
+            if near(&ring, 0.0) {
+                b.site.roads.push(ring);
+            }
+        } else if let Some(l) = lanes(&w.tags) {
+            for s in ring.windows(2) {
+                if let Some(poly) = buffer(s[0], s[1], l * LANE_WIDTH_M / 2.0)
+                    && near(&poly, 0.0)
+                {
+                    b.site.roads.push(poly);
+                }
+            }
+        }
+    }
+    let mut ids: Vec<&i64> = osm.node_tags.keys().collect();
+    ids.sort_unstable();
+    for id in ids {
+        let t = &osm.node_tags[id];
+        let Some(&ll) = osm.nodes.get(id) else {
+            continue;
+        };
+        let p = xy(ll);
+        if !(p[0].abs() <= opts.radius_m && p[1].abs() <= opts.radius_m) {
+            continue;
+        }
+        let pole = match (
+            t.get("highway").map(String::as_str),
+            t.get("power").map(String::as_str),
+            t.get("man_made").map(String::as_str),
+        ) {
+            (Some("traffic_signals"), _, _) => Some(("traffic_signals", 6.0)),
+            (Some("street_lamp"), _, _) => Some(("street_lamp", 8.0)),
+            (_, Some("pole"), _) => Some(("pole", 10.0)),
+            (_, _, Some("mast")) => Some((
+                "mast",
+                t.get("height").and_then(|v| metres(v)).unwrap_or(15.0),
+            )),
+            _ => None,
+        };
+        if let Some((kind, h)) = pole {
+            b.line([p[0], p[1], 0.0], [p[0], p[1], h], 64);
+            b.site.mounts.push(Mount {
+                position: [p[0], p[1], h + 0.5],
+                kind: kind.to_string(),
+                osm_id: *id,
+            });
+        } else if t.get("natural").is_some_and(|v| v == "tree") {
+            let r = t
+                .get("diameter_crown")
+                .and_then(|v| metres(v))
+                .map_or(3.0, |d| d / 2.0);
+            let centre = t
+                .get("height")
+                .and_then(|v| metres(v))
+                .map_or(6.0, |h| (h - r).max(r));
+            b.line([p[0], p[1], 0.0], [p[0], p[1], (centre - r).max(0.0)], 5);
+            b.sphere([p[0], p[1], centre], r, 5);
+            b.site.trees += 1;
+        }
+    }
+    if b.site.buildings.is_empty() && b.site.mounts.is_empty() && b.site.roads.is_empty() {
+        return Err(Error::field(
+            "--center",
+            format!(
+                "no building, road or street furniture within {} m of {:.6}, {:.6}; check the \
+                 centre (LAT,LON) lies inside the OSM extract",
+                opts.radius_m, o.lat, o.lon
+            ),
+        ));
+    }
+    Ok(b.site)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn heights_from_tags() {
+        let t = |k: &str, v: &str| -> Tags { [(k.to_string(), v.to_string())].into() };
+        assert_eq!(building_height(&t("height", "12.5 m")), 12.5);
+        assert_eq!(building_height(&t("building:levels", "4")), 12.0);
+        assert_eq!(building_height(&t("building", "yes")), 9.0);
+        assert_eq!(lanes(&t("highway", "primary")), Some(2.0));
+        assert_eq!(lanes(&t("highway", "footway")), None);
+    }
+}

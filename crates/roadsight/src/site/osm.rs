@@ -1,0 +1,176 @@
+//! OpenStreetMap data, read from PBF (through `osmpbf`) or XML (through `roxmltree`): the nodes
+//! with their WGS84 positions and tags, and the ways with their node lists and tags. Relations
+//! are not read (multipolygon buildings are skipped; documented).
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use crate::{Error, Result};
+
+/// Tags of one element.
+pub type Tags = HashMap<String, String>;
+
+/// A way: its nodes in order and its tags.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Way {
+    /// The way's id.
+    pub id: i64,
+    /// Its node ids, in order (a closed way repeats its first node last).
+    pub refs: Vec<i64>,
+    /// Its tags.
+    pub tags: Tags,
+}
+
+/// What an OSM file holds.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Osm {
+    /// Every node's `[lon, lat]` in degrees.
+    pub nodes: HashMap<i64, [f64; 2]>,
+    /// The tags of the nodes that have any.
+    pub node_tags: HashMap<i64, Tags>,
+    /// The ways, in file order.
+    pub ways: Vec<Way>,
+}
+
+impl Osm {
+    /// The `[lon, lat]` of a way's nodes, skipping nodes the file lacks.
+    pub fn way_coords(&self, w: &Way) -> Vec<[f64; 2]> {
+        w.refs
+            .iter()
+            .filter_map(|r| self.nodes.get(r).copied())
+            .collect()
+    }
+}
+
+/// Reads an OSM file: `.osm.pbf` / `.pbf` as PBF, anything else as OSM XML.
+///
+/// # Errors
+/// [`Error::Io`] when the file cannot be read; [`Error::Parse`] when it is not OSM data or
+/// holds no node.
+pub fn read_osm(path: &Path) -> Result<Osm> {
+    let name = path.to_string_lossy().to_ascii_lowercase();
+    let osm = if name.ends_with(".pbf") {
+        read_pbf(path)?
+    } else {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        read_xml(&text, path)?
+    };
+    if osm.nodes.is_empty() {
+        return Err(Error::parse(path, None, "holds no OSM node"));
+    }
+    Ok(osm)
+}
+
+fn read_pbf(path: &Path) -> Result<Osm> {
+    use osmpbf::{Element, ElementReader};
+    if !path.exists() {
+        return Err(Error::io(
+            path,
+            std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"),
+        ));
+    }
+    let reader = ElementReader::from_path(path)
+        .map_err(|e| Error::parse(path, None, format!("not an OSM PBF file: {e}")))?;
+    let mut osm = Osm::default();
+    let tags_of = |it: &mut dyn Iterator<Item = (&str, &str)>| -> Tags {
+        it.map(|(k, v)| (k.to_string(), v.to_string())).collect()
+    };
+    reader
+        .for_each(|el| match el {
+            Element::Node(n) => {
+                osm.nodes.insert(n.id(), [n.lon(), n.lat()]);
+                let t = tags_of(&mut n.tags());
+                if !t.is_empty() {
+                    osm.node_tags.insert(n.id(), t);
+                }
+            }
+            Element::DenseNode(n) => {
+                osm.nodes.insert(n.id(), [n.lon(), n.lat()]);
+                let t = tags_of(&mut n.tags());
+                if !t.is_empty() {
+                    osm.node_tags.insert(n.id(), t);
+                }
+            }
+            Element::Way(w) => osm.ways.push(Way {
+                id: w.id(),
+                refs: w.refs().collect(),
+                tags: tags_of(&mut w.tags()),
+            }),
+            Element::Relation(_) => {}
+        })
+        .map_err(|e| Error::parse(path, None, format!("not a valid OSM PBF file: {e}")))?;
+    Ok(osm)
+}
+
+/// Parses OSM XML text (`path` names it in errors).
+///
+/// # Errors
+/// [`Error::Parse`] naming the line of malformed XML or of a node without a valid position.
+pub fn read_xml(text: &str, path: &Path) -> Result<Osm> {
+    let doc = roxmltree::Document::parse(text).map_err(|e| {
+        Error::parse(
+            path,
+            Some(e.pos().row as usize),
+            format!("not OSM XML: {e}"),
+        )
+    })?;
+    let line = |n: &roxmltree::Node| doc.text_pos_at(n.range().start).row as usize;
+    let mut osm = Osm::default();
+    let tags = |n: &roxmltree::Node| -> Tags {
+        n.children()
+            .filter(|c| c.has_tag_name("tag"))
+            .filter_map(|c| Some((c.attribute("k")?.to_string(), c.attribute("v")?.to_string())))
+            .collect()
+    };
+    for n in doc.root_element().children().filter(|n| n.is_element()) {
+        match n.tag_name().name() {
+            "node" => {
+                let get = |k: &str| n.attribute(k).and_then(|v| v.parse::<f64>().ok());
+                let (Some(id), Some(lat), Some(lon)) = (
+                    n.attribute("id").and_then(|v| v.parse::<i64>().ok()),
+                    get("lat"),
+                    get("lon"),
+                ) else {
+                    return Err(Error::parse(
+                        path,
+                        Some(line(&n)),
+                        "a <node> needs a numeric id, lat and lon",
+                    ));
+                };
+                if !(lat.abs() <= 90.0 && lon.abs() <= 180.0) {
+                    return Err(Error::parse(
+                        path,
+                        Some(line(&n)),
+                        format!("node {id}: lat {lat}, lon {lon} is not a WGS84 position"),
+                    ));
+                }
+                osm.nodes.insert(id, [lon, lat]);
+                let t = tags(&n);
+                if !t.is_empty() {
+                    osm.node_tags.insert(id, t);
+                }
+            }
+            "way" => {
+                let Some(id) = n.attribute("id").and_then(|v| v.parse::<i64>().ok()) else {
+                    return Err(Error::parse(
+                        path,
+                        Some(line(&n)),
+                        "a <way> needs a numeric id",
+                    ));
+                };
+                let refs = n
+                    .children()
+                    .filter(|c| c.has_tag_name("nd"))
+                    .filter_map(|c| c.attribute("ref")?.parse::<i64>().ok())
+                    .collect();
+                osm.ways.push(Way {
+                    id,
+                    refs,
+                    tags: tags(&n),
+                });
+            }
+            _ => {}
+        }
+    }
+    Ok(osm)
+}

@@ -1,0 +1,134 @@
+//! A top-view preview of a site as a PNG: buildings by height, trees, roads to cover, mount
+//! candidates, with a scale bar and a north arrow (north is up).
+
+use std::path::Path;
+
+use super::Site;
+use crate::objective::coverage::inside;
+use crate::{Error, Result};
+
+fn rgb(img: &mut [u8], w: usize, x: usize, y: usize, c: [u8; 3]) {
+    let i = 3 * (y * w + x);
+    if i + 2 < img.len() {
+        img[i..i + 3].copy_from_slice(&c);
+    }
+}
+
+/// Renders `site` (a square of side `2 radius_m`) at `px_per_m` and writes it to `path`
+/// atomically.
+///
+/// # Errors
+/// [`Error::Io`] when the file cannot be written.
+pub fn write_preview(site: &Site, radius_m: f64, px_per_m: f64, path: &Path) -> Result<()> {
+    let size = ((2.0 * radius_m * px_per_m).ceil() as usize).clamp(16, 4096);
+    let scale = size as f64 / (2.0 * radius_m);
+    let to_px = |x: f64, y: f64| -> Option<(usize, usize)> {
+        let px = ((x + radius_m) * scale).floor();
+        let py = ((radius_m - y) * scale).floor();
+        (px >= 0.0 && py >= 0.0 && (px as usize) < size && (py as usize) < size)
+            .then_some((px as usize, py as usize))
+    };
+    let mut img = vec![235u8; size * size * 3];
+    // Roads: each polygon over the pixels of its bounding box.
+    for r in &site.roads {
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in r {
+            for a in 0..2 {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+        }
+        let px0 = ((lo[0] + radius_m) * scale).floor().max(0.0) as usize;
+        let px1 = (((hi[0] + radius_m) * scale).ceil().max(0.0) as usize).min(size);
+        let py0 = ((radius_m - hi[1]) * scale).floor().max(0.0) as usize;
+        let py1 = (((radius_m - lo[1]) * scale).ceil().max(0.0) as usize).min(size);
+        for py in py0..py1 {
+            for px in px0..px1 {
+                let x = (px as f64 + 0.5) / scale - radius_m;
+                let y = radius_m - (py as f64 + 0.5) / scale;
+                if inside(r, [x, y]) {
+                    rgb(&mut img, size, px, py, [250, 222, 140]);
+                }
+            }
+        }
+    }
+    // The highest point per pixel decides its colour.
+    let mut top = vec![f64::NEG_INFINITY; size * size];
+    let mut class = vec![0u8; size * size];
+    for (p, &c) in site.points.iter().zip(&site.classes) {
+        if c == 2 {
+            continue;
+        }
+        if let Some((px, py)) = to_px(p[0], p[1])
+            && p[2] > top[py * size + px]
+        {
+            top[py * size + px] = p[2];
+            class[py * size + px] = c;
+        }
+    }
+    let hmax = top.iter().copied().fold(1.0f64, f64::max);
+    for i in 0..size * size {
+        let c = match class[i] {
+            6 => {
+                let v = (200.0 - 140.0 * (top[i] / hmax)).clamp(40.0, 200.0) as u8;
+                [v, v, v.saturating_add(10)]
+            }
+            5 => [70, 150, 70],
+            64 => [200, 40, 40],
+            _ => continue,
+        };
+        rgb(&mut img, size, i % size, i / size, c);
+    }
+    // Mount candidates as red squares.
+    let r = ((0.8 * scale).ceil() as isize).max(2);
+    for m in &site.mounts {
+        if let Some((px, py)) = to_px(m.position[0], m.position[1]) {
+            for dy in -r..=r {
+                for dx in -r..=r {
+                    let (x, y) = (px as isize + dx, py as isize + dy);
+                    if x >= 0 && y >= 0 && (x as usize) < size && (y as usize) < size {
+                        rgb(&mut img, size, x as usize, y as usize, [220, 20, 20]);
+                    }
+                }
+            }
+        }
+    }
+    // A scale bar of 10, 20 or 50 m at the bottom left, and a north arrow at the top right.
+    let bar_m = [50.0, 20.0, 10.0]
+        .into_iter()
+        .find(|m| m * scale <= size as f64 / 3.0)
+        .unwrap_or(5.0);
+    let (x0, y0) = (size / 20, size - size / 20);
+    let len = (bar_m * scale) as usize;
+    for x in x0..(x0 + len).min(size) {
+        for y in y0.saturating_sub(3)..y0 {
+            rgb(&mut img, size, x, y, [0, 0, 0]);
+        }
+    }
+    for k in 0..=(bar_m as usize / 10).max(1) {
+        let x = x0 + (k * len / (bar_m as usize / 10).max(1)).min(len);
+        for y in y0.saturating_sub(9)..y0 {
+            rgb(&mut img, size, x.min(size - 1), y, [0, 0, 0]);
+        }
+    }
+    let (ax, ay, ah) = (size - size / 12, size / 12, (size / 15).max(8));
+    for k in 0..ah {
+        let half = k / 3;
+        for dx in 0..=half {
+            rgb(&mut img, size, ax + dx, ay + k, [0, 0, 0]);
+            rgb(&mut img, size, ax.saturating_sub(dx), ay + k, [0, 0, 0]);
+        }
+    }
+    let mut bytes = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut bytes, size as u32, size as u32);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut w = enc
+            .write_header()
+            .map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))?;
+        w.write_image_data(&img)
+            .map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))?;
+    }
+    crate::fsutil::write_file(path, &bytes)
+}
