@@ -55,13 +55,6 @@ pub fn from_osm(
         spacing_m,
     };
     let s = site::from_osm(&osm, &opts)?;
-    if s.mounts.is_empty() {
-        return Err(BadInput(format!(
-            "{}: no traffic signal, street lamp, pole or mast within {radius_m} m of the centre to mount sensors on; widen --radius or move --center",
-            file.display()
-        ))
-        .into());
-    }
     std::fs::create_dir_all(out)
         .with_context(|| format!("creating the output folder {}", out.display()))?;
     roadsight::map::write_map(out.join("site.laz"), &s.points, Some(&s.classes))?;
@@ -94,6 +87,30 @@ pub fn from_osm(
     }
     roadsight::fsutil::write_file(&out.join("poles.csv"), csv.as_bytes())?;
     let top = s.points.iter().map(|p| p[2]).fold(0.0f64, f64::max);
+    let sensors_toml = if s.mounts.is_empty() {
+        eprintln!(
+            "roadsight: note: the extract maps no traffic signal, street lamp, pole or mast within {radius_m} m; the scenario places the sensors on a lattice over the site instead (edit its search space, or add poles to poles.csv)"
+        );
+        format!(
+            "# The extract maps no street furniture here: {count} x {model} on a lattice over the site,\n\
+             # 3 to 6 m up (add a `candidates = \"poles.csv\"` list of real poles if you have one).\n\
+             [[sensors]]\nname = \"new\"\nmodel = \"{model}\"\ncount = {count}\n\
+             search = {{ x = [{:.1}, {:.1}], y = [{:.1}, {:.1}], z = [3.0, 6.0], pitch_deg = [-10.0, 10.0] }}\n\n\
+             [optimize]\nmethod = \"exact\"\ncandidate_step = {{ x = {step:.1}, y = {step:.1}, z = 3.0, pitch_deg = 10.0 }}\nrefine = true\nrefine_evaluations = 300\n",
+            -radius_m * 0.9,
+            radius_m * 0.9,
+            -radius_m * 0.9,
+            radius_m * 0.9,
+            step = (radius_m / 8.0).max(2.0),
+        )
+    } else {
+        format!(
+            "# {count} x {model} on the existing poles (signals, lamps, masts): poles.csv.\n\
+             [[sensors]]\nname = \"on a pole\"\nmodel = \"{model}\"\ncount = {count}\ncandidates = \"poles.csv\"\n\n\
+             [optimize]\nmethod = \"exact\"\n# Refinement turns the chosen sensors on their poles (positions stay).\n\
+             candidate_step = {{ roll_deg = 10.0, pitch_deg = 10.0, yaw_deg = 45.0 }}\nrefine = true\nrefine_evaluations = 200\n"
+        )
+    };
     // At most 64 layers, so the fan walk serves level lidars.
     let zmax = (top + 1.0).min(-1.0 + 64.0 * voxel_m);
     let scenario = format!(
@@ -106,10 +123,7 @@ pub fn from_osm(
          [evaluation]\ntraversal = \"exact\"\nmetric = \"lo\"\n\n\
          # The roads within the radius (carriageways), for coverage objectives.\n\
          [[target_areas]]\ngeojson = \"roads.geojson\"\n\n\
-         # {count} x {model} on the existing poles (signals, lamps, masts): poles.csv.\n\
-         [[sensors]]\nname = \"on a pole\"\nmodel = \"{model}\"\ncount = {count}\ncandidates = \"poles.csv\"\n\n\
-         [optimize]\nmethod = \"exact\"\n# Refinement turns the chosen sensors on their poles (positions stay).\n\
-         candidate_step = {{ roll_deg = 10.0, pitch_deg = 10.0, yaw_deg = 45.0 }}\nrefine = true\nrefine_evaluations = 200\n",
+         {sensors}",
         file.display(),
         origin.lat,
         origin.lon,
@@ -118,6 +132,7 @@ pub fn from_osm(
         radius_m,
         radius_m,
         zmax,
+        sensors = sensors_toml,
     );
     roadsight::fsutil::write_file(&out.join("scenario.toml"), scenario.as_bytes())?;
     site::preview::write_preview(&s, radius_m, 4.0, &out.join("preview.png"))?;

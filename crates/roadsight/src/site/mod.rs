@@ -7,7 +7,8 @@
 //!
 //! **What is built** (every choice documented here and in the README):
 //! - the ground: a flat plane at z = 0 over the crop square (class 2);
-//! - buildings (closed ways tagged `building`): walls and a flat roof at `height` (metres, a
+//! - buildings (closed ways tagged `building`, and the outer rings of multipolygon relations
+//!   tagged `building`; inner rings, courtyards, are not cut out): walls and a flat roof at `height` (metres, a
 //!   trailing ` m` allowed), else `building:levels` x 3 m, else 9 m (three levels); surfaces
 //!   only, since beams stop at the first occupied voxel (class 6);
 //! - street furniture as vertical poles: `highway=traffic_signals` 6 m, `highway=street_lamp`
@@ -20,7 +21,7 @@
 //!   one-way roads) x 3.25 m.
 //!
 //! Surfaces are sampled every `spacing_m` (default 0.2 m, half the paper's voxel), so that every
-//! voxel a surface crosses holds a point. Relations (multipolygons) are not read.
+//! voxel a surface crosses holds a point.
 
 pub mod osm;
 pub mod preview;
@@ -284,6 +285,26 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
                 {
                     b.site.roads.push(poly);
                 }
+            }
+        }
+    }
+    for m in &osm.multipolygons {
+        let Some(tags) = Some(&m.tags).filter(|t| t.contains_key("building")) else {
+            continue;
+        };
+        for refs in osm.outer_rings(m) {
+            let ring: Vec<[f64; 2]> = refs
+                .iter()
+                .filter_map(|r| osm.nodes.get(r).copied())
+                .map(xy)
+                .collect();
+            if ring.len() < 4 || !near(&ring, 100.0) {
+                continue;
+            }
+            let h = building_height(tags);
+            b.prism(&ring, h, 6);
+            if near(&ring, 0.0) {
+                b.site.buildings.push((area(&ring), h));
             }
         }
     }

@@ -1,6 +1,6 @@
 //! OpenStreetMap data, read from PBF (through `osmpbf`) or XML (through `roxmltree`): the nodes
-//! with their WGS84 positions and tags, and the ways with their node lists and tags. Relations
-//! are not read (multipolygon buildings are skipped; documented).
+//! with their WGS84 positions and tags, the ways with their node lists and tags, and the
+//! multipolygon relations with the ways of their outer rings (buildings drawn as relations).
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -21,6 +21,17 @@ pub struct Way {
     pub tags: Tags,
 }
 
+/// A multipolygon relation: the ways of its `outer` members, and its tags.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Multipolygon {
+    /// The relation's id.
+    pub id: i64,
+    /// The way ids of its outer members.
+    pub outer: Vec<i64>,
+    /// Its tags.
+    pub tags: Tags,
+}
+
 /// What an OSM file holds.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Osm {
@@ -30,6 +41,8 @@ pub struct Osm {
     pub node_tags: HashMap<i64, Tags>,
     /// The ways, in file order.
     pub ways: Vec<Way>,
+    /// The multipolygon relations, in file order.
+    pub multipolygons: Vec<Multipolygon>,
 }
 
 impl Osm {
@@ -39,6 +52,46 @@ impl Osm {
             .iter()
             .filter_map(|r| self.nodes.get(r).copied())
             .collect()
+    }
+
+    /// The closed outer rings of a multipolygon, as node-id lists: its outer ways joined end
+    /// to end (a way may be reversed). Rings that do not close are dropped.
+    pub fn outer_rings(&self, m: &Multipolygon) -> Vec<Vec<i64>> {
+        let by_id: HashMap<i64, &Way> = self
+            .ways
+            .iter()
+            .filter(|w| m.outer.contains(&w.id))
+            .map(|w| (w.id, w))
+            .collect();
+        let mut parts: Vec<Vec<i64>> = m
+            .outer
+            .iter()
+            .filter_map(|id| by_id.get(id))
+            .map(|w| w.refs.clone())
+            .filter(|r| r.len() >= 2)
+            .collect();
+        let mut rings = Vec::new();
+        while let Some(mut ring) = parts.pop() {
+            loop {
+                if ring.len() >= 4 && ring.first() == ring.last() {
+                    rings.push(ring);
+                    break;
+                }
+                let end = ring.last().copied();
+                let Some(i) = parts
+                    .iter()
+                    .position(|p| p.first().copied() == end || p.last().copied() == end)
+                else {
+                    break;
+                };
+                let mut next = parts.swap_remove(i);
+                if next.first().copied() != end {
+                    next.reverse();
+                }
+                ring.extend(next.into_iter().skip(1));
+            }
+        }
+        rings
     }
 }
 
@@ -96,7 +149,24 @@ fn read_pbf(path: &Path) -> Result<Osm> {
                 refs: w.refs().collect(),
                 tags: tags_of(&mut w.tags()),
             }),
-            Element::Relation(_) => {}
+            Element::Relation(r) => {
+                let tags = tags_of(&mut r.tags());
+                if tags.get("type").is_some_and(|t| t == "multipolygon") {
+                    let outer = r
+                        .members()
+                        .filter(|m| {
+                            m.member_type == osmpbf::RelMemberType::Way
+                                && m.role().is_ok_and(|role| role == "outer" || role.is_empty())
+                        })
+                        .map(|m| m.member_id)
+                        .collect();
+                    osm.multipolygons.push(Multipolygon {
+                        id: r.id(),
+                        outer,
+                        tags,
+                    });
+                }
+            }
         })
         .map_err(|e| Error::parse(path, None, format!("not a valid OSM PBF file: {e}")))?;
     Ok(osm)
@@ -168,6 +238,25 @@ pub fn read_xml(text: &str, path: &Path) -> Result<Osm> {
                     refs,
                     tags: tags(&n),
                 });
+            }
+            "relation" => {
+                let t = tags(&n);
+                if t.get("type").is_some_and(|v| v == "multipolygon") {
+                    let outer = n
+                        .children()
+                        .filter(|c| {
+                            c.has_tag_name("member")
+                                && c.attribute("type") == Some("way")
+                                && matches!(c.attribute("role"), Some("outer") | Some("") | None)
+                        })
+                        .filter_map(|c| c.attribute("ref")?.parse::<i64>().ok())
+                        .collect();
+                    osm.multipolygons.push(Multipolygon {
+                        id: n.attribute("id").and_then(|v| v.parse().ok()).unwrap_or(0),
+                        outer,
+                        tags: t,
+                    });
+                }
             }
             _ => {}
         }

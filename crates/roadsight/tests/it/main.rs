@@ -8,3 +8,4 @@ mod oracle;
 mod placement;
 mod properties;
 mod readers;
+mod site;
