@@ -34,6 +34,26 @@ const SAMPLE_SITE: &[u8] = include_bytes!("../../../examples/intersection/site.l
 const SAMPLE_SCENARIO: &str = include_str!("../../../examples/intersection/scenario.toml");
 const SAMPLE_OPTIMIZE: &str = include_str!("../../../examples/intersection/optimize.toml");
 const SAMPLE_AUTOSCOOP: &str = include_str!("../../../examples/intersection/autoscoop.toml");
+/// The real sample site: a signal-controlled intersection of central Helsinki built from
+/// OpenStreetMap (ODbL), with its poles.
+const HELSINKI: [(&str, &[u8]); 4] = [
+    (
+        "site.laz",
+        include_bytes!("../../../examples/helsinki/site.laz"),
+    ),
+    (
+        "scenario.toml",
+        include_bytes!("../../../examples/helsinki/scenario.toml"),
+    ),
+    (
+        "poles.csv",
+        include_bytes!("../../../examples/helsinki/poles.csv"),
+    ),
+    (
+        "roads.geojson",
+        include_bytes!("../../../examples/helsinki/roads.geojson"),
+    ),
+];
 
 /// The GA budget of the demo: small, so it runs in seconds (the paper's is 100 x 300).
 const DEMO_POPULATION: usize = 24;
@@ -690,6 +710,7 @@ fn demo(json: bool, limit: u64) -> Result<()> {
     results.extend(ga_cases.iter().map(|(_, s)| eval.evaluate(s)));
     let cases: Vec<(String, Vec<(&Beams, Pose)>)> = cases.into_iter().chain(ga_cases).collect();
     let autoscoop = demo_autoscoop(&dir.0, &space)?;
+    let (hel_sc, hel) = demo_helsinki(&dir.0, limit)?;
     let elapsed_s = started.elapsed().as_secs_f64();
     if json {
         let mut v = space_json(&sc, &space);
@@ -714,6 +735,14 @@ fn demo(json: bool, limit: u64) -> Result<()> {
             "cluster_ratio": autoscoop.cluster_ratio,
             "overlap_factor": autoscoop.overlap_factor,
             "epochs_per_sensor": autoscoop.epochs_per_sensor,
+        });
+        v["helsinki"] = json!({
+            "lo": hel.lo,
+            "discrete_lo": hel.fixed_lo + hel.plan.value,
+            "optimal": hel.plan.optimal,
+            "gap": hel.plan.gap,
+            "candidates": hel.sizes[0],
+            "sensors": hel.sensors.iter().map(|(l, m, p, _)| json!({"label": l, "model": m, "pose": pose_json(p)})).collect::<Vec<_>>(),
         });
         return stdout_json(&v);
     }
@@ -777,10 +806,61 @@ fn demo(json: bool, limit: u64) -> Result<()> {
         autoscoop.overlap_factor
     );
     s += &format!(
+        "\nPlacements with proof on a real site: a signal-controlled intersection of central Helsinki\n\
+         built from OpenStreetMap (\u{a9} OpenStreetMap contributors, ODbL), its {} poles (signals,\n\
+         lamps) the candidates; the best 2 x Pandar40P by branch and bound, turned on their poles:\n\n",
+        hel.sizes[0]
+    );
+    let mut t = Table::new(&["sensor", "x", "y", "z", "roll", "pitch", "yaw", "LO alone"]);
+    for (i, (label, _, p, _)) in hel.sensors.iter().enumerate() {
+        t.row(vec![
+            label.clone(),
+            format!("{:.2}", p.x),
+            format!("{:.2}", p.y),
+            format!("{:.2}", p.z),
+            format!("{:.1}", p.roll_deg),
+            format!("{:.1}", p.pitch_deg),
+            format!("{:.1}", p.yaw_deg),
+            thousands(hel.alone[i]),
+        ]);
+    }
+    s += &t.render();
+    s += &format!(
+        "\nLO {} over the poles ({}), refined to {} ({:.2} % of the {} voxels)\n\
+         (the full run: `roadsight optimize examples/helsinki/scenario.toml --out DIR`;\n\
+         your own site: `roadsight site from-osm FILE.osm.pbf --center LAT,LON --out DIR`)\n",
+        thousands((hel.fixed_lo + hel.plan.value) as usize),
+        if hel.plan.optimal {
+            "proven optimal".to_string()
+        } else {
+            format!("gap {:.2} %", 100.0 * hel.plan.gap)
+        },
+        thousands(hel.lo),
+        100.0 * hel.lo as f64 / hel_sc.max(1) as f64,
+        thousands(hel_sc),
+    );
+    s += &format!(
         "\ndone in {:.1} s (map read and voxelised in {load_ms:.0} ms)\n",
         started.elapsed().as_secs_f64()
     );
     stdout_text(&s)
+}
+
+/// The demo's third part: exact placement of two Pandar40P on the Helsinki poles. Returns the
+/// grid's voxel count and the placement.
+fn demo_helsinki(dir: &Path, limit: u64) -> Result<(usize, crate::placement::LoPlacement)> {
+    let hel = dir.join("helsinki");
+    std::fs::create_dir_all(&hel).with_context(|| format!("creating {}", hel.display()))?;
+    for (name, bytes) in HELSINKI {
+        std::fs::write(hel.join(name), bytes)
+            .with_context(|| format!("writing the Helsinki sample into {}", hel.display()))?;
+    }
+    let sc = Scenario::from_file(hel.join("scenario.toml"))?;
+    let (space, _) = load(&sc, limit)?;
+    let mut p = roadsight::placement::params::PlacementParams::from_table(sc.optimize.as_ref())?;
+    p.refine_evaluations = p.refine_evaluations.min(100);
+    let r = crate::placement::place_lo(&sc, &space, Method::Exact, &p, true)?;
+    Ok((space.voxel_count(), r))
 }
 
 /// The ES budget of the demo: mu, lambda, epochs (the example scenario's is 40, 20, 30).

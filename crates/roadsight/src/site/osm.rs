@@ -156,7 +156,8 @@ fn read_pbf(path: &Path) -> Result<Osm> {
                         .members()
                         .filter(|m| {
                             m.member_type == osmpbf::RelMemberType::Way
-                                && m.role().is_ok_and(|role| role == "outer" || role.is_empty())
+                                && m.role()
+                                    .is_ok_and(|role| role == "outer" || role.is_empty())
                         })
                         .map(|m| m.member_id)
                         .collect();

@@ -20,16 +20,31 @@ fn xml() -> String {
     };
     let mut s = String::from("<?xml version=\"1.0\"?>\n<osm version=\"0.6\">\n");
     // A 10 x 10 m building, 12.5 m high; a 20 x 5 m one with 2 levels; one with no height.
-    for (id, x, y) in [(1, 0.0, 0.0), (2, 10.0, 0.0), (3, 10.0, 10.0), (4, 0.0, 10.0)] {
+    for (id, x, y) in [
+        (1, 0.0, 0.0),
+        (2, 10.0, 0.0),
+        (3, 10.0, 10.0),
+        (4, 0.0, 10.0),
+    ] {
         s += &node(id, x, y, "");
     }
-    for (id, x, y) in [(5, -30.0, -20.0), (6, -10.0, -20.0), (7, -10.0, -15.0), (8, -30.0, -15.0)] {
+    for (id, x, y) in [
+        (5, -30.0, -20.0),
+        (6, -10.0, -20.0),
+        (7, -10.0, -15.0),
+        (8, -30.0, -15.0),
+    ] {
         s += &node(id, x, y, "");
     }
     for (id, x, y) in [(9, 20.0, 20.0), (10, 24.0, 20.0), (11, 24.0, 24.0)] {
         s += &node(id, x, y, "");
     }
-    for (id, x, y) in [(40, 30.0, 30.0), (41, 40.0, 30.0), (42, 40.0, 40.0), (43, 30.0, 40.0)] {
+    for (id, x, y) in [
+        (40, 30.0, 30.0),
+        (41, 40.0, 30.0),
+        (42, 40.0, 40.0),
+        (43, 30.0, 40.0),
+    ] {
         s += &node(id, x, y, "");
     }
     s += &node(20, -5.0, 5.0, "<tag k=\"highway\" v=\"traffic_signals\"/>");
@@ -80,7 +95,11 @@ fn buildings_furniture_and_roads_from_osm_xml() {
     // The signal and the near lamp are candidates, 0.5 m above their poles; the far lamp is
     // outside the crop.
     assert_eq!(site.mounts.len(), 2);
-    let signal = site.mounts.iter().find(|m| m.kind == "traffic_signals").unwrap();
+    let signal = site
+        .mounts
+        .iter()
+        .find(|m| m.kind == "traffic_signals")
+        .unwrap();
     assert!((signal.position[0] + 5.0).abs() < 1e-3 && (signal.position[1] - 5.0).abs() < 1e-3);
     assert_eq!(signal.position[2], 6.5);
     assert_eq!(site.trees, 1);
@@ -89,8 +108,16 @@ fn buildings_furniture_and_roads_from_osm_xml() {
     let area = roadsight::objective::coverage::ring_area(&site.roads[0]).abs();
     assert!((area - 80.0 * 13.0).abs() < 1.0, "{area}");
     // Every point is inside the crop; the roof of the tall building is at 12.5 m.
-    assert!(site.points.iter().all(|p| p[0].abs() <= 50.0 && p[1].abs() <= 50.0));
-    assert!(site.points.iter().any(|p| (p[2] - 12.5).abs() < 1e-9 && p[0] > 1.0 && p[0] < 9.0));
+    assert!(
+        site.points
+            .iter()
+            .all(|p| p[0].abs() <= 50.0 && p[1].abs() <= 50.0)
+    );
+    assert!(
+        site.points
+            .iter()
+            .any(|p| (p[2] - 12.5).abs() < 1e-9 && p[0] > 1.0 && p[0] < 9.0)
+    );
     for class in [2u8, 5, 6, 64] {
         assert!(site.classes.contains(&class), "class {class}");
     }
@@ -114,9 +141,12 @@ fn a_centre_outside_the_extract_is_a_clear_error() {
 
 #[test]
 fn malformed_osm_names_the_file_and_line() {
-    let e = read_xml("<osm>\n<node id=\"1\" lat=\"x\" lon=\"2\"/>\n</osm>", Path::new("bad.osm"))
-        .unwrap_err()
-        .to_string();
+    let e = read_xml(
+        "<osm>\n<node id=\"1\" lat=\"x\" lon=\"2\"/>\n</osm>",
+        Path::new("bad.osm"),
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("bad.osm") && e.contains('2'), "{e}");
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("junk.osm.pbf");
