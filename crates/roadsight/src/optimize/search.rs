@@ -321,45 +321,8 @@ impl SearchSpace {
 /// [`Error::Io`] when the file cannot be read; [`Error::Parse`] when it is not JSON, holds no
 /// polygon, or is in WGS84 while the scenario states no `[site] origin`.
 pub fn read_geojson_polygons(path: &Path, origin: Option<&Origin>) -> Result<Vec<Vec<[f64; 2]>>> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-    let json: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| Error::parse(path, Some(e.line()), format!("not GeoJSON: {e}")))?;
+    let json = read_geojson(path)?;
     let mut rings = Vec::new();
-    collect_polygons(&json, &mut rings);
-    if rings.is_empty() {
-        return Err(Error::parse(
-            path,
-            None,
-            "holds no Polygon or MultiPolygon with three or more corners",
-        ));
-    }
-    let crs84 = json
-        .pointer("/crs/properties/name")
-        .and_then(|n| n.as_str())
-        .is_some_and(|n| n.contains("CRS84") || n.ends_with("4326"));
-    let lon_lat = rings
-        .iter()
-        .flatten()
-        .all(|p| p[0].abs() <= 180.0 && p[1].abs() <= 90.0);
-    if crs84 || (json.get("crs").is_none() && lon_lat) {
-        let Some(o) = origin else {
-            return Err(Error::parse(
-                path,
-                None,
-                "the polygons are WGS84 longitude and latitude, but the scenario states no \
-                 `[site] origin = { lat = .., lon = .. }` to place them in the site frame; add \
-                 one, or export them in the map's CRS (QGIS: Export > Save Features As)",
-            ));
-        };
-        return Ok(rings
-            .into_iter()
-            .map(|r| r.into_iter().map(|p| o.to_site(p[0], p[1])).collect())
-            .collect());
-    }
-    Ok(rings)
-}
-
-fn collect_polygons(v: &serde_json::Value, out: &mut Vec<Vec<[f64; 2]>>) {
     let ring = |r: &serde_json::Value| -> Option<Vec<[f64; 2]>> {
         let pts: Option<Vec<[f64; 2]>> = r
             .as_array()?
@@ -371,50 +334,115 @@ fn collect_polygons(v: &serde_json::Value, out: &mut Vec<Vec<[f64; 2]>>) {
             .collect();
         pts.filter(|p| p.len() >= 3 && p.iter().all(|c| c[0].is_finite() && c[1].is_finite()))
     };
+    each_geometry(
+        &json,
+        None,
+        &mut |g, _| match g.get("type").and_then(|t| t.as_str()) {
+            Some("Polygon") => rings.extend(g.pointer("/coordinates/0").and_then(ring)),
+            Some("MultiPolygon") => {
+                for p in g
+                    .get("coordinates")
+                    .and_then(|c| c.as_array())
+                    .into_iter()
+                    .flatten()
+                {
+                    rings.extend(p.get(0).and_then(ring));
+                }
+            }
+            _ => {}
+        },
+    );
+    if rings.is_empty() {
+        return Err(Error::parse(
+            path,
+            None,
+            "holds no Polygon or MultiPolygon with three or more corners",
+        ));
+    }
+    let all: Vec<[f64; 2]> = rings.iter().flatten().copied().collect();
+    if let Some(o) = wgs84_origin(&json, &all, path, origin, "polygons")? {
+        return Ok(rings
+            .into_iter()
+            .map(|r| r.into_iter().map(|p| o.to_site(p[0], p[1])).collect())
+            .collect());
+    }
+    Ok(rings)
+}
+
+/// Reads a GeoJSON file as JSON.
+///
+/// # Errors
+/// [`Error::Io`], or [`Error::Parse`] naming the line for text that is not JSON.
+pub(crate) fn read_geojson(path: &Path) -> Result<serde_json::Value> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    serde_json::from_str(&text)
+        .map_err(|e| Error::parse(path, Some(e.line()), format!("not GeoJSON: {e}")))
+}
+
+/// Calls `f(geometry, properties)` for every geometry of a GeoJSON object: the features of a
+/// FeatureCollection, a Feature's geometry (with its properties), the members of a
+/// GeometryCollection, or a bare geometry.
+pub(crate) fn each_geometry(
+    v: &serde_json::Value,
+    props: Option<&serde_json::Value>,
+    f: &mut dyn FnMut(&serde_json::Value, Option<&serde_json::Value>),
+) {
+    let list = |k: &str| v.get(k).and_then(|x| x.as_array()).into_iter().flatten();
     match v.get("type").and_then(|t| t.as_str()) {
         Some("FeatureCollection") => {
-            for f in v
-                .get("features")
-                .and_then(|f| f.as_array())
-                .into_iter()
-                .flatten()
-            {
-                collect_polygons(f, out);
+            for feature in list("features") {
+                each_geometry(feature, None, f);
             }
         }
         Some("Feature") => {
             if let Some(g) = v.get("geometry") {
-                collect_polygons(g, out);
+                each_geometry(g, v.get("properties"), f);
             }
         }
         Some("GeometryCollection") => {
-            for g in v
-                .get("geometries")
-                .and_then(|g| g.as_array())
-                .into_iter()
-                .flatten()
-            {
-                collect_polygons(g, out);
+            for g in list("geometries") {
+                each_geometry(g, props, f);
             }
         }
-        Some("Polygon") => {
-            if let Some(r) = v.pointer("/coordinates/0").and_then(ring) {
-                out.push(r);
-            }
-        }
-        Some("MultiPolygon") => {
-            for p in v
-                .get("coordinates")
-                .and_then(|c| c.as_array())
-                .into_iter()
-                .flatten()
-            {
-                if let Some(r) = p.get(0).and_then(ring) {
-                    out.push(r);
-                }
-            }
-        }
-        _ => {}
+        Some(_) => f(v, props),
+        None => {}
+    }
+}
+
+/// The origin to project a GeoJSON file's coordinates `coords` with, when the file is WGS84
+/// (RFC 7946; a `crs` naming CRS84 or EPSG:4326, or no `crs` and every coordinate within
+/// longitude and latitude ranges); `None` when it is in site coordinates already.
+///
+/// # Errors
+/// [`Error::Parse`] for a WGS84 file and no `origin`.
+pub(crate) fn wgs84_origin<'a>(
+    json: &serde_json::Value,
+    coords: &[[f64; 2]],
+    path: &Path,
+    origin: Option<&'a Origin>,
+    what: &str,
+) -> Result<Option<&'a Origin>> {
+    let crs84 = json
+        .pointer("/crs/properties/name")
+        .and_then(|n| n.as_str())
+        .is_some_and(|n| n.contains("CRS84") || n.ends_with("4326"));
+    let lon_lat = coords
+        .iter()
+        .all(|p| p[0].abs() <= 180.0 && p[1].abs() <= 90.0);
+    if !(crs84 || (json.get("crs").is_none() && lon_lat)) {
+        return Ok(None);
+    }
+    match origin {
+        Some(o) => Ok(Some(o)),
+        None => Err(Error::parse(
+            path,
+            None,
+            format!(
+                "the {what} are WGS84 longitude and latitude, but the scenario states no \
+                 `[site] origin = {{ lat = .., lon = .. }}` to place them in the site frame; add \
+                 one, or export them in the map's CRS (QGIS: Export > Save Features As)"
+            ),
+        )),
     }
 }
 

@@ -7,7 +7,7 @@ use rand_pcg::Pcg64;
 
 use crate::geo::Origin;
 use crate::objective::coverage::inside;
-use crate::optimize::search::{COMPONENTS, SearchSpace};
+use crate::optimize::search::{COMPONENTS, SearchSpace, each_geometry, read_geojson, wgs84_origin};
 use crate::sensor::Pose;
 use crate::{Error, Result};
 
@@ -219,11 +219,38 @@ pub struct Pole {
 /// [`Error::Io`], or [`Error::Parse`] for a file that is not JSON, holds no point, or is in
 /// WGS84 without an origin.
 pub fn read_geojson_points(path: &Path, origin: Option<&Origin>) -> Result<Vec<Pole>> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-    let json: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| Error::parse(path, Some(e.line()), format!("not GeoJSON: {e}")))?;
+    let json = read_geojson(path)?;
     let mut poles = Vec::new();
-    collect_points(&json, None, &mut poles);
+    each_geometry(&json, None, &mut |g, props| {
+        let prop = |k: &str| props.and_then(|p| p.get(k)).and_then(|x| x.as_f64());
+        let point = |c: &serde_json::Value| -> Option<Pole> {
+            let a = c.as_array()?;
+            let xy = [a.first()?.as_f64()?, a.get(1)?.as_f64()?];
+            let z = a.get(2).and_then(|z| z.as_f64()).or_else(|| prop("z"));
+            let angles_deg = [
+                prop("roll_deg").unwrap_or(0.0),
+                prop("pitch_deg").unwrap_or(0.0),
+                prop("yaw_deg").unwrap_or(0.0),
+            ];
+            let finite =
+                xy.iter().chain(&angles_deg).all(|x| x.is_finite()) && z.is_none_or(f64::is_finite);
+            finite.then_some(Pole { xy, z, angles_deg })
+        };
+        match g.get("type").and_then(|t| t.as_str()) {
+            Some("Point") => poles.extend(g.get("coordinates").and_then(point)),
+            Some("MultiPoint") => {
+                for c in g
+                    .get("coordinates")
+                    .and_then(|c| c.as_array())
+                    .into_iter()
+                    .flatten()
+                {
+                    poles.extend(point(c));
+                }
+            }
+            _ => {}
+        }
+    });
     if poles.is_empty() {
         return Err(Error::parse(
             path,
@@ -231,73 +258,13 @@ pub fn read_geojson_points(path: &Path, origin: Option<&Origin>) -> Result<Vec<P
             "holds no Point or MultiPoint feature with finite coordinates",
         ));
     }
-    let crs84 = json
-        .pointer("/crs/properties/name")
-        .and_then(|n| n.as_str())
-        .is_some_and(|n| n.contains("CRS84") || n.ends_with("4326"));
-    let lon_lat = poles
-        .iter()
-        .all(|p| p.xy[0].abs() <= 180.0 && p.xy[1].abs() <= 90.0);
-    if crs84 || (json.get("crs").is_none() && lon_lat) {
-        let Some(o) = origin else {
-            return Err(Error::parse(
-                path,
-                None,
-                "the points are WGS84 longitude and latitude, but the scenario states no \
-                 `[site] origin = { lat = .., lon = .. }` to place them in the site frame",
-            ));
-        };
+    let xy: Vec<[f64; 2]> = poles.iter().map(|p| p.xy).collect();
+    if let Some(o) = wgs84_origin(&json, &xy, path, origin, "points")? {
         for p in &mut poles {
             p.xy = o.to_site(p.xy[0], p.xy[1]);
         }
     }
     Ok(poles)
-}
-
-fn collect_points(v: &serde_json::Value, props: Option<&serde_json::Value>, out: &mut Vec<Pole>) {
-    let prop = |k: &str| props.and_then(|p| p.get(k)).and_then(|x| x.as_f64());
-    let point = |c: &serde_json::Value| -> Option<Pole> {
-        let a = c.as_array()?;
-        let xy = [a.first()?.as_f64()?, a.get(1)?.as_f64()?];
-        let z = a.get(2).and_then(|z| z.as_f64()).or_else(|| prop("z"));
-        let angles_deg = [
-            prop("roll_deg").unwrap_or(0.0),
-            prop("pitch_deg").unwrap_or(0.0),
-            prop("yaw_deg").unwrap_or(0.0),
-        ];
-        let finite =
-            xy.iter().chain(&angles_deg).all(|x| x.is_finite()) && z.is_none_or(f64::is_finite);
-        finite.then_some(Pole { xy, z, angles_deg })
-    };
-    match v.get("type").and_then(|t| t.as_str()) {
-        Some("FeatureCollection") => {
-            for f in v
-                .get("features")
-                .and_then(|f| f.as_array())
-                .into_iter()
-                .flatten()
-            {
-                collect_points(f, None, out);
-            }
-        }
-        Some("Feature") => {
-            if let Some(g) = v.get("geometry") {
-                collect_points(g, v.get("properties"), out);
-            }
-        }
-        Some("Point") => out.extend(v.get("coordinates").and_then(point)),
-        Some("MultiPoint") => {
-            for c in v
-                .get("coordinates")
-                .and_then(|c| c.as_array())
-                .into_iter()
-                .flatten()
-            {
-                out.extend(point(c));
-            }
-        }
-        _ => {}
-    }
 }
 
 #[cfg(test)]
