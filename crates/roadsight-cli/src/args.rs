@@ -198,6 +198,18 @@ pub enum SiteSource {
         #[arg(long)]
         out: PathBuf,
     },
+    /// From a triangle mesh (OBJ, in the site's metres, z up): its surfaces sampled into a
+    /// point cloud (LAZ, LAS, PLY or PCD by the extension) that every command reads.
+    FromMesh {
+        /// The OBJ file.
+        file: PathBuf,
+        /// Point spacing on every surface, metres (at most half the voxel edge you will use).
+        #[arg(long, default_value_t = 0.2)]
+        spacing: f64,
+        /// The output point cloud.
+        #[arg(long)]
+        out: PathBuf,
+    },
 }
 
 /// The synthetic sites.

@@ -219,6 +219,9 @@ pub fn run(cli: Cli) -> Result<()> {
             let origin = crate::site::parse_center(&center)?;
             crate::site::from_osm(&file, origin, radius, spacing, voxel, &model, count, &out)
         }
+        Command::Site {
+            source: SiteSource::FromMesh { file, spacing, out },
+        } => crate::site::from_mesh(&file, spacing, &out),
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => generate(seed, &out),

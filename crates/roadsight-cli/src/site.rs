@@ -157,3 +157,24 @@ pub fn from_osm(
         out.join("results").display(),
     ))
 }
+
+/// `roadsight site from-mesh`: the mesh's surfaces as a point cloud.
+pub fn from_mesh(file: &Path, spacing_m: f64, out: &Path) -> Result<()> {
+    if !(spacing_m.is_finite() && spacing_m > 0.0) {
+        return Err(BadInput("--spacing must be a positive number of metres".into()).into());
+    }
+    let mesh = site::mesh::read_obj(file)?;
+    let points = mesh.sample(spacing_m);
+    roadsight::map::write_map(out, &points, None)?;
+    let b = roadsight::map::Bounds::of(&points).context("the mesh has no point")?;
+    stdout_text(&format!(
+        "{} triangles ({}) sampled every {spacing_m} m into {} points, {:.1} x {:.1} x {:.1} m; wrote {}\n",
+        thousands(mesh.triangles.len()),
+        if mesh.is_closed() { "closed" } else { "open" },
+        thousands(points.len()),
+        b.max[0] - b.min[0],
+        b.max[1] - b.min[1],
+        b.max[2] - b.min[2],
+        out.display()
+    ))
+}

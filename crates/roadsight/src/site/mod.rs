@@ -23,6 +23,7 @@
 //! Surfaces are sampled every `spacing_m` (default 0.2 m, half the paper's voxel), so that every
 //! voxel a surface crosses holds a point.
 
+pub mod mesh;
 pub mod osm;
 pub mod preview;
 

@@ -119,7 +119,7 @@ fn read_pbf(path: &Path) -> Result<Osm> {
     if !path.exists() {
         return Err(Error::io(
             path,
-            std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"),
+            std::io::Error::from(std::io::ErrorKind::NotFound),
         ));
     }
     let reader = ElementReader::from_path(path)

@@ -154,3 +154,63 @@ fn malformed_osm_names_the_file_and_line() {
     let e = read_osm(&p).unwrap_err().to_string();
     assert!(e.contains("junk.osm.pbf"), "{e}");
 }
+
+mod meshes {
+    use roadsight::grid::SpaceSpec;
+    use roadsight::site::mesh::{cuboid, read_obj, sphere, voxelize};
+
+    fn spec(voxel_m: f64) -> SpaceSpec {
+        SpaceSpec {
+            min: [-5.0, -5.0, -5.0],
+            max: [5.0, 5.0, 5.0],
+            voxel_m,
+        }
+    }
+
+    #[test]
+    fn a_solid_cube_and_sphere_match_their_volumes() {
+        // A 4 m cube on voxel boundaries: exactly 10 x 10 x 10 voxels of 0.4 m inside.
+        let cube = cuboid([-2.2, -2.2, -2.2], [1.8, 1.8, 1.8]);
+        assert!(cube.is_closed());
+        let mut s = roadsight::grid::OccupancySpace::empty(spec(0.4)).unwrap();
+        cube.fill_solid(&mut s);
+        assert_eq!(s.weighted_count(), 1000);
+        // A sphere of radius 3 m at 0.2 m voxels: within 2 % of 4/3 pi r^3 (the mesh is
+        // inscribed, so slightly smaller).
+        let ball = sphere([0.0, 0.0, 0.0], 3.0, 64, 128);
+        assert!(ball.is_closed());
+        let mut s = roadsight::grid::OccupancySpace::empty(spec(0.2)).unwrap();
+        ball.fill_solid(&mut s);
+        let v = s.weighted_count() as f64 * 0.2f64.powi(3);
+        let exact = 4.0 / 3.0 * std::f64::consts::PI * 27.0;
+        assert!((v - exact).abs() / exact < 0.02, "{v} vs {exact}");
+        // Surfaces and interior together cover at least the interior.
+        let full = voxelize(&ball, spec(0.2), 0.1, true).unwrap();
+        assert!(full.weighted_count() >= s.weighted_count());
+    }
+
+    #[test]
+    fn a_mesh_and_its_sampled_cloud_give_the_same_voxels() {
+        let dir = tempfile::tempdir().unwrap();
+        let obj = dir.path().join("box.obj");
+        std::fs::write(
+            &obj,
+            "v -1 -1 0\nv 3 -1 0\nv 3 2 0\nv -1 2 0\nv -1 -1 4\nv 3 -1 4\nv 3 2 4\nv -1 2 4\n\
+             f 1 2 3 4\nf 5 8 7 6\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 4 8 5 1\n",
+        )
+        .unwrap();
+        let mesh = read_obj(&obj).unwrap();
+        assert_eq!(mesh.triangles.len(), 12);
+        assert!(mesh.is_closed());
+        let direct = voxelize(&mesh, spec(0.4), 0.2, false).unwrap();
+        let cloud = dir.path().join("box.ply");
+        roadsight::map::write_map(&cloud, &mesh.sample(0.2), None).unwrap();
+        let read = roadsight::map::read_map(&cloud).unwrap();
+        let via = roadsight::grid::OccupancySpace::from_cloud(spec(0.4), &read).unwrap();
+        assert_eq!(direct.weighted_count(), via.weighted_count());
+        assert!(direct.weighted_count() > 0);
+        let bad = dir.path().join("bad.obj");
+        std::fs::write(&bad, "v 0 0 0\nf 1 2 3\n").unwrap();
+        assert!(read_obj(&bad).unwrap_err().to_string().contains("bad.obj"));
+    }
+}
