@@ -16,7 +16,7 @@ use serde_json::json;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use crate::commands::{BadInput, load, percent, pose_json, stdout_text};
-use crate::output::{Table, thousands};
+use crate::output::{Table, pose_cells, thousands};
 
 /// The GA's parameters from the scenario's `[optimize]`, with the command line's overrides.
 pub fn params(
@@ -313,26 +313,17 @@ pub fn optimize(
         "evaluations",
     ]);
     for (i, s) in placed.iter().enumerate() {
-        t.row(vec![
-            s.label.clone(),
-            s.model.clone(),
-            if s.ga.is_some() {
-                "GA".into()
-            } else {
-                "fixed".into()
-            },
-            format!("{:.2}", s.pose.x),
-            format!("{:.2}", s.pose.y),
-            format!("{:.2}", s.pose.z),
-            format!("{:.1}", s.pose.roll_deg),
-            format!("{:.1}", s.pose.pitch_deg),
-            format!("{:.1}", s.pose.yaw_deg),
+        let placed_by = if s.ga.is_some() { "GA" } else { "fixed" };
+        let mut row = vec![s.label.clone(), s.model.clone(), placed_by.into()];
+        row.extend(pose_cells(&s.pose));
+        row.extend([
             thousands(r.alone[i]),
             thousands(r.gain[i]),
             s.ga.as_ref()
                 .map(|g| thousands(g.evaluations))
                 .unwrap_or_default(),
         ]);
+        t.row(row);
     }
     stdout_text(&format!(
         "{}\nall together: {name} {} ({:.2} % of {} voxels); {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n",

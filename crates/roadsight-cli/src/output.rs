@@ -67,3 +67,15 @@ pub fn thousands(n: usize) -> String {
     }
     out
 }
+
+/// A pose as table cells: x, y, z in metres (2 decimals), roll, pitch, yaw in degrees (1).
+pub fn pose_cells(p: &roadsight::sensor::Pose) -> [String; 6] {
+    [
+        format!("{:.2}", p.x),
+        format!("{:.2}", p.y),
+        format!("{:.2}", p.z),
+        format!("{:.1}", p.roll_deg),
+        format!("{:.1}", p.pitch_deg),
+        format!("{:.1}", p.yaw_deg),
+    ]
+}

@@ -23,7 +23,7 @@ use roaring::RoaringBitmap;
 use serde_json::json;
 
 use crate::commands::{BadInput, load, percent, pose_json, stdout_text};
-use crate::output::{Table, thousands};
+use crate::output::{Table, pose_cells, thousands};
 
 /// One `[[sensors]]` entry the methods choose from.
 struct Group {
@@ -500,24 +500,13 @@ pub fn optimize(
         "pitch",
         "yaw",
         name,
-        "gain",
-        "alone-loss",
+        "gain (lost if it fails)",
     ]);
     for (i, (label, model, q, how)) in r.sensors.iter().enumerate() {
-        t.row(vec![
-            label.clone(),
-            model.clone(),
-            (*how).into(),
-            format!("{:.2}", q.x),
-            format!("{:.2}", q.y),
-            format!("{:.2}", q.z),
-            format!("{:.1}", q.roll_deg),
-            format!("{:.1}", q.pitch_deg),
-            format!("{:.1}", q.yaw_deg),
-            thousands(r.alone[i]),
-            thousands(r.gain[i]),
-            thousands(r.robust.failure_loss[i] as usize),
-        ]);
+        let mut row = vec![label.clone(), model.clone(), (*how).into()];
+        row.extend(pose_cells(q));
+        row.extend([thousands(r.alone[i]), thousands(r.gain[i])]);
+        t.row(row);
     }
     let bound_line = if p.goal_lo.is_some() {
         format!(
