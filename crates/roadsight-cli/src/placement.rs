@@ -835,7 +835,6 @@ pub fn compare(
         for s in 1..=seeds {
             let mut p = base.clone();
             p.seed = s;
-            p.refine_evaluations = usize::MAX;
             // Equal budgets: what the lattice leaves of the GA's walked poses goes to refinement.
             let probe = lo_candidates(sc, &space, &p)?.of.len();
             p.refine_evaluations = budget.saturating_sub(probe);

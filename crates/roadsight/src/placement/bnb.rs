@@ -52,14 +52,10 @@ impl Search<'_> {
     /// Subtrees that cannot beat this are cut: the best value, or with `keep` selections to
     /// remember, the worst of them once there are that many.
     fn cut(&self) -> f64 {
-        if self.keep <= 1 || self.top.len() < self.keep {
-            if self.keep <= 1 {
-                self.best_value as f64
-            } else {
-                f64::NEG_INFINITY
-            }
-        } else {
-            self.top.last().map_or(f64::NEG_INFINITY, |t| t.0 as f64)
+        match self.top.last() {
+            _ if self.keep <= 1 => self.best_value as f64,
+            Some(worst) if self.top.len() >= self.keep => worst.0 as f64,
+            _ => f64::NEG_INFINITY,
         }
     }
 
