@@ -170,6 +170,7 @@ pub enum Command {
 
 /// Sources of `roadsight site`.
 #[derive(Debug, Subcommand)]
+#[allow(clippy::enum_variant_names)] // `from-osm`, `from-mesh`, `from-cityjson` on the command line
 pub enum SiteSource {
     /// From an OpenStreetMap extract (.osm.pbf or .osm XML): buildings extruded from their
     /// height or levels, street furniture as poles and mount candidates, roads as target areas.
@@ -198,15 +199,61 @@ pub enum SiteSource {
         #[arg(long)]
         out: PathBuf,
     },
-    /// From a triangle mesh (OBJ, in the site's metres, z up): its surfaces sampled into a
-    /// point cloud (LAZ, LAS, PLY or PCD by the extension) that every command reads.
+    /// From a triangle mesh (OBJ, PLY faces, glTF or GLB; OBJ and PLY in metres with z up,
+    /// glTF y-up and turned z-up): its surfaces sampled into points. With `--out` a map file
+    /// (.laz, .las, .ply, .pcd) writes only the cloud; with a folder, also a scenario and a
+    /// preview.
     FromMesh {
-        /// The OBJ file.
+        /// The mesh file.
         file: PathBuf,
         /// Point spacing on every surface, metres (at most half the voxel edge you will use).
         #[arg(long, default_value_t = 0.2)]
         spacing: f64,
-        /// The output point cloud.
+        /// The terrain: `none` (the mesh holds it), `flat` (at the lowest vertex), `flat:Z`,
+        /// a LAS/LAZ file (its ground class 2), or a terrain mesh (a TIN).
+        #[arg(long, default_value = "none")]
+        ground: String,
+        /// The scenario's voxel edge, metres.
+        #[arg(long, default_value_t = 0.4)]
+        voxel: f64,
+        /// The sensor model the scenario places.
+        #[arg(long, default_value = "pandar40p")]
+        model: String,
+        /// How many of it.
+        #[arg(long, default_value_t = 2)]
+        count: usize,
+        /// The output: a map file, or a folder.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// From a CityJSON 1.0/1.1/2.0 city model: buildings (LOD1, LOD2 solids), TIN terrain,
+    /// roads as target areas and the other city objects, in the model's CRS.
+    FromCityjson {
+        /// The CityJSON file.
+        file: PathBuf,
+        /// The highest level of detail to keep (e.g. 1.2 or 2.2); default: each object's highest.
+        #[arg(long)]
+        lod: Option<f64>,
+        /// Keep only `MINX,MINY,MAXX,MAXY` (the model's CRS).
+        #[arg(long, value_name = "MINX,MINY,MAXX,MAXY")]
+        bbox: Option<String>,
+        /// Point spacing on every surface, metres.
+        #[arg(long, default_value_t = 0.2)]
+        spacing: f64,
+        /// The terrain: `auto` (the model's TINRelief, else flat at the lowest vertex), `none`,
+        /// `flat`, `flat:Z`, a LAS/LAZ file (its ground class 2), or a terrain mesh.
+        #[arg(long, default_value = "auto")]
+        ground: String,
+        /// The scenario's voxel edge, metres.
+        #[arg(long, default_value_t = 0.4)]
+        voxel: f64,
+        /// The sensor model the scenario places.
+        #[arg(long, default_value = "pandar40p")]
+        model: String,
+        /// How many of it.
+        #[arg(long, default_value_t = 2)]
+        count: usize,
+        /// The output: a map file, or a folder.
         #[arg(long)]
         out: PathBuf,
     },

@@ -220,8 +220,51 @@ pub fn run(cli: Cli) -> Result<()> {
             crate::site::from_osm(&file, origin, radius, spacing, voxel, &model, count, &out)
         }
         Command::Site {
-            source: SiteSource::FromMesh { file, spacing, out },
-        } => crate::site::from_mesh(&file, spacing, &out),
+            source:
+                SiteSource::FromMesh {
+                    file,
+                    spacing,
+                    ground,
+                    voxel,
+                    model,
+                    count,
+                    out,
+                },
+        } => {
+            let source = format!("roadsight site from-mesh {}", file.display());
+            let how = crate::site::LocalSite {
+                source: &source,
+                crs: None,
+                voxel_m: voxel,
+                model: &model,
+                count,
+            };
+            crate::site::from_mesh(&file, spacing, &ground, &how, &out)
+        }
+        Command::Site {
+            source:
+                SiteSource::FromCityjson {
+                    file,
+                    lod,
+                    bbox,
+                    spacing,
+                    ground,
+                    voxel,
+                    model,
+                    count,
+                    out,
+                },
+        } => {
+            let source = format!("roadsight site from-cityjson {}", file.display());
+            let how = crate::site::LocalSite {
+                source: &source,
+                crs: None,
+                voxel_m: voxel,
+                model: &model,
+                count,
+            };
+            crate::site::from_cityjson(&file, lod, bbox.as_deref(), spacing, &ground, &how, &out)
+        }
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => generate(seed, &out),

@@ -135,7 +135,7 @@ pub fn from_osm(
         sensors = sensors_toml,
     );
     roadsight::fsutil::write_file(&out.join("scenario.toml"), scenario.as_bytes())?;
-    site::preview::write_preview(&s, radius_m, 4.0, &out.join("preview.png"))?;
+    site::preview::write_preview(&s, [0.0, 0.0], radius_m, 4.0, &out.join("preview.png"))?;
     let volume: f64 = s.buildings.iter().map(|(a, h)| a * h).sum();
     stdout_text(&format!(
         "site of {:.0} x {:.0} m around {:.6}, {:.6}: {} buildings ({} m3), {} trees, {} mount candidates, {} road polygons; {} points\n\
@@ -158,23 +158,254 @@ pub fn from_osm(
     ))
 }
 
-/// `roadsight site from-mesh`: the mesh's surfaces as a point cloud.
-pub fn from_mesh(file: &Path, spacing_m: f64, out: &Path) -> Result<()> {
+/// What `site from-mesh` and `site from-cityjson` put in their scenario.
+#[derive(Debug, Clone, Copy)]
+pub struct LocalSite<'a> {
+    /// The command line that built it, for the scenario's header.
+    pub source: &'a str,
+    /// The model's CRS, when it states one.
+    pub crs: Option<&'a str>,
+    /// The scenario's voxel edge.
+    pub voxel_m: f64,
+    /// The sensor model and how many.
+    pub model: &'a str,
+    /// How many of it.
+    pub count: usize,
+}
+
+fn map_output(out: &Path) -> bool {
+    roadsight::map::MapFormat::from_path(out).is_some()
+}
+
+/// Writes a site built from a mesh or a city model: `site.laz`, `roads.geojson` (when it has
+/// roads), `scenario.toml` (a lattice of candidates over the site) and `preview.png`.
+fn write_local(s: &site::Site, how: &LocalSite<'_>, out: &Path) -> Result<String> {
+    roadsight::sensor::preset(how.model)?;
+    if how.count == 0 {
+        return Err(BadInput("--count must be at least 1".into()).into());
+    }
+    if !(how.voxel_m.is_finite() && how.voxel_m > 0.0) {
+        return Err(BadInput("--voxel must be a positive number of metres".into()).into());
+    }
+    let b = roadsight::map::Bounds::of(&s.points).context("the site has no point")?;
+    std::fs::create_dir_all(out)
+        .with_context(|| format!("creating the output folder {}", out.display()))?;
+    roadsight::map::write_map(out.join("site.laz"), &s.points, Some(&s.classes))?;
+    let crs = json!({"type": "name", "properties": {"name": how.crs.unwrap_or("local site frame (metres)")}});
+    let mut targets = String::new();
+    if !s.roads.is_empty() {
+        let roads = json!({
+            "type": "FeatureCollection",
+            "crs": crs,
+            "features": s.roads.iter().map(|r| {
+                let mut ring = r.clone();
+                if let Some(first) = ring.first().copied() { ring.push(first); }
+                json!({"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [ring]}})
+            }).collect::<Vec<_>>(),
+        });
+        roadsight::fsutil::write_file(&out.join("roads.geojson"), format!("{roads}\n").as_bytes())?;
+        targets = "# The road surfaces of the model, for coverage objectives.\n[[target_areas]]\ngeojson = \"roads.geojson\"\n\n".into();
+    }
+    let ground = s
+        .points
+        .iter()
+        .zip(&s.classes)
+        .filter(|(_, c)| **c == 2 || **c == 11)
+        .map(|(p, _)| p[2])
+        .fold(f64::INFINITY, f64::min);
+    let ground = if ground.is_finite() { ground } else { b.min[2] };
+    let (w, d) = (b.max[0] - b.min[0], b.max[1] - b.min[1]);
+    let (cx, cy) = (0.5 * (b.min[0] + b.max[0]), 0.5 * (b.min[1] + b.max[1]));
+    let zmin = b.min[2].min(ground) - 1.0;
+    // At most 64 layers, so the fan walk serves level lidars.
+    let zmax = (b.max[2] + 1.0).min(zmin + 64.0 * how.voxel_m);
+    let step = (w.max(d) / 16.0).max(2.0);
+    let scenario = format!(
+        "# Built by `{}`.\n\
+         # Coordinates: {} (x, y, z in metres, z up).\n\
+         #   roadsight optimize scenario.toml --out results/\n\n\
+         [map]\npath = \"site.laz\"\n\n\
+         [space]\nmin = [{:.2}, {:.2}, {zmin:.2}]\nmax = [{:.2}, {:.2}, {zmax:.2}]\nvoxel_m = {}\n\n\
+         [evaluation]\ntraversal = \"exact\"\nmetric = \"lo\"\n\n\
+         {targets}\
+         # {} x {} on a lattice over the site, 3 to 6 m above the lowest ground (narrow the\n\
+         # search to your mount areas, or give a `candidates = \"poles.csv\"` list of real poles).\n\
+         [[sensors]]\nname = \"new\"\nmodel = \"{}\"\ncount = {}\n\
+         search = {{ x = [{:.1}, {:.1}], y = [{:.1}, {:.1}], z = [{:.1}, {:.1}], pitch_deg = [-10.0, 10.0] }}\n\n\
+         [optimize]\nmethod = \"exact\"\ncandidate_step = {{ x = {step:.1}, y = {step:.1}, z = 3.0, pitch_deg = 10.0 }}\nrefine = true\nrefine_evaluations = 300\n",
+        how.source,
+        how.crs.unwrap_or("the mesh's own frame"),
+        b.min[0],
+        b.min[1],
+        b.max[0],
+        b.max[1],
+        how.voxel_m,
+        how.count,
+        how.model,
+        how.model,
+        how.count,
+        cx - 0.45 * w,
+        cx + 0.45 * w,
+        cy - 0.45 * d,
+        cy + 0.45 * d,
+        ground + 3.0,
+        ground + 6.0,
+    );
+    roadsight::fsutil::write_file(&out.join("scenario.toml"), scenario.as_bytes())?;
+    let radius = 0.5 * w.max(d);
+    let px = (1024.0 / (2.0 * radius)).clamp(0.5, 4.0);
+    site::preview::write_preview(s, [cx, cy], radius, px, &out.join("preview.png"))?;
+    Ok(format!(
+        "site of {w:.0} x {d:.0} m ({:.1} to {:.1} m high): {} buildings, {} road polygons; {} points\n\
+         wrote site.laz, {}scenario.toml and preview.png in {}\n\
+         next: roadsight optimize {} --out {}\n",
+        b.min[2],
+        b.max[2],
+        s.buildings.len(),
+        s.roads.len(),
+        thousands(s.points.len()),
+        if s.roads.is_empty() {
+            ""
+        } else {
+            "roads.geojson, "
+        },
+        out.display(),
+        out.join("scenario.toml").display(),
+        out.join("results").display(),
+    ))
+}
+
+/// `roadsight site from-mesh`: the mesh's surfaces as a point cloud (when `out` is a map file)
+/// or as a site folder.
+pub fn from_mesh(
+    file: &Path,
+    spacing_m: f64,
+    ground: &str,
+    how: &LocalSite<'_>,
+    out: &Path,
+) -> Result<()> {
     if !(spacing_m.is_finite() && spacing_m > 0.0) {
         return Err(BadInput("--spacing must be a positive number of metres".into()).into());
     }
-    let mesh = site::mesh::read_obj(file)?;
-    let points = mesh.sample(spacing_m);
-    roadsight::map::write_map(out, &points, None)?;
-    let b = roadsight::map::Bounds::of(&points).context("the mesh has no point")?;
-    stdout_text(&format!(
-        "{} triangles ({}) sampled every {spacing_m} m into {} points, {:.1} x {:.1} x {:.1} m; wrote {}\n",
+    let mesh = site::mesh::read_mesh(file)?;
+    let ground = site::terrain::Ground::parse(ground)?;
+    let part = site::terrain::Part {
+        mesh: &mesh,
+        class: 6,
+    };
+    let s = site::terrain::from_meshes(&[part], &ground, spacing_m, None)?;
+    let b = roadsight::map::Bounds::of(&s.points).context("the mesh has no point")?;
+    let head = format!(
+        "{} triangles ({}) sampled every {spacing_m} m into {} points, {:.1} x {:.1} x {:.1} m\n",
         thousands(mesh.triangles.len()),
         if mesh.is_closed() { "closed" } else { "open" },
-        thousands(points.len()),
+        thousands(s.points.len()),
         b.max[0] - b.min[0],
         b.max[1] - b.min[1],
         b.max[2] - b.min[2],
-        out.display()
-    ))
+    );
+    if map_output(out) {
+        roadsight::map::write_map(out, &s.points, Some(&s.classes))?;
+        return stdout_text(&format!("{head}wrote {}\n", out.display()));
+    }
+    let tail = write_local(&s, how, out)?;
+    stdout_text(&format!("{head}{tail}"))
+}
+
+/// Parses `MINX,MINY,MAXX,MAXY`.
+pub fn parse_bbox(s: &str) -> Result<([f64; 2], [f64; 2])> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| {
+            BadInput(format!(
+                "--bbox takes MINX,MINY,MAXX,MAXY in the model's CRS, got `{s}`"
+            ))
+        })?;
+    match v[..] {
+        [a, b, c, d] if a < c && b < d && v.iter().all(|x| x.is_finite()) => Ok(([a, b], [c, d])),
+        _ => Err(BadInput(format!(
+            "--bbox takes MINX,MINY,MAXX,MAXY with MINX < MAXX and MINY < MAXY, got `{s}`"
+        ))
+        .into()),
+    }
+}
+
+/// `roadsight site from-cityjson`.
+pub fn from_cityjson(
+    file: &Path,
+    lod: Option<f64>,
+    bbox: Option<&str>,
+    spacing_m: f64,
+    ground: &str,
+    how: &LocalSite<'_>,
+    out: &Path,
+) -> Result<()> {
+    let crop = bbox.map(parse_bbox).transpose()?;
+    let started = std::time::Instant::now();
+    let model = site::cityjson::read_cityjson(file, lod)?;
+    let tins: Vec<&site::cityjson::CityObject> = model
+        .objects
+        .iter()
+        .filter(|o| o.kind == "TINRelief")
+        .collect();
+    let ground = match ground {
+        "auto" if tins.is_empty() => site::terrain::Ground::Flat(None),
+        "auto" => site::terrain::Ground::None,
+        other => site::terrain::Ground::parse(other)?,
+    };
+    let parts: Vec<site::terrain::Part<'_>> = model
+        .objects
+        .iter()
+        .map(|o| site::terrain::Part {
+            mesh: &o.mesh,
+            class: o.class(),
+        })
+        .collect();
+    let mut s = site::terrain::from_meshes(&parts, &ground, spacing_m, crop)?;
+    let keep = |p: &[f64; 2]| {
+        crop.is_none_or(|(lo, hi)| p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1])
+    };
+    for o in model.objects.iter().filter(|o| o.class() == 11) {
+        for r in &o.rings {
+            let ring: Vec<[f64; 2]> = r.iter().map(|p| [p[0], p[1]]).collect();
+            if ring.iter().any(keep) && roadsight::objective::coverage::ring_area(&ring).abs() > 0.5
+            {
+                s.roads.push(ring);
+            }
+        }
+    }
+    let mut kinds: std::collections::BTreeMap<&str, usize> = std::collections::BTreeMap::new();
+    for o in &model.objects {
+        *kinds.entry(o.kind.as_str()).or_default() += 1;
+    }
+    let head = format!(
+        "CityJSON {} ({}): {} objects ({}), {} skipped (no surface at the LOD asked, or templates); {} TIN terrain; {:.1} s\n",
+        model.version,
+        model.crs.as_deref().unwrap_or("no CRS stated"),
+        model.objects.len(),
+        kinds
+            .iter()
+            .map(|(k, n)| format!("{n} {k}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        model.skipped,
+        if tins.is_empty() { "no" } else { "with" },
+        started.elapsed().as_secs_f64(),
+    );
+    if map_output(out) {
+        roadsight::map::write_map(out, &s.points, Some(&s.classes))?;
+        return stdout_text(&format!(
+            "{head}wrote {} ({} points)\n",
+            out.display(),
+            thousands(s.points.len())
+        ));
+    }
+    let how = LocalSite {
+        crs: model.crs.as_deref(),
+        ..*how
+    };
+    let tail = write_local(&s, &how, out)?;
+    stdout_text(&format!("{head}{tail}"))
 }

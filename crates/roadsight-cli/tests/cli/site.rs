@@ -101,3 +101,118 @@ fn from_osm_refuses_a_bad_centre() {
         .code(2)
         .stderr(contains("--center"));
 }
+
+fn example(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(rel)
+}
+
+#[test]
+fn from_cityjson_writes_a_site_that_optimizes() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("block");
+    roadsight()
+        .args(["site", "from-cityjson"])
+        .arg(example("examples/cityjson/block.city.json"))
+        .args([
+            "--spacing",
+            "0.5",
+            "--voxel",
+            "1.0",
+            "--count",
+            "1",
+            "--out",
+        ])
+        .arg(&out)
+        .assert()
+        .success()
+        .stdout(
+            contains("4 objects (2 Building, 1 Road, 1 TINRelief)")
+                .and(contains("1 skipped"))
+                .and(contains("EPSG/0/7415")),
+        );
+    for f in ["site.laz", "roads.geojson", "scenario.toml", "preview.png"] {
+        assert!(out.join(f).exists(), "missing {f}");
+    }
+    let map = roadsight::map::read_map(out.join("site.laz")).unwrap();
+    let classes = map.classification.unwrap();
+    for c in [2u8, 6, 11] {
+        assert!(classes.contains(&c), "class {c}");
+    }
+    assert!(
+        map.points
+            .iter()
+            .all(|p| p[0] > 120_980.0 && p[1] > 486_980.0)
+    );
+    let roads: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("roads.geojson")).unwrap()).unwrap();
+    assert_eq!(roads["features"].as_array().unwrap().len(), 1);
+    let results = out.join("results");
+    roadsight()
+        .args(["optimize", "--quiet", "--method", "greedy", "--out"])
+        .arg(&results)
+        .arg(out.join("scenario.toml"))
+        .assert()
+        .success();
+    let r: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(results.join("result.json")).unwrap()).unwrap();
+    let s = &r["sensors"][0]["pose"];
+    assert!(
+        s["x"].as_f64().unwrap() > 120_990.0 && s["y"].as_f64().unwrap() > 486_990.0,
+        "{r}"
+    );
+    assert!(r["lo"].as_u64().unwrap() > 0);
+    // The same model with only LOD1, into one cloud.
+    let cloud = dir.path().join("lod1.ply");
+    roadsight()
+        .args(["site", "from-cityjson"])
+        .arg(example("examples/cityjson/block.city.json"))
+        .args([
+            "--lod",
+            "1.2",
+            "--bbox",
+            "120990,486990,121015,487015",
+            "--out",
+        ])
+        .arg(&cloud)
+        .assert()
+        .success()
+        .stdout(contains("wrote"));
+    let c = roadsight::map::read_map(&cloud).unwrap();
+    let top = c.points.iter().map(|p| p[2]).fold(0.0, f64::max);
+    assert!((top - 9.0).abs() < 1e-6, "{top}");
+    assert!(c.points.iter().all(|p| p[0] <= 121_015.0));
+}
+
+#[test]
+fn from_cityjson_and_from_mesh_refuse_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    roadsight()
+        .args(["site", "from-cityjson"])
+        .arg(example("examples/cityjson/block.city.json"))
+        .args(["--bbox", "1,2,3", "--out"])
+        .arg(dir.path().join("o"))
+        .assert()
+        .code(2)
+        .stderr(contains("MINX,MINY,MAXX,MAXY"));
+    roadsight()
+        .args(["site", "from-cityjson"])
+        .arg(example("examples/cityjson/block.city.json"))
+        .args(["--bbox", "0,0,10,10", "--out"])
+        .arg(dir.path().join("o"))
+        .assert()
+        .code(2)
+        .stderr(contains("crop"));
+    let bad = dir.path().join("m.glb");
+    std::fs::write(&bad, b"glTF\x02\0\0\0junk").unwrap();
+    roadsight()
+        .args(["site", "from-mesh"])
+        .arg(&bad)
+        .args(["--out"])
+        .arg(dir.path().join("m"))
+        .assert()
+        .code(2)
+        .stderr(contains("m.glb"));
+    assert!(!dir.path().join("m").exists());
+}

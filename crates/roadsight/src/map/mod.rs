@@ -10,7 +10,7 @@ use crate::{Error, Result};
 
 mod las;
 mod pcd;
-mod ply;
+pub(crate) mod ply;
 mod xyz;
 
 /// The file formats roadsight reads.

@@ -122,6 +122,24 @@ struct Header {
 pub(crate) fn read(path: &Path) -> Result<PointCloud> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     let header = parse_header(path, &bytes)?;
+    let points = read_points(path, &header, &bytes)?;
+    let encoding = match header.encoding {
+        Encoding::Ascii => "ascii",
+        Encoding::BinaryLe => "binary_little_endian",
+        Encoding::BinaryBe => "binary_big_endian",
+    };
+    let info = MapInfo {
+        path: path.to_path_buf(),
+        format: MapFormat::Ply,
+        variant: format!("PLY {encoding} {}", header.version),
+        crs: header.crs,
+        units: None,
+    };
+    PointCloud::validated(points, None, info)
+}
+
+/// The vertex positions of a parsed PLY file.
+fn read_points(path: &Path, header: &Header, bytes: &[u8]) -> Result<Vec<[f64; 3]>> {
     let Some(vi) = header.elements.iter().position(|e| e.name == "vertex") else {
         return Err(Error::parse(
             path,
@@ -161,24 +179,155 @@ pub(crate) fn read(path: &Path) -> Result<PointCloud> {
         };
     }
     let body = &bytes[header.data_start..];
-    let points = match header.encoding {
-        Encoding::Ascii => read_ascii(path, &header, vi, xyz, body)?,
-        Encoding::BinaryLe => read_binary(path, &header, vi, xyz, body, false)?,
-        Encoding::BinaryBe => read_binary(path, &header, vi, xyz, body, true)?,
+    match header.encoding {
+        Encoding::Ascii => read_ascii(path, header, vi, xyz, body),
+        Encoding::BinaryLe => read_binary(path, header, vi, xyz, body, false),
+        Encoding::BinaryBe => read_binary(path, header, vi, xyz, body, true),
+    }
+}
+
+/// Polygons as vertex indices.
+pub(crate) type Faces = Vec<Vec<usize>>;
+
+/// Reads a PLY mesh: the vertex positions and the polygons of its `face` element (the list
+/// property `vertex_indices`, or `vertex_index`), each as vertex indices.
+///
+/// # Errors
+/// [`Error::Io`] / [`Error::Parse`] as [`read`], and for a file without faces, a face list that
+/// is not a list of non-negative integers, or a face that indexes a missing vertex.
+pub(crate) fn read_mesh(path: &Path) -> Result<(Vec<[f64; 3]>, Faces)> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    let header = parse_header(path, &bytes)?;
+    let points = read_points(path, &header, &bytes)?;
+    super::check_finite(&points).map_err(|_| {
+        Error::parse(
+            path,
+            None,
+            "a vertex is not finite; remove NaN and infinite vertices",
+        )
+    })?;
+    let Some(fi) = header.elements.iter().position(|e| e.name == "face") else {
+        return Err(Error::parse(
+            path,
+            None,
+            "the header declares no `face` element: this PLY is a point cloud, not a mesh; use \
+             it as a map (`[map] path`) directly",
+        ));
     };
-    let encoding = match header.encoding {
-        Encoding::Ascii => "ascii",
-        Encoding::BinaryLe => "binary_little_endian",
-        Encoding::BinaryBe => "binary_big_endian",
+    let face = &header.elements[fi];
+    let Some(pi) = face.props.iter().position(|(n, p)| {
+        (n == "vertex_indices" || n == "vertex_index") && matches!(p, Prop::List(..))
+    }) else {
+        return Err(Error::parse(
+            path,
+            None,
+            "the face element has no `vertex_indices` list property; roadsight reads faces as \
+             `property list <count type> <index type> vertex_indices`",
+        ));
     };
-    let info = MapInfo {
-        path: path.to_path_buf(),
-        format: MapFormat::Ply,
-        variant: format!("PLY {encoding} {}", header.version),
-        crs: header.crs,
-        units: None,
+    let body = &bytes[header.data_start..];
+    let mut faces = Vec::with_capacity(face.count.min(body.len() / 4));
+    let bad_index = |line: Option<usize>, v: f64| {
+        Error::parse(
+            path,
+            line,
+            format!(
+                "a face indexes vertex {v}, but the file has {} vertices (0 to {})",
+                points.len(),
+                points.len().saturating_sub(1)
+            ),
+        )
     };
-    PointCloud::validated(points, None, info)
+    let index =
+        |v: f64| (v >= 0.0 && v.fract() == 0.0 && v < points.len() as f64).then_some(v as usize);
+    match header.encoding {
+        Encoding::Ascii => {
+            let mut line_no = header.lines;
+            let mut lines = body.split(|&b| b == b'\n').filter_map(|raw| {
+                line_no += 1;
+                let t = std::str::from_utf8(raw).unwrap_or("\u{fffd}").trim();
+                (!t.is_empty()).then_some((line_no, t))
+            });
+            for element in &header.elements[..fi] {
+                for _ in 0..element.count {
+                    if lines.next().is_none() {
+                        return Err(truncated(path, &format!("the `{}` element", element.name)));
+                    }
+                }
+            }
+            for _ in 0..face.count {
+                let (line, text) = lines
+                    .next()
+                    .ok_or_else(|| truncated(path, "the face element"))?;
+                let err = |m: String| Error::parse(path, Some(line), m);
+                let mut tokens = text.split_whitespace();
+                let mut number = |what: &str| -> Result<f64> {
+                    let t = tokens
+                        .next()
+                        .ok_or_else(|| err(format!("the face line ends inside {what}")))?;
+                    t.parse::<f64>()
+                        .map_err(|_| err(format!("`{t}` is not a number ({what})")))
+                };
+                for (i, (name, prop)) in face.props.iter().enumerate() {
+                    match prop {
+                        Prop::Scalar(_) => {
+                            number(name)?;
+                        }
+                        Prop::List(..) => {
+                            let n = number(name)?;
+                            if !(n >= 0.0 && n.fract() == 0.0) {
+                                return Err(err(format!(
+                                    "list length `{n}` of {name} is not a count"
+                                )));
+                            }
+                            let mut poly = Vec::with_capacity(n as usize);
+                            for _ in 0..n as usize {
+                                let v = number(name)?;
+                                if i == pi {
+                                    poly.push(index(v).ok_or_else(|| bad_index(Some(line), v))?);
+                                }
+                            }
+                            if i == pi {
+                                faces.push(poly);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        Encoding::BinaryLe | Encoding::BinaryBe => {
+            let big = header.encoding == Encoding::BinaryBe;
+            let mut pos = 0usize;
+            for element in &header.elements[..fi] {
+                pos = skip_element(path, element, body, pos, big)?;
+            }
+            for _ in 0..face.count {
+                let len = record_len(face, body, pos, big)
+                    .ok_or_else(|| truncated(path, "the face element"))?;
+                let mut at = pos;
+                for (i, (_, prop)) in face.props.iter().enumerate() {
+                    match *prop {
+                        Prop::Scalar(s) => at += s.size(),
+                        Prop::List(count_ty, item) => {
+                            let n = count_ty.decode(&body[at..], big) as usize;
+                            at += count_ty.size();
+                            if i == pi {
+                                let mut poly = Vec::with_capacity(n);
+                                for k in 0..n {
+                                    let v = item.decode(&body[at + k * item.size()..], big);
+                                    poly.push(index(v).ok_or_else(|| bad_index(None, v))?);
+                                }
+                                faces.push(poly);
+                            }
+                            at += n * item.size();
+                        }
+                    }
+                }
+                pos += len;
+            }
+        }
+    }
+    Ok((points, faces))
 }
 
 fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header> {

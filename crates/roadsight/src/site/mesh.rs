@@ -1,4 +1,5 @@
-//! Triangle meshes (OBJ, through `tobj`) into the occupancy space: surfaces sampled into points
+//! Triangle meshes (OBJ through `tobj`, PLY faces, glTF/GLB through `gltf`) into the occupancy
+//! space: surfaces sampled into points
 //! (so a mesh and its sampled cloud give the same weighted voxels), and the interior of a
 //! closed mesh filled by ray parity along each voxel column.
 
@@ -15,6 +16,55 @@ pub struct Mesh {
     pub vertices: Vec<[f64; 3]>,
     /// Triangles as vertex indices.
     pub triangles: Vec<[usize; 3]>,
+}
+
+/// Reads a mesh by its extension: `.obj`, `.ply` (faces), `.gltf` or `.glb`. OBJ and PLY are
+/// taken in the site's metres with z up, as written; glTF is y-up and turned z-up (see
+/// [`super::gltf`]).
+///
+/// # Errors
+/// [`Error::Parse`] for another extension, and as each reader.
+pub fn read_mesh(path: &Path) -> Result<Mesh> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or_default()
+        .to_ascii_lowercase();
+    match ext.as_str() {
+        "obj" => read_obj(path),
+        "ply" => read_ply(path),
+        "gltf" | "glb" => super::gltf::read_gltf(path),
+        _ => Err(Error::parse(
+            path,
+            None,
+            "unknown mesh extension; roadsight reads meshes as .obj, .ply, .gltf and .glb",
+        )),
+    }
+}
+
+/// Reads the faces of a PLY mesh; polygons are split into fans.
+///
+/// # Errors
+/// As the PLY reader, and for a file whose faces hold no triangle.
+pub fn read_ply(path: &Path) -> Result<Mesh> {
+    let (vertices, faces) = crate::map::ply::read_mesh(path)?;
+    let mut mesh = Mesh {
+        vertices,
+        triangles: Vec::with_capacity(faces.len()),
+    };
+    for f in &faces {
+        for k in 2..f.len() {
+            mesh.triangles.push([f[0], f[k - 1], f[k]]);
+        }
+    }
+    if mesh.triangles.is_empty() {
+        return Err(Error::parse(
+            path,
+            None,
+            "holds no face of three or more vertices",
+        ));
+    }
+    Ok(mesh)
 }
 
 /// Reads every object of an OBJ file into one mesh (polygons are triangulated).
@@ -107,9 +157,22 @@ impl Mesh {
         let [w, d, h] = space.dims();
         let spec = *space.spec();
         let v = spec.voxel_m;
-        for i in 0..w {
+        // Only the columns under the mesh's footprint can be inside.
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in &self.vertices {
+            for a in 0..2 {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+        }
+        let cols = |a: usize, n: usize| {
+            let first = ((lo[a] - spec.min[a]) / v - 0.5).floor().max(0.0) as usize;
+            let last = (((hi[a] - spec.min[a]) / v + 0.5).ceil().max(0.0) as usize).min(n);
+            first.min(n)..last
+        };
+        for i in cols(0, w) {
             let x = spec.min[0] + (i as f64 + 0.5) * v;
-            for j in 0..d {
+            for j in cols(1, d) {
                 let y = spec.min[1] + (j as f64 + 0.5) * v;
                 let mut zs: Vec<f64> = self
                     .triangles

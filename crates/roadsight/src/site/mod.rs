@@ -23,9 +23,12 @@
 //! Surfaces are sampled every `spacing_m` (default 0.2 m, half the paper's voxel), so that every
 //! voxel a surface crosses holds a point.
 
+pub mod cityjson;
+pub mod gltf;
 pub mod mesh;
 pub mod osm;
 pub mod preview;
+pub mod terrain;
 
 use crate::geo::Origin;
 use crate::objective::coverage::inside;

@@ -14,17 +14,24 @@ fn rgb(img: &mut [u8], w: usize, x: usize, y: usize, c: [u8; 3]) {
     }
 }
 
-/// Renders `site` (a square of side `2 radius_m`) at `px_per_m` and writes it to `path`
-/// atomically.
+/// Renders `site` (a square of side `2 radius_m` around `centre`) at `px_per_m` and writes it
+/// to `path` atomically.
 ///
 /// # Errors
 /// [`Error::Io`] when the file cannot be written.
-pub fn write_preview(site: &Site, radius_m: f64, px_per_m: f64, path: &Path) -> Result<()> {
+pub fn write_preview(
+    site: &Site,
+    centre: [f64; 2],
+    radius_m: f64,
+    px_per_m: f64,
+    path: &Path,
+) -> Result<()> {
+    let [cx, cy] = centre;
     let size = ((2.0 * radius_m * px_per_m).ceil() as usize).clamp(16, 4096);
     let scale = size as f64 / (2.0 * radius_m);
     let to_px = |x: f64, y: f64| -> Option<(usize, usize)> {
-        let px = ((x + radius_m) * scale).floor();
-        let py = ((radius_m - y) * scale).floor();
+        let px = ((x - cx + radius_m) * scale).floor();
+        let py = ((radius_m - y + cy) * scale).floor();
         (px >= 0.0 && py >= 0.0 && (px as usize) < size && (py as usize) < size)
             .then_some((px as usize, py as usize))
     };
@@ -38,14 +45,14 @@ pub fn write_preview(site: &Site, radius_m: f64, px_per_m: f64, path: &Path) -> 
                 hi[a] = hi[a].max(p[a]);
             }
         }
-        let px0 = ((lo[0] + radius_m) * scale).floor().max(0.0) as usize;
-        let px1 = (((hi[0] + radius_m) * scale).ceil().max(0.0) as usize).min(size);
-        let py0 = ((radius_m - hi[1]) * scale).floor().max(0.0) as usize;
-        let py1 = (((radius_m - lo[1]) * scale).ceil().max(0.0) as usize).min(size);
+        let px0 = ((lo[0] - cx + radius_m) * scale).floor().max(0.0) as usize;
+        let px1 = (((hi[0] - cx + radius_m) * scale).ceil().max(0.0) as usize).min(size);
+        let py0 = ((radius_m - hi[1] + cy) * scale).floor().max(0.0) as usize;
+        let py1 = (((radius_m - lo[1] + cy) * scale).ceil().max(0.0) as usize).min(size);
         for py in py0..py1 {
             for px in px0..px1 {
-                let x = (px as f64 + 0.5) / scale - radius_m;
-                let y = radius_m - (py as f64 + 0.5) / scale;
+                let x = cx + (px as f64 + 0.5) / scale - radius_m;
+                let y = cy + radius_m - (py as f64 + 0.5) / scale;
                 if inside(r, [x, y]) {
                     rgb(&mut img, size, px, py, [250, 222, 140]);
                 }
@@ -73,7 +80,10 @@ pub fn write_preview(site: &Site, radius_m: f64, px_per_m: f64, path: &Path) -> 
                 let v = (200.0 - 140.0 * (top[i] / hmax)).clamp(40.0, 200.0) as u8;
                 [v, v, v.saturating_add(10)]
             }
+            17 => [150, 130, 120],
             5 => [70, 150, 70],
+            9 => [120, 160, 220],
+            11 => [250, 222, 140],
             64 => [200, 40, 40],
             _ => continue,
         };

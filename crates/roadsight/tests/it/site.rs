@@ -214,3 +214,361 @@ mod meshes {
         assert!(read_obj(&bad).unwrap_err().to_string().contains("bad.obj"));
     }
 }
+
+mod mesh_formats {
+    use roadsight::grid::{OccupancySpace, SpaceSpec};
+    use roadsight::site::mesh::{Mesh, read_mesh, voxelize};
+
+    fn spec() -> SpaceSpec {
+        SpaceSpec {
+            min: [-5.0, -5.0, -5.0],
+            max: [15.0, 5.0, 5.0],
+            voxel_m: 0.4,
+        }
+    }
+
+    /// The volume of a closed mesh, as filled voxels of 0.4 m.
+    fn filled(mesh: &Mesh) -> usize {
+        let mut s = OccupancySpace::empty(spec()).unwrap();
+        mesh.fill_solid(&mut s);
+        s.weighted_count()
+    }
+
+    const CUBE_V: [[f32; 3]; 8] = [
+        [-2.2, -2.2, -2.2],
+        [1.8, -2.2, -2.2],
+        [1.8, 1.8, -2.2],
+        [-2.2, 1.8, -2.2],
+        [-2.2, -2.2, 1.8],
+        [1.8, -2.2, 1.8],
+        [1.8, 1.8, 1.8],
+        [-2.2, 1.8, 1.8],
+    ];
+    const CUBE_F: [[u32; 4]; 6] = [
+        [0, 3, 2, 1],
+        [4, 5, 6, 7],
+        [0, 1, 5, 4],
+        [1, 2, 6, 5],
+        [2, 3, 7, 6],
+        [3, 0, 4, 7],
+    ];
+
+    #[test]
+    fn ply_faces_ascii_and_binary_give_the_cube() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut ascii = String::from(
+            "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n\
+             element face 6\nproperty list uchar int vertex_indices\nproperty uchar red\nend_header\n",
+        );
+        for v in CUBE_V {
+            ascii += &format!("{} {} {}\n", v[0], v[1], v[2]);
+        }
+        for f in CUBE_F {
+            ascii += &format!("4 {} {} {} {} 200\n", f[0], f[1], f[2], f[3]);
+        }
+        let a = dir.path().join("cube.ply");
+        std::fs::write(&a, ascii).unwrap();
+        let mesh = read_mesh(&a).unwrap();
+        assert_eq!(mesh.triangles.len(), 12);
+        assert!(mesh.is_closed());
+        assert_eq!(filled(&mesh), 1000);
+
+        let mut bin = b"ply\nformat binary_big_endian 1.0\nelement vertex 8\nproperty double x\nproperty double y\nproperty double z\n\
+             element face 6\nproperty list uchar uint vertex_indices\nend_header\n"
+            .to_vec();
+        for v in CUBE_V {
+            for c in v {
+                bin.extend_from_slice(&f64::from(c).to_be_bytes());
+            }
+        }
+        for f in CUBE_F {
+            bin.push(4);
+            for i in f {
+                bin.extend_from_slice(&i.to_be_bytes());
+            }
+        }
+        let b = dir.path().join("cube_be.ply");
+        std::fs::write(&b, &bin).unwrap();
+        let mesh_b = read_mesh(&b).unwrap();
+        assert_eq!(mesh_b.triangles, mesh.triangles);
+        assert_eq!(filled(&mesh_b), 1000);
+        // A face that indexes a missing vertex, a truncated file, a cloud without faces.
+        let bad = dir.path().join("bad.ply");
+        std::fs::write(&bad, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n").unwrap();
+        let e = read_mesh(&bad).unwrap_err().to_string();
+        assert!(
+            e.contains("bad.ply") && e.contains("line 13") && e.contains("vertex 7"),
+            "{e}"
+        );
+        std::fs::write(&bad, &bin[..bin.len() - 5]).unwrap();
+        let e = read_mesh(&bad).unwrap_err().to_string();
+        assert!(e.contains("truncated"), "{e}");
+        std::fs::write(&bad, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n").unwrap();
+        let e = read_mesh(&bad).unwrap_err().to_string();
+        assert!(e.contains("point cloud"), "{e}");
+    }
+
+    /// A glTF cube (y-up) under a node moved 10 m along +x: positions f32, u16 indices.
+    fn cube_buffer() -> Vec<u8> {
+        let mut buf = Vec::new();
+        for v in CUBE_V {
+            // Site (x, y, z) is glTF (x, z, -y).
+            for c in [v[0], v[2], -v[1]] {
+                buf.extend_from_slice(&c.to_le_bytes());
+            }
+        }
+        for f in CUBE_F {
+            for i in [f[0], f[1], f[2], f[0], f[2], f[3]] {
+                buf.extend_from_slice(&(i as u16).to_le_bytes());
+            }
+        }
+        buf
+    }
+
+    fn cube_json(uri: Option<String>) -> serde_json::Value {
+        let mut buffer = serde_json::json!({"byteLength": 96 + 72});
+        if let Some(u) = uri {
+            buffer["uri"] = serde_json::Value::String(u);
+        }
+        serde_json::json!({
+            "asset": {"version": "2.0"},
+            "scene": 0,
+            "scenes": [{"nodes": [0]}],
+            "nodes": [{"translation": [10.0, 0.0, 0.0], "children": [1]}, {"mesh": 0}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+            "buffers": [buffer],
+            "bufferViews": [
+                {"buffer": 0, "byteOffset": 0, "byteLength": 96},
+                {"buffer": 0, "byteOffset": 96, "byteLength": 72}
+            ],
+            "accessors": [
+                {"bufferView": 0, "componentType": 5126, "count": 8, "type": "VEC3",
+                 "min": [-2.2, -2.2, -1.8], "max": [1.8, 1.8, 2.2]},
+                {"bufferView": 1, "componentType": 5123, "count": 36, "type": "SCALAR"}
+            ]
+        })
+    }
+
+    #[test]
+    fn gltf_and_glb_give_the_cube_z_up_and_moved() {
+        use base64::Engine as _;
+        let dir = tempfile::tempdir().unwrap();
+        let buf = cube_buffer();
+        let uri = format!(
+            "data:application/octet-stream;base64,{}",
+            base64::engine::general_purpose::STANDARD.encode(&buf)
+        );
+        let g = dir.path().join("cube.gltf");
+        std::fs::write(&g, cube_json(Some(uri)).to_string()).unwrap();
+        // GLB: header, JSON chunk (padded with spaces), BIN chunk.
+        let mut js = cube_json(None).to_string().into_bytes();
+        while !js.len().is_multiple_of(4) {
+            js.push(b' ');
+        }
+        let mut bin = buf.clone();
+        while !bin.len().is_multiple_of(4) {
+            bin.push(0);
+        }
+        let total = 12 + 8 + js.len() + 8 + bin.len();
+        let mut glb = Vec::new();
+        glb.extend_from_slice(b"glTF");
+        glb.extend_from_slice(&2u32.to_le_bytes());
+        glb.extend_from_slice(&(total as u32).to_le_bytes());
+        glb.extend_from_slice(&(js.len() as u32).to_le_bytes());
+        glb.extend_from_slice(b"JSON");
+        glb.extend_from_slice(&js);
+        glb.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+        glb.extend_from_slice(b"BIN\0");
+        glb.extend_from_slice(&bin);
+        let b = dir.path().join("cube.glb");
+        std::fs::write(&b, &glb).unwrap();
+        for path in [&g, &b] {
+            let mesh = read_mesh(path).unwrap();
+            assert_eq!(mesh.triangles.len(), 12, "{}", path.display());
+            assert!(mesh.is_closed());
+            let xs: Vec<f64> = mesh.vertices.iter().map(|v| v[0]).collect();
+            let min = xs.iter().copied().fold(f64::INFINITY, f64::min);
+            assert!((min - 7.8).abs() < 1e-5, "{min}");
+            for (v, w) in mesh.vertices.iter().zip(CUBE_V) {
+                assert!((v[0] - 10.0 - f64::from(w[0])).abs() < 1e-5);
+                assert!((v[1] - f64::from(w[1])).abs() < 1e-5);
+                assert!((v[2] - f64::from(w[2])).abs() < 1e-5);
+            }
+            // The same cube moved: 1000 voxels of 0.4 m once its corner sits on the grid.
+            let full = voxelize(&mesh, spec(), 0.2, true).unwrap();
+            assert!(full.weighted_count() >= 1000);
+        }
+        let bad = dir.path().join("bad.glb");
+        std::fs::write(&bad, &glb[..glb.len() - 20]).unwrap();
+        let e = read_mesh(&bad).unwrap_err().to_string();
+        assert!(e.contains("bad.glb"), "{e}");
+        let e = read_mesh(&dir.path().join("x.stl"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(".gltf"), "{e}");
+    }
+}
+
+mod city_models {
+    use std::path::Path;
+
+    use roadsight::grid::{OccupancySpace, SpaceSpec};
+    use roadsight::site::cityjson::read_cityjson;
+    use roadsight::site::terrain::{Ground, Part, from_meshes};
+
+    fn block() -> std::path::PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/cityjson/block.city.json")
+    }
+
+    fn volume(mesh: &roadsight::site::mesh::Mesh) -> f64 {
+        let spec = SpaceSpec {
+            min: [121_000.0 - 0.0, 487_000.0 - 0.0, -0.5],
+            max: [121_040.0, 487_020.0, 20.0],
+            voxel_m: 0.25,
+        };
+        let mut s = OccupancySpace::empty(spec).unwrap();
+        mesh.fill_solid(&mut s);
+        s.weighted_count() as f64 * 0.25f64.powi(3)
+    }
+
+    #[test]
+    fn the_transform_lods_and_classes_are_applied() {
+        let m = read_cityjson(&block(), None).unwrap();
+        assert_eq!(m.version, "2.0");
+        assert!(m.crs.as_deref().unwrap().ends_with("7415"));
+        // The bench is a template only.
+        assert_eq!(m.skipped, 1);
+        let kinds: Vec<(&str, &str, u8)> = m
+            .objects
+            .iter()
+            .map(|o| (o.id.as_str(), o.lod.as_str(), o.class()))
+            .collect();
+        assert_eq!(
+            kinds,
+            [
+                ("b1", "2.2", 6),
+                ("b2", "1.2", 6),
+                ("street", "1", 11),
+                ("terrain", "1", 2)
+            ]
+        );
+        let b1 = &m.objects[0];
+        assert!(b1.solid && b1.mesh.is_closed());
+        // Integers times 0.001 plus the translation.
+        let zmax = b1.mesh.vertices.iter().map(|v| v[2]).fold(0.0, f64::max);
+        assert!((zmax - 12.0).abs() < 1e-9);
+        assert!(
+            b1.mesh
+                .vertices
+                .iter()
+                .any(|v| (v[0] - 121_010.0).abs() < 1e-9 && (v[1] - 487_005.0).abs() < 1e-9)
+        );
+        // LOD2: 10 x 10 x 8 walls and a 4 m gable: 1000 m3; LOD1: 10 x 10 x 9.
+        let v2 = volume(&b1.mesh);
+        assert!((v2 - 1000.0).abs() < 15.0, "{v2}");
+        let lod1 = read_cityjson(&block(), Some(1.3)).unwrap();
+        assert_eq!(lod1.objects[0].lod, "1.2");
+        let v1 = volume(&lod1.objects[0].mesh);
+        assert!((v1 - 900.0).abs() < 1.0, "{v1}");
+        let v_b2 = volume(&m.objects[1].mesh);
+        assert!((v_b2 - 1200.0).abs() < 1.0, "{v_b2}");
+        let e = read_cityjson(&block(), Some(0.5)).unwrap_err().to_string();
+        assert!(e.contains("--lod"), "{e}");
+    }
+
+    #[test]
+    fn a_site_from_the_model_keeps_the_tin_as_ground() {
+        let m = read_cityjson(&block(), None).unwrap();
+        let parts: Vec<Part<'_>> = m
+            .objects
+            .iter()
+            .map(|o| Part {
+                mesh: &o.mesh,
+                class: o.class(),
+            })
+            .collect();
+        let crop = ([121_000.0 - 5.0, 487_000.0 - 5.0], [121_035.0, 487_015.0]);
+        let s = from_meshes(&parts, &Ground::None, 0.5, Some(crop)).unwrap();
+        assert_eq!(s.points.len(), s.classes.len());
+        assert!(
+            s.points
+                .iter()
+                .all(|p| p[0] >= crop.0[0] && p[0] <= crop.1[0] && p[1] <= crop.1[1])
+        );
+        for class in [2, 6, 11] {
+            assert!(s.classes.contains(&class), "class {class}");
+        }
+        assert_eq!(s.buildings.len(), 2);
+        assert!((s.buildings[0].0 - 100.0).abs() < 1e-6 && (s.buildings[0].1 - 12.0).abs() < 1e-9);
+        assert!((s.buildings[1].0 - 80.0).abs() < 1e-6);
+        // A flat ground at 2 m instead; a LAS ground class; a crop with nothing in it.
+        let flat = from_meshes(
+            &parts[..2],
+            &Ground::parse("flat:2").unwrap(),
+            0.5,
+            Some(crop),
+        )
+        .unwrap();
+        let ground: Vec<_> = flat
+            .points
+            .iter()
+            .zip(&flat.classes)
+            .filter(|(_, c)| **c == 2)
+            .collect();
+        assert_eq!(ground.len(), 81 * 41);
+        assert!(ground.iter().all(|(p, _)| p[2] == 2.0));
+        let dir = tempfile::tempdir().unwrap();
+        let las = dir.path().join("ground.laz");
+        roadsight::map::write_map(
+            &las,
+            &[[121_001.0, 487_001.0, 0.3], [121_002.0, 487_001.0, 9.0]],
+            Some(&[2, 5]),
+        )
+        .unwrap();
+        let g = from_meshes(
+            &parts[..1],
+            &Ground::parse(las.to_str().unwrap()).unwrap(),
+            0.5,
+            Some(crop),
+        )
+        .unwrap();
+        assert_eq!(g.classes.iter().filter(|&&c| c == 2).count(), 1);
+        let e = from_meshes(&parts, &Ground::None, 0.5, Some(([0.0, 0.0], [1.0, 1.0])))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("--bbox"), "{e}");
+        assert!(Ground::parse("flat:x").is_err());
+    }
+
+    #[test]
+    fn malformed_city_models_name_the_problem() {
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("c.json");
+        let cases = [
+            ("{", "line 1"),
+            (r#"{"type":"FeatureCollection"}"#, "not a CityJSON"),
+            (r#"{"type":"CityJSON","version":"3.0"}"#, "3.0"),
+            (
+                r#"{"type":"CityJSON","version":"2.0","CityObjects":{},"vertices":[]}"#,
+                "transform",
+            ),
+            (
+                r#"{"type":"CityJSON","version":"2.0","transform":{"scale":[1,1],"translate":[0,0,0]},"CityObjects":{},"vertices":[]}"#,
+                "transform.scale",
+            ),
+            (
+                r#"{"type":"CityJSON","version":"2.0","transform":{"scale":[1,1,1],"translate":[0,0,0]},"CityObjects":{"a":{"type":"Building","geometry":[{"type":"MultiSurface","lod":"1","boundaries":[[[0,1,9]]]}]}},"vertices":[[0,0,0],[1,0,0],[0,1,0]]}"#,
+                "vertex 9",
+            ),
+            (
+                r#"{"type":"CityJSON","version":"2.0","transform":{"scale":[1,1,1],"translate":[0,0,0]},"CityObjects":{},"vertices":[[0,0]]}"#,
+                "vertex 0",
+            ),
+        ];
+        for (text, want) in cases {
+            std::fs::write(&f, text).unwrap();
+            let e = read_cityjson(&f, None).unwrap_err().to_string();
+            assert!(e.contains("c.json") && e.contains(want), "{text}: {e}");
+        }
+    }
+}

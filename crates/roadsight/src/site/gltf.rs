@@ -1,0 +1,210 @@
+//! glTF 2.0 meshes (`.gltf` with embedded or external buffers, and binary `.glb`), through the
+//! `gltf` crate without its image and import features.
+//!
+//! Every triangle primitive of every node of the default scene (or the first scene, or every
+//! mesh when the file has no scene) is read with its node's world transform. glTF is y-up
+//! (metres): a point `(x, y, z)` becomes the site point `(x, -z, y)`, so z is up and the
+//! frame stays right-handed.
+
+use std::path::Path;
+
+use base64::Engine as _;
+
+use super::mesh::Mesh;
+use crate::{Error, Result};
+
+type Mat4 = [[f64; 4]; 4];
+
+fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
+    // Column-major, as glTF: m[column][row].
+    let mut out = [[0.0; 4]; 4];
+    for (c, col) in out.iter_mut().enumerate() {
+        for (r, v) in col.iter_mut().enumerate() {
+            *v = (0..4).map(|k| a[k][r] * b[c][k]).sum();
+        }
+    }
+    out
+}
+
+fn apply(m: &Mat4, p: [f32; 3]) -> [f64; 3] {
+    let p = p.map(f64::from);
+    let t: [f64; 3] =
+        std::array::from_fn(|r| m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r]);
+    [t[0], -t[2], t[1]]
+}
+
+/// The bytes of every buffer of the document.
+fn buffers(path: &Path, gltf: &gltf::Gltf) -> Result<Vec<Vec<u8>>> {
+    let mut out = Vec::new();
+    for b in gltf.buffers() {
+        let data = match b.source() {
+            gltf::buffer::Source::Bin => gltf.blob.clone().ok_or_else(|| {
+                Error::parse(
+                    path,
+                    None,
+                    "a buffer refers to the binary chunk, but the file has none",
+                )
+            })?,
+            gltf::buffer::Source::Uri(uri) => {
+                if let Some(rest) = uri.strip_prefix("data:") {
+                    let Some((_, b64)) = rest.split_once(";base64,") else {
+                        return Err(Error::parse(
+                            path,
+                            None,
+                            "a buffer's data URI is not base64; roadsight reads `data:...;base64,` buffers",
+                        ));
+                    };
+                    base64::engine::general_purpose::STANDARD
+                        .decode(b64)
+                        .map_err(|e| {
+                            Error::parse(
+                                path,
+                                None,
+                                format!("a buffer's base64 data is corrupt: {e}"),
+                            )
+                        })?
+                } else {
+                    let file = path
+                        .parent()
+                        .unwrap_or(Path::new("."))
+                        .join(uri.replace("%20", " "));
+                    std::fs::read(&file).map_err(|e| Error::io(&file, e))?
+                }
+            }
+        };
+        if data.len() < b.length() {
+            return Err(Error::parse(
+                path,
+                None,
+                format!(
+                    "buffer {} holds {} bytes but declares {}; the file is truncated",
+                    b.index(),
+                    data.len(),
+                    b.length()
+                ),
+            ));
+        }
+        out.push(data);
+    }
+    Ok(out)
+}
+
+/// Reads the triangles of a glTF or GLB file into one mesh in the site frame (z up).
+///
+/// # Errors
+/// [`Error::Io`] when the file or an external buffer cannot be read; [`Error::Parse`] for a
+/// file that is not valid glTF 2.0, uses a compression extension (Draco, meshopt: decompress
+/// it first, e.g. with `gltf-transform`), or holds no triangle.
+pub fn read_gltf(path: &Path) -> Result<Mesh> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| {
+        Error::parse(
+            path,
+            None,
+            format!("not a valid glTF 2.0 file: {e}; roadsight reads .gltf and .glb without compression extensions"),
+        )
+    })?;
+    if let Some(ext) = gltf
+        .extensions_required()
+        .find(|e| e.contains("compression"))
+    {
+        return Err(Error::parse(
+            path,
+            None,
+            format!(
+                "the file requires the extension {ext}, which roadsight does not decode; decompress it first (e.g. `gltf-transform copy --decompress`)"
+            ),
+        ));
+    }
+    let data = buffers(path, &gltf)?;
+    let mut mesh = Mesh::default();
+    let identity: Mat4 = [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    let mut stack: Vec<(gltf::Node, Mat4)> = Vec::new();
+    let scene = gltf.default_scene().or_else(|| gltf.scenes().next());
+    if let Some(s) = &scene {
+        stack.extend(s.nodes().map(|n| (n, identity)));
+    }
+    let mut add = |m: gltf::Mesh, world: &Mat4| -> Result<()> {
+        for prim in m.primitives() {
+            use gltf::mesh::Mode;
+            let mode = prim.mode();
+            if !matches!(
+                mode,
+                Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan
+            ) {
+                continue;
+            }
+            let reader = prim.reader(|b| data.get(b.index()).map(Vec::as_slice));
+            let Some(pos) = reader.read_positions() else {
+                return Err(Error::parse(
+                    path,
+                    None,
+                    format!(
+                        "mesh {} has a primitive without readable POSITION data",
+                        m.index()
+                    ),
+                ));
+            };
+            let base = mesh.vertices.len();
+            mesh.vertices.extend(pos.map(|p| apply(world, p)));
+            let n = mesh.vertices.len() - base;
+            let idx: Vec<usize> = match reader.read_indices() {
+                Some(i) => i.into_u32().map(|v| v as usize).collect(),
+                None => (0..n).collect(),
+            };
+            if let Some(&bad) = idx.iter().find(|&&i| i >= n) {
+                return Err(Error::parse(
+                    path,
+                    None,
+                    format!("mesh {} indexes vertex {bad} of {n}", m.index()),
+                ));
+            }
+            let tri = |a: usize, b: usize, c: usize| [base + idx[a], base + idx[b], base + idx[c]];
+            match mode {
+                Mode::Triangles => mesh
+                    .triangles
+                    .extend((0..idx.len() / 3).map(|t| tri(3 * t, 3 * t + 1, 3 * t + 2))),
+                Mode::TriangleStrip => mesh.triangles.extend((2..idx.len()).map(|k| {
+                    if k % 2 == 0 {
+                        tri(k - 2, k - 1, k)
+                    } else {
+                        tri(k - 1, k - 2, k)
+                    }
+                })),
+                _ => mesh
+                    .triangles
+                    .extend((2..idx.len()).map(|k| tri(0, k - 1, k))),
+            }
+        }
+        Ok(())
+    };
+    if scene.is_none() {
+        for m in gltf.meshes() {
+            add(m, &identity)?;
+        }
+    }
+    while let Some((node, parent)) = stack.pop() {
+        let local = node.transform().matrix().map(|c| c.map(f64::from));
+        let world = mul(&parent, &local);
+        if let Some(m) = node.mesh() {
+            add(m, &world)?;
+        }
+        stack.extend(node.children().map(|c| (c, world)));
+    }
+    if mesh.triangles.is_empty() {
+        return Err(Error::parse(
+            path,
+            None,
+            "holds no triangle (no triangle primitive in its scene)",
+        ));
+    }
+    if mesh.vertices.iter().flatten().any(|v| !v.is_finite()) {
+        return Err(Error::parse(path, None, "a vertex is not finite"));
+    }
+    Ok(mesh)
+}
