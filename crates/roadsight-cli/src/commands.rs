@@ -32,11 +32,14 @@ impl std::error::Error for BadInput {}
 /// The sample site and its scenario, compiled into the binary so `demo` runs anywhere.
 const SAMPLE_SITE: &[u8] = include_bytes!("../../../examples/intersection/site.laz");
 const SAMPLE_SCENARIO: &str = include_str!("../../../examples/intersection/scenario.toml");
-const SAMPLE_OPTIMIZE: &str = include_str!("../../../examples/intersection/optimize.toml");
 const SAMPLE_AUTOSCOOP: &str = include_str!("../../../examples/intersection/autoscoop.toml");
 /// The real sample site: a signal-controlled intersection of central Helsinki built from
 /// OpenStreetMap (ODbL), with its poles.
-const HELSINKI: [(&str, &[u8]); 4] = [
+const HELSINKI: [(&str, &[u8]); 5] = [
+    (
+        "kim.toml",
+        include_bytes!("../../../examples/helsinki/kim.toml"),
+    ),
     (
         "site.laz",
         include_bytes!("../../../examples/helsinki/site.laz"),
@@ -693,14 +696,16 @@ impl Drop for SampleDir {
 
 fn demo(json: bool, limit: u64) -> Result<()> {
     let dir = SampleDir::new()?;
-    let sc = Scenario::from_toml_str(SAMPLE_SCENARIO, &dir.0.join("scenario.toml"))?;
     let started = Instant::now();
-    let (space, load_ms) = load(&sc, limit)?;
-    let f = fixed_sensors(&sc, &space)?;
-    if f.beams.len() < 3 {
-        anyhow::bail!("the sample scenario must hold three fixed sensors");
+    // Kim et al.'s question on the real sample site, Helsinki.
+    let hel_dir = write_helsinki(&dir.0)?;
+    let opt = Scenario::from_file(hel_dir.join("kim.toml"))?;
+    let (space, load_ms) = load(&opt, limit)?;
+    let f = fixed_sensors(&opt, &space)?;
+    if f.beams.is_empty() {
+        anyhow::bail!("the Helsinki Kim scenario must hold the fixed reference sensor");
     }
-    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let eval = Evaluator::new(&space, opt.traversal, opt.metric);
     let vls = Beams::new(&sensor::preset("vls128")?);
     let reference = f.poses[0];
     let cases: Vec<(String, Vec<(&Beams, Pose)>)> = vec![
@@ -712,22 +717,9 @@ fn demo(json: bool, limit: u64) -> Result<()> {
             "1 x Pandar40P (reference)".into(),
             vec![(&f.beams[0], reference)],
         ),
-        (
-            "2 x Pandar40P (reference + 1)".into(),
-            vec![(&f.beams[0], reference), (&f.beams[1], f.poses[1])],
-        ),
-        (
-            "3 x Pandar40P (reference + 2)".into(),
-            vec![
-                (&f.beams[0], reference),
-                (&f.beams[1], f.poses[1]),
-                (&f.beams[2], f.poses[2]),
-            ],
-        ),
     ];
     let mut results: Vec<_> = cases.iter().map(|(_, s)| eval.evaluate(s)).collect();
-    // The same question with the GA placing the added lidars (Kim et al.'s Table 3).
-    let opt = Scenario::from_toml_str(SAMPLE_OPTIMIZE, &dir.0.join("optimize.toml"))?;
+    // The GA places the added lidars (Kim et al.'s Table 3).
     let mut params =
         crate::optimize::params(&opt, None, Some(DEMO_POPULATION), Some(DEMO_GENERATIONS))?;
     params.seed = 1;
@@ -755,11 +747,14 @@ fn demo(json: bool, limit: u64) -> Result<()> {
         .sum();
     results.extend(ga_cases.iter().map(|(_, s)| eval.evaluate(s)));
     let cases: Vec<(String, Vec<(&Beams, Pose)>)> = cases.into_iter().chain(ga_cases).collect();
-    let autoscoop = demo_autoscoop(&dir.0, &space)?;
-    let (hel_sc, hel) = demo_helsinki(&dir.0, limit)?;
+    let syn = Scenario::from_toml_str(SAMPLE_SCENARIO, &dir.0.join("scenario.toml"))?;
+    let (syn_space, _) = load(&syn, limit)?;
+    let autoscoop = demo_autoscoop(&dir.0, &syn_space)?;
+    let (hel_sc, hel) = demo_helsinki(&hel_dir, &space)?;
     let elapsed_s = started.elapsed().as_secs_f64();
     if json {
-        let mut v = space_json(&sc, &space);
+        let mut v = space_json(&opt, &space);
+        v["site"] = json!("helsinki");
         v["cases"] = json!(cases
             .iter()
             .zip(&results)
@@ -795,7 +790,8 @@ fn demo(json: bool, limit: u64) -> Result<()> {
     let [w, d, h] = space.dims();
     let mut s = format!(
         "roadsight demo: the comparison of Kim et al. 2023 (one VLS-128 or several Pandar40P?)\n\
-         on the synthetic sample intersection shipped with roadsight\n\n\
+         on the real sample site shipped with roadsight: the signal-controlled intersection of\n\
+         Kaivokatu, central Helsinki, built from OpenStreetMap (\u{a9} OpenStreetMap contributors, ODbL)\n\n\
          space  {w} x {d} x {h} voxels of {} m ({} m x {} m x {} m), {} weighted\n\
          walk   {}, metric {} (voxels traversed up to and including the first hit)\n\n",
         space.voxel_m(),
@@ -803,8 +799,8 @@ fn demo(json: bool, limit: u64) -> Result<()> {
         d as f64 * space.voxel_m(),
         h as f64 * space.voxel_m(),
         thousands(space.weighted_count()),
-        sc.traversal.name(),
-        sc.metric.name(),
+        opt.traversal.name(),
+        opt.metric.name(),
     );
     let mut t = Table::new(&["case", "beams", "LO", "%LO"]);
     for ((name, set), r) in cases.iter().zip(&results) {
@@ -817,7 +813,7 @@ fn demo(json: bool, limit: u64) -> Result<()> {
     }
     s += &t.render();
     s += "\nposes (x, y, z m; roll, pitch, yaw deg):\n";
-    let fixed_poses = f.labels.iter().zip(&f.poses).take(3);
+    let fixed_poses = f.labels.iter().zip(&f.poses).take(1);
     let ga_poses = placed.iter().skip(1).map(|p| (&p.label, &p.pose));
     for (label, p) in fixed_poses.chain(ga_poses) {
         s += &format!(
@@ -828,10 +824,11 @@ fn demo(json: bool, limit: u64) -> Result<()> {
     s += &format!(
         "\nthe GA ran with population {DEMO_POPULATION} and {DEMO_GENERATIONS} generations per added lidar \
          ({ga_evaluations} poses walked; the paper's budget is 100 x 300: `roadsight optimize \
-         examples/intersection/optimize.toml --out DIR`)\n"
+         examples/helsinki/kim.toml --out DIR`)\n"
     );
     s += &format!(
-        "\nAutoSCOOP (Hermann et al.): autoscoop-camera on masts at the four corners, added by the \
+        "\nAutoSCOOP (Hermann et al.), on the synthetic intersection of examples/intersection:\n\
+         autoscoop-camera on masts at the four corners, added by the \
          evolution strategy (mu {}, lambda {}, at most {} epochs per sensor) until {:.0} % of the \
          roads is covered:\n\n",
         DEMO_ES[0],
@@ -852,9 +849,8 @@ fn demo(json: bool, limit: u64) -> Result<()> {
         autoscoop.overlap_factor
     );
     s += &format!(
-        "\nPlacements with proof on a real site: a signal-controlled intersection of central Helsinki\n\
-         built from OpenStreetMap (\u{a9} OpenStreetMap contributors, ODbL), its {} poles (signals,\n\
-         lamps) the candidates; the best 2 x Pandar40P by branch and bound, turned on their poles:\n\n",
+        "\nPlacements with proof on the Helsinki site: its {} poles (signals, lamps) the candidates;\n\
+         the best 2 x Pandar40P by branch and bound, turned on their poles:\n\n",
         hel.sizes[0]
     );
     let mut t = Table::new(&["sensor", "x", "y", "z", "roll", "pitch", "yaw", "LO alone"]);
@@ -894,19 +890,26 @@ fn demo(json: bool, limit: u64) -> Result<()> {
 
 /// The demo's third part: exact placement of two Pandar40P on the Helsinki poles. Returns the
 /// grid's voxel count and the placement.
-fn demo_helsinki(dir: &Path, limit: u64) -> Result<(usize, crate::placement::LoPlacement)> {
+fn demo_helsinki(
+    hel: &Path,
+    space: &OccupancySpace,
+) -> Result<(usize, crate::placement::LoPlacement)> {
+    let sc = Scenario::from_file(hel.join("scenario.toml"))?;
+    let mut p = roadsight::placement::params::PlacementParams::from_table(sc.optimize.as_ref())?;
+    p.refine_evaluations = p.refine_evaluations.min(100);
+    let r = crate::placement::place_lo(&sc, space, Method::Exact, &p, true)?;
+    Ok((space.voxel_count(), r))
+}
+
+/// Writes the Helsinki sample into `dir/helsinki`.
+fn write_helsinki(dir: &Path) -> Result<PathBuf> {
     let hel = dir.join("helsinki");
     std::fs::create_dir_all(&hel).with_context(|| format!("creating {}", hel.display()))?;
     for (name, bytes) in HELSINKI {
         std::fs::write(hel.join(name), bytes)
             .with_context(|| format!("writing the Helsinki sample into {}", hel.display()))?;
     }
-    let sc = Scenario::from_file(hel.join("scenario.toml"))?;
-    let (space, _) = load(&sc, limit)?;
-    let mut p = roadsight::placement::params::PlacementParams::from_table(sc.optimize.as_ref())?;
-    p.refine_evaluations = p.refine_evaluations.min(100);
-    let r = crate::placement::place_lo(&sc, &space, Method::Exact, &p, true)?;
-    Ok((space.voxel_count(), r))
+    Ok(hel)
 }
 
 /// The ES budget of the demo: mu, lambda, epochs (the example scenario's is 40, 20, 30).

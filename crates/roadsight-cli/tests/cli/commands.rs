@@ -155,13 +155,16 @@ fn generate_is_deterministic_and_demo_runs() {
     );
     let v = json_of(roadsight().args(["demo", "--json"]));
     let cases = v["cases"].as_array().unwrap();
-    assert_eq!(cases.len(), 6);
+    assert_eq!(cases.len(), 4);
+    assert_eq!(v["site"], "helsinki");
     let lo: Vec<u64> = cases.iter().map(|c| c["lo"].as_u64().unwrap()).collect();
     assert!(
         lo[2] > lo[1] && lo[3] > lo[2],
         "adding Pandar40Ps must add LO: {lo:?}"
     );
-    assert_eq!(v["grid"], serde_json::json!([400, 180, 25]));
+    assert_eq!(v["grid"], serde_json::json!([400, 400, 64]));
+    // The paper's finding holds here too: two Pandar40P see more than one VLS-128.
+    assert!(lo[2] > lo[0], "{lo:?}");
     roadsight()
         .arg("demo")
         .assert()

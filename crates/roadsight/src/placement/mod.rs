@@ -103,16 +103,22 @@ pub enum Method {
     /// Lazy greedy, then swap search.
     Greedy,
     /// Greedy, then an exact search warm-started from it: the MILP for models of at most
-    /// [`MILP_NONZEROS`] candidate-element pairs, else branch and bound over the candidates'
+    /// [`MILP_NONZEROS`] candidate-element pairs with HiGHS ([`MICROLP_NONZEROS`] with
+    /// microlp), else branch and bound over the candidates'
     /// bitmaps ([`bnb`]); both within the time limit.
     Exact,
     /// Greedy, then `exact` only when the greedy's gap is above [`AUTO_GAP`].
     Auto,
 }
 
-/// The largest model (candidate-element pairs) handed to the MILP; larger ones go to
-/// branch and bound.
+/// The largest model (candidate-element pairs) handed to the MILP with HiGHS; larger ones go
+/// to branch and bound.
 pub const MILP_NONZEROS: usize = 2_000_000;
+
+/// The largest model handed to the MILP with microlp, which is much slower than HiGHS on
+/// LO models (a 1 M-pair model of 18 poles did not close its gap in 60 s; branch and bound
+/// proves it in well under a second).
+pub const MICROLP_NONZEROS: usize = 100_000;
 
 /// The greedy gap above which [`Method::Auto`] runs the exact search.
 pub const AUTO_GAP: f64 = 0.01;
@@ -205,7 +211,11 @@ pub fn max_coverage_starts(
         seconds: 0.0,
         starts: Vec::new(),
     };
-    let big = sets.nonzeros() > MILP_NONZEROS;
+    let limit = match solver {
+        MilpSolver::Microlp => MICROLP_NONZEROS,
+        _ => MILP_NONZEROS,
+    };
+    let big = sets.nonzeros() > limit;
     if use_exact(method, plan.gap) && !optimal_greedy && big {
         if let Some(items) = items {
             let left = (time_limit_s - started.elapsed().as_secs_f64()).max(0.0);

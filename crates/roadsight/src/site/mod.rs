@@ -18,7 +18,12 @@
 //!   `diameter_crown`) around 6 m, or `height` less the radius (class 5);
 //! - roads to cover: `area:highway` polygons, and the centrelines of carriageway `highway`
 //!   ways buffered by `lanes` (default 2, 1 for links and service roads, and 1 per direction on
-//!   one-way roads) x 3.25 m.
+//!   one-way roads) x 3.25 m;
+//! - Lanelet2 HD maps (OSM XML with Lanelet2 tags): `type=traffic_light` ways as 6 m poles and
+//!   `type=traffic_sign` ways as 3 m posts at their middle (mount candidates, as above);
+//!   `type=wall` (3 m), `fence` (1.5 m) and `guard_rail` (0.8 m) ways as walls, or their
+//!   `height`; the lanelets of subtype `road`, `highway`, `bus_lane`, `emergency_lane` and
+//!   `play_street` (between their left and right bounds) as roads to cover.
 //!
 //! Surfaces are sampled every `spacing_m` (default 0.2 m, half the paper's voxel), so that every
 //! voxel a surface crosses holds a point.
@@ -142,15 +147,30 @@ impl Builder {
         }
     }
 
-    /// Walls from z = 0 to `h` along the ring, and a flat roof at `h`.
-    fn prism(&mut self, ring: &[[f64; 2]], h: f64, class: u8) {
+    /// A wall from z = 0 to `h` along a line.
+    fn wall(&mut self, line: &[[f64; 2]], h: f64, class: u8) {
         let levels = (h / self.spacing).ceil().max(1.0) as usize;
-        for w in ring.windows(2) {
+        for w in line.windows(2) {
             for k in 0..=levels {
                 let z = h * k as f64 / levels as f64;
                 self.line([w[0][0], w[0][1], z], [w[1][0], w[1][1], z], class);
             }
         }
+    }
+
+    /// A pole from the ground to `h`, and a mount candidate 0.5 m above its top.
+    fn pole(&mut self, p: [f64; 2], h: f64, kind: &str, osm_id: i64) {
+        self.line([p[0], p[1], 0.0], [p[0], p[1], h], 64);
+        self.site.mounts.push(Mount {
+            position: [p[0], p[1], h + 0.5],
+            kind: kind.to_string(),
+            osm_id,
+        });
+    }
+
+    /// Walls from z = 0 to `h` along the ring, and a flat roof at `h`.
+    fn prism(&mut self, ring: &[[f64; 2]], h: f64, class: u8) {
+        self.wall(ring, h, class);
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for p in ring {
             for a in 0..2 {
@@ -272,7 +292,30 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
             continue;
         }
         let closed = ring.len() >= 4 && w.refs.first() == w.refs.last();
-        if closed && w.tags.contains_key("building") {
+        let lanelet2 = w.tags.get("type").map(String::as_str);
+        if let Some(kind @ ("traffic_light" | "traffic_sign")) = lanelet2 {
+            // Lanelet2: the light or sign as a line where it hangs; its pole at the middle.
+            let n = ring.len() as f64;
+            let c = [
+                ring.iter().map(|p| p[0]).sum::<f64>() / n,
+                ring.iter().map(|p| p[1]).sum::<f64>() / n,
+            ];
+            if c[0].abs() <= opts.radius_m && c[1].abs() <= opts.radius_m {
+                let h = if kind == "traffic_light" { 6.0 } else { 3.0 };
+                b.pole(c, h, kind, w.id);
+            }
+        } else if let Some(kind @ ("wall" | "fence" | "guard_rail")) = lanelet2 {
+            let h = w
+                .tags
+                .get("height")
+                .and_then(|v| metres(v))
+                .unwrap_or(match kind {
+                    "wall" => 3.0,
+                    "fence" => 1.5,
+                    _ => 0.8,
+                });
+            b.wall(&ring, h, 6);
+        } else if closed && w.tags.contains_key("building") {
             let h = building_height(&w.tags);
             b.prism(&ring, h, 6);
             if near(&ring, 0.0) {
@@ -290,6 +333,39 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
                     b.site.roads.push(poly);
                 }
             }
+        }
+    }
+    // Lanelet2 lanelets for vehicles: the area between their bounds is road to cover.
+    let ways: std::collections::HashMap<i64, &osm::Way> = if osm.lanelets.is_empty() {
+        Default::default()
+    } else {
+        osm.ways.iter().map(|w| (w.id, w)).collect()
+    };
+    for l in &osm.lanelets {
+        let sub = l.tags.get("subtype").map_or("road", String::as_str);
+        if !matches!(
+            sub,
+            "road" | "highway" | "play_street" | "emergency_lane" | "bus_lane"
+        ) {
+            continue;
+        }
+        let (Some(left), Some(right)) = (ways.get(&l.left), ways.get(&l.right)) else {
+            continue;
+        };
+        let mut poly: Vec<[f64; 2]> = osm.way_coords(left).into_iter().map(xy).collect();
+        let mut other: Vec<[f64; 2]> = osm.way_coords(right).into_iter().map(xy).collect();
+        // Bounds are stored in either direction: join them into a ring without a twist.
+        if let (Some(a), Some(b), Some(c), Some(d)) =
+            (poly.first(), poly.last(), other.first(), other.last())
+        {
+            let dist = |p: &[f64; 2], q: &[f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
+            if dist(a, c) + dist(b, d) <= dist(a, d) + dist(b, c) {
+                other.reverse();
+            }
+        }
+        poly.extend(other);
+        if poly.len() >= 3 && near(&poly, 0.0) && area(&poly) > 0.5 {
+            b.site.roads.push(poly);
         }
     }
     for m in &osm.multipolygons {
@@ -338,12 +414,7 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
             _ => None,
         };
         if let Some((kind, h)) = pole {
-            b.line([p[0], p[1], 0.0], [p[0], p[1], h], 64);
-            b.site.mounts.push(Mount {
-                position: [p[0], p[1], h + 0.5],
-                kind: kind.to_string(),
-                osm_id: *id,
-            });
+            b.pole(p, h, kind, *id);
         } else if t.get("natural").is_some_and(|v| v == "tree") {
             let r = t
                 .get("diameter_crown")

@@ -1,6 +1,7 @@
 //! OpenStreetMap data, read from PBF (through `osmpbf`) or XML (through `roxmltree`): the nodes
 //! with their WGS84 positions and tags, the ways with their node lists and tags, and the
-//! multipolygon relations with the ways of their outer rings (buildings drawn as relations).
+//! multipolygon relations with the ways of their outer rings (buildings drawn as relations), and
+//! the lanelets of Lanelet2 HD maps (OSM XML with Lanelet2 tags).
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -32,6 +33,20 @@ pub struct Multipolygon {
     pub tags: Tags,
 }
 
+/// A Lanelet2 lanelet (a relation tagged `type=lanelet`): the ways of its `left` and `right`
+/// bounds, which run the same way.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Lanelet {
+    /// The relation's id.
+    pub id: i64,
+    /// The left bound's way id.
+    pub left: i64,
+    /// The right bound's way id.
+    pub right: i64,
+    /// Its tags.
+    pub tags: Tags,
+}
+
 /// What an OSM file holds.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Osm {
@@ -43,6 +58,8 @@ pub struct Osm {
     pub ways: Vec<Way>,
     /// The multipolygon relations, in file order.
     pub multipolygons: Vec<Multipolygon>,
+    /// The Lanelet2 lanelets (HD maps in OSM XML), in file order.
+    pub lanelets: Vec<Lanelet>,
 }
 
 impl Osm {
@@ -166,6 +183,23 @@ fn read_pbf(path: &Path) -> Result<Osm> {
                         outer,
                         tags,
                     });
+                } else if tags.get("type").is_some_and(|t| t == "lanelet") {
+                    let bound = |want: &str| {
+                        r.members()
+                            .find(|m| {
+                                m.member_type == osmpbf::RelMemberType::Way
+                                    && m.role().is_ok_and(|role| role == want)
+                            })
+                            .map(|m| m.member_id)
+                    };
+                    if let (Some(left), Some(right)) = (bound("left"), bound("right")) {
+                        osm.lanelets.push(Lanelet {
+                            id: r.id(),
+                            left,
+                            right,
+                            tags,
+                        });
+                    }
                 }
             }
         })
@@ -257,6 +291,24 @@ pub fn read_xml(text: &str, path: &Path) -> Result<Osm> {
                         outer,
                         tags: t,
                     });
+                } else if t.get("type").is_some_and(|v| v == "lanelet") {
+                    let bound = |want: &str| {
+                        n.children()
+                            .find(|c| {
+                                c.has_tag_name("member")
+                                    && c.attribute("type") == Some("way")
+                                    && c.attribute("role") == Some(want)
+                            })
+                            .and_then(|c| c.attribute("ref")?.parse::<i64>().ok())
+                    };
+                    if let (Some(left), Some(right)) = (bound("left"), bound("right")) {
+                        osm.lanelets.push(Lanelet {
+                            id: n.attribute("id").and_then(|v| v.parse().ok()).unwrap_or(0),
+                            left,
+                            right,
+                            tags: t,
+                        });
+                    }
                 }
             }
             _ => {}

@@ -124,6 +124,62 @@ fn buildings_furniture_and_roads_from_osm_xml() {
 }
 
 #[test]
+fn lanelet2_lights_walls_and_lanelets() {
+    let node = |id: i64, x: f64, y: f64| {
+        let [lon, lat] = ORIGIN.to_wgs84(x, y);
+        format!("<node id='{id}' lat='{lat:.10}' lon='{lon:.10}'><tag k='ele' v='3'/></node>\n")
+    };
+    let mut s = String::from("<?xml version='1.0'?>\n<osm version='0.6' generator='JOSM'>\n");
+    for (id, x, y) in [
+        (1, 0.0, 0.0),
+        (2, 20.0, 0.0),
+        (3, 0.0, 3.5),
+        (4, 20.0, 3.5),
+        (5, 10.0, 8.0),
+        (6, 10.6, 8.0),
+        (7, -5.0, -5.0),
+        (8, -5.0, 5.0),
+    ] {
+        s += &node(id, x, y);
+    }
+    // The right bound runs the other way, as Lanelet2 allows.
+    s += "<way id='10'><nd ref='3'/><nd ref='4'/><tag k='type' v='line_thin'/></way>\n";
+    s += "<way id='11'><nd ref='2'/><nd ref='1'/><tag k='type' v='curbstone'/></way>\n";
+    s += "<way id='12'><nd ref='5'/><nd ref='6'/><tag k='type' v='traffic_light'/><tag k='subtype' v='red_yellow_green'/></way>\n";
+    s += "<way id='13'><nd ref='7'/><nd ref='8'/><tag k='type' v='wall'/></way>\n";
+    s += "<relation id='20'><member type='way' ref='10' role='left'/><member type='way' ref='11' role='right'/>\
+          <tag k='type' v='lanelet'/><tag k='subtype' v='road'/></relation>\n";
+    s += "<relation id='21'><member type='way' ref='10' role='left'/><member type='way' ref='11' role='right'/>\
+          <tag k='type' v='lanelet'/><tag k='subtype' v='crosswalk'/></relation>\n";
+    s += "</osm>\n";
+    let osm = read_xml(&s, Path::new("l2.osm")).unwrap();
+    assert_eq!(osm.lanelets.len(), 2);
+    let opts = SiteOptions {
+        origin: ORIGIN,
+        radius_m: 30.0,
+        spacing_m: 0.25,
+    };
+    let site = from_osm(&osm, &opts).unwrap();
+    assert_eq!(site.mounts.len(), 1);
+    let m = &site.mounts[0];
+    assert_eq!(m.kind, "traffic_light");
+    assert!((m.position[0] - 10.3).abs() < 0.01 && (m.position[1] - 8.0).abs() < 0.01);
+    assert!((m.position[2] - 6.5).abs() < 1e-9);
+    // One road lanelet, 20 x 3.5 m, untwisted; the crosswalk is not road.
+    assert_eq!(site.roads.len(), 1);
+    let a = roadsight::objective::coverage::ring_area(&site.roads[0]).abs();
+    assert!((a - 70.0).abs() < 0.1, "{a}");
+    // The wall: 3 m high at x = -5.
+    let wall_top = site
+        .points
+        .iter()
+        .filter(|p| (p[0] + 5.0).abs() < 0.01)
+        .map(|p| p[2])
+        .fold(0.0, f64::max);
+    assert!((wall_top - 3.0).abs() < 1e-6, "{wall_top}");
+}
+
+#[test]
 fn a_centre_outside_the_extract_is_a_clear_error() {
     let osm = read_xml(&xml(), Path::new("fixture.osm")).unwrap();
     let opts = SiteOptions {
