@@ -521,7 +521,7 @@ mod city_models {
         );
         // LOD2: 10 x 10 x 8 walls and a 4 m gable: 1000 m3; LOD1: 10 x 10 x 9.
         let v2 = volume(&b1.mesh);
-        assert!((v2 - 1000.0).abs() < 15.0, "{v2}");
+        assert!((v2 - 1000.0).abs() < 1.0, "{v2}");
         let lod1 = read_cityjson(&block(), Some(1.3)).unwrap();
         assert_eq!(lod1.objects[0].lod, "1.2");
         let v1 = volume(&lod1.objects[0].mesh);
