@@ -30,15 +30,20 @@ impl std::fmt::Display for BadInput {
 impl std::error::Error for BadInput {}
 
 /// The sample site and its scenario, compiled into the binary so `demo` runs anywhere.
-const SAMPLE_SITE: &[u8] = include_bytes!("../../../examples/intersection/site.laz");
-const SAMPLE_SCENARIO: &str = include_str!("../../../examples/intersection/scenario.toml");
-const SAMPLE_AUTOSCOOP: &str = include_str!("../../../examples/intersection/autoscoop.toml");
 /// The real sample site: a signal-controlled intersection of central Helsinki built from
 /// OpenStreetMap (ODbL), with its poles.
-const HELSINKI: [(&str, &[u8]); 5] = [
+const HELSINKI: [(&str, &[u8]); 7] = [
     (
         "kim.toml",
         include_bytes!("../../../examples/helsinki/kim.toml"),
+    ),
+    (
+        "autoscoop.toml",
+        include_bytes!("../../../examples/helsinki/autoscoop.toml"),
+    ),
+    (
+        "roads-centre.geojson",
+        include_bytes!("../../../examples/helsinki/roads-centre.geojson"),
     ),
     (
         "site.laz",
@@ -681,10 +686,7 @@ impl SampleDir {
     fn new() -> Result<SampleDir> {
         let dir = std::env::temp_dir().join(format!("roadsight-demo-{}", std::process::id()));
         std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-        let d = SampleDir(dir);
-        std::fs::write(d.0.join("site.laz"), SAMPLE_SITE)
-            .with_context(|| format!("writing the sample site into {}", d.0.display()))?;
-        Ok(d)
+        Ok(SampleDir(dir))
     }
 }
 
@@ -747,9 +749,7 @@ fn demo(json: bool, limit: u64) -> Result<()> {
         .sum();
     results.extend(ga_cases.iter().map(|(_, s)| eval.evaluate(s)));
     let cases: Vec<(String, Vec<(&Beams, Pose)>)> = cases.into_iter().chain(ga_cases).collect();
-    let syn = Scenario::from_toml_str(SAMPLE_SCENARIO, &dir.0.join("scenario.toml"))?;
-    let (syn_space, _) = load(&syn, limit)?;
-    let autoscoop = demo_autoscoop(&dir.0, &syn_space)?;
+    let autoscoop = demo_autoscoop(&hel_dir, &space)?;
     let (hel_sc, hel) = demo_helsinki(&hel_dir, &space)?;
     let elapsed_s = started.elapsed().as_secs_f64();
     if json {
@@ -827,10 +827,9 @@ fn demo(json: bool, limit: u64) -> Result<()> {
          examples/helsinki/kim.toml --out DIR`)\n"
     );
     s += &format!(
-        "\nAutoSCOOP (Hermann et al.), on the synthetic intersection of examples/intersection:\n\
-         autoscoop-camera on masts at the four corners, added by the \
-         evolution strategy (mu {}, lambda {}, at most {} epochs per sensor) until {:.0} % of the \
-         roads is covered:\n\n",
+        "\nAutoSCOOP (Hermann et al.): autoscoop-camera on the poles within 35 m of the centre, added\n\
+         by the evolution strategy (mu {}, lambda {}, at most {} epochs per sensor) until {:.0} % of\n\
+         the carriageways within 30 m is covered:\n\n",
         DEMO_ES[0],
         DEMO_ES[1],
         DEMO_ES[2],
@@ -840,7 +839,7 @@ fn demo(json: bool, limit: u64) -> Result<()> {
     s += &t.render();
     s += &format!(
         "\n{:.2} % of {} target cells covered by {} cameras on {} masts (cluster ratio {:.2}), overlap factor {:.2}\n\
-         (the full run: `roadsight optimize examples/intersection/autoscoop.toml --out DIR`)\n",
+         (the full run: `roadsight optimize examples/helsinki/autoscoop.toml --out DIR`)\n",
         100.0 * autoscoop.coverage,
         autoscoop.target_cells,
         autoscoop.sensors.len(),
@@ -918,10 +917,10 @@ const DEMO_ES: [usize; 3] = [12, 6, 6];
 /// The coverage goal of the demo's AutoSCOOP run (the paper's rho).
 const DEMO_GOAL: f64 = 0.97;
 
-/// AutoSCOOP on the sample site at the demo's budget.
+/// AutoSCOOP on the Helsinki sample at the demo's budget.
 fn demo_autoscoop(dir: &Path, space: &OccupancySpace) -> Result<roadsight::optimize::es::EsResult> {
     use roadsight::optimize::es::EsParams;
-    let sc = Scenario::from_toml_str(SAMPLE_AUTOSCOOP, &dir.join("autoscoop.toml"))?;
+    let sc = Scenario::from_file(dir.join("autoscoop.toml"))?;
     let mut p = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
     p.goal = DEMO_GOAL;
     (p.mu, p.lambda, p.max_epochs) = (DEMO_ES[0], DEMO_ES[1], DEMO_ES[2]);

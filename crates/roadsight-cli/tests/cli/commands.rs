@@ -165,6 +165,12 @@ fn generate_is_deterministic_and_demo_runs() {
     assert_eq!(v["grid"], serde_json::json!([400, 400, 64]));
     // The paper's finding holds here too: two Pandar40P see more than one VLS-128.
     assert!(lo[2] > lo[0], "{lo:?}");
+    assert!(
+        v["autoscoop"]["coverage"].as_f64().unwrap() >= 0.97,
+        "{}",
+        v["autoscoop"]
+    );
+    assert_eq!(v["helsinki"]["optimal"], true);
     roadsight()
         .arg("demo")
         .assert()
