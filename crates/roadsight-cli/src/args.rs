@@ -130,15 +130,16 @@ pub enum Command {
     /// settings, greedy and exact, over several seeds at equal budgets of walked poses, with
     /// the best bound.
     Compare {
-        /// The scenario TOML file: sensors with `search` spaces beside fixed ones.
+        /// The scenario TOML file: sensors with `search` spaces beside fixed ones (LO), or a
+        /// ground-coverage scenario (AutoSCOOP: the ES against greedy and exact covers).
         scenario: PathBuf,
         /// Seeds per method and setting (1 ..= K).
         #[arg(long, default_value_t = 3)]
         seeds: u64,
-        /// Chromosomes per generation (overrides `[optimize] population`).
+        /// Chromosomes per generation (overrides `[optimize] population`; the ES's mu).
         #[arg(long)]
         population: Option<usize>,
-        /// Generations (overrides `[optimize] generations`).
+        /// Generations (overrides `[optimize] generations`; the ES's epochs per sensor).
         #[arg(long)]
         generations: Option<usize>,
         /// No progress bar.

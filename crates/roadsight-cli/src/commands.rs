@@ -205,8 +205,7 @@ pub fn run(cli: Cli) -> Result<()> {
             out,
         } => {
             let sc = Scenario::from_file(&scenario)?;
-            let p = crate::optimize::params(&sc, None, population, generations)?;
-            crate::placement::compare(&sc, &out, &p, seeds, quiet, limit)
+            crate::placement::compare(&sc, &out, population, generations, seeds, quiet, limit)
         }
         Command::Site {
             source:

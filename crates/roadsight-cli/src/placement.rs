@@ -430,12 +430,7 @@ pub fn optimize(
         }
         p.time_limit_s = t;
     }
-    let ground = sc
-        .objective
-        .as_ref()
-        .and_then(|o| o.get("kind"))
-        .and_then(|k| k.as_str())
-        == Some("ground_coverage");
+    let ground = is_ground(sc);
     let (space, _) = load(sc, limit)?;
     std::fs::create_dir_all(out)
         .with_context(|| format!("creating the output folder {}", out.display()))?;
@@ -562,14 +557,31 @@ pub fn method_name(m: Method) -> &'static str {
 
 /// The AutoSCOOP question on a candidate set: the fewest (cheapest) sensors that cover the
 /// goal, then clustered onto masts.
-fn optimize_ground(
+/// A minimum-cost cover of a ground target, with what it was chosen from.
+struct GroundPlan {
+    plan: placement::Plan,
+    chosen: Vec<(usize, Pose)>,
+    models: Vec<String>,
+    masts: Vec<[f64; 2]>,
+    mast_of: Vec<usize>,
+    per: Vec<RoaringBitmap>,
+    target: usize,
+    candidates: usize,
+    elements: usize,
+    goal: f64,
+    cell_m: f64,
+    seconds: f64,
+}
+
+/// Casts every candidate of the scenario's sensor areas (or pole lists) onto the target grid,
+/// then finds the cheapest cover of the goal with `method`.
+fn ground_plan(
     sc: &Scenario,
     space: &OccupancySpace,
-    out: &Path,
     method: Method,
     p: &PlacementParams,
     quiet: bool,
-) -> Result<()> {
+) -> Result<GroundPlan> {
     let started = Instant::now();
     let es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
     let cell_m = sc
@@ -664,6 +676,44 @@ fn optimize_ground(
     let points: Vec<[f64; 2]> = chosen.iter().map(|(_, q)| [q.x, q.y]).collect();
     let (masts, mast_of) = cluster(&points, es.mast_radius_m);
     let per: Vec<RoaringBitmap> = plan.chosen.iter().map(|&c| items[c].clone()).collect();
+    Ok(GroundPlan {
+        plan,
+        chosen,
+        models: cands.groups.iter().map(|g| g.model.clone()).collect(),
+        masts,
+        mast_of,
+        per,
+        target,
+        candidates: sets.candidates(),
+        elements: sets.elements(),
+        goal: es.goal,
+        cell_m,
+        seconds: started.elapsed().as_secs_f64(),
+    })
+}
+
+fn optimize_ground(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    out: &Path,
+    method: Method,
+    p: &PlacementParams,
+    quiet: bool,
+) -> Result<()> {
+    let GroundPlan {
+        plan,
+        chosen,
+        models,
+        masts,
+        mast_of,
+        per,
+        target,
+        candidates,
+        elements,
+        goal,
+        cell_m,
+        seconds,
+    } = ground_plan(sc, space, method, p, quiet)?;
     let robust = robustness(&per);
     let labels: Vec<String> = (1..=chosen.len()).map(|i| format!("sensor {i}")).collect();
     let coverage = plan.value as f64 / target as f64;
@@ -674,13 +724,13 @@ fn optimize_ground(
         "answered_by": plan.method,
         "solver": plan.solver,
         "parameters": p,
-        "goal": es.goal,
+        "goal": goal,
         "target_cells": target,
         "cell_m": cell_m,
-        "candidates": sets.candidates(),
-        "elements": sets.elements(),
+        "candidates": candidates,
+        "elements": elements,
         "sensors": chosen.iter().enumerate().map(|(i, (g, q))| json!({
-            "label": labels[i], "model": cands.groups[*g].model, "pose": pose_json(q),
+            "label": labels[i], "model": models[*g], "pose": pose_json(q),
             "covered_cells": per[i].len(), "mast": mast_of[i],
         })).collect::<Vec<_>>(),
         "masts": masts,
@@ -691,7 +741,7 @@ fn optimize_ground(
         "optimal": plan.optimal,
         "coverage": coverage,
         "robustness": robust_json(&robust, &labels),
-        "elapsed_s": started.elapsed().as_secs_f64(),
+        "elapsed_s": seconds,
     });
     roadsight::fsutil::write_file(
         &out.join("result.json"),
@@ -703,7 +753,7 @@ fn optimize_ground(
     for (i, (g, q)) in chosen.iter().enumerate() {
         t.row(vec![
             labels[i].clone(),
-            cands.groups[*g].model.clone(),
+            models[*g].clone(),
             format!("{:.2}", q.x),
             format!("{:.2}", q.y),
             format!("{:.2}", q.z),
@@ -719,12 +769,189 @@ fn optimize_ground(
         chosen.len(),
         masts.len(),
         100.0 * coverage,
-        100.0 * es.goal,
-        thousands(sets.candidates()),
+        100.0 * goal,
+        thousands(candidates),
         plan.bound,
         100.0 * plan.gap,
         if plan.optimal { ", proven optimal" } else { "" },
         out.join("result.json").display()
+    ))
+}
+
+/// Whether the scenario asks for ground coverage (AutoSCOOP) rather than LO.
+fn is_ground(sc: &Scenario) -> bool {
+    sc.objective
+        .as_ref()
+        .and_then(|o| o.get("kind"))
+        .and_then(|k| k.as_str())
+        == Some("ground_coverage")
+}
+
+/// `roadsight compare` for a ground-coverage scenario: AutoSCOOP's evolution strategy, greedy
+/// cover and the exact minimum cover over seeds, in one table. `--population` and
+/// `--generations` set the ES's mu and its epochs per sensor.
+fn compare_ground(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    out: &Path,
+    population: Option<usize>,
+    generations: Option<usize>,
+    seeds: u64,
+    quiet: bool,
+) -> Result<()> {
+    let mut es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
+    if let Some(mu) = population {
+        if mu == 0 {
+            return Err(BadInput("--population must be at least 1".into()).into());
+        }
+        es.mu = mu;
+        es.lambda = es.lambda.min(mu);
+    }
+    if let Some(e) = generations {
+        if e == 0 {
+            return Err(BadInput("--generations must be at least 1".into()).into());
+        }
+        es.max_epochs = e;
+    }
+    let model = sc
+        .sensors
+        .iter()
+        .find(|s| s.pose.is_none())
+        .map(|s| s.model.clone())
+        .ok_or_else(|| BadInput("give the model to add as [[sensors]] model = \"...\"".into()))?;
+    let cell_m = sc
+        .objective
+        .as_ref()
+        .and_then(|o| o.get("cell_m"))
+        .and_then(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
+        .unwrap_or(1.0);
+    // Per seed: sensors, coverage, masts, poses cast, seconds, (lower bound, proven minimal).
+    type Run = (usize, f64, usize, usize, f64, Option<(f64, bool)>);
+    let mut rows: Vec<(String, Vec<Run>)> = Vec::new();
+    let pb = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(3 * seeds)
+    };
+    let mut es_runs = Vec::new();
+    for s in 1..=seeds {
+        let started = Instant::now();
+        let p = EsParams {
+            seed: s,
+            ..es.clone()
+        };
+        let r = crate::optimize::run_autoscoop(sc, space, &p, cell_m, &model, |_, _| {})?;
+        let cast: usize = r.sensors.iter().map(|x| x.epochs * p.mu).sum();
+        es_runs.push((
+            r.sensors.len(),
+            r.coverage,
+            r.masts.len(),
+            cast,
+            started.elapsed().as_secs_f64(),
+            None,
+        ));
+        pb.inc(1);
+    }
+    rows.push((format!("ES mu={} lambda={}", es.mu, es.lambda), es_runs));
+    let base = PlacementParams::from_table(sc.optimize.as_ref())?;
+    for method in [Method::Greedy, Method::Exact] {
+        let mut runs = Vec::new();
+        for s in 1..=seeds {
+            let p = PlacementParams {
+                seed: s,
+                ..base.clone()
+            };
+            let g = ground_plan(sc, space, method, &p, true)?;
+            runs.push((
+                g.chosen.len(),
+                g.plan.value as f64 / g.target.max(1) as f64,
+                g.masts.len(),
+                g.candidates,
+                g.seconds,
+                Some((g.plan.bound, g.plan.optimal)),
+            ));
+            pb.inc(1);
+        }
+        rows.push((method_name(method).to_string(), runs));
+    }
+    pb.finish_and_clear();
+    let heads = [
+        "method",
+        "runs",
+        "fewest sensors",
+        "mean sensors",
+        "most sensors",
+        "lowest coverage %",
+        "mean masts",
+        "poses cast",
+        "time s",
+        "proven minimal",
+    ];
+    let mut t = Table::new(&heads);
+    let mut md = format!(
+        "| {} |\n|{}\n",
+        heads.join(" | "),
+        " --- |".repeat(heads.len())
+    );
+    let mut csv = String::from(
+        "method,seed,sensors,coverage,masts,poses_cast,seconds,lower_bound,proven_minimal\n",
+    );
+    for (name, runs) in &rows {
+        let n = runs.len() as f64;
+        let fewest = runs.iter().map(|r| r.0).min().unwrap_or(0);
+        let most = runs.iter().map(|r| r.0).max().unwrap_or(0);
+        let mean = runs.iter().map(|r| r.0 as f64).sum::<f64>() / n;
+        let low = runs.iter().map(|r| r.1).fold(f64::INFINITY, f64::min);
+        let masts = runs.iter().map(|r| r.2 as f64).sum::<f64>() / n;
+        let cast = runs.iter().map(|r| r.3 as f64).sum::<f64>() / n;
+        let secs = runs.iter().map(|r| r.4).sum::<f64>() / n;
+        let proven = runs.iter().filter(|r| r.5.is_some_and(|b| b.1)).count();
+        let cells = vec![
+            name.clone(),
+            runs.len().to_string(),
+            fewest.to_string(),
+            format!("{mean:.1}"),
+            most.to_string(),
+            format!("{:.2}", 100.0 * low),
+            format!("{masts:.1}"),
+            thousands(cast.round() as usize),
+            format!("{secs:.1}"),
+            if runs.iter().any(|r| r.5.is_some()) {
+                format!("{proven} of {}", runs.len())
+            } else {
+                "-".into()
+            },
+        ];
+        md += &format!("| {} |\n", cells.join(" | "));
+        t.row(cells);
+        for (k, r) in runs.iter().enumerate() {
+            csv += &format!(
+                "{name},{},{},{:.6},{},{},{:.3},{},{}\n",
+                k + 1,
+                r.0,
+                r.1,
+                r.2,
+                r.3,
+                r.4,
+                r.5.map_or(String::new(), |b| format!("{}", b.0)),
+                r.5.map_or(String::new(), |b| b.1.to_string())
+            );
+        }
+    }
+    let note = format!(
+        "ES: mu {}, lambda {}, at most {} epochs per sensor, goal {:.0} %, seeds 1..={seeds}; greedy and exact: the [optimize] lattice over the sensor areas shifted by each seed, every candidate cast once, within [optimize] time_limit_s. Proven minimal: runs whose count equals the lower bound over their own candidates (see compare.csv for the bounds).\n",
+        es.mu,
+        es.lambda,
+        es.max_epochs,
+        100.0 * es.goal
+    );
+    roadsight::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
+    roadsight::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
+    stdout_text(&format!(
+        "{}\n{note}wrote {} and {}\n",
+        t.render(),
+        out.join("compare.md").display(),
+        out.join("compare.csv").display()
     ))
 }
 
@@ -745,7 +972,8 @@ struct Row {
 pub fn compare(
     sc: &Scenario,
     out: &Path,
-    ga: &roadsight::optimize::ga::GaParams,
+    population: Option<usize>,
+    generations: Option<usize>,
     seeds: u64,
     quiet: bool,
     limit: u64,
@@ -756,6 +984,12 @@ pub fn compare(
         return Err(BadInput("--seeds must be at least 1".into()).into());
     }
     let (space, _) = load(sc, limit)?;
+    if is_ground(sc) {
+        std::fs::create_dir_all(out)
+            .with_context(|| format!("creating the output folder {}", out.display()))?;
+        return compare_ground(sc, &space, out, population, generations, seeds, quiet);
+    }
+    let ga = &crate::optimize::params(sc, None, population, generations)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
     std::fs::create_dir_all(out)
         .with_context(|| format!("creating the output folder {}", out.display()))?;

@@ -335,3 +335,71 @@ fn optimize_es_covers_the_target_and_reports_the_papers_metrics() {
         .code(2)
         .stderr(predicates::str::contains("sensor_areas"));
 }
+
+#[test]
+fn compare_puts_the_es_beside_greedy_and_exact_covers() {
+    let dir = small_site();
+    std::fs::write(
+        dir.path().join("cam.toml"),
+        "name='cam'\nkind='camera'\nrange_m=30\nhorizontal_fov_deg=80\nvertical_fov_deg=60\nsample_rays=600\n\
+         mount_height_m=4.0\npitch_range_deg=[30.0, 70.0]\ndetection_threshold_per_m2=0.5\n",
+    )
+    .unwrap();
+    let s = dir.path().join("es.toml");
+    std::fs::write(
+        &s,
+        "[map]\npath = \"ground.xyz\"\n[space]\nmin = [0.0, 0.0, 0.0]\nmax = [20.0, 20.0, 8.0]\nvoxel_m = 0.4\n\
+         [objective]\nkind = \"ground_coverage\"\ncell_m = 1.0\ngoal = 0.9\nmast_radius_m = 3.0\n\
+         [[target_areas]]\npolygon = [[2.0, 6.0], [18.0, 6.0], [18.0, 14.0], [2.0, 14.0]]\n\
+         [[sensor_areas]]\npolygon = [[2.0, 1.0], [18.0, 1.0], [18.0, 3.0], [2.0, 3.0]]\n\
+         [[sensors]]\nmodel_file = \"cam.toml\"\n[optimize]\nmethod = \"es\"\nmu = 8\nlambda = 4\nmax_epochs = 5\n\
+         candidate_step = { x = 4.0, y = 2.0, pitch_deg = 20.0, yaw_deg = 60.0 }\n",
+    )
+    .unwrap();
+    let out = dir.path().join("cmp");
+    roadsight()
+        .args([
+            "compare",
+            "--quiet",
+            "--seeds",
+            "2",
+            "--population",
+            "6",
+            "--out",
+        ])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success()
+        .stdout(
+            predicates::str::contains("ES mu=6 lambda=4")
+                .and(predicates::str::contains("proven minimal")),
+        );
+    let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 6, "{csv}");
+    for r in &rows {
+        let coverage: f64 = r[3].parse().unwrap();
+        assert!(coverage >= 0.9, "{csv}");
+    }
+    // Exact never needs more sensors than greedy on the same lattice (same seed), and holds
+    // its bound.
+    for seed in ["1", "2"] {
+        let get = |m: &str| -> Vec<&str> {
+            rows.iter()
+                .find(|r| r[0] == m && r[1] == seed)
+                .unwrap()
+                .clone()
+        };
+        let (g, e) = (get("greedy"), get("exact"));
+        let (ng, ne): (usize, usize) = (g[2].parse().unwrap(), e[2].parse().unwrap());
+        assert!(ne <= ng, "{csv}");
+        let bound: f64 = e[7].parse().unwrap();
+        assert!(ne as f64 >= bound - 1e-9, "{csv}");
+    }
+    assert!(out.join("compare.md").exists());
+}
