@@ -161,6 +161,10 @@ pub fn check_memory(spec: &SpaceSpec, threads: usize, sets: usize, limit_bytes: 
     })
 }
 
+/// The tallest run of weighted voxels from the bottom of a column that [`OccupancySpace::ground_z`]
+/// still takes as ground (terrain, kerbs, low vegetation), metres.
+pub const GROUND_RUN_M: f64 = 1.0;
+
 /// A voxelised map: the weighted voxels of Eq. 2 as a dense bit grid.
 #[derive(Debug, Clone)]
 pub struct OccupancySpace {
@@ -327,6 +331,8 @@ impl OccupancySpace {
 
     /// The height of the ground at world (x, y): the top of the lowest run of weighted voxels in
     /// that column, or the space's bottom when the column holds none (or (x, y) is outside).
+    /// A run taller than [`GROUND_RUN_M`] is a pole, wall or building standing on the ground:
+    /// the ground is then the top of its first voxel (the foot of what stands there).
     pub fn ground_z(&self, x: f64, y: f64) -> f64 {
         let min = self.spec.min;
         let vm = self.spec.voxel_m;
@@ -343,6 +349,11 @@ impl OccupancySpace {
             .take_while(|&k| self.is_weighted(self.index([i, j, k])))
             .last()
             .unwrap_or(first);
+        let top = if (top - first + 1) as f64 * vm > GROUND_RUN_M {
+            first
+        } else {
+            top
+        };
         min[2] + (top + 1) as f64 * vm
     }
 
@@ -423,6 +434,21 @@ mod tests {
         s.set_weighted([2, 2, 1]);
         assert_eq!(s.ground_z(0.1, 0.1), 1.0);
         assert_eq!(s.ground_z(50.0, 0.1), 0.0);
+        // A pole standing on the ground: the ground is at its foot, not its top.
+        let mut s = OccupancySpace::empty(SpaceSpec {
+            max: [1.0, 1.0, 5.0],
+            ..spec()
+        })
+        .unwrap();
+        s.set_weighted([2, 2, 0]);
+        s.set_weighted([2, 2, 1]);
+        assert_eq!(s.ground_z(0.1, 0.1), 1.0);
+        s.set_weighted([2, 2, 2]);
+        assert_eq!(s.ground_z(0.1, 0.1), 0.5);
+        for k in 3..8 {
+            s.set_weighted([2, 2, k]);
+        }
+        assert_eq!(s.ground_z(0.1, 0.1), 0.5);
     }
 
     #[test]
