@@ -120,6 +120,9 @@ pub const MILP_NONZEROS: usize = 2_000_000;
 /// proves it in well under a second).
 pub const MICROLP_NONZEROS: usize = 100_000;
 
+/// The most bits the dominance check of a cover model may use (32 MiB).
+pub const DOMINANCE_BITS: usize = 1 << 28;
+
 /// The greedy gap above which [`Method::Auto`] runs the exact search.
 pub const AUTO_GAP: f64 = 0.01;
 
@@ -287,17 +290,40 @@ pub fn min_cost(
         starts: Vec::new(),
     };
     if use_exact(method, plan.gap) && !plan.optimal {
-        let ex = exact::min_cost(
-            sets,
-            cons,
-            goal,
-            solver,
-            time_limit_s,
-            &sel.chosen,
-            sel.bound,
-        )?;
+        // The MILP over the undominated candidates only: the same optimum, a smaller model.
+        let (sets, cons, back) = match sets.undominated(&cons.group, &cons.cost, DOMINANCE_BITS) {
+            Some(keep) if keep.len() < sets.candidates() => {
+                let pick = |v: &[usize]| keep.iter().map(|&c| v[c]).collect::<Vec<_>>();
+                let reduced = Constraints {
+                    group: pick(&cons.group),
+                    max_per_group: cons.max_per_group.clone(),
+                    cost: keep.iter().map(|&c| cons.cost[c]).collect(),
+                    budget: cons.budget,
+                };
+                (
+                    std::borrow::Cow::Owned(sets.restricted(&keep)),
+                    std::borrow::Cow::Owned(reduced),
+                    Some(keep),
+                )
+            }
+            _ => (
+                std::borrow::Cow::Borrowed(sets),
+                std::borrow::Cow::Borrowed(cons),
+                None,
+            ),
+        };
+        // The warm start: the greedy cover of the kept candidates (they cover all that every
+        // candidate covers, so the goal stays reachable).
+        let start = match &back {
+            None => sel.chosen.clone(),
+            Some(_) => greedy::greedy_cover(&sets, &cons, goal)?.chosen,
+        };
+        let ex = exact::min_cost(&sets, &cons, goal, solver, time_limit_s, &start, sel.bound)?;
         plan.gap = cover_gap(ex.cost, ex.bound);
-        plan.chosen = ex.chosen;
+        plan.chosen = match &back {
+            None => ex.chosen,
+            Some(keep) => ex.chosen.iter().map(|&c| keep[c]).collect(),
+        };
         plan.value = ex.value;
         plan.cost = ex.cost;
         plan.bound = ex.bound;

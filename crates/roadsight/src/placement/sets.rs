@@ -115,6 +115,100 @@ impl CoverageSets {
         v
     }
 
+    /// The candidates no other one dominates: `d` dominates `c` when it is of the same group,
+    /// costs no more, and covers every element `c` covers (among equals, the lowest index
+    /// stays). Any selection can trade a dominated candidate for one that dominates it without
+    /// losing value or breaking a group count or budget, so the optimum over the candidates
+    /// kept is the optimum over all. `None` when the check would need more than `max_bits`
+    /// bits of memory.
+    pub fn undominated(
+        &self,
+        group: &[usize],
+        cost: &[f64],
+        max_bits: usize,
+    ) -> Option<Vec<usize>> {
+        let n = self.candidates();
+        let words = self.elements().div_ceil(64);
+        if n.checked_mul(words.max(1) * 64)? > max_bits {
+            return None;
+        }
+        let bits: Vec<Vec<u64>> = self
+            .sets
+            .par_iter()
+            .map(|set| {
+                let mut b = vec![0u64; words];
+                for &e in set {
+                    b[e as usize / 64] |= 1 << (e % 64);
+                }
+                b
+            })
+            .collect();
+        let dominated = |c: usize| {
+            let sc = &self.sets[c];
+            (0..n).any(|d| {
+                if d == c || group[d] != group[c] || cost[d] > cost[c] {
+                    return false;
+                }
+                let sd = &self.sets[d];
+                if sd.len() < sc.len()
+                    || sc.first().is_some_and(|f| sd.first().is_none_or(|g| g > f))
+                    || sc.last().is_some_and(|l| sd.last().is_none_or(|g| g < l))
+                {
+                    return false;
+                }
+                if !sc
+                    .iter()
+                    .all(|&e| bits[d][e as usize / 64] >> (e % 64) & 1 == 1)
+                {
+                    return false;
+                }
+                // Equal sets at equal cost: the lower index dominates.
+                sd.len() > sc.len() || cost[d] < cost[c] || d < c
+            })
+        };
+        let flags: Vec<bool> = (0..n).into_par_iter().map(dominated).collect();
+        Some((0..n).filter(|&c| !flags[c]).collect())
+    }
+
+    /// The sets of the `keep` candidates only (in that order), with elements that the kept
+    /// candidates cannot tell apart merged again (their weights summed); elements none of
+    /// them covers are dropped.
+    pub fn restricted(&self, keep: &[usize]) -> CoverageSets {
+        let mut sig = vec![[0u64; 2]; self.elements()];
+        let mut covered = vec![false; self.elements()];
+        for (k, &c) in keep.iter().enumerate() {
+            let key = [mix(2 * k as u64), mix(2 * k as u64 + 1)];
+            for &e in &self.sets[c] {
+                let s = &mut sig[e as usize];
+                s[0] ^= key[0];
+                s[1] ^= key[1];
+                covered[e as usize] = true;
+            }
+        }
+        let mut ids: HashMap<[u64; 2], u32> = HashMap::new();
+        let mut weights: Vec<u64> = Vec::new();
+        let mut new_of = vec![u32::MAX; self.elements()];
+        for e in (0..self.elements()).filter(|&e| covered[e]) {
+            let next = weights.len() as u32;
+            let id = *ids.entry(sig[e]).or_insert(next);
+            if id == next {
+                weights.push(0);
+            }
+            weights[id as usize] += self.weights[e];
+            new_of[e] = id;
+        }
+        let sets = keep
+            .iter()
+            .map(|&c| {
+                let mut s: Vec<u32> = self.sets[c].iter().map(|&e| new_of[e as usize]).collect();
+                s.sort_unstable();
+                s.dedup();
+                s
+            })
+            .collect();
+        CoverageSets { weights, sets }
+    }
+
     /// Each candidate's value alone.
     pub fn alone(&self) -> Vec<u64> {
         self.sets

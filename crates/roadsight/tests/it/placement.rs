@@ -181,6 +181,39 @@ fn minimum_cost_cover_against_brute_force() {
 }
 
 #[test]
+fn dropping_dominated_candidates_keeps_every_optimum() {
+    let mut dropped = 0;
+    for seed in 0..20 {
+        let n = 12;
+        let sets = CoverageSets::from_items(&instance(300 + seed, n, 50));
+        let cons = constraints(seed, n, 2);
+        let keep = sets.undominated(&cons.group, &cons.cost, 1 << 20).unwrap();
+        dropped += n - keep.len();
+        let small = sets.restricted(&keep);
+        assert_eq!(small.candidates(), keep.len());
+        assert!(small.elements() <= sets.elements());
+        // Every selection of kept candidates has the same value in both models.
+        for mask in 0u32..(1 << keep.len()) {
+            let local: Vec<usize> = (0..keep.len()).filter(|&c| mask & (1 << c) != 0).collect();
+            let global: Vec<usize> = local.iter().map(|&c| keep[c]).collect();
+            assert_eq!(small.value(&local), sets.value(&global));
+        }
+        // The best selection under the group counts is as good over the kept candidates.
+        let all = brute_force(&sets, |c| fits(&cons, c)).unwrap().0;
+        let kept = brute_force(&sets, |c| {
+            fits(&cons, c) && c.iter().all(|x| keep.contains(x))
+        })
+        .unwrap()
+        .0;
+        assert_eq!(all, kept, "seed {seed}");
+    }
+    assert!(dropped > 0, "the instances must hold dominated candidates");
+    // Too little memory for the check: no answer rather than a wrong one.
+    let sets = CoverageSets::from_items(&instance(1, 8, 50));
+    assert!(sets.undominated(&[0; 8], &[1.0; 8], 64).is_none());
+}
+
+#[test]
 fn an_unreachable_goal_is_a_clear_error() {
     let sets = CoverageSets::from_items(&instance(1, 6, 50));
     let cons = Constraints::cardinality(6, 2);
