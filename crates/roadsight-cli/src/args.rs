@@ -101,6 +101,10 @@ pub enum Command {
         /// answer and bound found are returned.
         #[arg(long, value_name = "SECONDS")]
         time_limit: Option<f64>,
+        /// Write only result.json and history.csv: no report.html, maps, coverage clouds,
+        /// GeoJSON, CSV or ROS 2 transforms (for batch runs).
+        #[arg(long)]
+        no_report: bool,
     },
     /// Run the GA over a grid of crossover and mutation probabilities (the paper's Tables 3
     /// and 4), in parallel over settings.

@@ -111,7 +111,9 @@ pub fn run(cli: Cli) -> Result<()> {
             method,
             solver,
             time_limit,
+            no_report,
         } => {
+            crate::report::SKIP.store(no_report, std::sync::atomic::Ordering::Relaxed);
             let sc = Scenario::from_file(&scenario)?;
             let kind = sc
                 .objective

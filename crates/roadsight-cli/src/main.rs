@@ -12,6 +12,7 @@ mod commands;
 mod optimize;
 mod output;
 mod placement;
+mod report;
 mod site;
 
 fn main() -> ExitCode {

@@ -7,7 +7,7 @@ use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use roadsight::grid::OccupancySpace;
-use roadsight::objective::{Evaluation, Evaluator};
+use roadsight::objective::{Beams, Evaluation, Evaluator};
 use roadsight::optimize::ga::{GaParams, Generation};
 use roadsight::optimize::search::COMPONENTS;
 use roadsight::optimize::sequential::{self, Checkpoint, Placed, Placement};
@@ -325,8 +325,75 @@ pub fn optimize(
         ]);
         t.row(row);
     }
+    let beams: Vec<Beams> = placed
+        .iter()
+        .map(|s| Beams::new(&sc.sensors[s.index].model))
+        .collect();
+    let rep = crate::report::Report {
+        title: format!("optimize {} (Kim et al.'s GA)", sc.path.display()),
+        summary: vec![
+            format!(
+                "{name} {} of {} voxels ({:.2} %), {} sensors",
+                thousands(r.total),
+                thousands(space.voxel_count()),
+                percent(r.total, &space),
+                placed.len()
+            ),
+            format!(
+                "GA: population {}, {} generations, crossover {}, mutation {}, seed {}; {} poses walked in {:.1} s",
+                p.population,
+                p.generations,
+                p.crossover,
+                p.mutation,
+                p.seed,
+                thousands(evaluations),
+                elapsed_s
+            ),
+            format!(
+                "map {}, voxel {} m, walk {}",
+                sc.map_path.display(),
+                space.voxel_m(),
+                sc.traversal.name()
+            ),
+        ],
+        sensors: placed
+            .iter()
+            .enumerate()
+            .map(|(i, s)| {
+                (
+                    crate::report::sensor_out(
+                        sc,
+                        &s.label,
+                        &s.model,
+                        s.pose,
+                        r.alone[i] as f64,
+                        r.gain[i] as f64,
+                        None,
+                    ),
+                    &beams[i],
+                )
+            })
+            .collect(),
+        series: placed
+            .iter()
+            .filter_map(|s| {
+                s.ga.as_ref().map(|g| {
+                    (
+                        s.label.clone(),
+                        g.history
+                            .iter()
+                            .map(|h| (h.best_lo as f64, h.mean_lo))
+                            .collect(),
+                    )
+                })
+            })
+            .collect(),
+        value_name: name,
+        x_name: "generation",
+    };
+    let said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
     stdout_text(&format!(
-        "{}\nall together: {name} {} ({:.2} % of {} voxels); {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n",
+        "{}\nall together: {name} {} ({:.2} % of {} voxels); {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n{said}",
         t.render(),
         thousands(r.total),
         percent(r.total, &space),
@@ -642,9 +709,73 @@ pub fn optimize_es(
         format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
     )?;
     let t = table_iii(&r.sensors);
+    let beams = Beams::new(&model);
+    let cell_area = cell_m * cell_m;
+    let rep = crate::report::Report {
+        title: format!(
+            "optimize {} (AutoSCOOP's evolution strategy)",
+            sc.path.display()
+        ),
+        summary: vec![
+            format!(
+                "{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts",
+                r.sensors.len(),
+                model.name,
+                100.0 * r.coverage,
+                r.target_cells,
+                100.0 * p.goal,
+                r.masts.len()
+            ),
+            format!(
+                "ES: mu {}, lambda {}, at most {} epochs per sensor, seed {}; {:.1} s",
+                p.mu, p.lambda, p.max_epochs, p.seed, elapsed_s
+            ),
+        ],
+        sensors: r
+            .sensors
+            .iter()
+            .enumerate()
+            .map(|(i, s)| {
+                let before = if i == 0 {
+                    0.0
+                } else {
+                    r.sensors[i - 1].coverage_after
+                };
+                let added = (s.coverage_after - before) * r.target_cells as f64 * cell_area;
+                (
+                    crate::report::sensor_out(
+                        sc,
+                        &format!("sensor {}", i + 1),
+                        &model.name,
+                        s.pose,
+                        s.covered_m2,
+                        added,
+                        Some(s.mast),
+                    ),
+                    &beams,
+                )
+            })
+            .collect(),
+        series: vec![(
+            "target covered, %".into(),
+            r.sensors
+                .iter()
+                .map(|s| (100.0 * s.coverage_after, 100.0 * s.coverage_after))
+                .collect(),
+        )],
+        value_name: "covered m2",
+        x_name: "sensors added",
+    };
+    let said = crate::report::write_and_say(
+        out,
+        sc,
+        &space,
+        Evaluator::new(&space, sc.traversal, sc.metric),
+        &rep,
+    )?;
     stdout_text(&format!(
         "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
-         overlap factor {:.2}, relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n",
+         overlap factor {:.2}, relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n{said}",
         t.render(),
         r.sensors.len(),
         model.name,

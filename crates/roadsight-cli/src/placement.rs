@@ -530,8 +530,62 @@ pub fn optimize(
             thousands(r.lo),
         )
     };
+    let beams: Vec<Beams> = r
+        .sensors
+        .iter()
+        .map(|(_, model, _, _)| crate::report::beams_of(sc, model))
+        .collect::<Result<_>>()?;
+    let rep = crate::report::Report {
+        title: format!("optimize {} ({})", sc.path.display(), method_name(method)),
+        summary: vec![
+            format!(
+                "{name} {} of {} voxels ({:.2} %), {} sensors",
+                thousands(r.lo),
+                thousands(space.voxel_count()),
+                percent(r.lo, &space),
+                r.sensors.len()
+            ),
+            bound_line.clone(),
+            format!(
+                "{} poses walked in {:.1} s; map {}, voxel {} m",
+                thousands(r.walked[0] + r.walked[1]),
+                r.seconds,
+                sc.map_path.display(),
+                space.voxel_m()
+            ),
+        ],
+        sensors: r
+            .sensors
+            .iter()
+            .enumerate()
+            .map(|(i, (label, model, q, _))| {
+                (
+                    crate::report::sensor_out(
+                        sc,
+                        label,
+                        model,
+                        *q,
+                        r.alone[i] as f64,
+                        r.gain[i] as f64,
+                        None,
+                    ),
+                    &beams[i],
+                )
+            })
+            .collect(),
+        series: Vec::new(),
+        value_name: name,
+        x_name: "generation",
+    };
+    let said = crate::report::write_and_say(
+        out,
+        sc,
+        &space,
+        Evaluator::new(&space, sc.traversal, sc.metric),
+        &rep,
+    )?;
     stdout_text(&format!(
-        "{}\nall together: {name} {} ({:.2} % of {} voxels); seen by 2 or more: {}\n{bound_line}\n{} poses walked in {:.1} s ({} by {}{})\nwrote {}\n",
+        "{}\nall together: {name} {} ({:.2} % of {} voxels); seen by 2 or more: {}\n{bound_line}\n{} poses walked in {:.1} s ({} by {}{})\nwrote {}\n{said}",
         t.render(),
         thousands(r.lo),
         percent(r.lo, &space),
@@ -555,8 +609,6 @@ pub fn method_name(m: Method) -> &'static str {
     }
 }
 
-/// The AutoSCOOP question on a candidate set: the fewest (cheapest) sensors that cover the
-/// goal, then clustered onto masts.
 /// A minimum-cost cover of a ground target, with what it was chosen from.
 struct GroundPlan {
     plan: placement::Plan,
@@ -692,6 +744,8 @@ fn ground_plan(
     })
 }
 
+/// The AutoSCOOP question on a candidate set: the fewest (cheapest) sensors that cover the
+/// goal, then clustered onto masts.
 fn optimize_ground(
     sc: &Scenario,
     space: &OccupancySpace,
@@ -763,8 +817,61 @@ fn optimize_ground(
             (mast_of[i] + 1).to_string(),
         ]);
     }
+    let beams: Vec<Beams> = models
+        .iter()
+        .map(|m| crate::report::beams_of(sc, m))
+        .collect::<Result<_>>()?;
+    let rep = crate::report::Report {
+        title: format!("optimize {} ({})", sc.path.display(), method_name(method)),
+        summary: vec![
+            format!(
+                "{} sensors on {} masts cover {:.1} % of the {} target cells (goal {:.0} %)",
+                chosen.len(),
+                masts.len(),
+                100.0 * coverage,
+                target,
+                100.0 * goal
+            ),
+            format!(
+                "no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})",
+                thousands(candidates),
+                plan.bound,
+                100.0 * plan.gap,
+                if plan.optimal { ", proven optimal" } else { "" }
+            ),
+        ],
+        sensors: chosen
+            .iter()
+            .enumerate()
+            .map(|(i, (g, q))| {
+                let m2 = per[i].len() as f64 * cell_m * cell_m;
+                (
+                    crate::report::sensor_out(
+                        sc,
+                        &labels[i],
+                        &models[*g],
+                        *q,
+                        m2,
+                        robust.failure_loss[i] as f64 * cell_m * cell_m,
+                        Some(mast_of[i]),
+                    ),
+                    &beams[*g],
+                )
+            })
+            .collect(),
+        series: Vec::new(),
+        value_name: "covered m2",
+        x_name: "generation",
+    };
+    let said = crate::report::write_and_say(
+        out,
+        sc,
+        space,
+        Evaluator::new(space, sc.traversal, sc.metric),
+        &rep,
+    )?;
     stdout_text(&format!(
-        "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\nwrote {}\n",
+        "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\nwrote {}\n{said}",
         t.render(),
         chosen.len(),
         masts.len(),

@@ -46,6 +46,7 @@ pub mod objective;
 pub mod optimize;
 pub mod placement;
 pub mod raycast;
+pub mod results;
 pub mod scenario;
 pub mod sensor;
 pub mod site;

@@ -136,6 +136,24 @@ struct Uniform {
 }
 
 impl SensorModel {
+    /// The horizontal field of view in degrees (360 for a full revolution).
+    pub fn horizontal_fov_deg(&self) -> f64 {
+        match &self.kind {
+            SensorKind::SpinningLidar {
+                horizontal_fov_deg, ..
+            }
+            | SensorKind::Camera {
+                horizontal_fov_deg, ..
+            }
+            | SensorKind::SolidStateLidar {
+                horizontal_fov_deg, ..
+            } => *horizontal_fov_deg,
+            SensorKind::Radar {
+                azimuth_fov_deg, ..
+            } => *azimuth_fov_deg,
+        }
+    }
+
     /// Parses a model from TOML text; `origin` names the text in errors (a file name or
     /// `preset NAME`).
     ///

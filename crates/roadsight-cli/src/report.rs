@@ -1,0 +1,351 @@
+//! The files people open, written next to `result.json` by `optimize` (and skipped with
+//! `--no-report`): `report.html` (self-contained: summary, sensor table, convergence, coverage
+//! map, 3D view), `coverage.png` and `sensor_N.png`, `coverage.ply` and `coverage.pcd`,
+//! `sensors.geojson`, `sensors.csv`, and the ROS 2 static transforms
+//! (`static_transforms.launch.py`, `static_transforms.yaml`).
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use anyhow::Result;
+use base64::Engine as _;
+use roadsight::grid::OccupancySpace;
+use roadsight::objective::{Beams, Evaluator};
+use roadsight::results::{self, SensorOut};
+use roadsight::scenario::Scenario;
+use serde_json::json;
+
+use crate::output::thousands;
+
+/// The 3D viewer: three.js and orbit controls, bundled once by esbuild from `viewer/`
+/// (`npm ci && npm run build`); committed, so `cargo build` never runs npm.
+const VIEWER_JS: &str = include_str!("../assets/viewer.js");
+
+/// Set by `--no-report`: the report's files are not written.
+pub static SKIP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// The most voxels the 3D view draws (every n-th beyond it).
+const VIEW_POINTS: usize = 400_000;
+
+/// What a report shows.
+pub struct Report<'a> {
+    /// The command, e.g. `optimize examples/helsinki/kim.toml`.
+    pub title: String,
+    /// Summary lines.
+    pub summary: Vec<String>,
+    /// The sensors, with their beams.
+    pub sensors: Vec<(SensorOut, &'a Beams)>,
+    /// Convergence: per searched sensor, its label and (best, mean) per generation or epoch.
+    pub series: Vec<(String, Vec<(f64, f64)>)>,
+    /// The score's name: "LO", "covered m2".
+    pub value_name: &'static str,
+    /// What the convergence plot's steps are: "generation", "sensors added".
+    pub x_name: &'static str,
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// An SVG line plot of each series' best (solid) and mean (dashed).
+fn convergence_svg(series: &[(String, Vec<(f64, f64)>)], value_name: &str, x_name: &str) -> String {
+    let (w, h, m) = (760.0, 300.0, 56.0);
+    let n = series.iter().map(|s| s.1.len()).max().unwrap_or(0);
+    let hi = series
+        .iter()
+        .flat_map(|s| s.1.iter().map(|p| p.0))
+        .fold(0.0f64, f64::max)
+        .max(1.0);
+    let lo = series
+        .iter()
+        .flat_map(|s| s.1.iter().map(|p| p.1))
+        .fold(hi, f64::min)
+        .min(hi);
+    let x = |i: usize| m + (w - 1.5 * m) * i as f64 / (n.max(2) - 1) as f64;
+    let y = |v: f64| h - m + (m - (h - m)) * (v - lo) / (hi - lo).max(1.0);
+    let colours = [
+        "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
+    ];
+    let mut s = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" role=\"img\">\
+         <rect width=\"{w}\" height=\"{h}\" fill=\"#fff\"/>\
+         <line x1=\"{m}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#000\"/>\
+         <line x1=\"{m}\" y1=\"{m}\" x2=\"{m}\" y2=\"{}\" stroke=\"#000\"/>\
+         <text x=\"{}\" y=\"{}\" font-size=\"12\" text-anchor=\"middle\">{}</text>\
+         <text x=\"4\" y=\"{}\" font-size=\"12\">{}</text>\
+         <text x=\"4\" y=\"{}\" font-size=\"11\">{}</text><text x=\"4\" y=\"{}\" font-size=\"11\">{}</text>",
+        h - m,
+        w - m / 2.0,
+        h - m,
+        h - m,
+        w / 2.0,
+        h - 16.0,
+        escape(x_name),
+        m - 20.0,
+        escape(value_name),
+        m + 4.0,
+        thousands(hi.round() as usize),
+        h - m,
+        thousands(lo.round() as usize),
+    );
+    for (k, (label, pts)) in series.iter().enumerate() {
+        let c = colours[k % colours.len()];
+        for (which, dash) in [(0, ""), (1, " stroke-dasharray=\"4 3\"")] {
+            let line: Vec<String> = pts
+                .iter()
+                .enumerate()
+                .map(|(i, p)| format!("{:.1},{:.1}", x(i), y(if which == 0 { p.0 } else { p.1 })))
+                .collect();
+            let _ = write!(
+                s,
+                "<polyline fill=\"none\" stroke=\"{c}\" stroke-width=\"1.6\"{dash} points=\"{}\"/>",
+                line.join(" ")
+            );
+        }
+        let _ = write!(
+            s,
+            "<text x=\"{}\" y=\"{}\" font-size=\"12\" fill=\"{c}\">{} (best solid, mean dashed)</text>",
+            m + 10.0,
+            m + 16.0 * (k as f64 + 1.0),
+            escape(label)
+        );
+    }
+    s += "</svg>";
+    s
+}
+
+/// The 3D view's data: the weighted voxels (coloured by how many sensors see them, grey for
+/// none), every `n`-th past [`VIEW_POINTS`], relative to the site's centre; and the sensors.
+fn view_data(
+    space: &OccupancySpace,
+    counts: &[u8],
+    sensors: &[(SensorOut, &Beams)],
+) -> serde_json::Value {
+    let spec = space.spec();
+    let v = spec.voxel_m;
+    let [w, d, _] = space.dims();
+    let centre = [
+        spec.min[0] + 0.5 * w as f64 * v,
+        spec.min[1] + 0.5 * d as f64 * v,
+    ];
+    let weighted = space.weighted_count();
+    let step = weighted.div_ceil(VIEW_POINTS).max(1);
+    let (mut pos, mut col) = (Vec::new(), Vec::new());
+    let (mut zlo, mut zhi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (n, i) in (0..space.voxel_count())
+        .filter(|&i| space.is_weighted(i))
+        .enumerate()
+    {
+        if n % step != 0 {
+            continue;
+        }
+        let [a, b, c] = space.voxel(i);
+        let p = [
+            spec.min[0] + (a as f64 + 0.5) * v - centre[0],
+            spec.min[1] + (b as f64 + 0.5) * v - centre[1],
+            spec.min[2] + (c as f64 + 0.5) * v,
+        ];
+        zlo = zlo.min(p[2]);
+        zhi = zhi.max(p[2]);
+        for q in p {
+            pos.extend_from_slice(&(q as f32).to_le_bytes());
+        }
+        col.extend_from_slice(&results::k_colour(counts[i]));
+    }
+    let b64 = |b: &[u8]| base64::engine::general_purpose::STANDARD.encode(b);
+    let span = (w.max(d) as f64 * v).max(10.0);
+    json!({
+        "positions": b64(&pos),
+        "colours": b64(&col),
+        "voxel": v,
+        "centre": [0.0, 0.0, if zlo.is_finite() { 0.5 * (zlo + zhi) } else { 0.0 }],
+        "span": span,
+        "sensors": sensors.iter().map(|(s, _)| json!({
+            "label": s.label,
+            "x": s.pose.x - centre[0], "y": s.pose.y - centre[1], "z": s.pose.z,
+            "ground": space.ground_z(s.pose.x, s.pose.y),
+            "yaw": s.pose.yaw_deg, "hfov": s.hfov_deg, "range": s.range_m.min(span),
+        })).collect::<Vec<_>>(),
+    })
+}
+
+/// The beams of the scenario's model called `name` (a preset when no entry has it).
+pub fn beams_of(sc: &Scenario, name: &str) -> Result<Beams> {
+    match sc.sensors.iter().find(|s| s.model.name == name) {
+        Some(s) => Ok(Beams::new(&s.model)),
+        None => Ok(Beams::new(&roadsight::sensor::preset(name)?)),
+    }
+}
+
+/// A [`SensorOut`] with the range and field of view of the scenario's model called `model`.
+pub fn sensor_out(
+    sc: &Scenario,
+    label: &str,
+    model: &str,
+    pose: roadsight::sensor::Pose,
+    alone: f64,
+    gain: f64,
+    mast: Option<usize>,
+) -> SensorOut {
+    let m = sc
+        .sensors
+        .iter()
+        .find(|s| s.model.name == model)
+        .map(|s| &s.model);
+    SensorOut {
+        label: label.to_string(),
+        model: model.to_string(),
+        pose,
+        range_m: m.map_or(100.0, |m| m.range_m),
+        hfov_deg: m.map_or(360.0, |m| m.horizontal_fov_deg()),
+        alone,
+        gain,
+        mast,
+    }
+}
+
+/// Writes the report unless `--no-report`, and says where it is.
+pub fn write_and_say(
+    out: &Path,
+    sc: &Scenario,
+    space: &OccupancySpace,
+    eval: Evaluator<'_>,
+    rep: &Report<'_>,
+) -> Result<String> {
+    if SKIP.load(std::sync::atomic::Ordering::Relaxed) {
+        return Ok(String::new());
+    }
+    let files = write(out, sc, space, eval, rep)?;
+    Ok(format!(
+        "wrote {} ({} more files: maps, coverage.ply/.pcd, sensors.geojson/.csv, ROS 2 transforms)\n",
+        out.join("report.html").display(),
+        files.len() - 1
+    ))
+}
+
+/// Writes every file of the report into `out`; returns their names.
+pub fn write(
+    out: &Path,
+    sc: &Scenario,
+    space: &OccupancySpace,
+    eval: Evaluator<'_>,
+    rep: &Report<'_>,
+) -> Result<Vec<String>> {
+    let pairs: Vec<(&Beams, roadsight::sensor::Pose)> =
+        rep.sensors.iter().map(|(s, b)| (*b, s.pose)).collect();
+    let (counts, sets) = results::coverage_counts(&eval, &pairs);
+    let poses: Vec<roadsight::sensor::Pose> = rep.sensors.iter().map(|(s, _)| s.pose).collect();
+    let mut written = Vec::new();
+    let mut file = |name: &str, bytes: &[u8]| -> Result<()> {
+        roadsight::fsutil::write_file(&out.join(name), bytes)?;
+        written.push(name.to_string());
+        Ok(())
+    };
+    let map = results::coverage_map(space, &counts, &poses);
+    let mut png = Vec::new();
+    {
+        let tmp = out.join("coverage.png");
+        map.write_png(&tmp)?;
+        png.extend(std::fs::read(&tmp)?);
+    }
+    let mut sensor_pngs = Vec::new();
+    for (n, set) in sets.iter().enumerate() {
+        let mut own = vec![0u8; space.voxel_count()];
+        for i in set.ones() {
+            own[i] = 1;
+        }
+        let name = format!("sensor_{}.png", n + 1);
+        results::coverage_map(space, &own, &poses[n..=n]).write_png(&out.join(&name))?;
+        sensor_pngs.push(name);
+    }
+    results::write_coverage_ply(&out.join("coverage.ply"), space, &counts)?;
+    results::write_coverage_pcd(&out.join("coverage.pcd"), space, &counts)?;
+    let outs: Vec<SensorOut> = rep.sensors.iter().map(|(s, _)| s.clone()).collect();
+    let geo = results::sensors_geojson(&outs, sc.origin.as_ref(), None);
+    file("sensors.geojson", format!("{geo}\n").as_bytes())?;
+    file("sensors.csv", results::sensors_csv(&outs).as_bytes())?;
+    file(
+        "static_transforms.launch.py",
+        results::ros2_launch(&outs).as_bytes(),
+    )?;
+    file(
+        "static_transforms.yaml",
+        results::ros2_yaml(&outs).as_bytes(),
+    )?;
+    let mut rows = String::new();
+    for (s, _) in &rep.sensors {
+        let p = &s.pose;
+        let _ = write!(
+            rows,
+            "<tr><td>{}</td><td>{}</td><td>{:.2}</td><td>{:.2}</td><td>{:.2}</td><td>{:.1}</td><td>{:.1}</td><td>{:.1}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            escape(&s.label),
+            escape(&s.model),
+            p.x,
+            p.y,
+            p.z,
+            p.roll_deg,
+            p.pitch_deg,
+            p.yaw_deg,
+            thousands(s.alone.round() as usize),
+            thousands(s.gain.round() as usize),
+            s.mast.map_or("-".into(), |m| (m + 1).to_string()),
+        );
+    }
+    let b64 = |b: &[u8]| base64::engine::general_purpose::STANDARD.encode(b);
+    let data = view_data(space, &counts, &rep.sensors)
+        .to_string()
+        .replace("</", "<\\/");
+    let convergence = if rep.series.iter().any(|s| s.1.len() > 1) {
+        format!(
+            "<h2>Convergence</h2>{}",
+            convergence_svg(&rep.series, rep.value_name, rep.x_name)
+        )
+    } else {
+        String::new()
+    };
+    let html = format!(
+        "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>roadsight: {title}</title>\n\
+         <style>body{{font:14px system-ui,sans-serif;margin:24px;max-width:1100px;color:#222}}\
+         table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:3px 8px;text-align:right}}\
+         td:first-child,td:nth-child(2),th{{text-align:left}}#view{{width:100%;height:560px;border:1px solid #ccc}}\
+         img{{max-width:100%;border:1px solid #ccc}}code{{background:#f3f3f3;padding:1px 4px}}</style></head><body>\n\
+         <script>window.addEventListener('error', function (e) {{ document.documentElement.setAttribute('data-error', String(e.message)); }});</script>\n\
+         <h1>roadsight: {title}</h1>\n<ul>{summary}</ul>\n\
+         <h2>Sensors</h2><table><tr><th>sensor</th><th>model</th><th>x</th><th>y</th><th>z</th><th>roll</th>\
+         <th>pitch</th><th>yaw</th><th>{value} alone</th><th>gain</th><th>mast</th></tr>{rows}</table>\n\
+         <p>Coordinates in metres in the site frame (x east, y north, z up); angles in degrees, \
+         rotation R<sub>z</sub>(yaw) R<sub>y</sub>(pitch) R<sub>x</sub>(roll).</p>\n\
+         {convergence}\n\
+         <h2>Coverage</h2><p>Top view: each column coloured by the most sensors that see any of its voxels \
+         (k = 1 yellow, 2 green, 3 blue, 4+ purple); dark red: surfaces no sensor reaches (blind spots); black squares: sensors. \
+         One map per sensor: {sensor_pngs}.</p><img alt=\"coverage map\" src=\"data:image/png;base64,{png}\">\n\
+         <h2>3D view</h2><p>The map's weighted voxels, grey where no sensor reaches them and coloured by k where \
+         sensors do; red markers: sensors, with their range. Drag to turn, wheel to zoom, right-drag to pan.</p>\
+         <div id=\"view\"></div>\n\
+         <h2>Files</h2><p><code>coverage.ply</code> and <code>coverage.pcd</code> (CloudCompare: scalar field \
+         <code>count</code>), <code>sensors.geojson</code> (QGIS), <code>sensors.csv</code>, \
+         <code>static_transforms.launch.py</code> (<code>ros2 launch</code>) and <code>static_transforms.yaml</code>, \
+         <code>result.json</code>.</p>\n\
+         <script>{viewer}</script>\n<script>roadsightView(document.getElementById('view'), {data}); document.documentElement.setAttribute('data-rendered', 'yes');</script>\n\
+         </body></html>\n",
+        title = escape(&rep.title),
+        summary = rep
+            .summary
+            .iter()
+            .map(|l| format!("<li>{}</li>", escape(l)))
+            .collect::<String>(),
+        value = escape(rep.value_name),
+        sensor_pngs = sensor_pngs.join(", "),
+        png = b64(&png),
+        viewer = VIEWER_JS,
+    );
+    file("report.html", html.as_bytes())?;
+    let mut all = vec!["coverage.png".to_string()];
+    all.extend(sensor_pngs);
+    all.extend(["coverage.ply".to_string(), "coverage.pcd".to_string()]);
+    all.extend(written);
+    Ok(all)
+}
