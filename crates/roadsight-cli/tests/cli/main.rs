@@ -10,6 +10,7 @@ mod bad_input;
 mod commands;
 mod optimize;
 mod placement;
+mod report;
 mod site;
 
 fn roadsight() -> Command {

@@ -1,0 +1,210 @@
+//! The files `optimize` writes for people: report.html (opened in headless Chromium when it is
+//! installed), maps, coverage clouds, GeoJSON, CSV and ROS 2 transforms.
+
+use super::*;
+
+/// A GA run on the small site: one fixed VLP-16, one placed, with a geo-referenced frame.
+fn run(dir: &Path, extra_args: &[&str]) -> PathBuf {
+    let text = std::fs::read_to_string(dir.join("scenario.toml")).unwrap();
+    std::fs::write(
+        dir.join("ga.toml"),
+        format!(
+            "[site]\norigin = {{ lat = 60.17, lon = 24.94, height_m = 0.0 }}\n{text}\
+             [[sensors]]\nname = \"GA #1\"\nmodel = \"vlp16\"\n\
+             search = {{ x = [1.0, 19.0], y = [1.0, 19.0], z = [1.5, 3.0], pitch_deg = [-10.0, 10.0] }}\n\
+             [optimize]\npopulation = 6\ngenerations = 3\nseed = 3\n"
+        ),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&out)
+        .args(extra_args)
+        .arg(dir.join("ga.toml"))
+        .assert()
+        .success();
+    out
+}
+
+const FILES: [&str; 11] = [
+    "report.html",
+    "coverage.png",
+    "sensor_1.png",
+    "sensor_2.png",
+    "coverage.ply",
+    "coverage.pcd",
+    "sensors.geojson",
+    "sensors.csv",
+    "static_transforms.launch.py",
+    "static_transforms.yaml",
+    "result.json",
+];
+
+#[test]
+fn optimize_writes_what_gis_cloudcompare_and_ros_open() {
+    let dir = small_site();
+    let out = run(dir.path(), &[]);
+    for f in FILES {
+        assert!(out.join(f).exists(), "missing {f}");
+    }
+    // The clouds read back, with the same voxels.
+    let ply = roadsight::map::read_map(out.join("coverage.ply")).unwrap();
+    let pcd = roadsight::map::read_map(out.join("coverage.pcd")).unwrap();
+    assert_eq!(ply.points.len(), pcd.points.len());
+    assert!(ply.points.len() > 1000);
+    for (a, b) in ply.points.iter().zip(&pcd.points) {
+        assert_eq!(a, b);
+    }
+    // GeoJSON: WGS84 points near the origin, closed field-of-view rings.
+    let g: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("sensors.geojson")).unwrap()).unwrap();
+    assert_eq!(g["type"], "FeatureCollection");
+    let features = g["features"].as_array().unwrap();
+    let points: Vec<&serde_json::Value> = features
+        .iter()
+        .filter(|f| f["properties"]["kind"] == "sensor")
+        .collect();
+    assert_eq!(points.len(), 2);
+    for p in &points {
+        let c = p["geometry"]["coordinates"].as_array().unwrap();
+        let (lon, lat) = (c[0].as_f64().unwrap(), c[1].as_f64().unwrap());
+        assert!(
+            (lon - 24.94).abs() < 0.01 && (lat - 60.17).abs() < 0.01,
+            "{p}"
+        );
+    }
+    for f in features
+        .iter()
+        .filter(|f| f["geometry"]["type"] == "Polygon")
+    {
+        let ring = f["geometry"]["coordinates"][0].as_array().unwrap();
+        assert!(ring.len() >= 4);
+        assert_eq!(ring.first(), ring.last());
+    }
+    assert!(
+        g.get("crs").is_none(),
+        "WGS84 GeoJSON carries no crs member"
+    );
+    // The CSV and the transforms.
+    let csv = std::fs::read_to_string(out.join("sensors.csv")).unwrap();
+    insta::assert_snapshot!("sensors_csv", csv);
+    let yaml = std::fs::read_to_string(out.join("static_transforms.yaml")).unwrap();
+    insta::assert_snapshot!("static_transforms_yaml", yaml);
+    let launch = std::fs::read_to_string(out.join("static_transforms.launch.py")).unwrap();
+    assert_eq!(launch.matches("static_transform_publisher").count(), 2);
+    assert!(launch.contains("'--child-frame-id', 'ga_1'"));
+    let result: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    insta::assert_json_snapshot!("result_json", result, {
+        ".scenario" => "[path]",
+        ".map" => "[path]",
+        ".elapsed_s" => "[seconds]",
+        ".version" => "[version]",
+    });
+    // The maps are PNGs of the grid's shape.
+    let png = std::fs::read(out.join("coverage.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+}
+
+#[test]
+fn no_report_writes_only_the_result() {
+    let dir = small_site();
+    let out = run(dir.path(), &["--no-report"]);
+    assert!(out.join("result.json").exists());
+    for f in &FILES[..FILES.len() - 1] {
+        assert!(!out.join(f).exists(), "{f} written despite --no-report");
+    }
+}
+
+/// The report in headless Chromium: no script error, the 3D view drawn (not blank). Skipped
+/// with a note when Chromium is not installed, unless `ROADSIGHT_REQUIRE_BROWSER` is set (as
+/// `.ci/run` does).
+#[test]
+fn the_report_opens_in_headless_chromium() {
+    let chromium = ["/usr/bin/chromium", "/usr/bin/chromium-browser"]
+        .into_iter()
+        .find(|p| Path::new(p).exists());
+    let Some(chromium) = chromium else {
+        assert!(
+            std::env::var_os("ROADSIGHT_REQUIRE_BROWSER").is_none(),
+            "ROADSIGHT_REQUIRE_BROWSER is set but Chromium is not installed (apt install chromium)"
+        );
+        eprintln!("note: Chromium is not installed; the browser test is skipped");
+        return;
+    };
+    let dir = small_site();
+    let out = run(dir.path(), &[]);
+    let profile = tempfile::tempdir().unwrap();
+    let url = format!("file://{}", out.join("report.html").display());
+    let flags = [
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--use-angle=swiftshader",
+        "--enable-unsafe-swiftshader",
+        "--virtual-time-budget=8000",
+    ];
+    let dom = std::process::Command::new(chromium)
+        .args(flags)
+        .arg(format!("--user-data-dir={}", profile.path().display()))
+        .arg("--dump-dom")
+        .arg(&url)
+        .output()
+        .unwrap();
+    let dom = String::from_utf8_lossy(&dom.stdout);
+    // The page marks its <html> element: data-rendered once the view is up, data-error on any
+    // uncaught script error.
+    let html_tag = dom
+        .find("<html")
+        .and_then(|a| dom[a..].find('>').map(|b| &dom[a..a + b]))
+        .unwrap_or_default();
+    assert!(
+        html_tag.contains("data-rendered=\"yes\""),
+        "the 3D view did not finish: {html_tag}"
+    );
+    assert!(
+        !html_tag.contains("data-error"),
+        "a script error: {html_tag}"
+    );
+    // A screenshot of the page's top, where the view is drawn below the tables and maps: the
+    // canvas must not be one flat colour.
+    let shot = dir.path().join("shot.png");
+    let status = std::process::Command::new(chromium)
+        .args(flags)
+        .arg(format!("--user-data-dir={}", profile.path().display()))
+        .arg("--window-size=1200,2400")
+        .arg(format!("--screenshot={}", shot.display()))
+        .arg(&url)
+        .output()
+        .unwrap();
+    assert!(
+        shot.exists(),
+        "no screenshot: {}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&shot).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let (w, h) = (info.width as usize, info.height as usize);
+    let ch = info.line_size / w;
+    // The view's background is #f4f4f4; count other colours in the lower part of the page.
+    let mut colours = std::collections::HashSet::new();
+    for y in (h / 2..h).step_by(3) {
+        for x in (0..w).step_by(3) {
+            let i = y * info.line_size + x * ch;
+            colours.insert([buf[i], buf[i + 1], buf[i + 2]]);
+        }
+    }
+    assert!(
+        colours.len() > 20,
+        "the 3D view looks blank ({} colours)",
+        colours.len()
+    );
+}
