@@ -58,6 +58,10 @@ pub enum Command {
         /// Override the scenario's metric.
         #[arg(long, value_enum)]
         metric: Option<MetricArg>,
+        /// Also write result.json and the report (report.html, maps, coverage clouds,
+        /// sensors.geojson/.csv, ROS 2 transforms) of the scenario's sensors into this folder.
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Place sensors: the scenario's searched lidars beside its fixed ones (Kim et al.'s GA), or,
     /// for a ground_coverage objective, cameras or radars until the target is covered (AutoSCOOP).
@@ -170,6 +174,10 @@ pub enum Command {
         /// One JSON object on stdout instead of a table.
         #[arg(long)]
         json: bool,
+        /// Also write a report of each part (kim/, autoscoop/, poles/: report.html, maps,
+        /// coverage clouds, sensors.geojson/.csv, ROS 2 transforms) into this folder.
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
 }
 

@@ -80,6 +80,7 @@ pub fn run(cli: Cli) -> Result<()> {
             model,
             traversal,
             metric,
+            out,
         } => {
             let mut sc = Scenario::from_file(&scenario)?;
             if let Some(t) = traversal {
@@ -94,9 +95,14 @@ pub fn run(cli: Cli) -> Result<()> {
                     MetricArg::Surface => Metric::Surface,
                 };
             }
-            match poses {
-                None => evaluate(&sc, json, limit),
-                Some(p) => evaluate_poses(&sc, &p, model.as_deref(), json, limit),
+            match (poses, out) {
+                (None, out) => evaluate(&sc, json, out.as_deref(), limit),
+                (Some(p), None) => evaluate_poses(&sc, &p, model.as_deref(), json, limit),
+                (Some(_), Some(_)) => Err(BadInput(
+                    "--out writes the report of the scenario's own sensors; run it without --poses"
+                        .into(),
+                )
+                .into()),
             }
         }
         Command::Optimize {
@@ -277,7 +283,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => generate(seed, &out),
-        Command::Demo { json } => demo(json, limit),
+        Command::Demo { json, out } => demo(json, out.as_deref(), limit),
     }
 }
 
@@ -481,7 +487,7 @@ fn space_json(sc: &Scenario, space: &OccupancySpace) -> serde_json::Value {
     })
 }
 
-fn evaluate(sc: &Scenario, json: bool, limit: u64) -> Result<()> {
+fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, limit: u64) -> Result<()> {
     let (space, load_ms) = load(sc, limit)?;
     let f = fixed_sensors(sc, &space)?;
     if f.beams.is_empty() {
@@ -496,6 +502,53 @@ fn evaluate(sc: &Scenario, json: bool, limit: u64) -> Result<()> {
     let t = Instant::now();
     let r = eval.evaluate(&placed);
     let elapsed_ms = t.elapsed().as_secs_f64() * 1e3;
+    let mut said = String::new();
+    if let Some(out) = out {
+        std::fs::create_dir_all(out)
+            .with_context(|| format!("creating the output folder {}", out.display()))?;
+        let mut v = space_json(sc, &space);
+        v["lo"] = json!(r.total);
+        v["sensors"] = json!((0..f.beams.len()).map(|i| json!({"label": f.labels[i], "model": f.models[i], "pose": pose_json(&f.poses[i]), "alone": r.alone[i], "gain": r.gain[i]})).collect::<Vec<_>>());
+        roadsight::fsutil::write_file(
+            &out.join("result.json"),
+            format!("{}\n", serde_json::to_string_pretty(&v)?).as_bytes(),
+        )?;
+        let name = if sc.metric == Metric::Lo {
+            "LO"
+        } else {
+            "surface"
+        };
+        let rep = crate::report::Report {
+            title: format!("evaluate {}", sc.path.display()),
+            summary: vec![format!(
+                "{name} {} of {} voxels ({:.2} %), {} sensors",
+                thousands(r.total),
+                thousands(space.voxel_count()),
+                percent(r.total, &space),
+                f.beams.len()
+            )],
+            sensors: (0..f.beams.len())
+                .map(|i| {
+                    (
+                        crate::report::sensor_out(
+                            sc,
+                            &f.labels[i],
+                            &f.models[i],
+                            f.poses[i],
+                            r.alone[i] as f64,
+                            r.gain[i] as f64,
+                            None,
+                        ),
+                        &f.beams[i],
+                    )
+                })
+                .collect(),
+            series: Vec::new(),
+            value_name: name,
+            x_name: "generation",
+        };
+        said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
+    }
     if json {
         let mut v = space_json(sc, &space);
         v["lo"] = json!(r.total);
@@ -569,7 +622,7 @@ fn evaluate(sc: &Scenario, json: bool, limit: u64) -> Result<()> {
     ]);
     s += &t.render();
     s += &format!(
-        "\nmap read and voxelised in {load_ms:.0} ms, sensors walked in {elapsed_ms:.1} ms\n"
+        "\nmap read and voxelised in {load_ms:.0} ms, sensors walked in {elapsed_ms:.1} ms\n{said}"
     );
     stdout_text(&s)
 }
@@ -697,7 +750,7 @@ impl Drop for SampleDir {
     }
 }
 
-fn demo(json: bool, limit: u64) -> Result<()> {
+fn demo(json: bool, out: Option<&Path>, limit: u64) -> Result<()> {
     let dir = SampleDir::new()?;
     let started = Instant::now();
     // Kim et al.'s question on the real sample site, Helsinki.
@@ -752,6 +805,12 @@ fn demo(json: bool, limit: u64) -> Result<()> {
     let cases: Vec<(String, Vec<(&Beams, Pose)>)> = cases.into_iter().chain(ga_cases).collect();
     let autoscoop = demo_autoscoop(&hel_dir, &space)?;
     let (hel_sc, hel) = demo_helsinki(&hel_dir, &space)?;
+    let said = match out {
+        Some(out) => demo_reports(
+            out, &hel_dir, &opt, &space, eval, &placed, &ga_beams, &autoscoop, &hel,
+        )?,
+        None => String::new(),
+    };
     let elapsed_s = started.elapsed().as_secs_f64();
     if json {
         let mut v = space_json(&opt, &space);
@@ -881,11 +940,163 @@ fn demo(json: bool, limit: u64) -> Result<()> {
         100.0 * hel.lo as f64 / hel_sc.max(1) as f64,
         thousands(hel_sc),
     );
+    s += &said;
+    if out.is_none() {
+        s += "\nsee it: `roadsight demo --out DIR` also writes each part's report.html (3D view, maps),\n\
+              coverage clouds for CloudCompare, sensors.geojson for QGIS and ROS 2 static transforms\n";
+    }
     s += &format!(
         "\ndone in {:.1} s (map read and voxelised in {load_ms:.0} ms)\n",
         started.elapsed().as_secs_f64()
     );
     stdout_text(&s)
+}
+
+/// The demo's reports: `out/kim`, `out/autoscoop`, `out/poles`.
+#[allow(clippy::too_many_arguments)]
+fn demo_reports(
+    out: &Path,
+    hel_dir: &Path,
+    opt: &Scenario,
+    space: &OccupancySpace,
+    eval: Evaluator<'_>,
+    placed: &[roadsight::optimize::sequential::Placed],
+    ga_beams: &[Beams],
+    autoscoop: &roadsight::optimize::es::EsResult,
+    hel: &crate::placement::LoPlacement,
+) -> Result<String> {
+    use crate::report::{Report, sensor_out, write_and_say};
+    let mut said = String::from("\n");
+    let pairs: Vec<(&Beams, Pose)> = ga_beams
+        .iter()
+        .zip(placed)
+        .map(|(b, p)| (b, p.pose))
+        .collect();
+    let r = eval.evaluate(&pairs);
+    let kim = Report {
+        title: "demo: Kim et al.'s question on Helsinki (reference + 2 by the GA)".into(),
+        summary: vec![format!(
+            "LO {} of {} voxels ({:.2} %), GA population {DEMO_POPULATION}, {DEMO_GENERATIONS} generations",
+            thousands(r.total),
+            thousands(space.voxel_count()),
+            percent(r.total, space)
+        )],
+        sensors: placed
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                (
+                    sensor_out(
+                        opt,
+                        &p.label,
+                        &p.model,
+                        p.pose,
+                        r.alone[i] as f64,
+                        r.gain[i] as f64,
+                        None,
+                    ),
+                    &ga_beams[i],
+                )
+            })
+            .collect(),
+        series: placed
+            .iter()
+            .filter_map(|s| {
+                s.ga.as_ref().map(|g| {
+                    (
+                        s.label.clone(),
+                        g.history
+                            .iter()
+                            .map(|h| (h.best_lo as f64, h.mean_lo))
+                            .collect(),
+                    )
+                })
+            })
+            .collect(),
+        value_name: "LO",
+        x_name: "generation",
+    };
+    let folder = |name: &str| -> Result<PathBuf> {
+        let d = out.join(name);
+        std::fs::create_dir_all(&d).with_context(|| format!("creating {}", d.display()))?;
+        Ok(d)
+    };
+    said += &write_and_say(&folder("kim")?, opt, space, eval, &kim)?;
+    let as_sc = Scenario::from_file(hel_dir.join("autoscoop.toml"))?;
+    let cam = Beams::new(&as_sc.sensors[0].model);
+    let auto = Report {
+        title: "demo: AutoSCOOP on Helsinki (cameras on the poles)".into(),
+        summary: vec![format!(
+            "{:.2} % of {} target cells covered by {} cameras on {} masts",
+            100.0 * autoscoop.coverage,
+            autoscoop.target_cells,
+            autoscoop.sensors.len(),
+            autoscoop.masts.len()
+        )],
+        sensors: autoscoop
+            .sensors
+            .iter()
+            .enumerate()
+            .map(|(i, s)| {
+                (
+                    sensor_out(
+                        &as_sc,
+                        &format!("camera {}", i + 1),
+                        &as_sc.sensors[0].model.name,
+                        s.pose,
+                        s.covered_m2,
+                        s.fitness,
+                        Some(s.mast),
+                    ),
+                    &cam,
+                )
+            })
+            .collect(),
+        series: Vec::new(),
+        value_name: "covered m2",
+        x_name: "sensors added",
+    };
+    said += &write_and_say(
+        &folder("autoscoop")?,
+        &as_sc,
+        space,
+        Evaluator::new(space, as_sc.traversal, as_sc.metric),
+        &auto,
+    )?;
+    let pole_sc = Scenario::from_file(hel_dir.join("scenario.toml"))?;
+    let pole_beams: Vec<Beams> = hel
+        .sensors
+        .iter()
+        .map(|(_, m, _, _)| crate::report::beams_of(&pole_sc, m))
+        .collect::<Result<_>>()?;
+    let poles = Report {
+        title: "demo: two Pandar40P on the Helsinki poles, proven optimal among them".into(),
+        summary: vec![format!("LO {} after refinement", thousands(hel.lo))],
+        sensors: hel
+            .sensors
+            .iter()
+            .enumerate()
+            .map(|(i, (l, m, q, _))| {
+                (
+                    sensor_out(
+                        &pole_sc,
+                        l,
+                        m,
+                        *q,
+                        hel.alone[i] as f64,
+                        hel.gain[i] as f64,
+                        None,
+                    ),
+                    &pole_beams[i],
+                )
+            })
+            .collect(),
+        series: Vec::new(),
+        value_name: "LO",
+        x_name: "generation",
+    };
+    said += &write_and_say(&folder("poles")?, &pole_sc, space, eval, &poles)?;
+    Ok(said)
 }
 
 /// The demo's third part: exact placement of two Pandar40P on the Helsinki poles. Returns the

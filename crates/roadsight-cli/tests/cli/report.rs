@@ -208,3 +208,40 @@ fn the_report_opens_in_headless_chromium() {
         colours.len()
     );
 }
+
+#[test]
+fn evaluate_out_reports_the_scenarios_sensors() {
+    let dir = small_site();
+    let out = dir.path().join("eval");
+    roadsight()
+        .args(["evaluate", "--out"])
+        .arg(&out)
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("report.html"));
+    for f in [
+        "report.html",
+        "coverage.ply",
+        "sensors.geojson",
+        "result.json",
+    ] {
+        assert!(out.join(f).exists(), "missing {f}");
+    }
+    // No origin in this scenario: site coordinates, and a crs member that says so.
+    let g: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("sensors.geojson")).unwrap()).unwrap();
+    assert!(
+        g["crs"]["properties"]["name"]
+            .as_str()
+            .unwrap()
+            .contains("site frame")
+    );
+    roadsight()
+        .args(["evaluate", "--poses", "x.csv", "--out"])
+        .arg(&out)
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("without --poses"));
+}
