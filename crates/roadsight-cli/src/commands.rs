@@ -546,6 +546,7 @@ fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, limit: u64) -> Result
             series: Vec::new(),
             value_name: name,
             x_name: "generation",
+            extra_html: String::new(),
         };
         said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
     }
@@ -973,49 +974,20 @@ fn demo_reports(
         .map(|(b, p)| (b, p.pose))
         .collect();
     let r = eval.evaluate(&pairs);
-    let kim = Report {
-        title: "demo: Kim et al.'s question on Helsinki (reference + 2 by the GA)".into(),
-        summary: vec![format!(
+    let kim = crate::optimize::ga_report(
+        opt,
+        placed,
+        &r,
+        ga_beams,
+        "demo: Kim et al.'s question on Helsinki (reference + 2 by the GA)".into(),
+        vec![format!(
             "LO {} of {} voxels ({:.2} %), GA population {DEMO_POPULATION}, {DEMO_GENERATIONS} generations",
             thousands(r.total),
             thousands(space.voxel_count()),
             percent(r.total, space)
         )],
-        sensors: placed
-            .iter()
-            .enumerate()
-            .map(|(i, p)| {
-                (
-                    sensor_out(
-                        opt,
-                        &p.label,
-                        &p.model,
-                        p.pose,
-                        r.alone[i] as f64,
-                        r.gain[i] as f64,
-                        None,
-                    ),
-                    &ga_beams[i],
-                )
-            })
-            .collect(),
-        series: placed
-            .iter()
-            .filter_map(|s| {
-                s.ga.as_ref().map(|g| {
-                    (
-                        s.label.clone(),
-                        g.history
-                            .iter()
-                            .map(|h| (h.best_lo as f64, h.mean_lo))
-                            .collect(),
-                    )
-                })
-            })
-            .collect(),
-        value_name: "LO",
-        x_name: "generation",
-    };
+        "LO",
+    );
     let folder = |name: &str| -> Result<PathBuf> {
         let d = out.join(name);
         std::fs::create_dir_all(&d).with_context(|| format!("creating {}", d.display()))?;
@@ -1055,6 +1027,7 @@ fn demo_reports(
         series: Vec::new(),
         value_name: "covered m2",
         x_name: "sensors added",
+        extra_html: String::new(),
     };
     said += &write_and_say(
         &folder("autoscoop")?,
@@ -1094,6 +1067,7 @@ fn demo_reports(
         series: Vec::new(),
         value_name: "LO",
         x_name: "generation",
+        extra_html: String::new(),
     };
     said += &write_and_say(&folder("poles")?, &pole_sc, space, eval, &poles)?;
     Ok(said)

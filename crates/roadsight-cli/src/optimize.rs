@@ -329,9 +329,13 @@ pub fn optimize(
         .iter()
         .map(|s| Beams::new(&sc.sensors[s.index].model))
         .collect();
-    let rep = crate::report::Report {
-        title: format!("optimize {} (Kim et al.'s GA)", sc.path.display()),
-        summary: vec![
+    let rep = ga_report(
+        sc,
+        &placed,
+        &r,
+        &beams,
+        format!("optimize {} (Kim et al.'s GA)", sc.path.display()),
+        vec![
             format!(
                 "{name} {} of {} voxels ({:.2} %), {} sensors",
                 thousands(r.total),
@@ -356,6 +360,52 @@ pub fn optimize(
                 sc.traversal.name()
             ),
         ],
+        name,
+    );
+    let said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
+    stdout_text(&format!(
+        "{}\nall together: {name} {} ({:.2} % of {} voxels); {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n{said}",
+        t.render(),
+        thousands(r.total),
+        percent(r.total, &space),
+        thousands(space.voxel_count()),
+        thousands(evaluations),
+        elapsed_s,
+        p.seed,
+        out.join("result.json").display(),
+        out.join("history.csv").display(),
+    ))
+}
+
+/// The GA-placed poses of a run as `(x, y, z, roll, pitch, yaw)` groups joined by `sep`.
+fn placed_poses(placed: &[Placed], sep: &str) -> String {
+    let poses: Vec<String> = placed
+        .iter()
+        .filter(|p| p.ga.is_some())
+        .map(|p| {
+            let q = p.pose;
+            format!(
+                "({:.3}, {:.3}, {:.3}, {:.2}, {:.2}, {:.2})",
+                q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg
+            )
+        })
+        .collect();
+    poses.join(sep)
+}
+
+/// The report of a GA placement: its sensors (with their gains) and each GA's convergence.
+pub fn ga_report<'a>(
+    sc: &Scenario,
+    placed: &[Placed],
+    r: &Evaluation,
+    beams: &'a [Beams],
+    title: String,
+    summary: Vec<String>,
+    value_name: &'static str,
+) -> crate::report::Report<'a> {
+    crate::report::Report {
+        title,
+        summary,
         sensors: placed
             .iter()
             .enumerate()
@@ -388,38 +438,10 @@ pub fn optimize(
                 })
             })
             .collect(),
-        value_name: name,
+        value_name,
         x_name: "generation",
-    };
-    let said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
-    stdout_text(&format!(
-        "{}\nall together: {name} {} ({:.2} % of {} voxels); {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n{said}",
-        t.render(),
-        thousands(r.total),
-        percent(r.total, &space),
-        thousands(space.voxel_count()),
-        thousands(evaluations),
-        elapsed_s,
-        p.seed,
-        out.join("result.json").display(),
-        out.join("history.csv").display(),
-    ))
-}
-
-/// The GA-placed poses of a run as `(x, y, z, roll, pitch, yaw)` groups joined by `sep`.
-fn placed_poses(placed: &[Placed], sep: &str) -> String {
-    let poses: Vec<String> = placed
-        .iter()
-        .filter(|p| p.ga.is_some())
-        .map(|p| {
-            let q = p.pose;
-            format!(
-                "({:.3}, {:.3}, {:.3}, {:.2}, {:.2}, {:.2})",
-                q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg
-            )
-        })
-        .collect();
-    poses.join(sep)
+        extra_html: String::new(),
+    }
 }
 
 /// `roadsight sweep`.
@@ -552,8 +574,42 @@ pub fn sweep(
         md += "\n";
     }
     roadsight::fsutil::write_file(&out.join("sweep.md"), md.as_bytes())?;
+    let best = results
+        .iter()
+        .max_by(|a, b| a.4.total.cmp(&b.4.total).then(b.2.cmp(&a.2)))
+        .context("the sweep ran nothing")?;
+    let beams: Vec<Beams> = best
+        .3
+        .iter()
+        .map(|s| Beams::new(&sc.sensors[s.index].model))
+        .collect();
+    let mut rep = ga_report(
+        sc,
+        &best.3,
+        &best.4,
+        &beams,
+        format!("sweep {}", sc.path.display()),
+        vec![
+            format!(
+                "{} GA runs: {} settings x {seeds} seeds",
+                results.len(),
+                results.len() / seeds.max(1) as usize
+            ),
+            format!(
+                "the best run below: crossover {}, mutation {}, seed {}: LO {} ({:.2} %)",
+                best.0,
+                best.1,
+                best.2,
+                thousands(best.4.total),
+                percent(best.4.total, &space)
+            ),
+        ],
+        "LO",
+    );
+    rep.extra_html = crate::report::markdown_tables(&md);
+    let said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
     stdout_text(&format!(
-        "{}\n{} runs in {:.1} s; wrote {} and {}\n",
+        "{}\n{} runs in {:.1} s; wrote {} and {}\n{said}",
         table.render(),
         results.len(),
         started.elapsed().as_secs_f64(),
@@ -765,6 +821,7 @@ pub fn optimize_es(
         )],
         value_name: "covered m2",
         x_name: "sensors added",
+        extra_html: String::new(),
     };
     let said = crate::report::write_and_say(
         out,

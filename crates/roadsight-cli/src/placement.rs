@@ -576,6 +576,7 @@ pub fn optimize(
         series: Vec::new(),
         value_name: name,
         x_name: "generation",
+        extra_html: String::new(),
     };
     let said = crate::report::write_and_say(
         out,
@@ -862,6 +863,7 @@ fn optimize_ground(
         series: Vec::new(),
         value_name: "covered m2",
         x_name: "generation",
+        extra_html: String::new(),
     };
     let said = crate::report::write_and_say(
         out,
@@ -1165,6 +1167,7 @@ pub fn compare(
     // Equal budgets: the placement methods may walk as many poses as a GA run did on average.
     let budget = ga_runs.iter().map(|r| r.2).sum::<usize>() / ga_runs.len().max(1);
     let base = PlacementParams::from_table(sc.optimize.as_ref())?;
+    let mut best: Option<(LoPlacement, &str, u64)> = None;
     for method in [Method::Greedy, Method::Exact] {
         let mut row = Row {
             method: method_name(method).into(),
@@ -1185,6 +1188,9 @@ pub fn compare(
             row.walked.push(r.walked[0] + r.walked[1]);
             row.seconds.push(r.seconds);
             row.gaps.push(r.plan.gap);
+            if best.as_ref().is_none_or(|b| r.lo > b.0.lo) {
+                best = Some((r, method_name(method), s));
+            }
         }
         rows.push(row);
     }
@@ -1259,8 +1265,48 @@ pub fn compare(
     );
     roadsight::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
     roadsight::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
+    let mut said = String::new();
+    if let Some((r, how, seed)) = &best {
+        let beams: Vec<Beams> = r
+            .sensors
+            .iter()
+            .map(|(_, model, _, _)| crate::report::beams_of(sc, model))
+            .collect::<Result<_>>()?;
+        let rep = crate::report::Report {
+            title: format!("compare {}", sc.path.display()),
+            summary: vec![format!(
+                "the best placement of greedy and exact below: {how}, seed {seed}, LO {} ({:.2} %)",
+                thousands(r.lo),
+                percent(r.lo, &space)
+            )],
+            sensors: r
+                .sensors
+                .iter()
+                .enumerate()
+                .map(|(i, (label, model, q, _))| {
+                    (
+                        crate::report::sensor_out(
+                            sc,
+                            label,
+                            model,
+                            *q,
+                            r.alone[i] as f64,
+                            r.gain[i] as f64,
+                            None,
+                        ),
+                        &beams[i],
+                    )
+                })
+                .collect(),
+            series: Vec::new(),
+            value_name: "LO",
+            x_name: "generation",
+            extra_html: crate::report::markdown_tables(&format!("{md}\n{note}")),
+        };
+        said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
+    }
     stdout_text(&format!(
-        "{}\n{note}wrote {} and {}\n",
+        "{}\n{note}wrote {} and {}\n{said}",
         t.render(),
         out.join("compare.md").display(),
         out.join("compare.csv").display()

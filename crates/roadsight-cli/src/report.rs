@@ -41,6 +41,55 @@ pub struct Report<'a> {
     pub value_name: &'static str,
     /// What the convergence plot's steps are: "generation", "sensors added".
     pub x_name: &'static str,
+    /// More HTML after the sensor table (the sweep's or the comparison's tables).
+    pub extra_html: String,
+}
+
+/// Markdown with pipe tables (as `sweep.md` and `compare.md` are written) as HTML: `#`
+/// headings, tables, and paragraphs.
+pub fn markdown_tables(md: &str) -> String {
+    let mut html = String::new();
+    let mut in_table = false;
+    for line in md.lines() {
+        let t = line.trim();
+        if t.starts_with('|') {
+            let cells: Vec<&str> = t.trim_matches('|').split('|').map(str::trim).collect();
+            if cells
+                .iter()
+                .all(|c| c.chars().all(|ch| ch == '-' || ch == ':') && !c.is_empty())
+            {
+                continue;
+            }
+            let tag = if in_table { "td" } else { "th" };
+            if !in_table {
+                html += "<table>";
+                in_table = true;
+            }
+            html += "<tr>";
+            for c in cells {
+                let _ = write!(html, "<{tag}>{}</{tag}>", escape(c));
+            }
+            html += "</tr>";
+            continue;
+        }
+        if in_table {
+            html += "</table>\n";
+            in_table = false;
+        }
+        if let Some(h) = t.strip_prefix('#') {
+            let _ = writeln!(
+                html,
+                "<h3>{}</h3>",
+                escape(h.trim_start_matches('#').trim())
+            );
+        } else if !t.is_empty() {
+            let _ = writeln!(html, "<p>{}</p>", escape(t));
+        }
+    }
+    if in_table {
+        html += "</table>\n";
+    }
+    html
 }
 
 fn escape(s: &str) -> String {
@@ -318,7 +367,7 @@ pub fn write(
          <th>pitch</th><th>yaw</th><th>{value} alone</th><th>gain</th><th>mast</th></tr>{rows}</table>\n\
          <p>Coordinates in metres in the site frame (x east, y north, z up); angles in degrees, \
          rotation R<sub>z</sub>(yaw) R<sub>y</sub>(pitch) R<sub>x</sub>(roll).</p>\n\
-         {convergence}\n\
+         {extra}\n{convergence}\n\
          <h2>Coverage</h2><p>Top view: each column coloured by the most sensors that see any of its voxels \
          (k = 1 yellow, 2 green, 3 blue, 4+ purple); dark red: surfaces no sensor reaches (blind spots); black squares: sensors. \
          One map per sensor: {sensor_pngs}.</p><img alt=\"coverage map\" src=\"data:image/png;base64,{png}\">\n\
@@ -338,6 +387,7 @@ pub fn write(
             .map(|l| format!("<li>{}</li>", escape(l)))
             .collect::<String>(),
         value = escape(rep.value_name),
+        extra = rep.extra_html,
         sensor_pngs = sensor_pngs.join(", "),
         png = b64(&png),
         viewer = VIEWER_JS,
