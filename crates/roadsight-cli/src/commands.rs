@@ -1037,38 +1037,15 @@ fn demo_reports(
         &auto,
     )?;
     let pole_sc = Scenario::from_file(hel_dir.join("scenario.toml"))?;
-    let pole_beams: Vec<Beams> = hel
-        .sensors
-        .iter()
-        .map(|(_, m, _, _)| crate::report::beams_of(&pole_sc, m))
-        .collect::<Result<_>>()?;
-    let poles = Report {
-        title: "demo: two Pandar40P on the Helsinki poles, proven optimal among them".into(),
-        summary: vec![format!("LO {} after refinement", thousands(hel.lo))],
-        sensors: hel
-            .sensors
-            .iter()
-            .enumerate()
-            .map(|(i, (l, m, q, _))| {
-                (
-                    sensor_out(
-                        &pole_sc,
-                        l,
-                        m,
-                        *q,
-                        hel.alone[i] as f64,
-                        hel.gain[i] as f64,
-                        None,
-                    ),
-                    &pole_beams[i],
-                )
-            })
-            .collect(),
-        series: Vec::new(),
-        value_name: "LO",
-        x_name: "generation",
-        extra_html: String::new(),
-    };
+    let pole_beams = crate::placement::lo_beams(&pole_sc, hel)?;
+    let poles = crate::placement::lo_report(
+        &pole_sc,
+        hel,
+        &pole_beams,
+        "demo: two Pandar40P on the Helsinki poles, proven optimal among them".into(),
+        vec![format!("LO {} after refinement", thousands(hel.lo))],
+        "LO",
+    );
     said += &write_and_say(&folder("poles")?, &pole_sc, space, eval, &poles)?;
     Ok(said)
 }

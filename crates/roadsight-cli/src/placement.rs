@@ -222,6 +222,52 @@ pub struct LoPlacement {
     pub seconds: f64,
 }
 
+/// The report of an LO placement: its sensors with their gains.
+pub fn lo_report<'a>(
+    sc: &Scenario,
+    r: &LoPlacement,
+    beams: &'a [Beams],
+    title: String,
+    summary: Vec<String>,
+    value_name: &'static str,
+) -> crate::report::Report<'a> {
+    crate::report::Report {
+        title,
+        summary,
+        sensors: r
+            .sensors
+            .iter()
+            .enumerate()
+            .map(|(i, (label, model, q, _))| {
+                (
+                    crate::report::sensor_out(
+                        sc,
+                        label,
+                        model,
+                        *q,
+                        r.alone[i] as f64,
+                        r.gain[i] as f64,
+                        None,
+                    ),
+                    &beams[i],
+                )
+            })
+            .collect(),
+        series: Vec::new(),
+        value_name,
+        x_name: "generation",
+        extra_html: String::new(),
+    }
+}
+
+/// The beams of each sensor of an LO placement.
+pub fn lo_beams(sc: &Scenario, r: &LoPlacement) -> Result<Vec<Beams>> {
+    r.sensors
+        .iter()
+        .map(|(_, model, _, _)| crate::report::beams_of(sc, model))
+        .collect()
+}
+
 /// Runs a placement method on an LO scenario.
 pub fn place_lo(
     sc: &Scenario,
@@ -530,14 +576,13 @@ pub fn optimize(
             thousands(r.lo),
         )
     };
-    let beams: Vec<Beams> = r
-        .sensors
-        .iter()
-        .map(|(_, model, _, _)| crate::report::beams_of(sc, model))
-        .collect::<Result<_>>()?;
-    let rep = crate::report::Report {
-        title: format!("optimize {} ({})", sc.path.display(), method_name(method)),
-        summary: vec![
+    let beams = lo_beams(sc, &r)?;
+    let rep = lo_report(
+        sc,
+        &r,
+        &beams,
+        format!("optimize {} ({})", sc.path.display(), method_name(method)),
+        vec![
             format!(
                 "{name} {} of {} voxels ({:.2} %), {} sensors",
                 thousands(r.lo),
@@ -554,30 +599,8 @@ pub fn optimize(
                 space.voxel_m()
             ),
         ],
-        sensors: r
-            .sensors
-            .iter()
-            .enumerate()
-            .map(|(i, (label, model, q, _))| {
-                (
-                    crate::report::sensor_out(
-                        sc,
-                        label,
-                        model,
-                        *q,
-                        r.alone[i] as f64,
-                        r.gain[i] as f64,
-                        None,
-                    ),
-                    &beams[i],
-                )
-            })
-            .collect(),
-        series: Vec::new(),
-        value_name: name,
-        x_name: "generation",
-        extra_html: String::new(),
-    };
+        name,
+    );
     let said = crate::report::write_and_say(
         out,
         sc,
@@ -1267,42 +1290,20 @@ pub fn compare(
     roadsight::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
     let mut said = String::new();
     if let Some((r, how, seed)) = &best {
-        let beams: Vec<Beams> = r
-            .sensors
-            .iter()
-            .map(|(_, model, _, _)| crate::report::beams_of(sc, model))
-            .collect::<Result<_>>()?;
-        let rep = crate::report::Report {
-            title: format!("compare {}", sc.path.display()),
-            summary: vec![format!(
+        let beams = lo_beams(sc, r)?;
+        let mut rep = lo_report(
+            sc,
+            r,
+            &beams,
+            format!("compare {}", sc.path.display()),
+            vec![format!(
                 "the best placement of greedy and exact below: {how}, seed {seed}, LO {} ({:.2} %)",
                 thousands(r.lo),
                 percent(r.lo, &space)
             )],
-            sensors: r
-                .sensors
-                .iter()
-                .enumerate()
-                .map(|(i, (label, model, q, _))| {
-                    (
-                        crate::report::sensor_out(
-                            sc,
-                            label,
-                            model,
-                            *q,
-                            r.alone[i] as f64,
-                            r.gain[i] as f64,
-                            None,
-                        ),
-                        &beams[i],
-                    )
-                })
-                .collect(),
-            series: Vec::new(),
-            value_name: "LO",
-            x_name: "generation",
-            extra_html: crate::report::markdown_tables(&format!("{md}\n{note}")),
-        };
+            "LO",
+        );
+        rep.extra_html = crate::report::markdown_tables(&format!("{md}\n{note}"));
         said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
     }
     stdout_text(&format!(
