@@ -768,6 +768,50 @@ fn ground_plan(
     })
 }
 
+/// The report of a ground cover: each sensor with its covered area and what is lost if it
+/// fails, and its mast.
+#[allow(clippy::too_many_arguments)]
+fn ground_report<'a>(
+    sc: &Scenario,
+    chosen: &[(usize, Pose)],
+    models: &[String],
+    per: &[RoaringBitmap],
+    mast_of: &[usize],
+    cell_m: f64,
+    beams: &'a [Beams],
+    title: String,
+    summary: Vec<String>,
+) -> crate::report::Report<'a> {
+    let robust = robustness(per);
+    let labels: Vec<String> = (1..=chosen.len()).map(|i| format!("sensor {i}")).collect();
+    crate::report::Report {
+        title,
+        summary,
+        sensors: chosen
+            .iter()
+            .enumerate()
+            .map(|(i, (g, q))| {
+                (
+                    crate::report::sensor_out(
+                        sc,
+                        &labels[i],
+                        &models[*g],
+                        *q,
+                        per[i].len() as f64 * cell_m * cell_m,
+                        robust.failure_loss[i] as f64 * cell_m * cell_m,
+                        Some(mast_of[i]),
+                    ),
+                    &beams[*g],
+                )
+            })
+            .collect(),
+        series: Vec::new(),
+        value_name: "covered m2",
+        x_name: "generation",
+        extra_html: String::new(),
+    }
+}
+
 /// The AutoSCOOP question on a candidate set: the fewest (cheapest) sensors that cover the
 /// goal, then clustered onto masts.
 fn optimize_ground(
@@ -845,9 +889,16 @@ fn optimize_ground(
         .iter()
         .map(|m| crate::report::beams_of(sc, m))
         .collect::<Result<_>>()?;
-    let rep = crate::report::Report {
-        title: format!("optimize {} ({})", sc.path.display(), method_name(method)),
-        summary: vec![
+    let rep = ground_report(
+        sc,
+        &chosen,
+        &models,
+        &per,
+        &mast_of,
+        cell_m,
+        &beams,
+        format!("optimize {} ({})", sc.path.display(), method_name(method)),
+        vec![
             format!(
                 "{} sensors on {} masts cover {:.1} % of the {} target cells (goal {:.0} %)",
                 chosen.len(),
@@ -864,30 +915,7 @@ fn optimize_ground(
                 if plan.optimal { ", proven optimal" } else { "" }
             ),
         ],
-        sensors: chosen
-            .iter()
-            .enumerate()
-            .map(|(i, (g, q))| {
-                let m2 = per[i].len() as f64 * cell_m * cell_m;
-                (
-                    crate::report::sensor_out(
-                        sc,
-                        &labels[i],
-                        &models[*g],
-                        *q,
-                        m2,
-                        robust.failure_loss[i] as f64 * cell_m * cell_m,
-                        Some(mast_of[i]),
-                    ),
-                    &beams[*g],
-                )
-            })
-            .collect(),
-        series: Vec::new(),
-        value_name: "covered m2",
-        x_name: "generation",
-        extra_html: String::new(),
-    };
+    );
     let said = crate::report::write_and_say(
         out,
         sc,
@@ -986,6 +1014,7 @@ fn compare_ground(
     }
     rows.push((format!("ES mu={} lambda={}", es.mu, es.lambda), es_runs));
     let base = PlacementParams::from_table(sc.optimize.as_ref())?;
+    let mut best: Option<(GroundPlan, &str, u64)> = None;
     for method in [Method::Greedy, Method::Exact] {
         let mut runs = Vec::new();
         for s in 1..=seeds {
@@ -994,6 +1023,10 @@ fn compare_ground(
                 ..base.clone()
             };
             let g = ground_plan(sc, space, method, &p, true)?;
+            let better = best.as_ref().is_none_or(|b: &(GroundPlan, &str, u64)| {
+                (g.chosen.len(), std::cmp::Reverse(g.plan.value))
+                    < (b.0.chosen.len(), std::cmp::Reverse(b.0.plan.value))
+            });
             runs.push((
                 g.chosen.len(),
                 g.plan.value as f64 / g.target.max(1) as f64,
@@ -1002,6 +1035,9 @@ fn compare_ground(
                 g.seconds,
                 Some((g.plan.bound, g.plan.optimal)),
             ));
+            if better {
+                best = Some((g, method_name(method), s));
+            }
             pb.inc(1);
         }
         rows.push((method_name(method).to_string(), runs));
@@ -1079,8 +1115,39 @@ fn compare_ground(
     );
     roadsight::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
     roadsight::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
+    let mut said = String::new();
+    if let Some((g, how, seed)) = &best {
+        let beams: Vec<Beams> = g
+            .models
+            .iter()
+            .map(|m| crate::report::beams_of(sc, m))
+            .collect::<Result<_>>()?;
+        let mut rep = ground_report(
+            sc,
+            &g.chosen,
+            &g.models,
+            &g.per,
+            &g.mast_of,
+            g.cell_m,
+            &beams,
+            format!("compare {}", sc.path.display()),
+            vec![format!(
+                "the fewest sensors of greedy and exact below: {how}, seed {seed}, {} sensors on {} masts",
+                g.chosen.len(),
+                g.masts.len()
+            )],
+        );
+        rep.extra_html = crate::report::markdown_tables(&format!("{md}\n{note}"));
+        said = crate::report::write_and_say(
+            out,
+            sc,
+            space,
+            Evaluator::new(space, sc.traversal, sc.metric),
+            &rep,
+        )?;
+    }
     stdout_text(&format!(
-        "{}\n{note}wrote {} and {}\n",
+        "{}\n{note}wrote {} and {}\n{said}",
         t.render(),
         out.join("compare.md").display(),
         out.join("compare.csv").display()
