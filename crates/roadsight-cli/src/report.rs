@@ -361,7 +361,8 @@ pub fn write(
          table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:3px 8px;text-align:right}}\
          td:first-child,td:nth-child(2),th{{text-align:left}}#view{{width:100%;height:560px;border:1px solid #ccc}}\
          img{{max-width:100%;border:1px solid #ccc}}code{{background:#f3f3f3;padding:1px 4px}}</style></head><body>\n\
-         <script>window.addEventListener('error', function (e) {{ document.documentElement.setAttribute('data-error', String(e.message)); }});</script>\n\
+         <script>window.addEventListener('error', function (e) {{ document.documentElement.setAttribute('data-error', String(e.message)); }});\
+         (function () {{ var err = console.error; console.error = function () {{ document.documentElement.setAttribute('data-error', Array.prototype.join.call(arguments, ' ')); err.apply(console, arguments); }}; }})();</script>\n\
          <h1>roadsight: {title}</h1>\n<ul>{summary}</ul>\n\
          <h2>Sensors</h2><table><tr><th>sensor</th><th>model</th><th>x</th><th>y</th><th>z</th><th>roll</th>\
          <th>pitch</th><th>yaw</th><th>{value} alone</th><th>gain</th><th>mast</th></tr>{rows}</table>\n\

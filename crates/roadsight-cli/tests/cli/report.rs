@@ -117,7 +117,7 @@ fn no_report_writes_only_the_result() {
     }
 }
 
-/// The report in headless Chromium: no script error, the 3D view drawn (not blank). Skipped
+/// The report in headless Chromium: no script or console error, the 3D view drawn (not blank). Skipped
 /// with a note when Chromium is not installed, unless `ROADSIGHT_REQUIRE_BROWSER` is set (as
 /// `.ci/run` does).
 #[test]
@@ -159,7 +159,7 @@ fn the_report_opens_in_headless_chromium() {
         .unwrap();
     let dom = String::from_utf8_lossy(&dom.stdout);
     // The page marks its <html> element: data-rendered once the view is up, data-error on any
-    // uncaught script error.
+    // uncaught script error or console error.
     let html_tag = dom
         .find("<html")
         .and_then(|a| dom[a..].find('>').map(|b| &dom[a..a + b]))
