@@ -31,7 +31,7 @@ fn main() -> ExitCode {
             if is_broken_pipe(&e) {
                 return ExitCode::SUCCESS;
             }
-            let _ = writeln!(std::io::stderr(), "roadsight: error: {e:#}");
+            let _ = writeln!(std::io::stderr(), "roadsight: error: {}", chain(&e));
             if e.chain()
                 .any(|c| c.downcast_ref::<roadsight::Error>().is_some())
                 || e.downcast_ref::<commands::BadInput>().is_some()
@@ -42,6 +42,19 @@ fn main() -> ExitCode {
             }
         }
     }
+}
+
+/// The error and its causes, joined by `: `, leaving out a cause the message before it already
+/// ends with (a library error that names its file also shows its cause).
+fn chain(e: &anyhow::Error) -> String {
+    let mut msg = e.to_string();
+    for cause in e.chain().skip(1) {
+        let text = cause.to_string();
+        if !msg.ends_with(&text) {
+            msg = format!("{msg}: {text}");
+        }
+    }
+    msg
 }
 
 fn is_broken_pipe(e: &anyhow::Error) -> bool {
