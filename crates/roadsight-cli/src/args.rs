@@ -226,15 +226,9 @@ pub enum SiteSource {
         /// a LAS/LAZ file (its ground class 2), or a terrain mesh (a TIN).
         #[arg(long, default_value = "none")]
         ground: String,
-        /// The scenario's voxel edge, metres.
-        #[arg(long, default_value_t = 0.4)]
-        voxel: f64,
-        /// The sensor model the scenario places.
-        #[arg(long, default_value = "pandar40p")]
-        model: String,
-        /// How many of it.
-        #[arg(long, default_value_t = 2)]
-        count: usize,
+        /// What the scenario places.
+        #[command(flatten)]
+        scenario: ScenarioOpts,
         /// The output: a map file, or a folder.
         #[arg(long)]
         out: PathBuf,
@@ -257,19 +251,27 @@ pub enum SiteSource {
         /// `flat`, `flat:Z`, a LAS/LAZ file (its ground class 2), or a terrain mesh.
         #[arg(long, default_value = "auto")]
         ground: String,
-        /// The scenario's voxel edge, metres.
-        #[arg(long, default_value_t = 0.4)]
-        voxel: f64,
-        /// The sensor model the scenario places.
-        #[arg(long, default_value = "pandar40p")]
-        model: String,
-        /// How many of it.
-        #[arg(long, default_value_t = 2)]
-        count: usize,
+        /// What the scenario places.
+        #[command(flatten)]
+        scenario: ScenarioOpts,
         /// The output: a map file, or a folder.
         #[arg(long)]
         out: PathBuf,
     },
+}
+
+/// The scenario `site from-mesh` and `site from-cityjson` write.
+#[derive(Debug, clap::Args)]
+pub struct ScenarioOpts {
+    /// The scenario's voxel edge, metres.
+    #[arg(long, default_value_t = 0.4)]
+    pub voxel: f64,
+    /// The sensor model the scenario places.
+    #[arg(long, default_value = "pandar40p")]
+    pub model: String,
+    /// How many of it.
+    #[arg(long, default_value_t = 2)]
+    pub count: usize,
 }
 
 /// The synthetic sites.

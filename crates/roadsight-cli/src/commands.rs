@@ -14,7 +14,7 @@ use roadsight::sensor::{self, Pose, SensorModel};
 use serde_json::json;
 
 use crate::args::{Cli, Command, GenerateSite, MethodArg, MetricArg, SiteSource, TraversalArg};
-use crate::output::{Table, thousands};
+use crate::output::{Table, pose_cells, thousands};
 use roadsight::placement::Method;
 
 /// Bad input found by the binary itself (exit code 2).
@@ -240,20 +240,12 @@ pub fn run(cli: Cli) -> Result<()> {
                     file,
                     spacing,
                     ground,
-                    voxel,
-                    model,
-                    count,
+                    scenario,
                     out,
                 },
         } => {
             let source = format!("roadsight site from-mesh {}", file.display());
-            let how = crate::site::LocalSite {
-                source: &source,
-                crs: None,
-                voxel_m: voxel,
-                model: &model,
-                count,
-            };
+            let how = crate::site::LocalSite::new(&source, &scenario);
             crate::site::from_mesh(&file, spacing, &ground, &how, &out)
         }
         Command::Site {
@@ -264,20 +256,12 @@ pub fn run(cli: Cli) -> Result<()> {
                     bbox,
                     spacing,
                     ground,
-                    voxel,
-                    model,
-                    count,
+                    scenario,
                     out,
                 },
         } => {
             let source = format!("roadsight site from-cityjson {}", file.display());
-            let how = crate::site::LocalSite {
-                source: &source,
-                crs: None,
-                voxel_m: voxel,
-                model: &model,
-                count,
-            };
+            let how = crate::site::LocalSite::new(&source, &scenario);
             crate::site::from_cityjson(&file, lod, bbox.as_deref(), spacing, &ground, &how, &out)
         }
         Command::Generate {
@@ -527,28 +511,20 @@ fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, limit: u64) -> Result
                 percent(r.total, &space),
                 f.beams.len()
             )],
-            sensors: (0..f.beams.len())
-                .map(|i| {
-                    (
-                        crate::report::sensor_out(
-                            sc,
-                            &f.labels[i],
-                            &f.models[i],
-                            f.poses[i],
-                            r.alone[i] as f64,
-                            r.gain[i] as f64,
-                            None,
-                        ),
-                        &f.beams[i],
-                    )
-                })
-                .collect(),
+            sensors: crate::report::scored(
+                sc,
+                (0..f.beams.len())
+                    .map(|i| (f.labels[i].as_str(), f.models[i].as_str(), f.poses[i])),
+                &r.alone,
+                &r.gain,
+                &f.beams,
+            ),
             series: Vec::new(),
             value_name: name,
             x_name: "generation",
             extra_html: String::new(),
         };
-        said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
+        said = crate::report::write_and_say(out, sc, &space, &rep)?;
     }
     if json {
         let mut v = space_json(sc, &space);
@@ -594,19 +570,14 @@ fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, limit: u64) -> Result
     ]);
     for i in 0..f.beams.len() {
         let p = f.poses[i];
-        t.row(vec![
-            f.labels[i].clone(),
-            f.models[i].clone(),
-            format!("{:.2}", p.x),
-            format!("{:.2}", p.y),
-            format!("{:.2}", p.z),
-            format!("{:.1}", p.roll_deg),
-            format!("{:.1}", p.pitch_deg),
-            format!("{:.1}", p.yaw_deg),
+        let mut row = vec![f.labels[i].clone(), f.models[i].clone()];
+        row.extend(pose_cells(&p));
+        row.extend([
             thousands(r.alone[i]),
             format!("{:.3}", percent(r.alone[i], &space)),
             thousands(r.gain[i]),
         ]);
+        t.row(row);
     }
     t.row(vec![
         "all together".into(),
@@ -915,16 +886,10 @@ fn demo(json: bool, out: Option<&Path>, limit: u64) -> Result<()> {
     );
     let mut t = Table::new(&["sensor", "x", "y", "z", "roll", "pitch", "yaw", "LO alone"]);
     for (i, (label, _, p, _)) in hel.sensors.iter().enumerate() {
-        t.row(vec![
-            label.clone(),
-            format!("{:.2}", p.x),
-            format!("{:.2}", p.y),
-            format!("{:.2}", p.z),
-            format!("{:.1}", p.roll_deg),
-            format!("{:.1}", p.pitch_deg),
-            format!("{:.1}", p.yaw_deg),
-            thousands(hel.alone[i]),
-        ]);
+        let mut row = vec![label.clone()];
+        row.extend(pose_cells(p));
+        row.push(thousands(hel.alone[i]));
+        t.row(row);
     }
     s += &t.render();
     s += &format!(
@@ -993,7 +958,7 @@ fn demo_reports(
         std::fs::create_dir_all(&d).with_context(|| format!("creating {}", d.display()))?;
         Ok(d)
     };
-    said += &write_and_say(&folder("kim")?, opt, space, eval, &kim)?;
+    said += &write_and_say(&folder("kim")?, opt, space, &kim)?;
     let as_sc = Scenario::from_file(hel_dir.join("autoscoop.toml"))?;
     let cam = Beams::new(&as_sc.sensors[0].model);
     let auto = Report {
@@ -1029,13 +994,7 @@ fn demo_reports(
         x_name: "sensors added",
         extra_html: String::new(),
     };
-    said += &write_and_say(
-        &folder("autoscoop")?,
-        &as_sc,
-        space,
-        Evaluator::new(space, as_sc.traversal, as_sc.metric),
-        &auto,
-    )?;
+    said += &write_and_say(&folder("autoscoop")?, &as_sc, space, &auto)?;
     let pole_sc = Scenario::from_file(hel_dir.join("scenario.toml"))?;
     let pole_beams = crate::placement::lo_beams(&pole_sc, hel)?;
     let poles = crate::placement::lo_report(
@@ -1046,7 +1005,7 @@ fn demo_reports(
         vec![format!("LO {} after refinement", thousands(hel.lo))],
         "LO",
     );
-    said += &write_and_say(&folder("poles")?, &pole_sc, space, eval, &poles)?;
+    said += &write_and_say(&folder("poles")?, &pole_sc, space, &poles)?;
     Ok(said)
 }
 

@@ -362,7 +362,7 @@ pub fn optimize(
         ],
         name,
     );
-    let said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
+    let said = crate::report::write_and_say(out, sc, &space, &rep)?;
     stdout_text(&format!(
         "{}\nall together: {name} {} ({:.2} % of {} voxels); {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n{said}",
         t.render(),
@@ -406,24 +406,15 @@ pub fn ga_report<'a>(
     crate::report::Report {
         title,
         summary,
-        sensors: placed
-            .iter()
-            .enumerate()
-            .map(|(i, s)| {
-                (
-                    crate::report::sensor_out(
-                        sc,
-                        &s.label,
-                        &s.model,
-                        s.pose,
-                        r.alone[i] as f64,
-                        r.gain[i] as f64,
-                        None,
-                    ),
-                    &beams[i],
-                )
-            })
-            .collect(),
+        sensors: crate::report::scored(
+            sc,
+            placed
+                .iter()
+                .map(|s| (s.label.as_str(), s.model.as_str(), s.pose)),
+            &r.alone,
+            &r.gain,
+            beams,
+        ),
         series: placed
             .iter()
             .filter_map(|s| {
@@ -607,7 +598,7 @@ pub fn sweep(
         "LO",
     );
     rep.extra_html = crate::report::markdown_tables(&md);
-    let said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
+    let said = crate::report::write_and_say(out, sc, &space, &rep)?;
     stdout_text(&format!(
         "{}\n{} runs in {:.1} s; wrote {} and {}\n{said}",
         table.render(),
@@ -823,13 +814,7 @@ pub fn optimize_es(
         x_name: "sensors added",
         extra_html: String::new(),
     };
-    let said = crate::report::write_and_say(
-        out,
-        sc,
-        &space,
-        Evaluator::new(&space, sc.traversal, sc.metric),
-        &rep,
-    )?;
+    let said = crate::report::write_and_say(out, sc, &space, &rep)?;
     stdout_text(&format!(
         "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
          overlap factor {:.2}, relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n{said}",

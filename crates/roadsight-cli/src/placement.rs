@@ -234,25 +234,15 @@ pub fn lo_report<'a>(
     crate::report::Report {
         title,
         summary,
-        sensors: r
-            .sensors
-            .iter()
-            .enumerate()
-            .map(|(i, (label, model, q, _))| {
-                (
-                    crate::report::sensor_out(
-                        sc,
-                        label,
-                        model,
-                        *q,
-                        r.alone[i] as f64,
-                        r.gain[i] as f64,
-                        None,
-                    ),
-                    &beams[i],
-                )
-            })
-            .collect(),
+        sensors: crate::report::scored(
+            sc,
+            r.sensors
+                .iter()
+                .map(|(l, m, q, _)| (l.as_str(), m.as_str(), *q)),
+            &r.alone,
+            &r.gain,
+            beams,
+        ),
         series: Vec::new(),
         value_name,
         x_name: "generation",
@@ -601,13 +591,7 @@ pub fn optimize(
         ],
         name,
     );
-    let said = crate::report::write_and_say(
-        out,
-        sc,
-        &space,
-        Evaluator::new(&space, sc.traversal, sc.metric),
-        &rep,
-    )?;
+    let said = crate::report::write_and_say(out, sc, &space, &rep)?;
     stdout_text(&format!(
         "{}\nall together: {name} {} ({:.2} % of {} voxels); seen by 2 or more: {}\n{bound_line}\n{} poses walked in {:.1} s ({} by {}{})\nwrote {}\n{said}",
         t.render(),
@@ -916,13 +900,7 @@ fn optimize_ground(
             ),
         ],
     );
-    let said = crate::report::write_and_say(
-        out,
-        sc,
-        space,
-        Evaluator::new(space, sc.traversal, sc.metric),
-        &rep,
-    )?;
+    let said = crate::report::write_and_say(out, sc, space, &rep)?;
     stdout_text(&format!(
         "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\nwrote {}\n{said}",
         t.render(),
@@ -1138,13 +1116,7 @@ fn compare_ground(
             )],
         );
         rep.extra_html = crate::report::markdown_tables(&format!("{md}\n{note}"));
-        said = crate::report::write_and_say(
-            out,
-            sc,
-            space,
-            Evaluator::new(space, sc.traversal, sc.metric),
-            &rep,
-        )?;
+        said = crate::report::write_and_say(out, sc, space, &rep)?;
     }
     stdout_text(&format!(
         "{}\n{note}wrote {} and {}\n{said}",
@@ -1371,7 +1343,7 @@ pub fn compare(
             "LO",
         );
         rep.extra_html = crate::report::markdown_tables(&format!("{md}\n{note}"));
-        said = crate::report::write_and_say(out, sc, &space, eval, &rep)?;
+        said = crate::report::write_and_say(out, sc, &space, &rep)?;
     }
     stdout_text(&format!(
         "{}\n{note}wrote {} and {}\n{said}",

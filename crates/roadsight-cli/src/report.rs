@@ -7,7 +7,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use base64::Engine as _;
 use roadsight::grid::OccupancySpace;
 use roadsight::objective::{Beams, Evaluator};
@@ -256,18 +256,43 @@ pub fn sensor_out(
     }
 }
 
+/// Sensors scored by LO (or surface): each `(label, model, pose)` with what it sees alone and
+/// its gain (`r.alone[i]`, `r.gain[i]`), beside its beams.
+pub fn scored<'a, 'b>(
+    sc: &Scenario,
+    sensors: impl Iterator<Item = (&'b str, &'b str, roadsight::sensor::Pose)>,
+    alone: &[usize],
+    gain: &[usize],
+    beams: &'a [Beams],
+) -> Vec<(SensorOut, &'a Beams)> {
+    sensors
+        .enumerate()
+        .map(|(i, (label, model, pose))| {
+            let s = sensor_out(
+                sc,
+                label,
+                model,
+                pose,
+                alone[i] as f64,
+                gain[i] as f64,
+                None,
+            );
+            (s, &beams[i])
+        })
+        .collect()
+}
+
 /// Writes the report unless `--no-report`, and says where it is.
 pub fn write_and_say(
     out: &Path,
     sc: &Scenario,
     space: &OccupancySpace,
-    eval: Evaluator<'_>,
     rep: &Report<'_>,
 ) -> Result<String> {
     if SKIP.load(std::sync::atomic::Ordering::Relaxed) {
         return Ok(String::new());
     }
-    let files = write(out, sc, space, eval, rep)?;
+    let files = write(out, sc, space, rep)?;
     Ok(format!(
         "wrote {} ({} more files: maps, coverage.ply/.pcd, sensors.geojson/.csv, ROS 2 transforms)\n",
         out.join("report.html").display(),
@@ -275,14 +300,15 @@ pub fn write_and_say(
     ))
 }
 
-/// Writes every file of the report into `out`; returns their names.
+/// Writes every file of the report into `out`, walking the sensors as the scenario's
+/// traversal and metric say; returns the files' names.
 pub fn write(
     out: &Path,
     sc: &Scenario,
     space: &OccupancySpace,
-    eval: Evaluator<'_>,
     rep: &Report<'_>,
 ) -> Result<Vec<String>> {
+    let eval = Evaluator::new(space, sc.traversal, sc.metric);
     let pairs: Vec<(&Beams, roadsight::sensor::Pose)> =
         rep.sensors.iter().map(|(s, b)| (*b, s.pose)).collect();
     let (counts, sets) = results::coverage_counts(&eval, &pairs);
@@ -293,13 +319,10 @@ pub fn write(
         written.push(name.to_string());
         Ok(())
     };
-    let map = results::coverage_map(space, &counts, &poses);
-    let mut png = Vec::new();
-    {
-        let tmp = out.join("coverage.png");
-        map.write_png(&tmp)?;
-        png.extend(std::fs::read(&tmp)?);
-    }
+    let png = results::coverage_map(space, &counts, &poses)
+        .png()
+        .context("encoding coverage.png")?;
+    file("coverage.png", &png)?;
     let mut sensor_pngs = Vec::new();
     for (n, set) in sets.iter().enumerate() {
         let mut own = vec![0u8; space.voxel_count()];
@@ -394,9 +417,7 @@ pub fn write(
         viewer = VIEWER_JS,
     );
     file("report.html", html.as_bytes())?;
-    let mut all = vec!["coverage.png".to_string()];
-    all.extend(sensor_pngs);
-    all.extend(["coverage.ply".to_string(), "coverage.pcd".to_string()]);
-    all.extend(written);
-    Ok(all)
+    written.extend(sensor_pngs);
+    written.extend(["coverage.ply".to_string(), "coverage.pcd".to_string()]);
+    Ok(written)
 }

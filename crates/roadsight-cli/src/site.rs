@@ -173,6 +173,19 @@ pub struct LocalSite<'a> {
     pub count: usize,
 }
 
+impl<'a> LocalSite<'a> {
+    /// What `source` (the command line) puts in its scenario, without a CRS.
+    pub fn new(source: &'a str, o: &'a crate::args::ScenarioOpts) -> LocalSite<'a> {
+        LocalSite {
+            source,
+            crs: None,
+            voxel_m: o.voxel,
+            model: &o.model,
+            count: o.count,
+        }
+    }
+}
+
 fn map_output(out: &Path) -> bool {
     roadsight::map::MapFormat::from_path(out).is_some()
 }

@@ -253,18 +253,25 @@ impl Raster {
     /// # Errors
     /// [`Error::Io`] when the file cannot be written.
     pub fn write_png(&self, path: &Path) -> Result<()> {
+        let bytes = self
+            .png()
+            .map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))?;
+        crate::fsutil::write_file(path, &bytes)
+    }
+
+    /// The image encoded as PNG.
+    ///
+    /// # Errors
+    /// The encoder's error (an image too large for PNG).
+    pub fn png(&self) -> std::result::Result<Vec<u8>, png::EncodingError> {
         let mut bytes = Vec::new();
         {
             let mut enc = png::Encoder::new(&mut bytes, self.w as u32, self.h as u32);
             enc.set_color(png::ColorType::Rgb);
             enc.set_depth(png::BitDepth::Eight);
-            let mut w = enc
-                .write_header()
-                .map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))?;
-            w.write_image_data(&self.rgb)
-                .map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))?;
+            enc.write_header()?.write_image_data(&self.rgb)?;
         }
-        crate::fsutil::write_file(path, &bytes)
+        Ok(bytes)
     }
 }
 

@@ -4,15 +4,8 @@
 use std::path::Path;
 
 use super::Site;
+use crate::Result;
 use crate::objective::coverage::inside;
-use crate::{Error, Result};
-
-fn rgb(img: &mut [u8], w: usize, x: usize, y: usize, c: [u8; 3]) {
-    let i = 3 * (y * w + x);
-    if i + 2 < img.len() {
-        img[i..i + 3].copy_from_slice(&c);
-    }
-}
 
 /// Renders `site` (a square of side `2 radius_m` around `centre`) at `px_per_m` and writes it
 /// to `path` atomically.
@@ -35,7 +28,7 @@ pub fn write_preview(
         (px >= 0.0 && py >= 0.0 && (px as usize) < size && (py as usize) < size)
             .then_some((px as usize, py as usize))
     };
-    let mut img = vec![235u8; size * size * 3];
+    let mut img = crate::results::Raster::new(size, size, [235, 235, 235]);
     // Roads: each polygon over the pixels of its bounding box.
     for r in &site.roads {
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
@@ -54,7 +47,7 @@ pub fn write_preview(
                 let x = cx + (px as f64 + 0.5) / scale - radius_m;
                 let y = cy + radius_m - (py as f64 + 0.5) / scale;
                 if inside(r, [x, y]) {
-                    rgb(&mut img, size, px, py, [250, 222, 140]);
+                    img.put(px, py, [250, 222, 140]);
                 }
             }
         }
@@ -87,7 +80,7 @@ pub fn write_preview(
             64 => [200, 40, 40],
             _ => continue,
         };
-        rgb(&mut img, size, i % size, i / size, c);
+        img.put(i % size, i / size, c);
     }
     // Mount candidates as red squares.
     let r = ((0.8 * scale).ceil() as isize).max(2);
@@ -97,48 +90,13 @@ pub fn write_preview(
                 for dx in -r..=r {
                     let (x, y) = (px as isize + dx, py as isize + dy);
                     if x >= 0 && y >= 0 && (x as usize) < size && (y as usize) < size {
-                        rgb(&mut img, size, x as usize, y as usize, [220, 20, 20]);
+                        img.put(x as usize, y as usize, [220, 20, 20]);
                     }
                 }
             }
         }
     }
-    // A scale bar of 10, 20 or 50 m at the bottom left, and a north arrow at the top right.
-    let bar_m = [50.0, 20.0, 10.0]
-        .into_iter()
-        .find(|m| m * scale <= size as f64 / 3.0)
-        .unwrap_or(5.0);
-    let (x0, y0) = (size / 20, size - size / 20);
-    let len = (bar_m * scale) as usize;
-    for x in x0..(x0 + len).min(size) {
-        for y in y0.saturating_sub(3)..y0 {
-            rgb(&mut img, size, x, y, [0, 0, 0]);
-        }
-    }
-    for k in 0..=(bar_m as usize / 10).max(1) {
-        let x = x0 + (k * len / (bar_m as usize / 10).max(1)).min(len);
-        for y in y0.saturating_sub(9)..y0 {
-            rgb(&mut img, size, x.min(size - 1), y, [0, 0, 0]);
-        }
-    }
-    let (ax, ay, ah) = (size - size / 12, size / 12, (size / 15).max(8));
-    for k in 0..ah {
-        let half = k / 3;
-        for dx in 0..=half {
-            rgb(&mut img, size, ax + dx, ay + k, [0, 0, 0]);
-            rgb(&mut img, size, ax.saturating_sub(dx), ay + k, [0, 0, 0]);
-        }
-    }
-    let mut bytes = Vec::new();
-    {
-        let mut enc = png::Encoder::new(&mut bytes, size as u32, size as u32);
-        enc.set_color(png::ColorType::Rgb);
-        enc.set_depth(png::BitDepth::Eight);
-        let mut w = enc
-            .write_header()
-            .map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))?;
-        w.write_image_data(&img)
-            .map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))?;
-    }
-    crate::fsutil::write_file(path, &bytes)
+    // A scale bar at the bottom left and a north arrow at the top right.
+    img.scale_and_north(scale);
+    img.write_png(path)
 }
