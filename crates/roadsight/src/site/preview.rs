@@ -11,7 +11,7 @@ use crate::objective::coverage::inside;
 /// to `path` atomically.
 ///
 /// # Errors
-/// [`Error::Io`] when the file cannot be written.
+/// [`Error::Io`](crate::Error::Io) when the file cannot be written.
 pub fn write_preview(
     site: &Site,
     centre: [f64; 2],
