@@ -84,12 +84,12 @@ pub enum Command {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
-        /// Continue the run whose checkpoint is in `--out` (written every generation and on
-        /// Ctrl-C); the result equals an uninterrupted run.
+        /// Continue the run whose checkpoint is in `--out` (written every GA generation or ES
+        /// epoch, and on Ctrl-C or SIGTERM); the result equals an uninterrupted run.
         #[arg(long)]
         resume: bool,
-        /// Stop after this many generations in this invocation, leaving a checkpoint to resume
-        /// (for time-boxed runs).
+        /// Stop after this many generations (ES: epochs) in this invocation, leaving a
+        /// checkpoint to resume (for time-boxed runs).
         #[arg(long, value_name = "N")]
         stop_after: Option<usize>,
         /// The method (overrides `[optimize] method`): `ga` (Kim et al.), `es` (AutoSCOOP),

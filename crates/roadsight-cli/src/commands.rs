@@ -163,6 +163,14 @@ pub fn run(cli: Cli) -> Result<()> {
                     },
                 },
             };
+            if (resume || stop_after.is_some()) && !matches!(method, MethodArg::Ga | MethodArg::Es)
+            {
+                return Err(BadInput(
+                    "--resume and --stop-after apply to the searches that run for long, ga and es; greedy, exact and auto run to their end (exact: within --time-limit)"
+                        .into(),
+                )
+                .into());
+            }
             let placement = |m| {
                 crate::placement::optimize(
                     &sc,
@@ -180,7 +188,9 @@ pub fn run(cli: Cli) -> Result<()> {
                     let p = crate::optimize::params(&sc, seed, population, generations)?;
                     crate::optimize::optimize(&sc, &out, &p, quiet, resume, stop_after, limit)
                 }
-                (MethodArg::Es, true) => crate::optimize::optimize_es(&sc, &out, seed, quiet, limit),
+                (MethodArg::Es, true) => crate::optimize::optimize_es(
+                    &sc, &out, seed, quiet, resume, stop_after, limit,
+                ),
                 (MethodArg::Ga, true) | (MethodArg::Es, false) => Err(BadInput(format!(
                     "{}: method ga places lidars for LO (objective kind \"lo\"), method es sensors for ground_coverage; use greedy, exact or auto for either",
                     sc.path.display()

@@ -65,11 +65,104 @@ const CHECKPOINT: &str = "checkpoint.json";
 /// The checkpoint file: what it resumes, and with which parameters. (Serialised directly, not
 /// through `serde_json::Value`, which cannot hold the generator's 128-bit state.)
 #[derive(serde::Serialize, serde::Deserialize)]
-struct CheckpointFile {
+struct CheckpointFile<C> {
     version: String,
+    /// `ga` or `es`.
+    #[serde(default = "ga")]
+    method: String,
     scenario: std::path::PathBuf,
     parameters: serde_json::Value,
-    checkpoint: Checkpoint,
+    checkpoint: C,
+}
+
+fn ga() -> String {
+    "ga".into()
+}
+
+/// Writes a method's checkpoint into `out` after every generation or epoch and tells the
+/// method whether to go on (not after Ctrl-C, SIGTERM or `--stop-after`).
+struct Saver<'a> {
+    out: &'a Path,
+    method: &'static str,
+    scenario: std::path::PathBuf,
+    parameters: serde_json::Value,
+    stop_after: Option<usize>,
+    saved: usize,
+    error: Option<anyhow::Error>,
+}
+
+impl<'a> Saver<'a> {
+    fn new(
+        out: &'a Path,
+        method: &'static str,
+        sc: &Scenario,
+        parameters: serde_json::Value,
+        stop_after: Option<usize>,
+    ) -> Saver<'a> {
+        let _ = ctrlc::set_handler(|| STOP.store(true, Ordering::SeqCst));
+        Saver {
+            out,
+            method,
+            scenario: sc.path.clone(),
+            parameters,
+            stop_after,
+            saved: 0,
+            error: None,
+        }
+    }
+
+    /// Saves `checkpoint`; whether the run goes on.
+    fn save<C: serde::Serialize>(&mut self, checkpoint: &C) -> bool {
+        let file = CheckpointFile {
+            version: env!("CARGO_PKG_VERSION").into(),
+            method: self.method.into(),
+            scenario: self.scenario.clone(),
+            parameters: self.parameters.clone(),
+            checkpoint,
+        };
+        let written = serde_json::to_vec(&file)
+            .map_err(anyhow::Error::from)
+            .and_then(|b| {
+                roadsight::fsutil::write_file(&self.out.join(CHECKPOINT), &b)
+                    .map_err(anyhow::Error::from)
+            });
+        if let Err(e) = written {
+            self.error = Some(e);
+            return false;
+        }
+        self.saved += 1;
+        !STOP.load(Ordering::SeqCst) && self.stop_after.is_none_or(|n| self.saved <= n)
+    }
+
+    /// The error of a failed save, if any.
+    fn finish(self) -> Result<()> {
+        match self.error {
+            Some(e) => Err(e.context(format!(
+                "writing the checkpoint into {}",
+                self.out.display()
+            ))),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Says how to continue a stopped run; exits with 130 after Ctrl-C or SIGTERM.
+fn stopped(sc: &Scenario, out: &Path) {
+    let interrupted = STOP.load(Ordering::SeqCst);
+    eprintln!(
+        "roadsight: {}; the checkpoint is {}. Continue with: roadsight optimize {} --out {} --resume",
+        if interrupted {
+            "interrupted"
+        } else {
+            "stopped (--stop-after)"
+        },
+        out.join(CHECKPOINT).display(),
+        sc.path.display(),
+        out.display()
+    );
+    if interrupted {
+        std::process::exit(130);
+    }
 }
 
 /// Runs sequential placement with a progress bar per searched sensor, saving a checkpoint in
@@ -83,7 +176,6 @@ fn place(
     resume: Option<Checkpoint>,
     stop_after: Option<usize>,
 ) -> Result<Option<Vec<Placed>>> {
-    let _ = ctrlc::set_handler(|| STOP.store(true, Ordering::SeqCst));
     let labels: Vec<String> = sc
         .sensors
         .iter()
@@ -91,30 +183,7 @@ fn place(
         .map(|s| s.label.clone())
         .collect();
     let mut bars: Vec<Option<ProgressBar>> = vec![None; labels.len()];
-    let mut generations_here = 0usize;
-    let mut write_error: Option<anyhow::Error> = None;
-    let params_json = serde_json::to_value(p)?;
-    let scenario_path = sc.path.clone();
-    let on_checkpoint = |c: &Checkpoint| -> bool {
-        let file = CheckpointFile {
-            version: env!("CARGO_PKG_VERSION").into(),
-            scenario: scenario_path.clone(),
-            parameters: params_json.clone(),
-            checkpoint: c.clone(),
-        };
-        let written = serde_json::to_vec(&file)
-            .map_err(anyhow::Error::from)
-            .and_then(|b| {
-                roadsight::fsutil::write_file(&out.join(CHECKPOINT), &b)
-                    .map_err(anyhow::Error::from)
-            });
-        if let Err(e) = written {
-            write_error = Some(e);
-            return false;
-        }
-        generations_here += 1;
-        !STOP.load(Ordering::SeqCst) && stop_after.is_none_or(|n| generations_here <= n)
-    };
+    let mut saver = Saver::new(out, "ga", sc, serde_json::to_value(p)?, stop_after);
     let outcome = sequential::place_resumable(
         sc,
         eval,
@@ -133,14 +202,12 @@ fn place(
                 pb.finish();
             }
         },
-        on_checkpoint,
+        |c: &Checkpoint| saver.save(c),
     )?;
     for b in bars.into_iter().flatten() {
         b.finish();
     }
-    if let Some(e) = write_error {
-        return Err(e.context(format!("writing the checkpoint into {}", out.display())));
-    }
+    saver.finish()?;
     Ok(match outcome {
         Placement::Done(placed) => Some(placed),
         Placement::Stopped(_) => None,
@@ -179,8 +246,12 @@ fn sensor_json(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> 
     v
 }
 
-/// Reads the checkpoint in `out`, checking that it was made with these parameters.
-fn read_checkpoint(p: &GaParams, out: &Path) -> Result<Checkpoint> {
+/// Reads the checkpoint of `method` in `out`, checking that it was made with these parameters.
+fn read_checkpoint<C: serde::de::DeserializeOwned>(
+    method: &str,
+    parameters: serde_json::Value,
+    out: &Path,
+) -> Result<C> {
     let path = out.join(CHECKPOINT);
     let bytes = std::fs::read(&path).map_err(|e| {
         BadInput(format!(
@@ -188,20 +259,36 @@ fn read_checkpoint(p: &GaParams, out: &Path) -> Result<Checkpoint> {
             path.display()
         ))
     })?;
-    let file: CheckpointFile = serde_json::from_slice(&bytes).map_err(|e| {
+    let head: CheckpointFile<serde::de::IgnoredAny> =
+        serde_json::from_slice(&bytes).map_err(|e| {
+            BadInput(format!(
+                "{}: not a roadsight checkpoint: {e}",
+                path.display()
+            ))
+        })?;
+    if head.method != method {
+        return Err(BadInput(format!(
+            "{}: the checkpoint of a `{}` run, not of `{method}`; resume with the same method",
+            path.display(),
+            head.method
+        ))
+        .into());
+    }
+    if head.parameters != parameters {
+        return Err(BadInput(format!(
+            "{}: made with other {} parameters ({}); resume with the same scenario and flags",
+            path.display(),
+            method.to_uppercase(),
+            head.parameters
+        ))
+        .into());
+    }
+    let file: CheckpointFile<C> = serde_json::from_slice(&bytes).map_err(|e| {
         BadInput(format!(
             "{}: not a roadsight checkpoint: {e}",
             path.display()
         ))
     })?;
-    if file.parameters != serde_json::to_value(p)? {
-        return Err(BadInput(format!(
-            "{}: made with other GA parameters ({}); resume with the same scenario and flags",
-            path.display(),
-            file.parameters
-        ))
-        .into());
-    }
     Ok(file.checkpoint)
 }
 
@@ -218,7 +305,7 @@ pub fn optimize(
 ) -> Result<()> {
     let started = Instant::now();
     let checkpoint = if resume {
-        Some(read_checkpoint(p, out)?)
+        Some(read_checkpoint("ga", serde_json::to_value(p)?, out)?)
     } else {
         None
     };
@@ -227,21 +314,7 @@ pub fn optimize(
     std::fs::create_dir_all(out)
         .with_context(|| format!("creating the output folder {}", out.display()))?;
     let Some(placed) = place(sc, eval, p, quiet, out, checkpoint, stop_after)? else {
-        let interrupted = STOP.load(Ordering::SeqCst);
-        eprintln!(
-            "roadsight: {}; the checkpoint is {}. Continue with: roadsight optimize {} --out {} --resume",
-            if interrupted {
-                "interrupted"
-            } else {
-                "stopped (--stop-after)"
-            },
-            out.join(CHECKPOINT).display(),
-            sc.path.display(),
-            out.display()
-        );
-        if interrupted {
-            std::process::exit(130);
-        }
+        stopped(sc, out);
         return Ok(());
     };
     let r = sequential::evaluate(eval, sc, &placed);
@@ -618,6 +691,23 @@ pub fn run_autoscoop(
     model: &roadsight::sensor::SensorModel,
     progress: impl FnMut(usize, f64),
 ) -> Result<roadsight::optimize::es::EsResult> {
+    run_autoscoop_resumable(sc, space, p, cell_m, model, None, progress, |_| true)?
+        .ok_or_else(|| anyhow::anyhow!("the AutoSCOOP run stopped before its end"))
+}
+
+/// [`run_autoscoop`] that checkpoints before every epoch (`on_epoch`, which says whether to go
+/// on) and continues from `resume`.
+#[allow(clippy::too_many_arguments)]
+fn run_autoscoop_resumable(
+    sc: &Scenario,
+    space: &roadsight::grid::OccupancySpace,
+    p: &roadsight::optimize::es::EsParams,
+    cell_m: f64,
+    model: &roadsight::sensor::SensorModel,
+    resume: Option<roadsight::optimize::es::EsCheckpoint>,
+    progress: impl FnMut(usize, f64),
+    on_epoch: impl FnMut(&roadsight::optimize::es::EsCheckpoint) -> bool,
+) -> Result<Option<roadsight::optimize::es::EsResult>> {
     use roadsight::objective::Beams;
     use roadsight::objective::coverage::GroundGrid;
     use roadsight::optimize::es::Problem;
@@ -634,7 +724,7 @@ pub fn run_autoscoop(
         pitch_range_deg: model.pitch_range_deg,
         chi_per_m2: model.detection_threshold_per_m2,
     };
-    Ok(problem.run(p, progress)?)
+    Ok(problem.run_resumable(p, resume, progress, on_epoch)?)
 }
 
 /// The placed sensors like AutoSCOOP's Table III: pose, fitness, covered area, epochs, mast.
@@ -672,6 +762,8 @@ pub fn optimize_es(
     out: &Path,
     seed: Option<u64>,
     quiet: bool,
+    resume: bool,
+    stop_after: Option<usize>,
     limit: u64,
 ) -> Result<()> {
     use roadsight::optimize::es::EsParams;
@@ -703,25 +795,54 @@ pub fn optimize_es(
         ))
         .into());
     }
+    let parameters = json!({ "es": &p, "cell_m": cell_m, "model": &model.name });
+    let checkpoint = if resume {
+        Some(read_checkpoint("es", parameters.clone(), out)?)
+    } else {
+        None
+    };
     let (space, _) = load(sc, limit)?;
+    std::fs::create_dir_all(out)
+        .with_context(|| format!("creating the output folder {}", out.display()))?;
     let pb = if quiet {
         ProgressBar::hidden()
     } else {
         ProgressBar::new_spinner()
     };
     let goal = p.goal;
-    let r = run_autoscoop(sc, &space, &p, cell_m, &model, |n, c| {
-        pb.set_message(format!(
-            "{n} sensors, {:.1} % of the target covered (goal {:.0} %)",
-            100.0 * c,
-            100.0 * goal
-        ));
-        pb.tick();
-    })?;
+    let mut saver = Saver::new(out, "es", sc, parameters, stop_after);
+    let outcome = run_autoscoop_resumable(
+        sc,
+        &space,
+        &p,
+        cell_m,
+        &model,
+        checkpoint,
+        |n, c| {
+            pb.set_message(format!(
+                "{n} sensors, {:.1} % of the target covered (goal {:.0} %)",
+                100.0 * c,
+                100.0 * goal
+            ));
+            pb.tick();
+        },
+        |c| {
+            pb.set_message(format!(
+                "{} sensors placed, epoch {} of the next",
+                c.placed().len(),
+                c.epochs() + 1
+            ));
+            pb.tick();
+            saver.save(c)
+        },
+    )?;
     pb.finish_and_clear();
+    saver.finish()?;
+    let Some(r) = outcome else {
+        stopped(sc, out);
+        return Ok(());
+    };
     let elapsed_s = started.elapsed().as_secs_f64();
-    std::fs::create_dir_all(out)
-        .with_context(|| format!("creating the output folder {}", out.display()))?;
     let result = json!({
         "version": env!("CARGO_PKG_VERSION"),
         "scenario": sc.path,
@@ -755,6 +876,8 @@ pub fn optimize_es(
         &out.join("result.json"),
         format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
     )?;
+    // The run is complete: its checkpoint has served.
+    let _ = std::fs::remove_file(out.join(CHECKPOINT));
     let t = table_iii(&r.sensors);
     let beams = Beams::new(&model);
     let cell_area = cell_m * cell_m;

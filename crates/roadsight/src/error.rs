@@ -77,6 +77,18 @@ impl Error {
         }
     }
 
+    /// The error with the file it concerns: an [`Error::InvalidField`] gets `path` before its
+    /// field (`scenario.toml: space.min`); the others name their file already.
+    pub fn in_file(self, path: &std::path::Path) -> Self {
+        match self {
+            Error::InvalidField { field, message } => Error::InvalidField {
+                field: format!("{}: {field}", path.display()),
+                message,
+            },
+            other => other,
+        }
+    }
+
     /// An [`Error::Parse`] for `path` at an optional line.
     pub fn parse(
         path: impl Into<PathBuf>,

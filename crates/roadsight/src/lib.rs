@@ -39,6 +39,7 @@
 
 pub mod error;
 pub mod fsutil;
+pub mod fuzz;
 pub mod geo;
 pub mod grid;
 pub mod map;

@@ -168,6 +168,10 @@ impl Scenario {
     /// # Errors
     /// As [`Scenario::from_file`].
     pub fn from_toml_str(text: &str, path: &Path) -> Result<Scenario> {
+        Scenario::parse(text, path).map_err(|e| e.in_file(path))
+    }
+
+    fn parse(text: &str, path: &Path) -> Result<Scenario> {
         let raw: RawScenario = toml::from_str(text).map_err(|e| {
             Error::parse(
                 path,
@@ -348,6 +352,15 @@ impl Scenario {
         threads: usize,
         memory_limit_bytes: u64,
     ) -> Result<(PointCloud, OccupancySpace)> {
+        self.build_space(threads, memory_limit_bytes)
+            .map_err(|e| e.in_file(&self.path))
+    }
+
+    fn build_space(
+        &self,
+        threads: usize,
+        memory_limit_bytes: u64,
+    ) -> Result<(PointCloud, OccupancySpace)> {
         let sets = self.sensors.len() + 1;
         if let Some((min, max)) = self.bounds {
             let spec = SpaceSpec {
@@ -375,7 +388,8 @@ impl Scenario {
         let mut out = Vec::new();
         for (i, s) in self.sensors.iter().enumerate() {
             if let Some(p) = s.pose {
-                check_inside(space, &p, &format!("sensors[{i}].pose"))?;
+                check_inside(space, &p, &format!("sensors[{i}].pose"))
+                    .map_err(|e| e.in_file(&self.path))?;
                 out.push((i, s, p));
             }
         }

@@ -8,6 +8,7 @@ use predicates::str::contains;
 
 mod bad_input;
 mod commands;
+mod malformed;
 mod optimize;
 mod placement;
 mod report;

@@ -270,16 +270,15 @@ fn sigterm_mid_run_leaves_a_checkpoint_that_resumes() {
     assert_eq!(result_without_timing(&out), result_without_timing(&whole));
 }
 
-#[test]
-fn optimize_es_covers_the_target_and_reports_the_papers_metrics() {
-    let dir = small_site();
+/// A ground-coverage scenario on the small flat site: cameras on two strips beside a target.
+fn es_scenario(dir: &Path) -> PathBuf {
     std::fs::write(
-        dir.path().join("cam.toml"),
+        dir.join("cam.toml"),
         "name='cam'\nkind='camera'\nrange_m=30\nhorizontal_fov_deg=80\nvertical_fov_deg=60\nsample_rays=1200\n\
          mount_height_m=4.0\npitch_range_deg=[30.0, 70.0]\ndetection_threshold_per_m2=0.5\n",
     )
     .unwrap();
-    let s = dir.path().join("es.toml");
+    let s = dir.join("es.toml");
     std::fs::write(
         &s,
         "[map]\npath = \"ground.xyz\"\n[space]\nmin = [0.0, 0.0, 0.0]\nmax = [20.0, 20.0, 8.0]\nvoxel_m = 0.4\n\
@@ -290,6 +289,13 @@ fn optimize_es_covers_the_target_and_reports_the_papers_metrics() {
          [[sensors]]\nmodel_file = \"cam.toml\"\n[optimize]\nmethod = \"es\"\nmu = 8\nlambda = 4\nmax_epochs = 5\nseed = 2\n",
     )
     .unwrap();
+    s
+}
+
+#[test]
+fn optimize_es_covers_the_target_and_reports_the_papers_metrics() {
+    let dir = small_site();
+    let s = es_scenario(dir.path());
     let out = dir.path().join("es-out");
     roadsight()
         .args(["optimize", "--quiet", "--out"])
@@ -402,4 +408,123 @@ fn compare_puts_the_es_beside_greedy_and_exact_covers() {
         assert!(ne as f64 >= bound - 1e-9, "{csv}");
     }
     assert!(out.join("compare.md").exists());
+}
+
+#[test]
+fn a_stopped_es_run_resumes_to_the_uninterrupted_result() {
+    let dir = small_site();
+    let s = es_scenario(dir.path());
+    let whole = dir.path().join("whole");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&whole)
+        .arg(&s)
+        .assert()
+        .success();
+    assert!(!whole.join("checkpoint.json").exists());
+    // Three epochs per invocation until it is done.
+    let part = dir.path().join("part");
+    let mut invocations = 0;
+    let mut args = vec!["optimize", "--quiet", "--stop-after", "3", "--out"];
+    while !part.join("result.json").exists() {
+        roadsight()
+            .args(&args)
+            .arg(&part)
+            .arg(&s)
+            .assert()
+            .success();
+        if args.len() == 5 {
+            assert!(part.join("checkpoint.json").exists());
+            args.insert(2, "--resume");
+        }
+        invocations += 1;
+        assert!(invocations < 100, "no progress");
+    }
+    assert!(invocations >= 3, "{invocations}");
+    assert_eq!(result_without_timing(&part), result_without_timing(&whole));
+    // A GA checkpoint does not resume an ES run, nor other ES parameters.
+    roadsight()
+        .args(["optimize", "--quiet", "--stop-after", "1", "--out"])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .success();
+    roadsight()
+        .args(["optimize", "--quiet", "--resume", "--seed", "9", "--out"])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("other ES parameters"));
+    let ga = ga_site();
+    let gs = ga.path().join("scenario.toml");
+    roadsight()
+        .args(["optimize", "--quiet", "--resume", "--out"])
+        .arg(&part)
+        .arg(&gs)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("not of `ga`"));
+    roadsight()
+        .args([
+            "optimize", "--quiet", "--resume", "--method", "greedy", "--out",
+        ])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("--resume"));
+}
+
+#[cfg(unix)]
+#[test]
+fn sigterm_mid_es_run_leaves_a_checkpoint_that_resumes() {
+    let dir = small_site();
+    let s = es_scenario(dir.path());
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace("max_epochs = 5", "max_epochs = 60\nepsilon = 0.0")
+        .replace("goal = 0.9", "goal = 0.99");
+    std::fs::write(&s, text).unwrap();
+    let out = dir.path().join("killed");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("roadsight"))
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while !out.join("checkpoint.json").exists() && start.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(100));
+    std::process::Command::new("kill")
+        .arg("-TERM")
+        .arg(child.id().to_string())
+        .status()
+        .unwrap();
+    let status = child.wait().unwrap();
+    if status.success() {
+        assert!(out.join("result.json").exists());
+        return;
+    }
+    assert_eq!(status.code(), Some(130));
+    assert!(out.join("checkpoint.json").exists());
+    assert!(!out.join("result.json").exists());
+    roadsight()
+        .args(["optimize", "--quiet", "--resume", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success();
+    let whole = dir.path().join("whole");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&whole)
+        .arg(&s)
+        .assert()
+        .success();
+    assert_eq!(result_without_timing(&out), result_without_timing(&whole));
 }

@@ -206,7 +206,7 @@ impl EsParams {
 }
 
 /// One placed sensor of AutoSCOOP.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct EsSensor {
     /// Its pose.
     pub pose: Pose,
@@ -269,7 +269,7 @@ pub struct Problem<'a> {
     pub chi_per_m2: Option<f64>,
 }
 
-#[derive(Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Individual {
     x: f64,
     y: f64,
@@ -449,7 +449,26 @@ impl Problem<'_> {
     ///
     /// # Errors
     /// [`Error::InvalidField`] when there is no sensor area or target cell.
-    pub fn run(&self, p: &EsParams, mut progress: impl FnMut(usize, f64)) -> Result<EsResult> {
+    pub fn run(&self, p: &EsParams, progress: impl FnMut(usize, f64)) -> Result<EsResult> {
+        self.run_resumable(p, None, progress, |_| true)?
+            .ok_or_else(|| Error::field("optimize", "the run stopped before its end"))
+    }
+
+    /// [`Problem::run`] that hands `on_epoch` its state before every epoch and stops, returning
+    /// `None`, when `on_epoch` returns `false`; `resume` continues from such a state. A resumed
+    /// run gives exactly the result of the uninterrupted one (the generator's state is part
+    /// of the checkpoint; the population's scores are recomputed).
+    ///
+    /// # Errors
+    /// As [`Problem::run`]; [`Error::InvalidField`] (`checkpoint`) when `resume` belongs to
+    /// another target grid.
+    pub fn run_resumable(
+        &self,
+        p: &EsParams,
+        resume: Option<EsCheckpoint>,
+        mut progress: impl FnMut(usize, f64),
+        mut on_epoch: impl FnMut(&EsCheckpoint) -> bool,
+    ) -> Result<Option<EsResult>> {
         if self.sensor_areas.is_empty() {
             return Err(Error::field(
                 "sensor_areas",
@@ -464,9 +483,31 @@ impl Problem<'_> {
             ));
         }
         let chi = self.chi_per_m2.unwrap_or(p.chi_per_m2);
-        let mut rng = Pcg64::seed_from_u64(p.seed);
-        let mut covered = vec![false; self.grid.target.len()];
-        let mut placed: Vec<EsSensor> = Vec::new();
+        let cells = self.grid.target.len();
+        let (mut rng, mut covered, mut placed, mut current) = match resume {
+            None => (
+                Pcg64::seed_from_u64(p.seed),
+                vec![false; cells],
+                Vec::new(),
+                None,
+            ),
+            Some(c) => {
+                if c.cells != cells || c.covered.iter().any(|&i| i as usize >= cells) {
+                    return Err(Error::field(
+                        "checkpoint",
+                        format!(
+                            "made for a target grid of {} cells, not this one of {cells}; resume with the same scenario",
+                            c.cells
+                        ),
+                    ));
+                }
+                let mut covered = vec![false; cells];
+                for &i in &c.covered {
+                    covered[i as usize] = true;
+                }
+                (c.rng, covered, c.placed, Some((c.pop, c.best, c.epochs)))
+            }
+        };
         let fraction = |covered: &[bool]| {
             covered
                 .iter()
@@ -475,14 +516,46 @@ impl Problem<'_> {
                 .count() as f64
                 / n_target as f64
         };
-        while fraction(&covered) < p.goal && placed.len() < p.max_sensors {
-            let mut pop: Vec<Individual> = (0..p.mu)
-                .map(|_| self.random(&mut rng, p))
-                .collect::<Result<_>>()?;
+        loop {
+            let resumed = current.is_some();
+            let (mut pop, best_so_far, mut epochs) = match current.take() {
+                Some(state) => state,
+                None => {
+                    if fraction(&covered) >= p.goal || placed.len() >= p.max_sensors {
+                        break;
+                    }
+                    let pop: Vec<Individual> = (0..p.mu)
+                        .map(|_| self.random(&mut rng, p))
+                        .collect::<Result<_>>()?;
+                    (pop, None, 0)
+                }
+            };
             let mut scored = self.evaluate(&pop, &covered, &placed, p);
-            let mut best: Option<(f64, Individual, GroundHits)> = None;
-            let mut epochs = 0;
+            // The best so far, its hits walked again (the checkpoint keeps its pose only).
+            let mut best: Option<(f64, Individual, GroundHits)> = match best_so_far {
+                None => None,
+                Some((f, ind)) => self
+                    .evaluate(&[ind], &covered, &placed, p)
+                    .pop()
+                    .map(|(_, hits)| (f, ind, hits)),
+            };
+            let mut skip_checkpoint = resumed;
             loop {
+                if !skip_checkpoint {
+                    let state = EsCheckpoint {
+                        rng: rng.clone(),
+                        cells,
+                        covered: (0..cells as u32).filter(|&i| covered[i as usize]).collect(),
+                        placed: placed.clone(),
+                        pop: pop.clone(),
+                        best: best.as_ref().map(|b| (b.0, b.1)),
+                        epochs,
+                    };
+                    if !on_epoch(&state) {
+                        return Ok(None);
+                    }
+                }
+                skip_checkpoint = false;
                 epochs += 1;
                 let mut order: Vec<usize> = (0..pop.len()).collect();
                 order.sort_by(|&a, &b| scored[b].0.total_cmp(&scored[a].0));
@@ -541,7 +614,7 @@ impl Problem<'_> {
         let union_m2 = fraction(&covered) * n_target as f64 * self.grid.cell_m * self.grid.cell_m;
         let sum_m2: f64 = placed.iter().map(|s| s.covered_m2).sum();
         let n = placed.len().max(1) as f64;
-        Ok(EsResult {
+        Ok(Some(EsResult {
             coverage: fraction(&covered),
             cluster_ratio: masts.len() as f64 / n,
             overlap_factor: if union_m2 > 0.0 {
@@ -554,7 +627,33 @@ impl Problem<'_> {
             target_cells: n_target,
             masts,
             sensors: placed,
-        })
+        }))
+    }
+}
+
+/// Where an AutoSCOOP run stands before an epoch: enough to continue it exactly
+/// ([`Problem::run_resumable`]). Serialisable (JSON keeps the generator's 128-bit state when
+/// written directly, not through `serde_json::Value`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct EsCheckpoint {
+    rng: Pcg64,
+    cells: usize,
+    covered: Vec<u32>,
+    placed: Vec<EsSensor>,
+    pop: Vec<Individual>,
+    best: Option<(f64, Individual)>,
+    epochs: usize,
+}
+
+impl EsCheckpoint {
+    /// The sensors placed so far.
+    pub fn placed(&self) -> &[EsSensor] {
+        &self.placed
+    }
+
+    /// The epochs the sensor in progress has run.
+    pub fn epochs(&self) -> usize {
+        self.epochs
     }
 }
 

@@ -28,6 +28,9 @@ pub use pose::Pose;
 pub(crate) use pose::rotate;
 pub use presets::{PRESET_NAMES, preset, presets};
 
+/// The most beams (rays) one pose of a model may fire: 50 million, far above any real
+/// sensor (a VLS-128 at 0.01 deg fires 4.6 million), well below what would not fit memory.
+pub const MAX_BEAMS: usize = 50_000_000;
 /// The default minimum range in metres: nearer weighted voxels are passed through.
 pub const DEFAULT_MIN_RANGE_M: f64 = 0.5;
 
@@ -267,6 +270,15 @@ impl SensorModel {
                         format!("must not exceed horizontal_fov_deg ({hfov})"),
                     ));
                 }
+                let beams = elevations_deg.len() as f64 * (hfov / step).round();
+                if beams > MAX_BEAMS as f64 {
+                    return Err(Error::field(
+                        field("horizontal_resolution_deg"),
+                        format!(
+                            "{step} deg over {hfov} deg fires {beams:.0} beams per pose, more than the {MAX_BEAMS} roadsight walks; real lidars step 0.01 deg or more"
+                        ),
+                    ));
+                }
                 SensorKind::SpinningLidar {
                     elevations_deg,
                     horizontal_resolution_deg: step,
@@ -275,7 +287,7 @@ impl SensorModel {
             }
             "camera" => {
                 let sample_rays = raw.sample_rays.unwrap_or(0);
-                if sample_rays == 0 || sample_rays > 100_000_000 {
+                if sample_rays == 0 || sample_rays > MAX_BEAMS {
                     return Err(Error::field(
                         field("sample_rays"),
                         "required for kind `camera`: a positive number of rays (at most 1e8)",

@@ -188,11 +188,17 @@ pub fn read_cityjson(path: &Path, max_lod: Option<f64>) -> Result<CityModel> {
         let Some([x, y, z]) = c.as_deref().map(|c| [c[0], c[1], c[2]]) else {
             return Err(bad(format!("vertex {k} is not three numbers")));
         };
-        vertices.push([
+        let p = [
             x * scale[0] + translate[0],
             y * scale[1] + translate[1],
             z * scale[2] + translate[2],
-        ]);
+        ];
+        if p.iter().any(|c| !c.is_finite()) {
+            return Err(bad(format!(
+                "vertex {k} is {p:?} after the transform (scale {scale:?}, translate {translate:?}): not a finite coordinate; check the transform"
+            )));
+        }
+        vertices.push(p);
     }
     let crs = json
         .pointer("/metadata/referenceSystem")

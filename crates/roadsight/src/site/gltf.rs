@@ -89,6 +89,55 @@ fn buffers(path: &Path, gltf: &gltf::Gltf) -> Result<Vec<Vec<u8>>> {
     Ok(out)
 }
 
+/// What the `gltf` crate takes on trust (found by fuzzing): a GLB header whose length is
+/// shorter than the header, and a POSITION accessor past the end of `accessors`, which its
+/// validation indexes unchecked (gltf-json 1.4).
+fn precheck(bytes: &[u8]) -> std::result::Result<(), String> {
+    let word = |at: usize| -> Option<usize> {
+        let b = bytes.get(at..at + 4)?;
+        Some(u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+    };
+    let json = if bytes.starts_with(b"glTF") {
+        let (Some(length), Some(chunk)) = (word(8), word(12)) else {
+            return Err(format!("{} bytes, shorter than a GLB header", bytes.len()));
+        };
+        if length < 12 {
+            return Err(format!(
+                "the GLB header states a length of {length} bytes, less than the header itself"
+            ));
+        }
+        match bytes.get(20..20usize.saturating_add(chunk)) {
+            Some(j) => j,
+            None => return Ok(()), // The crate reports the short chunk.
+        }
+    } else {
+        bytes
+    };
+    let Ok(v) = serde_json::from_slice::<serde_json::Value>(json) else {
+        return Ok(()); // The crate reports the syntax error.
+    };
+    let accessors = v
+        .get("accessors")
+        .and_then(serde_json::Value::as_array)
+        .map_or(0, Vec::len);
+    let meshes = v.get("meshes").and_then(serde_json::Value::as_array);
+    for (i, m) in meshes.into_iter().flatten().enumerate() {
+        let primitives = m.get("primitives").and_then(serde_json::Value::as_array);
+        for (j, p) in primitives.into_iter().flatten().enumerate() {
+            if let Some(a) = p
+                .pointer("/attributes/POSITION")
+                .and_then(serde_json::Value::as_u64)
+                && a as usize >= accessors
+            {
+                return Err(format!(
+                    "meshes[{i}].primitives[{j}].attributes.POSITION is accessor {a}, but the file has {accessors}"
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Reads the triangles of a glTF or GLB file into one mesh in the site frame (z up).
 ///
 /// # Errors
@@ -97,6 +146,8 @@ fn buffers(path: &Path, gltf: &gltf::Gltf) -> Result<Vec<Vec<u8>>> {
 /// it first, e.g. with `gltf-transform`), or holds no triangle.
 pub fn read_gltf(path: &Path) -> Result<Mesh> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    precheck(&bytes)
+        .map_err(|m| Error::parse(path, None, format!("not a valid glTF 2.0 file: {m}")))?;
     let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| {
         Error::parse(
             path,

@@ -103,3 +103,79 @@ fn cameras_are_added_until_the_goal_inside_their_areas() {
     let again = problem.run(&params, |_, _| {}).unwrap();
     assert_eq!(again, r);
 }
+
+#[test]
+fn a_stopped_run_resumes_to_the_uninterrupted_result() {
+    use roadsight::optimize::es::EsCheckpoint;
+    let space = flat();
+    let text = "name='cam'\nkind='camera'\nrange_m=40\nhorizontal_fov_deg=80\nvertical_fov_deg=60\n\
+                sample_rays=1500\nmount_height_m=6.0\npitch_range_deg=[30.0, 70.0]\n";
+    let model = SensorModel::from_toml_str(text, Path::new("cam.toml")).unwrap();
+    let beams = Beams::new(&model);
+    let grid = GroundGrid::from_polygons(
+        &[vec![[0.0, -4.0], [60.0, -4.0], [60.0, 4.0], [0.0, 4.0]]],
+        1.0,
+    )
+    .unwrap();
+    let areas = vec![vec![[0.0, 6.0], [60.0, 6.0], [60.0, 9.0], [0.0, 9.0]]];
+    let ground = |_: f64, _: f64| 0.4;
+    let problem = Problem {
+        space: &space,
+        ground_z: &ground,
+        grid: &grid,
+        sensor_areas: &areas,
+        beams: &beams,
+        mount_height_m: model.mount_height_m,
+        pitch_range_deg: model.pitch_range_deg,
+        chi_per_m2: Some(0.5),
+    };
+    let params = EsParams {
+        mu: 8,
+        lambda: 4,
+        max_epochs: 6,
+        goal: 0.8,
+        max_sensors: 5,
+        ..EsParams::default()
+    };
+    let whole = problem.run(&params, |_, _| {}).unwrap();
+    assert!(whole.sensors.len() >= 2, "{}", whole.sensors.len());
+    // Stop in the middle of the second sensor's search, several times over, through JSON.
+    let mut state: Option<EsCheckpoint> = None;
+    let mut stops = 0;
+    let result = loop {
+        let mut seen = 0;
+        let r = problem
+            .run_resumable(
+                &params,
+                state.clone(),
+                |_, _| {},
+                |c| {
+                    seen += 1;
+                    if seen <= 3 {
+                        return true;
+                    }
+                    state = Some(serde_json::from_str(&serde_json::to_string(c).unwrap()).unwrap());
+                    false
+                },
+            )
+            .unwrap();
+        match r {
+            Some(r) => break r,
+            None => stops += 1,
+        }
+        assert!(stops < 200, "the run makes no progress");
+    };
+    assert!(stops >= 2, "{stops}");
+    assert_eq!(result, whole);
+    // A checkpoint of another target grid is refused.
+    let other =
+        GroundGrid::from_polygons(&[vec![[0.0, 0.0], [5.0, 0.0], [5.0, 5.0]]], 1.0).unwrap();
+    let wrong = Problem {
+        grid: &other,
+        ..problem
+    };
+    let e = wrong
+        .run_resumable(&params, state, |_, _| {}, |_| true)
+        .unwrap_err();
+    assert!(e.to_string().contains("checkpoint"), "{e}");
+}

@@ -2,6 +2,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod es;
+mod fuzz_corpus;
 mod ga;
 mod known_answers;
 mod oracle;
