@@ -303,6 +303,15 @@ pub fn place_lo(
             })
         })
         .collect();
+    let sample: Vec<(&Beams, Pose)> = placement::sample_indices(unique.len(), 8)
+        .into_iter()
+        .map(|i| unique[i])
+        .collect();
+    placement::check_sets_memory(
+        placement::mean_set_bytes(&placement::lo_items(&eval, &fixed_union, &sample, |_| {})),
+        unique.len(),
+        p.memory_limit_bytes,
+    )?;
     let pb = spinner(quiet, unique.len(), "walking");
     let walked = placement::lo_items(&eval, &fixed_union, &unique, |d| pb.set_position(d as u64));
     pb.finish_and_clear();
@@ -466,6 +475,7 @@ pub fn optimize(
         }
         p.time_limit_s = t;
     }
+    p.memory_limit_bytes = limit;
     let ground = is_ground(sc);
     let (space, _) = load(sc, limit)?;
     std::fs::create_dir_all(out)
@@ -692,6 +702,11 @@ fn ground_plan(
         )
         .into());
     }
+    placement::check_sets_memory(
+        grid.target.len().div_ceil(8) as f64,
+        of.len(),
+        p.memory_limit_bytes,
+    )?;
     let pb = spinner(quiet, of.len(), "casting");
     let mut items = Vec::with_capacity(of.len());
     for (g, grp) in groups.iter().enumerate() {
@@ -936,6 +951,7 @@ fn compare_ground(
     generations: Option<usize>,
     seeds: u64,
     quiet: bool,
+    limit: u64,
 ) -> Result<()> {
     let mut es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
     if let Some(mu) = population {
@@ -991,7 +1007,10 @@ fn compare_ground(
         pb.inc(1);
     }
     rows.push((format!("ES mu={} lambda={}", es.mu, es.lambda), es_runs));
-    let base = PlacementParams::from_table(sc.optimize.as_ref())?;
+    let base = PlacementParams {
+        memory_limit_bytes: limit,
+        ..PlacementParams::from_table(sc.optimize.as_ref())?
+    };
     let mut best: Option<(GroundPlan, &str, u64)> = None;
     for method in [Method::Greedy, Method::Exact] {
         let mut runs = Vec::new();
@@ -1158,7 +1177,16 @@ pub fn compare(
     if is_ground(sc) {
         std::fs::create_dir_all(out)
             .with_context(|| format!("creating the output folder {}", out.display()))?;
-        return compare_ground(sc, &space, out, population, generations, seeds, quiet);
+        return compare_ground(
+            sc,
+            &space,
+            out,
+            population,
+            generations,
+            seeds,
+            quiet,
+            limit,
+        );
     }
     let ga = &crate::optimize::params(sc, None, population, generations)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
@@ -1228,7 +1256,10 @@ pub fn compare(
         .collect();
     // Equal budgets: the placement methods may walk as many poses as a GA run did on average.
     let budget = ga_runs.iter().map(|r| r.2).sum::<usize>() / ga_runs.len().max(1);
-    let base = PlacementParams::from_table(sc.optimize.as_ref())?;
+    let base = PlacementParams {
+        memory_limit_bytes: limit,
+        ..PlacementParams::from_table(sc.optimize.as_ref())?
+    };
     let mut best: Option<(LoPlacement, &str, u64)> = None;
     for method in [Method::Greedy, Method::Exact] {
         let mut row = Row {

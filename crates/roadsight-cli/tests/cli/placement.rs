@@ -118,6 +118,25 @@ fn too_many_candidates_is_a_clear_error() {
 }
 
 #[test]
+fn coverage_sets_above_the_memory_limit_are_refused_with_what_fits() {
+    let dir = placement_site(
+        "[optimize]\nmethod = \"greedy\"\ncandidate_step = { x = 1.0, y = 1.0, z = 1.5, pitch_deg = 10.0 }\nmax_candidates = 5000\n",
+    );
+    let out = dir.path().join("out");
+    let assert = roadsight()
+        .args(["--max-memory-mb", "1", "optimize", "--quiet", "--out"])
+        .arg(&out)
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("coverage sets of"))
+        .stderr(predicates::str::contains("candidates would fit"));
+    let err = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(!out.join("result.json").exists());
+}
+
+#[test]
 fn an_unknown_method_is_refused() {
     let dir = placement_site("[optimize]\nmethod = \"annealing\"\n");
     roadsight()

@@ -41,6 +41,52 @@ use exact::MilpSolver;
 use greedy::Constraints;
 use sets::CoverageSets;
 
+/// Refuses to build the coverage sets of `candidates` when they would take more than
+/// `limit_bytes`, given the mean size of one set (LO: the mean of a few sets spread over the
+/// candidates, see [`sample_indices`] and [`mean_set_bytes`]; ground coverage: the target grid's
+/// bits, which bound every set). The sets, their merged elements and the solver's copy take
+/// about three times what the sets alone do.
+///
+/// # Errors
+/// [`crate::Error::MemoryLimit`] with the estimate and how many candidates would fit.
+pub fn check_sets_memory(
+    mean_set_bytes: f64,
+    candidates: usize,
+    limit_bytes: u64,
+) -> crate::Result<()> {
+    let per_candidate = 3.0 * mean_set_bytes.max(64.0);
+    let estimate = per_candidate * candidates as f64;
+    if estimate <= limit_bytes as f64 {
+        return Ok(());
+    }
+    let fit = (limit_bytes as f64 / per_candidate).floor() as u64;
+    Err(crate::Error::MemoryLimit {
+        what: format!(
+            "the coverage sets of {candidates} candidates (about {:.0} KiB each)",
+            per_candidate / 1024.0
+        ),
+        estimate_bytes: estimate as u64,
+        limit_bytes,
+        suggestion: format!(
+            "about {fit} candidates would fit: use larger [optimize] candidate steps or fewer mount areas, or raise the limit with --max-memory-mb"
+        ),
+    })
+}
+
+/// The mean serialised size of `sets` in bytes (0 for none).
+pub fn mean_set_bytes(sets: &[RoaringBitmap]) -> f64 {
+    if sets.is_empty() {
+        return 0.0;
+    }
+    sets.iter().map(|s| s.serialized_size() as f64).sum::<f64>() / sets.len() as f64
+}
+
+/// Up to `n` indices spread evenly over `0 .. len`, for [`check_sets_memory`].
+pub fn sample_indices(len: usize, n: usize) -> Vec<usize> {
+    let n = n.min(len);
+    (0..n).map(|i| i * len / n).collect()
+}
+
 /// What each candidate sees beyond `fixed`: its voxel set under the evaluator's metric.
 /// `progress(done)` is called as candidates finish. The result does not depend on the thread
 /// count.

@@ -50,6 +50,10 @@ pub struct PlacementParams {
     pub refine_starts: usize,
     /// The seed of the lattice's offsets.
     pub seed: u64,
+    /// The most memory the candidates' coverage sets may take (the command line's
+    /// `--max-memory-mb`); see [`super::check_sets_memory`].
+    #[serde(skip)]
+    pub memory_limit_bytes: u64,
 }
 
 impl Default for PlacementParams {
@@ -67,6 +71,7 @@ impl Default for PlacementParams {
             refine_first_step: 0.5,
             refine_starts: 4,
             seed: 1,
+            memory_limit_bytes: u64::MAX,
         }
     }
 }
