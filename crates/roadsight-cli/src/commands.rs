@@ -1037,7 +1037,7 @@ fn write_helsinki(dir: &Path) -> Result<PathBuf> {
     let hel = dir.join("helsinki");
     std::fs::create_dir_all(&hel).with_context(|| format!("creating {}", hel.display()))?;
     for (name, bytes) in HELSINKI {
-        std::fs::write(hel.join(name), bytes)
+        roadsight::fsutil::write_file(&hel.join(name), bytes)
             .with_context(|| format!("writing the Helsinki sample into {}", hel.display()))?;
     }
     Ok(hel)

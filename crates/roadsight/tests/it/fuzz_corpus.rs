@@ -26,7 +26,10 @@ fn no_corpus_input_panics_and_every_refusal_names_the_file() {
     for (reader, _) in READERS {
         for kind in ["corpus", "regressions"] {
             for file in inputs(kind, reader) {
-                let bytes = std::fs::read(&file).unwrap();
+                // A fuzzer running beside the test may remove a file it reduced.
+                let Ok(bytes) = std::fs::read(&file) else {
+                    continue;
+                };
                 replayed += 1;
                 match std::panic::catch_unwind(|| read_bytes(reader, &bytes)) {
                     Err(_) => failures.push(format!("{}: panicked", file.display())),
