@@ -11,8 +11,8 @@ pub struct Cli {
     /// Worker threads (default: one per core). Results do not depend on it.
     #[arg(long, global = true)]
     pub threads: Option<usize>,
-    /// Refuse to allocate grids above this many MiB (the estimate and a voxel size that fits
-    /// are printed).
+    /// Refuse to allocate grids or candidates' coverage sets above this many MiB (the estimate
+    /// and what would fit are printed).
     #[arg(long, global = true, default_value_t = 4096)]
     pub max_memory_mb: u64,
     /// What to do.
