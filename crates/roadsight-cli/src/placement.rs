@@ -943,6 +943,7 @@ fn is_ground(sc: &Scenario) -> bool {
 /// `roadsight compare` for a ground-coverage scenario: AutoSCOOP's evolution strategy, greedy
 /// cover and the exact minimum cover over seeds, in one table. `--population` and
 /// `--generations` set the ES's mu and its epochs per sensor.
+#[allow(clippy::too_many_arguments)]
 fn compare_ground(
     sc: &Scenario,
     space: &OccupancySpace,
