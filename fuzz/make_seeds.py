@@ -1,5 +1,6 @@
 """Writes the seed inputs of every fuzz target into fuzz/corpus/<target>/ (run once; the
-corpora committed beside it grew from these by fuzzing). Needs laspy and osmium from PyPI."""
+corpora committed beside it grew from these by fuzzing). Needs laspy, lazrs and osmium from
+PyPI."""
 import json
 import os
 import shutil
@@ -41,7 +42,16 @@ for version, fmt in [("1.2", 1), ("1.4", 6)]:
     las.write(path)
     with open(path, "rb") as f:
         put("las", f"v{version}.las", f.read())
-copy("laz", "autzen_small.laz", "crates/roadsight/tests/fixtures/autzen_small.laz")
+# A tiny LAZ (laspy with its lazrs backend): a large seed would slow every execution.
+h = laspy.LasHeader(point_format=1, version="1.2")
+h.scales = [0.01, 0.01, 0.01]
+h.offsets = [0.0, 0.0, 0.0]
+las = laspy.LasData(h)
+las.x, las.y, las.z = pts[:, 0], pts[:, 1], pts[:, 2]
+las.classification = np.array([2, 6, 5, 1], dtype=np.uint8)
+las.write("/tmp/tiny.laz")
+with open("/tmp/tiny.laz", "rb") as f:
+    put("laz", "tiny.laz", f.read())
 
 # PCD: ascii, binary, and the fixture's binary_compressed.
 head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 4\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4\n"

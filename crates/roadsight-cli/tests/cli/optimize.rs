@@ -216,21 +216,15 @@ fn a_stopped_run_resumes_to_the_uninterrupted_result() {
         .stderr(predicates::str::contains("other GA parameters"));
 }
 
+/// Starts `optimize` on `s`, sends it SIGTERM once its first checkpoint is written, resumes it
+/// and compares the result with an uninterrupted run's.
 #[cfg(unix)]
-#[test]
-fn sigterm_mid_run_leaves_a_checkpoint_that_resumes() {
-    let dir = ga_site();
-    let s = dir.path().join("scenario.toml");
-    let text = std::fs::read_to_string(&s)
-        .unwrap()
-        .replace("generations = 3", "generations = 400")
-        .replace("population = 8", "population = 30");
-    std::fs::write(&s, text).unwrap();
-    let out = dir.path().join("killed");
+fn sigterm_and_resume(dir: &Path, s: &Path) {
+    let out = dir.join("killed");
     let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("roadsight"))
         .args(["optimize", "--quiet", "--out"])
         .arg(&out)
-        .arg(&s)
+        .arg(s)
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped())
         .spawn()
@@ -239,7 +233,7 @@ fn sigterm_mid_run_leaves_a_checkpoint_that_resumes() {
     while !out.join("checkpoint.json").exists() && start.elapsed().as_secs() < 60 {
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
-    std::thread::sleep(std::time::Duration::from_millis(200));
+    std::thread::sleep(std::time::Duration::from_millis(100));
     std::process::Command::new("kill")
         .arg("-TERM")
         .arg(child.id().to_string())
@@ -257,17 +251,30 @@ fn sigterm_mid_run_leaves_a_checkpoint_that_resumes() {
     roadsight()
         .args(["optimize", "--quiet", "--resume", "--out"])
         .arg(&out)
-        .arg(&s)
+        .arg(s)
         .assert()
         .success();
-    let whole = dir.path().join("whole");
+    let whole = dir.join("whole");
     roadsight()
         .args(["optimize", "--quiet", "--out"])
         .arg(&whole)
-        .arg(&s)
+        .arg(s)
         .assert()
         .success();
     assert_eq!(result_without_timing(&out), result_without_timing(&whole));
+}
+
+#[cfg(unix)]
+#[test]
+fn sigterm_mid_run_leaves_a_checkpoint_that_resumes() {
+    let dir = ga_site();
+    let s = dir.path().join("scenario.toml");
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace("generations = 3", "generations = 400")
+        .replace("population = 8", "population = 30");
+    std::fs::write(&s, text).unwrap();
+    sigterm_and_resume(dir.path(), &s);
 }
 
 /// A ground-coverage scenario on the small flat site: cameras on two strips beside a target.
@@ -486,45 +493,5 @@ fn sigterm_mid_es_run_leaves_a_checkpoint_that_resumes() {
         .replace("max_epochs = 5", "max_epochs = 60\nepsilon = 0.0")
         .replace("goal = 0.9", "goal = 0.99");
     std::fs::write(&s, text).unwrap();
-    let out = dir.path().join("killed");
-    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("roadsight"))
-        .args(["optimize", "--quiet", "--out"])
-        .arg(&out)
-        .arg(&s)
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    let start = std::time::Instant::now();
-    while !out.join("checkpoint.json").exists() && start.elapsed().as_secs() < 60 {
-        std::thread::sleep(std::time::Duration::from_millis(10));
-    }
-    std::thread::sleep(std::time::Duration::from_millis(100));
-    std::process::Command::new("kill")
-        .arg("-TERM")
-        .arg(child.id().to_string())
-        .status()
-        .unwrap();
-    let status = child.wait().unwrap();
-    if status.success() {
-        assert!(out.join("result.json").exists());
-        return;
-    }
-    assert_eq!(status.code(), Some(130));
-    assert!(out.join("checkpoint.json").exists());
-    assert!(!out.join("result.json").exists());
-    roadsight()
-        .args(["optimize", "--quiet", "--resume", "--out"])
-        .arg(&out)
-        .arg(&s)
-        .assert()
-        .success();
-    let whole = dir.path().join("whole");
-    roadsight()
-        .args(["optimize", "--quiet", "--out"])
-        .arg(&whole)
-        .arg(&s)
-        .assert()
-        .success();
-    assert_eq!(result_without_timing(&out), result_without_timing(&whole));
+    sigterm_and_resume(dir.path(), &s);
 }

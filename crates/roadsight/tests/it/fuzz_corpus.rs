@@ -56,7 +56,7 @@ fn the_seed_inputs_are_read() {
     for (reader, seed) in [
         ("las", "v1.2.las"),
         ("las", "v1.4.las"),
-        ("laz", "autzen_small.laz"),
+        ("laz", "tiny.laz"),
         ("pcd", "ascii.pcd"),
         ("pcd", "binary.pcd"),
         ("pcd", "compressed.pcd"),
