@@ -203,9 +203,50 @@ fn precheck<R: Read + Seek>(
         }
     }
     if compressed {
+        check_laz_chunk_size(path, read, &raw)?;
         return check_chunk_table(path, read, offset, file_len);
     }
     Ok(None)
+}
+
+/// The most points a fixed-size LAZ chunk may declare: `laz` reserves a buffer of that many
+/// bytes before decoding (found by fuzzing: a corrupt VLR asked for 4 GB). Writers use 50,000.
+const MAX_LAZ_CHUNK: u64 = 100_000_000;
+
+/// Refuses a LAZ VLR (`laszip encoded`, record 22204) whose fixed chunk size is absurd.
+fn check_laz_chunk_size<R: Read + Seek>(
+    path: &Path,
+    read: &mut R,
+    raw: &las::raw::Header,
+) -> Result<()> {
+    let mut at = u64::from(raw.header_size);
+    for _ in 0..raw.number_of_variable_length_records {
+        let mut head = [0u8; 54];
+        if read.seek(SeekFrom::Start(at)).is_err() || read.read_exact(&mut head).is_err() {
+            return Ok(()); // The reader reports the short VLR itself.
+        }
+        let length = u64::from(u16::from_le_bytes([head[20], head[21]]));
+        let record = u16::from_le_bytes([head[18], head[19]]);
+        if head[2..16] == *b"laszip encoded" && record == 22204 && length >= 16 {
+            let mut data = [0u8; 16];
+            if read.read_exact(&mut data).is_err() {
+                return Ok(());
+            }
+            let chunk = u64::from(u32::from_le_bytes([data[12], data[13], data[14], data[15]]));
+            if chunk != u64::from(u32::MAX) && chunk > MAX_LAZ_CHUNK {
+                return Err(Error::parse(
+                    path,
+                    None,
+                    format!(
+                        "the LAZ header declares chunks of {chunk} points (writers use 50,000); the file is corrupt: re-export it"
+                    ),
+                ));
+            }
+            return Ok(());
+        }
+        at += 54 + length;
+    }
+    Ok(())
 }
 
 /// Bounds the LAZ chunk count before `laz` pre-allocates its table: every chunk starts with a

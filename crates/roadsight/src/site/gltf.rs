@@ -90,8 +90,9 @@ fn buffers(path: &Path, gltf: &gltf::Gltf) -> Result<Vec<Vec<u8>>> {
 }
 
 /// What the `gltf` crate takes on trust (found by fuzzing): a GLB header whose length is
-/// shorter than the header, and a POSITION accessor past the end of `accessors`, which its
-/// validation indexes unchecked (gltf-json 1.4).
+/// shorter than the header, invalid UTF-8 in members it ignores, a POSITION accessor past the
+/// end of `accessors`, which its validation indexes unchecked (gltf-json 1.4), and indices that
+/// are not unsigned integers, which its reader does not expect (gltf 1.4).
 fn precheck(bytes: &[u8]) -> std::result::Result<(), String> {
     let word = |at: usize| -> Option<usize> {
         let b = bytes.get(at..at + 4)?;
@@ -113,13 +114,11 @@ fn precheck(bytes: &[u8]) -> std::result::Result<(), String> {
     } else {
         bytes
     };
-    let Ok(v) = serde_json::from_slice::<serde_json::Value>(json) else {
-        return Ok(()); // The crate reports the syntax error.
-    };
-    let accessors = v
-        .get("accessors")
-        .and_then(serde_json::Value::as_array)
-        .map_or(0, Vec::len);
+    // The crate skips the strings it ignores without checking them, so its parse is laxer.
+    let v: serde_json::Value =
+        serde_json::from_slice(json).map_err(|e| format!("its JSON is not valid: {e}"))?;
+    let list = v.get("accessors").and_then(serde_json::Value::as_array);
+    let accessors = list.map_or(0, Vec::len);
     let meshes = v.get("meshes").and_then(serde_json::Value::as_array);
     for (i, m) in meshes.into_iter().flatten().enumerate() {
         let primitives = m.get("primitives").and_then(serde_json::Value::as_array);
@@ -132,6 +131,18 @@ fn precheck(bytes: &[u8]) -> std::result::Result<(), String> {
                 return Err(format!(
                     "meshes[{i}].primitives[{j}].attributes.POSITION is accessor {a}, but the file has {accessors}"
                 ));
+            }
+            // Indices must be unsigned integers (the crate's reader has no case for others).
+            if let Some(a) = p.get("indices").and_then(serde_json::Value::as_u64) {
+                let kind = list
+                    .and_then(|l| l.get(a as usize))
+                    .and_then(|acc| acc.get("componentType"))
+                    .and_then(serde_json::Value::as_u64);
+                if !matches!(kind, Some(5121 | 5123 | 5125)) {
+                    return Err(format!(
+                        "meshes[{i}].primitives[{j}].indices is accessor {a}, which is missing or not of unsigned integers (componentType 5121, 5123 or 5125)"
+                    ));
+                }
             }
         }
     }
