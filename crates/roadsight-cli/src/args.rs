@@ -70,8 +70,8 @@ pub enum Command {
         scenario: PathBuf,
         /// The output folder: result.json and history.csv (per generation for the GA, per added
         /// sensor for AutoSCOOP).
-        #[arg(long)]
-        out: PathBuf,
+        #[arg(long, required_unless_present = "resume")]
+        out: Option<PathBuf>,
         /// The seed (overrides `[optimize] seed`).
         #[arg(long)]
         seed: Option<u64>,
@@ -84,10 +84,11 @@ pub enum Command {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
-        /// Continue the run whose checkpoint is in `--out` (written every GA generation or ES
-        /// epoch, and on Ctrl-C or SIGTERM); the result equals an uninterrupted run.
-        #[arg(long)]
-        resume: bool,
+        /// Continue the run whose checkpoint is in DIR (default: `--out`), written every GA
+        /// generation or ES epoch and on Ctrl-C or SIGTERM; the result equals an uninterrupted
+        /// run, and goes into the same folder.
+        #[arg(long, value_name = "DIR", num_args = 0..=1)]
+        resume: Option<Option<PathBuf>>,
         /// Stop after this many generations (ES: epochs) in this invocation, leaving a
         /// checkpoint to resume (for time-boxed runs).
         #[arg(long, value_name = "N")]

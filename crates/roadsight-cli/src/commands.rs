@@ -119,6 +119,26 @@ pub fn run(cli: Cli) -> Result<()> {
             time_limit,
             no_report,
         } => {
+            let out = match (out, &resume) {
+                (Some(o), Some(Some(r))) if o != *r => {
+                    return Err(BadInput(format!(
+                        "--out {} and --resume {} name two folders; the resumed run writes where its checkpoint is: give one",
+                        o.display(),
+                        r.display()
+                    ))
+                    .into());
+                }
+                (Some(o), _) => o,
+                (None, Some(Some(r))) => r.clone(),
+                (None, _) => {
+                    return Err(BadInput(
+                        "give the output folder: --out DIR, or --resume DIR for a run to continue"
+                            .into(),
+                    )
+                    .into());
+                }
+            };
+            let resume = resume.is_some();
             crate::report::SKIP.store(no_report, std::sync::atomic::Ordering::Relaxed);
             let sc = Scenario::from_file(&scenario)?;
             let kind = sc

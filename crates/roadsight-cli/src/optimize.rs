@@ -150,7 +150,7 @@ impl<'a> Saver<'a> {
 fn stopped(sc: &Scenario, out: &Path) {
     let interrupted = STOP.load(Ordering::SeqCst);
     eprintln!(
-        "roadsight: {}; the checkpoint is {}. Continue with: roadsight optimize {} --out {} --resume",
+        "roadsight: {}; the checkpoint is {}. Continue with: roadsight optimize {} --resume {}",
         if interrupted {
             "interrupted"
         } else {

@@ -432,7 +432,7 @@ fn a_stopped_es_run_resumes_to_the_uninterrupted_result() {
     // Three epochs per invocation until it is done.
     let part = dir.path().join("part");
     let mut invocations = 0;
-    let mut args = vec!["optimize", "--quiet", "--stop-after", "3", "--out"];
+    let mut args = ["optimize", "--quiet", "--stop-after", "3", "--out"];
     while !part.join("result.json").exists() {
         roadsight()
             .args(&args)
@@ -440,9 +440,10 @@ fn a_stopped_es_run_resumes_to_the_uninterrupted_result() {
             .arg(&s)
             .assert()
             .success();
-        if args.len() == 5 {
+        if args[4] == "--out" {
+            // Then `--resume DIR`, which names the output folder too.
             assert!(part.join("checkpoint.json").exists());
-            args.insert(2, "--resume");
+            args[4] = "--resume";
         }
         invocations += 1;
         assert!(invocations < 100, "no progress");
