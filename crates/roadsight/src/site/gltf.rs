@@ -68,7 +68,17 @@ fn buffers(path: &Path, gltf: &gltf::Gltf) -> Result<Vec<Vec<u8>>> {
                         .parent()
                         .unwrap_or(Path::new("."))
                         .join(uri.replace("%20", " "));
-                    std::fs::read(&file).map_err(|e| Error::io(&file, e))?
+                    std::fs::read(&file).map_err(|e| {
+                        Error::parse(
+                            path,
+                            None,
+                            format!(
+                                "buffer {} is the file {}, which cannot be read ({e}); keep the buffers beside the glTF file, or export a GLB",
+                                b.index(),
+                                file.display()
+                            ),
+                        )
+                    })?
                 }
             }
         };
@@ -91,8 +101,9 @@ fn buffers(path: &Path, gltf: &gltf::Gltf) -> Result<Vec<Vec<u8>>> {
 
 /// What the `gltf` crate takes on trust (found by fuzzing): a GLB header whose length is
 /// shorter than the header, invalid UTF-8 in members it ignores, a POSITION accessor past the
-/// end of `accessors`, which its validation indexes unchecked (gltf-json 1.4), and indices that
-/// are not unsigned integers, which its reader does not expect (gltf 1.4).
+/// end of `accessors`, which its validation indexes unchecked (gltf-json 1.4), and positions that
+/// are not VEC3 floats or indices that are not unsigned integers, which its reader takes for
+/// granted (gltf 1.4).
 fn precheck(bytes: &[u8]) -> std::result::Result<(), String> {
     let word = |at: usize| -> Option<usize> {
         let b = bytes.get(at..at + 4)?;
@@ -123,24 +134,40 @@ fn precheck(bytes: &[u8]) -> std::result::Result<(), String> {
     for (i, m) in meshes.into_iter().flatten().enumerate() {
         let primitives = m.get("primitives").and_then(serde_json::Value::as_array);
         for (j, p) in primitives.into_iter().flatten().enumerate() {
+            let accessor = |a: u64| list.and_then(|l| l.get(a as usize));
+            let is = |acc: Option<&serde_json::Value>, key: &str, want: &[serde_json::Value]| {
+                acc.and_then(|x| x.get(key))
+                    .is_some_and(|v| want.contains(v))
+            };
             if let Some(a) = p
                 .pointer("/attributes/POSITION")
                 .and_then(serde_json::Value::as_u64)
-                && a as usize >= accessors
             {
-                return Err(format!(
-                    "meshes[{i}].primitives[{j}].attributes.POSITION is accessor {a}, but the file has {accessors}"
-                ));
+                if a as usize >= accessors {
+                    return Err(format!(
+                        "meshes[{i}].primitives[{j}].attributes.POSITION is accessor {a}, but the file has {accessors}"
+                    ));
+                }
+                // The spec's only form, and the one the crate's reader assumes.
+                if !is(accessor(a), "type", &["VEC3".into()])
+                    || !is(accessor(a), "componentType", &[5126.into()])
+                {
+                    return Err(format!(
+                        "meshes[{i}].primitives[{j}].attributes.POSITION is accessor {a}, which is not VEC3 of floats (componentType 5126)"
+                    ));
+                }
             }
             // Indices must be unsigned integers (the crate's reader has no case for others).
             if let Some(a) = p.get("indices").and_then(serde_json::Value::as_u64) {
-                let kind = list
-                    .and_then(|l| l.get(a as usize))
-                    .and_then(|acc| acc.get("componentType"))
-                    .and_then(serde_json::Value::as_u64);
-                if !matches!(kind, Some(5121 | 5123 | 5125)) {
+                if !is(accessor(a), "type", &["SCALAR".into()])
+                    || !is(
+                        accessor(a),
+                        "componentType",
+                        &[5121.into(), 5123.into(), 5125.into()],
+                    )
+                {
                     return Err(format!(
-                        "meshes[{i}].primitives[{j}].indices is accessor {a}, which is missing or not of unsigned integers (componentType 5121, 5123 or 5125)"
+                        "meshes[{i}].primitives[{j}].indices is accessor {a}, which is missing or not SCALAR of unsigned integers (componentType 5121, 5123 or 5125)"
                     ));
                 }
             }
