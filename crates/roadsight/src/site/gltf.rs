@@ -130,6 +130,23 @@ fn precheck(bytes: &[u8]) -> std::result::Result<(), String> {
         serde_json::from_slice(json).map_err(|e| format!("its JSON is not valid: {e}"))?;
     let list = v.get("accessors").and_then(serde_json::Value::as_array);
     let accessors = list.map_or(0, Vec::len);
+    // The spec's minimums, which the crate's reader subtracts from unchecked.
+    for (k, acc) in list.into_iter().flatten().enumerate() {
+        if acc
+            .get("count")
+            .and_then(serde_json::Value::as_u64)
+            .is_some_and(|c| c == 0)
+        {
+            return Err(format!(
+                "accessors[{k}].count is 0; the spec requires at least 1"
+            ));
+        }
+    }
+    let views = v.get("bufferViews").and_then(serde_json::Value::as_array);
+    let stride_of = |acc: &serde_json::Value| {
+        let view = acc.get("bufferView")?.as_u64()?;
+        views?.get(view as usize)?.get("byteStride")?.as_u64()
+    };
     let meshes = v.get("meshes").and_then(serde_json::Value::as_array);
     for (i, m) in meshes.into_iter().flatten().enumerate() {
         let primitives = m.get("primitives").and_then(serde_json::Value::as_array);
@@ -156,9 +173,21 @@ fn precheck(bytes: &[u8]) -> std::result::Result<(), String> {
                         "meshes[{i}].primitives[{j}].attributes.POSITION is accessor {a}, which is not VEC3 of floats (componentType 5126)"
                     ));
                 }
+                if let Some(stride) = accessor(a).and_then(stride_of)
+                    && stride < 12
+                {
+                    return Err(format!(
+                        "meshes[{i}].primitives[{j}].attributes.POSITION has a byteStride of {stride}, less than the 12 bytes of a position"
+                    ));
+                }
             }
             // Indices must be unsigned integers (the crate's reader has no case for others).
             if let Some(a) = p.get("indices").and_then(serde_json::Value::as_u64) {
+                if accessor(a).and_then(stride_of).is_some() {
+                    return Err(format!(
+                        "meshes[{i}].primitives[{j}].indices is accessor {a}, whose buffer view has a byteStride; the spec forbids one for indices"
+                    ));
+                }
                 if !is(accessor(a), "type", &["SCALAR".into()])
                     || !is(
                         accessor(a),
