@@ -67,10 +67,14 @@ fn read_points(path: &Path, file: BufReader<File>, laz_chunks: Option<u64>) -> R
         Vec::with_capacity(usize::try_from(total.min(CHUNK_POINTS)).unwrap_or(0));
     let mut classes: Vec<u8> = Vec::with_capacity(points.capacity());
     let mut chunk = las::PointDataBuilder::new().for_header(&header).build();
+    // At most 64 MiB of raw records at a time, whatever the record length (found by fuzzing: a
+    // 400-byte LAZ file declaring long records made the chunk buffer 1.9 GB).
+    let record_len = u64::from(header.point_format().len()).max(1);
+    let per_chunk = CHUNK_POINTS.min((64 << 20) / record_len).max(1);
     let mut read_so_far = 0u64;
     while read_so_far < total {
         let n = reader
-            .fill_points(CHUNK_POINTS.min(total - read_so_far), &mut chunk)
+            .fill_points(per_chunk.min(total - read_so_far), &mut chunk)
             .map_err(|e| las_error(path, e))?;
         if n == 0 {
             break;
