@@ -213,9 +213,10 @@ fn precheck<R: Read + Seek>(
     Ok(None)
 }
 
-/// The most points a fixed-size LAZ chunk may declare: `laz` reserves a buffer of that many
-/// bytes before decoding (found by fuzzing: a corrupt VLR asked for 4 GB). Writers use 50,000.
-const MAX_LAZ_CHUNK: u64 = 100_000_000;
+/// The most bytes of raw records a fixed-size LAZ chunk may declare: `laz` reserves buffers of
+/// the chunk's size before decoding (found by fuzzing: corrupt VLRs asked for 4 GB, or 67 million
+/// points of 28 bytes). Writers use 50,000 points, a few MB.
+const MAX_LAZ_CHUNK_BYTES: u64 = 256 << 20;
 
 /// Refuses a LAZ VLR (`laszip encoded`, record 22204) whose fixed chunk size is absurd.
 fn check_laz_chunk_size<R: Read + Seek>(
@@ -237,12 +238,13 @@ fn check_laz_chunk_size<R: Read + Seek>(
                 return Ok(());
             }
             let chunk = u64::from(u32::from_le_bytes([data[12], data[13], data[14], data[15]]));
-            if chunk != u64::from(u32::MAX) && chunk > MAX_LAZ_CHUNK {
+            let bytes = chunk * u64::from(raw.point_data_record_length).max(1);
+            if chunk != u64::from(u32::MAX) && bytes > MAX_LAZ_CHUNK_BYTES {
                 return Err(Error::parse(
                     path,
                     None,
                     format!(
-                        "the LAZ header declares chunks of {chunk} points (writers use 50,000); the file is corrupt: re-export it"
+                        "the LAZ header declares chunks of {chunk} points ({bytes} bytes of records; writers use 50,000 points); the file is corrupt: re-export it"
                     ),
                 ));
             }
