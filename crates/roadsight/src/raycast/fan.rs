@@ -389,6 +389,7 @@ mod avx512 {
                 hit_col[g] = _mm512_set1_epi64(-1);
             }
             bufs.bases.clear();
+            bufs.runs_all.clear();
             let mut s_in = 0.0f64;
             let mut last_hit: i64 = -1;
             let mut m = 0usize;
@@ -408,11 +409,7 @@ mod avx512 {
                 let near = m == 0 || s_in < s_min_max;
                 let vm = _mm512_set1_epi64(m as i64);
                 let mut any = 0u8;
-                // Grown, never cleared: the marking below reads only the lanes of channels
-                // that went on to hit, which wrote this azimuth's runs at every column so far.
-                if bufs.runs_all.len() < (m + 1) * lanes {
-                    bufs.runs_all.resize((m + 64) * lanes, 0);
-                }
+                bufs.runs_all.resize((m + 1) * lanes, 0);
                 for g in 0..groups {
                     let live = alive[g];
                     if live == 0 {
@@ -503,8 +500,7 @@ mod avx512 {
                 for g in 0..groups {
                     let sel = _mm512_cmp_epi64_mask::<_MM_CMPINT_NLT>(hit_col[g], vm);
                     if sel != 0 {
-                        // SAFETY: runs_all holds column m; its selected lanes were written in
-                        // this azimuth (they were walking at column m).
+                        // SAFETY: column m of runs_all was written for every group.
                         let r = unsafe {
                             _mm512_loadu_si512(
                                 bufs.runs_all.as_ptr().add(m * lanes + g * 8) as *const _
