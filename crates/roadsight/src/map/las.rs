@@ -207,8 +207,12 @@ fn precheck<R: Read + Seek>(
         }
     }
     if compressed {
-        check_laz_chunk_size(path, read, &raw)?;
-        return check_chunk_table(path, read, offset, file_len);
+        let vlr = check_laz_chunk_size(path, read, &raw)?;
+        let chunks = check_chunk_table(path, read, offset, file_len)?;
+        if let (Some(vlr), Some(_)) = (vlr, chunks) {
+            check_chunk_entries(path, read, &vlr, offset, file_len, &raw)?;
+        }
+        return Ok(chunks);
     }
     Ok(None)
 }
@@ -218,24 +222,62 @@ fn precheck<R: Read + Seek>(
 /// points of 28 bytes). Writers use 50,000 points, a few MB.
 const MAX_LAZ_CHUNK_BYTES: u64 = 256 << 20;
 
-/// Refuses a LAZ VLR (`laszip encoded`, record 22204) whose fixed chunk size is absurd.
+/// Refuses a chunk table whose chunks hold more bytes than the file, or more points than
+/// [`MAX_LAZ_CHUNK_BYTES`] of records: the parallel decoder reserves both before decoding (found
+/// by fuzzing: a corrupt table asked for 4 GB). The table itself is read with `laz`'s own reader,
+/// after [`check_chunk_table`] has bounded its length; a table `laz` cannot read is left for the
+/// decoder to report.
+fn check_chunk_entries<R: Read + Seek>(
+    path: &Path,
+    read: &mut R,
+    vlr: &laz::LazVlr,
+    offset: u64,
+    file_len: u64,
+    raw: &las::raw::Header,
+) -> Result<()> {
+    if read.seek(SeekFrom::Start(offset)).is_err() {
+        return Ok(());
+    }
+    let Ok(table) = laz::laszip::ChunkTable::read_from(&mut *read, vlr) else {
+        return Ok(());
+    };
+    let record = u64::from(raw.point_data_record_length).max(1);
+    let mut bytes = 0u64;
+    for (i, e) in table.as_ref().iter().enumerate() {
+        bytes = bytes.saturating_add(e.byte_count);
+        if bytes > file_len || e.point_count.saturating_mul(record) > MAX_LAZ_CHUNK_BYTES {
+            return Err(Error::parse(
+                path,
+                None,
+                format!(
+                    "the LAZ chunk table's chunk {i} declares {} points in {} bytes, more than the {file_len}-byte file can hold; the file is corrupt: re-export it",
+                    e.point_count, e.byte_count
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Refuses a LAZ VLR (`laszip encoded`, record 22204) whose fixed chunk size is absurd; returns
+/// the VLR where `laz` can read it.
 fn check_laz_chunk_size<R: Read + Seek>(
     path: &Path,
     read: &mut R,
     raw: &las::raw::Header,
-) -> Result<()> {
+) -> Result<Option<laz::LazVlr>> {
     let mut at = u64::from(raw.header_size);
     for _ in 0..raw.number_of_variable_length_records {
         let mut head = [0u8; 54];
         if read.seek(SeekFrom::Start(at)).is_err() || read.read_exact(&mut head).is_err() {
-            return Ok(()); // The reader reports the short VLR itself.
+            return Ok(None); // The reader reports the short VLR itself.
         }
         let length = u64::from(u16::from_le_bytes([head[20], head[21]]));
         let record = u16::from_le_bytes([head[18], head[19]]);
         if head[2..16] == *b"laszip encoded" && record == 22204 && length >= 16 {
-            let mut data = [0u8; 16];
+            let mut data = vec![0u8; length as usize];
             if read.read_exact(&mut data).is_err() {
-                return Ok(());
+                return Ok(None);
             }
             let chunk = u64::from(u32::from_le_bytes([data[12], data[13], data[14], data[15]]));
             let bytes = chunk * u64::from(raw.point_data_record_length).max(1);
@@ -248,11 +290,11 @@ fn check_laz_chunk_size<R: Read + Seek>(
                     ),
                 ));
             }
-            return Ok(());
+            return Ok(laz::LazVlr::read_from(data.as_slice()).ok());
         }
         at += 54 + length;
     }
-    Ok(())
+    Ok(None)
 }
 
 /// Bounds the LAZ chunk count before `laz` pre-allocates its table: every chunk starts with a
