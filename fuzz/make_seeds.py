@@ -1,6 +1,5 @@
-"""Writes the seed inputs of every fuzz target into fuzz/corpus/<target>/ (run once; the
-corpora committed beside it grew from these by fuzzing). Needs laspy, lazrs and osmium from
-PyPI."""
+"""Writes the seed inputs of every fuzz target into fuzz/seeds/<target>/ (named, committed; the
+corpora in fuzz/corpus/ grew from them by fuzzing). Needs laspy, lazrs and osmium from PyPI."""
 import json
 import os
 import shutil
@@ -16,7 +15,7 @@ ROOT = os.path.dirname(HERE)
 
 
 def put(target, name, data):
-    d = os.path.join(HERE, "corpus", target)
+    d = os.path.join(HERE, "seeds", target)
     os.makedirs(d, exist_ok=True)
     mode = "wb" if isinstance(data, bytes) else "w"
     with open(os.path.join(d, name), mode) as f:

@@ -1,6 +1,7 @@
 #!/bin/sh
 # Runs every fuzz target of roadsight's readers for RUNS executions (default 1,000,000), JOBS at
-# a time (default 2), growing the committed corpora in fuzz/corpus/<target>/. Crashes land in
+# a time (default 2), from the seeds in fuzz/seeds/<target>/, growing the committed corpora in
+# fuzz/corpus/<target>/. Crashes land in
 # fuzz/artifacts/<target>/; each log in fuzz/logs/<target>.log ends with libFuzzer's figures.
 # Needs a nightly toolchain and cargo-fuzz (cargo install cargo-fuzz).
 set -eu
@@ -16,7 +17,7 @@ cargo +nightly fuzz build -O --target-dir target/no-debug-assertions laz
 mkdir -p logs
 echo "$TARGETS" | tr ' ' '\n' | xargs -P "$JOBS" -I{} sh -c \
   "if [ {} = laz ]; then f='--target-dir target/no-debug-assertions'; else f=-a; fi; \
-   cargo +nightly fuzz run -O \$f {} -- -runs=$RUNS -rss_limit_mb=2048 -timeout=10 \
+   cargo +nightly fuzz run -O \$f {} corpus/{} seeds/{} -- -runs=$RUNS -rss_limit_mb=2048 -timeout=10 \
      -print_final_stats=1 > logs/{}.log 2>&1; echo \"{}: exit \$?\""
 printf '%-10s %12s %10s %8s\n' target executions seconds exec/s
 for t in $TARGETS; do

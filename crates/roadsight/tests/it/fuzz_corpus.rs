@@ -1,5 +1,5 @@
-//! Replays the fuzz targets' corpora (`fuzz/corpus/<target>/`) and the inputs that once made a
-//! reader crash (`fuzz/regressions/<target>/`) through `roadsight::fuzz::read_bytes`: no input
+//! Replays the fuzz targets' seeds and corpora (`fuzz/seeds/<target>/`, `fuzz/corpus/<target>/`)
+//! and the inputs that once made a reader crash (`fuzz/regressions/<target>/`) through `roadsight::fuzz::read_bytes`: no input
 //! may panic, and every refusal names the file.
 
 use std::path::{Path, PathBuf};
@@ -24,7 +24,7 @@ fn no_corpus_input_panics_and_every_refusal_names_the_file() {
     let mut failures = Vec::new();
     let mut replayed = 0usize;
     for (reader, _) in READERS {
-        for kind in ["corpus", "regressions"] {
+        for kind in ["seeds", "corpus", "regressions"] {
             for file in inputs(kind, reader) {
                 // A fuzzer running beside the test may remove a file it reduced.
                 let Ok(bytes) = std::fs::read(&file) else {
@@ -74,7 +74,7 @@ fn the_seed_inputs_are_read() {
         ("sensor", "camera.toml"),
         ("poses", "poses.csv"),
     ] {
-        let path = fuzz_dir().join("corpus").join(reader).join(seed);
+        let path = fuzz_dir().join("seeds").join(reader).join(seed);
         let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         if let Err(e) = read_bytes(reader, &bytes) {
             panic!("{reader} refuses its seed {seed}: {e}");
