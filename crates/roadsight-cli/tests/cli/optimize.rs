@@ -435,7 +435,7 @@ fn a_stopped_es_run_resumes_to_the_uninterrupted_result() {
     let mut args = ["optimize", "--quiet", "--stop-after", "3", "--out"];
     while !part.join("result.json").exists() {
         roadsight()
-            .args(&args)
+            .args(args)
             .arg(&part)
             .arg(&s)
             .assert()
