@@ -434,12 +434,7 @@ fn a_stopped_es_run_resumes_to_the_uninterrupted_result() {
     let mut invocations = 0;
     let mut args = ["optimize", "--quiet", "--stop-after", "3", "--out"];
     while !part.join("result.json").exists() {
-        roadsight()
-            .args(args)
-            .arg(&part)
-            .arg(&s)
-            .assert()
-            .success();
+        roadsight().args(args).arg(&part).arg(&s).assert().success();
         if args[4] == "--out" {
             // Then `--resume DIR`, which names the output folder too.
             assert!(part.join("checkpoint.json").exists());

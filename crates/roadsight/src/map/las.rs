@@ -159,6 +159,14 @@ fn precheck<R: Read + Seek>(
         }
         other => las_error(path, other),
     })?;
+    // The spec's smallest header (1.0 to 1.2); `las` reads VLRs from wherever the field points
+    // (found by fuzzing: a header size of 0 made the decoders take 14 GB).
+    if raw.header_size < 227 {
+        return Err(truncated(&format!(
+            "the header states a header size of {} bytes, less than the 227 of any LAS version",
+            raw.header_size
+        )));
+    }
     let offset = u64::from(raw.offset_to_point_data);
     if offset > file_len {
         return Err(truncated(&format!(
@@ -238,10 +246,43 @@ fn check_chunk_entries<R: Read + Seek>(
     if read.seek(SeekFrom::Start(offset)).is_err() {
         return Ok(());
     }
-    let Ok(table) = laz::laszip::ChunkTable::read_from(&mut *read, vlr) else {
-        return Ok(());
+    let corrupt = |what: &str| {
+        Error::parse(
+            path,
+            None,
+            format!(
+                "{what}; the file is corrupt: re-export it (e.g. `pdal translate in.laz out.laz`)"
+            ),
+        )
+    };
+    // `laz` panics on some corrupt tables (found by fuzzing: an index out of bounds in its
+    // arithmetic decoder), so its reader runs under catch_unwind here too.
+    let table = match catch_unwind(AssertUnwindSafe(|| {
+        laz::laszip::ChunkTable::read_from(&mut *read, vlr)
+    })) {
+        Ok(Ok(table)) => table,
+        Ok(Err(_)) => return Ok(()), // The decoder reports it.
+        Err(_) => return Err(corrupt("the LAZ chunk table cannot be decoded")),
     };
     let record = u64::from(raw.point_data_record_length).max(1);
+    let legacy = u64::from(raw.number_of_point_records);
+    let total = match raw.large_file {
+        Some(lf) if legacy == 0 => lf.number_of_point_records,
+        _ => legacy,
+    };
+    let biggest = table
+        .as_ref()
+        .iter()
+        .map(|e| e.point_count)
+        .max()
+        .unwrap_or(0);
+    // No LAZ point takes less than half a bit (found by fuzzing: a 500-byte file declaring
+    // hundreds of millions of points decoded garbage into 14 GB); the last chunk may be partial.
+    if total > file_len.saturating_mul(16).saturating_add(biggest) {
+        return Err(corrupt(&format!(
+            "the header declares {total} points, more than a {file_len}-byte LAZ file can hold"
+        )));
+    }
     let mut bytes = 0u64;
     for (i, e) in table.as_ref().iter().enumerate() {
         bytes = bytes.saturating_add(e.byte_count);
