@@ -218,7 +218,7 @@ fn precheck<R: Read + Seek>(
         let vlr = check_laz_chunk_size(path, read, &raw)?;
         let chunks = check_chunk_table(path, read, offset, file_len)?;
         if let (Some(vlr), Some(_)) = (vlr, chunks) {
-            check_chunk_entries(path, read, &vlr, offset, file_len, &raw)?;
+            check_chunk_entries(path, read, &vlr, offset, file_len, &raw, count)?;
         }
         return Ok(chunks);
     }
@@ -242,6 +242,7 @@ fn check_chunk_entries<R: Read + Seek>(
     offset: u64,
     file_len: u64,
     raw: &las::raw::Header,
+    total: u64,
 ) -> Result<()> {
     if read.seek(SeekFrom::Start(offset)).is_err() {
         return Ok(());
@@ -265,11 +266,6 @@ fn check_chunk_entries<R: Read + Seek>(
         Err(_) => return Err(corrupt("the LAZ chunk table cannot be decoded")),
     };
     let record = u64::from(raw.point_data_record_length).max(1);
-    let legacy = u64::from(raw.number_of_point_records);
-    let total = match raw.large_file {
-        Some(lf) if legacy == 0 => lf.number_of_point_records,
-        _ => legacy,
-    };
     let biggest = table
         .as_ref()
         .iter()
