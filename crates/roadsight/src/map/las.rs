@@ -25,10 +25,16 @@ pub(crate) fn read(path: &Path, format: MapFormat) -> Result<PointCloud> {
     let file = File::open(path).map_err(|e| Error::io(path, e))?;
     let file_len = file.metadata().map_err(|e| Error::io(path, e))?.len();
     let mut file = BufReader::new(file);
-    let laz_chunks = precheck(path, &mut file, file_len, format)?;
+    let (compressed, laz_chunks) = precheck(path, &mut file, file_len, format)?;
     file.seek(SeekFrom::Start(0))
         .map_err(|e| Error::io(path, e))?;
-    match catch_unwind(AssertUnwindSafe(|| read_points(path, file, laz_chunks))) {
+    let decode = || catch_unwind(AssertUnwindSafe(|| read_points(path, file, laz_chunks)));
+    let decoded = if compressed {
+        on_large_stacks(decode)
+    } else {
+        decode()
+    };
+    match decoded {
         Ok(result) => result,
         Err(_) => Err(Error::parse(
             path,
@@ -36,6 +42,27 @@ pub(crate) fn read(path: &Path, format: MapFormat) -> Result<PointCloud> {
             "the LAS/LAZ decoder failed on malformed data; the file is corrupt: re-export it \
              (e.g. `pdal translate in.laz out.laz` or `las2las`)",
         )),
+    }
+}
+
+/// The stack of each thread that decodes LAZ data. `laz` decodes a GPS time that switches to
+/// another of its four sequences by calling itself, and corrupt data can switch tens of
+/// thousands of times in a row (found by fuzzing: 401 bytes overflowed a 4 MiB stack, which
+/// aborts the process); valid data switches at most once per point. Reserved, not committed:
+/// the memory is only used as deep as the decoder goes.
+const LAZ_STACK_BYTES: usize = 1 << 30;
+
+/// Runs `f` in a pool of as many threads as the current one, each with a [`LAZ_STACK_BYTES`]
+/// stack; where such threads cannot be started, on the current thread.
+fn on_large_stacks<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(rayon::current_num_threads())
+        .stack_size(LAZ_STACK_BYTES)
+        .thread_name(|i| format!("roadsight-laz-{i}"))
+        .build()
+    {
+        Ok(pool) => pool.install(f),
+        Err(_) => f(),
     }
 }
 
@@ -125,13 +152,14 @@ fn read_points(path: &Path, file: BufReader<File>, laz_chunks: Option<u64>) -> R
 }
 
 /// Checks the header's sizes against the file before the `las` crate allocates from them;
-/// returns the chunk count of a LAZ chunk table, where there is one.
+/// returns whether the points are compressed (LAZ), and the chunk count of a LAZ chunk table,
+/// where there is one.
 fn precheck<R: Read + Seek>(
     path: &Path,
     read: &mut R,
     file_len: u64,
     format: MapFormat,
-) -> Result<Option<u64>> {
+) -> Result<(bool, Option<u64>)> {
     let truncated = |what: &str| {
         Error::parse(
             path,
@@ -220,9 +248,9 @@ fn precheck<R: Read + Seek>(
         if let (Some(vlr), Some(_)) = (vlr, chunks) {
             check_chunk_entries(path, read, &vlr, offset, file_len, &raw, count)?;
         }
-        return Ok(chunks);
+        return Ok((true, chunks));
     }
-    Ok(None)
+    Ok((false, None))
 }
 
 /// The most bytes of raw records a fixed-size LAZ chunk may declare: `laz` reserves buffers of
