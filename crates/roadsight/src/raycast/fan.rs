@@ -3,12 +3,18 @@
 //! When a spinning lidar is not tilted (roll and pitch zero, any yaw), the beams of all its
 //! channels at one azimuth lie in one vertical half-plane, so they cross the same columns of
 //! voxels, in the same order. The fan walk steps through those columns once per azimuth (a 2D
-//! Amanatides & Woo walk on the ground) and, in each column, finds for every channel still
-//! walking the run of layers it passes, with one read of the column's bits (the grid's index is
-//! z-fastest) and one mask. It traverses exactly the voxels of [`super::exact::walk`] (the same
+//! Amanatides & Woo walk on the ground) and finds, for every channel, the cells (column, layer)
+//! its line crosses in that plane: exactly the voxels of [`super::exact::walk`] (the same
 //! segments cut by the same planes, with the same tie rules: x and y before z), with about
-//! `1 / channels` of its 2D steps. LO is then marked a column at a time: the union of the runs of
-//! every channel that went on to hit.
+//! `1 / channels` of its 2D steps. Two kernels:
+//!
+//! - with AVX-512 ([`simd_available`]), 8 channels per vector, column by column: in each column,
+//!   the run of layers each channel passes, with one read of the column's bits (the grid's index
+//!   is z-fastest) and one mask; LO is marked a column at a time, the union of the runs of every
+//!   channel that went on to hit;
+//! - elsewhere [`cover_layers`], one channel at a time, layer by layer: a channel crosses each
+//!   layer once, and the columns it spends in a layer are tested at once in a transposed view of
+//!   the azimuth's columns.
 //!
 //! Requires `H <= 64` and the sensor inside the grid; other cases take the packet or plain walk.
 
@@ -31,14 +37,15 @@ pub struct Fan {
 pub struct FanBuffers {
     /// The AVX-512 kernel's per-column runs of every channel: `runs_all[m * lanes + c]`.
     runs_all: Vec<u64>,
-    /// Per column of the current azimuth: its base index, the horizontal distance where the
-    /// beam plane leaves it, its occupancy bits, and the union of the runs to mark.
+    /// Per column of the current azimuth: its base index and the layers to mark.
     bases: Vec<u32>,
-    s_out: Vec<f64>,
-    cols: Vec<u64>,
     marks: Vec<u64>,
-    /// One channel's runs in the current azimuth, as masks.
-    runs: Vec<u64>,
+    /// The layer walk's occupancy and marks of the current azimuth, transposed: word `j` of
+    /// layer `k` (`[j * h + k]`) holds columns `64 j .. 64 j + 63` of that layer.
+    occ_t: Vec<u64>,
+    mark_t: Vec<u64>,
+    /// One channel's layer segments in the current azimuth: (layer, first column, last column).
+    segs: Vec<(u32, u32, u32)>,
 }
 
 /// The start of the 2D walk over the columns a vertical half-plane crosses, from the sensor's
@@ -106,12 +113,6 @@ fn layer(z: f64, h_max: f64) -> u32 {
     z.clamp(0.0, h_max) as u32
 }
 
-#[inline]
-fn run_mask(a: u32, b: u32) -> u64 {
-    let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
-    (2u64.wrapping_shl(hi).wrapping_sub(1)) & !((1u64 << lo) - 1)
-}
-
 /// Whether the fan walk can serve a sensor at grid-unit `origin` on `space`.
 pub fn applies(space: &OccupancySpace, origin: [f64; 3]) -> bool {
     let d = space.dims();
@@ -153,7 +154,7 @@ pub fn cover(
         };
         return;
     }
-    cover_scalar(
+    cover_layers(
         space,
         fan,
         origin,
@@ -181,9 +182,19 @@ pub fn simd_available() -> bool {
     }
 }
 
-/// The fan walk one channel at a time, in portable code.
+/// The fan walk by layer segments, in portable code: per azimuth and channel, the walk goes from
+/// one layer to the next (a channel crosses each layer once, in about five segments on the
+/// sample site, against some seventy columns), and a segment's columns are tested at once in a
+/// transposed view of the azimuth's columns (one word of bits holds 64 columns of one layer).
+///
+/// The column at horizontal distance `s` is the number of x and y boundaries crossed before
+/// `s`, counted in closed form, so a segment costs the same whatever its length. In path order a
+/// channel's cells are its layers' runs of columns one after the other (the line is monotone in
+/// both the horizontal distance and the height), so its first hit is the first set bit of the
+/// first layer run that has one. Where the AVX-512 kernel is not available this is 2.7 times
+/// faster than the same column-by-column walk in portable code (BENCHMARKS.md).
 #[allow(clippy::too_many_arguments)]
-pub fn cover_scalar(
+pub fn cover_layers(
     space: &OccupancySpace,
     fan: &Fan,
     origin: [f64; 3],
@@ -195,113 +206,193 @@ pub fn cover_scalar(
     out: &mut BitGrid,
 ) {
     let dims = space.dims();
-    let (w, h) = (dims[0], dims[2]);
-    let h_max = (h - 1) as f64;
-    let weights = space.weights();
+    let h = dims[2];
     let (ox, oy, oz) = (origin[0], origin[1], origin[2]);
-    let k0 = layer(oz, h_max);
+    let k0 = layer(oz, (h - 1) as f64);
     let v0 = [ox as usize, oy as usize];
+    // Per channel: slope, its inverse, where it ends, its minimum range.
+    let channels: Vec<(f64, f64, f64, f64)> = fan
+        .elevations_rad
+        .iter()
+        .filter_map(|&e| {
+            let Channel { tan, s_end, s_min } = Channel::new(e, t_max, t_min_hit, oz, h);
+            (s_end > 0.0).then_some((tan, 1.0 / tan, s_end, s_min))
+        })
+        .collect();
     for &az in &fan.azimuths_rad {
         let (uy, ux) = (az + yaw_rad).sin_cos();
-        // The 2D walk over the columns the beam plane crosses, once for all channels.
-        let Walk2d {
-            mut v,
-            step,
-            mut s_next,
-            s_delta,
-        } = Walk2d::new(v0, [ox, oy], [ux, uy]);
-        bufs.bases.clear();
-        bufs.s_out.clear();
-        bufs.cols.clear();
-        let mut grid_left = false;
-        // Columns are added as the channels need them (most stop long before the boundary).
-        let mut next_column = |bufs: &mut FanBuffers| -> bool {
-            if grid_left {
-                return false;
-            }
-            let base = h * (v[0] + w * v[1]);
-            bufs.bases.push(base as u32);
-            bufs.cols.push(weights.bits(base, h));
-            let a = if s_next[0] <= s_next[1] { 0 } else { 1 };
-            let nv = v[a] as isize + step[a];
-            if nv < 0 || nv >= dims[a] as isize {
-                bufs.s_out.push(s_next[0].min(s_next[1]));
-                grid_left = true;
-            } else {
-                bufs.s_out.push(s_next[a]);
-                v[a] = nv as usize;
-                s_next[a] += s_delta[a];
-            }
-            true
+        let mut walk = Walk2d::new(v0, [ox, oy], [ux, uy]);
+        // The column holding horizontal distance s: the boundaries crossed before it.
+        let (sx0, sy0, ax, ay) = (walk.s_next[0], walk.s_next[1], ux.abs(), uy.abs());
+        // Not clamp: it would keep the NaN.
+        #[allow(clippy::manual_clamp)]
+        let col = |s: f64| -> usize {
+            // max before min: an axis the plane does not cross gives NaN here, and 0.
+            let nx = ((s - sx0) * ax + 1.0).max(0.0).min(1e15);
+            let ny = ((s - sy0) * ay + 1.0).max(0.0).min(1e15);
+            // SAFETY: both are finite, in 0 ..= 1e15.
+            unsafe { (nx.to_int_unchecked::<i64>() + ny.to_int_unchecked::<i64>()) as usize }
         };
-        bufs.marks.clear();
+        bufs.bases.clear();
+        bufs.occ_t.clear();
+        bufs.mark_t.clear();
+        // The number of columns inside the grid, once the walk has left it.
+        let mut total = usize::MAX;
         let mut marked = 0usize;
-        for &e in &fan.elevations_rad {
-            let Channel { tan, s_end, s_min } = Channel::new(e, t_max, t_min_hit, oz, h);
-            if s_end <= 0.0 {
+        for &(tan, inv_tan, s_end, s_min) in &channels {
+            let mut k = k0;
+            let mut s_a = 0.0f64;
+            let mut m_a = 0usize;
+            let mut hit = None;
+            bufs.segs.clear();
+            loop {
+                let s_cross = if tan > 0.0 {
+                    (f64::from(k + 1) - oz) * inv_tan
+                } else if tan < 0.0 {
+                    (f64::from(k) - oz) * inv_tan
+                } else {
+                    f64::INFINITY
+                };
+                let mut last =
+                    s_cross >= s_end || (tan > 0.0 && k as usize + 1 >= h) || (tan < 0.0 && k == 0);
+                let s_b = if last { s_end } else { s_cross };
+                let mut m_b = col(s_b);
+                // The cells that may be hit: not the sensor's own, none entered before s_min.
+                let mut m_lo = if k == k0 && m_a == 0 { 1 } else { m_a };
+                if s_a < s_min {
+                    m_lo = if s_b <= s_min {
+                        usize::MAX
+                    } else {
+                        m_lo.max(col(s_min) + 1)
+                    };
+                }
+                // Tested a word of columns at a time, the columns added as they are needed.
+                loop {
+                    let have = bufs.bases.len();
+                    if have <= m_b.min(m_lo) && total == usize::MAX {
+                        grow(&mut walk, space, bufs, &mut total);
+                        continue;
+                    }
+                    if m_b >= total {
+                        m_b = total - 1;
+                        last = true;
+                    }
+                    let hi = m_b.min(bufs.bases.len() - 1);
+                    if m_lo <= hi
+                        && let Some(m) = first_set(&bufs.occ_t, h, k as usize, m_lo, hi)
+                    {
+                        hit = Some((m, k));
+                        break;
+                    }
+                    if hi == m_b {
+                        break;
+                    }
+                    m_lo = m_lo.max(hi + 1);
+                    grow(&mut walk, space, bufs, &mut total);
+                }
+                if let Some((m, _)) = hit {
+                    bufs.segs.push((k, m_a as u32, m as u32));
+                    break;
+                }
+                bufs.segs.push((k, m_a as u32, m_b as u32));
+                if last {
+                    break;
+                }
+                k = if tan > 0.0 { k + 1 } else { k - 1 };
+                s_a = s_b;
+                m_a = m_b;
+            }
+            let Some((m, k)) = hit else { continue };
+            if !record_paths {
+                out.set(bufs.bases[m] as usize + k as usize);
                 continue;
             }
-            bufs.runs.clear();
-            let mut ka = k0;
-            let mut s_in = 0.0;
-            let mut hit = None;
-            let mut m = 0;
-            loop {
-                if m == bufs.bases.len() && !next_column(bufs) {
-                    break;
-                }
-                let s_col = bufs.s_out[m];
-                let sb = s_col.min(s_end);
-                let kb = layer(oz + sb * tan, h_max);
-                let range = run_mask(ka, kb);
-                let mut cand = bufs.cols[m] & range;
-                if cand != 0 && (m == 0 || s_in < s_min) {
-                    if m == 0 {
-                        cand &= !(1u64 << ka);
-                    }
-                    if s_in < s_min {
-                        if sb <= s_min {
-                            cand = 0;
-                        } else {
-                            cand &= !run_mask(ka, layer(oz + s_min * tan, h_max));
-                        }
-                    }
-                }
-                if cand != 0 {
-                    let k = if tan < 0.0 {
-                        63 - cand.leading_zeros()
-                    } else {
-                        cand.trailing_zeros()
-                    };
-                    bufs.runs.push(run_mask(ka, k));
-                    hit = Some((m, k));
-                    break;
-                }
-                bufs.runs.push(range);
-                if sb >= s_end {
-                    break;
-                }
-                ka = kb;
-                s_in = s_col;
-                m += 1;
+            marked = marked.max(m + 1);
+            for &(k, a, b) in &bufs.segs {
+                set_range(&mut bufs.mark_t, h, k as usize, a as usize, b as usize);
             }
-            if let Some((m, k)) = hit {
-                if record_paths {
-                    if bufs.marks.len() < bufs.runs.len() {
-                        bufs.marks.resize(bufs.runs.len(), 0);
-                    }
-                    for (mark, run) in bufs.marks.iter_mut().zip(&bufs.runs) {
-                        *mark |= run;
-                    }
-                    marked = marked.max(m + 1);
-                } else {
-                    out.set(bufs.bases[m] as usize + k as usize);
+        }
+        if marked == 0 {
+            continue;
+        }
+        // Back to columns: every marked cell, then one OR per column.
+        bufs.marks.clear();
+        bufs.marks.resize(marked, 0);
+        for j in 0..marked.div_ceil(64) {
+            for k in 0..h {
+                let mut bits = bufs.mark_t[j * h + k];
+                while bits != 0 {
+                    bufs.marks[j * 64 + bits.trailing_zeros() as usize] |= 1 << k;
+                    bits &= bits - 1;
                 }
             }
         }
-        for m in 0..marked {
-            out.or_bits(bufs.bases[m] as usize, bufs.marks[m]);
+        for (m, &mark) in bufs.marks.iter().enumerate() {
+            out.or_bits(bufs.bases[m] as usize, mark);
         }
+    }
+}
+
+/// Adds the next word of columns (64, fewer where the walk leaves the grid) to the layer walk's
+/// buffers; sets `total` to the number of columns once the walk has left the grid.
+#[inline(never)]
+fn grow(walk: &mut Walk2d, space: &OccupancySpace, bufs: &mut FanBuffers, total: &mut usize) {
+    let dims = space.dims();
+    let (w, h) = (dims[0], dims[2]);
+    let weights = space.weights();
+    let start = bufs.bases.len();
+    bufs.occ_t.resize(bufs.occ_t.len() + h, 0);
+    bufs.mark_t.resize(bufs.mark_t.len() + h, 0);
+    let row = (start / 64) * h;
+    let words = weights.words();
+    let keep = u64::MAX >> (64 - h);
+    for m in start..start + 64 {
+        let base = h * (walk.v[0] + w * walk.v[1]);
+        bufs.bases.push(base as u32);
+        // The column's bits, without a branch on whether they straddle two words.
+        let (j, off) = (base / 64, base % 64);
+        let next = words.get(j + 1).copied().unwrap_or(0);
+        let mut bits = ((words[j] >> off) | ((next << 1) << (63 - off))) & keep;
+        while bits != 0 {
+            bufs.occ_t[row + bits.trailing_zeros() as usize] |= 1 << (m % 64);
+            bits &= bits - 1;
+        }
+        let a = usize::from(walk.s_next[1] < walk.s_next[0]);
+        let nv = walk.v[a] as isize + walk.step[a];
+        if nv < 0 || nv >= dims[a] as isize {
+            *total = m + 1;
+            return;
+        }
+        walk.v[a] = nv as usize;
+        walk.s_next[a] += walk.s_delta[a];
+    }
+}
+
+/// The first column in `a ..= b` whose layer `k` is set in the transposed view `t`.
+#[inline]
+fn first_set(t: &[u64], h: usize, k: usize, a: usize, b: usize) -> Option<usize> {
+    let mut j = a / 64;
+    let mut word = t[j * h + k] & (u64::MAX << (a % 64));
+    loop {
+        if j == b / 64 {
+            word &= u64::MAX >> (63 - b % 64);
+            return (word != 0).then(|| j * 64 + word.trailing_zeros() as usize);
+        }
+        if word != 0 {
+            return Some(j * 64 + word.trailing_zeros() as usize);
+        }
+        j += 1;
+        word = t[j * h + k];
+    }
+}
+
+/// Sets columns `a ..= b` of layer `k` in the transposed view `t`.
+#[inline]
+fn set_range(t: &mut [u64], h: usize, k: usize, a: usize, b: usize) {
+    for j in a / 64..=b / 64 {
+        let lo = if j == a / 64 { a % 64 } else { 0 };
+        let hi = if j == b / 64 { b % 64 } else { 63 };
+        t[j * h + k] |= (u64::MAX << lo) & (u64::MAX >> (63 - hi));
     }
 }
 
@@ -312,8 +403,10 @@ mod avx512 {
     use super::{Fan, FanBuffers, layer};
     use crate::grid::{BitGrid, OccupancySpace};
 
-    /// The fan walk with 8 channels per AVX-512 vector: the same arithmetic as
-    /// [`super::cover_scalar`], lane by lane.
+    /// The fan walk with 8 channels per AVX-512 vector, column by column: in column `m`, a
+    /// channel passes the layers from where it enters (`ka`) to where it leaves or ends (`kb`);
+    /// its hit is the first set bit of the column's bits in that run, in the channel's direction,
+    /// once the sensor's own voxel and the cells entered before the minimum range are left out.
     ///
     /// # Safety
     /// The CPU must support AVX-512F, CD and DQ.
@@ -517,14 +610,120 @@ mod avx512 {
 
 #[cfg(test)]
 mod tests {
+    use rand::{RngExt, SeedableRng};
+
+    use super::{Fan, FanBuffers};
+    use crate::grid::{BitGrid, OccupancySpace, SpaceSpec};
+    use crate::raycast::{Ray, exact};
+
     #[test]
-    fn masks() {
-        assert_eq!(super::run_mask(3, 1), 0b1110);
+    fn layers() {
         assert_eq!(super::layer(-0.5, 24.0), 0);
         assert_eq!(super::layer(30.0, 24.0), 24);
         assert_eq!(super::layer(11.99, 24.0), 11);
-        assert_eq!(super::run_mask(0, 63), u64::MAX);
-        assert_eq!(super::run_mask(63, 63), 1 << 63);
-        assert_eq!(super::run_mask(5, 5), 1 << 5);
+    }
+
+    #[test]
+    fn transposed_ranges() {
+        let h = 3;
+        let mut t = vec![0u64; 3 * h];
+        super::set_range(&mut t, h, 1, 60, 130);
+        assert_eq!(t[1], 0xF << 60);
+        assert_eq!(t[h + 1], u64::MAX);
+        assert_eq!(t[2 * h + 1], 0b111);
+        assert_eq!(super::first_set(&t, h, 1, 0, 59), None);
+        assert_eq!(super::first_set(&t, h, 1, 0, 191), Some(60));
+        assert_eq!(super::first_set(&t, h, 1, 131, 191), None);
+        assert_eq!(super::first_set(&t, h, 1, 100, 100), Some(100));
+        assert_eq!(super::first_set(&t, h, 0, 0, 191), None);
+    }
+
+    /// The layer walk marks what the plain walk of every beam marks, on random grids, for LO
+    /// (the paths of the beams that hit) and for surfaces (the hits). Run here whatever the CPU,
+    /// so the portable kernel is checked on machines with AVX-512 too.
+    #[test]
+    fn the_layer_walk_marks_what_the_plain_walk_marks() {
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(29);
+        let fan = Fan {
+            elevations_rad: [
+                -60.0, -30.0, -10.0, -2.0, -0.3, 0.0, 0.5, 3.0, 20.0, 45.0, 89.0,
+            ]
+            .iter()
+            .map(|e: &f64| e.to_radians())
+            .collect(),
+            azimuths_rad: (0..120).map(|i| f64::from(i) * 3f64.to_radians()).collect(),
+        };
+        let mut bufs = FanBuffers::default();
+        let mut path = Vec::new();
+        for case in 0..80 {
+            // Wider than 64 columns now and then, so the transposed view spans several words.
+            let wide = case % 4 == 0;
+            let dims = [
+                rng.random_range(2..if wide { 150 } else { 30usize }),
+                rng.random_range(2..if wide { 90 } else { 30usize }),
+                rng.random_range(1..=64usize),
+            ];
+            let spec = SpaceSpec {
+                min: [0.0; 3],
+                max: dims.map(|d| d as f64),
+                voxel_m: 1.0,
+            };
+            let mut space = OccupancySpace::empty(spec).unwrap();
+            let density = rng.random_range(0.0..0.15);
+            for i in 0..dims[0] {
+                for j in 0..dims[1] {
+                    for k in 0..dims[2] {
+                        if (k == 0 && rng.random_bool(0.9)) || rng.random_bool(density) {
+                            space.set_weighted([i, j, k]);
+                        }
+                    }
+                }
+            }
+            let origin = [
+                rng.random_range(0.0..dims[0] as f64),
+                rng.random_range(0.0..dims[1] as f64),
+                rng.random_range(0.0..dims[2] as f64),
+            ];
+            let yaw: f64 = rng.random_range(-3.2..3.2);
+            let t_max = rng.random_range(1.0..200.0);
+            let t_min_hit = if case % 3 == 0 {
+                0.0
+            } else {
+                rng.random_range(0.0..3.0)
+            };
+            for record in [true, false] {
+                let mut want = BitGrid::new(space.voxel_count());
+                for &az in &fan.azimuths_rad {
+                    let (sa, ca) = (az + yaw).sin_cos();
+                    for &e in &fan.elevations_rad {
+                        let (se, ce) = e.sin_cos();
+                        let ray = Ray {
+                            origin,
+                            dir: [ce * ca, ce * sa, se],
+                            t_max,
+                            t_min_hit,
+                        };
+                        if let Some(hit) = exact::walk(&space, &ray, &mut path) {
+                            if record {
+                                path.iter().for_each(|&i| want.set(i as usize));
+                            } else {
+                                want.set(hit as usize);
+                            }
+                        }
+                    }
+                }
+                let mut got = BitGrid::new(space.voxel_count());
+                super::cover_layers(
+                    &space, &fan, origin, yaw, t_max, t_min_hit, record, &mut bufs, &mut got,
+                );
+                assert!(
+                    got.words() == want.words(),
+                    "case {case} record {record} dims {dims:?} origin {origin:?} yaw {yaw}: \
+                     {} voxels, the plain walk {}",
+                    got.count_ones(),
+                    want.count_ones()
+                );
+            }
+        }
     }
 }
