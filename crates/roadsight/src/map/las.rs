@@ -52,17 +52,21 @@ pub(crate) fn read(path: &Path, format: MapFormat) -> Result<PointCloud> {
 /// the memory is only used as deep as the decoder goes.
 const LAZ_STACK_BYTES: usize = 1 << 30;
 
-/// Runs `f` in a pool of as many threads as the current one, each with a [`LAZ_STACK_BYTES`]
-/// stack; where such threads cannot be started, on the current thread.
+/// Runs `f` in a pool of threads with [`LAZ_STACK_BYTES`] stacks, as many as the current pool's,
+/// started on first use and kept; where such threads cannot be started, on the current thread.
 fn on_large_stacks<T: Send>(f: impl FnOnce() -> T + Send) -> T {
-    match rayon::ThreadPoolBuilder::new()
-        .num_threads(rayon::current_num_threads())
-        .stack_size(LAZ_STACK_BYTES)
-        .thread_name(|i| format!("roadsight-laz-{i}"))
-        .build()
-    {
-        Ok(pool) => pool.install(f),
-        Err(_) => f(),
+    static POOL: std::sync::OnceLock<Option<rayon::ThreadPool>> = std::sync::OnceLock::new();
+    let pool = POOL.get_or_init(|| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(rayon::current_num_threads())
+            .stack_size(LAZ_STACK_BYTES)
+            .thread_name(|i| format!("roadsight-laz-{i}"))
+            .build()
+            .ok()
+    });
+    match pool {
+        Some(pool) => pool.install(f),
+        None => f(),
     }
 }
 
