@@ -333,6 +333,15 @@ pub fn cover_layers(
     }
 }
 
+/// The `h` bits of the column starting at bit `base` of `words`, without a branch on whether
+/// they straddle two words.
+#[inline]
+fn column_bits(words: &[u64], base: usize, h: usize) -> u64 {
+    let (j, off) = (base / 64, base % 64);
+    let next = words.get(j + 1).copied().unwrap_or(0);
+    ((words[j] >> off) | ((next << 1) << (63 - off))) & (u64::MAX >> (64 - h))
+}
+
 /// Adds the next word of columns (64, fewer where the walk leaves the grid) to the layer walk's
 /// buffers; sets `total` to the number of columns once the walk has left the grid.
 #[inline(never)]
@@ -344,15 +353,10 @@ fn grow(walk: &mut Walk2d, space: &OccupancySpace, bufs: &mut FanBuffers, total:
     bufs.occ_t.resize(bufs.occ_t.len() + h, 0);
     bufs.mark_t.resize(bufs.mark_t.len() + h, 0);
     let row = (start / 64) * h;
-    let words = weights.words();
-    let keep = u64::MAX >> (64 - h);
     for m in start..start + 64 {
         let base = h * (walk.v[0] + w * walk.v[1]);
         bufs.bases.push(base as u32);
-        // The column's bits, without a branch on whether they straddle two words.
-        let (j, off) = (base / 64, base % 64);
-        let next = words.get(j + 1).copied().unwrap_or(0);
-        let mut bits = ((words[j] >> off) | ((next << 1) << (63 - off))) & keep;
+        let mut bits = column_bits(weights.words(), base, h);
         while bits != 0 {
             bufs.occ_t[row + bits.trailing_zeros() as usize] |= 1 << (m % 64);
             bits &= bits - 1;
@@ -468,6 +472,11 @@ mod avx512 {
             let z = _mm512_add_pd(_mm512_mul_pd(s, t), voz);
             _mm512_cvttpd_epi64(_mm512_min_pd(_mm512_max_pd(z, zero_d), vhmax))
         };
+        // The columns a vertical plane crosses in a W x D grid: at most W + D - 1.
+        let most = (dims[0] + dims[1]) * lanes;
+        if bufs.runs_all.len() < most {
+            bufs.runs_all.resize(most, 0);
+        }
         for &az in &fan.azimuths_rad {
             let (uy, ux) = (az + yaw_rad).sin_cos();
             let super::Walk2d {
@@ -482,15 +491,14 @@ mod avx512 {
                 hit_col[g] = _mm512_set1_epi64(-1);
             }
             bufs.bases.clear();
-            bufs.runs_all.clear();
             let mut s_in = 0.0f64;
             let mut last_hit: i64 = -1;
             let mut m = 0usize;
             loop {
                 let base = h * (v[0] + w * v[1]);
                 bufs.bases.push(base as u32);
-                let col = _mm512_set1_epi64(weights.bits(base, h) as i64);
-                let a = if s_next[0] <= s_next[1] { 0 } else { 1 };
+                let col = _mm512_set1_epi64(super::column_bits(weights.words(), base, h) as i64);
+                let a = usize::from(s_next[1] < s_next[0]);
                 let nv = v[a] as isize + step[a];
                 let leaves = nv < 0 || nv >= dims[a] as isize;
                 let s_out = if leaves {
@@ -502,7 +510,6 @@ mod avx512 {
                 let near = m == 0 || s_in < s_min_max;
                 let vm = _mm512_set1_epi64(m as i64);
                 let mut any = 0u8;
-                bufs.runs_all.resize((m + 1) * lanes, 0);
                 for g in 0..groups {
                     let live = alive[g];
                     if live == 0 {
@@ -547,7 +554,8 @@ mod avx512 {
                         r = _mm512_mask_mov_epi64(r, hit, run(ka[g], k));
                         last_hit = m as i64;
                     }
-                    // SAFETY: runs_all holds (m + 1) * lanes elements.
+                    // SAFETY: runs_all holds a run for every lane of every column the plane can
+                    // cross (m < W + D).
                     unsafe {
                         _mm512_storeu_si512(
                             bufs.runs_all.as_mut_ptr().add(m * lanes + g * 8) as *mut _,
@@ -593,7 +601,9 @@ mod avx512 {
                 for g in 0..groups {
                     let sel = _mm512_cmp_epi64_mask::<_MM_CMPINT_NLT>(hit_col[g], vm);
                     if sel != 0 {
-                        // SAFETY: column m of runs_all was written for every group.
+                        // SAFETY: in bounds (m < W + D). Every selected lane hit at column m or
+                        // later, so it was live at m and its group wrote column m this azimuth;
+                        // the rest of the group's runs are masked out below.
                         let r = unsafe {
                             _mm512_loadu_si512(
                                 bufs.runs_all.as_ptr().add(m * lanes + g * 8) as *const _
