@@ -49,8 +49,9 @@ pub(crate) fn read(path: &Path, format: MapFormat) -> Result<PointCloud> {
 /// another of its four sequences by calling itself, and corrupt data can switch tens of
 /// thousands of times in a row (found by fuzzing: 401 bytes overflowed a 4 MiB stack, which
 /// aborts the process); valid data switches at most once per point. Reserved, not committed:
-/// the memory is only used as deep as the decoder goes.
-const LAZ_STACK_BYTES: usize = 1 << 30;
+/// the memory is only used as deep as the decoder goes. Fuzzing builds (inputs of a few KB)
+/// take 64 MiB: AddressSanitizer clears a thread's whole stack shadow at every caught panic.
+const LAZ_STACK_BYTES: usize = if cfg!(fuzzing) { 64 << 20 } else { 1 << 30 };
 
 /// Runs `f` in a pool of threads with [`LAZ_STACK_BYTES`] stacks, as many as the current pool's,
 /// started on first use and kept; where such threads cannot be started, on the current thread.

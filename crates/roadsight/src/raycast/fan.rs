@@ -8,11 +8,11 @@
 //! segments cut by the same planes, with the same tie rules: x and y before z), with about
 //! `1 / channels` of its 2D steps. Two kernels:
 //!
-//! - with AVX-512 ([`simd_available`]), 8 channels per vector, column by column: in each column,
-//!   the run of layers each channel passes, with one read of the column's bits (the grid's index
-//!   is z-fastest) and one mask; LO is marked a column at a time, the union of the runs of every
-//!   channel that went on to hit;
-//! - elsewhere [`cover_layers`], one channel at a time, layer by layer: a channel crosses each
+//! - with AVX-512 ([`simd_available`]) and up to [`MAX_SIMD_CHANNELS`] channels, 8 channels per
+//!   vector, column by column: in each column, the run of layers each channel passes, with one
+//!   read of the column's bits (the grid's index is z-fastest) and one mask; LO is marked a
+//!   column at a time, the union of the runs of every channel that went on to hit;
+//! - otherwise [`cover_layers`], one channel at a time, layer by layer: a channel crosses each
 //!   layer once, and the columns it spends in a layer are tested at once in a transposed view of
 //!   the azimuth's columns.
 //!
@@ -22,6 +22,13 @@ use crate::grid::{BitGrid, OccupancySpace};
 
 /// The largest grid height the fan walk handles: a column of voxels fits one word.
 pub const MAX_HEIGHT: usize = 64;
+
+/// The most channels for which the AVX-512 kernel is used; above, [`cover_layers`] is faster
+/// there too. The AVX-512 kernel's work grows with channels x columns, the layer walk's with
+/// channels x layers crossed: on the sample site, a Pandar40P (40 channels) takes 6.1 ms with
+/// the first and 9.5 ms with the second, a VLS-128 (128 channels) 19.1 ms and 17.1 ms
+/// (BENCHMARKS.md).
+pub const MAX_SIMD_CHANNELS: usize = 64;
 
 /// The beams of a spinning lidar as channels and azimuths.
 #[derive(Debug, Clone, PartialEq)]
@@ -137,7 +144,7 @@ pub fn cover(
     out: &mut BitGrid,
 ) {
     #[cfg(target_arch = "x86_64")]
-    if simd_available() {
+    if simd_available() && fan.elevations_rad.len() <= MAX_SIMD_CHANNELS {
         // SAFETY: the CPU has AVX-512F, CD and DQ (checked above).
         unsafe {
             avx512::cover(
@@ -191,8 +198,8 @@ pub fn simd_available() -> bool {
 /// `s`, counted in closed form, so a segment costs the same whatever its length. In path order a
 /// channel's cells are its layers' runs of columns one after the other (the line is monotone in
 /// both the horizontal distance and the height), so its first hit is the first set bit of the
-/// first layer run that has one. Where the AVX-512 kernel is not available this is 2.7 times
-/// faster than the same column-by-column walk in portable code (BENCHMARKS.md).
+/// first layer run that has one. In portable code, 2.3 (Pandar40P) to 5.3 (VLS-128) times as fast
+/// as the column-by-column walk it replaced (BENCHMARKS.md).
 #[allow(clippy::too_many_arguments)]
 pub fn cover_layers(
     space: &OccupancySpace,

@@ -149,6 +149,26 @@ fn every_kernel_gives_the_plain_walks_lo_on_the_sample_site() {
 }
 
 #[test]
+fn a_lidar_of_many_channels_gets_the_plain_walks_lo_on_the_sample_site() {
+    // 128 channels: above fan::MAX_SIMD_CHANNELS, so the layer walk runs on every CPU.
+    use roadsight::objective::Kernel;
+    let (space, _) = site_space([0.0; 3]);
+    let vls = Beams::new(&preset("vls128").unwrap());
+    for metric in [Metric::Lo, Metric::Surface] {
+        let plain = Evaluator::new(&space, Traversal::Exact, metric).with_kernel(Kernel::Plain);
+        for pose in [Pose::at(-8.6, -9.6, 4.5), Pose::at(20.3, 7.1, 2.2)] {
+            let pose = Pose {
+                yaw_deg: 17.0,
+                ..pose
+            };
+            let a = plain.evaluate(&[(&vls, pose)]);
+            let b = plain.with_kernel(Kernel::Auto).evaluate(&[(&vls, pose)]);
+            assert_eq!(a, b, "{metric:?} {pose:?}");
+        }
+    }
+}
+
+#[test]
 fn the_fan_walk_matches_the_plain_walk_on_random_grids() {
     use std::path::Path;
 
