@@ -5,7 +5,7 @@ set -eu
 cd "$(dirname "$0")"
 TARGETS=${TARGETS:-$(cargo +nightly fuzz list)}
 for t in $TARGETS; do
-  if [ "$t" = laz ]; then f="--target-dir target/no-debug-assertions"; else f=-a; fi
+  if [ "$t" = laz ]; then f="--no-trace-compares --target-dir target/no-debug-assertions"; else f=-a; fi
   before=$(ls "corpus/$t" | wc -l)
   # shellcheck disable=SC2086
   cargo +nightly fuzz cmin -O $f "$t" -- -rss_limit_mb=2048 -timeout=10 > "logs/$t.cmin.log" 2>&1

@@ -11,12 +11,13 @@ JOBS=${JOBS:-2}
 TARGETS=${TARGETS:-$(cargo +nightly fuzz list)}
 # Debug assertions on (-a), so that integer overflow is found too; but not for laz, whose
 # arithmetic decoder debug-asserts on corrupt input that release builds decode and refuse
-# (built apart, in target/no-debug-assertions).
+# (built apart, in target/no-debug-assertions), and without the comparison tracing that took
+# most of its time (laz sets up hundreds of adaptive models per chunk: 16 ms an input, 7 without).
 cargo +nightly fuzz build -O -a
-cargo +nightly fuzz build -O --target-dir target/no-debug-assertions laz
+cargo +nightly fuzz build -O --no-trace-compares --target-dir target/no-debug-assertions laz
 mkdir -p logs
 echo "$TARGETS" | tr ' ' '\n' | xargs -P "$JOBS" -I{} sh -c \
-  "if [ {} = laz ]; then f='--target-dir target/no-debug-assertions'; else f=-a; fi; \
+  "if [ {} = laz ]; then f='--no-trace-compares --target-dir target/no-debug-assertions'; else f=-a; fi; \
    cargo +nightly fuzz run -O \$f {} corpus/{} seeds/{} -- -runs=$RUNS -rss_limit_mb=2048 -timeout=10 \
      -print_final_stats=1 > logs/{}.log 2>&1; echo \"{}: exit \$?\""
 printf '%-10s %12s %10s %8s\n' target executions seconds exec/s
