@@ -53,6 +53,8 @@ pub struct FanBuffers {
     mark_t: Vec<u64>,
     /// One channel's layer segments in the current azimuth: (layer, first column, last column).
     segs: Vec<(u32, u32, u32)>,
+    /// The layer walk's channels: slope, its inverse, where it ends, its minimum range.
+    channels: Vec<(f64, f64, f64, f64)>,
 }
 
 /// The start of the 2D walk over the columns a vertical half-plane crosses, from the sensor's
@@ -217,15 +219,14 @@ pub fn cover_layers(
     let (ox, oy, oz) = (origin[0], origin[1], origin[2]);
     let k0 = layer(oz, (h - 1) as f64);
     let v0 = [ox as usize, oy as usize];
-    // Per channel: slope, its inverse, where it ends, its minimum range.
-    let channels: Vec<(f64, f64, f64, f64)> = fan
-        .elevations_rad
-        .iter()
-        .filter_map(|&e| {
-            let Channel { tan, s_end, s_min } = Channel::new(e, t_max, t_min_hit, oz, h);
-            (s_end > 0.0).then_some((tan, 1.0 / tan, s_end, s_min))
-        })
-        .collect();
+    // Per channel: slope, its inverse, where it ends, its minimum range (taken out of the
+    // buffers while they are lent to the walk, and put back).
+    let mut channels = std::mem::take(&mut bufs.channels);
+    channels.clear();
+    channels.extend(fan.elevations_rad.iter().filter_map(|&e| {
+        let Channel { tan, s_end, s_min } = Channel::new(e, t_max, t_min_hit, oz, h);
+        (s_end > 0.0).then_some((tan, 1.0 / tan, s_end, s_min))
+    }));
     for &az in &fan.azimuths_rad {
         let (uy, ux) = (az + yaw_rad).sin_cos();
         let mut walk = Walk2d::new(v0, [ox, oy], [ux, uy]);
@@ -338,6 +339,7 @@ pub fn cover_layers(
             out.or_bits(bufs.bases[m] as usize, mark);
         }
     }
+    bufs.channels = channels;
 }
 
 /// The `h` bits of the column starting at bit `base` of `words`, without a branch on whether
