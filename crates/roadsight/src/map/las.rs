@@ -25,16 +25,10 @@ pub(crate) fn read(path: &Path, format: MapFormat) -> Result<PointCloud> {
     let file = File::open(path).map_err(|e| Error::io(path, e))?;
     let file_len = file.metadata().map_err(|e| Error::io(path, e))?.len();
     let mut file = BufReader::new(file);
-    let (compressed, laz_chunks) = precheck(path, &mut file, file_len, format)?;
+    let laz_chunks = precheck(path, &mut file, file_len, format)?;
     file.seek(SeekFrom::Start(0))
         .map_err(|e| Error::io(path, e))?;
-    let decode = || catch_unwind(AssertUnwindSafe(|| read_points(path, file, laz_chunks)));
-    let decoded = if compressed {
-        on_large_stacks(decode)
-    } else {
-        decode()
-    };
-    match decoded {
+    match catch_unwind(AssertUnwindSafe(|| read_points(path, file, laz_chunks))) {
         Ok(result) => result,
         Err(_) => Err(Error::parse(
             path,
@@ -42,32 +36,6 @@ pub(crate) fn read(path: &Path, format: MapFormat) -> Result<PointCloud> {
             "the LAS/LAZ decoder failed on malformed data; the file is corrupt: re-export it \
              (e.g. `pdal translate in.laz out.laz` or `las2las`)",
         )),
-    }
-}
-
-/// The stack of each thread that decodes LAZ data. `laz` decodes a GPS time that switches to
-/// another of its four sequences by calling itself, and corrupt data can switch tens of
-/// thousands of times in a row (found by fuzzing: 401 bytes overflowed a 4 MiB stack, which
-/// aborts the process); valid data switches at most once per point. Reserved, not committed:
-/// the memory is only used as deep as the decoder goes. Fuzzing builds (inputs of a few KB)
-/// take 64 MiB: AddressSanitizer clears a thread's whole stack shadow at every caught panic.
-const LAZ_STACK_BYTES: usize = if cfg!(fuzzing) { 64 << 20 } else { 1 << 30 };
-
-/// Runs `f` in a pool of threads with [`LAZ_STACK_BYTES`] stacks, as many as the current pool's,
-/// started on first use and kept; where such threads cannot be started, on the current thread.
-fn on_large_stacks<T: Send>(f: impl FnOnce() -> T + Send) -> T {
-    static POOL: std::sync::OnceLock<Option<rayon::ThreadPool>> = std::sync::OnceLock::new();
-    let pool = POOL.get_or_init(|| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(rayon::current_num_threads())
-            .stack_size(LAZ_STACK_BYTES)
-            .thread_name(|i| format!("roadsight-laz-{i}"))
-            .build()
-            .ok()
-    });
-    match pool {
-        Some(pool) => pool.install(f),
-        None => f(),
     }
 }
 
@@ -157,14 +125,13 @@ fn read_points(path: &Path, file: BufReader<File>, laz_chunks: Option<u64>) -> R
 }
 
 /// Checks the header's sizes against the file before the `las` crate allocates from them;
-/// returns whether the points are compressed (LAZ), and the chunk count of a LAZ chunk table,
-/// where there is one.
+/// returns the chunk count of a LAZ chunk table, where there is one.
 fn precheck<R: Read + Seek>(
     path: &Path,
     read: &mut R,
     file_len: u64,
     format: MapFormat,
-) -> Result<(bool, Option<u64>)> {
+) -> Result<Option<u64>> {
     let truncated = |what: &str| {
         Error::parse(
             path,
@@ -253,9 +220,9 @@ fn precheck<R: Read + Seek>(
         if let (Some(vlr), Some(_)) = (vlr, chunks) {
             check_chunk_entries(path, read, &vlr, offset, file_len, &raw, count)?;
         }
-        return Ok((true, chunks));
+        return Ok(chunks);
     }
-    Ok((false, None))
+    Ok(None)
 }
 
 /// The most bytes of raw records a fixed-size LAZ chunk may declare: `laz` reserves buffers of
