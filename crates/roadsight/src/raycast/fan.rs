@@ -254,15 +254,15 @@ pub fn cover_layers(
             let mut hit = None;
             bufs.segs.clear();
             loop {
-                let s_cross = if tan > 0.0 {
-                    (f64::from(k + 1) - oz) * inv_tan
+                // Where the channel leaves layer k, and whether that is its last layer.
+                let (s_cross, top_or_bottom) = if tan > 0.0 {
+                    ((f64::from(k + 1) - oz) * inv_tan, k as usize + 1 >= h)
                 } else if tan < 0.0 {
-                    (f64::from(k) - oz) * inv_tan
+                    ((f64::from(k) - oz) * inv_tan, k == 0)
                 } else {
-                    f64::INFINITY
+                    (f64::INFINITY, true)
                 };
-                let mut last =
-                    s_cross >= s_end || (tan > 0.0 && k as usize + 1 >= h) || (tan < 0.0 && k == 0);
+                let mut last = top_or_bottom || s_cross >= s_end;
                 let s_b = if last { s_end } else { s_cross };
                 let mut m_b = col(s_b);
                 // The cells that may be hit: not the sensor's own, none entered before s_min.
