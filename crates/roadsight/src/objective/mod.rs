@@ -258,17 +258,17 @@ impl<'a> Evaluator<'a> {
         for d in &beams.dirs {
             ray.dir = rotate(&r, *d);
             if let Some(hit) = raycast::walk(self.traversal, self.space, &ray, path) {
-                self.mark(path, hit, out);
+                self.mark(path.iter().copied(), hit, out);
             }
         }
     }
 
     /// Marks what a beam that hit contributes: its path (LO) or its hit (surface).
     #[inline]
-    fn mark(&self, path: &[u32], hit: u32, out: &mut BitGrid) {
+    fn mark(&self, path: impl IntoIterator<Item = u32>, hit: u32, out: &mut BitGrid) {
         match self.metric {
             Metric::Lo => {
-                for &i in path {
+                for i in path {
                     out.set(i as usize);
                 }
             }

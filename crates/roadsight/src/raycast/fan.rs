@@ -180,7 +180,7 @@ pub fn cover(
 pub fn simd_available() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        std::env::var_os("ROADSIGHT_NO_SIMD").is_none()
+        super::simd_allowed()
             && std::is_x86_feature_detected!("avx512f")
             && std::is_x86_feature_detected!("avx512cd")
             && std::is_x86_feature_detected!("avx512dq")

@@ -88,14 +88,22 @@ impl Ray {
 pub(crate) fn clamped_voxel(p: [f64; 3], dims: [usize; 3]) -> [usize; 3] {
     let mut v = [0usize; 3];
     for a in 0..3 {
-        let f = p[a].floor();
-        v[a] = if f <= 0.0 {
-            0
+        // Truncation is the floor for positive values (and no call into libm); the rest,
+        // NaN included, is voxel 0.
+        v[a] = if p[a] > 0.0 {
+            (p[a] as usize).min(dims[a] - 1)
         } else {
-            (f as usize).min(dims[a] - 1)
+            0
         };
     }
     v
+}
+
+/// Whether the SIMD kernels may run: `ROADSIGHT_NO_SIMD` is not set. Read once per process, so
+/// the kernels do not look the variable up per packet.
+pub(crate) fn simd_allowed() -> bool {
+    static ALLOWED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *ALLOWED.get_or_init(|| std::env::var_os("ROADSIGHT_NO_SIMD").is_none())
 }
 
 /// Walks `ray` with `traversal`; see [`exact::walk`] and [`bresenham::walk`].

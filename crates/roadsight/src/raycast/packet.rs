@@ -20,16 +20,22 @@ pub struct Packet {
     pub hits: [Option<u32>; LANES],
     /// The number of voxels each lane traversed (valid when paths were recorded).
     pub lens: [usize; LANES],
-    /// The traversed voxels: lane `l` holds `paths[l * stride .. l * stride + lens[l]]`.
+    /// The traversed voxels, step by step: the `s`-th voxel of lane `l` is
+    /// `paths[s * LANES + l]` for `s < lens[l]`. In this order the SIMD kernel records a step of
+    /// all lanes with one store (not a scatter).
     pub paths: Vec<u32>,
-    /// The room for one lane's path: `W + D + H + 1`, the most voxels a segment can cross.
+    /// The most steps a lane can record: `W + D + H + 1`, the most voxels a segment can cross.
     pub stride: usize,
 }
 
 impl Packet {
-    /// The traversed voxels of lane `l`, hit included.
-    pub fn path(&self, l: usize) -> &[u32] {
-        &self.paths[l * self.stride..l * self.stride + self.lens[l]]
+    /// The traversed voxels of lane `l`, hit included, in order.
+    pub fn path(&self, l: usize) -> impl ExactSizeIterator<Item = u32> + '_ {
+        self.paths[l..]
+            .iter()
+            .step_by(LANES)
+            .take(self.lens[l])
+            .copied()
     }
 
     fn prepare(&mut self, space: &OccupancySpace) {
@@ -44,11 +50,14 @@ impl Packet {
     }
 }
 
-/// Whether this CPU runs the AVX-512 packet kernel (and `ROADSIGHT_NO_SIMD` is not set).
+/// Whether this CPU runs the AVX-512 packet kernel (F and DQ; and `ROADSIGHT_NO_SIMD` is not
+/// set).
 pub fn available() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        std::env::var_os("ROADSIGHT_NO_SIMD").is_none() && std::is_x86_feature_detected!("avx512f")
+        super::simd_allowed()
+            && std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512dq")
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
@@ -64,7 +73,7 @@ pub fn walk(space: &OccupancySpace, rays: &[Ray], record: bool, simd: bool, pack
     packet.prepare(space);
     #[cfg(target_arch = "x86_64")]
     if simd && available() {
-        // SAFETY: the CPU supports AVX-512F (checked above).
+        // SAFETY: the CPU supports AVX-512F and DQ (checked above).
         unsafe { avx512::walk(space, rays, record, packet) };
         return;
     }
@@ -74,7 +83,9 @@ pub fn walk(space: &OccupancySpace, rays: &[Ray], record: bool, simd: bool, pack
         packet.hits[l] = super::exact::walk(space, ray, &mut path);
         if record {
             let n = path.len().min(packet.stride);
-            packet.paths[l * packet.stride..l * packet.stride + n].copy_from_slice(&path[..n]);
+            for (s, &i) in path[..n].iter().enumerate() {
+                packet.paths[s * LANES + l] = i;
+            }
             packet.lens[l] = n;
         }
     }
@@ -86,66 +97,150 @@ mod avx512 {
 
     use super::{LANES, Packet, Ray};
     use crate::grid::OccupancySpace;
-    use crate::raycast::exact::start as lane;
+
+    /// Where the lanes start: [`crate::raycast::exact::start`] for 8 rays at once, with the same
+    /// operations in the same order (so the same bits), and `active` for the lanes whose ray
+    /// meets the grid. Inactive lanes have index 0, so their gathers stay in bounds.
+    struct Start {
+        active: __mmask8,
+        own: __mmask8,
+        idx: __m512i,
+        t_entry: __m512d,
+        t_exit: __m512d,
+        t_next: [__m512d; 3],
+        t_delta: [__m512d; 3],
+        stride: [__m512i; 3],
+        left: [__m512i; 3],
+    }
+
+    #[target_feature(enable = "avx512f,avx512dq")]
+    fn start(space: &OccupancySpace, rays: &[Ray]) -> Option<Start> {
+        let dims = space.dims();
+        // Unused lanes: a ray of no length (t_max -1), masked out below.
+        let mut o = [[0f64; LANES]; 3];
+        let mut d = [[0f64; LANES]; 3];
+        let mut t_max = [-1f64; LANES];
+        for (l, ray) in rays.iter().enumerate() {
+            for a in 0..3 {
+                o[a][l] = ray.origin[a];
+                d[a][l] = ray.dir[a];
+            }
+            t_max[l] = ray.t_max;
+        }
+        let lanes = ((1u16 << rays.len()) - 1) as u8;
+        // SAFETY: every load reads an array of LANES elements.
+        let ld = |a: &[f64; LANES]| unsafe { _mm512_loadu_pd(a.as_ptr()) };
+        let (vo, vd) = (
+            [ld(&o[0]), ld(&o[1]), ld(&o[2])],
+            [ld(&d[0]), ld(&d[1]), ld(&d[2])],
+        );
+        let zero = _mm512_setzero_pd();
+        let one = _mm512_set1_pd(1.0);
+        // Ray::clip.
+        let mut ok: __mmask8 = lanes;
+        let mut t0 = zero;
+        let mut t1 = ld(&t_max);
+        let mut inv = [zero; 3];
+        for a in 0..3 {
+            let n = _mm512_set1_pd(dims[a] as f64);
+            let flat = _mm512_cmp_pd_mask::<_CMP_EQ_OQ>(vd[a], zero);
+            let inside = _mm512_cmp_pd_mask::<_CMP_GE_OQ>(vo[a], zero)
+                & _mm512_cmp_pd_mask::<_CMP_LT_OQ>(vo[a], n);
+            ok &= !flat | inside;
+            inv[a] = _mm512_div_pd(one, vd[a]);
+            let neg_o = _mm512_sub_pd(_mm512_set1_pd(-0.0), vo[a]);
+            let ta = _mm512_mul_pd(neg_o, inv[a]);
+            let tb = _mm512_mul_pd(_mm512_sub_pd(n, vo[a]), inv[a]);
+            let swap = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(ta, tb);
+            let lo = _mm512_mask_blend_pd(swap, ta, tb);
+            let hi = _mm512_mask_blend_pd(swap, tb, ta);
+            // max(lo, t0) returns t0 where lo is NaN, as f64::max does.
+            t0 = _mm512_mask_max_pd(t0, !flat, lo, t0);
+            t1 = _mm512_mask_min_pd(t1, !flat, hi, t1);
+        }
+        ok &= _mm512_cmp_pd_mask::<_CMP_LT_OQ>(t0, t1);
+        if ok == 0 {
+            return None;
+        }
+        let strides = [dims[2] as i64, (dims[2] * dims[0]) as i64, 1i64];
+        let mut v = [_mm512_setzero_si512(); 3];
+        let mut st = Start {
+            active: ok,
+            own: ok & _mm512_cmp_pd_mask::<_CMP_EQ_OQ>(t0, zero),
+            idx: _mm512_setzero_si512(),
+            t_entry: t0,
+            t_exit: t1,
+            t_next: [_mm512_set1_pd(f64::INFINITY); 3],
+            t_delta: [_mm512_set1_pd(f64::INFINITY); 3],
+            stride: [_mm512_setzero_si512(); 3],
+            left: [_mm512_setzero_si512(); 3],
+        };
+        for a in 0..3 {
+            // clamped_voxel: truncation where positive, at most the last voxel, else 0.
+            let p = _mm512_add_pd(vo[a], _mm512_mul_pd(vd[a], t0));
+            let last = _mm512_set1_epi64(dims[a] as i64 - 1);
+            let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(p, zero);
+            v[a] = _mm512_maskz_mov_epi64(positive, _mm512_min_epi64(_mm512_cvttpd_epi64(p), last));
+            let vf = _mm512_cvtepi64_pd(v[a]);
+            let up = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(vd[a], zero);
+            let down = _mm512_cmp_pd_mask::<_CMP_LT_OQ>(vd[a], zero);
+            let t_up = _mm512_div_pd(_mm512_sub_pd(_mm512_add_pd(vf, one), vo[a]), vd[a]);
+            let t_down = _mm512_div_pd(_mm512_sub_pd(vf, vo[a]), vd[a]);
+            st.t_next[a] = _mm512_mask_mov_pd(st.t_next[a], up, t_up);
+            st.t_next[a] = _mm512_mask_mov_pd(st.t_next[a], down, t_down);
+            st.t_delta[a] = _mm512_mask_mov_pd(st.t_delta[a], up, inv[a]);
+            st.t_delta[a] = _mm512_mask_mov_pd(
+                st.t_delta[a],
+                down,
+                _mm512_div_pd(_mm512_set1_pd(-1.0), vd[a]),
+            );
+            let s = _mm512_set1_epi64(strides[a]);
+            st.stride[a] = _mm512_mask_mov_epi64(st.stride[a], up, s);
+            st.stride[a] = _mm512_mask_sub_epi64(st.stride[a], down, _mm512_setzero_si512(), s);
+            st.left[a] = _mm512_mask_sub_epi64(st.left[a], up, last, v[a]);
+            st.left[a] = _mm512_mask_mov_epi64(st.left[a], down, v[a]);
+        }
+        // GridSpace::index: k + H (i + W j).
+        let w = _mm512_set1_epi64(dims[0] as i64);
+        let h = _mm512_set1_epi64(dims[2] as i64);
+        let ij = _mm512_add_epi64(v[0], _mm512_mullo_epi64(w, v[1]));
+        st.idx = _mm512_maskz_mov_epi64(ok, _mm512_add_epi64(v[2], _mm512_mullo_epi64(h, ij)));
+        Some(st)
+    }
 
     /// # Safety
-    /// The CPU must support AVX-512F.
-    #[target_feature(enable = "avx512f")]
+    /// The CPU must support AVX-512F and DQ.
+    #[target_feature(enable = "avx512f,avx512dq")]
     pub(super) unsafe fn walk(
         space: &OccupancySpace,
         rays: &[Ray],
         record: bool,
         packet: &mut Packet,
     ) {
-        let mut idx = [0i64; LANES];
-        let mut t_entry = [0f64; LANES];
-        let mut t_exit = [0f64; LANES];
-        let mut t_next = [[f64::INFINITY; LANES]; 3];
-        let mut t_delta = [[f64::INFINITY; LANES]; 3];
-        let mut stride = [[0i64; LANES]; 3];
-        let mut left = [[0i64; LANES]; 3];
-        let mut active: u8 = 0;
-        let mut own: u8 = 0;
-        for (l, ray) in rays.iter().enumerate() {
-            if let Some(s) = lane(space, ray) {
-                active |= 1 << l;
-                own |= u8::from(s.own) << l;
-                idx[l] = s.idx;
-                t_entry[l] = s.t_entry;
-                t_exit[l] = s.t_exit;
-                for a in 0..3 {
-                    t_next[a][l] = s.t_next[a];
-                    t_delta[a][l] = s.t_delta[a];
-                    stride[a][l] = s.stride[a];
-                    left[a][l] = s.left[a];
-                }
-            }
-        }
-        if active == 0 {
+        let Some(st) = start(space, rays) else {
             return;
-        }
+        };
+        let active = st.active;
+        let own = st.own;
         let words = space.weights().words();
         let words_ptr = words.as_ptr() as *const i64;
-        let paths_ptr = packet.paths.as_mut_ptr() as *mut i32;
-        let stride_len = packet.stride as i64;
+        let paths_ptr = packet.paths.as_mut_ptr();
         let t_min = rays[0].t_min_hit;
-        // SAFETY (loads): every array read holds LANES elements.
+        // SAFETY: the stores below stay inside `packet.paths` (see the comment there).
         unsafe {
-            let ld = |a: &[f64; LANES]| _mm512_loadu_pd(a.as_ptr());
-            let ldi = |a: &[i64; LANES]| _mm512_loadu_si512(a.as_ptr() as *const _);
-            let mut vidx = ldi(&idx);
-            let mut vt = ld(&t_entry);
-            let vexit = ld(&t_exit);
-            let (mut tx, mut ty, mut tz) = (ld(&t_next[0]), ld(&t_next[1]), ld(&t_next[2]));
-            let (dx, dy, dz) = (ld(&t_delta[0]), ld(&t_delta[1]), ld(&t_delta[2]));
-            let (sx, sy, sz) = (ldi(&stride[0]), ldi(&stride[1]), ldi(&stride[2]));
-            let (mut lx, mut ly, mut lz) = (ldi(&left[0]), ldi(&left[1]), ldi(&left[2]));
+            let mut vidx = st.idx;
+            let mut vt = st.t_entry;
+            let vexit = st.t_exit;
+            let [mut tx, mut ty, mut tz] = st.t_next;
+            let [dx, dy, dz] = st.t_delta;
+            let [sx, sy, sz] = st.stride;
+            let [mut lx, mut ly, mut lz] = st.left;
             let vtmin = _mm512_set1_pd(t_min);
             let one = _mm512_set1_epi64(1);
             let zero = _mm512_setzero_si512();
             let c63 = _mm512_set1_epi64(63);
-            let base = _mm512_mullo_epi64_emul(stride_len);
             let mut len = zero;
+            let mut step = 0usize;
             // `alive`: lanes still inside the grid and their range. The stepping state depends
             // on it alone, not on the hits, so the gather's latency stays off the loop-carried
             // chain: a lane that hit keeps stepping (unrecorded) until the packet is done.
@@ -159,14 +254,15 @@ mod avx512 {
                     break;
                 }
                 if record {
-                    let at = _mm512_add_epi64(base, len);
-                    _mm512_mask_i64scatter_epi32::<4>(
-                        paths_ptr as *mut _,
-                        walking,
-                        at,
+                    // Step `step` of every lane in one store; a lane records from step 0 while
+                    // it walks, so its path is the first `len` rows. In bounds: a lane walks at
+                    // most `stride` voxels, and some lane walks at every step.
+                    _mm256_storeu_si256(
+                        paths_ptr.add(step * LANES) as *mut _,
                         _mm512_cvtepi64_epi32(vidx),
                     );
                     len = _mm512_mask_add_epi64(len, walking, len, one);
+                    step += 1;
                 }
                 let w = _mm512_i64gather_epi64::<8>(
                     _mm512_srli_epi64::<6>(vidx),
@@ -214,11 +310,5 @@ mod avx512 {
                 packet.lens[l] = out_len[l] as usize;
             }
         }
-    }
-
-    /// `[0, s, 2 s, ..., 7 s]`: each lane's offset into the path buffer.
-    #[target_feature(enable = "avx512f")]
-    fn _mm512_mullo_epi64_emul(s: i64) -> __m512i {
-        _mm512_set_epi64(7 * s, 6 * s, 5 * s, 4 * s, 3 * s, 2 * s, s, 0)
     }
 }

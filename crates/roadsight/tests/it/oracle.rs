@@ -229,9 +229,22 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
         for _ in 0..6 {
             let n = rng.random_range(1..=LANES);
             let rays: Vec<Ray> = (0..n)
-                .map(|r| Ray {
-                    t_min_hit: t_min,
-                    ..random_ray(&mut rng, space.dims(), r % 3 != 0)
+                .map(|r| {
+                    let mut ray = Ray {
+                        t_min_hit: t_min,
+                        ..random_ray(&mut rng, space.dims(), r % 3 != 0)
+                    };
+                    // Beams along a grid plane (a level channel, an azimuth along an axis)
+                    // and sensors on voxel corners: the start's special cases.
+                    if rng.random_bool(0.3) {
+                        ray.dir[rng.random_range(0..3)] = 0.0;
+                        let n = ray.dir.iter().map(|c| c * c).sum::<f64>().sqrt();
+                        ray.dir = ray.dir.map(|c| c / n);
+                    }
+                    if rng.random_bool(0.2) {
+                        ray.origin = ray.origin.map(f64::round);
+                    }
+                    ray
                 })
                 .collect();
             for simd in [true, false] {
@@ -244,7 +257,11 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
                     );
                     if want.is_some() {
                         hits += 1;
-                        assert_eq!(pk.path(l), &path[..], "case {case} lane {l} simd {simd}");
+                        assert_eq!(
+                            pk.path(l).collect::<Vec<_>>(),
+                            path,
+                            "case {case} lane {l} simd {simd}"
+                        );
                     }
                 }
             }
