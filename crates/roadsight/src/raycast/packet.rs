@@ -226,7 +226,8 @@ mod avx512 {
         let words_ptr = words.as_ptr() as *const i64;
         let paths_ptr = packet.paths.as_mut_ptr();
         let t_min = rays[0].t_min_hit;
-        // SAFETY: the stores below stay inside `packet.paths` (see the comment there).
+        // SAFETY: the gathers read the grid's words at every lane's voxel (a voxel of the grid,
+        // or 0 for a lane that does not walk); the stores stay inside `packet.paths` (see there).
         unsafe {
             let mut vidx = st.idx;
             let mut vt = st.t_entry;
