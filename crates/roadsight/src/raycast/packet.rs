@@ -25,7 +25,7 @@ pub struct Packet {
     /// all lanes with one store (not a scatter).
     pub paths: Vec<u32>,
     /// The most steps a lane can record: `W + D + H + 1`, the most voxels a segment can cross.
-    pub stride: usize,
+    pub max_steps: usize,
 }
 
 impl Packet {
@@ -40,10 +40,12 @@ impl Packet {
 
     fn prepare(&mut self, space: &OccupancySpace) {
         let d = space.dims();
-        let stride = d[0] + d[1] + d[2] + 1;
-        if self.stride != stride || self.paths.len() != LANES * stride {
-            self.stride = stride;
-            self.paths = vec![0; LANES * stride];
+        let max_steps = d[0] + d[1] + d[2] + 1;
+        // The length is checked too: the fields are public, and the SIMD kernel's stores rely on
+        // it.
+        if self.max_steps != max_steps || self.paths.len() != LANES * max_steps {
+            self.max_steps = max_steps;
+            self.paths = vec![0; LANES * max_steps];
         }
         self.hits = [None; LANES];
         self.lens = [0; LANES];
@@ -82,7 +84,7 @@ pub fn walk(space: &OccupancySpace, rays: &[Ray], record: bool, simd: bool, pack
     for (l, ray) in rays.iter().enumerate() {
         packet.hits[l] = super::exact::walk(space, ray, &mut path);
         if record {
-            let n = path.len().min(packet.stride);
+            let n = path.len().min(packet.max_steps);
             for (s, &i) in path[..n].iter().enumerate() {
                 packet.paths[s * LANES + l] = i;
             }
@@ -257,7 +259,7 @@ mod avx512 {
                 if record {
                     // Step `step` of every lane in one store; a lane records from step 0 while
                     // it walks, so its path is the first `len` rows. In bounds: a lane walks at
-                    // most `stride` voxels, and some lane walks at every step.
+                    // most `max_steps` voxels, and some lane walks at every step.
                     _mm256_storeu_si256(
                         paths_ptr.add(step * LANES) as *mut _,
                         _mm512_cvtepi64_epi32(vidx),
