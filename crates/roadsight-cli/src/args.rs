@@ -145,6 +145,16 @@ pub enum Command {
         /// Seeds per method and setting (1 ..= K).
         #[arg(long, default_value_t = 3)]
         seeds: u64,
+        /// Seeds per GA setting (or for the ES) when they should differ from `--seeds`: the
+        /// paper ran each of its 16 settings once, `--ga-seeds 1 --seeds 10` does the same and
+        /// runs greedy and exact over 10 seeds.
+        #[arg(long)]
+        ga_seeds: Option<u64>,
+        /// The methods to run, of `ga` (or `es` for a ground-coverage scenario), `greedy`
+        /// and `exact`. Without the GA, greedy and exact get its nominal budget (population x
+        /// generations per searched sensor) instead of the poses it walked.
+        #[arg(long, value_delimiter = ',', default_values_t = ["ga".to_string(), "greedy".to_string(), "exact".to_string()])]
+        methods: Vec<String>,
         /// Chromosomes per generation (overrides `[optimize] population`; the ES's mu).
         #[arg(long)]
         population: Option<usize>,

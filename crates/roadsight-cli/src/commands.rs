@@ -237,13 +237,24 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Compare {
             scenario,
             seeds,
+            ga_seeds,
+            methods,
             population,
             generations,
             quiet,
             out,
         } => {
             let sc = Scenario::from_file(&scenario)?;
-            crate::placement::compare(&sc, &out, population, generations, seeds, quiet, limit)
+            let opts = crate::placement::CompareOpts {
+                population,
+                generations,
+                seeds,
+                ga_seeds: ga_seeds.unwrap_or(seeds),
+                methods,
+                quiet,
+                limit,
+            };
+            crate::placement::compare(&sc, &out, &opts)
         }
         Command::Site {
             source:

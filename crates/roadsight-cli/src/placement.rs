@@ -943,17 +943,22 @@ fn is_ground(sc: &Scenario) -> bool {
 /// `roadsight compare` for a ground-coverage scenario: AutoSCOOP's evolution strategy, greedy
 /// cover and the exact minimum cover over seeds, in one table. `--population` and
 /// `--generations` set the ES's mu and its epochs per sensor.
-#[allow(clippy::too_many_arguments)]
 fn compare_ground(
     sc: &Scenario,
     space: &OccupancySpace,
     out: &Path,
-    population: Option<usize>,
-    generations: Option<usize>,
-    seeds: u64,
-    quiet: bool,
-    limit: u64,
+    opts: &CompareOpts,
 ) -> Result<()> {
+    let CompareOpts {
+        population,
+        generations,
+        seeds,
+        ga_seeds,
+        quiet,
+        limit,
+        ..
+    } = *opts;
+    let (run_es, methods) = opts.pick("es")?;
     let mut es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
     if let Some(mu) = population {
         if mu == 0 {
@@ -986,10 +991,10 @@ fn compare_ground(
     let pb = if quiet {
         ProgressBar::hidden()
     } else {
-        ProgressBar::new(3 * seeds)
+        ProgressBar::new(if run_es { ga_seeds } else { 0 } + methods.len() as u64 * seeds)
     };
     let mut es_runs = Vec::new();
-    for s in 1..=seeds {
+    for s in (1..=ga_seeds).filter(|_| run_es) {
         let started = Instant::now();
         let p = EsParams {
             seed: s,
@@ -1007,13 +1012,15 @@ fn compare_ground(
         ));
         pb.inc(1);
     }
-    rows.push((format!("ES mu={} lambda={}", es.mu, es.lambda), es_runs));
+    if run_es {
+        rows.push((format!("ES mu={} lambda={}", es.mu, es.lambda), es_runs));
+    }
     let base = PlacementParams {
         memory_limit_bytes: limit,
         ..PlacementParams::from_table(sc.optimize.as_ref())?
     };
     let mut best: Option<(GroundPlan, &str, u64)> = None;
-    for method in [Method::Greedy, Method::Exact] {
+    for &method in &methods {
         let mut runs = Vec::new();
         for s in 1..=seeds {
             let p = PlacementParams {
@@ -1105,7 +1112,7 @@ fn compare_ground(
         }
     }
     let note = format!(
-        "ES: mu {}, lambda {}, at most {} epochs per sensor, goal {:.0} %, seeds 1..={seeds}; greedy and exact: the [optimize] lattice over the sensor areas shifted by each seed, every candidate cast once, within [optimize] time_limit_s. Proven minimal: runs whose count equals the lower bound over their own candidates (see compare.csv for the bounds).\n",
+        "ES: mu {}, lambda {}, at most {} epochs per sensor, goal {:.0} %, seeds 1..={ga_seeds}; greedy and exact: the [optimize] lattice over the sensor areas shifted by each seed, every candidate cast once, within [optimize] time_limit_s. Proven minimal: runs whose count equals the lower bound over their own candidates (see compare.csv for the bounds).\n",
         es.mu,
         es.lambda,
         es.max_epochs,
@@ -1146,6 +1153,57 @@ fn compare_ground(
     ))
 }
 
+/// What `roadsight compare` runs.
+pub struct CompareOpts {
+    /// Overrides the GA's population (the ES's mu).
+    pub population: Option<usize>,
+    /// Overrides the GA's generations (the ES's epochs per sensor).
+    pub generations: Option<usize>,
+    /// Seeds of greedy and exact.
+    pub seeds: u64,
+    /// Seeds per GA setting, or of the ES.
+    pub ga_seeds: u64,
+    /// The methods to run (`--methods`).
+    pub methods: Vec<String>,
+    /// No progress bar.
+    pub quiet: bool,
+    /// The memory limit in bytes.
+    pub limit: u64,
+}
+
+impl CompareOpts {
+    /// Whether the search method (`ga` or `es`, named `search`) runs, and which of greedy and
+    /// exact do, in that order.
+    fn pick(&self, search: &str) -> Result<(bool, Vec<Method>)> {
+        let mut run_search = false;
+        let mut picked = Vec::new();
+        for m in &self.methods {
+            match m.trim() {
+                s if s == search => run_search = true,
+                "greedy" => picked.push(Method::Greedy),
+                "exact" => picked.push(Method::Exact),
+                other => {
+                    return Err(BadInput(format!(
+                        "--methods: `{other}` is not a method of this comparison; use {search}, greedy or exact, separated by commas"
+                    ))
+                    .into());
+                }
+            }
+        }
+        if !run_search && picked.is_empty() {
+            return Err(BadInput(format!(
+                "--methods: name at least one of {search}, greedy and exact"
+            ))
+            .into());
+        }
+        let methods = [Method::Greedy, Method::Exact]
+            .into_iter()
+            .filter(|m| picked.contains(m))
+            .collect();
+        Ok((run_search, methods))
+    }
+}
+
 /// One row of the `compare` table: a method (and setting) over several seeds.
 struct Row {
     method: String,
@@ -1160,35 +1218,30 @@ struct Row {
 /// table with the best bound. The GA's budget per searched sensor is population x generations;
 /// greedy and exact get the same number of walked poses in all (their lattice, then refinement
 /// with what is left).
-pub fn compare(
-    sc: &Scenario,
-    out: &Path,
-    population: Option<usize>,
-    generations: Option<usize>,
-    seeds: u64,
-    quiet: bool,
-    limit: u64,
-) -> Result<()> {
+pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
     use rayon::prelude::*;
     use roadsight::optimize::sequential;
-    if seeds == 0 {
-        return Err(BadInput("--seeds must be at least 1".into()).into());
+    let CompareOpts {
+        population,
+        generations,
+        seeds,
+        ga_seeds,
+        quiet,
+        limit,
+        ..
+    } = *opts;
+    if seeds == 0 || ga_seeds == 0 {
+        return Err(BadInput("--seeds and --ga-seeds must be at least 1".into()).into());
     }
+    // Check the flags before the map is read.
+    opts.pick(if is_ground(sc) { "es" } else { "ga" })?;
     let (space, _) = load(sc, limit)?;
     if is_ground(sc) {
         std::fs::create_dir_all(out)
             .with_context(|| format!("creating the output folder {}", out.display()))?;
-        return compare_ground(
-            sc,
-            &space,
-            out,
-            population,
-            generations,
-            seeds,
-            quiet,
-            limit,
-        );
+        return compare_ground(sc, &space, out, opts);
     }
+    let (run_ga, methods) = opts.pick("ga")?;
     let ga = &crate::optimize::params(sc, None, population, generations)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
     std::fs::create_dir_all(out)
@@ -1211,7 +1264,8 @@ pub fn compare(
         .flat_map(|&c| [0.2, 0.1, 0.05, 0.02].map(|m| (c, m)))
         .collect();
     let runs: Vec<(usize, u64)> = (0..settings.len())
-        .flat_map(|i| (1..=seeds).map(move |s| (i, s)))
+        .filter(|_| run_ga)
+        .flat_map(|i| (1..=ga_seeds).map(move |s| (i, s)))
         .collect();
     let pb = if quiet {
         ProgressBar::hidden()
@@ -1243,6 +1297,7 @@ pub fn compare(
     let mut rows: Vec<Row> = settings
         .iter()
         .enumerate()
+        .filter(|_| run_ga)
         .map(|(i, (c, m))| {
             let mine: Vec<&(usize, f64, usize, f64)> =
                 ga_runs.iter().filter(|r| r.0 == i).collect();
@@ -1255,14 +1310,19 @@ pub fn compare(
             }
         })
         .collect();
-    // Equal budgets: the placement methods may walk as many poses as a GA run did on average.
-    let budget = ga_runs.iter().map(|r| r.2).sum::<usize>() / ga_runs.len().max(1);
+    // Equal budgets: the placement methods may walk as many poses as a GA run did on average
+    // (without GA runs, the GA's nominal budget).
+    let budget = if ga_runs.is_empty() {
+        ga.population * ga.generations * searched
+    } else {
+        ga_runs.iter().map(|r| r.2).sum::<usize>() / ga_runs.len()
+    };
     let base = PlacementParams {
         memory_limit_bytes: limit,
         ..PlacementParams::from_table(sc.optimize.as_ref())?
     };
     let mut best: Option<(LoPlacement, &str, u64)> = None;
-    for method in [Method::Greedy, Method::Exact] {
+    for &method in &methods {
         let mut row = Row {
             method: method_name(method).into(),
             values: Vec::new(),
@@ -1351,10 +1411,16 @@ pub fn compare(
         }
     }
     let note = format!(
-        "GA: population {}, {} generations per searched sensor ({} sensors), seeds 1..={seeds}; greedy and exact: the [optimize] lattice shifted by each seed, then refined, within the GA's mean of {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        "GA: population {}, {} generations per searched sensor ({} sensors), seeds 1..={ga_seeds}{}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}), then refined, within {} {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
         ga.population,
         ga.generations,
         searched,
+        if run_ga { "" } else { " (not run)" },
+        if run_ga {
+            "the GA's mean of"
+        } else {
+            "the GA's nominal budget of"
+        },
         thousands(budget),
     );
     roadsight::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;

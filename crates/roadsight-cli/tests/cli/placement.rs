@@ -147,3 +147,73 @@ fn an_unknown_method_is_refused() {
         .code(2)
         .stderr(predicates::str::contains("optimize.method"));
 }
+
+#[test]
+fn compare_runs_the_methods_named_with_their_own_seeds() {
+    let dir = small_site();
+    let text = std::fs::read_to_string(dir.path().join("scenario.toml")).unwrap()
+        + "[[sensors]]\nname = \"added\"\nmodel = \"vlp16\"\n\
+           search = { x = [1.0, 19.0], y = [1.0, 19.0], z = [1.5, 3.0] }\n\
+           [optimize]\ncandidate_step = { x = 6.0, y = 6.0, z = 1.5 }\n";
+    let s = dir.path().join("cmp.toml");
+    std::fs::write(&s, text).unwrap();
+    let out = dir.path().join("cmp");
+    roadsight()
+        .args(["compare", "--quiet", "--ga-seeds", "1", "--seeds", "2"])
+        .args([
+            "--methods",
+            "ga,exact",
+            "--population",
+            "4",
+            "--generations",
+            "2",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success();
+    let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    // 16 GA settings once each, exact over 2 seeds, no greedy.
+    assert_eq!(
+        rows.iter().filter(|r| r[0].starts_with("GA ")).count(),
+        16,
+        "{csv}"
+    );
+    assert!(
+        rows.iter()
+            .filter(|r| r[0].starts_with("GA "))
+            .all(|r| r[1] == "1"),
+        "{csv}"
+    );
+    assert_eq!(rows.iter().filter(|r| r[0] == "exact").count(), 2, "{csv}");
+    assert!(!rows.iter().any(|r| r[0] == "greedy"), "{csv}");
+    // Without the GA, greedy runs on the GA's nominal budget.
+    let out = dir.path().join("greedy");
+    roadsight()
+        .args(["compare", "--quiet", "--seeds", "1", "--methods", "greedy"])
+        .args(["--population", "4", "--generations", "2", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success()
+        .stdout(predicates::str::contains(
+            "nominal budget of 8 walked poses",
+        ));
+    let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 2, "{csv}");
+    for bad in ["ga,es", "", "exact,,greedy"] {
+        roadsight()
+            .args(["compare", "--quiet", "--methods", bad, "--out"])
+            .arg(dir.path().join("bad"))
+            .arg(&s)
+            .assert()
+            .code(2)
+            .stderr(predicates::str::contains("--methods"));
+    }
+}
