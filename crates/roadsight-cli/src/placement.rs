@@ -1337,6 +1337,9 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
             let probe = lo_candidates(sc, &space, &p)?.of.len();
             p.refine_evaluations = budget.saturating_sub(probe);
             p.refine = p.refine_evaluations > 0;
+            // A start's coordinate search ends after some hundred poses: the budget left
+            // refines as many of the best discrete selections as it lasts for.
+            p.refine_starts = 64;
             let r = place_lo(sc, &space, method, &p, true)?;
             row.values.push(r.lo as f64);
             row.walked.push(r.walked[0] + r.walked[1]);
@@ -1411,7 +1414,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
         }
     }
     let note = format!(
-        "GA: population {}, {} generations per searched sensor ({} sensors), seeds 1..={ga_seeds}{}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}), then refined, within {} {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        "GA: population {}, {} generations per searched sensor ({} sensors), seeds 1..={ga_seeds}{}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}), then refined from as many of its best selections (up to 64) as {} {} walked poses allow. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
         ga.population,
         ga.generations,
         searched,

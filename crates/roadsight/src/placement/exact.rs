@@ -8,7 +8,12 @@
 //!
 //! Two solvers: `microlp` (pure Rust, always built) and HiGHS (cargo feature `highs`). A time
 //! limit returns the best solution found; the bound is then the best of the caller's bound
-//! (from the greedy) and the LP relaxation, so the reported gap always holds.
+//! (from the greedy), the LP relaxation and, with HiGHS, the dual bound its branch and bound
+//! proved, so the reported gap always holds. Both solvers start from the caller's selection
+//! (the greedy's), with every element it covers marked covered, so the start is feasible.
+//!
+//! `ROADSIGHT_HIGHS_LOG=FILE` writes HiGHS's own log (presolve, the bound as the search goes)
+//! to `FILE`.
 
 use std::time::Instant;
 
@@ -92,6 +97,8 @@ pub struct Exact {
 struct Model {
     vars: ProblemVariables,
     x: Vec<Variable>,
+    /// The covered-element variables and the candidates that see their element.
+    y: Vec<(Variable, Vec<usize>)>,
     objective: Expression,
     covered: Expression,
     constraints: Vec<Constraint>,
@@ -115,7 +122,8 @@ fn build(sets: &CoverageSets, integral: bool) -> Model {
     }
     let mut covered = Expression::with_capacity(n);
     let mut constraints = Vec::new();
-    for (e, cands) in seen_by.iter().enumerate() {
+    let mut ys = Vec::new();
+    for (e, cands) in seen_by.into_iter().enumerate() {
         let w = sets.weights[e] as f64;
         match cands.as_slice() {
             [] => {}
@@ -125,12 +133,14 @@ fn build(sets: &CoverageSets, integral: bool) -> Model {
                 covered.add_mul(w, y);
                 let links: Expression = cands.iter().map(|&c| x[c]).sum();
                 constraints.push(good_lp::constraint::leq(y, links));
+                ys.push((y, cands));
             }
         }
     }
     Model {
         vars,
         x,
+        y: ys,
         objective: Expression::default(),
         covered,
         constraints,
@@ -160,24 +170,38 @@ fn cost_expr(cons: &Constraints, x: &[Variable]) -> Expression {
     e
 }
 
-/// Solves `model` and returns the `x` values and whether they are proven optimal.
-fn solve<M>(model: M, x: &[Variable]) -> std::result::Result<(Vec<f64>, bool), String>
+/// What one solve gave.
+struct Outcome {
+    /// The `x` values.
+    values: Vec<f64>,
+    /// Whether the solver proved them optimal.
+    optimal: bool,
+    /// The bound on the optimum the solver proved (HiGHS's dual bound), if it reports one.
+    bound: Option<f64>,
+}
+
+/// Runs `f`, turning a panic of the solver (microlp asserts on integrality) into an error: it
+/// must not take the program down, the caller falls back to the greedy answer.
+fn guarded(
+    f: impl FnOnce() -> std::result::Result<Outcome, String>,
+) -> std::result::Result<Outcome, String> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f))
+        .unwrap_or_else(|_| Err("the solver stopped on an internal error".into()))
+}
+
+/// Solves `model` through `good_lp` and returns the `x` values and whether they are optimal.
+fn solve<M>(model: M, x: &[Variable]) -> std::result::Result<Outcome, String>
 where
     M: SolverModel<Error = ResolutionError>,
 {
-    // A solver that panics (microlp asserts on integrality) must not take the program down:
-    // the caller falls back to the greedy answer.
-    let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        model.solve().map(|s| {
-            let values: Vec<f64> = x.iter().map(|v| s.value(*v)).collect();
-            (values, matches!(s.status(), SolutionStatus::Optimal))
+    guarded(|| {
+        let s = model.solve().map_err(|e| e.to_string())?;
+        Ok(Outcome {
+            values: x.iter().map(|v| s.value(*v)).collect(),
+            optimal: matches!(s.status(), SolutionStatus::Optimal),
+            bound: None,
         })
-    }));
-    match run {
-        Ok(Ok(v)) => Ok(v),
-        Ok(Err(e)) => Err(e.to_string()),
-        Err(_) => Err("the solver stopped on an internal error".into()),
-    }
+    })
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -195,9 +219,16 @@ fn run(
     integral: bool,
     time_limit_s: f64,
     warm: &[usize],
-) -> std::result::Result<(Vec<f64>, bool), String> {
+) -> std::result::Result<Outcome, String> {
     let mut m = build(sets, integral);
     m.constraints.extend(caps(cons, &m.x));
+    // Each variable's column: the order the variables were made in.
+    let column: std::collections::HashMap<Variable, usize> = m
+        .vars
+        .iter_variables_with_def()
+        .enumerate()
+        .map(|(i, (v, _))| (v, i))
+        .collect();
     let problem = match sense {
         Sense::MaxCoverage => {
             if let Some(b) = cons.budget {
@@ -218,10 +249,16 @@ fn run(
     for &c in warm {
         start[c] = true;
     }
+    // The start with the elements it covers marked covered: a feasible point of the model.
+    let on = |b: bool| if b { 1.0 } else { 0.0 };
     let initial: Vec<(Variable, f64)> =
         m.x.iter()
             .zip(&start)
-            .map(|(v, &on)| (*v, if on { 1.0 } else { 0.0 }))
+            .map(|(v, &s)| (*v, on(s)))
+            .chain(
+                m.y.iter()
+                    .map(|(v, cands)| (*v, on(cands.iter().any(|&c| start[c])))),
+            )
             .collect();
     let limit = time_limit_s.max(0.01);
     match solver {
@@ -235,41 +272,98 @@ fn run(
             }
             solve(model, &m.x)
         }
-        MilpSolver::Highs => highs_run(problem, m.constraints, &m.x, limit, integral, initial),
+        MilpSolver::Highs => {
+            let x: Vec<usize> = m.x.iter().map(|v| column[v]).collect();
+            let initial: Vec<(usize, f64)> = initial.iter().map(|(v, s)| (column[v], *s)).collect();
+            highs_run(problem, m.constraints, &x, limit, integral, &initial)
+        }
     }
 }
 
+/// HiGHS through its own crate rather than `good_lp`'s solution, which drops the dual bound
+/// of a search the time limit stopped.
 #[cfg(feature = "highs")]
 fn highs_run(
     problem: good_lp::variable::UnsolvedProblem,
     constraints: Vec<Constraint>,
-    x: &[Variable],
+    x: &[usize],
     limit: f64,
     integral: bool,
-    initial: Vec<(Variable, f64)>,
-) -> std::result::Result<(Vec<f64>, bool), String> {
-    let mut model = problem
-        .using(good_lp::highs)
-        .with_all(constraints)
-        .set_time_limit(limit)
-        .set_threads(1)
-        .set_mip_rel_gap(0.0)
-        .map_err(|e| e.to_string())?;
-    if integral {
-        model = model.with_initial_solution(initial);
-    }
-    solve(model, x)
+    initial: &[(usize, f64)],
+) -> std::result::Result<Outcome, String> {
+    use highs::{HighsModelStatus as S, HighsSolutionStatus};
+    guarded(|| {
+        let mut model = problem
+            .using(good_lp::highs)
+            .with_all(constraints)
+            .try_into_inner()
+            .map_err(|e| e.to_string())?;
+        model.make_quiet();
+        let option = |e: highs::TrySetOptionError| format!("HiGHS option: {e:?}");
+        if let Some(log) = std::env::var_os("ROADSIGHT_HIGHS_LOG") {
+            let log = log.to_string_lossy().into_owned();
+            model
+                .try_set_option("log_file", log.as_str())
+                .map_err(option)?;
+            model.try_set_option("output_flag", true).map_err(option)?;
+            model
+                .try_set_option("log_to_console", false)
+                .map_err(option)?;
+        }
+        model.try_set_option("time_limit", limit).map_err(option)?;
+        model.try_set_option("threads", 1i32).map_err(option)?;
+        model.try_set_option("mip_rel_gap", 0.0).map_err(option)?;
+        if integral {
+            let mut cols = vec![0.0; model.num_cols()];
+            for &(col, value) in initial {
+                cols[col] = value;
+            }
+            model
+                .try_set_solution(Some(&cols), None, None, None)
+                .map_err(|e| format!("HiGHS start: {e:?}"))?;
+        }
+        let solved = model.try_solve().map_err(|e| format!("HiGHS: {e:?}"))?;
+        let optimal = match solved.status() {
+            // A MIP's gap is 0 when proven (infinite for the relaxation, which has none).
+            S::Optimal => solved.mip_gap() <= 0.0 || !integral,
+            S::ReachedTimeLimit
+            | S::ReachedSolutionLimit
+            | S::ReachedInterrupt
+            | S::ReachedIterationLimit
+            | S::ReachedMemoryLimit
+            | S::ObjectiveBound
+            | S::ObjectiveTarget => false,
+            other => return Err(format!("HiGHS stopped: {other:?}")),
+        };
+        if solved.primal_solution_status() != HighsSolutionStatus::Feasible {
+            return Err("HiGHS found no solution".into());
+        }
+        let bound = if integral {
+            solved
+                .double_info_value(c"mip_dual_bound")
+                .ok()
+                .filter(|b| b.is_finite())
+        } else {
+            None
+        };
+        let columns = solved.get_solution();
+        Ok(Outcome {
+            values: x.iter().map(|&col| columns.columns()[col]).collect(),
+            optimal,
+            bound,
+        })
+    })
 }
 
 #[cfg(not(feature = "highs"))]
 fn highs_run(
     _: good_lp::variable::UnsolvedProblem,
     _: Vec<Constraint>,
-    _: &[Variable],
+    _: &[usize],
     _: f64,
     _: bool,
-    _: Vec<(Variable, f64)>,
-) -> std::result::Result<(Vec<f64>, bool), String> {
+    _: &[(usize, f64)],
+) -> std::result::Result<Outcome, String> {
     Err("this roadsight was built without HiGHS (cargo feature `highs`)".into())
 }
 
@@ -294,21 +388,31 @@ pub fn max_coverage(
     cons.validate(sets.candidates())?;
     let started = Instant::now();
     let sense = Sense::MaxCoverage;
-    let (mut chosen, optimal) = match run(sets, cons, sense, solver, true, time_limit_s, warm) {
-        Ok((values, optimal)) => (chosen_of(&values), optimal),
-        Err(_) => (warm.to_vec(), false),
-    };
+    let (mut chosen, optimal, proved) =
+        match run(sets, cons, sense, solver, true, time_limit_s, warm) {
+            Ok(o) => (chosen_of(&o.values), o.optimal, o.bound),
+            Err(_) => (warm.to_vec(), false, None),
+        };
     if sets.value(&chosen) < sets.value(warm) || !feasible(cons, &chosen) {
         chosen = warm.to_vec();
     }
     chosen.sort_unstable();
     let value = sets.value(&chosen);
     let mut best_bound = bound;
+    if let Some(b) = proved {
+        // Round the solver's tolerance outwards: the bound must not fall below the optimum.
+        best_bound = best_bound.min(b * (1.0 + 1e-7) + 1e-6);
+    }
     if optimal {
         best_bound = value as f64;
     } else {
         let left = (time_limit_s - started.elapsed().as_secs_f64()).max(1.0);
-        if let Ok((values, true)) = run(sets, cons, sense, solver, false, left, &[]) {
+        if let Ok(Outcome {
+            values,
+            optimal: true,
+            ..
+        }) = run(sets, cons, sense, solver, false, left, &[])
+        {
             best_bound = best_bound.min(relaxed_value(sets, &values));
         }
     }
@@ -348,21 +452,30 @@ pub fn min_cost(
     let started = Instant::now();
     let sense = Sense::MinCost { goal };
     let cost = |c: &[usize]| super::greedy::cost_of(cons, c);
-    let (mut chosen, optimal) = match run(sets, cons, sense, solver, true, time_limit_s, warm) {
-        Ok((values, optimal)) => (chosen_of(&values), optimal),
-        Err(_) => (warm.to_vec(), false),
-    };
+    let (mut chosen, optimal, proved) =
+        match run(sets, cons, sense, solver, true, time_limit_s, warm) {
+            Ok(o) => (chosen_of(&o.values), o.optimal, o.bound),
+            Err(_) => (warm.to_vec(), false, None),
+        };
     if sets.value(&chosen) < goal || cost(&chosen) > cost(warm) || !feasible(cons, &chosen) {
         chosen = warm.to_vec();
     }
     chosen.sort_unstable();
     let mut best_bound = bound;
+    if let Some(b) = proved {
+        best_bound = best_bound.max(b * (1.0 - 1e-7) - 1e-6);
+    }
     let c = cost(&chosen);
     if optimal {
         best_bound = c;
     } else {
         let left = (time_limit_s - started.elapsed().as_secs_f64()).max(1.0);
-        if let Ok((values, true)) = run(sets, cons, sense, solver, false, left, &[]) {
+        if let Ok(Outcome {
+            values,
+            optimal: true,
+            ..
+        }) = run(sets, cons, sense, solver, false, left, &[])
+        {
             let lp: f64 = values.iter().zip(&cons.cost).map(|(v, c)| v * c).sum();
             best_bound = best_bound.max(lp);
         }

@@ -301,6 +301,63 @@ fn highs_and_microlp_agree() {
     }
 }
 
+/// HiGHS stopped by its time limit reports the dual bound its search proved; that bound must
+/// still hold against the optimum of an unhurried run, and the answer is never worse than the
+/// start it was given.
+#[cfg(feature = "highs")]
+#[test]
+fn a_time_limited_highs_reports_a_bound_that_holds() {
+    // Large enough that HiGHS is still searching after 0.02 s and 0.3 s.
+    for seed in 0..2 {
+        let n = 300;
+        let sets = CoverageSets::from_items(&instance(500 + seed, n, 5000));
+        let cons = Constraints::cardinality(n, 10);
+        let sel = greedy::lazy_greedy(&sets, &cons).unwrap();
+        let run = |limit: f64| {
+            exact::max_coverage(
+                &sets,
+                &cons,
+                MilpSolver::Highs,
+                limit,
+                &sel.chosen,
+                sel.bound,
+            )
+            .unwrap()
+        };
+        let full = run(120.0);
+        assert!(full.optimal, "seed {seed}");
+        for quick in [run(0.02), run(0.3)] {
+            assert!(quick.value >= sel.value, "seed {seed}");
+            assert!(quick.bound >= full.value as f64, "seed {seed}");
+            assert!(quick.bound <= sel.bound, "seed {seed}");
+        }
+        let goal = sets.total() * 8 / 10;
+        let g = greedy::greedy_cover(&sets, &cons, goal).unwrap();
+        let run = |limit: f64| {
+            exact::min_cost(
+                &sets,
+                &cons,
+                goal,
+                MilpSolver::Highs,
+                limit,
+                &g.chosen,
+                g.bound,
+            )
+            .unwrap()
+        };
+        let full = run(120.0);
+        assert!(full.optimal, "seed {seed}");
+        for quick in [run(0.02), run(0.3)] {
+            assert!(sets.value(&quick.chosen) >= goal, "seed {seed}");
+            assert!(
+                quick.cost <= greedy::cost_of(&cons, &g.chosen) + 1e-9,
+                "seed {seed}"
+            );
+            assert!(quick.bound <= full.cost + 1e-9, "seed {seed}");
+        }
+    }
+}
+
 #[test]
 fn branch_and_bound_against_brute_force() {
     use roadsight::placement::bnb;
