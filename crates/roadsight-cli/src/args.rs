@@ -151,10 +151,14 @@ pub enum Command {
         #[arg(long)]
         ga_seeds: Option<u64>,
         /// The methods to run, of `ga` (or `es` for a ground-coverage scenario), `greedy`
-        /// and `exact`. Without the GA, greedy and exact get its nominal budget (population x
-        /// generations per searched sensor) instead of the poses it walked.
-        #[arg(long, value_delimiter = ',', default_values_t = ["ga".to_string(), "greedy".to_string(), "exact".to_string()])]
+        /// and `exact` (default: all three). Without the GA, greedy and exact get its nominal
+        /// budget (population x generations per searched sensor) instead of the poses it walked.
+        #[arg(long, value_delimiter = ',')]
         methods: Vec<String>,
+        /// Poses greedy and exact may walk per run (their lattice, then refinement) instead of
+        /// the GA's mean: to rerun them alone at the budget of an earlier comparison.
+        #[arg(long)]
+        budget: Option<usize>,
         /// Chromosomes per generation (overrides `[optimize] population`; the ES's mu).
         #[arg(long)]
         population: Option<usize>,

@@ -239,6 +239,7 @@ pub fn run(cli: Cli) -> Result<()> {
             seeds,
             ga_seeds,
             methods,
+            budget,
             population,
             generations,
             quiet,
@@ -251,6 +252,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 seeds,
                 ga_seeds: ga_seeds.unwrap_or(seeds),
                 methods,
+                budget,
                 quiet,
                 limit,
             };

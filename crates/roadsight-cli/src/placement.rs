@@ -1163,8 +1163,10 @@ pub struct CompareOpts {
     pub seeds: u64,
     /// Seeds per GA setting, or of the ES.
     pub ga_seeds: u64,
-    /// The methods to run (`--methods`).
+    /// The methods to run (`--methods`); none named: all.
     pub methods: Vec<String>,
+    /// Poses greedy and exact may walk per run, instead of the GA's mean (`--budget`).
+    pub budget: Option<usize>,
     /// No progress bar.
     pub quiet: bool,
     /// The memory limit in bytes.
@@ -1175,6 +1177,9 @@ impl CompareOpts {
     /// Whether the search method (`ga` or `es`, named `search`) runs, and which of greedy and
     /// exact do, in that order.
     fn pick(&self, search: &str) -> Result<(bool, Vec<Method>)> {
+        if self.methods.is_empty() {
+            return Ok((true, vec![Method::Greedy, Method::Exact]));
+        }
         let mut run_search = false;
         let mut picked = Vec::new();
         for m in &self.methods {
@@ -1312,10 +1317,16 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
         .collect();
     // Equal budgets: the placement methods may walk as many poses as a GA run did on average
     // (without GA runs, the GA's nominal budget).
-    let budget = if ga_runs.is_empty() {
-        ga.population * ga.generations * searched
-    } else {
-        ga_runs.iter().map(|r| r.2).sum::<usize>() / ga_runs.len()
+    let (budget, whose) = match opts.budget {
+        Some(b) => (b, "a budget of"),
+        None if ga_runs.is_empty() => (
+            ga.population * ga.generations * searched,
+            "the GA's nominal budget of",
+        ),
+        None => (
+            ga_runs.iter().map(|r| r.2).sum::<usize>() / ga_runs.len(),
+            "the GA's mean of",
+        ),
     };
     let base = PlacementParams {
         memory_limit_bytes: limit,
@@ -1419,11 +1430,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
         ga.generations,
         searched,
         if run_ga { "" } else { " (not run)" },
-        if run_ga {
-            "the GA's mean of"
-        } else {
-            "the GA's nominal budget of"
-        },
+        whose,
         thousands(budget),
     );
     roadsight::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;

@@ -207,6 +207,28 @@ fn compare_runs_the_methods_named_with_their_own_seeds() {
         ));
     let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
     assert_eq!(csv.lines().count(), 2, "{csv}");
+    // An explicit budget: the lattice and the refinement walk no more than it allows, unless
+    // the lattice alone is larger.
+    let out = dir.path().join("budget");
+    roadsight()
+        .args(["compare", "--quiet", "--seeds", "1", "--methods", "exact"])
+        .args(["--budget", "40", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("a budget of 40 walked poses"));
+    let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
+    let walked: usize = csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .nth(3)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(walked <= 40, "{csv}");
     for bad in ["ga,es", "", "exact,,greedy"] {
         roadsight()
             .args(["compare", "--quiet", "--methods", bad, "--out"])

@@ -265,7 +265,9 @@ pub fn max_coverage_starts(
         _ => MILP_NONZEROS,
     };
     let big = sets.nonzeros() > limit;
-    if use_exact(method, plan.gap) && !optimal_greedy && big {
+    // A proven greedy answer still goes through branch and bound when more starts are asked
+    // for: it finds the next best selections for the refinement.
+    if use_exact(method, plan.gap) && (!optimal_greedy || starts > 1) && big {
         if let Some(items) = items {
             let left = (time_limit_s - started.elapsed().as_secs_f64()).max(0.0);
             let b = bnb::max_coverage_top(items, cons, &sel.chosen, left, starts.max(1));
@@ -274,7 +276,7 @@ pub fn max_coverage_starts(
             plan.cost = greedy::cost_of(cons, &b.chosen);
             plan.chosen = b.chosen;
             plan.bound = plan.bound.min(b.bound).max(plan.value as f64);
-            plan.optimal = b.optimal;
+            plan.optimal = b.optimal || optimal_greedy;
             plan.gap = greedy::relative_gap(plan.value as f64, plan.bound);
             plan.method = "exact";
             plan.solver = Some("branch-and-bound");

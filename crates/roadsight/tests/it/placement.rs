@@ -381,3 +381,41 @@ fn branch_and_bound_against_brute_force() {
         assert!(t.value >= sel.value && t.bound >= opt as f64, "seed {seed}");
     }
 }
+
+/// A single sensor's greedy answer is proven at once; asked for several starts, branch and
+/// bound still gives the next best selections, best first, for the refinement to start from.
+#[test]
+fn more_starts_than_a_proven_greedy_answer() {
+    let n = 60;
+    // Scattered sets, so that few elements merge and the model goes to branch and bound.
+    let mut rng = Pcg64::seed_from_u64(77);
+    let items: Vec<RoaringBitmap> = (0..n)
+        .map(|_| {
+            let k = rng.random_range(1000..3000);
+            (0..k).map(|_| rng.random_range(0..20_000u32)).collect()
+        })
+        .collect();
+    let sets = CoverageSets::from_items(&items);
+    assert!(sets.nonzeros() > placement::MICROLP_NONZEROS);
+    let cons = Constraints::cardinality(n, 1);
+    let plan = placement::max_coverage_starts(
+        &sets,
+        Some(&items),
+        &cons,
+        Method::Exact,
+        MilpSolver::Microlp,
+        30.0,
+        5,
+    )
+    .unwrap();
+    assert!(plan.optimal);
+    let best = (0..n).map(|c| sets.value(&[c])).max().unwrap();
+    assert_eq!(plan.value, best);
+    assert_eq!(plan.starts.len(), 5);
+    assert_eq!(plan.starts[0], plan.chosen);
+    let values: Vec<u64> = plan.starts.iter().map(|s| sets.value(s)).collect();
+    assert!(values.windows(2).all(|w| w[0] >= w[1]), "{values:?}");
+    let mut all: Vec<u64> = (0..n).map(|c| sets.value(&[c])).collect();
+    all.sort_unstable_by(|a, b| b.cmp(a));
+    assert_eq!(values, all[..5].to_vec());
+}
