@@ -1425,11 +1425,16 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
         }
     }
     let note = format!(
-        "GA: population {}, {} generations per searched sensor ({} sensors), seeds 1..={ga_seeds}{}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}), then refined from as many of its best selections (up to 64) as {} {} walked poses allow. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}), then refined from as many of its best selections (up to 64) as {} {} walked poses allow. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        if run_ga { "" } else { " (not run)" },
         ga.population,
         ga.generations,
         searched,
-        if run_ga { "" } else { " (not run)" },
+        if run_ga {
+            format!(", seeds 1..={ga_seeds}")
+        } else {
+            String::new()
+        },
         whose,
         thousands(budget),
     );
