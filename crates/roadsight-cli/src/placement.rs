@@ -948,6 +948,7 @@ fn compare_ground(
     space: &OccupancySpace,
     out: &Path,
     opts: &CompareOpts,
+    (run_es, methods): (bool, Vec<Method>),
 ) -> Result<()> {
     let CompareOpts {
         population,
@@ -958,7 +959,6 @@ fn compare_ground(
         limit,
         ..
     } = *opts;
-    let (run_es, methods) = opts.pick("es")?;
     let mut es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
     if let Some(mu) = population {
         if mu == 0 {
@@ -1238,15 +1238,15 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
     if seeds == 0 || ga_seeds == 0 {
         return Err(BadInput("--seeds and --ga-seeds must be at least 1".into()).into());
     }
-    // Check the flags before the map is read.
-    opts.pick(if is_ground(sc) { "es" } else { "ga" })?;
+    // The flags are checked before the map is read.
+    let picked = opts.pick(if is_ground(sc) { "es" } else { "ga" })?;
     let (space, _) = load(sc, limit)?;
     if is_ground(sc) {
         std::fs::create_dir_all(out)
             .with_context(|| format!("creating the output folder {}", out.display()))?;
-        return compare_ground(sc, &space, out, opts);
+        return compare_ground(sc, &space, out, opts, picked);
     }
-    let (run_ga, methods) = opts.pick("ga")?;
+    let (run_ga, methods) = picked;
     let ga = &crate::optimize::params(sc, None, population, generations)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
     std::fs::create_dir_all(out)

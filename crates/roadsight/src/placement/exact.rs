@@ -222,13 +222,16 @@ fn run(
 ) -> std::result::Result<Outcome, String> {
     let mut m = build(sets, integral);
     m.constraints.extend(caps(cons, &m.x));
-    // Each variable's column: the order the variables were made in.
-    let column: std::collections::HashMap<Variable, usize> = m
-        .vars
-        .iter_variables_with_def()
-        .enumerate()
-        .map(|(i, (v, _))| (v, i))
-        .collect();
+    // HiGHS's column of each variable: the order the variables were made in.
+    let column: std::collections::HashMap<Variable, usize> = match solver {
+        MilpSolver::Highs => m
+            .vars
+            .iter_variables_with_def()
+            .enumerate()
+            .map(|(i, (v, _))| (v, i))
+            .collect(),
+        MilpSolver::Microlp => Default::default(),
+    };
     let problem = match sense {
         Sense::MaxCoverage => {
             if let Some(b) = cons.budget {
