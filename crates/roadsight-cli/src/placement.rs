@@ -13,7 +13,7 @@ use roadsight::optimize::search::SearchSpace;
 use roadsight::placement::candidates::{self, area_lattice, lattice, offsets};
 use roadsight::placement::greedy::Constraints;
 use roadsight::placement::params::PlacementParams;
-use roadsight::placement::refine::{RefineParams, refine};
+use roadsight::placement::refine::{RefineParams, refine_race};
 use roadsight::placement::robust::{Robustness, robustness};
 use roadsight::placement::sets::{CoverageSets, roaring_of};
 use roadsight::placement::{self, Method, Plan};
@@ -218,6 +218,9 @@ pub struct LoPlacement {
     pub sizes: [usize; 3],
     /// Poses walked: candidates, then refinement.
     pub walked: [usize; 2],
+    /// The refinement's race: which start won (0: the discrete answer), and how many starts
+    /// climbed at each step size.
+    pub race: Option<(usize, Vec<usize>)>,
     /// Wall time.
     pub seconds: f64,
 }
@@ -334,43 +337,45 @@ pub fn place_lo(
             placement::min_cost(&sets, &cons, need, method, p.solver, p.time_limit_s)?
         }
     };
-    // Refine from each of the best discrete selections while the budget lasts; keep the best.
+    // Refine from the best discrete selections, by successive halving within the budget.
     let mut chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
     let mut poses: Vec<Pose> = chosen.iter().map(|(_, q)| *q).collect();
     let mut refine_walked = 0;
+    let mut race = None;
     if p.refine && !chosen.is_empty() && p.refine_evaluations > 0 {
-        let steps = p.candidate_step.map(|s| s * p.refine_first_step);
-        let mut best_value = 0u64;
-        for start_set in plan.starts.iter().take(p.refine_starts.max(1)) {
-            let left = p.refine_evaluations.saturating_sub(refine_walked);
-            if left <= start_set.len() {
-                break;
-            }
-            let these: Vec<(usize, Pose)> = start_set.iter().map(|&c| cands.of[c]).collect();
-            let start: Vec<Pose> = these.iter().map(|(_, q)| *q).collect();
-            let r = refine(
-                &start,
-                &vec![true; start.len()],
-                &RefineParams {
-                    steps,
-                    halvings: p.refine_halvings,
-                    max_evaluations: left,
-                },
-                &RoaringBitmap::new(),
-                |i, q| allowed(&cands.groups[these[i].0], &start[i], q, space),
-                |i, q| {
-                    roaring_of(
-                        &eval.cover(&cands.groups[these[i].0].beams, q),
-                        Some(&fixed_union),
-                    )
-                },
-            );
-            refine_walked += r.evaluations;
-            if r.value > best_value {
-                best_value = r.value;
-                chosen = these;
-                poses = r.poses;
-            }
+        let starts: Vec<Vec<(usize, Pose)>> = plan
+            .starts
+            .iter()
+            .take(p.refine_starts.max(1))
+            .map(|set| set.iter().map(|&c| cands.of[c]).collect())
+            .collect();
+        let start_poses: Vec<Vec<Pose>> = starts
+            .iter()
+            .map(|s| s.iter().map(|(_, q)| *q).collect())
+            .collect();
+        let raced = refine_race(
+            &start_poses,
+            &vec![true; chosen.len()],
+            &RefineParams {
+                steps: p.candidate_step.map(|s| s * p.refine_first_step),
+                halvings: p.refine_halvings,
+                max_evaluations: p.refine_evaluations,
+                seed: p.seed,
+            },
+            &RoaringBitmap::new(),
+            |k, i, q| allowed(&cands.groups[starts[k][i].0], &start_poses[k][i], q, space),
+            |k, i, q| {
+                roaring_of(
+                    &eval.cover(&cands.groups[starts[k][i].0].beams, q),
+                    Some(&fixed_union),
+                )
+            },
+        );
+        if let Some(r) = raced {
+            refine_walked = r.evaluations;
+            race = Some((r.start, r.survivors));
+            chosen = starts[r.start].clone();
+            poses = r.best.poses;
         }
     }
     let mut sensors: Vec<(String, String, Pose, &'static str)> = fixed
@@ -404,6 +409,7 @@ pub fn place_lo(
         robust: robustness(&sets_of),
         sizes: [sets.candidates(), sets.elements(), sets.nonzeros()],
         walked: [unique.len(), refine_walked],
+        race,
         plan,
         seconds: started.elapsed().as_secs_f64(),
     })
@@ -514,6 +520,8 @@ pub fn optimize(
         "robustness": robust_json(&r.robust, &labels),
         "poses_walked": r.walked[0] + r.walked[1],
         "refine_poses": r.walked[1],
+        "refine_from_start": r.race.as_ref().map(|r| r.0),
+        "refine_survivors": r.race.as_ref().map(|r| r.1.clone()),
         "elapsed_s": r.seconds,
     });
     if p.goal_lo.is_some() {
@@ -1348,8 +1356,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
             let probe = lo_candidates(sc, &space, &p)?.of.len();
             p.refine_evaluations = budget.saturating_sub(probe);
             p.refine = p.refine_evaluations > 0;
-            // A start's coordinate search ends after some hundred poses: the budget left
-            // refines as many of the best discrete selections as it lasts for.
+            // The refinement races up to 64 of the best discrete selections within the budget.
             p.refine_starts = 64;
             let r = place_lo(sc, &space, method, &p, true)?;
             row.values.push(r.lo as f64);

@@ -163,6 +163,15 @@ fn from_cityjson_writes_a_site_that_optimizes() {
         "{r}"
     );
     assert!(r["lo"].as_u64().unwrap() > 0);
+    // The refinement raced its starts (the default 4 at most) and spent its budget.
+    assert!(
+        r["lo"].as_u64().unwrap() >= r["discrete_lo"].as_u64().unwrap(),
+        "{r}"
+    );
+    let survivors = r["refine_survivors"].as_array().unwrap();
+    assert!((1..=4).contains(&survivors[0].as_u64().unwrap()), "{r}");
+    assert!(r["refine_from_start"].as_u64().unwrap() < survivors[0].as_u64().unwrap());
+    assert!(r["refine_poses"].as_u64().unwrap() <= 400, "{r}");
     // The same model with only LOD1, into one cloud.
     let cloud = dir.path().join("lod1.ply");
     roadsight()

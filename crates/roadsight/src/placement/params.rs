@@ -13,7 +13,7 @@
 //! refine_evaluations = 400
 //! refine_halvings = 4
 //! refine_first_step = 0.5    # the refinement's first steps, as a fraction of the lattice's
-//! refine_starts = 4          # refine from the 4 best discrete selections, keep the best
+//! refine_starts = 4          # race the 4 best discrete selections by successive halving
 //! seed = 1                   # shifts the candidate lattice within a step
 //! ```
 
