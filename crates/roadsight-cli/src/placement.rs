@@ -1432,7 +1432,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
         }
     }
     let note = format!(
-        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}), then refined from as many of its best selections (up to 64) as {} {} walked poses allow. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}), then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
         if run_ga { "" } else { " (not run)" },
         ga.population,
         ga.generations,

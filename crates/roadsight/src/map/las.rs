@@ -230,6 +230,12 @@ fn precheck<R: Read + Seek>(
 /// points of 28 bytes). Writers use 50,000 points, a few MB.
 const MAX_LAZ_CHUNK_BYTES: u64 = 256 << 20;
 
+/// The most points a byte of a LAZ chunk may declare. LASzip's adaptive models cost some
+/// hundredths of a bit per point at best (a few symbols a point, each model's likeliest symbol
+/// at most 1 - 2^-15 or so); a flat grid of ground points, the most regular data a map holds,
+/// packs 20 to 50 points a byte. This is a guard against garbage, well above both.
+const MAX_LAZ_POINTS_PER_BYTE: u64 = 4096;
+
 /// Refuses a chunk table whose chunks hold more bytes than the file, or more points than
 /// [`MAX_LAZ_CHUNK_BYTES`] of records: the parallel decoder reserves both before decoding (found
 /// by fuzzing: a corrupt table asked for 4 GB). The table itself is read with `laz`'s own reader,
@@ -266,23 +272,28 @@ fn check_chunk_entries<R: Read + Seek>(
         Err(_) => return Err(corrupt("the LAZ chunk table cannot be decoded")),
     };
     let record = u64::from(raw.point_data_record_length).max(1);
-    let biggest = table
+    // The table must account for the header's points (found by fuzzing: a 500-byte file
+    // declaring hundreds of millions of points decoded garbage into 14 GB). With fixed-size
+    // chunks every entry counts a whole chunk, so the sum may exceed the header's, never fall
+    // short of it.
+    let fixed = !vlr.uses_variable_size_chunks();
+    let listed = table
         .as_ref()
         .iter()
-        .map(|e| e.point_count)
-        .max()
-        .unwrap_or(0);
-    // No LAZ point takes less than half a bit (found by fuzzing: a 500-byte file declaring
-    // hundreds of millions of points decoded garbage into 14 GB); the last chunk may be partial.
-    if total > file_len.saturating_mul(16).saturating_add(biggest) {
+        .fold(0u64, |n, e| n.saturating_add(e.point_count));
+    if total > listed {
         return Err(corrupt(&format!(
-            "the header declares {total} points, more than a {file_len}-byte LAZ file can hold"
+            "the header declares {total} points, its LAZ chunk table {listed}"
         )));
     }
+    let entries = table.as_ref().len();
     let mut bytes = 0u64;
     for (i, e) in table.as_ref().iter().enumerate() {
         bytes = bytes.saturating_add(e.byte_count);
-        if bytes > file_len || e.point_count.saturating_mul(record) > MAX_LAZ_CHUNK_BYTES {
+        // A fixed-size table's last entry counts a whole chunk for what may be a few points.
+        let dense = !(fixed && i + 1 == entries)
+            && e.point_count > e.byte_count.max(1).saturating_mul(MAX_LAZ_POINTS_PER_BYTE);
+        if bytes > file_len || e.point_count.saturating_mul(record) > MAX_LAZ_CHUNK_BYTES || dense {
             return Err(Error::parse(
                 path,
                 None,
@@ -665,6 +676,23 @@ mod tests {
             .unwrap();
         }
         w.close().unwrap();
+    }
+
+    #[test]
+    fn a_laz_of_very_regular_points_reads_back() {
+        // A flat grid of ground, as `site from-osm` writes: LASzip packs it to about 50 points
+        // a byte, which an earlier bound on the header's points (16 a byte) refused.
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("ground.laz");
+        let pts: Vec<[f64; 3]> = (0..300_000)
+            .map(|i| [(i % 600) as f64 * 0.2, (i / 600) as f64 * 0.2, 0.0])
+            .collect();
+        write(&path, &pts, None).unwrap();
+        let len = std::fs::metadata(&path).unwrap().len();
+        assert!(pts.len() as u64 > 16 * len, "{len} bytes");
+        let pc = read(&path, MapFormat::Laz).unwrap();
+        assert_eq!(pc.points.len(), pts.len());
+        assert_close(&pc.points, &pts, 1e-6);
     }
 
     #[test]

@@ -66,7 +66,7 @@ pub struct Raced {
     pub best: Refined,
     /// Poses scored over all starts.
     pub evaluations: usize,
-    /// How many starts reached each step size (the first entry: all of them).
+    /// How many starts climbed at each step size (the first entry: all that were scored).
     pub survivors: Vec<usize>,
 }
 
@@ -351,13 +351,15 @@ pub fn refine(
     )
 }
 
-/// Refines several starting placements (each a pose per sensor, `free` as in [`refine`]) by
-/// successive halving within one budget of `params.max_evaluations` poses: all starts climb
-/// at the first steps, then the better half (ties to the earlier start) at the halved steps,
-/// and so on until the steps have been halved `params.halvings` times; the best then spends
-/// what is left on random-direction steps (module docs). The first start is scored even when
-/// the budget is smaller than its sensors. `feasible(k, i, pose)` and `cover(k, i, pose)` are
-/// those of start `k`. `None` for no starts. The result does not depend on the thread count.
+/// Refines several starting placements (each a pose per sensor, `free` as in [`refine`])
+/// within one budget of `params.max_evaluations` poses. The first start (the discrete answer)
+/// climbs through every step size first, so a budget too small for a race refines it as far as
+/// [`refine`] would. The others then race by successive halving in what is left: all climb at
+/// the first steps, the better half of them (ties to the earlier start) at the halved steps,
+/// and so on until the steps have been halved `params.halvings` times. The best placement then
+/// spends the rest on random-direction steps (module docs). `feasible(k, i, pose)` and
+/// `cover(k, i, pose)` are those of start `k`. `None` for no starts. The result does not depend
+/// on the thread count.
 pub fn refine_race(
     starts: &[Vec<Pose>],
     free: &[bool],
@@ -366,36 +368,39 @@ pub fn refine_race(
     feasible: impl Fn(usize, usize, &Pose) -> bool + Sync,
     cover: impl Fn(usize, usize, &Pose) -> RoaringBitmap + Sync,
 ) -> Option<Raced> {
-    let mut budget = params.max_evaluations;
-    let mut climbs: Vec<Climb> = Vec::new();
-    for (k, poses) in starts.iter().enumerate() {
-        if k > 0 && budget < poses.len() {
-            break;
-        }
-        let c = Climb::new(poses, params.steps, base, |i, q| cover(k, i, q));
-        budget = budget.saturating_sub(c.evaluations);
-        climbs.push(c);
-    }
-    let mut alive: Vec<usize> = (0..climbs.len()).collect();
-    let mut survivors = Vec::new();
-    let mut finished = true;
-    'race: for level in 0..=params.halvings {
-        survivors.push(alive.len());
-        for &k in &alive {
-            if !climbs[k].finish_level(
-                free,
-                base,
-                &mut budget,
-                &|i, q| feasible(k, i, q),
-                &|i, q| cover(k, i, q),
-            ) {
-                finished = false;
-                break 'race;
+    let climb = |c: &mut Climb, k: usize, budget: &mut usize| {
+        c.finish_level(free, base, budget, &|i, q| feasible(k, i, q), &|i, q| {
+            cover(k, i, q)
+        })
+    };
+    let mut climbs = vec![Climb::new(starts.first()?, params.steps, base, |i, q| {
+        cover(0, i, q)
+    })];
+    let mut budget = params.max_evaluations.saturating_sub(climbs[0].evaluations);
+    let mut finished = (0..=params.halvings).all(|_| climb(&mut climbs[0], 0, &mut budget));
+    let mut survivors = vec![1; params.halvings as usize + 1];
+    if finished {
+        for (k, poses) in starts.iter().enumerate().skip(1) {
+            if budget < poses.len() {
+                break;
             }
+            let c = Climb::new(poses, params.steps, base, |i, q| cover(k, i, q));
+            budget -= c.evaluations;
+            climbs.push(c);
         }
-        if level < params.halvings {
+        let mut alive: Vec<usize> = (1..climbs.len()).collect();
+        'race: for (level, n) in survivors.iter_mut().enumerate() {
+            *n += alive.len();
+            for &k in &alive {
+                if !climb(&mut climbs[k], k, &mut budget) {
+                    finished = false;
+                    break 'race;
+                }
+            }
             alive.sort_by(|&a, &b| climbs[b].value.cmp(&climbs[a].value).then(a.cmp(&b)));
-            alive.truncate(alive.len().div_ceil(2));
+            if level < params.halvings as usize {
+                alive.truncate(alive.len().div_ceil(2));
+            }
         }
     }
     // Values never fall, so the best is among the survivors; ties go to the earlier start.
@@ -474,8 +479,10 @@ mod tests {
             max_evaluations: 60,
             seed: 1,
         };
+        // Start 1 sees nothing worth seeing and drops out after the first step size.
         let starts = vec![
             vec![Pose::at(2.0, 0.0, 0.0)],
+            vec![Pose::at(20.0, 0.0, 0.0)],
             vec![Pose::at(38.0, 0.0, 0.0)],
         ];
         let r = refine_race(
@@ -487,11 +494,35 @@ mod tests {
             cover,
         )
         .unwrap();
-        assert_eq!(r.start, 1);
+        assert_eq!(r.start, 2);
         assert_eq!(r.best.start_value, 4);
         assert_eq!(r.best.value, 11);
         assert!(r.evaluations <= params.max_evaluations, "{}", r.evaluations);
-        assert_eq!(r.survivors, vec![2, 1, 1]);
+        assert_eq!(r.survivors, vec![3, 2, 2]);
+        // A budget that the first start's climb takes whole: the race gives what refine gives.
+        let tight = RefineParams {
+            max_evaluations: 7,
+            ..params
+        };
+        let raced = refine_race(
+            &starts[1..],
+            &[true],
+            &tight,
+            &RoaringBitmap::new(),
+            |_, _, p| (0.0..=80.0).contains(&p.x),
+            line_cover(&[0..=4, 40..=59]),
+        )
+        .unwrap();
+        let alone = refine(
+            &starts[1],
+            &[true],
+            &tight,
+            &RoaringBitmap::new(),
+            |_, p| (0.0..=80.0).contains(&p.x),
+            |_, p| line_cover(&[0..=4, 40..=59])(0, 0, p),
+        );
+        assert_eq!((raced.start, raced.survivors), (0, vec![1, 1, 1]));
+        assert_eq!(raced.best, alone);
         assert!(
             refine_race(
                 &[],
