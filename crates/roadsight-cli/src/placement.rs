@@ -337,7 +337,7 @@ pub fn place_lo(
             placement::min_cost(&sets, &cons, need, method, p.solver, p.time_limit_s)?
         }
     };
-    // Refine from the best discrete selections, by successive halving within the budget.
+    // Refine the discrete answer, then race the next best selections in what is left.
     let mut chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
     let mut poses: Vec<Pose> = chosen.iter().map(|(_, q)| *q).collect();
     let mut refine_walked = 0;
