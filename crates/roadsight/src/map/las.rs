@@ -283,7 +283,7 @@ fn check_chunk_entries<R: Read + Seek>(
         .fold(0u64, |n, e| n.saturating_add(e.point_count));
     if total > listed {
         return Err(corrupt(&format!(
-            "the header declares {total} points, its LAZ chunk table {listed}"
+            "the header declares {total} points, its LAZ chunk table only {listed}"
         )));
     }
     let entries = table.as_ref().len();
