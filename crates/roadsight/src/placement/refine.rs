@@ -98,8 +98,6 @@ struct Climb {
     value: u64,
     start_value: u64,
     steps: [f64; 6],
-    /// Step sizes finished (the steps have been halved this many times).
-    level: u32,
     evaluations: usize,
 }
 
@@ -126,7 +124,6 @@ impl Climb {
             value,
             start_value: value,
             steps,
-            level: 0,
             evaluations: poses.len(),
         }
     }
@@ -195,7 +192,6 @@ impl Climb {
             match pass {
                 Pass::Improved => {}
                 Pass::Flat => {
-                    self.level += 1;
                     for s in &mut self.steps {
                         *s /= 2.0;
                     }
