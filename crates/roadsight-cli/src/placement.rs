@@ -1356,7 +1356,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
             let probe = lo_candidates(sc, &space, &p)?.of.len();
             p.refine_evaluations = budget.saturating_sub(probe);
             p.refine = p.refine_evaluations > 0;
-            // The refinement races up to 64 of the best discrete selections within the budget.
+            // The refinement climbs from the discrete answer, then races up to 63 more.
             p.refine_starts = 64;
             let r = place_lo(sc, &space, method, &p, true)?;
             row.values.push(r.lo as f64);

@@ -243,10 +243,12 @@ impl Climb {
                         let d = scale * last[c] * rng.random_range(-1.0..=1.0);
                         // A component that would leave the space is mirrored, or held if
                         // both ways leave it.
-                        if feasible(i, &moved(&q, c, d)) {
-                            q = moved(&q, c, d);
-                        } else if feasible(i, &moved(&q, c, -d)) {
-                            q = moved(&q, c, -d);
+                        if let Some(m) = [d, -d]
+                            .map(|d| moved(&q, c, d))
+                            .into_iter()
+                            .find(|m| feasible(i, m))
+                        {
+                            q = m;
                         }
                     }
                     if q != here && feasible(i, &q) {
@@ -327,24 +329,16 @@ pub fn refine(
     feasible: impl Fn(usize, &Pose) -> bool + Sync,
     cover: impl Fn(usize, &Pose) -> RoaringBitmap + Sync,
 ) -> Refined {
-    refine_race(
-        &[poses.to_vec()],
+    race(
+        poses,
+        &[],
         free,
         params,
         base,
         |_, i, q| feasible(i, q),
         |_, i, q| cover(i, q),
     )
-    .map_or_else(
-        // Not reached: the one start is always scored.
-        || Refined {
-            poses: poses.to_vec(),
-            value: 0,
-            start_value: 0,
-            evaluations: 0,
-        },
-        |r| r.best,
-    )
+    .best
 }
 
 /// Refines several starting placements (each a pose per sensor, `free` as in [`refine`])
@@ -364,19 +358,31 @@ pub fn refine_race(
     feasible: impl Fn(usize, usize, &Pose) -> bool + Sync,
     cover: impl Fn(usize, usize, &Pose) -> RoaringBitmap + Sync,
 ) -> Option<Raced> {
+    let (first, rest) = starts.split_first()?;
+    Some(race(first, rest, free, params, base, feasible, cover))
+}
+
+/// [`refine_race`] from `first` and the `rest` (start `k` is `rest[k - 1]`).
+fn race(
+    first: &[Pose],
+    rest: &[Vec<Pose>],
+    free: &[bool],
+    params: &RefineParams,
+    base: &RoaringBitmap,
+    feasible: impl Fn(usize, usize, &Pose) -> bool + Sync,
+    cover: impl Fn(usize, usize, &Pose) -> RoaringBitmap + Sync,
+) -> Raced {
     let climb = |c: &mut Climb, k: usize, budget: &mut usize| {
         c.finish_level(free, base, budget, &|i, q| feasible(k, i, q), &|i, q| {
             cover(k, i, q)
         })
     };
-    let mut climbs = vec![Climb::new(starts.first()?, params.steps, base, |i, q| {
-        cover(0, i, q)
-    })];
+    let mut climbs = vec![Climb::new(first, params.steps, base, |i, q| cover(0, i, q))];
     let mut budget = params.max_evaluations.saturating_sub(climbs[0].evaluations);
     let mut finished = (0..=params.halvings).all(|_| climb(&mut climbs[0], 0, &mut budget));
     let mut survivors = vec![1; params.halvings as usize + 1];
     if finished {
-        for (k, poses) in starts.iter().enumerate().skip(1) {
+        for (k, poses) in (1..).zip(rest) {
             if budget < poses.len() {
                 break;
             }
@@ -400,7 +406,13 @@ pub fn refine_race(
         }
     }
     // Values never fall, so the best is among the survivors; ties go to the earlier start.
-    let start = (0..climbs.len()).rev().max_by_key(|&k| climbs[k].value)?;
+    let start = (1..climbs.len()).fold(0, |b, k| {
+        if climbs[k].value > climbs[b].value {
+            k
+        } else {
+            b
+        }
+    });
     if finished {
         climbs[start].polish(
             free,
@@ -413,12 +425,12 @@ pub fn refine_race(
     }
     let evaluations = climbs.iter().map(|c| c.evaluations).sum();
     let best = climbs.swap_remove(start).into_refined();
-    Some(Raced {
+    Raced {
         start,
         best,
         evaluations,
         survivors,
-    })
+    }
 }
 
 #[cfg(test)]
