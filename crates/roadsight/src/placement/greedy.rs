@@ -1,4 +1,5 @@
-//! Lazy greedy (CELF) with a data-dependent optimality bound, swap search, and greedy set cover.
+//! Lazy greedy (CELF) with a data-dependent optimality bound, swap search, and greedy set cover
+//! with a swap descent.
 //!
 //! Coverage is monotone and submodular, so a candidate's marginal gain can only shrink as the
 //! selection grows. CELF (Leskovec et al. 2007) keeps every candidate's last computed gain as
@@ -398,7 +399,8 @@ pub fn swap_search(sets: &CoverageSets, cons: &Constraints, sel: &mut Selection)
 }
 
 /// The cheapest selection greedy finds that covers at least `goal`: by gain per cost until the
-/// goal, then without every chosen candidate (dearest first) the goal can do without. `bound`
+/// goal, then without every chosen candidate (dearest first) the goal can do without, then
+/// the cover descent of [`shrink_cover`]. `bound`
 /// is a lower bound on the cost of any cover (the fractional knapsack of the candidates'
 /// values alone), and `value` the weight covered.
 ///
@@ -456,7 +458,26 @@ pub fn greedy_cover(sets: &CoverageSets, cons: &Constraints, goal: u64) -> Resul
             ),
         ));
     }
-    // Drop what the goal can do without, the dearest first.
+    let (chosen, dropped) = drop_unneeded(sets, cons, goal, chosen);
+    evaluations += dropped;
+    let mut sel = Selection {
+        bound: cost_lower_bound(sets, cons, goal),
+        value: sets.value(&chosen),
+        chosen,
+        evaluations,
+    };
+    shrink_cover(sets, cons, goal, &mut sel);
+    Ok(sel)
+}
+
+/// `chosen` without what the goal can do without, the dearest first, and how many values that
+/// took.
+fn drop_unneeded(
+    sets: &CoverageSets,
+    cons: &Constraints,
+    goal: u64,
+    chosen: Vec<usize>,
+) -> (Vec<usize>, u64) {
     let mut order: Vec<usize> = (0..chosen.len()).collect();
     order.sort_by(|&a, &b| {
         cons.cost[chosen[b]]
@@ -464,6 +485,7 @@ pub fn greedy_cover(sets: &CoverageSets, cons: &Constraints, goal: u64) -> Resul
             .then_with(|| b.cmp(&a))
     });
     let mut keep = vec![true; chosen.len()];
+    let mut evaluations = 0;
     for i in order {
         keep[i] = false;
         let rest: Vec<usize> = (0..chosen.len())
@@ -475,17 +497,70 @@ pub fn greedy_cover(sets: &CoverageSets, cons: &Constraints, goal: u64) -> Resul
             keep[i] = true;
         }
     }
-    let chosen: Vec<usize> = (0..chosen.len())
+    let chosen = (0..chosen.len())
         .filter(|&j| keep[j])
         .map(|j| chosen[j])
         .collect();
-    let value = sets.value(&chosen);
-    Ok(Selection {
-        bound: cost_lower_bound(sets, cons, goal),
-        chosen,
-        value,
-        evaluations,
-    })
+    (chosen, evaluations)
+}
+
+/// Cover descent: a cover `sel` (reaching `goal`) loses one candidate, and a swap search over
+/// the rest, at no more than the rest's cost, tries to win the goal back; the first that does
+/// (the candidates tried in order of the weight only they cover, the least first) is the new,
+/// cheaper cover, and the descent goes on from it until no candidate can go. A greedy cover
+/// picks early what later picks make redundant; this is where the swaps of the maximum
+/// coverage search (see [`swap_search`]) pay for covers. `sel.value` and `sel.evaluations`
+/// are updated; `sel.bound` is kept.
+pub fn shrink_cover(sets: &CoverageSets, cons: &Constraints, goal: u64, sel: &mut Selection) {
+    loop {
+        let cost = cost_of(cons, &sel.chosen);
+        let mut count = vec![0u32; sets.elements()];
+        for &c in &sel.chosen {
+            for &e in &sets.sets[c] {
+                count[e as usize] += 1;
+            }
+        }
+        let mut order: Vec<(u64, usize)> = sel
+            .chosen
+            .iter()
+            .filter(|&&c| cons.cost[c] > 0.0)
+            .map(|&c| {
+                let only: u64 = sets.sets[c]
+                    .iter()
+                    .filter(|&&e| count[e as usize] == 1)
+                    .map(|&e| sets.weights[e as usize])
+                    .sum();
+                (only, c)
+            })
+            .collect();
+        order.sort_unstable();
+        let mut smaller = None;
+        for (_, out) in order {
+            let rest: Vec<usize> = sel.chosen.iter().copied().filter(|&c| c != out).collect();
+            let left = cost - cons.cost[out];
+            let within = Constraints {
+                budget: Some(cons.budget.map_or(left, |b| b.min(left))),
+                ..cons.clone()
+            };
+            let mut tried = Selection {
+                value: sets.value(&rest),
+                chosen: rest,
+                bound: sel.bound,
+                evaluations: 0,
+            };
+            swap_search(sets, &within, &mut tried);
+            sel.evaluations += tried.evaluations;
+            if tried.value >= goal {
+                smaller = Some(tried);
+                break;
+            }
+        }
+        let Some(tried) = smaller else { return };
+        let (chosen, dropped) = drop_unneeded(sets, cons, goal, tried.chosen);
+        sel.evaluations += dropped;
+        sel.value = sets.value(&chosen);
+        sel.chosen = chosen;
+    }
 }
 
 /// A lower bound on the cost of covering `goal`: the cheapest fractional choice of candidates

@@ -180,6 +180,59 @@ fn minimum_cost_cover_against_brute_force() {
     }
 }
 
+/// A cover no candidate of which the goal can do without, but not the smallest: the descent
+/// drops one and swaps its way back to the goal with one candidate fewer.
+#[test]
+fn the_cover_descent_finds_a_smaller_cover_the_greedy_misses() {
+    // Six elements of weights 3, 1, 1, 1, 1, 1 (items 0-2 are element 0). A = {0, 1, 2} and
+    // B = {3, 4, 5} cover all; so do C = {0, 3}, D = {1, 4}, E = {2, 5}, none of them
+    // redundant.
+    let element = |e: u32| if e == 0 { vec![0, 1, 2] } else { vec![e + 2] };
+    let set = |es: &[u32]| -> RoaringBitmap { es.iter().flat_map(|&e| element(e)).collect() };
+    let items = vec![
+        set(&[0, 1, 2]),
+        set(&[3, 4, 5]),
+        set(&[0, 3]),
+        set(&[1, 4]),
+        set(&[2, 5]),
+    ];
+    let sets = CoverageSets::from_items(&items);
+    let goal = sets.total();
+    let cons = Constraints::cardinality(5, 5);
+    let start = vec![2, 3, 4];
+    let mut sel = greedy::Selection {
+        value: sets.value(&start),
+        chosen: start,
+        bound: 0.0,
+        evaluations: 0,
+    };
+    greedy::shrink_cover(&sets, &cons, goal, &mut sel);
+    let mut chosen = sel.chosen.clone();
+    chosen.sort_unstable();
+    assert_eq!(chosen, vec![0, 1]);
+    assert_eq!(sel.value, goal);
+    assert!(sel.evaluations > 0);
+    // On random instances the descent keeps the goal and never costs more than where it began.
+    for seed in 0..20 {
+        let n = 12;
+        let sets = CoverageSets::from_items(&instance(700 + seed, n, 80));
+        let mut cons = constraints(seed, n, 1);
+        cons.max_per_group = vec![n];
+        let goal = sets.total() * 9 / 10;
+        let all: Vec<usize> = (0..n).collect();
+        let mut sel = greedy::Selection {
+            value: sets.value(&all),
+            chosen: all,
+            bound: 0.0,
+            evaluations: 0,
+        };
+        greedy::shrink_cover(&sets, &cons, goal, &mut sel);
+        assert!(sets.value(&sel.chosen) >= goal, "seed {seed}");
+        assert_eq!(sel.value, sets.value(&sel.chosen), "seed {seed}");
+        assert!(sel.chosen.len() < n, "seed {seed}: nothing dropped");
+    }
+}
+
 #[test]
 fn dropping_dominated_candidates_keeps_every_optimum() {
     let mut dropped = 0;
