@@ -168,6 +168,11 @@ pub enum Command {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
+        /// Continue an interrupted comparison: take the runs it finished (recorded in
+        /// `--out`'s compare-runs.json as each one ends) and run only the rest. Give the same
+        /// scenario and flags.
+        #[arg(long)]
+        resume: bool,
         /// The output folder: compare.md, compare.csv.
         #[arg(long)]
         out: PathBuf,

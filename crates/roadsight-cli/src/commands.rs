@@ -243,10 +243,12 @@ pub fn run(cli: Cli) -> Result<()> {
             population,
             generations,
             quiet,
+            resume,
             out,
         } => {
             let sc = Scenario::from_file(&scenario)?;
             let opts = crate::placement::CompareOpts {
+                resume,
                 population,
                 generations,
                 seeds,

@@ -9,6 +9,7 @@ use clap::Parser;
 
 mod args;
 mod commands;
+mod journal;
 mod optimize;
 mod output;
 mod placement;

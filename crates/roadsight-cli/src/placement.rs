@@ -23,6 +23,7 @@ use roaring::RoaringBitmap;
 use serde_json::json;
 
 use crate::commands::{BadInput, load, percent, pose_json, stdout_text};
+use crate::journal::Journal;
 use crate::output::{Table, pose_cells, thousands};
 
 /// One `[[sensors]]` entry the methods choose from.
@@ -1001,8 +1002,15 @@ fn compare_ground(
     } else {
         ProgressBar::new(if run_es { ga_seeds } else { 0 } + methods.len() as u64 * seeds)
     };
+    let mut journal = opts.journal(sc, out)?;
     let mut es_runs = Vec::new();
     for s in (1..=ga_seeds).filter(|_| run_es) {
+        let name = format!("es seed {s}");
+        if let Some(run) = journal.get::<Run>(&name) {
+            es_runs.push(run);
+            pb.inc(1);
+            continue;
+        }
         let started = Instant::now();
         let p = EsParams {
             seed: s,
@@ -1010,14 +1018,16 @@ fn compare_ground(
         };
         let r = crate::optimize::run_autoscoop(sc, space, &p, cell_m, &model, |_, _| {})?;
         let cast: usize = r.sensors.iter().map(|x| x.epochs * p.mu).sum();
-        es_runs.push((
+        let run: Run = (
             r.sensors.len(),
             r.coverage,
             r.masts.len(),
             cast,
             started.elapsed().as_secs_f64(),
             None,
-        ));
+        );
+        journal.put(&name, &run)?;
+        es_runs.push(run);
         pb.inc(1);
     }
     if run_es {
@@ -1027,35 +1037,55 @@ fn compare_ground(
         memory_limit_bytes: limit,
         ..PlacementParams::from_table(sc.optimize.as_ref())?
     };
-    let mut best: Option<(GroundPlan, &str, u64)> = None;
+    let params = |s: u64| PlacementParams {
+        seed: s,
+        ..base.clone()
+    };
+    // The fewest sensors (then the most coverage) of a run, its method and seed, and its plan
+    // unless an earlier, interrupted comparison recorded it (it is then run again for the
+    // report: seeded, the same).
+    let mut best: Option<(Run, Method, u64, Option<GroundPlan>)> = None;
     for &method in &methods {
         let mut runs = Vec::new();
         for s in 1..=seeds {
-            let p = PlacementParams {
-                seed: s,
-                ..base.clone()
+            let name = format!("{} seed {s}", method_name(method));
+            let (run, plan) = match journal.get::<Run>(&name) {
+                Some(run) => (run, None),
+                None => {
+                    let g = ground_plan(sc, space, method, &params(s), true)?;
+                    let run: Run = (
+                        g.chosen.len(),
+                        g.plan.value as f64 / g.target.max(1) as f64,
+                        g.masts.len(),
+                        g.candidates,
+                        g.seconds,
+                        Some((g.plan.bound, g.plan.optimal)),
+                    );
+                    journal.put(&name, &run)?;
+                    (run, Some(g))
+                }
             };
-            let g = ground_plan(sc, space, method, &p, true)?;
-            let better = best.as_ref().is_none_or(|b: &(GroundPlan, &str, u64)| {
-                (g.chosen.len(), std::cmp::Reverse(g.plan.value))
-                    < (b.0.chosen.len(), std::cmp::Reverse(b.0.plan.value))
-            });
-            runs.push((
-                g.chosen.len(),
-                g.plan.value as f64 / g.target.max(1) as f64,
-                g.masts.len(),
-                g.candidates,
-                g.seconds,
-                Some((g.plan.bound, g.plan.optimal)),
-            ));
+            let better = best
+                .as_ref()
+                .is_none_or(|b| run.0 < b.0.0 || (run.0 == b.0.0 && run.1 > b.0.1));
             if better {
-                best = Some((g, method_name(method), s));
+                best = Some((run, method, s, plan));
             }
+            runs.push(run);
             pb.inc(1);
         }
         rows.push((method_name(method).to_string(), runs));
     }
     pb.finish_and_clear();
+    let best = match best {
+        Some((_, method, s, None)) => Some((
+            ground_plan(sc, space, method, &params(s), true)?,
+            method_name(method),
+            s,
+        )),
+        Some((_, method, s, Some(g))) => Some((g, method_name(method), s)),
+        None => None,
+    };
     let heads = [
         "method",
         "runs",
@@ -1179,9 +1209,33 @@ pub struct CompareOpts {
     pub quiet: bool,
     /// The memory limit in bytes.
     pub limit: u64,
+    /// Take the runs an interrupted comparison recorded in the output folder.
+    pub resume: bool,
 }
 
 impl CompareOpts {
+    /// The journal of this comparison's finished runs (see [`Journal`]): what the flags that
+    /// change a run's result are, checked when it resumes.
+    fn journal(&self, sc: &Scenario, out: &Path) -> Result<Journal> {
+        let flags = json!({
+            "population": self.population,
+            "generations": self.generations,
+            "seeds": self.seeds,
+            "ga_seeds": self.ga_seeds,
+            "methods": self.methods,
+            "budget": self.budget,
+        });
+        let journal = Journal::open(out, &sc.path, flags, self.resume)?;
+        if self.resume && !self.quiet {
+            eprintln!(
+                "roadsight: resuming the comparison in {}: {} runs already done",
+                out.display(),
+                journal.len()
+            );
+        }
+        Ok(journal)
+    }
+
     /// Whether the search method (`ga` or `es`, named `search`) runs, and which of greedy and
     /// exact do, in that order.
     fn pick(&self, search: &str) -> Result<(bool, Vec<Method>)> {
@@ -1285,9 +1339,20 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
     } else {
         ProgressBar::new(runs.len() as u64)
     };
+    let journal = std::sync::Mutex::new(opts.journal(sc, out)?);
+    let lock = || {
+        journal
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    };
     let ga_runs: Vec<(usize, f64, usize, f64)> = runs
         .par_iter()
         .map(|&(i, s)| {
+            let name = format!("ga {i} seed {s}");
+            if let Some(r) = lock().get(&name) {
+                pb.inc(1);
+                return Ok(r);
+            }
             let started = Instant::now();
             let p = roadsight::optimize::ga::GaParams {
                 crossover: settings[i].0,
@@ -1302,10 +1367,15 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
                 .filter_map(|x| x.ga.as_ref())
                 .map(|g| g.evaluations)
                 .sum();
+            let run = (i, r.total as f64, walked, started.elapsed().as_secs_f64());
+            lock().put(&name, &run)?;
             pb.inc(1);
-            Ok((i, r.total as f64, walked, started.elapsed().as_secs_f64()))
+            Ok(run)
         })
-        .collect::<std::result::Result<_, roadsight::Error>>()?;
+        .collect::<Result<_>>()?;
+    let mut journal = journal
+        .into_inner()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     pb.finish_and_clear();
     let mut rows: Vec<Row> = settings
         .iter()
@@ -1340,7 +1410,20 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
         memory_limit_bytes: limit,
         ..PlacementParams::from_table(sc.optimize.as_ref())?
     };
-    let mut best: Option<(LoPlacement, &str, u64)> = None;
+    let params = |s: u64| -> Result<PlacementParams> {
+        let mut p = base.clone();
+        p.seed = s;
+        // Equal budgets: what the lattice leaves of the GA's walked poses goes to refinement.
+        let probe = lo_candidates(sc, &space, &p)?.of.len();
+        p.refine_evaluations = budget.saturating_sub(probe);
+        p.refine = p.refine_evaluations > 0;
+        // The refinement climbs from the discrete answer, then races up to 63 more.
+        p.refine_starts = 64;
+        Ok(p)
+    };
+    // The best run: its LO, method and seed, and its placement unless it was recorded by an
+    // earlier, interrupted comparison (it is then run again for the report: seeded, the same).
+    let mut best: Option<(usize, Method, u64, Option<LoPlacement>)> = None;
     for &method in &methods {
         let mut row = Row {
             method: method_name(method).into(),
@@ -1350,25 +1433,35 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
             gaps: Vec::new(),
         };
         for s in 1..=seeds {
-            let mut p = base.clone();
-            p.seed = s;
-            // Equal budgets: what the lattice leaves of the GA's walked poses goes to refinement.
-            let probe = lo_candidates(sc, &space, &p)?.of.len();
-            p.refine_evaluations = budget.saturating_sub(probe);
-            p.refine = p.refine_evaluations > 0;
-            // The refinement climbs from the discrete answer, then races up to 63 more.
-            p.refine_starts = 64;
-            let r = place_lo(sc, &space, method, &p, true)?;
-            row.values.push(r.lo as f64);
-            row.walked.push(r.walked[0] + r.walked[1]);
-            row.seconds.push(r.seconds);
-            row.gaps.push(r.plan.gap);
-            if best.as_ref().is_none_or(|b| r.lo > b.0.lo) {
-                best = Some((r, method_name(method), s));
+            let name = format!("{} seed {s}", method_name(method));
+            let (run, placed) = match journal.get::<(usize, usize, f64, f64)>(&name) {
+                Some(run) => (run, None),
+                None => {
+                    let r = place_lo(sc, &space, method, &params(s)?, true)?;
+                    let run = (r.lo, r.walked[0] + r.walked[1], r.seconds, r.plan.gap);
+                    journal.put(&name, &run)?;
+                    (run, Some(r))
+                }
+            };
+            row.values.push(run.0 as f64);
+            row.walked.push(run.1);
+            row.seconds.push(run.2);
+            row.gaps.push(run.3);
+            if best.as_ref().is_none_or(|b| run.0 > b.0) {
+                best = Some((run.0, method, s, placed));
             }
         }
         rows.push(row);
     }
+    let best = match best {
+        Some((_, method, s, None)) => Some((
+            place_lo(sc, &space, method, &params(s)?, true)?,
+            method_name(method),
+            s,
+        )),
+        Some((_, method, s, Some(r))) => Some((r, method_name(method), s)),
+        None => None,
+    };
     let overall = rows
         .iter()
         .flat_map(|r| r.values.iter().copied())

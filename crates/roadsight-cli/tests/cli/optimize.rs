@@ -415,6 +415,18 @@ fn compare_puts_the_es_beside_greedy_and_exact_covers() {
         assert!(ne as f64 >= bound - 1e-9, "{csv}");
     }
     assert!(out.join("compare.md").exists());
+    // Resumed, every run is taken from the journal: the same table, to the recorded seconds.
+    roadsight()
+        .args(["compare", "--quiet", "--seeds", "2", "--population", "6"])
+        .args(["--resume", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success();
+    assert_eq!(
+        std::fs::read_to_string(out.join("compare.csv")).unwrap(),
+        csv
+    );
 }
 
 #[test]

@@ -193,6 +193,38 @@ fn compare_runs_the_methods_named_with_their_own_seeds() {
     );
     assert_eq!(rows.iter().filter(|r| r[0] == "exact").count(), 2, "{csv}");
     assert!(!rows.iter().any(|r| r[0] == "greedy"), "{csv}");
+    // Every finished run is in the journal; a resumed comparison takes them instead of running
+    // them again (a recorded value shows through), and refuses other flags.
+    let journal = out.join("compare-runs.json");
+    let mut j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&journal).unwrap()).unwrap();
+    assert_eq!(j["runs"].as_object().unwrap().len(), 18, "{j}");
+    j["runs"]["exact seed 1"][0] = 1.into();
+    std::fs::write(&journal, j.to_string()).unwrap();
+    let resume = |seeds: &str| {
+        let mut cmd = roadsight();
+        cmd.args(["compare", "--quiet", "--ga-seeds", "1", "--seeds", seeds])
+            .args(["--methods", "ga,exact", "--population", "4"])
+            .args(["--generations", "2", "--resume", "--out"])
+            .arg(&out)
+            .arg(&s);
+        cmd
+    };
+    resume("2").assert().success();
+    let again = std::fs::read_to_string(out.join("compare.csv")).unwrap();
+    assert!(again.contains("\nexact,1,1,"), "{again}");
+    let kept: Vec<&str> = csv.lines().filter(|l| !l.starts_with("exact,1,")).collect();
+    // The other runs as they were, to their recorded seconds.
+    for line in kept {
+        assert!(
+            again.lines().any(|l| l == line),
+            "{line} missing from\n{again}"
+        );
+    }
+    resume("3")
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("compare-runs.json"));
     // Without the GA, greedy runs on the GA's nominal budget.
     let out = dir.path().join("greedy");
     roadsight()

@@ -1,0 +1,151 @@
+//! The runs a `roadsight compare` has finished, kept in `OUT/compare-runs.json` so that an
+//! interrupted comparison (Ctrl-C, a lost session, a time-boxed job) resumes with `--resume`
+//! where it stopped: each finished run is written at once (atomically), and a resumed
+//! comparison takes the runs recorded instead of running them again. Every run is seeded, so a
+//! recorded run is the run it replaces. The file stays when the comparison is complete: resuming
+//! then rewrites the table at once.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+use crate::commands::BadInput;
+
+/// The journal's file name in the output folder.
+pub const JOURNAL: &str = "compare-runs.json";
+
+#[derive(serde::Serialize, serde::Deserialize)]
+struct File {
+    /// What the runs were made with: the roadsight version, the scenario file's hash and the
+    /// flags; a resumed comparison must match it.
+    parameters: serde_json::Value,
+    runs: BTreeMap<String, serde_json::Value>,
+}
+
+/// Finished runs by name.
+pub struct Journal {
+    path: PathBuf,
+    file: File,
+}
+
+/// FNV-1a of `bytes`: tells a changed scenario file from the one the runs were made with.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+impl Journal {
+    /// The journal for a comparison of `scenario` with `flags`: the runs recorded in `out` when
+    /// `resume`, else none (a journal left there is replaced at the first finished run).
+    ///
+    /// # Errors
+    /// [`BadInput`] when `resume` and there is no journal to resume, or it was made with another
+    /// scenario, other flags or another roadsight.
+    pub fn open(
+        out: &Path,
+        scenario: &Path,
+        flags: serde_json::Value,
+        resume: bool,
+    ) -> Result<Journal> {
+        let path = out.join(JOURNAL);
+        let text = std::fs::read(scenario).unwrap_or_default();
+        let parameters = serde_json::json!({
+            "version": env!("CARGO_PKG_VERSION"),
+            "scenario": format!("{:016x}", fnv1a(&text)),
+            "flags": flags,
+        });
+        if !resume {
+            return Ok(Journal {
+                path,
+                file: File {
+                    parameters,
+                    runs: BTreeMap::new(),
+                },
+            });
+        }
+        let bytes = std::fs::read(&path).map_err(|e| {
+            BadInput(format!(
+                "--resume: cannot read {}: {e}; run without --resume to start afresh",
+                path.display()
+            ))
+        })?;
+        let file: File = serde_json::from_slice(&bytes).map_err(|e| {
+            BadInput(format!(
+                "{}: not a roadsight compare journal: {e}; run without --resume to start afresh",
+                path.display()
+            ))
+        })?;
+        if file.parameters != parameters {
+            return Err(BadInput(format!(
+                "{}: its runs were made with another scenario file, other flags or another roadsight ({}); resume with the same scenario and flags, or run without --resume to start afresh",
+                path.display(),
+                file.parameters
+            ))
+            .into());
+        }
+        Ok(Journal { path, file })
+    }
+
+    /// The recorded run `name`, if any.
+    pub fn get<T: DeserializeOwned>(&self, name: &str) -> Option<T> {
+        self.file
+            .runs
+            .get(name)
+            .and_then(|v| serde_json::from_value(v.clone()).ok())
+    }
+
+    /// How many runs are recorded.
+    pub fn len(&self) -> usize {
+        self.file.runs.len()
+    }
+
+    /// Records run `name` and writes the journal.
+    ///
+    /// # Errors
+    /// When the journal cannot be written.
+    pub fn put<T: Serialize>(&mut self, name: &str, run: &T) -> Result<()> {
+        self.file
+            .runs
+            .insert(name.to_string(), serde_json::to_value(run)?);
+        roadsight::fsutil::write_file(&self.path, &serde_json::to_vec_pretty(&self.file)?)?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_journal_resumes_only_what_made_it() {
+        let dir = std::env::temp_dir().join(format!("roadsight-journal-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let scenario = dir.join("s.toml");
+        std::fs::write(&scenario, "a = 1\n").unwrap();
+        let flags = serde_json::json!({"seeds": 3});
+        let mut j = Journal::open(&dir, &scenario, flags.clone(), false).unwrap();
+        j.put("exact 1", &(5usize, 0.5f64)).unwrap();
+        let again = Journal::open(&dir, &scenario, flags.clone(), true).unwrap();
+        assert_eq!(again.len(), 1);
+        assert_eq!(again.get::<(usize, f64)>("exact 1"), Some((5, 0.5)));
+        assert_eq!(again.get::<(usize, f64)>("exact 2"), None);
+        // Other flags, or an edited scenario: refused, naming the file.
+        let e = Journal::open(&dir, &scenario, serde_json::json!({"seeds": 4}), true)
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains(JOURNAL), "{e}");
+        std::fs::write(&scenario, "a = 2\n").unwrap();
+        assert!(Journal::open(&dir, &scenario, flags.clone(), true).is_err());
+        // Not resuming starts afresh; resuming where no comparison ran is refused.
+        let fresh = Journal::open(&dir, &scenario, flags.clone(), false).unwrap();
+        assert_eq!(fresh.len(), 0);
+        std::fs::remove_file(dir.join(JOURNAL)).unwrap();
+        let e = Journal::open(&dir, &scenario, flags, true).err().unwrap();
+        assert!(e.to_string().contains("cannot read"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
