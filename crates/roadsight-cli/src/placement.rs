@@ -958,6 +958,7 @@ fn compare_ground(
     out: &Path,
     opts: &CompareOpts,
     (run_es, methods): (bool, Vec<Method>),
+    mut journal: Journal,
 ) -> Result<()> {
     let CompareOpts {
         population,
@@ -1002,7 +1003,6 @@ fn compare_ground(
     } else {
         ProgressBar::new(if run_es { ga_seeds } else { 0 } + methods.len() as u64 * seeds)
     };
-    let mut journal = opts.journal(sc, out)?;
     let mut es_runs = Vec::new();
     for s in (1..=ga_seeds).filter(|_| run_es) {
         let name = format!("es seed {s}");
@@ -1300,13 +1300,14 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
     if seeds == 0 || ga_seeds == 0 {
         return Err(BadInput("--seeds and --ga-seeds must be at least 1".into()).into());
     }
-    // The flags are checked before the map is read.
+    // The flags, and the journal to resume, are checked before the map is read.
     let picked = opts.pick(if is_ground(sc) { "es" } else { "ga" })?;
+    let journal = opts.journal(sc, out)?;
     let (space, _) = load(sc, limit)?;
     if is_ground(sc) {
         std::fs::create_dir_all(out)
             .with_context(|| format!("creating the output folder {}", out.display()))?;
-        return compare_ground(sc, &space, out, opts, picked);
+        return compare_ground(sc, &space, out, opts, picked, journal);
     }
     let (run_ga, methods) = picked;
     let ga = &crate::optimize::params(sc, None, population, generations)?;
@@ -1339,7 +1340,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
     } else {
         ProgressBar::new(runs.len() as u64)
     };
-    let journal = std::sync::Mutex::new(opts.journal(sc, out)?);
+    let journal = std::sync::Mutex::new(journal);
     let lock = || {
         journal
             .lock()
