@@ -300,6 +300,9 @@ pub fn max_coverage_starts(
     Ok(plan)
 }
 
+/// Subgradient steps of the covers' dual bound ([`greedy::cover_dual_bound`]).
+const DUAL_STEPS: usize = 300;
+
 /// The cheapest selection covering at least `goal` under the group caps of `cons`.
 ///
 /// # Errors
@@ -313,8 +316,11 @@ pub fn min_cost(
     time_limit_s: f64,
 ) -> Result<Plan> {
     let started = Instant::now();
-    let sel = greedy::greedy_cover(sets, cons, goal)?;
+    let mut sel = greedy::greedy_cover(sets, cons, goal)?;
     let cost = greedy::cost_of(cons, &sel.chosen);
+    sel.bound = sel
+        .bound
+        .max(greedy::cover_dual_bound(sets, cons, goal, cost, DUAL_STEPS));
     let cover_gap = |cost: f64, bound: f64| {
         if cost <= 0.0 {
             0.0

@@ -146,6 +146,8 @@ fn budgeted_coverage_against_brute_force() {
 
 #[test]
 fn minimum_cost_cover_against_brute_force() {
+    // How often the dual bound beats the fractional knapsack of the candidates alone.
+    let mut tighter = 0;
     for seed in 0..20 {
         let n = 10;
         let sets = CoverageSets::from_items(&instance(200 + seed, n, 60));
@@ -166,6 +168,15 @@ fn minimum_cost_cover_against_brute_force() {
             "seed {seed}: lower bound {} > {best}",
             g.bound
         );
+        let cost = greedy::cost_of(&cons, &g.chosen);
+        let dual = greedy::cover_dual_bound(&sets, &cons, goal, cost, 300);
+        assert!(
+            dual <= best + 1e-9,
+            "seed {seed}: dual bound {dual} > {best}"
+        );
+        if dual > g.bound + 1e-6 {
+            tighter += 1;
+        }
         let plan =
             placement::min_cost(&sets, &cons, goal, Method::Exact, MilpSolver::Microlp, 30.0)
                 .unwrap();
@@ -178,6 +189,10 @@ fn minimum_cost_cover_against_brute_force() {
         assert!(plan.optimal);
         assert!(plan.bound <= best + 1e-9);
     }
+    assert!(
+        tighter >= 10,
+        "the dual bound beat the knapsack on {tighter} of 20"
+    );
 }
 
 /// A cover no candidate of which the goal can do without, but not the smallest: the descent
