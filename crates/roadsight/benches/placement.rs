@@ -1,6 +1,6 @@
 //! Criterion benches of the placement methods on seeded random coverage instances shaped like
 //! LO sets (long runs of items), so they need no map: merging into elements, lazy greedy with
-//! its bound, and branch and bound for two sensors.
+//! its bound, branch and bound for two sensors, and a minimum cover with its dual bound.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rand::{RngExt, SeedableRng};
@@ -45,6 +45,17 @@ fn benches(c: &mut Criterion) {
         .unwrap_or_default();
     g.bench_function("branch and bound, 2 of 500", |b| {
         b.iter(|| bnb::max_coverage(&items, &two, &start, 60.0))
+    });
+    // A minimum cover of 90 % of what all see: the greedy cover with its swap descent, and the
+    // dual bound's 300 subgradient steps.
+    let all = Constraints::cardinality(items.len(), items.len());
+    let goal = sets.total() * 9 / 10;
+    g.bench_function("greedy cover of 90 %, with the descent", |b| {
+        b.iter(|| greedy::greedy_cover(&sets, &all, goal))
+    });
+    let upper = greedy::greedy_cover(&sets, &all, goal).map_or(500.0, |s| s.chosen.len() as f64);
+    g.bench_function("cover dual bound, 300 steps", |b| {
+        b.iter(|| greedy::cover_dual_bound(&sets, &all, goal, upper, 300))
     });
     g.finish();
 }
