@@ -300,7 +300,7 @@ pub fn max_coverage_starts(
     Ok(plan)
 }
 
-/// Subgradient steps of the covers' dual bound ([`greedy::cover_dual_bound`]).
+/// Subgradient steps of the covers' dual bound ([`greedy::cover_dual_bound`]), at most.
 const DUAL_STEPS: usize = 300;
 
 /// The cheapest selection covering at least `goal` under the group caps of `cons`.
@@ -318,9 +318,13 @@ pub fn min_cost(
     let started = Instant::now();
     let mut sel = greedy::greedy_cover(sets, cons, goal)?;
     let cost = greedy::cost_of(cons, &sel.chosen);
+    // Fewer steps on models so large that 300 would take more than some seconds (each step
+    // reads every pair and sorts the elements).
+    let work = sets.nonzeros() + 20 * sets.elements();
+    let steps = DUAL_STEPS.min((3_000_000_000 / work.max(1)).max(20));
     sel.bound = sel
         .bound
-        .max(greedy::cover_dual_bound(sets, cons, goal, cost, DUAL_STEPS));
+        .max(greedy::cover_dual_bound(sets, cons, goal, cost, steps));
     let cover_gap = |cost: f64, bound: f64| {
         if cost <= 0.0 {
             0.0
