@@ -325,6 +325,12 @@ pub fn min_cost(
     sel.bound = sel
         .bound
         .max(greedy::cover_dual_bound(sets, cons, goal, cost, steps));
+    // Integral prices (a count): no cover costs less than the bound rounded up, so a greedy
+    // cover at that bound is proven and the exact search need not run.
+    let integral = cons.cost.iter().all(|c| c.fract() == 0.0);
+    if integral {
+        sel.bound = (sel.bound - 1e-6).ceil().max(0.0);
+    }
     let cover_gap = |cost: f64, bound: f64| {
         if cost <= 0.0 {
             0.0
@@ -390,8 +396,7 @@ pub fn min_cost(
         plan.solver = Some(solver.name());
     }
     plan.starts = vec![plan.chosen.clone()];
-    if cons.cost.iter().all(|c| c.fract() == 0.0) {
-        // Integral prices (a count): no cover costs less than the bound rounded up.
+    if integral {
         plan.bound = (plan.bound - 1e-6).ceil().max(0.0);
         plan.gap = cover_gap(plan.cost, plan.bound);
         plan.optimal = plan.optimal || plan.cost <= plan.bound;
