@@ -29,6 +29,20 @@ impl std::fmt::Display for BadInput {
 
 impl std::error::Error for BadInput {}
 
+/// The bytes of `path`, a file `--resume` continues from (a checkpoint or a journal).
+///
+/// # Errors
+/// [`BadInput`] naming the file when it cannot be read.
+pub fn read_to_resume(path: &Path) -> Result<Vec<u8>> {
+    std::fs::read(path).map_err(|e| {
+        BadInput(format!(
+            "--resume: cannot read {}: {e}; run without --resume to start afresh",
+            path.display()
+        ))
+        .into()
+    })
+}
+
 /// The sample site and its scenario, compiled into the binary so `demo` runs anywhere.
 /// The real sample site: a signal-controlled intersection of central Helsinki built from
 /// OpenStreetMap (ODbL), with its poles.

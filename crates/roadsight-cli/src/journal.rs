@@ -12,7 +12,7 @@ use anyhow::Result;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
-use crate::commands::BadInput;
+use crate::commands::{BadInput, read_to_resume};
 
 /// The journal's file name in the output folder.
 pub const JOURNAL: &str = "compare-runs.json";
@@ -67,12 +67,7 @@ impl Journal {
                 },
             });
         }
-        let bytes = std::fs::read(&path).map_err(|e| {
-            BadInput(format!(
-                "--resume: cannot read {}: {e}; run without --resume to start afresh",
-                path.display()
-            ))
-        })?;
+        let bytes = read_to_resume(&path)?;
         let file: File = serde_json::from_slice(&bytes).map_err(|e| {
             BadInput(format!(
                 "{}: not a roadsight compare journal: {e}; run without --resume to start afresh",
@@ -95,7 +90,7 @@ impl Journal {
         self.file
             .runs
             .get(name)
-            .and_then(|v| serde_json::from_value(v.clone()).ok())
+            .and_then(|v| T::deserialize(v).ok())
     }
 
     /// How many runs are recorded.
@@ -120,32 +115,41 @@ impl Journal {
 mod tests {
     use super::*;
 
+    /// The error of a journal that must not open.
+    fn refused(j: Result<Journal>) -> String {
+        j.err().map(|e| e.to_string()).unwrap_or_default()
+    }
+
     #[test]
-    fn a_journal_resumes_only_what_made_it() {
+    fn a_journal_resumes_only_what_made_it() -> Result<()> {
         let dir = std::env::temp_dir().join(format!("roadsight-journal-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::create_dir_all(&dir)?;
         let scenario = dir.join("s.toml");
-        std::fs::write(&scenario, "a = 1\n").unwrap();
+        std::fs::write(&scenario, "a = 1\n")?;
         let flags = serde_json::json!({"seeds": 3});
-        let mut j = Journal::open(&dir, &scenario, flags.clone(), false).unwrap();
-        j.put("exact 1", &(5usize, 0.5f64)).unwrap();
-        let again = Journal::open(&dir, &scenario, flags.clone(), true).unwrap();
+        let mut j = Journal::open(&dir, &scenario, flags.clone(), false)?;
+        j.put("exact 1", &(5usize, 0.5f64))?;
+        let again = Journal::open(&dir, &scenario, flags.clone(), true)?;
         assert_eq!(again.len(), 1);
         assert_eq!(again.get::<(usize, f64)>("exact 1"), Some((5, 0.5)));
         assert_eq!(again.get::<(usize, f64)>("exact 2"), None);
         // Other flags, or an edited scenario: refused, naming the file.
-        let e = Journal::open(&dir, &scenario, serde_json::json!({"seeds": 4}), true)
-            .err()
-            .unwrap();
-        assert!(e.to_string().contains(JOURNAL), "{e}");
-        std::fs::write(&scenario, "a = 2\n").unwrap();
+        let e = refused(Journal::open(
+            &dir,
+            &scenario,
+            serde_json::json!({"seeds": 4}),
+            true,
+        ));
+        assert!(e.contains(JOURNAL), "{e}");
+        std::fs::write(&scenario, "a = 2\n")?;
         assert!(Journal::open(&dir, &scenario, flags.clone(), true).is_err());
         // Not resuming starts afresh; resuming where no comparison ran is refused.
-        let fresh = Journal::open(&dir, &scenario, flags.clone(), false).unwrap();
+        let fresh = Journal::open(&dir, &scenario, flags.clone(), false)?;
         assert_eq!(fresh.len(), 0);
-        std::fs::remove_file(dir.join(JOURNAL)).unwrap();
-        let e = Journal::open(&dir, &scenario, flags, true).err().unwrap();
-        assert!(e.to_string().contains("cannot read"), "{e}");
-        std::fs::remove_dir_all(&dir).unwrap();
+        std::fs::remove_file(dir.join(JOURNAL))?;
+        let e = refused(Journal::open(&dir, &scenario, flags, true));
+        assert!(e.contains("cannot read"), "{e}");
+        std::fs::remove_dir_all(&dir)?;
+        Ok(())
     }
 }

@@ -253,12 +253,7 @@ fn read_checkpoint<C: serde::de::DeserializeOwned>(
     out: &Path,
 ) -> Result<C> {
     let path = out.join(CHECKPOINT);
-    let bytes = std::fs::read(&path).map_err(|e| {
-        BadInput(format!(
-            "--resume: cannot read {}: {e}; run without --resume to start afresh",
-            path.display()
-        ))
-    })?;
+    let bytes = crate::commands::read_to_resume(&path)?;
     let head: CheckpointFile<serde::de::IgnoredAny> =
         serde_json::from_slice(&bytes).map_err(|e| {
             BadInput(format!(
