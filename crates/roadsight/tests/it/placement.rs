@@ -227,7 +227,7 @@ fn the_cover_descent_finds_a_smaller_cover_the_greedy_misses() {
     assert_eq!(chosen, vec![0, 1]);
     assert_eq!(sel.value, goal);
     assert!(sel.evaluations > 0);
-    // On random instances the descent keeps the goal and never costs more than where it began.
+    // On random instances, from every candidate, the descent keeps the goal and drops some.
     for seed in 0..20 {
         let n = 12;
         let sets = CoverageSets::from_items(&instance(700 + seed, n, 80));
