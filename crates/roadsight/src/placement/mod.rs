@@ -19,6 +19,7 @@
 
 pub mod bnb;
 pub mod candidates;
+pub mod cover_bnb;
 pub mod exact;
 pub mod greedy;
 pub mod params;
@@ -382,7 +383,33 @@ pub fn min_cost(
             None => sel.chosen.clone(),
             Some(_) => greedy::greedy_cover(&sets, &cons, goal)?.chosen,
         };
-        let ex = exact::min_cost(&sets, &cons, goal, solver, time_limit_s, &start, sel.bound)?;
+        // Branch and bound with Lagrangian bounds first: it proves covers the MILP's root
+        // cannot. What it leaves open goes to the MILP, from its best cover, when the model is
+        // one the MILP can take (half the time each), and else it has all the time.
+        let limit = match solver {
+            MilpSolver::Microlp => MICROLP_NONZEROS,
+            _ => MILP_NONZEROS,
+        };
+        let milp = sets.nonzeros() <= limit;
+        let share = if milp { 0.5 } else { 1.0 };
+        let left = (time_limit_s - started.elapsed().as_secs_f64()).max(0.0);
+        let b = cover_bnb::min_cost(&sets, &cons, goal, &start, left * share);
+        let ex = if b.optimal || !milp {
+            exact::Exact {
+                value: sets.value(&b.chosen),
+                chosen: b.chosen,
+                cost: b.cost,
+                bound: b.bound.max(sel.bound).min(b.cost),
+                optimal: b.optimal,
+                solver,
+                seconds: 0.0,
+            }
+        } else {
+            let left = (time_limit_s - started.elapsed().as_secs_f64()).max(1.0);
+            let bound = sel.bound.max(b.bound);
+            exact::min_cost(&sets, &cons, goal, solver, left, &b.chosen, bound)?
+        };
+        let by_search = b.optimal || !milp;
         plan.gap = cover_gap(ex.cost, ex.bound);
         plan.chosen = match &back {
             None => ex.chosen,
@@ -393,7 +420,11 @@ pub fn min_cost(
         plan.bound = ex.bound;
         plan.optimal = ex.optimal;
         plan.method = "exact";
-        plan.solver = Some(solver.name());
+        plan.solver = Some(if by_search {
+            "branch-and-bound"
+        } else {
+            solver.name()
+        });
     }
     plan.starts = vec![plan.chosen.clone()];
     if integral {

@@ -195,6 +195,57 @@ fn minimum_cost_cover_against_brute_force() {
     );
 }
 
+/// The Lagrangian branch and bound against brute force: from the dearest cover there is (every
+/// candidate the caps allow), with group caps, whole prices (where it cuts at the incumbent
+/// less one) and fractional ones.
+#[test]
+fn cover_branch_and_bound_against_brute_force() {
+    use roadsight::placement::cover_bnb;
+    let mut improved = 0;
+    for seed in 0..30 {
+        let n = 12;
+        let sets = CoverageSets::from_items(&instance(900 + seed, n, 70));
+        let mut cons = constraints(seed, n, 3);
+        cons.max_per_group = vec![3, 4, 4];
+        if seed % 2 == 1 {
+            cons.cost.iter_mut().enumerate().for_each(|(c, p)| *p += 0.37 * (c % 3) as f64);
+        }
+        let goal = (sets.total() as f64 * [0.7, 0.85, 0.95][seed as usize % 3]).ceil() as u64;
+        let mut best = f64::INFINITY;
+        for mask in 0u32..(1 << n) {
+            let chosen: Vec<usize> = (0..n).filter(|&c| mask & (1 << c) != 0).collect();
+            if fits(&cons, &chosen) && sets.value(&chosen) >= goal {
+                best = best.min(greedy::cost_of(&cons, &chosen));
+            }
+        }
+        // The start: each group's first candidates up to its cap, if they reach the goal.
+        let mut counts = [0usize; 3];
+        let start: Vec<usize> = (0..n)
+            .filter(|&c| {
+                counts[cons.group[c]] += 1;
+                counts[cons.group[c]] <= cons.max_per_group[cons.group[c]]
+            })
+            .collect();
+        if best.is_infinite() || sets.value(&start) < goal {
+            continue;
+        }
+        let b = cover_bnb::min_cost(&sets, &cons, goal, &start, 30.0);
+        assert!(b.optimal, "seed {seed}");
+        assert!(
+            (b.cost - best).abs() < 1e-9,
+            "seed {seed}: {} vs the optimum {best}",
+            b.cost
+        );
+        assert!(fits(&cons, &b.chosen) && sets.value(&b.chosen) >= goal);
+        assert!((greedy::cost_of(&cons, &b.chosen) - b.cost).abs() < 1e-9);
+        assert!(b.bound <= best + 1e-9);
+        if b.cost < greedy::cost_of(&cons, &start) {
+            improved += 1;
+        }
+    }
+    assert!(improved >= 10, "cheaper than the start on {improved} instances");
+}
+
 /// A cover no candidate of which the goal can do without, but not the smallest: the descent
 /// drops one and swaps its way back to the goal with one candidate fewer.
 #[test]
