@@ -1,13 +1,14 @@
 //! Criterion benches of the placement methods on seeded random coverage instances shaped like
 //! LO sets (long runs of items), so they need no map: merging into elements, lazy greedy with
-//! its bound, branch and bound for two sensors, and a minimum cover with its dual bound.
+//! its bound, branch and bound for two sensors, and a minimum cover with its dual bound and its
+//! proof by branch and bound.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
-use roadsight::placement::bnb;
 use roadsight::placement::greedy::{self, Constraints};
 use roadsight::placement::sets::CoverageSets;
+use roadsight::placement::{bnb, cover_bnb};
 use roaring::RoaringBitmap;
 
 /// `n` candidates over a million items, each seeing 40 runs of up to 2,000 items.
@@ -56,6 +57,17 @@ fn benches(c: &mut Criterion) {
     let upper = greedy::greedy_cover(&sets, &all, goal).map_or(500.0, |s| s.chosen.len() as f64);
     g.bench_function("cover dual bound, 300 steps", |b| {
         b.iter(|| greedy::cover_dual_bound(&sets, &all, goal, upper, 300))
+    });
+    // A cover of 90 % over 20 of the candidates proven by the Lagrangian branch and bound
+    // from the greedy's.
+    let few = CoverageSets::from_items(&items[..20]);
+    let all = Constraints::cardinality(20, 20);
+    let goal = few.total() * 9 / 10;
+    let cover = greedy::greedy_cover(&few, &all, goal)
+        .map(|s| s.chosen)
+        .unwrap_or_default();
+    g.bench_function("cover branch and bound, 90 % of 20, from the greedy", |b| {
+        b.iter(|| cover_bnb::min_cost(&few, &all, goal, &cover, 10.0))
     });
     g.finish();
 }

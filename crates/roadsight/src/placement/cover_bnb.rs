@@ -44,8 +44,11 @@ pub struct CoverBnb {
     pub nodes: u64,
 }
 
-/// Subgradient steps at the root and at every other node (warm-started from its parent).
-const ROOT_STEPS: usize = 400;
+/// Subgradient steps at the root and at every other node (warm-started from its parent). The
+/// root's bound sets how much reduced-cost fixing cuts, so it gets more steps, a longer first
+/// stride and more patience before each halving (Held and Karp's rule, as in
+/// [`super::greedy::cover_dual_bound`]); the nodes start near their parent's optimum.
+const ROOT_STEPS: usize = 1000;
 const NODE_STEPS: usize = 60;
 
 struct Node {
@@ -89,7 +92,13 @@ impl Search<'_> {
     /// The Lagrangian bound of `node` by `steps` subgradient steps from the prices `u` (which
     /// end as the best prices found), and every candidate's reduced cost at them (infinite
     /// for those not free). `None` when the node cannot reach its goal at all.
-    fn bound(&self, node: &Node, u: &mut [f64], steps: usize) -> Option<(f64, Vec<f64>)> {
+    fn bound(
+        &self,
+        node: &Node,
+        u: &mut [f64],
+        steps: usize,
+        root: bool,
+    ) -> Option<(f64, Vec<f64>)> {
         let (n, m) = (self.sets.candidates(), self.sets.elements());
         let cons = self.cons;
         // The elements that still count: uncovered and seen by a free candidate.
@@ -117,7 +126,8 @@ impl Search<'_> {
             .collect();
         let mut per_group: Vec<Vec<(f64, usize)>> = vec![Vec::new(); left.len()];
         let (mut best, mut best_u, mut best_rc) = (f64::NEG_INFINITY, u.to_vec(), Vec::new());
-        let (mut theta, mut since) = (1.0f64, 0);
+        let (mut theta, mut since) = (if root { 2.0f64 } else { 1.0 }, 0);
+        let patience = if root { 20 } else { 10 };
         let mut g = vec![0.0f64; m];
         let mut dir = vec![0.0f64; m];
         for step in 0..steps.max(1) {
@@ -172,7 +182,7 @@ impl Search<'_> {
                 since = 0;
             } else {
                 since += 1;
-                if since >= 10 {
+                if since >= patience {
                     theta /= 2.0;
                     since = 0;
                 }
@@ -185,7 +195,11 @@ impl Search<'_> {
             let mut norm = 0.0;
             for e in 0..m {
                 let ge = if active[e] { g[e] } else { 0.0 };
-                dir[e] = if step == 0 { ge } else { 0.3 * ge + 0.7 * dir[e] };
+                dir[e] = if step == 0 {
+                    ge
+                } else {
+                    0.3 * ge + 0.7 * dir[e]
+                };
                 norm += dir[e] * dir[e];
             }
             if norm <= 0.0 {
@@ -203,7 +217,7 @@ impl Search<'_> {
 
     /// Explores the covers of `node`; `parent` is its parent's bound, `u` the prices to start
     /// from.
-    fn node(&mut self, mut node: Node, mut u: Vec<f64>, parent: f64, steps: usize) {
+    fn node(&mut self, mut node: Node, mut u: Vec<f64>, parent: f64, root: bool) {
         if node.need <= 0.0 {
             let cost = node.spent;
             if cost < self.best_cost * (1.0 - 1e-12) {
@@ -217,7 +231,8 @@ impl Search<'_> {
             return;
         }
         self.nodes += 1;
-        let Some((bound, rc)) = self.bound(&node, &mut u, steps) else {
+        let steps = if root { ROOT_STEPS } else { NODE_STEPS };
+        let Some((bound, rc)) = self.bound(&node, &mut u, steps, root) else {
             return;
         };
         if self.cut(bound) {
@@ -265,10 +280,68 @@ impl Search<'_> {
                     child.free[d] &= cons.group[d] != grp;
                 }
             }
-            self.node(child, u.clone(), bound, NODE_STEPS);
+            self.node(child, u.clone(), bound, false);
         }
-        self.node(node, u, bound, NODE_STEPS);
+        self.node(node, u, bound, false);
     }
+}
+
+impl<'a> Search<'a> {
+    /// A search from the cover `start`, stopping at `deadline`.
+    fn new(
+        sets: &'a CoverageSets,
+        cons: &'a Constraints,
+        start: &[usize],
+        upper: f64,
+        deadline: Instant,
+    ) -> Search<'a> {
+        Search {
+            sets,
+            cons,
+            w: sets.weights.iter().map(|&x| x as f64).collect(),
+            integral: cons.cost.iter().all(|c| c.fract() == 0.0),
+            best: start.to_vec(),
+            best_cost: upper,
+            deadline,
+            nodes: 0,
+            open_bound: f64::INFINITY,
+        }
+    }
+
+    /// The root: nothing fixed, every candidate of a group with a count free; and its first
+    /// prices, `upper` shared over the weight.
+    fn root(&self, goal: u64) -> (Node, Vec<f64>) {
+        let cons = self.cons;
+        let n = self.sets.candidates();
+        let node = Node {
+            free: (0..n)
+                .map(|c| cons.max_per_group[cons.group[c]] > 0)
+                .collect(),
+            covered: vec![false; self.sets.elements()],
+            need: goal as f64,
+            fixed: Vec::new(),
+            spent: 0.0,
+            counts: vec![0; cons.max_per_group.len()],
+        };
+        let share = self.best_cost / self.sets.total().max(1) as f64;
+        (node, self.w.iter().map(|x| x * share).collect())
+    }
+}
+
+/// The root's Lagrangian bound by `steps` subgradient steps: see
+/// [`super::greedy::cover_dual_bound`].
+pub(crate) fn dual_bound(
+    sets: &CoverageSets,
+    cons: &Constraints,
+    goal: u64,
+    upper: f64,
+    steps: usize,
+) -> f64 {
+    let search = Search::new(sets, cons, &[], upper, Instant::now());
+    let (root, mut u) = search.root(goal);
+    search
+        .bound(&root, &mut u, steps, true)
+        .map_or(0.0, |(b, _)| b.clamp(0.0, upper))
 }
 
 /// The cheapest cover of at least `goal` under the group caps (and budget) of `cons`, by
@@ -280,30 +353,10 @@ pub fn min_cost(
     start: &[usize],
     time_limit_s: f64,
 ) -> CoverBnb {
-    let (n, m) = (sets.candidates(), sets.elements());
-    let mut search = Search {
-        sets,
-        cons,
-        w: sets.weights.iter().map(|&x| x as f64).collect(),
-        integral: cons.cost.iter().all(|c| c.fract() == 0.0),
-        best: start.to_vec(),
-        best_cost: cost_of(cons, start),
-        deadline: Instant::now() + std::time::Duration::from_secs_f64(time_limit_s.max(0.0)),
-        nodes: 0,
-        open_bound: f64::INFINITY,
-    };
-    let root = Node {
-        free: (0..n).map(|c| cons.max_per_group[cons.group[c]] > 0).collect(),
-        covered: vec![false; m],
-        need: goal as f64,
-        fixed: Vec::new(),
-        spent: 0.0,
-        counts: vec![0; cons.max_per_group.len()],
-    };
-    let total = sets.total().max(1) as f64;
-    let upper = search.best_cost;
-    let u: Vec<f64> = search.w.iter().map(|x| x * upper / total).collect();
-    search.node(root, u, 0.0, ROOT_STEPS);
+    let deadline = Instant::now() + std::time::Duration::from_secs_f64(time_limit_s.max(0.0));
+    let mut search = Search::new(sets, cons, start, cost_of(cons, start), deadline);
+    let (root, u) = search.root(goal);
+    search.node(root, u, 0.0, true);
     let optimal = search.open_bound.is_infinite();
     let mut chosen = search.best;
     chosen.sort_unstable();

@@ -592,14 +592,15 @@ pub fn cost_lower_bound(sets: &CoverageSets, cons: &Constraints, goal: u64) -> f
 
 /// A lower bound on the cost of covering `goal`, from the Lagrangian dual of the cover's LP
 /// relaxation (the links "an element counts only if a chosen candidate sees it" priced by
-/// `u_e >= 0`), by `iterations` subgradient steps (Held & Karp's rule) from prices that share
-/// `upper` (a known cover's cost) over the weight. For any prices the relaxed problem splits in
-/// two exact parts: the candidates whose price is below what they see (at most each group's
-/// count of them, the most negative first), and the cheapest elements per weight, fractionally,
-/// up to `goal`; their sum bounds every cover's cost from below, so each step's value is a
-/// bound and the best one is returned. The LP's own value is the limit (HiGHS's root
-/// relaxation; microlp cannot solve models of this size). Deterministic: no step depends on the
-/// thread count.
+/// `u_e >= 0`), by `iterations` subgradient steps (Held & Karp's rule, the directions smoothed
+/// as in the volume algorithm) from prices that share `upper` (a known cover's cost) over the
+/// weight. For any prices the relaxed problem splits in two exact parts: the candidates whose
+/// price is below what they see (at most each group's count of them, the most negative first),
+/// and the cheapest elements per weight, fractionally, up to `goal`; their sum bounds every
+/// cover's cost from below, so each step's value is a bound and the best one is returned. The
+/// LP's own value is the limit (HiGHS's root relaxation; microlp cannot solve models of this
+/// size). This is the root bound of [`super::cover_bnb`]. Deterministic: no step depends on
+/// the thread count.
 pub fn cover_dual_bound(
     sets: &CoverageSets,
     cons: &Constraints,
@@ -607,80 +608,10 @@ pub fn cover_dual_bound(
     upper: f64,
     iterations: usize,
 ) -> f64 {
-    let (n, m) = (sets.candidates(), sets.elements());
-    let total = sets.total();
-    if goal == 0 || total < goal || m == 0 || upper <= 0.0 {
+    if goal == 0 || sets.total() < goal || sets.elements() == 0 || upper <= 0.0 {
         return 0.0;
     }
-    let w: Vec<f64> = sets.weights.iter().map(|&x| x as f64).collect();
-    let mut u: Vec<f64> = w.iter().map(|x| x * upper / total as f64).collect();
-    let goal = goal as f64;
-    let (mut best, mut theta, mut since) = (0.0f64, 2.0f64, 0);
-    let mut order: Vec<u32> = (0..m as u32).collect();
-    let mut g = vec![0.0f64; m];
-    let mut per_group: Vec<Vec<(f64, usize)>> = vec![Vec::new(); cons.max_per_group.len()];
-    for _ in 0..iterations {
-        // The candidates: reduced cost = price - the prices of what they see.
-        let reduced: Vec<f64> = (0..n)
-            .into_par_iter()
-            .map(|c| cons.cost[c] - sets.sets[c].iter().map(|&e| u[e as usize]).sum::<f64>())
-            .collect();
-        for v in per_group.iter_mut() {
-            v.clear();
-        }
-        for (c, &r) in reduced.iter().enumerate() {
-            if r < 0.0 {
-                per_group[cons.group[c]].push((r, c));
-            }
-        }
-        let mut value = 0.0;
-        g.iter_mut().for_each(|x| *x = 0.0);
-        for (grp, v) in per_group.iter_mut().enumerate() {
-            v.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            for &(r, c) in v.iter().take(cons.max_per_group[grp]) {
-                value += r;
-                for &e in &sets.sets[c] {
-                    g[e as usize] -= 1.0;
-                }
-            }
-        }
-        // The elements: the cheapest per weight up to the goal, the last one in part.
-        order.sort_unstable_by(|&a, &b| {
-            let (a, b) = (a as usize, b as usize);
-            (u[a] / w[a]).total_cmp(&(u[b] / w[b])).then(a.cmp(&b))
-        });
-        let mut need = goal;
-        for &e in &order {
-            let e = e as usize;
-            if need <= 0.0 {
-                break;
-            }
-            let y = (need / w[e]).min(1.0);
-            value += u[e] * y;
-            g[e] += y;
-            need -= w[e] * y;
-        }
-        if value > best + 1e-12 {
-            best = value;
-            since = 0;
-        } else {
-            since += 1;
-            if since >= 20 {
-                theta /= 2.0;
-                since = 0;
-            }
-        }
-        let norm: f64 = g.iter().map(|x| x * x).sum();
-        if best >= upper || norm <= 0.0 || theta < 1e-6 {
-            break;
-        }
-        let step = theta * (upper - value) / norm;
-        for (ue, ge) in u.iter_mut().zip(&g) {
-            *ue = (*ue + step * ge).max(0.0);
-        }
-    }
-    // The sums' rounding, outwards: the bound must not rise above the optimum.
-    (best * (1.0 - 1e-9) - 1e-9).max(0.0).min(upper)
+    super::cover_bnb::dual_bound(sets, cons, goal, upper, iterations)
 }
 
 /// The cost of a selection.

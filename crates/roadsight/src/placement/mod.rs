@@ -10,7 +10,8 @@
 //!    candidates into weighted elements.
 //! 3. [`max_coverage`] (the best `count` sensors, or the best within a budget) or
 //!    [`min_cost`] (the cheapest set reaching a goal): lazy greedy and swap search with a
-//!    data-dependent bound ([`greedy`]), and the MILP ([`exact`]) warm-started from it.
+//!    data-dependent bound ([`greedy`]), then the MILP ([`exact`]) warm-started from it;
+//!    minimum covers first go to a branch and bound with Lagrangian bounds ([`cover_bnb`]).
 //! 4. [`refine`]: a coordinate search of the continuous poses from the discrete answer.
 //! 5. [`robust`]: k-coverage and the loss when any one sensor fails.
 //!

@@ -208,7 +208,10 @@ fn cover_branch_and_bound_against_brute_force() {
         let mut cons = constraints(seed, n, 3);
         cons.max_per_group = vec![3, 4, 4];
         if seed % 2 == 1 {
-            cons.cost.iter_mut().enumerate().for_each(|(c, p)| *p += 0.37 * (c % 3) as f64);
+            cons.cost
+                .iter_mut()
+                .enumerate()
+                .for_each(|(c, p)| *p += 0.37 * (c % 3) as f64);
         }
         let goal = (sets.total() as f64 * [0.7, 0.85, 0.95][seed as usize % 3]).ceil() as u64;
         let mut best = f64::INFINITY;
@@ -243,7 +246,10 @@ fn cover_branch_and_bound_against_brute_force() {
             improved += 1;
         }
     }
-    assert!(improved >= 10, "cheaper than the start on {improved} instances");
+    assert!(
+        improved >= 10,
+        "cheaper than the start on {improved} instances"
+    );
 }
 
 /// A cover no candidate of which the goal can do without, but not the smallest: the descent
