@@ -216,73 +216,78 @@ impl Search<'_> {
     }
 
     /// Explores the covers of `node`; `parent` is its parent's bound, `u` the prices to start
-    /// from.
-    fn node(&mut self, mut node: Node, mut u: Vec<f64>, parent: f64, root: bool) {
-        if node.need <= 0.0 {
-            let cost = node.spent;
-            if cost < self.best_cost * (1.0 - 1e-12) {
-                self.best_cost = cost;
-                self.best = node.fixed;
+    /// from. The child with the branching candidate in recurses; the one with it out is the
+    /// next turn of the loop, so the depth of the recursion is at most the size of a cover.
+    fn node(&mut self, mut node: Node, mut u: Vec<f64>, mut parent: f64, mut root: bool) {
+        loop {
+            if node.need <= 0.0 {
+                let cost = node.spent;
+                if cost < self.best_cost * (1.0 - 1e-12) {
+                    self.best_cost = cost;
+                    self.best = node.fixed;
+                }
+                return;
             }
-            return;
-        }
-        if Instant::now() >= self.deadline {
-            self.open_bound = self.open_bound.min(parent);
-            return;
-        }
-        self.nodes += 1;
-        let steps = if root { ROOT_STEPS } else { NODE_STEPS };
-        let Some((bound, rc)) = self.bound(&node, &mut u, steps, root) else {
-            return;
-        };
-        if self.cut(bound) {
-            return;
-        }
-        // Reduced-cost fixing: a candidate that would lift the bound past the cut stays out.
-        let mut pick: Option<(f64, usize)> = None;
-        for (c, &r) in rc.iter().enumerate() {
-            if !node.free[c] {
-                continue;
+            if Instant::now() >= self.deadline {
+                self.open_bound = self.open_bound.min(parent);
+                return;
             }
-            if r > 0.0 && self.cut(bound + r) {
-                node.free[c] = false;
-            } else if pick.is_none_or(|(pr, _)| r < pr) {
-                pick = Some((r, c));
-            }
-        }
-        let Some((_, c)) = pick else { return };
-        node.free[c] = false;
-        let cons = self.cons;
-        let grp = cons.group[c];
-        let affordable = cons
-            .budget
-            .is_none_or(|b| node.spent + cons.cost[c] <= b * (1.0 + 1e-9));
-        if affordable && node.counts[grp] < cons.max_per_group[grp] {
-            let mut child = Node {
-                free: node.free.clone(),
-                covered: node.covered.clone(),
-                need: node.need,
-                fixed: node.fixed.clone(),
-                spent: node.spent + cons.cost[c],
-                counts: node.counts.clone(),
+            self.nodes += 1;
+            let steps = if root { ROOT_STEPS } else { NODE_STEPS };
+            let Some((bound, rc)) = self.bound(&node, &mut u, steps, root) else {
+                return;
             };
-            for &e in &self.sets.sets[c] {
-                let e = e as usize;
-                if !child.covered[e] {
-                    child.covered[e] = true;
-                    child.need -= self.w[e];
+            if self.cut(bound) {
+                return;
+            }
+            // Reduced-cost fixing: a candidate that would lift the bound past the cut stays
+            // out.
+            let mut pick: Option<(f64, usize)> = None;
+            for (c, &r) in rc.iter().enumerate() {
+                if !node.free[c] {
+                    continue;
+                }
+                if r > 0.0 && self.cut(bound + r) {
+                    node.free[c] = false;
+                } else if pick.is_none_or(|(pr, _)| r < pr) {
+                    pick = Some((r, c));
                 }
             }
-            child.fixed.push(c);
-            child.counts[grp] += 1;
-            if child.counts[grp] >= cons.max_per_group[grp] {
-                for d in 0..child.free.len() {
-                    child.free[d] &= cons.group[d] != grp;
+            let Some((_, c)) = pick else { return };
+            node.free[c] = false;
+            let cons = self.cons;
+            let grp = cons.group[c];
+            let affordable = cons
+                .budget
+                .is_none_or(|b| node.spent + cons.cost[c] <= b * (1.0 + 1e-9));
+            if affordable && node.counts[grp] < cons.max_per_group[grp] {
+                let mut child = Node {
+                    free: node.free.clone(),
+                    covered: node.covered.clone(),
+                    need: node.need,
+                    fixed: node.fixed.clone(),
+                    spent: node.spent + cons.cost[c],
+                    counts: node.counts.clone(),
+                };
+                for &e in &self.sets.sets[c] {
+                    let e = e as usize;
+                    if !child.covered[e] {
+                        child.covered[e] = true;
+                        child.need -= self.w[e];
+                    }
                 }
+                child.fixed.push(c);
+                child.counts[grp] += 1;
+                if child.counts[grp] >= cons.max_per_group[grp] {
+                    for d in 0..child.free.len() {
+                        child.free[d] &= cons.group[d] != grp;
+                    }
+                }
+                self.node(child, u.clone(), bound, false);
             }
-            self.node(child, u.clone(), bound, false);
+            parent = bound;
+            root = false;
         }
-        self.node(node, u, bound, false);
     }
 }
 
