@@ -202,6 +202,14 @@ pub struct Plan {
     pub starts: Vec<Vec<usize>>,
 }
 
+/// The most candidate-element pairs a model may have to go to `solver`'s MILP.
+fn milp_limit(solver: MilpSolver) -> usize {
+    match solver {
+        MilpSolver::Microlp => MICROLP_NONZEROS,
+        MilpSolver::Highs => MILP_NONZEROS,
+    }
+}
+
 fn use_exact(method: Method, greedy_gap: f64) -> bool {
     match method {
         Method::Greedy => false,
@@ -262,11 +270,7 @@ pub fn max_coverage_starts(
         seconds: 0.0,
         starts: Vec::new(),
     };
-    let limit = match solver {
-        MilpSolver::Microlp => MICROLP_NONZEROS,
-        _ => MILP_NONZEROS,
-    };
-    let big = sets.nonzeros() > limit;
+    let big = sets.nonzeros() > milp_limit(solver);
     // A proven greedy answer still goes through branch and bound when more starts are asked
     // for: it finds the next best selections for the refinement.
     if use_exact(method, plan.gap) && (!optimal_greedy || starts > 1) && big {
@@ -387,15 +391,12 @@ pub fn min_cost(
         // Branch and bound with Lagrangian bounds first: it proves covers the MILP's root
         // cannot. What it leaves open goes to the MILP, from its best cover, when the model is
         // one the MILP can take (half the time each), and else it has all the time.
-        let limit = match solver {
-            MilpSolver::Microlp => MICROLP_NONZEROS,
-            _ => MILP_NONZEROS,
-        };
-        let milp = sets.nonzeros() <= limit;
+        let milp = sets.nonzeros() <= milp_limit(solver);
         let share = if milp { 0.5 } else { 1.0 };
         let left = (time_limit_s - started.elapsed().as_secs_f64()).max(0.0);
         let b = cover_bnb::min_cost(&sets, &cons, goal, &start, left * share);
-        let ex = if b.optimal || !milp {
+        let by_search = b.optimal || !milp;
+        let ex = if by_search {
             exact::Exact {
                 value: sets.value(&b.chosen),
                 chosen: b.chosen,
@@ -410,7 +411,6 @@ pub fn min_cost(
             let bound = sel.bound.max(b.bound);
             exact::min_cost(&sets, &cons, goal, solver, left, &b.chosen, bound)?
         };
-        let by_search = b.optimal || !milp;
         plan.gap = cover_gap(ex.cost, ex.bound);
         plan.chosen = match &back {
             None => ex.chosen,

@@ -144,6 +144,20 @@ fn budgeted_coverage_against_brute_force() {
     }
 }
 
+/// The cost of the cheapest subset of candidates within the group caps that covers `goal`
+/// (infinite when none does).
+fn cheapest_cover(sets: &CoverageSets, cons: &Constraints, goal: u64) -> f64 {
+    let n = sets.candidates();
+    let mut best = f64::INFINITY;
+    for mask in 0u32..(1 << n) {
+        let chosen: Vec<usize> = (0..n).filter(|&c| mask & (1 << c) != 0).collect();
+        if fits(cons, &chosen) && sets.value(&chosen) >= goal {
+            best = best.min(greedy::cost_of(cons, &chosen));
+        }
+    }
+    best
+}
+
 #[test]
 fn minimum_cost_cover_against_brute_force() {
     // How often the dual bound beats the fractional knapsack of the candidates alone.
@@ -154,13 +168,7 @@ fn minimum_cost_cover_against_brute_force() {
         let mut cons = constraints(seed, n, 1);
         cons.max_per_group = vec![n];
         let goal = (sets.total() as f64 * 0.8).ceil() as u64;
-        let mut best = f64::INFINITY;
-        for mask in 0u32..(1 << n) {
-            let chosen: Vec<usize> = (0..n).filter(|&c| mask & (1 << c) != 0).collect();
-            if sets.value(&chosen) >= goal {
-                best = best.min(greedy::cost_of(&cons, &chosen));
-            }
-        }
+        let best = cheapest_cover(&sets, &cons, goal);
         let g = greedy::greedy_cover(&sets, &cons, goal).unwrap();
         assert!(g.value >= goal);
         assert!(
@@ -214,13 +222,7 @@ fn cover_branch_and_bound_against_brute_force() {
                 .for_each(|(c, p)| *p += 0.37 * (c % 3) as f64);
         }
         let goal = (sets.total() as f64 * [0.7, 0.85, 0.95][seed as usize % 3]).ceil() as u64;
-        let mut best = f64::INFINITY;
-        for mask in 0u32..(1 << n) {
-            let chosen: Vec<usize> = (0..n).filter(|&c| mask & (1 << c) != 0).collect();
-            if fits(&cons, &chosen) && sets.value(&chosen) >= goal {
-                best = best.min(greedy::cost_of(&cons, &chosen));
-            }
-        }
+        let best = cheapest_cover(&sets, &cons, goal);
         // The start: each group's first candidates up to its cap, if they reach the goal.
         let mut counts = [0usize; 3];
         let start: Vec<usize> = (0..n)
