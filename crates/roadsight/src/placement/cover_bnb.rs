@@ -78,7 +78,7 @@ struct Search<'a> {
     open_bound: f64,
 }
 
-impl Search<'_> {
+impl<'a> Search<'a> {
     /// Whether a subtree whose covers all cost at least `bound` can hold none cheaper than the
     /// incumbent.
     fn cut(&self, bound: f64) -> bool {
@@ -289,9 +289,7 @@ impl Search<'_> {
             root = false;
         }
     }
-}
 
-impl<'a> Search<'a> {
     /// A search from the cover `start`, stopping at `deadline`.
     fn new(
         sets: &'a CoverageSets,
