@@ -98,14 +98,17 @@ impl Kernel {
         }
     }
 
-    /// What actually runs `traversal` on this CPU: `plain`, `avx512` (the fan walk for level
-    /// spinning lidars, 8-beam packets for the rest) or `portable` (the fan walk in portable
-    /// code for level spinning lidars, the plain walk for the rest).
+    /// What actually runs `traversal` on this CPU: `plain`; `avx512` (the fan walk for level
+    /// spinning lidars, 8-beam AVX-512 packets for the rest); `avx2` (the fan walk's layer
+    /// walk for level spinning lidars, packets of two 4-beam AVX2 halves for the rest); or
+    /// `portable` (the layer walk for level spinning lidars, the plain walk for the rest).
     pub fn resolved(self, traversal: Traversal) -> &'static str {
         match (self, traversal) {
             (_, Traversal::Bresenham) | (Kernel::Plain, _) => "plain",
-            _ if packet::available() && fan::simd_available() => "avx512",
-            _ => "portable",
+            _ => match packet::Isa::best() {
+                packet::Isa::Scalar => "portable",
+                isa => isa.name(),
+            },
         }
     }
 }
@@ -237,7 +240,7 @@ impl<'a> Evaluator<'a> {
             );
             return;
         }
-        if kernel == "avx512" {
+        if kernel == "avx512" || kernel == "avx2" {
             let record = self.metric == Metric::Lo;
             for chunk in beams.dirs.chunks(LANES) {
                 bufs.rays.clear();

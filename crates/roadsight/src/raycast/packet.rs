@@ -1,9 +1,10 @@
-//! The exact walk for packets of 8 beams at once: AVX-512 lanes of `f64`, chosen at run time,
-//! with the plain walk of [`super::exact`] as the scalar fallback.
+//! The exact walk for packets of 8 beams at once: AVX-512 lanes of `f64` or two halves of 4
+//! AVX2 lanes, chosen at run time, with the plain walk of [`super::exact`] as the scalar
+//! fallback.
 //!
 //! Each lane runs the same Amanatides & Woo steps as [`super::exact::walk`], in `f64` with the
 //! same tie rules, so a packet reports exactly the voxels and hits of the plain walk: the gather
-//! of the occupancy words and the choice of the stepping axis are done for 8 beams per
+//! of the occupancy words and the choice of the stepping axis are done for 8 (or 4) beams per
 //! instruction. Beams of one channel at neighbouring azimuths (the order of
 //! [`crate::sensor::SensorModel::beam_directions`]) have similar lengths, so lanes stay busy.
 
@@ -21,7 +22,7 @@ pub struct Packet {
     /// The number of voxels each lane traversed (valid when paths were recorded).
     pub lens: [usize; LANES],
     /// The traversed voxels, step by step: the `s`-th voxel of lane `l` is
-    /// `paths[s * LANES + l]` for `s < lens[l]`. In this order the SIMD kernel records a step of
+    /// `paths[s * LANES + l]` for `s < lens[l]`. In this order the SIMD kernels record a step of
     /// all lanes with one store (not a scatter).
     pub paths: Vec<u32>,
     /// The most steps a lane can record: `W + D + H + 1`, the most voxels a segment can cross.
@@ -41,8 +42,8 @@ impl Packet {
     fn prepare(&mut self, space: &OccupancySpace) {
         let d = space.dims();
         let max_steps = d[0] + d[1] + d[2] + 1;
-        // The length is checked too: the fields are public, and the SIMD kernel's stores rely on
-        // it.
+        // The length is checked too: the fields are public, and the SIMD kernels' stores rely
+        // on it.
         if self.max_steps != max_steps || self.paths.len() != LANES * max_steps {
             self.max_steps = max_steps;
             self.paths = vec![0; LANES * max_steps];
@@ -52,34 +53,106 @@ impl Packet {
     }
 }
 
-/// Whether this CPU runs the AVX-512 packet kernel (F and DQ; and `ROADSIGHT_NO_SIMD` is not
-/// set).
-pub fn available() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        super::simd_allowed()
-            && std::is_x86_feature_detected!("avx512f")
-            && std::is_x86_feature_detected!("avx512dq")
+/// The instruction sets a packet can be walked with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Isa {
+    /// 8 lanes of AVX-512 (F and DQ).
+    Avx512,
+    /// Two halves of 4 AVX2 lanes.
+    Avx2,
+    /// The plain walk, one lane after the other.
+    Scalar,
+}
+
+impl Isa {
+    /// Whether this CPU runs `self` (the scalar walk runs everywhere). Ignores
+    /// `ROADSIGHT_NO_SIMD`, so tests can check every kernel the CPU has.
+    pub fn supported(self) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        {
+            match self {
+                Isa::Avx512 => {
+                    std::is_x86_feature_detected!("avx512f")
+                        && std::is_x86_feature_detected!("avx512dq")
+                }
+                Isa::Avx2 => std::is_x86_feature_detected!("avx2"),
+                Isa::Scalar => true,
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            self == Isa::Scalar
+        }
     }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
+
+    /// The fastest kernel on this CPU, unless `ROADSIGHT_NO_SIMD` is set.
+    pub fn best() -> Isa {
+        static BEST: std::sync::OnceLock<Isa> = std::sync::OnceLock::new();
+        *BEST.get_or_init(|| {
+            if !super::simd_allowed() {
+                Isa::Scalar
+            } else if Isa::Avx512.supported() {
+                Isa::Avx512
+            } else if Isa::Avx2.supported() {
+                Isa::Avx2
+            } else {
+                Isa::Scalar
+            }
+        })
+    }
+
+    /// The name reported for the kernel: `avx512`, `avx2` or `plain`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Isa::Avx512 => "avx512",
+            Isa::Avx2 => "avx2",
+            Isa::Scalar => "plain",
+        }
     }
 }
 
+/// Whether this CPU runs a SIMD packet kernel (AVX-512 or AVX2; and `ROADSIGHT_NO_SIMD` is not
+/// set).
+pub fn available() -> bool {
+    Isa::best() != Isa::Scalar
+}
+
 /// Walks up to [`LANES`] rays (as [`super::exact::walk`] would, one by one) into `packet`,
-/// recording the traversed voxels when `record` is set. `simd` selects the AVX-512 kernel
-/// (when [`available`]); otherwise, or on other CPUs, each ray takes the plain walk.
+/// recording the traversed voxels when `record` is set. `simd` selects the fastest SIMD kernel
+/// of this CPU ([`Isa::best`]); otherwise, or on CPUs without one, each ray takes the plain
+/// walk.
 pub fn walk(space: &OccupancySpace, rays: &[Ray], record: bool, simd: bool, packet: &mut Packet) {
+    let isa = if simd { Isa::best() } else { Isa::Scalar };
+    walk_with(space, rays, record, isa, packet);
+}
+
+/// As [`walk`], with the kernel `isa`; one this CPU does not support ([`Isa::supported`]) runs
+/// the plain walk.
+pub fn walk_with(
+    space: &OccupancySpace,
+    rays: &[Ray],
+    record: bool,
+    isa: Isa,
+    packet: &mut Packet,
+) {
     debug_assert!(rays.len() <= LANES);
     packet.prepare(space);
     #[cfg(target_arch = "x86_64")]
-    if simd && available() {
-        // SAFETY: the CPU supports AVX-512F and DQ (checked above).
-        unsafe { avx512::walk(space, rays, record, packet) };
+    if isa != Isa::Scalar && isa.supported() {
+        match isa {
+            // SAFETY: the CPU supports AVX-512F and DQ (checked above).
+            Isa::Avx512 => unsafe { avx512::walk(space, rays, record, packet) },
+            Isa::Avx2 => {
+                for (half, rays) in rays.chunks(avx2::HALF).enumerate() {
+                    // SAFETY: the CPU supports AVX2 (checked above).
+                    unsafe { avx2::walk(space, rays, half * avx2::HALF, record, packet) };
+                }
+            }
+            Isa::Scalar => {}
+        }
         return;
     }
-    let _ = simd;
+    let _ = isa;
     let mut path = Vec::new();
     for (l, ray) in rays.iter().enumerate() {
         packet.hits[l] = super::exact::walk(space, ray, &mut path);
@@ -311,6 +384,278 @@ mod avx512 {
                     packet.hits[l] = Some(out_idx[l] as u32);
                 }
                 packet.lens[l] = out_len[l] as usize;
+            }
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use std::arch::x86_64::*;
+
+    use super::{LANES, Packet, Ray};
+    use crate::grid::OccupancySpace;
+
+    /// Lanes per AVX2 vector of `f64`: a packet is walked as two halves.
+    pub(super) const HALF: usize = 4;
+
+    /// Where the lanes start, as in the AVX-512 kernel (the same operations in the same order
+    /// as [`crate::raycast::exact::start`]); masks are vectors of all-ones or all-zeros lanes.
+    struct Start {
+        active: __m256i,
+        own: __m256i,
+        idx: __m256i,
+        t_entry: __m256d,
+        t_exit: __m256d,
+        t_next: [__m256d; 3],
+        t_delta: [__m256d; 3],
+        stride: [__m256i; 3],
+        left: [__m256i; 3],
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn mask(m: __m256d) -> __m256i {
+        _mm256_castpd_si256(m)
+    }
+
+    /// `a` where `m` is clear, `b` where it is set.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn select_pd(m: __m256i, a: __m256d, b: __m256d) -> __m256d {
+        _mm256_blendv_pd(a, b, _mm256_castsi256_pd(m))
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn select_i(m: __m256i, a: __m256i, b: __m256i) -> __m256i {
+        _mm256_blendv_epi8(a, b, m)
+    }
+
+    /// Whole values of `f64` lanes (at most 2^31) as `i64` lanes.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn to_i64(v: __m256d) -> __m256i {
+        _mm256_cvtepi32_epi64(_mm256_cvttpd_epi32(v))
+    }
+
+    #[target_feature(enable = "avx2")]
+    fn start(space: &OccupancySpace, rays: &[Ray]) -> Option<Start> {
+        let dims = space.dims();
+        // Unused lanes: a ray of no length (t_max -1), masked out below.
+        let mut o = [[0f64; HALF]; 3];
+        let mut d = [[0f64; HALF]; 3];
+        let mut t_max = [-1f64; HALF];
+        let mut used = [0i64; HALF];
+        for (l, ray) in rays.iter().enumerate() {
+            for a in 0..3 {
+                o[a][l] = ray.origin[a];
+                d[a][l] = ray.dir[a];
+            }
+            t_max[l] = ray.t_max;
+            used[l] = -1;
+        }
+        // SAFETY: every load reads an array of HALF elements.
+        let ld = |a: &[f64; HALF]| unsafe { _mm256_loadu_pd(a.as_ptr()) };
+        let (vo, vd) = (
+            [ld(&o[0]), ld(&o[1]), ld(&o[2])],
+            [ld(&d[0]), ld(&d[1]), ld(&d[2])],
+        );
+        let zero = _mm256_setzero_pd();
+        let one = _mm256_set1_pd(1.0);
+        // SAFETY: reads an array of HALF elements.
+        let mut ok = unsafe { _mm256_loadu_si256(used.as_ptr() as *const _) };
+        // Ray::clip.
+        let mut t0 = zero;
+        let mut t1 = ld(&t_max);
+        let mut inv = [zero; 3];
+        for a in 0..3 {
+            let n = _mm256_set1_pd(dims[a] as f64);
+            let flat = mask(_mm256_cmp_pd::<_CMP_EQ_OQ>(vd[a], zero));
+            let inside = mask(_mm256_and_pd(
+                _mm256_cmp_pd::<_CMP_GE_OQ>(vo[a], zero),
+                _mm256_cmp_pd::<_CMP_LT_OQ>(vo[a], n),
+            ));
+            // ok &= !flat | inside
+            ok = _mm256_andnot_si256(_mm256_andnot_si256(inside, flat), ok);
+            inv[a] = _mm256_div_pd(one, vd[a]);
+            let neg_o = _mm256_sub_pd(_mm256_set1_pd(-0.0), vo[a]);
+            let ta = _mm256_mul_pd(neg_o, inv[a]);
+            let tb = _mm256_mul_pd(_mm256_sub_pd(n, vo[a]), inv[a]);
+            let swap = mask(_mm256_cmp_pd::<_CMP_GT_OQ>(ta, tb));
+            let lo = select_pd(swap, ta, tb);
+            let hi = select_pd(swap, tb, ta);
+            // max(lo, t0) returns t0 where lo is NaN, as f64::max does; min likewise.
+            t0 = select_pd(flat, _mm256_max_pd(lo, t0), t0);
+            t1 = select_pd(flat, _mm256_min_pd(hi, t1), t1);
+        }
+        ok = _mm256_and_si256(ok, mask(_mm256_cmp_pd::<_CMP_LT_OQ>(t0, t1)));
+        if _mm256_testz_si256(ok, ok) != 0 {
+            return None;
+        }
+        let strides = [dims[2] as i64, (dims[2] * dims[0]) as i64, 1i64];
+        let inf = _mm256_set1_pd(f64::INFINITY);
+        let zi = _mm256_setzero_si256();
+        let mut v = [zi; 3];
+        let mut st = Start {
+            active: ok,
+            own: _mm256_and_si256(ok, mask(_mm256_cmp_pd::<_CMP_EQ_OQ>(t0, zero))),
+            idx: zi,
+            t_entry: t0,
+            t_exit: t1,
+            t_next: [inf; 3],
+            t_delta: [inf; 3],
+            stride: [zi; 3],
+            left: [zi; 3],
+        };
+        for a in 0..3 {
+            // clamped_voxel: truncation where positive, at most the last voxel, else 0 (in
+            // f64: the values are whole and small, so the same as the integer clamp).
+            let p = _mm256_add_pd(vo[a], _mm256_mul_pd(vd[a], t0));
+            let lastf = _mm256_set1_pd((dims[a] - 1) as f64);
+            let positive = _mm256_cmp_pd::<_CMP_GT_OQ>(p, zero);
+            let trunc = _mm256_round_pd::<{ _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC }>(p);
+            let vf = _mm256_and_pd(positive, _mm256_min_pd(trunc, lastf));
+            v[a] = to_i64(vf);
+            let up = mask(_mm256_cmp_pd::<_CMP_GT_OQ>(vd[a], zero));
+            let down = mask(_mm256_cmp_pd::<_CMP_LT_OQ>(vd[a], zero));
+            let t_up = _mm256_div_pd(_mm256_sub_pd(_mm256_add_pd(vf, one), vo[a]), vd[a]);
+            let t_down = _mm256_div_pd(_mm256_sub_pd(vf, vo[a]), vd[a]);
+            st.t_next[a] = select_pd(up, st.t_next[a], t_up);
+            st.t_next[a] = select_pd(down, st.t_next[a], t_down);
+            st.t_delta[a] = select_pd(up, st.t_delta[a], inv[a]);
+            st.t_delta[a] = select_pd(
+                down,
+                st.t_delta[a],
+                _mm256_div_pd(_mm256_set1_pd(-1.0), vd[a]),
+            );
+            let s = _mm256_set1_epi64x(strides[a]);
+            let last = _mm256_set1_epi64x(dims[a] as i64 - 1);
+            st.stride[a] = select_i(up, st.stride[a], s);
+            st.stride[a] = select_i(down, st.stride[a], _mm256_sub_epi64(zi, s));
+            st.left[a] = select_i(up, st.left[a], _mm256_sub_epi64(last, v[a]));
+            st.left[a] = select_i(down, st.left[a], v[a]);
+        }
+        // GridSpace::index: k + H (i + W j), all below 2^32 (the grid's indices are u32).
+        let w = _mm256_set1_epi64x(dims[0] as i64);
+        let h = _mm256_set1_epi64x(dims[2] as i64);
+        let ij = _mm256_add_epi64(v[0], _mm256_mul_epu32(w, v[1]));
+        st.idx = _mm256_and_si256(ok, _mm256_add_epi64(v[2], _mm256_mul_epu32(h, ij)));
+        Some(st)
+    }
+
+    /// Walks up to [`HALF`] rays as lanes `first .. first + rays.len()` of `packet` (already
+    /// prepared).
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn walk(
+        space: &OccupancySpace,
+        rays: &[Ray],
+        first: usize,
+        record: bool,
+        packet: &mut Packet,
+    ) {
+        debug_assert!(rays.len() <= HALF && first + HALF <= LANES);
+        let Some(st) = start(space, rays) else {
+            return;
+        };
+        let words = space.weights().words();
+        let words_ptr = words.as_ptr() as *const i64;
+        let paths_ptr = packet.paths.as_mut_ptr();
+        let t_min = rays[0].t_min_hit;
+        // SAFETY: the gathers read the grid's words at every lane's voxel (a voxel of the grid,
+        // or 0 for a lane that does not walk); the stores stay inside `packet.paths`: a lane
+        // walks at most `max_steps` voxels, and some lane of the half walks at every step.
+        unsafe {
+            let mut vidx = st.idx;
+            let mut vt = st.t_entry;
+            let vexit = st.t_exit;
+            let [mut tx, mut ty, mut tz] = st.t_next;
+            let [dx, dy, dz] = st.t_delta;
+            let [sx, sy, sz] = st.stride;
+            let [mut lx, mut ly, mut lz] = st.left;
+            let vtmin = _mm256_set1_pd(t_min);
+            let one = _mm256_set1_epi64x(1);
+            let zero = _mm256_setzero_si256();
+            let c63 = _mm256_set1_epi64x(63);
+            // The low 32 bits of each 64-bit lane, into the low 128 bits.
+            let pack = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
+            let mut len = zero;
+            let mut step = 0usize;
+            // As in the AVX-512 kernel: the stepping state depends on `alive` alone, so the
+            // gather's latency stays off the loop-carried chain.
+            let mut alive = st.active;
+            let mut skip = st.own;
+            let mut hits = zero;
+            let mut hit_idx = zero;
+            loop {
+                let walking = _mm256_andnot_si256(hits, alive);
+                if _mm256_testz_si256(walking, walking) != 0 {
+                    break;
+                }
+                if record {
+                    let low = _mm256_permutevar8x32_epi32(vidx, pack);
+                    _mm_storeu_si128(
+                        paths_ptr.add(step * LANES + first) as *mut _,
+                        _mm256_castsi256_si128(low),
+                    );
+                    // walking is -1 where set.
+                    len = _mm256_sub_epi64(len, walking);
+                    step += 1;
+                }
+                let w = _mm256_i64gather_epi64::<8>(words_ptr, _mm256_srli_epi64::<6>(vidx));
+                let bit = _mm256_srlv_epi64(w, _mm256_and_si256(vidx, c63));
+                let weighted = _mm256_cmpeq_epi64(_mm256_and_si256(bit, one), one);
+                let far = mask(_mm256_cmp_pd::<_CMP_GE_OQ>(vt, vtmin));
+                let hit = _mm256_andnot_si256(
+                    skip,
+                    _mm256_and_si256(walking, _mm256_and_si256(weighted, far)),
+                );
+                hit_idx = select_i(hit, hit_idx, vidx);
+                hits = _mm256_or_si256(hits, hit);
+                skip = zero;
+                let x_le_y = mask(_mm256_cmp_pd::<_CMP_LE_OQ>(tx, ty));
+                let x_le_z = mask(_mm256_cmp_pd::<_CMP_LE_OQ>(tx, tz));
+                let y_le_z = mask(_mm256_cmp_pd::<_CMP_LE_OQ>(ty, tz));
+                let ax = _mm256_and_si256(x_le_y, x_le_z);
+                let ay = _mm256_andnot_si256(ax, y_le_z);
+                let t = select_pd(ax, select_pd(ay, tz, ty), tx);
+                let l = select_i(ax, select_i(ay, lz, ly), lx);
+                let inside = mask(_mm256_cmp_pd::<_CMP_LT_OQ>(t, vexit));
+                alive = _mm256_and_si256(
+                    alive,
+                    _mm256_andnot_si256(_mm256_cmpeq_epi64(l, zero), inside),
+                );
+                vt = select_pd(alive, vt, t);
+                let az = _mm256_andnot_si256(_mm256_or_si256(ax, ay), alive);
+                let ax = _mm256_and_si256(alive, ax);
+                let ay = _mm256_and_si256(alive, ay);
+                // The masks are -1 where set: adding one counts a step down.
+                lx = _mm256_add_epi64(lx, ax);
+                ly = _mm256_add_epi64(ly, ay);
+                lz = _mm256_add_epi64(lz, az);
+                let ds = _mm256_or_si256(
+                    _mm256_and_si256(ax, sx),
+                    _mm256_or_si256(_mm256_and_si256(ay, sy), _mm256_and_si256(az, sz)),
+                );
+                vidx = _mm256_add_epi64(vidx, ds);
+                tx = select_pd(ax, tx, _mm256_add_pd(tx, dx));
+                ty = select_pd(ay, ty, _mm256_add_pd(ty, dy));
+                tz = select_pd(az, tz, _mm256_add_pd(tz, dz));
+            }
+            let mut out_idx = [0i64; HALF];
+            _mm256_storeu_si256(out_idx.as_mut_ptr() as *mut _, hit_idx);
+            let mut out_len = [0i64; HALF];
+            _mm256_storeu_si256(out_len.as_mut_ptr() as *mut _, len);
+            let mut out_hit = [0i64; HALF];
+            _mm256_storeu_si256(out_hit.as_mut_ptr() as *mut _, hits);
+            for l in 0..rays.len() {
+                if out_hit[l] != 0 {
+                    packet.hits[first + l] = Some(out_idx[l] as u32);
+                }
+                packet.lens[first + l] = out_len[l] as usize;
             }
         }
     }

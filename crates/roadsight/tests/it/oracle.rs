@@ -217,7 +217,13 @@ fn axis_aligned_beams_agree_between_traversals() {
 
 #[test]
 fn packets_report_the_hits_and_paths_of_the_plain_walk() {
-    use roadsight::raycast::packet::{self, LANES, Packet};
+    use roadsight::raycast::packet::{self, Isa, LANES, Packet};
+    // Every kernel this CPU runs, whatever `ROADSIGHT_NO_SIMD` says.
+    let isas: Vec<Isa> = [Isa::Avx512, Isa::Avx2, Isa::Scalar]
+        .into_iter()
+        .filter(|isa| isa.supported())
+        .collect();
+    let isas = &isas;
     let mut rng = Pcg64::seed_from_u64(4242);
     let mut path = Vec::new();
     let mut pk = Packet::default();
@@ -247,20 +253,17 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
                     ray
                 })
                 .collect();
-            for simd in [true, false] {
-                packet::walk(&space, &rays, true, simd, &mut pk);
+            for &isa in isas {
+                packet::walk_with(&space, &rays, true, isa, &mut pk);
                 for (l, ray) in rays.iter().enumerate() {
                     let want = raycast::exact::walk(&space, ray, &mut path);
-                    assert_eq!(
-                        pk.hits[l], want,
-                        "case {case} lane {l} simd {simd}: {ray:?}"
-                    );
+                    assert_eq!(pk.hits[l], want, "case {case} lane {l} {isa:?}: {ray:?}");
                     if want.is_some() {
                         hits += 1;
                         assert_eq!(
                             pk.path(l).collect::<Vec<_>>(),
                             path,
-                            "case {case} lane {l} simd {simd}"
+                            "case {case} lane {l} {isa:?}"
                         );
                     }
                 }
@@ -268,5 +271,5 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
         }
     }
     assert!(hits > 1000, "{hits}");
-    eprintln!("AVX-512 packet kernel available: {}", packet::available());
+    eprintln!("packet kernels checked on this CPU: {isas:?}");
 }
