@@ -580,12 +580,17 @@ mod avx2 {
             let one = _mm256_set1_epi64x(1);
             let zero = _mm256_setzero_si256();
             let c63 = _mm256_set1_epi64x(63);
+            let all = _mm256_set1_epi64x(-1);
             // The low 32 bits of each 64-bit lane, into the low 128 bits.
             let pack = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
             let mut len = zero;
             let mut step = 0usize;
-            // As in the AVX-512 kernel: the stepping state depends on `alive` alone, so the
-            // gather's latency stays off the loop-carried chain.
+            // Every lane steps at every step, whether or not it is still inside the grid and
+            // its range: the crossing times then depend on themselves alone, a chain of one
+            // compare, two mask operations and a blend per step (masking the steps with
+            // `alive` made that chain twice as long and the kernel latency-bound). A lane
+            // that left (`alive` clear) records and gathers nothing more (its gather reads
+            // word 0), and one that hit records nothing more.
             let mut alive = st.active;
             let mut skip = st.own;
             let mut hits = zero;
@@ -605,8 +610,9 @@ mod avx2 {
                     len = _mm256_sub_epi64(len, walking);
                     step += 1;
                 }
-                let w = _mm256_i64gather_epi64::<8>(words_ptr, _mm256_srli_epi64::<6>(vidx));
-                let bit = _mm256_srlv_epi64(w, _mm256_and_si256(vidx, c63));
+                let inside_idx = _mm256_and_si256(alive, vidx);
+                let w = _mm256_i64gather_epi64::<8>(words_ptr, _mm256_srli_epi64::<6>(inside_idx));
+                let bit = _mm256_srlv_epi64(w, _mm256_and_si256(inside_idx, c63));
                 let weighted = _mm256_cmpeq_epi64(_mm256_and_si256(bit, one), one);
                 let far = mask(_mm256_cmp_pd::<_CMP_GE_OQ>(vt, vtmin));
                 let hit = _mm256_andnot_si256(
@@ -628,10 +634,8 @@ mod avx2 {
                     alive,
                     _mm256_andnot_si256(_mm256_cmpeq_epi64(l, zero), inside),
                 );
-                vt = select_pd(alive, vt, t);
-                let az = _mm256_andnot_si256(_mm256_or_si256(ax, ay), alive);
-                let ax = _mm256_and_si256(alive, ax);
-                let ay = _mm256_and_si256(alive, ay);
+                vt = t;
+                let az = _mm256_andnot_si256(_mm256_or_si256(ax, ay), all);
                 // The masks are -1 where set: adding one counts a step down.
                 lx = _mm256_add_epi64(lx, ax);
                 ly = _mm256_add_epi64(ly, ay);
