@@ -1,7 +1,8 @@
 //! Ground coverage (AutoSCOOP, Hermann et al.): a target area on the ground, cut into square
 //! cells, is covered where a sensor's rays hit it densely enough.
 //!
-//! Each ray is walked through the occupancy space to its first hit (the exact walk); the hit
+//! Each ray is walked through the occupancy space to its first hit (the exact walk, in packets
+//! of 8 rays on CPUs with AVX2 or AVX-512, with the same hits and distances); the hit
 //! point (where the ray enters the hit voxel) is projected vertically onto the ground plane, and
 //! counted in the cell of the ground grid under it. A target cell is **covered** when its hit
 //! density, hits / cell area, reaches the detection threshold `chi` (hits per square metre).
@@ -11,8 +12,9 @@
 //! Metres in the site frame; densities in hits per square metre.
 
 use crate::grid::OccupancySpace;
-use crate::objective::Beams;
-use crate::raycast::{Ray, exact};
+use crate::objective::{Beams, Kernel};
+use crate::raycast::Ray;
+use crate::raycast::packet::{self, LANES, Packet};
 use crate::sensor::{Pose, rotate};
 use crate::{Error, Result};
 
@@ -141,6 +143,19 @@ pub fn ground_hits(
     pose: &Pose,
     grid: &GroundGrid,
 ) -> GroundHits {
+    // `ROADSIGHT_KERNEL=plain` walks one ray at a time, as everywhere else.
+    ground_hits_with(space, beams, pose, grid, Kernel::from_env() == Kernel::Auto)
+}
+
+/// As [`ground_hits`], in SIMD packets when `simd` is set (and the CPU has them), else one ray
+/// at a time; the same hits either way.
+pub fn ground_hits_with(
+    space: &OccupancySpace,
+    beams: &Beams,
+    pose: &Pose,
+    grid: &GroundGrid,
+    simd: bool,
+) -> GroundHits {
     let inv = 1.0 / space.voxel_m();
     let min = space.spec().min;
     let origin = [
@@ -151,15 +166,22 @@ pub fn ground_hits(
     let r = pose.world_from_sensor();
     let mut counts = vec![0u32; grid.dims[0] * grid.dims[1]];
     let mut points = Vec::new();
-    let mut path = Vec::new();
-    for d in &beams.dirs {
-        let ray = Ray {
+    let mut pk = Packet::default();
+    let mut rays = Vec::with_capacity(LANES);
+    for chunk in beams.dirs.chunks(LANES) {
+        rays.clear();
+        rays.extend(chunk.iter().map(|d| Ray {
             origin,
             dir: rotate(&r, *d),
             t_max: beams.range_m * inv,
             t_min_hit: beams.min_range_m * inv,
-        };
-        if let Some((_, t)) = exact::walk_to_hit(space, &ray, &mut path) {
+        }));
+        packet::walk(space, &rays, false, simd, &mut pk);
+        for (l, ray) in rays.iter().enumerate() {
+            if pk.hits[l].is_none() {
+                continue;
+            }
+            let t = pk.hit_t[l];
             let x = pose.x + ray.dir[0] * t * space.voxel_m();
             let y = pose.y + ray.dir[1] * t * space.voxel_m();
             points.push([x, y]);
@@ -389,6 +411,47 @@ mod tests {
             cam.dirs.len(),
             "every ray meets the ground"
         );
+    }
+
+    /// The packet kernels give the plain walk's hit points to the bit, on the sample site with
+    /// a camera at seeded random poses.
+    #[test]
+    fn packets_and_the_plain_walk_give_the_same_ground_hits() {
+        use rand::{RngExt, SeedableRng};
+        let points = crate::synth::intersection(1).points;
+        let spec = SpaceSpec {
+            min: [-40.0, -20.0, -1.0],
+            max: [40.0, 20.0, 9.0],
+            voxel_m: 0.4,
+        };
+        let space = OccupancySpace::from_points(spec, &points).unwrap();
+        let grid = GroundGrid::from_polygons(
+            &[vec![[-40.0, -7.0], [40.0, -7.0], [40.0, 7.0], [-40.0, 7.0]]],
+            1.0,
+        )
+        .unwrap();
+        let cam = Beams::new(&preset("autoscoop-camera").unwrap());
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
+        for _ in 0..6 {
+            let pose = Pose {
+                roll_deg: rng.random_range(-5.0..5.0),
+                pitch_deg: rng.random_range(20.0..70.0),
+                yaw_deg: rng.random_range(-180.0..180.0),
+                ..Pose::at(
+                    rng.random_range(-30.0..30.0),
+                    rng.random_range(-10.0..10.0),
+                    rng.random_range(3.0..8.0),
+                )
+            };
+            let plain = ground_hits_with(&space, &cam, &pose, &grid, false);
+            let simd = ground_hits_with(&space, &cam, &pose, &grid, true);
+            assert!(plain.points.len() > 1000);
+            assert_eq!(plain.counts, simd.counts, "{pose:?}");
+            let bits = |h: &GroundHits| -> Vec<[u64; 2]> {
+                h.points.iter().map(|p| p.map(f64::to_bits)).collect()
+            };
+            assert_eq!(bits(&plain), bits(&simd), "{pose:?}");
+        }
     }
 
     #[test]

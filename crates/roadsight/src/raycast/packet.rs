@@ -19,6 +19,9 @@ pub const LANES: usize = 8;
 pub struct Packet {
     /// The hit of each lane (`None` for a miss or an unused lane).
     pub hits: [Option<u32>; LANES],
+    /// Where each lane's beam enters its hit voxel (voxel units along the beam, as
+    /// [`super::exact::walk_to_hit`] gives it); valid for the lanes that hit.
+    pub hit_t: [f64; LANES],
     /// The number of voxels each lane traversed (valid when paths were recorded).
     pub lens: [usize; LANES],
     /// The traversed voxels, step by step: the `s`-th voxel of lane `l` is
@@ -49,6 +52,7 @@ impl Packet {
             self.paths = vec![0; LANES * max_steps];
         }
         self.hits = [None; LANES];
+        self.hit_t = [0.0; LANES];
         self.lens = [0; LANES];
     }
 }
@@ -155,7 +159,9 @@ pub fn walk_with(
     let _ = isa;
     let mut path = Vec::new();
     for (l, ray) in rays.iter().enumerate() {
-        packet.hits[l] = super::exact::walk(space, ray, &mut path);
+        let hit = super::exact::walk_to_hit(space, ray, &mut path);
+        packet.hits[l] = hit.map(|(i, _)| i);
+        packet.hit_t[l] = hit.map_or(0.0, |(_, t)| t);
         if record {
             let n = path.len().min(packet.max_steps);
             for (s, &i) in path[..n].iter().enumerate() {
@@ -324,6 +330,7 @@ mod avx512 {
             let mut skip: __mmask8 = own;
             let mut hits: __mmask8 = 0;
             let mut hit_idx = zero;
+            let mut hit_t = _mm512_setzero_pd();
             loop {
                 let walking = alive & !hits;
                 if walking == 0 {
@@ -349,6 +356,7 @@ mod avx512 {
                 let far = _mm512_cmp_pd_mask::<_CMP_GE_OQ>(vt, vtmin);
                 let hit = walking & weighted & far & !skip;
                 hit_idx = _mm512_mask_mov_epi64(hit_idx, hit, vidx);
+                hit_t = _mm512_mask_mov_pd(hit_t, hit, vt);
                 hits |= hit;
                 skip = 0;
                 let x_le_y = _mm512_cmp_pd_mask::<_CMP_LE_OQ>(tx, ty);
@@ -377,6 +385,7 @@ mod avx512 {
             }
             let mut out_idx = [0i64; LANES];
             _mm512_storeu_si512(out_idx.as_mut_ptr() as *mut _, hit_idx);
+            _mm512_storeu_pd(packet.hit_t.as_mut_ptr(), hit_t);
             let mut out_len = [0i64; LANES];
             _mm512_storeu_si512(out_len.as_mut_ptr() as *mut _, len);
             for l in 0..LANES {
@@ -595,6 +604,7 @@ mod avx2 {
             let mut skip = st.own;
             let mut hits = zero;
             let mut hit_idx = zero;
+            let mut hit_t = _mm256_setzero_pd();
             loop {
                 let walking = _mm256_andnot_si256(hits, alive);
                 if _mm256_testz_si256(walking, walking) != 0 {
@@ -620,6 +630,7 @@ mod avx2 {
                     _mm256_and_si256(walking, _mm256_and_si256(weighted, far)),
                 );
                 hit_idx = select_i(hit, hit_idx, vidx);
+                hit_t = select_pd(hit, hit_t, vt);
                 hits = _mm256_or_si256(hits, hit);
                 skip = zero;
                 let x_le_y = mask(_mm256_cmp_pd::<_CMP_LE_OQ>(tx, ty));
@@ -651,6 +662,8 @@ mod avx2 {
             }
             let mut out_idx = [0i64; HALF];
             _mm256_storeu_si256(out_idx.as_mut_ptr() as *mut _, hit_idx);
+            let mut out_t = [0f64; HALF];
+            _mm256_storeu_pd(out_t.as_mut_ptr(), hit_t);
             let mut out_len = [0i64; HALF];
             _mm256_storeu_si256(out_len.as_mut_ptr() as *mut _, len);
             let mut out_hit = [0i64; HALF];
@@ -658,6 +671,7 @@ mod avx2 {
             for l in 0..rays.len() {
                 if out_hit[l] != 0 {
                     packet.hits[first + l] = Some(out_idx[l] as u32);
+                    packet.hit_t[first + l] = out_t[l];
                 }
                 packet.lens[first + l] = out_len[l] as usize;
             }

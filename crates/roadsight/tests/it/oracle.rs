@@ -256,8 +256,17 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
             for &isa in isas {
                 packet::walk_with(&space, &rays, true, isa, &mut pk);
                 for (l, ray) in rays.iter().enumerate() {
-                    let want = raycast::exact::walk(&space, ray, &mut path);
+                    let to_hit = raycast::exact::walk_to_hit(&space, ray, &mut path);
+                    let want = to_hit.map(|(i, _)| i);
                     assert_eq!(pk.hits[l], want, "case {case} lane {l} {isa:?}: {ray:?}");
+                    if let Some((_, t)) = to_hit {
+                        // The same bits: hit points are computed from it.
+                        assert_eq!(
+                            pk.hit_t[l].to_bits(),
+                            t.to_bits(),
+                            "case {case} lane {l} {isa:?}: {ray:?}"
+                        );
+                    }
                     if want.is_some() {
                         hits += 1;
                         assert_eq!(
