@@ -79,8 +79,9 @@ impl Beams {
 /// speed only.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Kernel {
-    /// The fastest kernel for the traversal and this CPU: AVX-512 packets of 8 beams for
-    /// `exact` where the CPU has them, else the plain walk.
+    /// The fastest kernel for the traversal and this CPU: for `exact`, the fan walk for level
+    /// spinning lidars and packets of 8 beams (AVX-512, or AVX2) for the rest where the CPU
+    /// has them, else the plain walk.
     #[default]
     Auto,
     /// The plain voxel-by-voxel walks of [`raycast::exact`] and [`raycast::bresenham`], one
