@@ -107,8 +107,9 @@ impl Kernel {
         match (self, traversal) {
             (_, Traversal::Bresenham) | (Kernel::Plain, _) => "plain",
             _ => match packet::Isa::best() {
+                packet::Isa::Avx512 => "avx512",
+                packet::Isa::Avx2 => "avx2",
                 packet::Isa::Scalar => "portable",
-                isa => isa.name(),
             },
         }
     }

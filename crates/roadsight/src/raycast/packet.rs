@@ -104,15 +104,6 @@ impl Isa {
             }
         })
     }
-
-    /// The name reported for the kernel: `avx512`, `avx2` or `plain`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Isa::Avx512 => "avx512",
-            Isa::Avx2 => "avx2",
-            Isa::Scalar => "plain",
-        }
-    }
 }
 
 /// Whether this CPU runs a SIMD packet kernel (AVX-512 or AVX2; and `ROADSIGHT_NO_SIMD` is not
@@ -142,19 +133,20 @@ pub fn walk_with(
     debug_assert!(rays.len() <= LANES);
     packet.prepare(space);
     #[cfg(target_arch = "x86_64")]
-    if isa != Isa::Scalar && isa.supported() {
-        match isa {
-            // SAFETY: the CPU supports AVX-512F and DQ (checked above).
-            Isa::Avx512 => unsafe { avx512::walk(space, rays, record, packet) },
-            Isa::Avx2 => {
-                for (half, rays) in rays.chunks(avx2::HALF).enumerate() {
-                    // SAFETY: the CPU supports AVX2 (checked above).
-                    unsafe { avx2::walk(space, rays, half * avx2::HALF, record, packet) };
-                }
-            }
-            Isa::Scalar => {}
+    match isa {
+        Isa::Avx512 if isa.supported() => {
+            // SAFETY: the CPU supports AVX-512F and DQ (checked by the guard).
+            unsafe { avx512::walk(space, rays, record, packet) };
+            return;
         }
-        return;
+        Isa::Avx2 if isa.supported() => {
+            for (half, rays) in rays.chunks(avx2::HALF).enumerate() {
+                // SAFETY: the CPU supports AVX2 (checked by the guard).
+                unsafe { avx2::walk(space, rays, half * avx2::HALF, record, packet) };
+            }
+            return;
+        }
+        _ => {}
     }
     let _ = isa;
     let mut path = Vec::new();
