@@ -323,10 +323,21 @@ pub fn cover_layers(
         if marked == 0 {
             continue;
         }
-        // Back to columns: every marked cell, then one OR per column.
+        // Back to columns: 64 columns at a time (a bit transpose up to 32 layers, else every
+        // marked cell), then one OR per column.
         bufs.marks.clear();
-        bufs.marks.resize(marked, 0);
+        bufs.marks.resize(marked.div_ceil(64) * 64, 0);
         for j in 0..marked.div_ceil(64) {
+            if h <= 32 {
+                let mut a = [0u64; 32];
+                a[..h].copy_from_slice(&bufs.mark_t[j * h..j * h + h]);
+                transpose_halves(&mut a);
+                for (c, &w) in a.iter().enumerate() {
+                    bufs.marks[j * 64 + c] = w & 0xFFFF_FFFF;
+                    bufs.marks[j * 64 + 32 + c] = w >> 32;
+                }
+                continue;
+            }
             for k in 0..h {
                 let mut bits = bufs.mark_t[j * h + k];
                 while bits != 0 {
@@ -335,6 +346,7 @@ pub fn cover_layers(
                 }
             }
         }
+        bufs.marks.truncate(marked);
         for (m, &mark) in bufs.marks.iter().enumerate() {
             out.or_bits(bufs.bases[m] as usize, mark);
         }
@@ -362,22 +374,55 @@ fn grow(walk: &mut Walk2d, space: &OccupancySpace, bufs: &mut FanBuffers, total:
     bufs.occ_t.resize(bufs.occ_t.len() + h, 0);
     bufs.mark_t.resize(bufs.mark_t.len() + h, 0);
     let row = (start / 64) * h;
+    // Up to 32 layers, the columns' bits are gathered and transposed at once (the low half of
+    // word i holds column i, the high half column 32 + i); above, set one cell at a time.
+    let mut cols = [0u64; 32];
     for m in start..start + 64 {
         let base = h * (walk.v[0] + w * walk.v[1]);
         bufs.bases.push(base as u32);
         let mut bits = column_bits(weights.words(), base, h);
-        while bits != 0 {
-            bufs.occ_t[row + bits.trailing_zeros() as usize] |= 1 << (m % 64);
-            bits &= bits - 1;
+        if h <= 32 {
+            cols[m % 32] |= bits << (32 * (m % 64 / 32));
+        } else {
+            while bits != 0 {
+                bufs.occ_t[row + bits.trailing_zeros() as usize] |= 1 << (m % 64);
+                bits &= bits - 1;
+            }
         }
         let a = usize::from(walk.s_next[1] < walk.s_next[0]);
         let nv = walk.v[a] as isize + walk.step[a];
         if nv < 0 || nv >= dims[a] as isize {
             *total = m + 1;
-            return;
+            break;
         }
         walk.v[a] = nv as usize;
         walk.s_next[a] += walk.s_delta[a];
+    }
+    if h <= 32 {
+        transpose_halves(&mut cols);
+        bufs.occ_t[row..row + h].copy_from_slice(&cols[..h]);
+    }
+}
+
+/// Transposes two 32 x 32 bit matrices at once, one in the low and one in the high 32 bits of
+/// the words: afterwards bit `r` of `a[c]` is what bit `c` of `a[r]` was, in each half (Warren,
+/// *Hacker's Delight*, 7-3: five rounds of block swaps, each half the size of the last).
+#[inline]
+fn transpose_halves(a: &mut [u64; 32]) {
+    for (j, m) in [
+        (16, 0x0000_FFFF_0000_FFFF_u64),
+        (8, 0x00FF_00FF_00FF_00FF),
+        (4, 0x0F0F_0F0F_0F0F_0F0F),
+        (2, 0x3333_3333_3333_3333),
+        (1, 0x5555_5555_5555_5555),
+    ] {
+        for k in 0..32 {
+            if k & j == 0 {
+                let t = ((a[k] >> j) ^ a[k + j]) & m;
+                a[k + j] ^= t;
+                a[k] ^= t << j;
+            }
+        }
     }
 }
 
@@ -655,6 +700,21 @@ mod tests {
         assert_eq!(super::first_set(&t, h, 1, 131, 191), None);
         assert_eq!(super::first_set(&t, h, 1, 100, 100), Some(100));
         assert_eq!(super::first_set(&t, h, 0, 0, 191), None);
+    }
+
+    #[test]
+    fn transposes_both_halves() {
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(7);
+        let before: [u64; 32] = std::array::from_fn(|_| rng.random::<u64>());
+        let mut a = before;
+        super::transpose_halves(&mut a);
+        for r in 0..32 {
+            for c in 0..32 {
+                for half in [0, 32] {
+                    assert_eq!(a[c] >> (half + r) & 1, before[r] >> (half + c) & 1);
+                }
+            }
+        }
     }
 
     /// The layer walk marks what the plain walk of every beam marks, on random grids, for LO
