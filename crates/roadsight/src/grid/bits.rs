@@ -122,8 +122,11 @@ impl BitGrid {
         debug_assert!(start + (64 - mask.leading_zeros() as usize) <= self.len);
         let (w, off) = (start >> 6, start & 63);
         self.words[w] |= mask << off;
-        if off != 0 && (mask >> (64 - off)) != 0 {
-            self.words[w + 1] |= mask >> (64 - off);
+        // What spills into the next word, without a branch on whether any does (shifted in two
+        // steps: zero when `off` is 0); the last word has no next one and nothing spills.
+        let spill = (mask >> 1) >> (63 - off);
+        if let Some(next) = self.words.get_mut(w + 1) {
+            *next |= spill;
         }
     }
 
@@ -171,6 +174,26 @@ mod tests {
                 let want = if len == 64 { u64::MAX } else { (1 << len) - 1 };
                 assert_eq!(a.bits(start, len), want);
                 assert_eq!(a.bits(start + 1, len) & 1, u64::from(len > 1));
+            }
+        }
+    }
+
+    #[test]
+    fn or_bits_sets_what_single_bits_set() {
+        // 190 bits: the last word holds bits 128 .. 189, and masks end at its last bit.
+        for start in [0usize, 1, 5, 60, 63, 64, 100, 127, 128, 150, 189] {
+            for mask in [1u64, 0b1011, 0x1FF_FFFF, u64::MAX >> 1, u64::MAX] {
+                let bits = 64 - mask.leading_zeros() as usize;
+                if start + bits > 190 {
+                    continue;
+                }
+                let mut a = BitGrid::new(190);
+                a.or_bits(start, mask);
+                let mut b = BitGrid::new(190);
+                (0..bits)
+                    .filter(|i| mask >> i & 1 == 1)
+                    .for_each(|i| b.set(start + i));
+                assert_eq!(a, b, "start {start} mask {mask:#x}");
             }
         }
     }
