@@ -377,8 +377,11 @@ fn grow(walk: &mut Walk2d, space: &OccupancySpace, bufs: &mut FanBuffers, total:
     // Up to 32 layers, the columns' bits are gathered and transposed at once (the low half of
     // word i holds column i, the high half column 32 + i); above, set one cell at a time.
     let mut cols = [0u64; 32];
+    // The walk's state in locals (not indexed by the axis, which would keep it in memory).
+    let ([mut vx, mut vy], [mut sx, mut sy]) = (walk.v, walk.s_next);
+    let ([step_x, step_y], [dx, dy]) = (walk.step, walk.s_delta);
     for m in start..start + 64 {
-        let base = h * (walk.v[0] + w * walk.v[1]);
+        let base = h * (vx + w * vy);
         bufs.bases.push(base as u32);
         let mut bits = column_bits(weights.words(), base, h);
         if h <= 32 {
@@ -389,15 +392,26 @@ fn grow(walk: &mut Walk2d, space: &OccupancySpace, bufs: &mut FanBuffers, total:
                 bits &= bits - 1;
             }
         }
-        let a = usize::from(walk.s_next[1] < walk.s_next[0]);
-        let nv = walk.v[a] as isize + walk.step[a];
-        if nv < 0 || nv >= dims[a] as isize {
+        // Across y when its boundary comes first, else (ties too) across x; a step below 0
+        // wraps to a huge index, outside the grid.
+        let along_y = sy < sx;
+        let (nx, ny) = if along_y {
+            (vx, vy.wrapping_add_signed(step_y))
+        } else {
+            (vx.wrapping_add_signed(step_x), vy)
+        };
+        if nx >= dims[0] || ny >= dims[1] {
             *total = m + 1;
             break;
         }
-        walk.v[a] = nv as usize;
-        walk.s_next[a] += walk.s_delta[a];
+        (vx, vy) = (nx, ny);
+        if along_y {
+            sy += dy;
+        } else {
+            sx += dx;
+        }
     }
+    (walk.v, walk.s_next) = ([vx, vy], [sx, sy]);
     if h <= 32 {
         transpose_halves(&mut cols);
         bufs.occ_t[row..row + h].copy_from_slice(&cols[..h]);
