@@ -302,7 +302,10 @@ pub fn cover_layers(
                     bufs.segs.push((k, m_a as u32, m as u32));
                     break;
                 }
-                bufs.segs.push((k, m_a as u32, m_b as u32));
+                // Only LO marks the path.
+                if record_paths {
+                    bufs.segs.push((k, m_a as u32, m_b as u32));
+                }
                 if last {
                     break;
                 }
@@ -423,19 +426,23 @@ fn grow(walk: &mut Walk2d, space: &OccupancySpace, bufs: &mut FanBuffers, total:
 /// *Hacker's Delight*, 7-3: five rounds of block swaps, each half the size of the last).
 #[inline]
 fn transpose_halves(a: &mut [u64; 32]) {
-    for (j, m) in [
-        (16, 0x0000_FFFF_0000_FFFF_u64),
-        (8, 0x00FF_00FF_00FF_00FF),
-        (4, 0x0F0F_0F0F_0F0F_0F0F),
-        (2, 0x3333_3333_3333_3333),
-        (1, 0x5555_5555_5555_5555),
-    ] {
-        for k in 0..32 {
-            if k & j == 0 {
-                let t = ((a[k] >> j) ^ a[k + j]) & m;
-                a[k + j] ^= t;
-                a[k] ^= t << j;
-            }
+    swap_blocks::<16>(a, 0x0000_FFFF_0000_FFFF);
+    swap_blocks::<8>(a, 0x00FF_00FF_00FF_00FF);
+    swap_blocks::<4>(a, 0x0F0F_0F0F_0F0F_0F0F);
+    swap_blocks::<2>(a, 0x3333_3333_3333_3333);
+    swap_blocks::<1>(a, 0x5555_5555_5555_5555);
+}
+
+/// One round of [`transpose_halves`]: rows `k` and `k + J` (`k & J == 0`) swap their
+/// off-diagonal `J`-bit blocks (`m` selects the low block of every `2 J` bits). `J` is a
+/// constant, so the 16 swaps unroll.
+#[inline(always)]
+fn swap_blocks<const J: usize>(a: &mut [u64; 32], m: u64) {
+    for base in (0..32).step_by(2 * J) {
+        for k in base..base + J {
+            let t = ((a[k] >> J) ^ a[k + J]) & m;
+            a[k + J] ^= t;
+            a[k] ^= t << J;
         }
     }
 }
