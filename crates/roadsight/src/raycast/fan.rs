@@ -468,11 +468,17 @@ fn first_set(t: &[u64], h: usize, k: usize, a: usize, b: usize) -> Option<usize>
 /// Sets columns `a ..= b` of layer `k` in the transposed view `t`.
 #[inline]
 fn set_range(t: &mut [u64], h: usize, k: usize, a: usize, b: usize) {
-    for j in a / 64..=b / 64 {
-        let lo = if j == a / 64 { a % 64 } else { 0 };
-        let hi = if j == b / 64 { b % 64 } else { 63 };
-        t[j * h + k] |= (u64::MAX << lo) & (u64::MAX >> (63 - hi));
+    let (ja, jb) = (a / 64, b / 64);
+    let (lo, hi) = (u64::MAX << (a % 64), u64::MAX >> (63 - b % 64));
+    if ja == jb {
+        t[ja * h + k] |= lo & hi;
+        return;
     }
+    t[ja * h + k] |= lo;
+    for j in ja + 1..jb {
+        t[j * h + k] = u64::MAX;
+    }
+    t[jb * h + k] |= hi;
 }
 
 #[cfg(target_arch = "x86_64")]
