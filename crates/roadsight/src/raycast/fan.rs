@@ -232,14 +232,18 @@ pub fn cover_layers(
         let mut walk = Walk2d::new(v0, [ox, oy], [ux, uy]);
         // The column holding horizontal distance s: the boundaries crossed before it.
         let (sx0, sy0, ax, ay) = (walk.s_next[0], walk.s_next[1], ux.abs(), uy.abs());
-        // Not clamp: it would keep the NaN.
+        // Boundaries crossed on one axis, as an integer: NaN (an axis the plane does not cross)
+        // and anything below 0 give 0 (written as comparisons, which compile to one `maxsd`
+        // and one `minsd`; `f64::max` and `min` add NaN checks, and `clamp` keeps the NaN).
         #[allow(clippy::manual_clamp)]
+        let crossed = |v: f64| -> i64 {
+            let v = if v > 0.0 { v } else { 0.0 };
+            let v = if v < 1e15 { v } else { 1e15 };
+            // SAFETY: finite, in 0 ..= 1e15.
+            unsafe { v.to_int_unchecked::<i64>() }
+        };
         let col = |s: f64| -> usize {
-            // max before min: an axis the plane does not cross gives NaN here, and 0.
-            let nx = ((s - sx0) * ax + 1.0).max(0.0).min(1e15);
-            let ny = ((s - sy0) * ay + 1.0).max(0.0).min(1e15);
-            // SAFETY: both are finite, in 0 ..= 1e15.
-            unsafe { (nx.to_int_unchecked::<i64>() + ny.to_int_unchecked::<i64>()) as usize }
+            (crossed((s - sx0) * ax + 1.0) + crossed((s - sy0) * ay + 1.0)) as usize
         };
         bufs.bases.clear();
         bufs.occ_t.clear();
@@ -253,16 +257,20 @@ pub fn cover_layers(
             let mut m_a = 0usize;
             let mut hit = None;
             bufs.segs.clear();
+            // Up, the channel leaves layer k at its top (k + 1) and its last layer is the top
+            // one; down, at its bottom and layer 0; level, it stays in the sensor's layer (where
+            // it leaves is then never used).
+            let (k_exit, k_last, dk) = if tan > 0.0 {
+                (1, h as u32 - 1, 1)
+            } else if tan < 0.0 {
+                (0, 0, u32::MAX)
+            } else {
+                (0, k0, 0)
+            };
             loop {
                 // Where the channel leaves layer k, and whether that is its last layer.
-                let (s_cross, top_or_bottom) = if tan > 0.0 {
-                    ((f64::from(k + 1) - oz) * inv_tan, k as usize + 1 >= h)
-                } else if tan < 0.0 {
-                    ((f64::from(k) - oz) * inv_tan, k == 0)
-                } else {
-                    (f64::INFINITY, true)
-                };
-                let mut last = top_or_bottom || s_cross >= s_end;
+                let s_cross = (f64::from(k + k_exit) - oz) * inv_tan;
+                let mut last = k == k_last || s_cross >= s_end;
                 let s_b = if last { s_end } else { s_cross };
                 let mut m_b = col(s_b);
                 // The cells that may be hit: not the sensor's own, none entered before s_min.
@@ -309,7 +317,7 @@ pub fn cover_layers(
                 if last {
                     break;
                 }
-                k = if tan > 0.0 { k + 1 } else { k - 1 };
+                k = k.wrapping_add(dk);
                 s_a = s_b;
                 m_a = m_b;
             }
