@@ -16,14 +16,9 @@ use roadsight::sensor::{Pose, preset};
 fn site() -> (OccupancySpace, Pose) {
     match std::env::var_os("ROADSIGHT_BENCH_MAP") {
         None => {
-            let points = roadsight::synth::intersection(1).points;
-            let spec = SpaceSpec {
-                min: [-80.0, -36.0, -1.0],
-                max: [80.0, 36.0, 9.0],
-                voxel_m: 0.4,
-            };
-            let space = OccupancySpace::from_points(spec, &points).expect("sample space");
-            (space, Pose::at(-8.6, -9.6, 4.5))
+            let space = roadsight::synth::bench_space().expect("sample space");
+            let [x, y, z] = roadsight::synth::BENCH_SENSOR;
+            (space, Pose::at(x, y, z))
         }
         Some(path) => {
             let cloud = roadsight::map::read_map(&path).expect("ROADSIGHT_BENCH_MAP must be a map");

@@ -3,7 +3,7 @@
 //!
 //! `cargo build --release -p roadsight --example levelpose`
 //! `valgrind --tool=cachegrind --cache-sim=no target/release/examples/levelpose [lo|surface]`
-use roadsight::grid::{BitGrid, OccupancySpace, SpaceSpec};
+use roadsight::grid::BitGrid;
 use roadsight::objective::{Beams, Evaluator, Kernel, Metric, Scratch};
 use roadsight::raycast::Traversal;
 use roadsight::sensor::{Pose, preset};
@@ -13,15 +13,10 @@ fn main() -> roadsight::Result<()> {
         Some("surface") => Metric::Surface,
         _ => Metric::Lo,
     };
-    let points = roadsight::synth::intersection(1).points;
-    let spec = SpaceSpec {
-        min: [-80.0, -36.0, -1.0],
-        max: [80.0, 36.0, 9.0],
-        voxel_m: 0.4,
-    };
-    let space = OccupancySpace::from_points(spec, &points)?;
+    let space = roadsight::synth::bench_space()?;
     let beams = Beams::new(&preset("pandar40p")?);
-    let pose = Pose::at(-8.6, -9.6, 4.5);
+    let [x, y, z] = roadsight::synth::BENCH_SENSOR;
+    let pose = Pose::at(x, y, z);
     let fixed = BitGrid::new(space.voxel_count());
     let eval = Evaluator::new(&space, Traversal::Exact, metric).with_kernel(Kernel::Auto);
     let mut scratch = Scratch::new(&space);

@@ -2,21 +2,15 @@
 //! of beams that hit, and how busy the lanes of 8-beam packets would be.
 //!
 //! `cargo run --release -p roadsight --example walkstats`
-use roadsight::grid::{OccupancySpace, SpaceSpec};
 use roadsight::objective::Beams;
 use roadsight::raycast::{Ray, exact};
 use roadsight::sensor::{Pose, preset};
 
 fn main() -> roadsight::Result<()> {
-    let points = roadsight::synth::intersection(1).points;
-    let spec = SpaceSpec {
-        min: [-80.0, -36.0, -1.0],
-        max: [80.0, 36.0, 9.0],
-        voxel_m: 0.4,
-    };
-    let space = OccupancySpace::from_points(spec, &points)?;
+    let space = roadsight::synth::bench_space()?;
     let beams = Beams::new(&preset("pandar40p")?);
-    let pose = Pose::at(-8.6, -9.6, 4.5);
+    let [x, y, z] = roadsight::synth::BENCH_SENSOR;
+    let pose = Pose::at(x, y, z);
     let o = [
         (pose.x + 80.0) / 0.4,
         (pose.y + 36.0) / 0.4,

@@ -152,6 +152,25 @@ impl Builder {
     }
 }
 
+/// Where the benches and examples stand their level lidar: 4.5 m above the ground at the
+/// south-west corner (site metres).
+pub const BENCH_SENSOR: [f64; 3] = [-8.6, -9.6, 4.5];
+
+/// The space the benches and examples score poses on: the site of seed 1 (the points of
+/// `examples/intersection/site.laz`) in 0.4 m voxels over `[-80, 80] x [-36, 36] x [-1, 9]` m,
+/// 400 x 180 x 25 voxels.
+///
+/// # Errors
+/// None in practice: the same errors as [`crate::grid::OccupancySpace::from_points`].
+pub fn bench_space() -> crate::Result<crate::grid::OccupancySpace> {
+    let spec = crate::grid::SpaceSpec {
+        min: [-80.0, -36.0, -1.0],
+        max: [80.0, 36.0, 9.0],
+        voxel_m: 0.4,
+    };
+    crate::grid::OccupancySpace::from_points(spec, &intersection(1).points)
+}
+
 /// Generates the intersection for `seed`.
 pub fn intersection(seed: u64) -> Site {
     let mut b = Builder {
