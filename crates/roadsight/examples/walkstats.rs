@@ -11,10 +11,11 @@ fn main() -> roadsight::Result<()> {
     let beams = Beams::new(&preset("pandar40p")?);
     let [x, y, z] = roadsight::synth::BENCH_SENSOR;
     let pose = Pose::at(x, y, z);
+    let (min, v) = (space.spec().min, space.voxel_m());
     let o = [
-        (pose.x + 80.0) / 0.4,
-        (pose.y + 36.0) / 0.4,
-        (pose.z + 1.0) / 0.4,
+        (pose.x - min[0]) / v,
+        (pose.y - min[1]) / v,
+        (pose.z - min[2]) / v,
     ];
     let (mut voxels, mut hits, mut hit_voxels, mut iters) = (0usize, 0usize, 0usize, 0usize);
     let mut path = Vec::new();

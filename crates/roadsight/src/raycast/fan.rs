@@ -23,6 +23,10 @@ use crate::grid::{BitGrid, OccupancySpace};
 /// The largest grid height the fan walk handles: a column of voxels fits one word.
 pub const MAX_HEIGHT: usize = 64;
 
+/// The tallest grid whose columns the layer walk moves into and out of its transposed view by a
+/// bit transpose (32 layers in each half of a word); taller ones go one set bit at a time.
+const TRANSPOSE_HEIGHT: usize = 32;
+
 /// The most channels for which the AVX-512 kernel is used; above, [`cover_layers`] is faster
 /// there too. The AVX-512 kernel's work grows with channels x columns, the layer walk's with
 /// channels x layers crossed: on the sample site, a Pandar40P (40 channels) takes 6.1 ms with
@@ -339,7 +343,7 @@ pub fn cover_layers(
         bufs.marks.clear();
         bufs.marks.resize(marked.div_ceil(64) * 64, 0);
         for j in 0..marked.div_ceil(64) {
-            if h <= 32 {
+            if h <= TRANSPOSE_HEIGHT {
                 let mut a = [0u64; 32];
                 a[..h].copy_from_slice(&bufs.mark_t[j * h..j * h + h]);
                 transpose_halves(&mut a);
@@ -395,7 +399,7 @@ fn grow(walk: &mut Walk2d, space: &OccupancySpace, bufs: &mut FanBuffers, total:
         let base = h * (vx + w * vy);
         bufs.bases.push(base as u32);
         let mut bits = column_bits(weights.words(), base, h);
-        if h <= 32 {
+        if h <= TRANSPOSE_HEIGHT {
             cols[m % 32] |= bits << (32 * (m % 64 / 32));
         } else {
             while bits != 0 {
@@ -423,7 +427,7 @@ fn grow(walk: &mut Walk2d, space: &OccupancySpace, bufs: &mut FanBuffers, total:
         }
     }
     (walk.v, walk.s_next) = ([vx, vy], [sx, sy]);
-    if h <= 32 {
+    if h <= TRANSPOSE_HEIGHT {
         transpose_halves(&mut cols);
         bufs.occ_t[row..row + h].copy_from_slice(&cols[..h]);
     }
