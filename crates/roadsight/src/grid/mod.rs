@@ -174,6 +174,8 @@ pub struct OccupancySpace {
     weighted: usize,
     points_inside: usize,
     points_outside: usize,
+    /// The tiles' tops for [`crate::raycast::horizon`], computed on first use.
+    tiles: std::sync::OnceLock<crate::raycast::horizon::TileTops>,
 }
 
 impl OccupancySpace {
@@ -190,6 +192,7 @@ impl OccupancySpace {
             weighted: 0,
             points_inside: 0,
             points_outside: 0,
+            tiles: std::sync::OnceLock::new(),
         })
     }
 
@@ -274,6 +277,12 @@ impl OccupancySpace {
         &self.weights
     }
 
+    /// The highest weighted layer of every tile of columns (computed once, on first use).
+    pub fn tile_tops(&self) -> &crate::raycast::horizon::TileTops {
+        self.tiles
+            .get_or_init(|| crate::raycast::horizon::TileTops::new(self))
+    }
+
     /// Whether voxel index `i` is weighted.
     #[inline]
     pub fn is_weighted(&self, i: usize) -> bool {
@@ -286,6 +295,7 @@ impl OccupancySpace {
         if !self.weights.get(i) {
             self.weights.set(i);
             self.weighted += 1;
+            self.tiles = std::sync::OnceLock::new();
         }
     }
 

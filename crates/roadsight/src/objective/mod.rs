@@ -14,6 +14,7 @@ use rayon::prelude::*;
 
 use crate::grid::{BitGrid, OccupancySpace};
 use crate::raycast::fan::{self, Fan, FanBuffers};
+use crate::raycast::horizon::Horizon;
 use crate::raycast::packet::{self, LANES, Packet};
 use crate::raycast::{self, Ray, Traversal};
 use crate::sensor::{Pose, SensorKind, SensorModel, rotate};
@@ -81,7 +82,8 @@ impl Beams {
 pub enum Kernel {
     /// The fastest kernel for the traversal and this CPU: for `exact`, the fan walk for level
     /// spinning lidars and packets of 8 beams (AVX-512, or AVX2) for the rest where the CPU
-    /// has them, else the plain walk.
+    /// has them, each beam only as far as it can still meet a weighted voxel
+    /// ([`crate::raycast::horizon`]), else the plain walk.
     #[default]
     Auto,
     /// The plain voxel-by-voxel walks of [`raycast::exact`] and [`raycast::bresenham`], one
@@ -122,7 +124,13 @@ pub struct WalkBuffers {
     packet: Packet,
     rays: Vec<Ray>,
     fan: FanBuffers,
+    horizon: Horizon,
 }
+
+/// The packet walk stops beams where they can meet no weighted voxel any more (the
+/// [`Horizon`] table) when the sensor has at least this many beams per tile of the space: the
+/// table's cost grows with the tiles, its gain with the beams.
+const HORIZON_BEAMS_PER_TILE: usize = 4;
 
 /// Reused per-thread buffers for scoring poses: no allocation per beam or per pose.
 #[derive(Debug, Clone)]
@@ -244,20 +252,43 @@ impl<'a> Evaluator<'a> {
         }
         if kernel == "avx512" || kernel == "avx2" {
             let record = self.metric == Metric::Lo;
-            for chunk in beams.dirs.chunks(LANES) {
+            // Beams that can meet no weighted voxel any more stop there (horizon.rs): worth its
+            // table when the beams far outnumber the tiles it is built from.
+            let tiles = self.space.tile_tops();
+            let clip = beams.dirs.len() >= HORIZON_BEAMS_PER_TILE * tiles.tops.len();
+            if clip {
+                bufs.horizon.build(tiles, origin);
+            }
+            let mut dirs = beams.dirs.iter();
+            loop {
                 bufs.rays.clear();
-                bufs.rays.extend(chunk.iter().map(|d| Ray {
-                    dir: rotate(&r, *d),
-                    ..ray
-                }));
+                for d in dirs.by_ref() {
+                    let dir = rotate(&r, *d);
+                    let t_max = if clip {
+                        match bufs.horizon.limit(dir, ray.t_max) {
+                            Some(t) => t,
+                            None => continue,
+                        }
+                    } else {
+                        ray.t_max
+                    };
+                    bufs.rays.push(Ray { dir, t_max, ..ray });
+                    if bufs.rays.len() == LANES {
+                        break;
+                    }
+                }
+                if bufs.rays.is_empty() {
+                    return;
+                }
                 packet::walk(self.space, &bufs.rays, record, true, &mut bufs.packet);
-                for (l, hit) in bufs.packet.hits.iter().enumerate() {
-                    if let Some(hit) = hit {
-                        self.mark(bufs.packet.path(l), *hit, out);
+                if record {
+                    bufs.packet.mark_hit_paths(out);
+                } else {
+                    for hit in bufs.packet.hits.iter().flatten() {
+                        out.set(*hit as usize);
                     }
                 }
             }
-            return;
         }
         let path = &mut bufs.path;
         for d in &beams.dirs {

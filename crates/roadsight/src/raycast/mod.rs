@@ -15,6 +15,7 @@
 pub mod bresenham;
 pub mod exact;
 pub mod fan;
+pub mod horizon;
 pub mod packet;
 
 use crate::grid::OccupancySpace;

@@ -9,7 +9,7 @@
 //! [`crate::sensor::SensorModel::beam_directions`]) have similar lengths, so lanes stay busy.
 
 use super::Ray;
-use crate::grid::OccupancySpace;
+use crate::grid::{BitGrid, OccupancySpace};
 
 /// Beams per packet.
 pub const LANES: usize = 8;
@@ -40,6 +40,27 @@ impl Packet {
             .step_by(LANES)
             .take(self.lens[l])
             .copied()
+    }
+
+    /// Sets in `out` the traversed voxels of every lane that hit (LO's contribution of the
+    /// packet; the paths must have been recorded): step by step across the lanes, as they are
+    /// stored.
+    pub fn mark_hit_paths(&self, out: &mut BitGrid) {
+        let lens = std::array::from_fn::<usize, LANES, _>(|l| {
+            if self.hits[l].is_some() {
+                self.lens[l]
+            } else {
+                0
+            }
+        });
+        let steps = lens.iter().copied().max().unwrap_or(0);
+        for (s, row) in self.paths.chunks_exact(LANES).take(steps).enumerate() {
+            for (&i, &len) in row.iter().zip(&lens) {
+                if s < len {
+                    out.set(i as usize);
+                }
+            }
+        }
     }
 
     fn prepare(&mut self, space: &OccupancySpace) {

@@ -220,3 +220,64 @@ fn the_fan_walk_matches_the_plain_walk_on_random_grids() {
         }
     }
 }
+
+#[test]
+fn the_packet_walk_and_its_horizon_match_the_plain_walk_on_random_grids() {
+    // Tilted poses take the packet walk (where the CPU has AVX2 or AVX-512), whose beams stop
+    // where the horizon table says they can meet nothing more: walls of random heights give it
+    // something to cut, sensors outside the grid included.
+    use std::path::Path;
+
+    use rand::{RngExt, SeedableRng};
+    use roadsight::objective::Kernel;
+    use roadsight::sensor::SensorModel;
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(13);
+    let text = "name='t'\nkind='spinning_lidar'\nrange_m=30\nmin_range_m=0.7\nhorizontal_resolution_deg=3\n\
+                elevations_deg=[-60, -30, -10, -2, 0, 0.5, 3, 20, 45, 89]\n";
+    let beams = Beams::new(&SensorModel::from_toml_str(text, Path::new("t.toml")).unwrap());
+    for case in 0..60 {
+        let dims = [
+            rng.random_range(4..40usize),
+            rng.random_range(4..40usize),
+            rng.random_range(2..40usize),
+        ];
+        let spec = SpaceSpec {
+            min: [0.0; 3],
+            max: dims.map(|d| d as f64 * 0.4),
+            voxel_m: 0.4,
+        };
+        let mut space = OccupancySpace::empty(spec).unwrap();
+        let density = rng.random_range(0.0..0.02);
+        for i in 0..dims[0] {
+            for j in 0..dims[1] {
+                let wall = if rng.random_bool(0.05) {
+                    rng.random_range(0..dims[2])
+                } else {
+                    0
+                };
+                for k in 0..dims[2] {
+                    if (k == 0 && rng.random_bool(0.9))
+                        || (k > 0 && k <= wall)
+                        || rng.random_bool(density)
+                    {
+                        space.set_weighted([i, j, k]);
+                    }
+                }
+            }
+        }
+        let pose = Pose {
+            x: rng.random_range(-1.0..spec.max[0] + 1.0),
+            y: rng.random_range(-1.0..spec.max[1] + 1.0),
+            z: rng.random_range(0.0..spec.max[2] + 1.0),
+            roll_deg: rng.random_range(-15.0..15.0),
+            pitch_deg: rng.random_range(-15.0..15.0),
+            yaw_deg: rng.random_range(-180.0..180.0),
+        };
+        for metric in [Metric::Lo, Metric::Surface] {
+            let plain = Evaluator::new(&space, Traversal::Exact, metric).with_kernel(Kernel::Plain);
+            let a = plain.evaluate(&[(&beams, pose)]);
+            let b = plain.with_kernel(Kernel::Auto).evaluate(&[(&beams, pose)]);
+            assert_eq!(a, b, "case {case} {metric:?} {pose:?} dims {dims:?}");
+        }
+    }
+}
