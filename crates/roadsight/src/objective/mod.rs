@@ -14,7 +14,7 @@ use rayon::prelude::*;
 
 use crate::grid::{BitGrid, OccupancySpace};
 use crate::raycast::fan::{self, Fan, FanBuffers};
-use crate::raycast::horizon::Horizon;
+use crate::raycast::horizon::{Horizon, TileTops};
 use crate::raycast::packet::{self, LANES, Packet};
 use crate::raycast::{self, Ray, Traversal};
 use crate::sensor::{Pose, SensorKind, SensorModel, rotate};
@@ -254,10 +254,10 @@ impl<'a> Evaluator<'a> {
             let record = self.metric == Metric::Lo;
             // Beams that can meet no weighted voxel any more stop there (horizon.rs): worth its
             // table when the beams far outnumber the tiles it is built from.
-            let tiles = self.space.tile_tops();
-            let clip = beams.dirs.len() >= HORIZON_BEAMS_PER_TILE * tiles.tops.len();
+            let [tx, ty] = TileTops::dims_of(self.space);
+            let clip = beams.dirs.len() >= HORIZON_BEAMS_PER_TILE * tx * ty;
             if clip {
-                bufs.horizon.build(tiles, origin);
+                bufs.horizon.build(self.space.tile_tops(), origin);
             }
             let mut dirs = beams.dirs.iter();
             loop {

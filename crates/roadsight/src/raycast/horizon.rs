@@ -41,16 +41,20 @@ pub struct TileTops {
 impl TileTops {
     /// The tiles of `space`.
     pub fn new(space: &OccupancySpace) -> TileTops {
-        let [w, d, h] = space.dims();
-        let dims = [w.div_ceil(TILE), d.div_ceil(TILE)];
+        let dims = TileTops::dims_of(space);
         let mut tops = vec![-1i32; dims[0] * dims[1]];
         for i in space.weights().ones() {
-            let (col, k) = (i / h, i % h);
-            let (x, y) = (col % w, col / w);
+            let [x, y, k] = space.voxel(i);
             let t = &mut tops[(y / TILE) * dims[0] + x / TILE];
             *t = (*t).max(k as i32);
         }
         TileTops { dims, tops }
+    }
+
+    /// The tiles along x and y of `space`, without reading its voxels.
+    pub fn dims_of(space: &OccupancySpace) -> [usize; 2] {
+        let [w, d, _] = space.dims();
+        [w.div_ceil(TILE), d.div_ceil(TILE)]
     }
 }
 
