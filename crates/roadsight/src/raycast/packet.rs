@@ -1,11 +1,13 @@
-//! The exact walk for packets of 8 beams at once: AVX-512 lanes of `f64` or two halves of 4
-//! AVX2 lanes, chosen at run time, with the plain walk of [`super::exact`] as the scalar
-//! fallback.
+//! The exact walk for packets of 8 beams at once: AVX-512 lanes of `f64` or, on AVX2, two
+//! halves of 4 lanes of `f64` or (when paths are recorded, for LO) 8 lanes of `f32`, chosen at
+//! run time, with the plain walk of [`super::exact`] as the scalar fallback.
 //!
-//! Each lane runs the same Amanatides & Woo steps as [`super::exact::walk`], in `f64` with the
+//! Each `f64` lane runs the same Amanatides & Woo steps as [`super::exact::walk`], with the
 //! same tie rules, so a packet reports exactly the voxels and hits of the plain walk: the gather
 //! of the occupancy words and the choice of the stepping axis are done for 8 (or 4) beams per
-//! instruction. Beams of one channel at neighbouring azimuths (the order of
+//! instruction. The `f32` lanes take the same decisions wherever single precision can prove
+//! them (the margin of `avx2::TOO_CLOSE`); a lane that meets a decision too close to call is
+//! walked again by the plain walk, so the packet's results are the plain walk's there too. Beams of one channel at neighbouring azimuths (the order of
 //! [`crate::sensor::SensorModel::beam_directions`]) have similar lengths, so lanes stay busy.
 
 use super::Ray;
@@ -20,7 +22,8 @@ pub struct Packet {
     /// The hit of each lane (`None` for a miss or an unused lane).
     pub hits: [Option<u32>; LANES],
     /// Where each lane's beam enters its hit voxel (voxel units along the beam, as
-    /// [`super::exact::walk_to_hit`] gives it); valid for the lanes that hit.
+    /// [`super::exact::walk_to_hit`] gives it); valid for the lanes that hit when the paths
+    /// were not recorded (the AVX2 kernel records paths in single precision, without it).
     pub hit_t: [f64; LANES],
     /// The number of voxels each lane traversed (valid when paths were recorded).
     pub lens: [usize; LANES],
@@ -30,6 +33,8 @@ pub struct Packet {
     pub paths: Vec<u32>,
     /// The most steps a lane can record: `W + D + H + 1`, the most voxels a segment can cross.
     pub max_steps: usize,
+    /// A path of the plain walk, for the lanes it walks.
+    plain: Vec<u32>,
 }
 
 impl Packet {
@@ -160,6 +165,17 @@ pub fn walk_with(
             unsafe { avx512::walk(space, rays, record, packet) };
             return;
         }
+        Isa::Avx2 if record && single_precision(space) => {
+            // SAFETY: the CPU supports AVX2 and FMA (checked by `single_precision`).
+            let unsure = unsafe { avx2::walk_single(space, rays, packet) };
+            // The lanes single precision could not decide take the plain walk.
+            for (l, ray) in rays.iter().enumerate() {
+                if unsure & (1 << l) != 0 {
+                    plain_lane(space, ray, l, record, packet);
+                }
+            }
+            return;
+        }
         Isa::Avx2 if isa.supported() => {
             for (half, rays) in rays.chunks(avx2::HALF).enumerate() {
                 // SAFETY: the CPU supports AVX2 (checked by the guard).
@@ -170,18 +186,32 @@ pub fn walk_with(
         _ => {}
     }
     let _ = isa;
-    let mut path = Vec::new();
     for (l, ray) in rays.iter().enumerate() {
-        let hit = super::exact::walk_to_hit(space, ray, &mut path);
-        packet.hits[l] = hit.map(|(i, _)| i);
-        packet.hit_t[l] = hit.map_or(0.0, |(_, t)| t);
-        if record {
-            let n = path.len().min(packet.max_steps);
-            for (s, &i) in path[..n].iter().enumerate() {
-                packet.paths[s * LANES + l] = i;
-            }
-            packet.lens[l] = n;
+        plain_lane(space, ray, l, record, packet);
+    }
+}
+
+/// Whether the AVX2 kernel may walk this grid's beams in single precision
+/// ([`avx2::walk_single`]): the CPU has FMA too, and voxel indices fit `i32` lanes.
+#[cfg(target_arch = "x86_64")]
+fn single_precision(space: &OccupancySpace) -> bool {
+    static FMA: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *FMA.get_or_init(|| {
+        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+    }) && space.voxel_count() < 1 << 31
+}
+
+/// Lane `l` of `packet` by the plain walk.
+fn plain_lane(space: &OccupancySpace, ray: &Ray, l: usize, record: bool, packet: &mut Packet) {
+    let hit = super::exact::walk_to_hit(space, ray, &mut packet.plain);
+    packet.hits[l] = hit.map(|(i, _)| i);
+    packet.hit_t[l] = hit.map_or(0.0, |(_, t)| t);
+    if record {
+        let n = packet.plain.len().min(packet.max_steps);
+        for (s, &i) in packet.plain[..n].iter().enumerate() {
+            packet.paths[s * LANES + l] = i;
         }
+        packet.lens[l] = n;
     }
 }
 
@@ -688,6 +718,215 @@ mod avx2 {
                 }
                 packet.lens[first + l] = out_len[l] as usize;
             }
+        }
+    }
+
+    /// The relative margin within which two crossing times of the single-precision walk are
+    /// too close to call: `2^-21`, 8 times `f32`'s unit roundoff `u = 2^-24`. A time of that
+    /// walk is `fma(n, delta, t_next)` from the `f64` start's values rounded to `f32`; it
+    /// differs from the plain walk's `f64` time `t` (`n` sums of `delta`) by at most
+    /// `u n delta + u t_next + u t` (the roundings of `delta`, `t_next` and the `fma`) plus the
+    /// `f64` sums' error (below `n 2^-53 t`), so about `2.1 u t`. When `a < b (1 + c)` is
+    /// false in `f32` (the product rounded too), the `f64` times have `a < b` when
+    /// `(1 + c)(1 - u) >= (1 + 2.1 u) / (1 - 2.1 u)`, that is `c >= 5.2 u`; the comparisons
+    /// with the range and `t_min_hit` need `c >= 4.1 u`.
+    const TOO_CLOSE: f32 = 1.0 / 2_097_152.0;
+
+    /// Four `i64` lanes of `a` (whole values below 2^31) and four of `b` as eight `i32` lanes.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn narrow_i(a: __m256i, b: __m256i) -> __m256i {
+        let pack = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
+        _mm256_set_m128i(
+            _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(b, pack)),
+            _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(a, pack)),
+        )
+    }
+
+    /// Four `f64` lanes of `a` and four of `b` as eight `f32` lanes (rounded to nearest).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn narrow_pd(a: __m256d, b: __m256d) -> __m256 {
+        _mm256_set_m128(_mm256_cvtpd_ps(b), _mm256_cvtpd_ps(a))
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn mask_ps(m: __m256) -> __m256i {
+        _mm256_castps_si256(m)
+    }
+
+    /// A half with no ray: every lane inactive.
+    #[target_feature(enable = "avx2")]
+    fn inactive() -> Start {
+        let zi = _mm256_setzero_si256();
+        let inf = _mm256_set1_pd(f64::INFINITY);
+        Start {
+            active: zi,
+            own: zi,
+            idx: zi,
+            t_entry: _mm256_setzero_pd(),
+            t_exit: _mm256_setzero_pd(),
+            t_next: [inf; 3],
+            t_delta: [inf; 3],
+            stride: [zi; 3],
+            left: [zi; 3],
+        }
+    }
+
+    /// Walks up to [`LANES`] rays at once in eight `f32` lanes, recording their paths, and
+    /// returns the lanes it could not decide (a bit per lane): where two crossing times, or a
+    /// crossing time and the range or `t_min_hit`, are within [`TOO_CLOSE`] of each other,
+    /// single precision cannot tell which the plain walk's `f64` takes, and the lane stops
+    /// there. Every other lane's hit, length and path are the plain walk's. `hit_t` is not
+    /// set. The grid must have fewer than 2^31 voxels.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2 and FMA.
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) unsafe fn walk_single(
+        space: &OccupancySpace,
+        rays: &[Ray],
+        packet: &mut Packet,
+    ) -> u8 {
+        debug_assert!(rays.len() <= LANES && space.voxel_count() < 1 << 31);
+        let (lo, hi) = rays.split_at(rays.len().min(HALF));
+        let (s0, s1) = (
+            start(space, lo),
+            if hi.is_empty() {
+                None
+            } else {
+                start(space, hi)
+            },
+        );
+        if s0.is_none() && s1.is_none() {
+            return 0;
+        }
+        let (s0, s1) = (
+            s0.unwrap_or_else(|| inactive()),
+            s1.unwrap_or_else(|| inactive()),
+        );
+        let words = space.weights().words();
+        let words_ptr = words.as_ptr() as *const i32;
+        let paths_ptr = packet.paths.as_mut_ptr();
+        let zero = _mm256_setzero_si256();
+        let all = _mm256_set1_epi32(-1);
+        let one = _mm256_set1_epi32(1);
+        let c31 = _mm256_set1_epi32(31);
+        let up = _mm256_set1_ps(1.0 + TOO_CLOSE);
+        let down = _mm256_set1_ps(1.0 - TOO_CLOSE);
+        let exit = narrow_pd(s0.t_exit, s1.t_exit);
+        let (exit_lo, exit_hi) = (_mm256_mul_ps(exit, down), _mm256_mul_ps(exit, up));
+        let t_min = _mm256_set1_ps(rays[0].t_min_hit as f32);
+        let (t_min_lo, t_min_hi) = (_mm256_mul_ps(t_min, down), _mm256_mul_ps(t_min, up));
+        let inf = _mm256_set1_ps(f32::INFINITY);
+        let axis = |a: usize| {
+            let t_next = narrow_pd(s0.t_next[a], s1.t_next[a]);
+            // A flat axis (never crossed) keeps an infinite time: fma(n, 0, inf).
+            let delta = narrow_pd(s0.t_delta[a], s1.t_delta[a]);
+            let delta = _mm256_andnot_ps(_mm256_cmp_ps::<_CMP_EQ_OQ>(delta, inf), delta);
+            let left = narrow_i(s0.left[a], s1.left[a]);
+            let stride = narrow_i(s0.stride[a], s1.stride[a]);
+            (t_next, delta, left, stride)
+        };
+        let (t0x, dx, l0x, sx) = axis(0);
+        let (t0y, dy, l0y, sy) = axis(1);
+        let (t0z, dz, l0z, sz) = axis(2);
+        let mut alive = narrow_i(s0.active, s1.active);
+        let mut skip = narrow_i(s0.own, s1.own);
+        let mut vidx = narrow_i(s0.idx, s1.idx);
+        let mut vt = narrow_pd(s0.t_entry, s1.t_entry);
+        let (mut tx, mut ty, mut tz) = (t0x, t0y, t0z);
+        let (mut lx, mut ly, mut lz) = (l0x, l0y, l0z);
+        let mut hits = zero;
+        let mut hit_idx = zero;
+        let mut unsure = zero;
+        let mut len = zero;
+        let mut step = 0usize;
+        // SAFETY: the gathers read the grid's 32-bit words at every lane's voxel (a voxel of
+        // the grid, or 0 for a lane that does not walk); the stores stay inside
+        // `packet.paths`: a lane walks at most `max_steps` voxels, and some lane walks at
+        // every step.
+        unsafe {
+            loop {
+                let walking = _mm256_andnot_si256(hits, alive);
+                if _mm256_testz_si256(walking, walking) != 0 {
+                    break;
+                }
+                _mm256_storeu_si256(paths_ptr.add(step * LANES) as *mut _, vidx);
+                len = _mm256_sub_epi32(len, walking);
+                step += 1;
+                let inside_idx = _mm256_and_si256(alive, vidx);
+                let w = _mm256_i32gather_epi32::<4>(words_ptr, _mm256_srli_epi32::<5>(inside_idx));
+                let bit = _mm256_srlv_epi32(w, _mm256_and_si256(inside_idx, c31));
+                let weighted = _mm256_cmpeq_epi32(_mm256_and_si256(bit, one), one);
+                let meets = _mm256_andnot_si256(skip, _mm256_and_si256(walking, weighted));
+                let far = mask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(vt, t_min_hi));
+                let near = mask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(vt, t_min_lo));
+                let hit = _mm256_and_si256(meets, far);
+                unsure = _mm256_or_si256(
+                    unsure,
+                    _mm256_andnot_si256(_mm256_or_si256(far, near), meets),
+                );
+                hit_idx = _mm256_blendv_epi8(hit_idx, vidx, hit);
+                hits = _mm256_or_si256(hits, hit);
+                skip = zero;
+                // The next crossing: the axis whose time is the least, if it is the least by
+                // more than the margin; else the lane is undecided.
+                let t = _mm256_min_ps(_mm256_min_ps(tx, ty), tz);
+                let t_up = _mm256_mul_ps(t, up);
+                let ax = mask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(tx, t_up));
+                let ay = mask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(ty, t_up));
+                let az = mask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(tz, t_up));
+                let single =
+                    _mm256_cmpeq_epi32(_mm256_add_epi32(_mm256_add_epi32(ax, ay), az), all);
+                // Whether the crossing is still inside the range; undecided near it, unless
+                // the crossing leaves the grid too (the last voxel of that axis), where the
+                // lane stops either way (a beam that ends on the grid's face has its range
+                // there).
+                let inside = mask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(t, exit_lo));
+                let outside = mask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(t, exit_hi));
+                let l = _mm256_or_si256(
+                    _mm256_and_si256(ax, lx),
+                    _mm256_or_si256(_mm256_and_si256(ay, ly), _mm256_and_si256(az, lz)),
+                );
+                let edge = _mm256_cmpeq_epi32(l, zero);
+                let decided = _mm256_and_si256(
+                    single,
+                    _mm256_or_si256(_mm256_or_si256(inside, outside), edge),
+                );
+                let goes_on = _mm256_andnot_si256(hit, walking);
+                unsure = _mm256_or_si256(unsure, _mm256_andnot_si256(decided, goes_on));
+                alive = _mm256_and_si256(alive, _mm256_andnot_si256(edge, inside));
+                alive = _mm256_andnot_si256(unsure, alive);
+                vt = t;
+                // The masks are -1 where set: adding one counts a step down.
+                lx = _mm256_add_epi32(lx, ax);
+                ly = _mm256_add_epi32(ly, ay);
+                lz = _mm256_add_epi32(lz, az);
+                let ds = _mm256_or_si256(
+                    _mm256_and_si256(ax, sx),
+                    _mm256_or_si256(_mm256_and_si256(ay, sy), _mm256_and_si256(az, sz)),
+                );
+                vidx = _mm256_add_epi32(vidx, ds);
+                let crossed = |l0, l| _mm256_cvtepi32_ps(_mm256_sub_epi32(l0, l));
+                tx = _mm256_fmadd_ps(crossed(l0x, lx), dx, t0x);
+                ty = _mm256_fmadd_ps(crossed(l0y, ly), dy, t0y);
+                tz = _mm256_fmadd_ps(crossed(l0z, lz), dz, t0z);
+            }
+            let mut out_idx = [0i32; LANES];
+            _mm256_storeu_si256(out_idx.as_mut_ptr() as *mut _, hit_idx);
+            let mut out_len = [0i32; LANES];
+            _mm256_storeu_si256(out_len.as_mut_ptr() as *mut _, len);
+            let hit_bits = _mm256_movemask_ps(_mm256_castsi256_ps(hits)) as u8;
+            let unsure_bits = _mm256_movemask_ps(_mm256_castsi256_ps(unsure)) as u8;
+            for l in 0..rays.len() {
+                if hit_bits & (1 << l) != 0 {
+                    packet.hits[l] = Some(out_idx[l] as u32);
+                }
+                packet.lens[l] = out_len[l] as usize;
+            }
+            unsure_bits
         }
     }
 }

@@ -253,21 +253,22 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
                     ray
                 })
                 .collect();
-            for &isa in isas {
-                packet::walk_with(&space, &rays, true, isa, &mut pk);
+            // Recording paths (LO: the AVX2 kernel walks in single precision) and not
+            // (surface, ground hits: the hits' distances too).
+            for (&isa, record) in isas.iter().flat_map(|i| [(i, true), (i, false)]) {
+                packet::walk_with(&space, &rays, record, isa, &mut pk);
                 for (l, ray) in rays.iter().enumerate() {
                     let to_hit = raycast::exact::walk_to_hit(&space, ray, &mut path);
                     let want = to_hit.map(|(i, _)| i);
-                    assert_eq!(pk.hits[l], want, "case {case} lane {l} {isa:?}: {ray:?}");
-                    if let Some((_, t)) = to_hit {
+                    let what = format!("case {case} lane {l} {isa:?} record {record}: {ray:?}");
+                    assert_eq!(pk.hits[l], want, "{what}");
+                    if let Some((_, t)) = to_hit
+                        && !record
+                    {
                         // The same bits: hit points are computed from it.
-                        assert_eq!(
-                            pk.hit_t[l].to_bits(),
-                            t.to_bits(),
-                            "case {case} lane {l} {isa:?}: {ray:?}"
-                        );
+                        assert_eq!(pk.hit_t[l].to_bits(), t.to_bits(), "{what}");
                     }
-                    if want.is_some() {
+                    if want.is_some() && record {
                         hits += 1;
                         assert_eq!(
                             pk.path(l).collect::<Vec<_>>(),
@@ -281,4 +282,91 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
     }
     assert!(hits > 1000, "{hits}");
     eprintln!("packet kernels checked on this CPU: {isas:?}");
+}
+
+/// Beams whose crossings of two axes nearly coincide at every step (times within 10^-9 to 10^-4
+/// of each other, relatively), and ranges and `t_min_hit` just off a crossing: where single
+/// precision cannot tell the two apart, the AVX2 kernel must hand the lane to the plain walk.
+#[test]
+fn packets_decide_near_ties_as_the_plain_walk() {
+    use roadsight::raycast::packet::{self, Isa, LANES, Packet};
+    let isas: Vec<Isa> = [Isa::Avx512, Isa::Avx2, Isa::Scalar]
+        .into_iter()
+        .filter(|isa| isa.supported())
+        .collect();
+    let mut rng = Pcg64::seed_from_u64(77);
+    let mut path = Vec::new();
+    let mut pk = Packet::default();
+    let mut steps = 0;
+    // A grid large enough for the crossings to overtake each other before the beams leave.
+    let dims = [40, 40, 16];
+    let spec = SpaceSpec {
+        min: [0.0; 3],
+        max: dims.map(|n| n as f64 * 0.4),
+        voxel_m: 0.4,
+    };
+    let mut space = OccupancySpace::empty(spec).unwrap();
+    for _ in 0..300 {
+        space.set_weighted(dims.map(|n| rng.random_range(0..n)));
+    }
+    for case in 0..300 {
+        let t_min = rng.random_range(0.0..3.0);
+        let rays: Vec<Ray> = (0..LANES)
+            .map(|_| {
+                let a = rng.random_range(0..3usize);
+                let b = (a + rng.random_range(1..3usize)) % 3;
+                let c = 3 - a - b;
+                let mut o: [f64; 3] =
+                    std::array::from_fn(|k| rng.random_range(0.0..dims[k] as f64));
+                let near = |rng: &mut Pcg64| {
+                    let e = 10f64.powf(rng.random_range(-9.0..-4.0));
+                    if rng.random_bool(0.5) { e } else { -e }
+                };
+                let mut d = [0.0; 3];
+                let (pa, pb) = (rng.random_bool(0.5), rng.random_bool(0.5));
+                let e = near(&mut rng);
+                d[a] = if pa { 1.0 } else { -1.0 };
+                d[b] = (if pb { 1.0 } else { -1.0 }) * (1.0 + e);
+                d[c] = rng.random_range(-0.2..0.2);
+                // The distance to the first crossing of b nearly that of a: off by a little,
+                // or such that b's crossings overtake a's near step `k`, where they are
+                // within about `e` of each other.
+                let to_a = if pa { 1.0 - o[a].fract() } else { o[a].fract() };
+                let f = if rng.random_bool(0.5) {
+                    to_a + near(&mut rng)
+                } else {
+                    to_a + e * (to_a + rng.random_range(0.0..20.0))
+                };
+                let f = f.clamp(1e-6, 1.0 - 1e-6);
+                o[b] = o[b].floor() + if pb { 1.0 - f } else { f };
+                let n = d.iter().map(|x| x * x).sum::<f64>().sqrt();
+                let dir = d.map(|x| x / n);
+                // A range just off the crossing times (multiples of 1/|dir[a]| after the first).
+                let k = rng.random_range(1..40) as f64;
+                let t_max = ((to_a + k) / dir[a].abs()) * (1.0 + near(&mut rng));
+                Ray {
+                    origin: o,
+                    dir,
+                    t_max,
+                    t_min_hit: t_min,
+                }
+            })
+            .collect();
+        for &isa in &isas {
+            packet::walk_with(&space, &rays, true, isa, &mut pk);
+            for (l, ray) in rays.iter().enumerate() {
+                let want = raycast::exact::walk(&space, ray, &mut path);
+                assert_eq!(pk.hits[l], want, "case {case} lane {l} {isa:?}: {ray:?}");
+                // Misses too: their paths are the walk's decisions as well.
+                steps += path.len();
+                assert_eq!(
+                    pk.path(l).collect::<Vec<_>>(),
+                    path,
+                    "case {case} lane {l} {isa:?}: {ray:?}"
+                );
+            }
+        }
+    }
+    eprintln!("near-tie steps {steps}");
+    assert!(steps > 5000, "{steps}");
 }
