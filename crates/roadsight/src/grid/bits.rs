@@ -135,6 +135,12 @@ impl BitGrid {
         &self.words
     }
 
+    /// The words, to set bits in bulk (bit `i` is bit `i % 64` of word `i / 64`; bits at or
+    /// beyond [`Self::len`] must stay clear).
+    pub(crate) fn words_mut(&mut self) -> &mut [u64] {
+        &mut self.words
+    }
+
     /// The size of the storage in bytes.
     pub fn bytes(&self) -> usize {
         self.words.len() * 8

@@ -59,6 +59,14 @@ impl Packet {
             }
         });
         let steps = lens.iter().copied().max().unwrap_or(0);
+        #[cfg(target_arch = "x86_64")]
+        if super::simd_allowed() && Isa::Avx2.supported() && steps <= self.max_steps {
+            let lens = lens.map(|n| n as i32);
+            // SAFETY: the CPU supports AVX2 (checked above), and `steps` rows are inside
+            // `paths` (`prepare` sized it to `max_steps` rows).
+            unsafe { avx2::mark(&self.paths, &lens, steps, out.words_mut()) };
+            return;
+        }
         for (s, row) in self.paths.chunks_exact(LANES).take(steps).enumerate() {
             for (&i, &len) in row.iter().zip(&lens) {
                 if s < len {
@@ -754,6 +762,49 @@ mod avx2 {
     #[target_feature(enable = "avx2")]
     fn mask_ps(m: __m256) -> __m256i {
         _mm256_castps_si256(m)
+    }
+
+    /// Sets in `words` (a [`crate::grid::BitGrid`]'s) the first `lens[l]` voxels of each lane
+    /// `l` of the step-major `paths`: for each step, the words and bits of its 8 voxels at once,
+    /// then 8 ORs into memory.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2, and `paths` must hold at least `steps` rows of [`LANES`].
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn mark(paths: &[u32], lens: &[i32; LANES], steps: usize, words: &mut [u64]) {
+        debug_assert!(paths.len() >= steps * LANES);
+        // SAFETY: every load reads 8 values inside `lens` or inside the first `steps` rows of
+        // `paths`; the stores write local arrays of 8.
+        unsafe {
+            let lens = _mm256_loadu_si256(lens.as_ptr() as *const _);
+            let c63 = _mm256_set1_epi32(63);
+            let one = _mm256_set1_epi64x(1);
+            let mut word = [0u32; LANES];
+            let mut bits = [0u64; LANES];
+            for s in 0..steps {
+                let valid = _mm256_cmpgt_epi32(lens, _mm256_set1_epi32(s as i32));
+                let row = _mm256_loadu_si256(paths.as_ptr().add(s * LANES) as *const _);
+                // A lane past its length marks nothing: word 0, no bit.
+                let idx = _mm256_and_si256(row, valid);
+                let bit = _mm256_and_si256(idx, c63);
+                let lo = _mm256_sllv_epi64(one, _mm256_cvtepu32_epi64(_mm256_castsi256_si128(bit)));
+                let hi = _mm256_sllv_epi64(
+                    one,
+                    _mm256_cvtepu32_epi64(_mm256_extracti128_si256::<1>(bit)),
+                );
+                let lo = _mm256_and_si256(lo, _mm256_cvtepi32_epi64(_mm256_castsi256_si128(valid)));
+                let hi = _mm256_and_si256(
+                    hi,
+                    _mm256_cvtepi32_epi64(_mm256_extracti128_si256::<1>(valid)),
+                );
+                _mm256_storeu_si256(word.as_mut_ptr() as *mut _, _mm256_srli_epi32::<6>(idx));
+                _mm256_storeu_si256(bits.as_mut_ptr() as *mut _, lo);
+                _mm256_storeu_si256(bits.as_mut_ptr().add(4) as *mut _, hi);
+                for (&w, &b) in word.iter().zip(&bits) {
+                    words[w as usize] |= b;
+                }
+            }
+        }
     }
 
     /// A half with no ray: every lane inactive.
