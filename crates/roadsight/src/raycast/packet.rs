@@ -492,6 +492,17 @@ mod avx2 {
         _mm256_blendv_epi8(a, b, m)
     }
 
+    /// `x` where `ax` is set, `y` where `ay` is, `z` where `az` is (the masks exclusive, lanes
+    /// of any width), 0 where none is.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn pick(ax: __m256i, ay: __m256i, az: __m256i, x: __m256i, y: __m256i, z: __m256i) -> __m256i {
+        _mm256_or_si256(
+            _mm256_and_si256(ax, x),
+            _mm256_or_si256(_mm256_and_si256(ay, y), _mm256_and_si256(az, z)),
+        )
+    }
+
     /// Whole values of `f64` lanes (at most 2^31) as `i64` lanes.
     #[inline]
     #[target_feature(enable = "avx2")]
@@ -702,10 +713,7 @@ mod avx2 {
                 lx = _mm256_add_epi64(lx, ax);
                 ly = _mm256_add_epi64(ly, ay);
                 lz = _mm256_add_epi64(lz, az);
-                let ds = _mm256_or_si256(
-                    _mm256_and_si256(ax, sx),
-                    _mm256_or_si256(_mm256_and_si256(ay, sy), _mm256_and_si256(az, sz)),
-                );
+                let ds = pick(ax, ay, az, sx, sy, sz);
                 vidx = _mm256_add_epi64(vidx, ds);
                 tx = select_pd(ax, tx, _mm256_add_pd(tx, dx));
                 ty = select_pd(ay, ty, _mm256_add_pd(ty, dy));
@@ -937,10 +945,7 @@ mod avx2 {
                 // there).
                 let inside = mask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(t, exit_lo));
                 let outside = mask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(t, exit_hi));
-                let l = _mm256_or_si256(
-                    _mm256_and_si256(ax, lx),
-                    _mm256_or_si256(_mm256_and_si256(ay, ly), _mm256_and_si256(az, lz)),
-                );
+                let l = pick(ax, ay, az, lx, ly, lz);
                 let edge = _mm256_cmpeq_epi32(l, zero);
                 let decided = _mm256_and_si256(
                     single,
@@ -955,10 +960,7 @@ mod avx2 {
                 lx = _mm256_add_epi32(lx, ax);
                 ly = _mm256_add_epi32(ly, ay);
                 lz = _mm256_add_epi32(lz, az);
-                let ds = _mm256_or_si256(
-                    _mm256_and_si256(ax, sx),
-                    _mm256_or_si256(_mm256_and_si256(ay, sy), _mm256_and_si256(az, sz)),
-                );
+                let ds = pick(ax, ay, az, sx, sy, sz);
                 vidx = _mm256_add_epi32(vidx, ds);
                 let crossed = |l0, l| _mm256_cvtepi32_ps(_mm256_sub_epi32(l0, l));
                 tx = _mm256_fmadd_ps(crossed(l0x, lx), dx, t0x);

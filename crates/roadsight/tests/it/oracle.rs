@@ -215,15 +215,19 @@ fn axis_aligned_beams_agree_between_traversals() {
     }
 }
 
-#[test]
-fn packets_report_the_hits_and_paths_of_the_plain_walk() {
-    use roadsight::raycast::packet::{self, Isa, LANES, Packet};
-    // Every kernel this CPU runs, whatever `ROADSIGHT_NO_SIMD` says.
-    let isas: Vec<Isa> = [Isa::Avx512, Isa::Avx2, Isa::Scalar]
+/// Every packet kernel this CPU runs, whatever `ROADSIGHT_NO_SIMD` says.
+fn kernels() -> Vec<roadsight::raycast::packet::Isa> {
+    use roadsight::raycast::packet::Isa;
+    [Isa::Avx512, Isa::Avx2, Isa::Scalar]
         .into_iter()
         .filter(|isa| isa.supported())
-        .collect();
-    let isas = &isas;
+        .collect()
+}
+
+#[test]
+fn packets_report_the_hits_and_paths_of_the_plain_walk() {
+    use roadsight::raycast::packet::{self, LANES, Packet};
+    let isas = &kernels();
     let mut rng = Pcg64::seed_from_u64(4242);
     let mut path = Vec::new();
     let mut pk = Packet::default();
@@ -289,11 +293,8 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
 /// precision cannot tell the two apart, the AVX2 kernel must hand the lane to the plain walk.
 #[test]
 fn packets_decide_near_ties_as_the_plain_walk() {
-    use roadsight::raycast::packet::{self, Isa, LANES, Packet};
-    let isas: Vec<Isa> = [Isa::Avx512, Isa::Avx2, Isa::Scalar]
-        .into_iter()
-        .filter(|isa| isa.supported())
-        .collect();
+    use roadsight::raycast::packet::{self, LANES, Packet};
+    let isas = kernels();
     let mut rng = Pcg64::seed_from_u64(77);
     let mut path = Vec::new();
     let mut pk = Packet::default();
