@@ -7,7 +7,8 @@
 //! of the occupancy words and the choice of the stepping axis are done for 8 (or 4) beams per
 //! instruction. The `f32` lanes take the same decisions wherever single precision can prove
 //! them (the margin of `avx2::TOO_CLOSE`); a lane that meets a decision too close to call is
-//! walked again by the plain walk, so the packet's results are the plain walk's there too. Beams of one channel at neighbouring azimuths (the order of
+//! walked again by the plain walk, so the packet's results are the plain walk's there too.
+//! Beams of one channel at neighbouring azimuths (the order of
 //! [`crate::sensor::SensorModel::beam_directions`]) have similar lengths, so lanes stay busy.
 
 use super::Ray;
@@ -60,10 +61,10 @@ impl Packet {
         });
         let steps = lens.iter().copied().max().unwrap_or(0);
         #[cfg(target_arch = "x86_64")]
-        if super::simd_allowed() && Isa::Avx2.supported() && steps <= self.max_steps {
+        if super::simd_allowed() && Isa::Avx2.supported() && steps * LANES <= self.paths.len() {
             let lens = lens.map(|n| n as i32);
             // SAFETY: the CPU supports AVX2 (checked above), and `steps` rows are inside
-            // `paths` (`prepare` sized it to `max_steps` rows).
+            // `paths` (checked above too: the fields are public).
             unsafe { avx2::mark(&self.paths, &lens, steps, out.words_mut()) };
             return;
         }
