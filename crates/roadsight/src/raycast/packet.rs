@@ -204,10 +204,10 @@ pub fn walk_with(
 /// ([`avx2::walk_single`]): the CPU has FMA too, and voxel indices fit `i32` lanes.
 #[cfg(target_arch = "x86_64")]
 fn single_precision(space: &OccupancySpace) -> bool {
-    static FMA: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *FMA.get_or_init(|| {
-        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
-    }) && space.voxel_count() < 1 << 31
+    // The feature checks are cached by `std`.
+    std::is_x86_feature_detected!("avx2")
+        && std::is_x86_feature_detected!("fma")
+        && space.voxel_count() < 1 << 31
 }
 
 /// Lane `l` of `packet` by the plain walk.

@@ -368,6 +368,5 @@ fn packets_decide_near_ties_as_the_plain_walk() {
             }
         }
     }
-    eprintln!("near-tie steps {steps}");
     assert!(steps > 5000, "{steps}");
 }
