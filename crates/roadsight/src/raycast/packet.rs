@@ -893,6 +893,10 @@ mod avx2 {
         let (t0y, dy, l0y, sy) = axis(1);
         let (t0z, dz, l0z, sz) = axis(2);
         let mut alive = narrow_i(s0.active, s1.active);
+        // The lanes whose voxel is in the grid, for the gather's indices: `alive` but for the
+        // lanes stopped as undecided, which depends on the gather itself. Masking the indices
+        // with `alive` chained each step's gather to the one before (its whole latency).
+        let mut in_grid = alive;
         let mut skip = narrow_i(s0.own, s1.own);
         let mut vidx = narrow_i(s0.idx, s1.idx);
         let mut vt = narrow_pd(s0.t_entry, s1.t_entry);
@@ -904,7 +908,7 @@ mod avx2 {
         let mut len = zero;
         let mut step = 0usize;
         // SAFETY: the gathers read the grid's 32-bit words at every lane's voxel (a voxel of
-        // the grid, or 0 for a lane that does not walk); the stores stay inside
+        // the grid while `in_grid` holds, else word 0); the stores stay inside
         // `packet.paths`: a lane walks at most `max_steps` voxels, and some lane walks at
         // every step.
         unsafe {
@@ -916,7 +920,15 @@ mod avx2 {
                 _mm256_storeu_si256(paths_ptr.add(step * LANES) as *mut _, vidx);
                 len = _mm256_sub_epi32(len, walking);
                 step += 1;
-                let inside_idx = _mm256_and_si256(alive, vidx);
+                let inside_idx = _mm256_and_si256(in_grid, vidx);
+                debug_assert!(
+                    {
+                        let mut v = [0u32; LANES];
+                        _mm256_storeu_si256(v.as_mut_ptr() as *mut _, inside_idx);
+                        v.iter().all(|&i| (i as usize) < space.voxel_count())
+                    },
+                    "a lane's voxel left the grid"
+                );
                 let w = _mm256_i32gather_epi32::<4>(words_ptr, _mm256_srli_epi32::<5>(inside_idx));
                 let bit = _mm256_srlv_epi32(w, _mm256_and_si256(inside_idx, c31));
                 let weighted = _mm256_cmpeq_epi32(_mm256_and_si256(bit, one), one);
@@ -954,8 +966,12 @@ mod avx2 {
                 );
                 let goes_on = _mm256_andnot_si256(hit, walking);
                 unsure = _mm256_or_si256(unsure, _mm256_andnot_si256(decided, goes_on));
-                alive = _mm256_and_si256(alive, _mm256_andnot_si256(edge, inside));
-                alive = _mm256_andnot_si256(unsure, alive);
+                let stays = _mm256_andnot_si256(edge, inside);
+                alive = _mm256_andnot_si256(unsure, _mm256_and_si256(alive, stays));
+                // An undecided step (not `single`) adds the OR of two axes' strides and counts
+                // a voxel off both: the lane's index is then no voxel of its line, and its
+                // counts no longer say where the grid ends.
+                in_grid = _mm256_and_si256(in_grid, _mm256_and_si256(stays, single));
                 vt = t;
                 // The masks are -1 where set: adding one counts a step down.
                 lx = _mm256_add_epi32(lx, ax);
