@@ -903,7 +903,6 @@ mod avx2 {
         let (mut tx, mut ty, mut tz) = (t0x, t0y, t0z);
         let (mut lx, mut ly, mut lz) = (l0x, l0y, l0z);
         let mut hits = zero;
-        let mut hit_idx = zero;
         let mut unsure = zero;
         let mut len = zero;
         let mut step = 0usize;
@@ -940,7 +939,6 @@ mod avx2 {
                     unsure,
                     _mm256_andnot_si256(_mm256_or_si256(far, near), meets),
                 );
-                hit_idx = _mm256_blendv_epi8(hit_idx, vidx, hit);
                 hits = _mm256_or_si256(hits, hit);
                 skip = zero;
                 // The next crossing: the axis whose time is the least, if it is the least by
@@ -984,17 +982,19 @@ mod avx2 {
                 ty = _mm256_fmadd_ps(crossed(l0y, ly), dy, t0y);
                 tz = _mm256_fmadd_ps(crossed(l0z, lz), dz, t0z);
             }
-            let mut out_idx = [0i32; LANES];
-            _mm256_storeu_si256(out_idx.as_mut_ptr() as *mut _, hit_idx);
             let mut out_len = [0i32; LANES];
             _mm256_storeu_si256(out_len.as_mut_ptr() as *mut _, len);
             let hit_bits = _mm256_movemask_ps(_mm256_castsi256_ps(hits)) as u8;
             let unsure_bits = _mm256_movemask_ps(_mm256_castsi256_ps(unsure)) as u8;
             for l in 0..rays.len() {
-                if hit_bits & (1 << l) != 0 {
-                    packet.hits[l] = Some(out_idx[l] as u32);
-                }
                 packet.lens[l] = out_len[l] as usize;
+                // A hit is the last voxel of its lane's path (read back rather than kept in a
+                // register a step: the loop has more live vectors than AVX2 has registers).
+                if hit_bits & (1 << l) != 0
+                    && let Some(last) = packet.lens[l].checked_sub(1)
+                {
+                    packet.hits[l] = Some(packet.paths[last * LANES + l]);
+                }
             }
             unsure_bits
         }
