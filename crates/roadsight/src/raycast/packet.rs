@@ -911,76 +911,104 @@ mod avx2 {
         // `packet.paths`: a lane walks at most `max_steps` voxels, and some lane walks at
         // every step.
         unsafe {
-            loop {
-                let walking = _mm256_andnot_si256(hits, alive);
-                if _mm256_testz_si256(walking, walking) != 0 {
-                    break;
-                }
-                _mm256_storeu_si256(paths_ptr.add(step * LANES) as *mut _, vidx);
-                len = _mm256_sub_epi32(len, walking);
-                step += 1;
-                let inside_idx = _mm256_and_si256(in_grid, vidx);
-                debug_assert!(
+            // Two copies of the step: the first while some walking lane is still within the
+            // range where hits do not count (`t_min_hit`) or on the sensor's own voxel, the
+            // second once none is (the times only grow, so it lasts): there every weighted
+            // voxel is a hit, and the vectors of those tests are free for the rest.
+            macro_rules! step {
+                ($near:expr, $walk:lifetime, $phase:lifetime) => {{
+                    let walking = _mm256_andnot_si256(hits, alive);
+                    if _mm256_testz_si256(walking, walking) != 0 {
+                        break $walk;
+                    }
+                    if $near
+                        && step > 0
+                        && _mm256_testc_si256(
+                            mask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(vt, t_min_hi)),
+                            walking,
+                        ) != 0
                     {
-                        let mut v = [0u32; LANES];
-                        _mm256_storeu_si256(v.as_mut_ptr() as *mut _, inside_idx);
-                        v.iter().all(|&i| (i as usize) < space.voxel_count())
-                    },
-                    "a lane's voxel left the grid"
-                );
-                let w = _mm256_i32gather_epi32::<4>(words_ptr, _mm256_srli_epi32::<5>(inside_idx));
-                let bit = _mm256_srlv_epi32(w, _mm256_and_si256(inside_idx, c31));
-                let weighted = _mm256_cmpeq_epi32(_mm256_and_si256(bit, one), one);
-                let meets = _mm256_andnot_si256(skip, _mm256_and_si256(walking, weighted));
-                let far = mask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(vt, t_min_hi));
-                let near = mask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(vt, t_min_lo));
-                let hit = _mm256_and_si256(meets, far);
-                unsure = _mm256_or_si256(
-                    unsure,
-                    _mm256_andnot_si256(_mm256_or_si256(far, near), meets),
-                );
-                hits = _mm256_or_si256(hits, hit);
-                skip = zero;
-                // The next crossing: the axis whose time is the least, if it is the least by
-                // more than the margin; else the lane is undecided.
-                let t = _mm256_min_ps(_mm256_min_ps(tx, ty), tz);
-                let t_up = _mm256_mul_ps(t, up);
-                let ax = mask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(tx, t_up));
-                let ay = mask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(ty, t_up));
-                let az = mask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(tz, t_up));
-                let single =
-                    _mm256_cmpeq_epi32(_mm256_add_epi32(_mm256_add_epi32(ax, ay), az), all);
-                // Whether the crossing is still inside the range; undecided near it, unless
-                // the crossing leaves the grid too (the last voxel of that axis), where the
-                // lane stops either way (a beam that ends on the grid's face has its range
-                // there).
-                let inside = mask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(t, exit_lo));
-                let outside = mask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(t, exit_hi));
-                let l = pick(ax, ay, az, lx, ly, lz);
-                let edge = _mm256_cmpeq_epi32(l, zero);
-                let decided = _mm256_and_si256(
-                    single,
-                    _mm256_or_si256(_mm256_or_si256(inside, outside), edge),
-                );
-                let goes_on = _mm256_andnot_si256(hit, walking);
-                unsure = _mm256_or_si256(unsure, _mm256_andnot_si256(decided, goes_on));
-                let stays = _mm256_andnot_si256(edge, inside);
-                alive = _mm256_andnot_si256(unsure, _mm256_and_si256(alive, stays));
-                // An undecided step (not `single`) adds the OR of two axes' strides and counts
-                // a voxel off both: the lane's index is then no voxel of its line, and its
-                // counts no longer say where the grid ends.
-                in_grid = _mm256_and_si256(in_grid, _mm256_and_si256(stays, single));
-                vt = t;
-                // The masks are -1 where set: adding one counts a step down.
-                lx = _mm256_add_epi32(lx, ax);
-                ly = _mm256_add_epi32(ly, ay);
-                lz = _mm256_add_epi32(lz, az);
-                let ds = pick(ax, ay, az, sx, sy, sz);
-                vidx = _mm256_add_epi32(vidx, ds);
-                let crossed = |l0, l| _mm256_cvtepi32_ps(_mm256_sub_epi32(l0, l));
-                tx = _mm256_fmadd_ps(crossed(l0x, lx), dx, t0x);
-                ty = _mm256_fmadd_ps(crossed(l0y, ly), dy, t0y);
-                tz = _mm256_fmadd_ps(crossed(l0z, lz), dz, t0z);
+                        break $phase;
+                    }
+                    _mm256_storeu_si256(paths_ptr.add(step * LANES) as *mut _, vidx);
+                    len = _mm256_sub_epi32(len, walking);
+                    step += 1;
+                    let inside_idx = _mm256_and_si256(in_grid, vidx);
+                    debug_assert!(
+                        {
+                            let mut v = [0u32; LANES];
+                            _mm256_storeu_si256(v.as_mut_ptr() as *mut _, inside_idx);
+                            v.iter().all(|&i| (i as usize) < space.voxel_count())
+                        },
+                        "a lane's voxel left the grid"
+                    );
+                    let w =
+                        _mm256_i32gather_epi32::<4>(words_ptr, _mm256_srli_epi32::<5>(inside_idx));
+                    let bit = _mm256_srlv_epi32(w, _mm256_and_si256(inside_idx, c31));
+                    let weighted = _mm256_cmpeq_epi32(_mm256_and_si256(bit, one), one);
+                    let hit = if $near {
+                        let meets = _mm256_andnot_si256(skip, _mm256_and_si256(walking, weighted));
+                        let far = mask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(vt, t_min_hi));
+                        let near = mask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(vt, t_min_lo));
+                        unsure = _mm256_or_si256(
+                            unsure,
+                            _mm256_andnot_si256(_mm256_or_si256(far, near), meets),
+                        );
+                        skip = zero;
+                        _mm256_and_si256(meets, far)
+                    } else {
+                        _mm256_and_si256(walking, weighted)
+                    };
+                    hits = _mm256_or_si256(hits, hit);
+                    // The next crossing: the axis whose time is the least, if it is the least by
+                    // more than the margin; else the lane is undecided.
+                    let t = _mm256_min_ps(_mm256_min_ps(tx, ty), tz);
+                    let t_up = _mm256_mul_ps(t, up);
+                    let ax = mask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(tx, t_up));
+                    let ay = mask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(ty, t_up));
+                    let az = mask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(tz, t_up));
+                    let single =
+                        _mm256_cmpeq_epi32(_mm256_add_epi32(_mm256_add_epi32(ax, ay), az), all);
+                    // Whether the crossing is still inside the range; undecided near it, unless
+                    // the crossing leaves the grid too (the last voxel of that axis), where the
+                    // lane stops either way (a beam that ends on the grid's face has its range
+                    // there).
+                    let inside = mask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(t, exit_lo));
+                    let outside = mask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(t, exit_hi));
+                    let l = pick(ax, ay, az, lx, ly, lz);
+                    let edge = _mm256_cmpeq_epi32(l, zero);
+                    let decided = _mm256_and_si256(
+                        single,
+                        _mm256_or_si256(_mm256_or_si256(inside, outside), edge),
+                    );
+                    let goes_on = _mm256_andnot_si256(hit, walking);
+                    unsure = _mm256_or_si256(unsure, _mm256_andnot_si256(decided, goes_on));
+                    let stays = _mm256_andnot_si256(edge, inside);
+                    alive = _mm256_andnot_si256(unsure, _mm256_and_si256(alive, stays));
+                    // An undecided step (not `single`) adds the OR of two axes' strides and counts
+                    // a voxel off both: the lane's index is then no voxel of its line, and its
+                    // counts no longer say where the grid ends.
+                    in_grid = _mm256_and_si256(in_grid, _mm256_and_si256(stays, single));
+                    vt = t;
+                    // The masks are -1 where set: adding one counts a step down.
+                    lx = _mm256_add_epi32(lx, ax);
+                    ly = _mm256_add_epi32(ly, ay);
+                    lz = _mm256_add_epi32(lz, az);
+                    let ds = pick(ax, ay, az, sx, sy, sz);
+                    vidx = _mm256_add_epi32(vidx, ds);
+                    let crossed = |l0, l| _mm256_cvtepi32_ps(_mm256_sub_epi32(l0, l));
+                    tx = _mm256_fmadd_ps(crossed(l0x, lx), dx, t0x);
+                    ty = _mm256_fmadd_ps(crossed(l0y, ly), dy, t0y);
+                    tz = _mm256_fmadd_ps(crossed(l0z, lz), dz, t0z);
+                }};
+            }
+            'walk: {
+                'near: loop {
+                    step!(true, 'walk, 'near);
+                }
+                'far: loop {
+                    step!(false, 'walk, 'far);
+                }
             }
             let mut out_len = [0i32; LANES];
             _mm256_storeu_si256(out_len.as_mut_ptr() as *mut _, len);
