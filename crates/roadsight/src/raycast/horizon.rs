@@ -197,12 +197,16 @@ impl Horizon {
             // (Nearly) vertical: every tile's bound would be loose; walk it all.
             return Some(t_max);
         }
+        // The reciprocal computed beside the slope's division, not after the table's read
+        // (the loop waited on that division's latency); rounded a little differently from a
+        // division, which the margin of a voxel covers many times over.
+        let per_run = 1.0 / run;
         let a = angle_bin(diamond(dir[0], dir[1]));
         let far = self.far[a * SLOPE_BINS + slope_bin(dir[2] / run)];
         if far < 0.0 {
             None
         } else {
-            Some(t_max.min(f64::from(far) / run + MARGIN))
+            Some(t_max.min(f64::from(far) * per_run + MARGIN))
         }
     }
 }
