@@ -527,6 +527,9 @@ pub fn optimize(
     });
     if p.goal_lo.is_some() {
         result["cost_lower_bound"] = json!(r.plan.bound);
+        result["nearest_miss"] = json!(r.plan.nearest_miss.as_ref().map(|m| json!({
+            "count": m.chosen.len(), "cost": m.cost, "discrete_lo": r.fixed_lo + m.value,
+        })));
     } else {
         result["upper_bound"] = json!(r.fixed_lo as f64 + r.plan.bound);
     }
@@ -560,7 +563,7 @@ pub fn optimize(
     }
     let bound_line = if p.goal_lo.is_some() {
         format!(
-            "cost {:.2}; no cover of the candidates costs less than {:.2} (gap {:.2} %{})",
+            "cost {:.2}; no cover of the candidates costs less than {:.2} (gap {:.2} %{}){}",
             r.plan.cost,
             r.plan.bound,
             100.0 * r.plan.gap,
@@ -568,7 +571,13 @@ pub fn optimize(
                 ", proven optimal"
             } else {
                 ""
-            }
+            },
+            r.plan.nearest_miss.as_ref().map_or(String::new(), |m| format!(
+                "; the nearest cheaper selection found ({} sensors, cost {:.2}) reaches {name} {} before refinement, short of the goal",
+                m.chosen.len(),
+                m.cost,
+                thousands((r.fixed_lo + m.value) as usize)
+            ))
         )
     } else {
         format!(
@@ -870,6 +879,9 @@ fn optimize_ground(
         "gap": plan.gap,
         "optimal": plan.optimal,
         "coverage": coverage,
+        "nearest_miss": plan.nearest_miss.as_ref().map(|m| json!({
+            "count": m.chosen.len(), "cost": m.cost, "coverage": m.value as f64 / target as f64,
+        })),
         "robustness": robust_json(&robust, &labels),
         "elapsed_s": seconds,
     });
@@ -877,6 +889,16 @@ fn optimize_ground(
         &out.join("result.json"),
         format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
     )?;
+    // How near a cheaper selection came: what one sensor fewer gives up, when none reaches
+    // the goal.
+    let miss = plan.nearest_miss.as_ref().map(|m| {
+        format!(
+            "the nearest cheaper selection found: {} sensors (cost {:.2}) cover {:.1} %, short of the goal",
+            m.chosen.len(),
+            m.cost,
+            100.0 * m.value as f64 / target as f64
+        )
+    });
     let mut t = Table::new(&[
         "sensor", "model", "x", "y", "z", "pitch", "yaw", "cells", "mast",
     ]);
@@ -922,11 +944,14 @@ fn optimize_ground(
                 100.0 * plan.gap,
                 if plan.optimal { ", proven optimal" } else { "" }
             ),
-        ],
+        ]
+        .into_iter()
+        .chain(miss.clone())
+        .collect(),
     );
     let said = crate::report::write_and_say(out, sc, space, &rep)?;
     stdout_text(&format!(
-        "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\nwrote {}\n{said}",
+        "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\n{}wrote {}\n{said}",
         t.render(),
         chosen.len(),
         masts.len(),
@@ -936,6 +961,7 @@ fn optimize_ground(
         plan.bound,
         100.0 * plan.gap,
         if plan.optimal { ", proven optimal" } else { "" },
+        miss.map(|m| format!("{m}\n")).unwrap_or_default(),
         out.join("result.json").display()
     ))
 }

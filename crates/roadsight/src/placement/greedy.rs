@@ -407,6 +407,22 @@ pub fn swap_search(sets: &CoverageSets, cons: &Constraints, sel: &mut Selection)
 /// # Errors
 /// [`Error::InvalidField`] when even every allowed candidate together falls short of `goal`.
 pub fn greedy_cover(sets: &CoverageSets, cons: &Constraints, goal: u64) -> Result<Selection> {
+    cover_and_miss(sets, cons, goal).map(|(sel, _)| sel)
+}
+
+/// [`greedy_cover`], and the nearest miss its descent met: of the cheaper selections the last
+/// round of [`shrink_cover`] tried (the cover less one candidate, then swaps), the one that
+/// covers the most, short of `goal`. `None` when the descent tried none (a cover of one, or
+/// of free candidates only). It says how close a cheaper answer comes, not how close any
+/// could: a better one may exist.
+///
+/// # Errors
+/// As [`greedy_cover`].
+pub fn cover_and_miss(
+    sets: &CoverageSets,
+    cons: &Constraints,
+    goal: u64,
+) -> Result<(Selection, Option<Selection>)> {
     let n = sets.candidates();
     cons.validate(n)?;
     let mut cover = Cover::new(sets);
@@ -466,8 +482,8 @@ pub fn greedy_cover(sets: &CoverageSets, cons: &Constraints, goal: u64) -> Resul
         chosen,
         evaluations,
     };
-    shrink_cover(sets, cons, goal, &mut sel);
-    Ok(sel)
+    let miss = shrink_cover(sets, cons, goal, &mut sel);
+    Ok((sel, miss))
 }
 
 /// `chosen` without what the goal can do without, the dearest first, and how many values that
@@ -510,8 +526,14 @@ fn drop_unneeded(
 /// cheaper cover, and the descent goes on from it until no candidate can go. A greedy cover
 /// picks early what later picks make redundant; this is where the swaps of the maximum
 /// coverage search (see [`swap_search`]) pay for covers. `sel.value` and `sel.evaluations`
-/// are updated; `sel.bound` is kept.
-pub fn shrink_cover(sets: &CoverageSets, cons: &Constraints, goal: u64, sel: &mut Selection) {
+/// are updated; `sel.bound` is kept. Returns the best of the last round's tries, all short of
+/// the goal (the nearest miss; `None` if there were none).
+pub fn shrink_cover(
+    sets: &CoverageSets,
+    cons: &Constraints,
+    goal: u64,
+    sel: &mut Selection,
+) -> Option<Selection> {
     loop {
         let cost = cost_of(cons, &sel.chosen);
         let mut count = vec![0u32; sets.elements()];
@@ -535,6 +557,7 @@ pub fn shrink_cover(sets: &CoverageSets, cons: &Constraints, goal: u64, sel: &mu
             .collect();
         order.sort_unstable();
         let mut smaller = None;
+        let mut miss: Option<Selection> = None;
         for (_, out) in order {
             let rest: Vec<usize> = sel.chosen.iter().copied().filter(|&c| c != out).collect();
             let left = cost - cons.cost[out];
@@ -554,8 +577,11 @@ pub fn shrink_cover(sets: &CoverageSets, cons: &Constraints, goal: u64, sel: &mu
                 smaller = Some(tried);
                 break;
             }
+            if miss.as_ref().is_none_or(|m| tried.value > m.value) {
+                miss = Some(tried);
+            }
         }
-        let Some(tried) = smaller else { return };
+        let Some(tried) = smaller else { return miss };
         let (chosen, dropped) = drop_unneeded(sets, cons, goal, tried.chosen);
         sel.evaluations += dropped;
         sel.value = sets.value(&chosen);

@@ -200,6 +200,20 @@ pub struct Plan {
     pub seconds: f64,
     /// Good selections to refine from, best first (the first is `chosen`).
     pub starts: Vec<Vec<usize>>,
+    /// Minimum cost only: the cheaper selection that came nearest the goal in the greedy's
+    /// descent (see [`greedy::cover_and_miss`]), when it is still cheaper than the answer.
+    pub nearest_miss: Option<Miss>,
+}
+
+/// A selection cheaper than a cover's answer, short of its goal.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Miss {
+    /// The candidates, ascending.
+    pub chosen: Vec<usize>,
+    /// The weight they cover, less than the goal.
+    pub value: u64,
+    /// Their cost, less than the answer's.
+    pub cost: f64,
 }
 
 /// The most candidate-element pairs a model may have to go to `solver`'s MILP.
@@ -269,6 +283,7 @@ pub fn max_coverage_starts(
         evaluations: sel.evaluations,
         seconds: 0.0,
         starts: Vec::new(),
+        nearest_miss: None,
     };
     let big = sets.nonzeros() > milp_limit(solver);
     // A proven greedy answer still goes through branch and bound when more starts are asked
@@ -322,7 +337,7 @@ pub fn min_cost(
     time_limit_s: f64,
 ) -> Result<Plan> {
     let started = Instant::now();
-    let mut sel = greedy::greedy_cover(sets, cons, goal)?;
+    let (mut sel, miss) = greedy::cover_and_miss(sets, cons, goal)?;
     let cost = greedy::cost_of(cons, &sel.chosen);
     // Fewer steps on models so large that 300 would take more than some seconds (each step
     // reads every pair and sorts the elements).
@@ -358,6 +373,7 @@ pub fn min_cost(
         evaluations: sel.evaluations,
         seconds: 0.0,
         starts: Vec::new(),
+        nearest_miss: None,
     };
     if use_exact(method, plan.gap) && !plan.optimal {
         // The MILP over the undominated candidates only: the same optimum, a smaller model.
@@ -428,6 +444,17 @@ pub fn min_cost(
         });
     }
     plan.starts = vec![plan.chosen.clone()];
+    plan.nearest_miss = miss
+        .map(|m| {
+            let mut chosen = m.chosen;
+            chosen.sort_unstable();
+            Miss {
+                cost: greedy::cost_of(cons, &chosen),
+                value: m.value,
+                chosen,
+            }
+        })
+        .filter(|m| m.cost < plan.cost && m.value < goal);
     if integral {
         plan.bound = (plan.bound - 1e-6).ceil().max(0.0);
         plan.gap = cover_gap(plan.cost, plan.bound);

@@ -162,6 +162,7 @@ fn cheapest_cover(sets: &CoverageSets, cons: &Constraints, goal: u64) -> f64 {
 fn minimum_cost_cover_against_brute_force() {
     // How often the dual bound beats the fractional knapsack of the candidates alone.
     let mut tighter = 0;
+    let mut misses = 0;
     for seed in 0..20 {
         let n = 10;
         let sets = CoverageSets::from_items(&instance(200 + seed, n, 60));
@@ -196,7 +197,20 @@ fn minimum_cost_cover_against_brute_force() {
         );
         assert!(plan.optimal);
         assert!(plan.bound <= best + 1e-9);
+        // The nearest miss is cheaper than the optimum, short of the goal, feasible, what it
+        // says it is, and no better than the best selection at its cost.
+        if let Some(m) = &plan.nearest_miss {
+            misses += 1;
+            assert!(m.cost < best - 1e-9 && m.value < goal, "seed {seed}: {m:?}");
+            assert_eq!(m.value, sets.value(&m.chosen));
+            assert!((m.cost - greedy::cost_of(&cons, &m.chosen)).abs() < 1e-9);
+            assert!(fits(&cons, &m.chosen));
+            let within = |c: &[usize]| greedy::cost_of(&cons, c) <= m.cost + 1e-9 && fits(&cons, c);
+            let (top, _) = brute_force(&sets, within).unwrap();
+            assert!(m.value <= top, "seed {seed}: {} > {top}", m.value);
+        }
     }
+    assert!(misses >= 10, "a nearest miss on {misses} of 20");
     assert!(
         tighter >= 10,
         "the dual bound beat the knapsack on {tighter} of 20"
