@@ -916,19 +916,10 @@ mod avx2 {
             // second once none is (the times only grow, so it lasts): there every weighted
             // voxel is a hit, and the vectors of those tests are free for the rest.
             macro_rules! step {
-                ($near:expr, $walk:lifetime, $phase:lifetime) => {{
+                ($near:expr, $walk:lifetime) => {{
                     let walking = _mm256_andnot_si256(hits, alive);
                     if _mm256_testz_si256(walking, walking) != 0 {
                         break $walk;
-                    }
-                    if $near
-                        && step > 0
-                        && _mm256_testc_si256(
-                            mask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(vt, t_min_hi)),
-                            walking,
-                        ) != 0
-                    {
-                        break $phase;
                     }
                     _mm256_storeu_si256(paths_ptr.add(step * LANES) as *mut _, vidx);
                     len = _mm256_sub_epi32(len, walking);
@@ -1003,11 +994,18 @@ mod avx2 {
                 }};
             }
             'walk: {
-                'near: loop {
-                    step!(true, 'walk, 'near);
+                loop {
+                    // Past the first step (`skip` cleared), once every walking lane is past
+                    // `t_min_hit` (none walking: the second copy stops at once).
+                    let walking = _mm256_andnot_si256(hits, alive);
+                    let far = mask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(vt, t_min_hi));
+                    if step > 0 && _mm256_testc_si256(far, walking) != 0 {
+                        break;
+                    }
+                    step!(true, 'walk);
                 }
-                'far: loop {
-                    step!(false, 'walk, 'far);
+                loop {
+                    step!(false, 'walk);
                 }
             }
             let mut out_len = [0i32; LANES];
