@@ -858,9 +858,11 @@ pub fn optimize_es(
             "fov_outline": s.fov_outline,
         })).collect::<Vec<_>>(),
         "relative_coverage": r.relative_coverage,
+        "relative_coverage_per_pose": r.relative_coverage_per_pose,
         "masts": r.masts,
         "cluster_ratio": r.cluster_ratio,
         "overlap_factor": r.overlap_factor,
+        "overlap_of_covered": r.overlap_of_covered,
         "epochs": r.sensors.iter().map(|s| s.epochs).collect::<Vec<_>>(),
         "epochs_per_sensor": r.epochs_per_sensor,
         "robustness": crate::placement::robustness_ground(sc, &space, &model, &p, cell_m, &r.sensors)?,
@@ -935,7 +937,7 @@ pub fn optimize_es(
     let said = crate::report::write_and_say(out, sc, &space, &rep)?;
     stdout_text(&format!(
         "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
-         overlap factor {:.2}, relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n{said}",
+         overlap factor {:.2} (of the covered area {:.2}), relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n{said}",
         t.render(),
         r.sensors.len(),
         model.name,
@@ -945,6 +947,7 @@ pub fn optimize_es(
         r.masts.len(),
         r.cluster_ratio,
         r.overlap_factor,
+        r.overlap_of_covered,
         r.relative_coverage,
         r.epochs_per_sensor,
         elapsed_s,

@@ -43,7 +43,9 @@ use rayon::prelude::*;
 
 use crate::grid::OccupancySpace;
 use crate::objective::Beams;
-use crate::objective::coverage::{GroundGrid, GroundHits, alpha_shape, ground_hits, inside};
+use crate::objective::coverage::{
+    GroundGrid, GroundHits, alpha_shape, ground_hits, inside, ring_area,
+};
 use crate::sensor::Pose;
 use crate::{Error, Result};
 
@@ -54,8 +56,23 @@ pub struct EsParams {
     pub mu: usize,
     /// Parents per epoch (paper: 20).
     pub lambda: usize,
-    /// Stop an ES run when best - worst fitness falls under this (paper: 0.2).
+    /// The fitness: the paper's terms (the default) or the earlier threshold reading.
+    pub fitness: EsFitness,
+    /// Which individuals make the next epoch (see the module docs).
+    pub selection: EsSelection,
+    /// How convergence is measured against `epsilon`.
+    pub convergence: Convergence,
+    /// Stop an ES run when the spread of fitness falls under this (paper: 0.2), measured as
+    /// `convergence` says.
     pub epsilon: f64,
+    /// The mutation widths shrink by this factor every epoch: sigma(t) = sigma(0) decay^t
+    /// (1 keeps them fixed).
+    pub sigma_decay: f64,
+    /// The paper's fitness scores a covered cell by its hit density over `chi`, at most this
+    /// (1 scores every covered cell 1).
+    pub chi_cap: f64,
+    /// How the paper's fitness weighs the hits outside the target.
+    pub tau: Tau,
     /// An ES run's epoch limit.
     pub max_epochs: usize,
     /// Stop adding sensors at this covered fraction of the target (paper: 0.97).
@@ -64,7 +81,8 @@ pub struct EsParams {
     pub max_sensors: usize,
     /// Detection threshold chi in hits per m^2, when the model states none.
     pub chi_per_m2: f64,
-    /// Weight of a cell already covered (zeta).
+    /// The score of a cell already covered by a placed sensor (zeta): a penalty (at most 0) in
+    /// the paper's fitness.
     pub zeta: f64,
     /// Fall-off of hits outside the target in metres (theta).
     pub theta_m: f64,
@@ -99,12 +117,18 @@ impl Default for EsParams {
         EsParams {
             mu: 40,
             lambda: 20,
+            fitness: EsFitness::Paper,
+            selection: EsSelection::Paper,
+            convergence: Convergence::Relative,
             epsilon: 0.2,
+            sigma_decay: 0.9,
+            chi_cap: 2.0,
+            tau: Tau::Mean,
             max_epochs: 100,
             goal: 0.97,
             max_sensors: 50,
             chi_per_m2: 1.0,
-            zeta: 0.1,
+            zeta: -0.25,
             theta_m: 5.0,
             theta_ds_m: 10.0,
             theta_sc_m: 10.0,
@@ -120,6 +144,51 @@ impl Default for EsParams {
             seed: 1,
         }
     }
+}
+
+/// AutoSCOOP's fitness (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EsFitness {
+    /// Eqs. 2-5 as published: density-scored cells, an overlap penalty zeta, and `f_ds` and
+    /// `f_sc` scaled by `f_ca`.
+    Paper,
+    /// The earlier reading: every covered cell 1 (zeta for one covered already), `f_ds` and
+    /// `1 - exp(...)` for `f_sc` added as tie-breakers of at most 1 each.
+    Threshold,
+}
+
+/// Which individuals make the next epoch (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EsSelection {
+    /// The paper's: all `mu` individuals mutated once and the `lambda` best once more; the
+    /// `mu` best of those `mu + lambda` offspring survive.
+    Paper,
+    /// The earlier reading: `mu` offspring of random parents among the `lambda` best.
+    Truncation,
+}
+
+/// How an ES run decides it has converged (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Convergence {
+    /// `(f_best - f_worst) / |f_best|` over the survivors under `epsilon`: scale-free.
+    Relative,
+    /// `f_best - f_worst` over the offspring, in fitness units, under `epsilon` (the earlier
+    /// reading; it rarely fires, since fitness counts cells).
+    Absolute,
+}
+
+/// How the paper's fitness weighs hits outside the target (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Tau {
+    /// The mean of tau over all rays: at most one cell's worth.
+    Mean,
+    /// The sum of tau over the hits outside, each hit counted as the share of a cell at the
+    /// detection threshold that it would be inside.
+    Sum,
 }
 
 impl EsParams {
@@ -170,7 +239,62 @@ impl EsParams {
         }
         set!(o, "objective", "goal", goal, 0.0, 1.0);
         set!(o, "objective", "chi_per_m2", chi_per_m2, 1e-9, 1e9);
-        set!(o, "objective", "zeta", zeta, 0.0, 1.0);
+        let word = |t: Option<&toml::Table>, table: &str, k: &str, allowed: &[&str]| {
+            let Some(v) = t.and_then(|t| t.get(k)) else {
+                return Ok(None);
+            };
+            match v.as_str() {
+                Some(w) if allowed.contains(&w) => Ok(Some(w.to_string())),
+                _ => Err(Error::field(
+                    format!("{table}.{k}"),
+                    format!(
+                        "must be one of {}",
+                        allowed
+                            .iter()
+                            .map(|a| format!("\"{a}\""))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                )),
+            }
+        };
+        if let Some(w) = word(o, "objective", "fitness", &["paper", "threshold"])? {
+            p.fitness = if w == "paper" {
+                EsFitness::Paper
+            } else {
+                // The earlier reading's own zeta, unless the table gives one below.
+                p.zeta = 0.1;
+                EsFitness::Threshold
+            };
+        }
+        if let Some(w) = word(o, "objective", "tau", &["mean", "sum"])? {
+            p.tau = if w == "mean" { Tau::Mean } else { Tau::Sum };
+        }
+        if let Some(w) = word(z, "optimize", "selection", &["paper", "truncation"])? {
+            p.selection = if w == "paper" {
+                EsSelection::Paper
+            } else {
+                EsSelection::Truncation
+            };
+        }
+        if let Some(w) = word(z, "optimize", "convergence", &["relative", "absolute"])? {
+            p.convergence = if w == "relative" {
+                Convergence::Relative
+            } else {
+                Convergence::Absolute
+            };
+        }
+        set!(o, "objective", "zeta", zeta, -1e6, 1.0);
+        if p.fitness == EsFitness::Paper && p.zeta > 0.0 {
+            return Err(Error::field(
+                "objective.zeta",
+                format!(
+                    "is a penalty in the paper's fitness and must be 0 or below, got {}; use fitness = \"threshold\" for a positive weight",
+                    p.zeta
+                ),
+            ));
+        }
+        set!(o, "objective", "chi_cap", chi_cap, 1.0, 1e6);
         set!(o, "objective", "theta_m", theta_m, 1e-9, 1e6);
         set!(o, "objective", "mast_radius_m", mast_radius_m, 0.0, 1e6);
         set!(
@@ -184,6 +308,7 @@ impl EsParams {
         set!(z, "optimize", "mu", mu as usize, 2.0, 100_000.0);
         set!(z, "optimize", "lambda", lambda as usize, 1.0, 100_000.0);
         set!(z, "optimize", "epsilon", epsilon, 0.0, 1e9);
+        set!(z, "optimize", "sigma_decay", sigma_decay, 1e-3, 1.0);
         set!(z, "optimize", "max_epochs", max_epochs as usize, 1.0, 1e6);
         set!(z, "optimize", "sigma_xy_m", sigma_xy_m, 0.0, 1e6);
         set!(
@@ -239,12 +364,21 @@ pub struct EsResult {
     pub coverage: f64,
     /// Masts per sensor.
     pub cluster_ratio: f64,
-    /// The sum of each sensor's covered target area over the area covered by all together.
+    /// The paper's overlap factor: the sum of each sensor's covered target area over the whole
+    /// target area.
     pub overlap_factor: f64,
+    /// The sum of each sensor's covered target area over the area covered by all together
+    /// (1 when no two sensors share a cell).
+    pub overlap_of_covered: f64,
     /// The mean epochs per sensor.
     pub epochs_per_sensor: f64,
-    /// The mean relative sensor coverage.
+    /// The paper's relative sensor coverage: the mean area of the sensors' fields of view
+    /// (their alpha shapes) on the site over the field of view of the model on a flat, empty
+    /// ground at its mount height and the middle of its pitch range.
     pub relative_coverage: f64,
+    /// The mean over the sensors of each one's [`EsSensor::relative_coverage`] (against a flat
+    /// ground at its own pose).
+    pub relative_coverage_per_pose: f64,
     /// The number of target cells.
     pub target_cells: usize,
 }
@@ -321,14 +455,21 @@ impl Problem<'_> {
         ))
     }
 
-    fn mutate(&self, parent: &Individual, rng: &mut Pcg64, p: &EsParams) -> Individual {
+    fn mutate(
+        &self,
+        parent: &Individual,
+        rng: &mut Pcg64,
+        p: &EsParams,
+        sigma_scale: f64,
+    ) -> Individual {
         let gauss = |rng: &mut Pcg64| -> f64 {
             // Box-Muller.
             let u: f64 = rng.random_range(f64::EPSILON..1.0);
             let v: f64 = rng.random_range(0.0..1.0);
             (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
         };
-        let (mut dx, mut dy) = (gauss(rng) * p.sigma_xy_m, gauss(rng) * p.sigma_xy_m);
+        let sxy = p.sigma_xy_m * sigma_scale;
+        let (mut dx, mut dy) = (gauss(rng) * sxy, gauss(rng) * sxy);
         let mut x = parent.x + dx;
         let mut y = parent.y + dy;
         let mut tries = 0;
@@ -345,8 +486,8 @@ impl Problem<'_> {
             y = parent.y + dy;
         }
         let [pl, ph] = self.pitch_range_deg.unwrap_or(p.pitch_range_deg);
-        let pitch = (parent.pitch + gauss(rng) * p.sigma_pitch_deg).clamp(pl, ph);
-        let mut yaw = parent.yaw + gauss(rng) * p.sigma_yaw_deg;
+        let pitch = (parent.pitch + gauss(rng) * p.sigma_pitch_deg * sigma_scale).clamp(pl, ph);
+        let mut yaw = parent.yaw + gauss(rng) * p.sigma_yaw_deg * sigma_scale;
         yaw = (yaw + 180.0).rem_euclid(360.0) - 180.0;
         Individual { x, y, pitch, yaw }
     }
@@ -362,43 +503,76 @@ impl Problem<'_> {
     ) -> f64 {
         let chi = self.chi_per_m2.unwrap_or(p.chi_per_m2);
         let g = self.grid;
-        let mine = hits.covered(g, chi);
+        let need = (chi * g.cell_m * g.cell_m).max(1e-12);
+        let paper = p.fitness == EsFitness::Paper;
+        // Cells: a new one scores chi(i) (paper) or 1, one covered already zeta.
         let mut f_ca = 0.0;
-        for c in 0..g.target.len() {
-            if g.target[c] && mine[c] {
-                f_ca += if covered[c] { p.zeta } else { 1.0 };
+        for (c, &n) in hits.counts.iter().enumerate() {
+            if !g.target[c] || (n as f64) < need - 1e-9 {
+                continue;
             }
+            f_ca += if covered[c] {
+                p.zeta
+            } else if paper {
+                (n as f64 / need).min(p.chi_cap)
+            } else {
+                1.0
+            };
         }
-        let per_hit = 1.0 / self.beams.dirs.len().max(1) as f64;
+        // Hits outside the target: tau, towards the target.
+        let mut tau = 0.0;
         for h in &hits.points {
             let inside_target = g.cell_of(h[0], h[1]).is_some_and(|c| g.target[c]);
             if !inside_target {
                 let d = distance_to_target(g, *h);
-                f_ca += per_hit * (-d * d / (2.0 * p.theta_m * p.theta_m)).exp();
+                tau += (-d * d / (2.0 * p.theta_m * p.theta_m)).exp();
             }
         }
+        f_ca += if paper && p.tau == Tau::Sum {
+            tau / need
+        } else {
+            tau / self.beams.dirs.len().max(1) as f64
+        };
         if placed.is_empty() {
             return p.w_ca * f_ca;
+        }
+        let kernel = |d2: f64, theta: f64| (-d2 / (2.0 * theta * theta)).exp();
+        let d2 = |s: &EsSensor, q: [f64; 2]| (s.pose.x - q[0]).powi(2) + (s.pose.y - q[1]).powi(2);
+        let centroid = (!hits.points.is_empty()).then(|| {
+            let n = hits.points.len() as f64;
+            [
+                hits.points.iter().map(|h| h[0]).sum::<f64>() / n,
+                hits.points.iter().map(|h| h[1]).sum::<f64>() / n,
+            ]
+        });
+        let at = [pose.x, pose.y];
+        if paper {
+            // Eqs. 3 and 4: each kernel averaged over the z placed sensors, scaled by f_ca (a
+            // penalised f_ca scales nothing).
+            let z = placed.len() as f64;
+            let scale = f_ca.max(0.0) / z;
+            let f_ds = scale
+                * placed
+                    .iter()
+                    .map(|s| kernel(d2(s, at), p.theta_ds_m))
+                    .sum::<f64>();
+            let f_sc = centroid.map_or(0.0, |c| {
+                scale
+                    * placed
+                        .iter()
+                        .map(|s| kernel(d2(s, c), p.theta_sc_m))
+                        .sum::<f64>()
+            });
+            return p.w_ca * f_ca + p.w_ds * f_ds + p.w_sc * f_sc;
         }
         let nearest = |q: [f64; 2]| {
             placed
                 .iter()
-                .map(|s| ((s.pose.x - q[0]).powi(2) + (s.pose.y - q[1]).powi(2)).sqrt())
+                .map(|s| d2(s, q))
                 .fold(f64::INFINITY, f64::min)
         };
-        let d = nearest([pose.x, pose.y]);
-        let f_ds = (-d * d / (2.0 * p.theta_ds_m * p.theta_ds_m)).exp();
-        let f_sc = if hits.points.is_empty() {
-            0.0
-        } else {
-            let n = hits.points.len() as f64;
-            let c = [
-                hits.points.iter().map(|h| h[0]).sum::<f64>() / n,
-                hits.points.iter().map(|h| h[1]).sum::<f64>() / n,
-            ];
-            let dc = nearest(c);
-            1.0 - (-dc * dc / (2.0 * p.theta_sc_m * p.theta_sc_m)).exp()
-        };
+        let f_ds = kernel(nearest(at), p.theta_ds_m);
+        let f_sc = centroid.map_or(0.0, |c| 1.0 - kernel(nearest(c), p.theta_sc_m));
         p.w_ca * f_ca + p.w_ds * f_ds + p.w_sc * f_sc
     }
 
@@ -418,9 +592,47 @@ impl Problem<'_> {
             .collect()
     }
 
+    /// The area of the model's field of view (the alpha shape of its ground hits) on a flat,
+    /// empty ground, mounted at its height over the ground at the middle of the target grid,
+    /// pitched at the middle of its limits: the paper's one reference for relative coverage.
+    fn flat_reference_fov_m2(&self, p: &EsParams) -> Result<f64> {
+        let g = self.grid;
+        let (cx, cy) = (
+            g.origin[0] + g.dims[0] as f64 * g.cell_m / 2.0,
+            g.origin[1] + g.dims[1] as f64 * g.cell_m / 2.0,
+        );
+        let [pl, ph] = self.pitch_range_deg.unwrap_or(p.pitch_range_deg);
+        let ind = Individual {
+            x: cx,
+            y: cy,
+            pitch: (pl + ph) / 2.0,
+            yaw: 0.0,
+        };
+        let pose = self.pose(&ind, p);
+        let flat = self.flat_ground(&pose)?;
+        let hits = ground_hits(&flat, self.beams, &pose, self.grid);
+        Ok(alpha_shape(&hits.points, 3.0 * g.cell_m)
+            .first()
+            .map_or(0.0, |r| ring_area(r)))
+    }
+
     /// Covered grid area on the site over covered grid area on a flat empty ground at the
     /// sensor's local ground height.
     fn relative_coverage(&self, hits: &GroundHits, pose: &Pose, chi: f64) -> Result<f64> {
+        let flat = self.flat_ground(pose)?;
+        let on_flat = ground_hits(&flat, self.beams, pose, self.grid);
+        let area = |h: &GroundHits| h.covered(self.grid, chi).iter().filter(|c| **c).count() as f64;
+        let flat_area = area(&on_flat);
+        Ok(if flat_area > 0.0 {
+            area(hits) / flat_area
+        } else {
+            0.0
+        })
+    }
+
+    /// The site's space emptied but for one layer of ground at the local ground height under
+    /// `pose`.
+    fn flat_ground(&self, pose: &Pose) -> Result<OccupancySpace> {
         let mut flat = OccupancySpace::empty(*self.space.spec())?;
         let ground = (self.ground_z)(pose.x, pose.y) - self.space.voxel_m() / 2.0;
         let [w, d, _] = flat.dims();
@@ -434,14 +646,7 @@ impl Problem<'_> {
                 }
             }
         }
-        let on_flat = ground_hits(&flat, self.beams, pose, self.grid);
-        let area = |h: &GroundHits| h.covered(self.grid, chi).iter().filter(|c| **c).count() as f64;
-        let flat_area = area(&on_flat);
-        Ok(if flat_area > 0.0 {
-            area(hits) / flat_area
-        } else {
-            0.0
-        })
+        Ok(flat)
     }
 
     /// Adds sensors until the goal or the sensor limit, then clusters them onto masts.
@@ -563,17 +768,44 @@ impl Problem<'_> {
                 if best.as_ref().is_none_or(|b| scored[top].0 > b.0) {
                     best = Some((scored[top].0, pop[top], scored[top].1.clone()));
                 }
-                let spread = scored[top].0 - scored[order[order.len() - 1]].0;
-                if spread < p.epsilon || epochs >= p.max_epochs {
+                // The survivors: the mu best of the offspring (the whole population when it
+                // holds no more than mu).
+                let survivors = &order[..order.len().min(p.mu)];
+                let converged = match p.convergence {
+                    Convergence::Absolute => {
+                        scored[top].0 - scored[order[order.len() - 1]].0 < p.epsilon
+                    }
+                    Convergence::Relative => {
+                        let worst = scored[survivors[survivors.len() - 1]].0;
+                        let f = scored[top].0;
+                        f.abs() > 0.0 && (f - worst) / f.abs() < p.epsilon
+                    }
+                };
+                if converged || epochs >= p.max_epochs {
                     break;
                 }
-                let parents: Vec<Individual> = order[..p.lambda].iter().map(|&i| pop[i]).collect();
-                pop = (0..p.mu)
-                    .map(|_| {
-                        let parent = parents[rng.random_range(0..parents.len())];
-                        self.mutate(&parent, &mut rng, p)
-                    })
-                    .collect();
+                let sigma = p.sigma_decay.powi(epochs as i32);
+                pop = match p.selection {
+                    EsSelection::Truncation => {
+                        let parents: Vec<Individual> =
+                            order[..p.lambda].iter().map(|&i| pop[i]).collect();
+                        (0..p.mu)
+                            .map(|_| {
+                                let parent = parents[rng.random_range(0..parents.len())];
+                                self.mutate(&parent, &mut rng, p, sigma)
+                            })
+                            .collect()
+                    }
+                    EsSelection::Paper => {
+                        let parents: Vec<Individual> = survivors.iter().map(|&i| pop[i]).collect();
+                        let again = p.lambda.min(parents.len());
+                        parents
+                            .iter()
+                            .chain(&parents[..again])
+                            .map(|parent| self.mutate(parent, &mut rng, p, sigma))
+                            .collect()
+                    }
+                };
                 scored = self.evaluate(&pop, &covered, &placed, p);
             }
             let Some((fitness, ind, hits)) = best else {
@@ -611,19 +843,25 @@ impl Problem<'_> {
         for (s, m) in placed.iter_mut().zip(of) {
             s.mast = m;
         }
-        let union_m2 = fraction(&covered) * n_target as f64 * self.grid.cell_m * self.grid.cell_m;
+        let cell_m2 = self.grid.cell_m * self.grid.cell_m;
+        let union_m2 = fraction(&covered) * n_target as f64 * cell_m2;
         let sum_m2: f64 = placed.iter().map(|s| s.covered_m2).sum();
         let n = placed.len().max(1) as f64;
+        let reference_m2 = self.flat_reference_fov_m2(p)?;
+        let fov_m2 = placed.iter().map(|s| ring_area(&s.fov_outline)).sum::<f64>() / n;
         Ok(Some(EsResult {
             coverage: fraction(&covered),
             cluster_ratio: masts.len() as f64 / n,
-            overlap_factor: if union_m2 > 0.0 {
-                sum_m2 / union_m2
+            overlap_factor: overlap_factor(sum_m2, n_target as f64 * cell_m2),
+            overlap_of_covered: overlap_factor(sum_m2, union_m2),
+            epochs_per_sensor: placed.iter().map(|s| s.epochs as f64).sum::<f64>() / n,
+            relative_coverage: if reference_m2 > 0.0 {
+                fov_m2 / reference_m2
             } else {
                 0.0
             },
-            epochs_per_sensor: placed.iter().map(|s| s.epochs as f64).sum::<f64>() / n,
-            relative_coverage: placed.iter().map(|s| s.relative_coverage).sum::<f64>() / n,
+            relative_coverage_per_pose: placed.iter().map(|s| s.relative_coverage).sum::<f64>()
+                / n,
             target_cells: n_target,
             masts,
             sensors: placed,
@@ -655,6 +893,12 @@ impl EsCheckpoint {
     pub fn epochs(&self) -> usize {
         self.epochs
     }
+}
+
+/// The overlap factor: the sum of the sensors' covered areas over `area_m2` (the whole target
+/// for the paper's; 0 for no area).
+pub fn overlap_factor(sum_m2: f64, area_m2: f64) -> f64 {
+    if area_m2 > 0.0 { sum_m2 / area_m2 } else { 0.0 }
 }
 
 fn distance_to_target(g: &GroundGrid, p: [f64; 2]) -> f64 {
@@ -790,7 +1034,7 @@ mod tests {
         for _ in 0..200 {
             let mut ind = problem.random(&mut rng, &p).unwrap();
             for _ in 0..50 {
-                ind = problem.mutate(&ind, &mut rng, &p);
+                ind = problem.mutate(&ind, &mut rng, &p, 1.0);
                 assert!(
                     areas.iter().any(|a| inside(a, [ind.x, ind.y])),
                     "({}, {})",
@@ -801,6 +1045,17 @@ mod tests {
                 assert!((-180.0..180.0).contains(&ind.yaw));
             }
         }
+    }
+
+    #[test]
+    fn the_overlap_factor_divides_by_the_whole_target() {
+        // The paper's figures: 17,221 m^2 of target, 1.31 -> 22,560 m^2 covered in sum.
+        assert!((overlap_factor(22_559.5, 17_221.0) - 1.31).abs() < 1e-4);
+        // Two sensors of 300 and 200 m^2 sharing 100 on a target of 800: 500 / 800 of the
+        // target, 500 / 400 of the covered union.
+        assert_eq!(overlap_factor(500.0, 800.0), 0.625);
+        assert_eq!(overlap_factor(500.0, 400.0), 1.25);
+        assert_eq!(overlap_factor(1.0, 0.0), 0.0);
     }
 
     #[test]

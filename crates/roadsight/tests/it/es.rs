@@ -179,3 +179,97 @@ fn a_stopped_run_resumes_to_the_uninterrupted_result() {
         .unwrap_err();
     assert!(e.to_string().contains("checkpoint"), "{e}");
 }
+
+/// A flat site, a 60 m strip of road and a camera preset: the cases below.
+fn strip_problem<'a>(
+    space: &'a OccupancySpace,
+    grid: &'a GroundGrid,
+    areas: &'a [Vec<[f64; 2]>],
+    beams: &'a Beams,
+    model: &SensorModel,
+) -> Problem<'a> {
+    Problem {
+        space,
+        ground_z: &|_: f64, _: f64| 0.4,
+        grid,
+        sensor_areas: areas,
+        beams,
+        mount_height_m: model.mount_height_m,
+        pitch_range_deg: model.pitch_range_deg,
+        chi_per_m2: Some(0.5),
+    }
+}
+
+fn camera(rays: usize) -> SensorModel {
+    let text = format!(
+        "name='cam'\nkind='camera'\nrange_m=40\nhorizontal_fov_deg=80\nvertical_fov_deg=60\n\
+         sample_rays={rays}\nmount_height_m=6.0\npitch_range_deg=[30.0, 70.0]\n"
+    );
+    SensorModel::from_toml_str(&text, Path::new("cam.toml")).unwrap()
+}
+
+#[test]
+fn the_relative_epsilon_rule_fires_where_one_camera_covers_everything() {
+    let space = flat();
+    let model = camera(2500);
+    let beams = Beams::new(&model);
+    // A 6 m x 6 m target beside a mast area: one camera covers it all (the known optimum).
+    let grid = GroundGrid::from_polygons(
+        &[vec![[10.0, -3.0], [16.0, -3.0], [16.0, 3.0], [10.0, 3.0]]],
+        1.0,
+    )
+    .unwrap();
+    let areas = vec![vec![[4.0, -1.0], [6.0, -1.0], [6.0, 1.0], [4.0, 1.0]]];
+    let problem = strip_problem(&space, &grid, &areas, &beams, &model);
+    let params = EsParams {
+        mu: 12,
+        lambda: 6,
+        max_epochs: 100,
+        goal: 0.97,
+        ..EsParams::default()
+    };
+    let r = problem.run(&params, |_, _| {}).unwrap();
+    assert_eq!(r.sensors.len(), 1, "{:#?}", r.sensors);
+    assert_eq!(r.coverage, 1.0);
+    let epochs = r.sensors[0].epochs;
+    assert!(
+        (2..40).contains(&epochs),
+        "the ES converged after {epochs} epochs"
+    );
+}
+
+#[test]
+fn the_zeta_penalty_keeps_the_second_camera_off_the_first_ones_cells() {
+    let space = flat();
+    let model = camera(2500);
+    let beams = Beams::new(&model);
+    let target = vec![[0.0, -4.0], [60.0, -4.0], [60.0, 4.0], [0.0, 4.0]];
+    let grid = GroundGrid::from_polygons(&[target], 1.0).unwrap();
+    let areas = vec![vec![[0.0, 6.0], [60.0, 6.0], [60.0, 9.0], [0.0, 9.0]]];
+    let problem = strip_problem(&space, &grid, &areas, &beams, &model);
+    let params = EsParams {
+        mu: 16,
+        lambda: 8,
+        max_sensors: 2,
+        goal: 1.0,
+        ..EsParams::default()
+    };
+    let r = problem.run(&params, |_, _| {}).unwrap();
+    assert_eq!(r.sensors.len(), 2);
+    let (s1, s2) = (&r.sensors[0], &r.sensors[1]);
+    assert!(s1.coverage_after < 0.9, "uncovered cells remain");
+    // The second camera's cells that the first one covered already.
+    let target_m2 = r.target_cells as f64;
+    let new_m2 = (s2.coverage_after - s1.coverage_after) * target_m2;
+    let shared = s2.covered_m2 - new_m2;
+    assert!(
+        shared <= 0.1 * s2.covered_m2,
+        "camera 2 re-covers {shared} of its {} m2",
+        s2.covered_m2
+    );
+    // The paper's overlap factor, by hand from the sensors: covered areas over the target.
+    let sum: f64 = r.sensors.iter().map(|s| s.covered_m2).sum();
+    assert!((r.overlap_factor - sum / target_m2).abs() < 1e-12);
+    assert!((r.overlap_of_covered - sum / (r.coverage * target_m2)).abs() < 1e-12);
+    assert!(r.overlap_factor <= r.overlap_of_covered);
+}

@@ -12,9 +12,16 @@
 //!    section;
 //! 4. the new population is scored; **the best is never lost** (the best so far replaces the
 //!    worst when the new population lacks it);
-//! 5. **2-opt**: `two_opt_samples` neighbours of the best, drawn uniformly from the chromosomes
-//!    that differ from it in exactly two bits of two different sections, are scored; the best of
-//!    them replaces it (and the population's worst) when it is better.
+//! 5. **2-opt** on the best chromosome. The paper: it "examines all feasible combinations and
+//!    swaps them". `two_opt = "exhaustive"` (the default) reads that as a local search to its
+//!    end: every chromosome that differs from the best in exactly two bits of two different
+//!    sections ([`operators::two_opt_all`]; 568 for the default 10, 10, 6, 6, 6 bits) whose
+//!    pose is feasible is scored, the best of them replaces the best when it is better, and
+//!    this repeats from the new best until no neighbour improves (a local optimum of the
+//!    neighbourhood). Every pose walked counts in `evaluations`; a memoised one is free, so a
+//!    generation whose best did not change costs no walk. `two_opt = "sampled"` is the earlier
+//!    reading: `two_opt_samples` neighbours drawn at random, once per generation; `"off"`
+//!    skips the step. The improved best replaces the population's worst.
 //!
 //! The run stops after `generations`, or after `stall_generations` without improvement when
 //! that is set. The initial population is random bits. Every random choice comes from one
@@ -49,7 +56,10 @@ pub struct GaParams {
     pub crossover: f64,
     /// Probability that a chromosome mutates (paper: 0.1).
     pub mutation: f64,
-    /// Neighbours of the best scored by 2-opt each generation.
+    /// How 2-opt improves the best each generation (paper: every neighbour, to a local
+    /// optimum).
+    pub two_opt: TwoOpt,
+    /// Neighbours of the best scored each generation by `TwoOpt::Sampled`.
     pub two_opt_samples: usize,
     /// Stop after this many generations without improvement (none by default).
     pub stall_generations: Option<usize>,
@@ -64,11 +74,24 @@ impl Default for GaParams {
             generations: 300,
             crossover: 0.3,
             mutation: 0.1,
+            two_opt: TwoOpt::Exhaustive,
             two_opt_samples: 20,
             stall_generations: None,
             seed: 1,
         }
     }
+}
+
+/// The GA's 2-opt step (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TwoOpt {
+    /// Every feasible neighbour of the best, repeated until none improves (the paper).
+    Exhaustive,
+    /// `two_opt_samples` random neighbours once per generation.
+    Sampled,
+    /// No 2-opt.
+    Off,
 }
 
 impl GaParams {
@@ -119,6 +142,19 @@ impl GaParams {
         }
         if let Some(v) = prob("mutation")? {
             p.mutation = v;
+        }
+        if let Some(v) = t.get("two_opt") {
+            p.two_opt = match v.as_str() {
+                Some("exhaustive") => TwoOpt::Exhaustive,
+                Some("sampled") => TwoOpt::Sampled,
+                Some("off") => TwoOpt::Off,
+                _ => {
+                    return Err(Error::field(
+                        "optimize.two_opt",
+                        "must be \"exhaustive\" (the paper's), \"sampled\" or \"off\"",
+                    ));
+                }
+            };
         }
         if let Some(v) = int("two_opt_samples", 0)? {
             p.two_opt_samples = v;
@@ -249,6 +285,55 @@ impl Problem<'_> {
         chromosomes.iter().map(|c| memo.scores[c]).collect()
     }
 
+    /// Whether chromosome `c` decodes to a pose that is walked (feasible and inside the space).
+    fn feasible(&self, c: u64) -> bool {
+        let pose = self.space.decode(c);
+        self.space.feasible(&pose) && self.evaluator.space.contains(pose.position())
+    }
+
+    /// The 2-opt step on `best` (see the module docs); whether it improved it.
+    fn two_opt(
+        &self,
+        params: &GaParams,
+        best: &mut u64,
+        best_lo: &mut usize,
+        memo: &mut Memo,
+        rng: &mut Pcg64,
+    ) -> bool {
+        let mut improved = false;
+        match params.two_opt {
+            TwoOpt::Off => {}
+            TwoOpt::Sampled => {
+                if params.two_opt_samples > 0 {
+                    let neighbours = operators::two_opt_neighbours(
+                        *best,
+                        self.space,
+                        params.two_opt_samples,
+                        rng,
+                    );
+                    let scores = self.score(&neighbours, memo);
+                    let (n, n_lo) = best_of(&neighbours, &scores);
+                    if n_lo > *best_lo {
+                        (*best, *best_lo) = (n, n_lo);
+                        improved = true;
+                    }
+                }
+            }
+            TwoOpt::Exhaustive => {
+                let (n, n_lo) = operators::two_opt_descent(
+                    *best,
+                    *best_lo,
+                    self.space,
+                    |c| self.feasible(c),
+                    |cs| self.score(cs, memo),
+                );
+                improved = n_lo > *best_lo;
+                (*best, *best_lo) = (n, n_lo);
+            }
+        }
+        improved
+    }
+
     /// Runs the GA, calling `progress` after every generation.
     pub fn run(&self, params: &GaParams, progress: impl FnMut(&Generation, &Instant)) -> GaResult {
         match self.run_resumable(params, None, progress, |_| true) {
@@ -329,15 +414,8 @@ impl Problem<'_> {
             if b_lo > best_lo {
                 (best, best_lo) = (b, b_lo);
             }
-            if params.two_opt_samples > 0 {
-                let neighbours =
-                    operators::two_opt_neighbours(best, self.space, params.two_opt_samples, rng);
-                let scores = self.score(&neighbours, &mut memo);
-                let (n, n_lo) = best_of(&neighbours, &scores);
-                if n_lo > best_lo {
-                    (best, best_lo) = (n, n_lo);
-                    keep_best(&mut pop, &mut fit, best, best_lo);
-                }
+            if self.two_opt(params, &mut best, &mut best_lo, &mut memo, rng) {
+                keep_best(&mut pop, &mut fit, best, best_lo);
             }
             let improved = best_lo > history.last().map_or(0, |h: &Generation| h.best_lo);
             history.push(summary(g, best_lo, &fit, memo.evaluations));
@@ -408,7 +486,7 @@ impl Memo {
 }
 
 /// The fittest chromosome, the first of equals.
-fn best_of(pop: &[u64], fit: &[usize]) -> (u64, usize) {
+pub(crate) fn best_of(pop: &[u64], fit: &[usize]) -> (u64, usize) {
     let mut b = 0;
     for i in 1..pop.len() {
         if fit[i] > fit[b] {

@@ -86,7 +86,61 @@ pub fn flip_one_per_section(c: u64, space: &SearchSpace, rng: &mut Pcg64) -> u64
     })
 }
 
-/// `k` neighbours of `c` for the 2-opt step, drawn uniformly from the chromosomes that differ
+/// Every chromosome that differs from `c` in exactly two bits lying in two different sections
+/// (Kim et al.'s 2-opt neighbourhood, "all feasible combinations"), in a fixed order: section
+/// pairs in chromosome order, then bit pairs. With a single section, every pair of two bits in
+/// it. The default five sections of 10, 10, 6, 6 and 6 bits give 568.
+pub fn two_opt_all(c: u64, space: &SearchSpace) -> Vec<u64> {
+    let s = &space.sections;
+    let mut out = Vec::new();
+    if s.len() == 1 {
+        for a in 0..s[0].bits {
+            for b in a + 1..s[0].bits {
+                out.push(c ^ (1u64 << (s[0].offset + a)) ^ (1u64 << (s[0].offset + b)));
+            }
+        }
+        return out;
+    }
+    for i in 0..s.len() {
+        for j in i + 1..s.len() {
+            for a in 0..s[i].bits {
+                for b in 0..s[j].bits {
+                    out.push(c ^ (1u64 << (s[i].offset + a)) ^ (1u64 << (s[j].offset + b)));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Kim et al.'s 2-opt as a local search: from `start` (scored `start_score`), every feasible
+/// neighbour of [`two_opt_all`] is scored (`score` takes a batch and returns one score each),
+/// the best replaces the current chromosome when it scores higher (the first of equals, in
+/// the neighbourhood's order), and this repeats until no neighbour improves. Returns the local
+/// optimum and its score.
+pub fn two_opt_descent(
+    start: u64,
+    start_score: usize,
+    space: &SearchSpace,
+    feasible: impl Fn(u64) -> bool,
+    mut score: impl FnMut(&[u64]) -> Vec<usize>,
+) -> (u64, usize) {
+    let (mut best, mut best_score) = (start, start_score);
+    loop {
+        let neighbours: Vec<u64> = two_opt_all(best, space)
+            .into_iter()
+            .filter(|&c| feasible(c))
+            .collect();
+        let scores = score(&neighbours);
+        let (n, n_score) = super::best_of(&neighbours, &scores);
+        if n_score <= best_score {
+            return (best, best_score);
+        }
+        (best, best_score) = (n, n_score);
+    }
+}
+
+/// `k` neighbours of `c` for the sampled 2-opt step, drawn uniformly from the chromosomes that differ
 /// from `c` in exactly two bits lying in two different sections. With a single section, the two
 /// bits lie in that section.
 pub fn two_opt_neighbours(c: u64, space: &SearchSpace, k: usize, rng: &mut Pcg64) -> Vec<u64> {
@@ -181,6 +235,75 @@ mod tests {
                 assert_eq!(((c ^ m) & sec.mask()).count_ones(), 1);
             }
             assert_eq!((c ^ m) & !s.mask(), 0);
+        }
+    }
+
+    #[test]
+    fn the_whole_two_opt_neighbourhood_is_every_pair_across_sections_once() {
+        let s = space();
+        let c = 0b1011_0110_1001u64 & s.mask();
+        let all = two_opt_all(c, &s);
+        let b: Vec<u64> = s.sections.iter().map(|x| u64::from(x.bits)).collect();
+        let expected = b[0] * b[1] + b[0] * b[2] + b[1] * b[2];
+        assert_eq!(all.len() as u64, expected);
+        let distinct: std::collections::HashSet<u64> = all.iter().copied().collect();
+        assert_eq!(distinct.len(), all.len());
+        for n in &all {
+            assert_eq!((n ^ c).count_ones(), 2);
+            let touched = s.sections.iter().filter(|sec| (n ^ c) & sec.mask() != 0).count();
+            assert_eq!(touched, 2);
+        }
+        // The default five sections: the 568 the paper's chromosome has.
+        let t: toml::Table = toml::from_str(
+            "x = [0.0, 1.0]\ny = [0.0, 1.0]\nz = [0.0, 1.0]\nroll_deg = [-1.0, 1.0]\npitch_deg = [-1.0, 1.0]",
+        )
+        .unwrap();
+        let five = SearchSpace::from_table(&t, "s").unwrap();
+        assert_eq!(two_opt_all(0, &five).len(), 568);
+    }
+
+    #[test]
+    fn two_opt_descent_ends_in_a_local_optimum_of_the_neighbourhood() {
+        // A toy objective over three 10-bit sections: a sum of per-section scores with several
+        // local optima, plus a coupling term, so a descent has to move more than once.
+        let t: toml::Table = toml::from_str(
+            "x = [0.0, 1.0]\ny = [0.0, 1.0]\nz = [0.0, 1.0]\nbits = { x = 10, y = 10, z = 10 }",
+        )
+        .unwrap();
+        let s = SearchSpace::from_table(&t, "s").unwrap();
+        let value = |c: u64| -> usize {
+            let v: Vec<i64> = s
+                .sections
+                .iter()
+                .map(|sec| ((c & sec.mask()) >> sec.offset) as i64)
+                .collect();
+            let bump = |x: i64, at: i64| 2000 - (x - at).abs().min(2000);
+            (bump(v[0], 700) + bump(v[1], 300) + bump(v[2], 512) + (v[0] ^ v[1]).count_ones() as i64)
+                as usize
+        };
+        // Infeasible: the z section's top bit set.
+        let feasible = |c: u64| (c >> (s.sections[2].offset + 9)) & 1 == 0;
+        let mut rng = Pcg64::seed_from_u64(5);
+        for _ in 0..20 {
+            let start = rng.random::<u64>() & s.mask() & !(1 << (s.sections[2].offset + 9));
+            let mut batches = 0;
+            let (best, score) = two_opt_descent(start, value(start), &s, feasible, |cs| {
+                batches += 1;
+                assert!(cs.iter().all(|&c| feasible(c)), "an infeasible neighbour was scored");
+                cs.iter().map(|&c| value(c)).collect()
+            });
+            assert_eq!(score, value(best));
+            assert!(score >= value(start));
+            assert!(feasible(best));
+            // No feasible neighbour is better: a local optimum.
+            for n in two_opt_all(best, &s) {
+                assert!(!feasible(n) || value(n) <= score, "{n:b} beats {best:b}");
+            }
+            // One batch per move and one to confirm the optimum.
+            assert!(batches >= 1);
+            if score > value(start) {
+                assert!(batches >= 2);
+            }
         }
     }
 
