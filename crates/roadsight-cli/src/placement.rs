@@ -856,6 +856,12 @@ fn optimize_ground(
     let robust = robustness(&per);
     let labels: Vec<String> = (1..=chosen.len()).map(|i| format!("sensor {i}")).collect();
     let coverage = plan.value as f64 / target as f64;
+    // AutoSCOOP's criteria, as for its ES: covered areas summed over the target, and over the
+    // covered union.
+    let covered_sum: u64 = per.iter().map(|c| c.len()).sum();
+    let overlap = roadsight::optimize::es::overlap_factor(covered_sum as f64, target as f64);
+    let overlap_of_covered =
+        roadsight::optimize::es::overlap_factor(covered_sum as f64, plan.value as f64);
     let result = json!({
         "version": env!("CARGO_PKG_VERSION"),
         "scenario": sc.path,
@@ -879,6 +885,8 @@ fn optimize_ground(
         "gap": plan.gap,
         "optimal": plan.optimal,
         "coverage": coverage,
+        "overlap_factor": overlap,
+        "overlap_of_covered": overlap_of_covered,
         "nearest_miss": plan.nearest_miss.as_ref().map(|m| json!({
             "count": m.chosen.len(), "cost": m.cost, "coverage": m.value as f64 / target as f64,
         })),
@@ -930,12 +938,13 @@ fn optimize_ground(
         format!("optimize {} ({})", sc.path.display(), method_name(method)),
         vec![
             format!(
-                "{} sensors on {} masts cover {:.1} % of the {} target cells (goal {:.0} %)",
+                "{} sensors on {} masts cover {:.1} % of the {} target cells (goal {:.0} %), overlap factor {:.2}",
                 chosen.len(),
                 masts.len(),
                 100.0 * coverage,
                 target,
-                100.0 * goal
+                100.0 * goal,
+                overlap
             ),
             format!(
                 "no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})",
@@ -951,12 +960,13 @@ fn optimize_ground(
     );
     let said = crate::report::write_and_say(out, sc, space, &rep)?;
     stdout_text(&format!(
-        "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\n{}wrote {}\n{said}",
+        "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %, overlap factor {:.2}); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\n{}wrote {}\n{said}",
         t.render(),
         chosen.len(),
         masts.len(),
         100.0 * coverage,
         100.0 * goal,
+        overlap,
         thousands(candidates),
         plan.bound,
         100.0 * plan.gap,
@@ -1043,7 +1053,7 @@ fn compare_ground(
             ..es.clone()
         };
         let r = crate::optimize::run_autoscoop(sc, space, &p, cell_m, &model, |_, _| {})?;
-        let cast: usize = r.sensors.iter().map(|x| x.epochs * p.mu).sum();
+        let cast: usize = r.sensors.iter().map(|x| p.walked(x.epochs)).sum();
         let run: Run = (
             r.sensors.len(),
             r.coverage,

@@ -5,31 +5,77 @@
 //! **Individual.** `(x, y, pitch, yaw)`; `z` is the local ground under (x, y) plus the model's
 //! mount height (7 m when the model states none); roll is 0.
 //!
-//! **Fitness** of a new sensor `s` beside the sensors already placed (our reading of the paper,
-//! with its weights):
-//! - `f_ca` (coverage): over the target cells `s` covers (hit density `>= chi`), 1 for a cell no
-//!   placed sensor covers and `zeta` for one already covered; plus the mean over all rays of
-//!   `tau = exp(-d^2 / (2 theta^2))` for each hit outside the target (d its distance to the
-//!   nearest target cell centre), at most 1: it pulls a field of view that misses the target
-//!   towards it, and never outweighs one newly covered cell. `f_ca` is in target cells, so it
-//!   dominates the two terms below (each in 0..1), which break ties between views that cover
-//!   alike.
-//! - `f_ds` (distance to the sensors placed): `exp(-d^2 / (2 theta_ds^2))` with `d` the distance
-//!   from `s` to the nearest placed sensor: near ones share masts.
-//! - `f_sc` (spread of the view): `1 - exp(-c^2 / (2 theta_sc^2))` with `c` the distance from the
-//!   centroid of `s`'s ground hits to the nearest placed sensor: look where others are not.
+//! **How this reads the paper.** Each element as published, and where the paper is silent the
+//! choice made here, with its key (defaults in [`EsParams`]).
+//!
+//! **Coverage test.** A target cell is covered by a sensor when its hit density reaches the
+//! detection threshold `chi` (hits per m^2; the model's, else `objective.chi_per_m2`). *Choice:*
+//! the paper counts a cell inside the alpha shape of the field of view; here the alpha shape
+//! (alpha three cells) is computed and exported for every placed sensor, but coverage stays the
+//! density test, the one greedy and exact covers use, so that the three methods' covers and
+//! overlap factors compare; an alpha shape also counts cells in the gaps between rays that no
+//! ray reached.
+//!
+//! **Fitness** of a new sensor `s` beside the `z` sensors already placed, `fitness = "paper"`
+//! (the default):
+//! - `f_ca`: over the target cells `s` covers, chi(i) for a cell no placed sensor
+//!   covers and `zeta` for one already covered, plus the term of the hits outside the target,
+//!   tau(j) = exp(-d^2 / 2 theta^2), d the hit's distance to the nearest target cell centre.
+//!   - chi(i) "scores areas with a high point cloud density higher": the cell's hit density
+//!     over the detection threshold, 1 at the threshold. *Choice:* capped at `chi_cap` (2), since
+//!     an unbounded density rewards the steepest view, whose hits all land in a few cells under
+//!     the mast; with the cap, the fitness over the covered area spans the 1.6 to 9.2 of the
+//!     paper's Table III (the three factors below up to 4, chi up to 2).
+//!   - zeta (the paper: "penalizing covering same areas with several sensors"): a penalty, at
+//!     most 0. *Choice:* -0.25 (the paper gives no value): a re-covered cell costs a quarter of a
+//!     new one at the threshold, so a view that adds new cells still wins over one that adds
+//!     none, and a duplicate of a placed view scores below a view of fresh ground.
+//!   - tau "sums over the h points outside the target". *Choice:* `tau = "mean"` (the default)
+//!     averages tau over all rays, at most one cell's worth: a camera fires 30,800 rays onto a few
+//!     hundred cells, so the sum counted per hit (`tau = "sum"`, each hit the share of a cell at
+//!     the threshold that it would be inside) outweighs the target itself and pulls views onto
+//!     the kerb beside it.
+//! - `f_ds` (Eq. 3) = (f_ca / z) sum_k exp(-d_k^2 / 2 theta_ds^2), d_k the distance from `s` to
+//!   placed sensor k: near ones share masts.
+//! - `f_sc` (Eq. 4) = (f_ca / z) sum_k exp(-c_k^2 / 2 theta_sc^2), c_k the distance from the
+//!   centroid of `s`'s ground hits to placed sensor k: "for seamless coverage", a view that
+//!   continues next to the placed ones. The paper: "the dependence in (3) and (4) on f_ca is for
+//!   prioritization"; a negative (penalised) f_ca scales them by 0.
 //! - `f_s = w_ca f_ca` for the first sensor, `w_ca f_ca + w_ds f_ds + w_sc f_sc` after it
-//!   (w_ca 1, w_ds 0.5, w_sc 2.5).
+//!   (w_ca 1, w_ds 0.5, w_sc 2.5; theta_ds = theta_sc = 10 m).
+//!
+//! `fitness = "threshold"` is the earlier reading, kept for comparison: every covered cell 1
+//! (zeta, by default +0.1, for one covered already), tau averaged over the rays, and
+//! `f_ds = exp(-d^2 / 2 theta_ds^2)` and `f_sc = 1 - exp(-c^2 / 2 theta_sc^2)` with d and c to the
+//! nearest placed sensor, added unscaled (tie-breakers of at most 1 and 2.5).
 //!
 //! **Evolution strategy.** A population of `mu` individuals drawn uniformly in the sensor areas
-//! and pitch limits; each epoch the best `lambda` are parents and `mu` offspring replace the
-//! population (comma selection), each a Gaussian mutation of a random parent with widths
-//! `sigma_xy_m`, `sigma_pitch_deg`, `sigma_yaw_deg`; a step that would leave every sensor area is
-//! halved until it stays inside (the parent's position after 8 halvings), pitch is clamped to
-//! its limits: the width saturates at the borders. The best individual ever seen is kept. The
-//! run stops when the spread between the best and the worst fitness of a population falls
-//! under `epsilon` (in target cells: the population agrees to a fraction of a cell), or after
-//! `max_epochs`.
+//! and pitch limits. Each epoch, `selection = "paper"` (the paper "mutates the n_mu = 40 and the
+//! n_lambda = 20 and keeps the k best"): every one of the `mu` individuals is mutated once and the
+//! `lambda` best once more, and the `mu` best of those `mu + lambda` offspring are the next
+//! population (comma selection: parents do not survive; the best individual ever seen is kept
+//! apart as the answer). `selection = "truncation"` is the earlier reading: `mu` offspring of
+//! random parents among the `lambda` best. A mutation is Gaussian with widths
+//! sigma(t) = sigma(0) `sigma_decay`^t (`sigma_xy_m`, `sigma_pitch_deg`, `sigma_yaw_deg`; *choice:*
+//! the paper writes sigma(t) but gives no schedule; 0.9 an epoch shrinks them tenfold in 22
+//! epochs); a step that would leave every sensor area is halved until it stays inside (the
+//! parent's position after 8 halvings), pitch is clamped to its limits: the width saturates at
+//! the borders.
+//!
+//! **Convergence.** The paper: "The convergence depends on the individuals with the best and
+//! worst fitness values" (epsilon 0.2; 26.96 epochs a sensor on average). *Choice:*
+//! `convergence = "relative"` (the default) stops when (f_best - f_worst) / |f_best| over the
+//! `mu` survivors falls under `epsilon`: scale-free, since fitness counts cells in the hundreds.
+//! `convergence = "absolute"` is the earlier reading (f_best - f_worst over the offspring, in
+//! fitness units), which with a fixed sigma hardly ever fires. Either way at most
+//! `max_epochs` (100).
+//!
+//! **Criteria** (the paper's definitions, [`EsResult`]): the overlap factor is the sum of the
+//! sensors' covered target areas over the whole target area (`overlap_of_covered` divides by the
+//! covered union instead); the relative sensor coverage is the mean area of the sensors' fields
+//! of view over the field of view of the model on a flat, empty ground (at its mount height and
+//! mid pitch), and `relative_coverage_per_pose` each sensor's covered ground over the same
+//! sensor's on a flat ground at its own pose; the cluster ratio is masts per sensor.
 //!
 //! **Field of view.** Each placed sensor's outline on the ground is the alpha shape of its
 //! ground hits with alpha three target cells ([`crate::objective::coverage::alpha_shape`]).
@@ -327,6 +373,22 @@ impl EsParams {
             return Err(Error::field("optimize.lambda", "must not exceed mu"));
         }
         Ok(p)
+    }
+}
+
+impl EsParams {
+    /// The poses one ES run walks in `epochs` epochs: `mu` for the first population, then
+    /// `mu + lambda` (paper's selection) or `mu` (truncation) an epoch.
+    pub fn walked(&self, epochs: usize) -> usize {
+        let per_epoch = match self.selection {
+            EsSelection::Paper => self.mu + self.lambda.min(self.mu),
+            EsSelection::Truncation => self.mu,
+        };
+        if epochs == 0 {
+            0
+        } else {
+            self.mu + (epochs - 1) * per_epoch
+        }
     }
 }
 
