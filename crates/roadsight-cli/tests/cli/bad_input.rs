@@ -227,3 +227,60 @@ fn usage_errors_exit_2() {
     roadsight().args(["evaluate"]).assert().code(2);
     roadsight().args(["frobnicate"]).assert().code(2);
 }
+
+#[test]
+fn the_papers_readings_refuse_a_positive_zeta_and_unknown_variants() {
+    let dir = small_site();
+    let s = super::optimize::es_scenario(dir.path());
+    let text = std::fs::read_to_string(&s).unwrap();
+    let cases = [
+        ("cell_m = 1.0\n", "cell_m = 1.0\nzeta = 0.1\n", "objective.zeta"),
+        ("cell_m = 1.0\n", "cell_m = 1.0\nfitness = \"papr\"\n", "objective.fitness"),
+        ("seed = 2\n", "seed = 2\nconvergence = \"fast\"\n", "optimize.convergence"),
+        ("seed = 2\n", "seed = 2\nselection = 3\n", "optimize.selection"),
+        ("seed = 2\n", "seed = 2\nsigma_decay = 1.5\n", "optimize.sigma_decay"),
+    ];
+    for (from, to, needle) in cases {
+        std::fs::write(&s, text.replacen(from, to, 1)).unwrap();
+        fails_with(
+            roadsight()
+                .args(["optimize", "--quiet", "--out"])
+                .arg(dir.path().join("out"))
+                .arg(&s),
+            needle,
+        );
+    }
+    // The earlier reading takes a positive zeta.
+    std::fs::write(
+        &s,
+        text.replacen("cell_m = 1.0\n", "cell_m = 1.0\nfitness = \"threshold\"\nzeta = 0.1\n", 1)
+            .replace("max_epochs = 20", "max_epochs = 2"),
+    )
+    .unwrap();
+    roadsight()
+        .args(["optimize", "--quiet", "--no-report", "--out"])
+        .arg(dir.path().join("out"))
+        .arg(&s)
+        .assert()
+        .success();
+}
+
+#[test]
+fn an_unknown_two_opt_is_refused() {
+    let dir = small_site();
+    let s = dir.path().join("ga.toml");
+    std::fs::write(
+        &s,
+        "[map]\npath = \"ground.xyz\"\n[space]\nmin = [0.0, 0.0, 0.0]\nmax = [20.0, 20.0, 8.0]\nvoxel_m = 0.4\n\
+         [[sensors]]\nmodel = \"vlp16\"\nsearch = { x = [2.0, 18.0], y = [2.0, 18.0], z = [2.0, 6.0] }\n\
+         [optimize]\nmethod = \"ga\"\ntwo_opt = \"all\"\n",
+    )
+    .unwrap();
+    fails_with(
+        roadsight()
+            .args(["optimize", "--quiet", "--out"])
+            .arg(dir.path().join("out"))
+            .arg(&s),
+        "optimize.two_opt",
+    );
+}

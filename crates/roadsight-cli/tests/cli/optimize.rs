@@ -278,7 +278,7 @@ fn sigterm_mid_run_leaves_a_checkpoint_that_resumes() {
 }
 
 /// A ground-coverage scenario on the small flat site: cameras on two strips beside a target.
-fn es_scenario(dir: &Path) -> PathBuf {
+pub(crate) fn es_scenario(dir: &Path) -> PathBuf {
     std::fs::write(
         dir.join("cam.toml"),
         "name='cam'\nkind='camera'\nrange_m=30\nhorizontal_fov_deg=80\nvertical_fov_deg=60\nsample_rays=1200\n\
@@ -293,7 +293,7 @@ fn es_scenario(dir: &Path) -> PathBuf {
          [[target_areas]]\npolygon = [[2.0, 6.0], [18.0, 6.0], [18.0, 14.0], [2.0, 14.0]]\n\
          [[sensor_areas]]\npolygon = [[2.0, 1.0], [18.0, 1.0], [18.0, 3.0], [2.0, 3.0]]\n\
          [[sensor_areas]]\npolygon = [[2.0, 17.0], [18.0, 17.0], [18.0, 19.0], [2.0, 19.0]]\n\
-         [[sensors]]\nmodel_file = \"cam.toml\"\n[optimize]\nmethod = \"es\"\nmu = 8\nlambda = 4\nmax_epochs = 5\nseed = 2\n",
+         [[sensors]]\nmodel_file = \"cam.toml\"\n[optimize]\nmethod = \"es\"\nmu = 8\nlambda = 4\nmax_epochs = 20\nseed = 2\n",
     )
     .unwrap();
     s
@@ -365,7 +365,7 @@ fn compare_puts_the_es_beside_greedy_and_exact_covers() {
          [objective]\nkind = \"ground_coverage\"\ncell_m = 1.0\ngoal = 0.9\nmast_radius_m = 3.0\n\
          [[target_areas]]\npolygon = [[2.0, 6.0], [18.0, 6.0], [18.0, 14.0], [2.0, 14.0]]\n\
          [[sensor_areas]]\npolygon = [[2.0, 1.0], [18.0, 1.0], [18.0, 3.0], [2.0, 3.0]]\n\
-         [[sensors]]\nmodel_file = \"cam.toml\"\n[optimize]\nmethod = \"es\"\nmu = 8\nlambda = 4\nmax_epochs = 5\n\
+         [[sensors]]\nmodel_file = \"cam.toml\"\n[optimize]\nmethod = \"es\"\nmu = 8\nlambda = 4\nmax_epochs = 20\n\
          candidate_step = { x = 4.0, y = 2.0, pitch_deg = 20.0, yaw_deg = 60.0 }\n",
     )
     .unwrap();
@@ -498,7 +498,7 @@ fn sigterm_mid_es_run_leaves_a_checkpoint_that_resumes() {
     let s = es_scenario(dir.path());
     let text = std::fs::read_to_string(&s)
         .unwrap()
-        .replace("max_epochs = 5", "max_epochs = 60\nepsilon = 0.0")
+        .replace("max_epochs = 20", "max_epochs = 60\nepsilon = 0.0")
         .replace("goal = 0.9", "goal = 0.99");
     std::fs::write(&s, text).unwrap();
     sigterm_and_resume(dir.path(), &s);

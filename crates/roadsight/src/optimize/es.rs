@@ -28,8 +28,10 @@
 //!     paper's Table III (the three factors below up to 4, chi up to 2).
 //!   - zeta (the paper: "penalizing covering same areas with several sensors"): a penalty, at
 //!     most 0. *Choice:* -0.25 (the paper gives no value): a re-covered cell costs a quarter of a
-//!     new one at the threshold, so a view that adds new cells still wins over one that adds
-//!     none, and a duplicate of a placed view scores below a view of fresh ground.
+//!     new one at the threshold, so a duplicate of a placed view scores below a view of fresh
+//!     ground. Near the goal a view that reaches the last gaps may re-cover so many cells that
+//!     it scores below one that covers nothing: the run then stops short of the goal, and says
+//!     so (a sensor that adds no cell is not placed).
 //!   - tau "sums over the h points outside the target". *Choice:* `tau = "mean"` (the default)
 //!     averages tau over all rays, at most one cell's worth: a camera fires 30,800 rays onto a few
 //!     hundred cells, so the sum counted per hit (`tau = "sum"`, each hit the share of a cell at
@@ -119,6 +121,8 @@ pub struct EsParams {
     pub chi_cap: f64,
     /// How the paper's fitness weighs the hits outside the target.
     pub tau: Tau,
+    /// What `f_sc` measures the new view's centroid against.
+    pub seamless: Seamless,
     /// An ES run's epoch limit.
     pub max_epochs: usize,
     /// Stop adding sensors at this covered fraction of the target (paper: 0.97).
@@ -170,6 +174,7 @@ impl Default for EsParams {
             sigma_decay: 0.9,
             chi_cap: 2.0,
             tau: Tau::Mean,
+            seamless: Seamless::Sensor,
             max_epochs: 100,
             goal: 0.97,
             max_sensors: 50,
@@ -235,6 +240,16 @@ pub enum Tau {
     /// The sum of tau over the hits outside, each hit counted as the share of a cell at the
     /// detection threshold that it would be inside.
     Sum,
+}
+
+/// What `f_sc` measures the centroid of a new view's ground hits against (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Seamless {
+    /// The placed sensors' positions.
+    Sensor,
+    /// The centroids of the placed sensors' ground hits.
+    Fov,
 }
 
 impl EsParams {
@@ -316,6 +331,15 @@ impl EsParams {
         if let Some(w) = word(o, "objective", "tau", &["mean", "sum"])? {
             p.tau = if w == "mean" { Tau::Mean } else { Tau::Sum };
         }
+        if let Some(w) = word(o, "objective", "seamless", &["sensor", "fov"])? {
+            p.seamless = if w == "sensor" {
+                Seamless::Sensor
+            } else {
+                Seamless::Fov
+            };
+        }
+        set!(o, "objective", "theta_ds_m", theta_ds_m, 1e-9, 1e6);
+        set!(o, "objective", "theta_sc_m", theta_sc_m, 1e-9, 1e6);
         if let Some(w) = word(z, "optimize", "selection", &["paper", "truncation"])? {
             p.selection = if w == "paper" {
                 EsSelection::Paper
@@ -410,6 +434,9 @@ pub struct EsSensor {
     /// The outline of its field of view on the ground: the ring of largest area of the alpha
     /// shape of its ground hits, with alpha three target cells (site x, y).
     pub fov_outline: Vec<[f64; 2]>,
+    /// The centroid of its ground hits (site x, y).
+    #[serde(default)]
+    pub fov_centroid: [f64; 2],
     /// The ground area of the grid it covers on the site over what the same sensor covers over
     /// a flat, empty ground at its local ground height (AutoSCOOP's relative sensor coverage).
     pub relative_coverage: f64,
@@ -568,19 +595,20 @@ impl Problem<'_> {
         let need = (chi * g.cell_m * g.cell_m).max(1e-12);
         let paper = p.fitness == EsFitness::Paper;
         // Cells: a new one scores chi(i) (paper) or 1, one covered already zeta.
-        let mut f_ca = 0.0;
+        let (mut fresh, mut again) = (0.0, 0.0);
         for (c, &n) in hits.counts.iter().enumerate() {
             if !g.target[c] || (n as f64) < need - 1e-9 {
                 continue;
             }
-            f_ca += if covered[c] {
-                p.zeta
+            if covered[c] {
+                again += p.zeta;
             } else if paper {
-                (n as f64 / need).min(p.chi_cap)
+                fresh += (n as f64 / need).min(p.chi_cap);
             } else {
-                1.0
-            };
+                fresh += 1.0;
+            }
         }
+        let mut f_ca = fresh + again;
         // Hits outside the target: tau, towards the target.
         let mut tau = 0.0;
         for h in &hits.points {
@@ -600,13 +628,7 @@ impl Problem<'_> {
         }
         let kernel = |d2: f64, theta: f64| (-d2 / (2.0 * theta * theta)).exp();
         let d2 = |s: &EsSensor, q: [f64; 2]| (s.pose.x - q[0]).powi(2) + (s.pose.y - q[1]).powi(2);
-        let centroid = (!hits.points.is_empty()).then(|| {
-            let n = hits.points.len() as f64;
-            [
-                hits.points.iter().map(|h| h[0]).sum::<f64>() / n,
-                hits.points.iter().map(|h| h[1]).sum::<f64>() / n,
-            ]
-        });
+        let centroid = hits_centroid(&hits.points);
         let at = [pose.x, pose.y];
         if paper {
             // Eqs. 3 and 4: each kernel averaged over the z placed sensors, scaled by f_ca (a
@@ -622,7 +644,16 @@ impl Problem<'_> {
                 scale
                     * placed
                         .iter()
-                        .map(|s| kernel(d2(s, c), p.theta_sc_m))
+                        .map(|s| {
+                            let d2 = match p.seamless {
+                                Seamless::Sensor => d2(s, c),
+                                Seamless::Fov => {
+                                    (s.fov_centroid[0] - c[0]).powi(2)
+                                        + (s.fov_centroid[1] - c[1]).powi(2)
+                                }
+                            };
+                            kernel(d2, p.theta_sc_m)
+                        })
                         .sum::<f64>()
             });
             return p.w_ca * f_ca + p.w_ds * f_ds + p.w_sc * f_sc;
@@ -874,7 +905,16 @@ impl Problem<'_> {
                 break;
             };
             let mine = hits.covered(self.grid, chi);
-            let before = fraction(&covered);
+            let adds = mine
+                .iter()
+                .zip(&covered)
+                .zip(&self.grid.target)
+                .any(|((m, c), t)| *m && !*c && *t);
+            if !adds {
+                // The best new sensor adds no cell: it is not placed, and more would not
+                // either.
+                break;
+            }
             for (c, m) in covered.iter_mut().zip(&mine) {
                 *c |= *m;
             }
@@ -886,6 +926,7 @@ impl Problem<'_> {
                 mast: 0,
                 coverage_after: fraction(&covered),
                 relative_coverage: 0.0,
+                fov_centroid: hits_centroid(&hits.points).unwrap_or([ind.x, ind.y]),
                 fov_outline: alpha_shape(&hits.points, 3.0 * self.grid.cell_m)
                     .into_iter()
                     .next()
@@ -895,10 +936,6 @@ impl Problem<'_> {
             placed[last].relative_coverage =
                 self.relative_coverage(&hits, &placed[last].pose, chi)?;
             progress(placed.len(), fraction(&covered));
-            if fraction(&covered) <= before {
-                // The best new sensor adds nothing: more would not either.
-                break;
-            }
         }
         let positions: Vec<[f64; 2]> = placed.iter().map(|s| [s.pose.x, s.pose.y]).collect();
         let (masts, of) = cluster(&positions, p.mast_radius_m);
@@ -955,6 +992,17 @@ impl EsCheckpoint {
     pub fn epochs(&self) -> usize {
         self.epochs
     }
+}
+
+/// The centroid of ground hits, if any.
+fn hits_centroid(points: &[[f64; 2]]) -> Option<[f64; 2]> {
+    (!points.is_empty()).then(|| {
+        let n = points.len() as f64;
+        [
+            points.iter().map(|h| h[0]).sum::<f64>() / n,
+            points.iter().map(|h| h[1]).sum::<f64>() / n,
+        ]
+    })
 }
 
 /// The overlap factor: the sum of the sensors' covered areas over `area_m2` (the whole target
