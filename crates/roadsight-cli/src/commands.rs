@@ -810,6 +810,9 @@ fn demo(json: bool, out: Option<&Path>, limit: u64) -> Result<()> {
     let mut params =
         crate::optimize::params(&opt, None, Some(DEMO_POPULATION), Some(DEMO_GENERATIONS))?;
     params.seed = 1;
+    // At the demo's small budget the paper's exhaustive 2-opt would walk most of the poses
+    // (about 10,700 against 600); the demo samples it, as it says.
+    params.two_opt = roadsight::optimize::ga::TwoOpt::Sampled;
     let placed = roadsight::optimize::sequential::place(&opt, eval, &params, |_, _, _| {})?;
     let ga_beams: Vec<Beams> = placed
         .iter()
@@ -914,8 +917,8 @@ fn demo(json: bool, out: Option<&Path>, limit: u64) -> Result<()> {
     }
     s += &format!(
         "\nthe GA ran with population {DEMO_POPULATION} and {DEMO_GENERATIONS} generations per added lidar \
-         ({ga_evaluations} poses walked; the paper's budget is 100 x 300: `roadsight optimize \
-         examples/helsinki/kim.toml --out DIR`)\n"
+         and 20 sampled 2-opt pairs a generation ({ga_evaluations} poses walked; the paper's budget is \
+         100 x 300 with 2-opt to a local optimum: `roadsight optimize examples/helsinki/kim.toml --out DIR`)\n"
     );
     s += &format!(
         "\nAutoSCOOP (Hermann et al.): autoscoop-camera on the poles within 35 m of the centre, added\n\
@@ -1092,8 +1095,9 @@ fn write_helsinki(dir: &Path) -> Result<PathBuf> {
     Ok(hel)
 }
 
-/// The ES budget of the demo: mu, lambda, epochs (the example scenario's is 40, 20, 30).
-const DEMO_ES: [usize; 3] = [12, 6, 6];
+/// The ES budget of the demo: mu, lambda, the epoch limit (the example scenario's is 40, 20, 100;
+/// the runs converge in about 10 epochs a sensor).
+const DEMO_ES: [usize; 3] = [8, 4, 12];
 
 /// The coverage goal of the demo's AutoSCOOP run (the paper's rho).
 const DEMO_GOAL: f64 = 0.97;

@@ -234,11 +234,31 @@ fn the_papers_readings_refuse_a_positive_zeta_and_unknown_variants() {
     let s = super::optimize::es_scenario(dir.path());
     let text = std::fs::read_to_string(&s).unwrap();
     let cases = [
-        ("cell_m = 1.0\n", "cell_m = 1.0\nzeta = 0.1\n", "objective.zeta"),
-        ("cell_m = 1.0\n", "cell_m = 1.0\nfitness = \"papr\"\n", "objective.fitness"),
-        ("seed = 2\n", "seed = 2\nconvergence = \"fast\"\n", "optimize.convergence"),
-        ("seed = 2\n", "seed = 2\nselection = 3\n", "optimize.selection"),
-        ("seed = 2\n", "seed = 2\nsigma_decay = 1.5\n", "optimize.sigma_decay"),
+        (
+            "cell_m = 1.0\n",
+            "cell_m = 1.0\nzeta = 0.1\n",
+            "objective.zeta",
+        ),
+        (
+            "cell_m = 1.0\n",
+            "cell_m = 1.0\nfitness = \"papr\"\n",
+            "objective.fitness",
+        ),
+        (
+            "seed = 2\n",
+            "seed = 2\nconvergence = \"fast\"\n",
+            "optimize.convergence",
+        ),
+        (
+            "seed = 2\n",
+            "seed = 2\nselection = 3\n",
+            "optimize.selection",
+        ),
+        (
+            "seed = 2\n",
+            "seed = 2\nsigma_decay = 1.5\n",
+            "optimize.sigma_decay",
+        ),
     ];
     for (from, to, needle) in cases {
         std::fs::write(&s, text.replacen(from, to, 1)).unwrap();
@@ -253,8 +273,12 @@ fn the_papers_readings_refuse_a_positive_zeta_and_unknown_variants() {
     // The earlier reading takes a positive zeta.
     std::fs::write(
         &s,
-        text.replacen("cell_m = 1.0\n", "cell_m = 1.0\nfitness = \"threshold\"\nzeta = 0.1\n", 1)
-            .replace("max_epochs = 20", "max_epochs = 2"),
+        text.replacen(
+            "cell_m = 1.0\n",
+            "cell_m = 1.0\nfitness = \"threshold\"\nzeta = 0.1\n",
+            1,
+        )
+        .replace("max_epochs = 20", "max_epochs = 2"),
     )
     .unwrap();
     roadsight()

@@ -614,7 +614,8 @@ impl Problem<'_> {
         for h in &hits.points {
             let inside_target = g.cell_of(h[0], h[1]).is_some_and(|c| g.target[c]);
             if !inside_target {
-                let d = distance_to_target(g, *h);
+                // Beyond 8 theta, tau is under 1e-13: not searched.
+                let d = distance_to_target(g, *h, 8.0 * p.theta_m);
                 tau += (-d * d / (2.0 * p.theta_m * p.theta_m)).exp();
             }
         }
@@ -947,7 +948,11 @@ impl Problem<'_> {
         let sum_m2: f64 = placed.iter().map(|s| s.covered_m2).sum();
         let n = placed.len().max(1) as f64;
         let reference_m2 = self.flat_reference_fov_m2(p)?;
-        let fov_m2 = placed.iter().map(|s| ring_area(&s.fov_outline)).sum::<f64>() / n;
+        let fov_m2 = placed
+            .iter()
+            .map(|s| ring_area(&s.fov_outline))
+            .sum::<f64>()
+            / n;
         Ok(Some(EsResult {
             coverage: fraction(&covered),
             cluster_ratio: masts.len() as f64 / n,
@@ -959,8 +964,7 @@ impl Problem<'_> {
             } else {
                 0.0
             },
-            relative_coverage_per_pose: placed.iter().map(|s| s.relative_coverage).sum::<f64>()
-                / n,
+            relative_coverage_per_pose: placed.iter().map(|s| s.relative_coverage).sum::<f64>() / n,
             target_cells: n_target,
             masts,
             sensors: placed,
@@ -1011,15 +1015,16 @@ pub fn overlap_factor(sum_m2: f64, area_m2: f64) -> f64 {
     if area_m2 > 0.0 { sum_m2 / area_m2 } else { 0.0 }
 }
 
-fn distance_to_target(g: &GroundGrid, p: [f64; 2]) -> f64 {
-    // The distance to the nearest target cell centre, searched in growing rings of cells.
+fn distance_to_target(g: &GroundGrid, p: [f64; 2], max_m: f64) -> f64 {
+    // The distance to the nearest target cell centre, searched in growing rings of cells, or
+    // infinity when none lies within `max_m`.
     let (ci, cj) = (
         ((p[0] - g.origin[0]) / g.cell_m).floor() as i64,
         ((p[1] - g.origin[1]) / g.cell_m).floor() as i64,
     );
     let (w, d) = (g.dims[0] as i64, g.dims[1] as i64);
     let mut best = f64::INFINITY;
-    let max_r = w.max(d) + ci.abs().max(cj.abs());
+    let max_r = (w.max(d) + ci.abs().max(cj.abs())).min((max_m / g.cell_m).ceil() as i64 + 1);
     for r in 0..=max_r {
         if best < (r as f64 - 1.0) * g.cell_m {
             break;
@@ -1040,7 +1045,7 @@ fn distance_to_target(g: &GroundGrid, p: [f64; 2]) -> f64 {
             }
         }
     }
-    best
+    if best > max_m { f64::INFINITY } else { best }
 }
 
 /// Single-linkage clustering: points within `radius` of each other, transitively, share a

@@ -250,7 +250,11 @@ mod tests {
         assert_eq!(distinct.len(), all.len());
         for n in &all {
             assert_eq!((n ^ c).count_ones(), 2);
-            let touched = s.sections.iter().filter(|sec| (n ^ c) & sec.mask() != 0).count();
+            let touched = s
+                .sections
+                .iter()
+                .filter(|sec| (n ^ c) & sec.mask() != 0)
+                .count();
             assert_eq!(touched, 2);
         }
         // The default five sections: the 568 the paper's chromosome has.
@@ -278,8 +282,10 @@ mod tests {
                 .map(|sec| ((c & sec.mask()) >> sec.offset) as i64)
                 .collect();
             let bump = |x: i64, at: i64| 2000 - (x - at).abs().min(2000);
-            (bump(v[0], 700) + bump(v[1], 300) + bump(v[2], 512) + (v[0] ^ v[1]).count_ones() as i64)
-                as usize
+            (bump(v[0], 700)
+                + bump(v[1], 300)
+                + bump(v[2], 512)
+                + (v[0] ^ v[1]).count_ones() as i64) as usize
         };
         // Infeasible: the z section's top bit set.
         let feasible = |c: u64| (c >> (s.sections[2].offset + 9)) & 1 == 0;
@@ -289,7 +295,10 @@ mod tests {
             let mut batches = 0;
             let (best, score) = two_opt_descent(start, value(start), &s, feasible, |cs| {
                 batches += 1;
-                assert!(cs.iter().all(|&c| feasible(c)), "an infeasible neighbour was scored");
+                assert!(
+                    cs.iter().all(|&c| feasible(c)),
+                    "an infeasible neighbour was scored"
+                );
                 cs.iter().map(|&c| value(c)).collect()
             });
             assert_eq!(score, value(best));
