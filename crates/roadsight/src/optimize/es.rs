@@ -41,7 +41,9 @@
 //!   placed sensor k: near ones share masts.
 //! - `f_sc` (Eq. 4) = (f_ca / z) sum_k exp(-c_k^2 / 2 theta_sc^2), c_k the distance from the
 //!   centroid of `s`'s ground hits to placed sensor k: "for seamless coverage", a view that
-//!   continues next to the placed ones. The paper: "the dependence in (3) and (4) on f_ca is for
+//!   continues next to the placed ones (*choice*, the design notes' reading; `seamless = "fov"`
+//!   measures c_k to the centroid of sensor k's ground hits instead). theta_ds and theta_sc are
+//!   10 m (`theta_ds_m`, `theta_sc_m`; the paper gives no value). The paper: "the dependence in (3) and (4) on f_ca is for
 //!   prioritization"; a negative (penalised) f_ca scales them by 0.
 //! - `f_s = w_ca f_ca` for the first sensor, `w_ca f_ca + w_ds f_ds + w_sc f_sc` after it
 //!   (w_ca 1, w_ds 0.5, w_sc 2.5; theta_ds = theta_sc = 10 m).
@@ -201,8 +203,8 @@ impl Default for EsParams {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum EsFitness {
-    /// Eqs. 2-5 as published: density-scored cells, an overlap penalty zeta, and `f_ds` and
-    /// `f_sc` scaled by `f_ca`.
+    /// The paper's terms: density-scored cells, an overlap penalty zeta, and `f_ds` and `f_sc`
+    /// scaled by `f_ca`.
     Paper,
     /// The earlier reading: every covered cell 1 (zeta for one covered already), `f_ds` and
     /// `1 - exp(...)` for `f_sc` added as tie-breakers of at most 1 each.
@@ -398,9 +400,7 @@ impl EsParams {
         }
         Ok(p)
     }
-}
 
-impl EsParams {
     /// The poses one ES run walks in `epochs` epochs: `mu` for the first population, then
     /// `mu + lambda` (paper's selection) or `mu` (truncation) an epoch.
     pub fn walked(&self, epochs: usize) -> usize {
