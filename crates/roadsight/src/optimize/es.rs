@@ -628,7 +628,8 @@ impl Problem<'_> {
             return p.w_ca * f_ca;
         }
         let kernel = |d2: f64, theta: f64| (-d2 / (2.0 * theta * theta)).exp();
-        let d2 = |s: &EsSensor, q: [f64; 2]| (s.pose.x - q[0]).powi(2) + (s.pose.y - q[1]).powi(2);
+        let dist2 = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
+        let d2 = |s: &EsSensor, q: [f64; 2]| dist2([s.pose.x, s.pose.y], q);
         let centroid = hits_centroid(&hits.points);
         let at = [pose.x, pose.y];
         if paper {
@@ -646,14 +647,11 @@ impl Problem<'_> {
                     * placed
                         .iter()
                         .map(|s| {
-                            let d2 = match p.seamless {
-                                Seamless::Sensor => d2(s, c),
-                                Seamless::Fov => {
-                                    (s.fov_centroid[0] - c[0]).powi(2)
-                                        + (s.fov_centroid[1] - c[1]).powi(2)
-                                }
+                            let to = match p.seamless {
+                                Seamless::Sensor => [s.pose.x, s.pose.y],
+                                Seamless::Fov => s.fov_centroid,
                             };
-                            kernel(d2, p.theta_sc_m)
+                            kernel(dist2(to, c), p.theta_sc_m)
                         })
                         .sum::<f64>()
             });
