@@ -9,12 +9,7 @@ use clap::Parser;
 
 mod args;
 mod commands;
-mod journal;
-mod optimize;
-mod output;
-mod placement;
-mod report;
-mod site;
+mod observe;
 
 fn main() -> ExitCode {
     let args = args::Cli::parse();

@@ -66,9 +66,33 @@ pub enum Error {
         /// What would fit (e.g. a coarser voxel) or how to raise the limit.
         suggestion: String,
     },
+    /// Input that is wrong as a whole rather than in one field: options that contradict each
+    /// other, a file to resume that does not belong to the run. The message says what to do.
+    #[error("{0}")]
+    Input(String),
+    /// A result could not be turned into JSON.
+    #[error("JSON: {0}")]
+    Json(#[from] serde_json::Error),
+    /// What was being done when `source` happened (writing a checkpoint, reading a scenario).
+    #[error("{context}: {source}")]
+    Context {
+        /// What was being done.
+        context: String,
+        /// What went wrong.
+        #[source]
+        source: Box<Error>,
+    },
 }
 
 impl Error {
+    /// The error inside what was being done: `writing the checkpoint into out: ...`.
+    pub fn context(self, context: impl Into<String>) -> Self {
+        Error::Context {
+            context: context.into(),
+            source: Box::new(self),
+        }
+    }
+
     /// An [`Error::Io`] for `path`.
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Error::Io {

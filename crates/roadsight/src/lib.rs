@@ -42,6 +42,7 @@ pub mod fsutil;
 pub mod fuzz;
 pub mod geo;
 pub mod grid;
+pub mod jobs;
 pub mod map;
 pub mod objective;
 pub mod optimize;

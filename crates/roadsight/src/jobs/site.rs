@@ -4,13 +4,13 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use anyhow::{Context, Result};
-use roadsight::geo::Origin;
-use roadsight::site::{self, SiteOptions};
+use crate::geo::Origin;
+use crate::site::{self, SiteOptions};
+use crate::{Error, Result};
 use serde_json::json;
 
-use crate::commands::{BadInput, stdout_text};
-use crate::output::thousands;
+use super::text::thousands;
+use super::{Ctx, Output, done};
 
 /// Parses `LAT,LON`.
 pub fn parse_center(s: &str) -> Result<Origin> {
@@ -18,9 +18,11 @@ pub fn parse_center(s: &str) -> Result<Origin> {
         .split(',')
         .map(|p| p.trim().parse::<f64>())
         .collect::<std::result::Result<_, _>>()
-        .map_err(|_| BadInput(format!("--center takes LAT,LON in degrees, got `{s}`")))?;
+        .map_err(|_| Error::Input(format!("--center takes LAT,LON in degrees, got `{s}`")))?;
     let [lat, lon] = parts[..] else {
-        return Err(BadInput(format!("--center takes LAT,LON in degrees, got `{s}`")).into());
+        return Err(Error::Input(format!(
+            "--center takes LAT,LON in degrees, got `{s}`"
+        )));
     };
     let o = Origin {
         lat,
@@ -42,10 +44,13 @@ pub fn from_osm(
     model: &str,
     count: usize,
     out: &Path,
-) -> Result<()> {
-    roadsight::sensor::preset(model)?;
+    ctx: &Ctx<'_>,
+) -> Result<Output> {
+    crate::sensor::preset(model)?;
     if !(voxel_m.is_finite() && voxel_m > 0.0) {
-        return Err(BadInput("--voxel must be a positive number of metres".into()).into());
+        return Err(Error::Input(
+            "--voxel must be a positive number of metres".into(),
+        ));
     }
     let started = std::time::Instant::now();
     let osm = site::osm::read_osm(file)?;
@@ -55,9 +60,8 @@ pub fn from_osm(
         spacing_m,
     };
     let s = site::from_osm(&osm, &opts)?;
-    std::fs::create_dir_all(out)
-        .with_context(|| format!("creating the output folder {}", out.display()))?;
-    roadsight::map::write_map(out.join("site.laz"), &s.points, Some(&s.classes))?;
+    super::create_dir(out)?;
+    crate::map::write_map(out.join("site.laz"), &s.points, Some(&s.classes))?;
     let ll = |p: &[f64; 2]| origin.to_wgs84(p[0], p[1]);
     let roads = json!({
         "type": "FeatureCollection",
@@ -67,7 +71,7 @@ pub fn from_osm(
             json!({"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [ring]}})
         }).collect::<Vec<_>>(),
     });
-    roadsight::fsutil::write_file(&out.join("roads.geojson"), format!("{roads}\n").as_bytes())?;
+    crate::fsutil::write_file(&out.join("roads.geojson"), format!("{roads}\n").as_bytes())?;
     let poles = json!({
         "type": "FeatureCollection",
         "features": s.mounts.iter().map(|m| json!({
@@ -76,7 +80,7 @@ pub fn from_osm(
             "geometry": {"type": "Point", "coordinates": ll(&[m.position[0], m.position[1]])},
         })).collect::<Vec<_>>(),
     });
-    roadsight::fsutil::write_file(&out.join("poles.geojson"), format!("{poles}\n").as_bytes())?;
+    crate::fsutil::write_file(&out.join("poles.geojson"), format!("{poles}\n").as_bytes())?;
     let mut csv = String::from("x,y,z,roll_deg,pitch_deg,yaw_deg\n");
     for m in &s.mounts {
         let _ = writeln!(
@@ -85,12 +89,12 @@ pub fn from_osm(
             m.position[0], m.position[1], m.position[2]
         );
     }
-    roadsight::fsutil::write_file(&out.join("poles.csv"), csv.as_bytes())?;
+    crate::fsutil::write_file(&out.join("poles.csv"), csv.as_bytes())?;
     let top = s.points.iter().map(|p| p[2]).fold(0.0f64, f64::max);
     let sensors_toml = if s.mounts.is_empty() {
-        eprintln!(
+        ctx.observer.note(&format!(
             "roadsight: note: the extract maps no traffic signal, street lamp, pole or mast within {radius_m} m; the scenario places the sensors on a lattice over the site instead (edit its search space, or add poles to poles.csv)"
-        );
+        ));
         format!(
             "# The extract maps no street furniture here: {count} x {model} on a lattice over the site,\n\
              # 3 to 6 m up (add a `candidates = \"poles.csv\"` list of real poles if you have one).\n\
@@ -134,10 +138,10 @@ pub fn from_osm(
         zmax,
         sensors = sensors_toml,
     );
-    roadsight::fsutil::write_file(&out.join("scenario.toml"), scenario.as_bytes())?;
+    crate::fsutil::write_file(&out.join("scenario.toml"), scenario.as_bytes())?;
     site::preview::write_preview(&s, [0.0, 0.0], radius_m, 4.0, &out.join("preview.png"))?;
     let volume: f64 = s.buildings.iter().map(|(a, h)| a * h).sum();
-    stdout_text(&format!(
+    done(&format!(
         "site of {:.0} x {:.0} m around {:.6}, {:.6}: {} buildings ({} m3), {} trees, {} mount candidates, {} road polygons; {} points\n\
          wrote site.laz, roads.geojson, poles.csv, poles.geojson, scenario.toml and preview.png in {} ({:.1} s)\n\
          next: roadsight optimize {} --out {}\n",
@@ -174,36 +178,39 @@ pub struct LocalSite<'a> {
 }
 
 impl<'a> LocalSite<'a> {
-    /// What `source` (the command line) puts in its scenario, without a CRS.
-    pub fn new(source: &'a str, o: &'a crate::args::ScenarioOpts) -> LocalSite<'a> {
+    /// What `source` (the command line) puts in its scenario: `count` x `model` in voxels of
+    /// `voxel_m`, without a CRS.
+    pub fn new(source: &'a str, voxel_m: f64, model: &'a str, count: usize) -> LocalSite<'a> {
         LocalSite {
             source,
             crs: None,
-            voxel_m: o.voxel,
-            model: &o.model,
-            count: o.count,
+            voxel_m,
+            model,
+            count,
         }
     }
 }
 
 fn map_output(out: &Path) -> bool {
-    roadsight::map::MapFormat::from_path(out).is_some()
+    crate::map::MapFormat::from_path(out).is_some()
 }
 
 /// Writes a site built from a mesh or a city model: `site.laz`, `roads.geojson` (when it has
 /// roads), `scenario.toml` (a lattice of candidates over the site) and `preview.png`.
 fn write_local(s: &site::Site, how: &LocalSite<'_>, out: &Path) -> Result<String> {
-    roadsight::sensor::preset(how.model)?;
+    crate::sensor::preset(how.model)?;
     if how.count == 0 {
-        return Err(BadInput("--count must be at least 1".into()).into());
+        return Err(Error::Input("--count must be at least 1".into()));
     }
     if !(how.voxel_m.is_finite() && how.voxel_m > 0.0) {
-        return Err(BadInput("--voxel must be a positive number of metres".into()).into());
+        return Err(Error::Input(
+            "--voxel must be a positive number of metres".into(),
+        ));
     }
-    let b = roadsight::map::Bounds::of(&s.points).context("the site has no point")?;
-    std::fs::create_dir_all(out)
-        .with_context(|| format!("creating the output folder {}", out.display()))?;
-    roadsight::map::write_map(out.join("site.laz"), &s.points, Some(&s.classes))?;
+    let b = crate::map::Bounds::of(&s.points)
+        .ok_or_else(|| Error::Input("the site has no point".into()))?;
+    super::create_dir(out)?;
+    crate::map::write_map(out.join("site.laz"), &s.points, Some(&s.classes))?;
     let crs = json!({"type": "name", "properties": {"name": how.crs.unwrap_or("local site frame (metres)")}});
     let mut targets = String::new();
     if !s.roads.is_empty() {
@@ -216,7 +223,7 @@ fn write_local(s: &site::Site, how: &LocalSite<'_>, out: &Path) -> Result<String
                 json!({"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [ring]}})
             }).collect::<Vec<_>>(),
         });
-        roadsight::fsutil::write_file(&out.join("roads.geojson"), format!("{roads}\n").as_bytes())?;
+        crate::fsutil::write_file(&out.join("roads.geojson"), format!("{roads}\n").as_bytes())?;
         targets = "# The road surfaces of the model, for coverage objectives.\n[[target_areas]]\ngeojson = \"roads.geojson\"\n\n".into();
     }
     let ground = s
@@ -264,7 +271,7 @@ fn write_local(s: &site::Site, how: &LocalSite<'_>, out: &Path) -> Result<String
         ground + 3.0,
         ground + 6.0,
     );
-    roadsight::fsutil::write_file(&out.join("scenario.toml"), scenario.as_bytes())?;
+    crate::fsutil::write_file(&out.join("scenario.toml"), scenario.as_bytes())?;
     let radius = 0.5 * w.max(d);
     let px = (1024.0 / (2.0 * radius)).clamp(0.5, 4.0);
     site::preview::write_preview(s, [cx, cy], radius, px, &out.join("preview.png"))?;
@@ -296,9 +303,11 @@ pub fn from_mesh(
     ground: &str,
     how: &LocalSite<'_>,
     out: &Path,
-) -> Result<()> {
+) -> Result<Output> {
     if !(spacing_m.is_finite() && spacing_m > 0.0) {
-        return Err(BadInput("--spacing must be a positive number of metres".into()).into());
+        return Err(Error::Input(
+            "--spacing must be a positive number of metres".into(),
+        ));
     }
     let mesh = site::mesh::read_mesh(file)?;
     let ground = site::terrain::Ground::parse(ground)?;
@@ -307,7 +316,8 @@ pub fn from_mesh(
         class: 6,
     };
     let s = site::terrain::from_meshes(&[part], &ground, spacing_m, None)?;
-    let b = roadsight::map::Bounds::of(&s.points).context("the mesh has no point")?;
+    let b = crate::map::Bounds::of(&s.points)
+        .ok_or_else(|| Error::Input(format!("{}: the mesh has no point", file.display())))?;
     let head = format!(
         "{} triangles ({}) sampled every {spacing_m} m into {} points, {:.1} x {:.1} x {:.1} m\n",
         thousands(mesh.triangles.len()),
@@ -318,11 +328,11 @@ pub fn from_mesh(
         b.max[2] - b.min[2],
     );
     if map_output(out) {
-        roadsight::map::write_map(out, &s.points, Some(&s.classes))?;
-        return stdout_text(&format!("{head}wrote {}\n", out.display()));
+        crate::map::write_map(out, &s.points, Some(&s.classes))?;
+        return done(&format!("{head}wrote {}\n", out.display()));
     }
     let tail = write_local(&s, how, out)?;
-    stdout_text(&format!("{head}{tail}"))
+    done(&format!("{head}{tail}"))
 }
 
 /// Parses `MINX,MINY,MAXX,MAXY`.
@@ -332,16 +342,15 @@ pub fn parse_bbox(s: &str) -> Result<([f64; 2], [f64; 2])> {
         .map(|p| p.trim().parse::<f64>())
         .collect::<std::result::Result<_, _>>()
         .map_err(|_| {
-            BadInput(format!(
+            Error::Input(format!(
                 "--bbox takes MINX,MINY,MAXX,MAXY in the model's CRS, got `{s}`"
             ))
         })?;
     match v[..] {
         [a, b, c, d] if a < c && b < d && v.iter().all(|x| x.is_finite()) => Ok(([a, b], [c, d])),
-        _ => Err(BadInput(format!(
+        _ => Err(Error::Input(format!(
             "--bbox takes MINX,MINY,MAXX,MAXY with MINX < MAXX and MINY < MAXY, got `{s}`"
-        ))
-        .into()),
+        ))),
     }
 }
 
@@ -354,7 +363,7 @@ pub fn from_cityjson(
     ground: &str,
     how: &LocalSite<'_>,
     out: &Path,
-) -> Result<()> {
+) -> Result<Output> {
     let crop = bbox.map(parse_bbox).transpose()?;
     let started = std::time::Instant::now();
     let model = site::cityjson::read_cityjson(file, lod)?;
@@ -383,8 +392,7 @@ pub fn from_cityjson(
     for o in model.objects.iter().filter(|o| o.class() == 11) {
         for r in &o.rings {
             let ring: Vec<[f64; 2]> = r.iter().map(|p| [p[0], p[1]]).collect();
-            if ring.iter().any(keep) && roadsight::objective::coverage::ring_area(&ring).abs() > 0.5
-            {
+            if ring.iter().any(keep) && crate::objective::coverage::ring_area(&ring).abs() > 0.5 {
                 s.roads.push(ring);
             }
         }
@@ -408,8 +416,8 @@ pub fn from_cityjson(
         started.elapsed().as_secs_f64(),
     );
     if map_output(out) {
-        roadsight::map::write_map(out, &s.points, Some(&s.classes))?;
-        return stdout_text(&format!(
+        crate::map::write_map(out, &s.points, Some(&s.classes))?;
+        return done(&format!(
             "{head}wrote {} ({} points)\n",
             out.display(),
             thousands(s.points.len())
@@ -420,5 +428,5 @@ pub fn from_cityjson(
         ..*how
     };
     let tail = write_local(&s, &how, out)?;
-    stdout_text(&format!("{head}{tail}"))
+    done(&format!("{head}{tail}"))
 }

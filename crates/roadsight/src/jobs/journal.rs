@@ -8,11 +8,11 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use anyhow::Result;
+use crate::{Error, Result};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
-use crate::commands::{BadInput, read_to_resume};
+use super::evaluate::read_to_resume;
 
 /// The journal's file name in the output folder.
 pub const JOURNAL: &str = "compare-runs.json";
@@ -43,7 +43,7 @@ impl Journal {
     /// `resume`, else none (a journal left there is replaced at the first finished run).
     ///
     /// # Errors
-    /// [`BadInput`] when `resume` and there is no journal to resume, or it was made with another
+    /// [`Error::Input`] when `resume` and there is no journal to resume, or it was made with another
     /// scenario, other flags or another roadsight.
     pub fn open(
         out: &Path,
@@ -69,18 +69,17 @@ impl Journal {
         }
         let bytes = read_to_resume(&path)?;
         let file: File = serde_json::from_slice(&bytes).map_err(|e| {
-            BadInput(format!(
+            Error::Input(format!(
                 "{}: not a roadsight compare journal: {e}; run without --resume to start afresh",
                 path.display()
             ))
         })?;
         if file.parameters != parameters {
-            return Err(BadInput(format!(
+            return Err(Error::Input(format!(
                 "{}: its runs were made with another scenario file, other flags or another roadsight ({}); resume with the same scenario and flags, or run without --resume to start afresh",
                 path.display(),
                 file.parameters
-            ))
-            .into());
+            )));
         }
         Ok(Journal { path, file })
     }
@@ -98,6 +97,11 @@ impl Journal {
         self.file.runs.len()
     }
 
+    /// Whether no run is recorded.
+    pub fn is_empty(&self) -> bool {
+        self.file.runs.is_empty()
+    }
+
     /// Records run `name` and writes the journal.
     ///
     /// # Errors
@@ -106,7 +110,7 @@ impl Journal {
         self.file
             .runs
             .insert(name.to_string(), serde_json::to_value(run)?);
-        roadsight::fsutil::write_file(&self.path, &serde_json::to_vec_pretty(&self.file)?)?;
+        crate::fsutil::write_file(&self.path, &serde_json::to_vec_pretty(&self.file)?)?;
         Ok(())
     }
 }
@@ -121,7 +125,8 @@ mod tests {
     }
 
     #[test]
-    fn a_journal_resumes_only_what_made_it() -> Result<()> {
+    fn a_journal_resumes_only_what_made_it() -> std::result::Result<(), Box<dyn std::error::Error>>
+    {
         let dir = std::env::temp_dir().join(format!("roadsight-journal-{}", std::process::id()));
         std::fs::create_dir_all(&dir)?;
         let scenario = dir.join("s.toml");

@@ -1,22 +1,22 @@
-//! `roadsight optimize` and `roadsight sweep`: Kim et al.'s GA through sequential placement.
+//! `roadsight optimize` and `roadsight sweep`: Kim et al.'s GA through sequential placement,
+//! and AutoSCOOP's evolution strategy; both checkpoint into their output folder and resume.
 
 use std::path::Path;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
+use crate::grid::OccupancySpace;
+use crate::objective::{Beams, Evaluation, Evaluator};
+use crate::optimize::ga::{GaParams, Generation};
+use crate::optimize::search::COMPONENTS;
+use crate::optimize::sequential::{self, Checkpoint, Placed, Placement};
+use crate::scenario::Scenario;
+use crate::{Error, Result};
 use rayon::prelude::*;
-use roadsight::grid::OccupancySpace;
-use roadsight::objective::{Beams, Evaluation, Evaluator};
-use roadsight::optimize::ga::{GaParams, Generation};
-use roadsight::optimize::search::COMPONENTS;
-use roadsight::optimize::sequential::{self, Checkpoint, Placed, Placement};
-use roadsight::scenario::Scenario;
 use serde_json::json;
-use std::sync::atomic::{AtomicBool, Ordering};
 
-use crate::commands::{BadInput, load, percent, pose_json, stdout_text};
-use crate::output::{Table, pose_cells, thousands};
+use super::evaluate::{load, percent, pose_json};
+use super::text::{Table, pose_cells, thousands};
+use super::{Ctx, Output, Stage, done};
 
 /// The GA's parameters from the scenario's `[optimize]`, with the command line's overrides.
 pub fn params(
@@ -31,7 +31,7 @@ pub fn params(
     }
     if let Some(n) = population {
         if n < 2 {
-            return Err(BadInput("--population must be at least 2".into()).into());
+            return Err(Error::Input("--population must be at least 2".into()));
         }
         p.population = n;
     }
@@ -41,26 +41,8 @@ pub fn params(
     Ok(p)
 }
 
-fn bar(quiet: bool, label: &str, generations: usize) -> ProgressBar {
-    if quiet {
-        return ProgressBar::hidden();
-    }
-    let pb = ProgressBar::new(generations as u64);
-    pb.set_style(
-        ProgressStyle::with_template(
-            "{prefix} [{bar:30}] generation {pos}/{len}  {msg}  ({elapsed} elapsed, {eta} left)",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> "),
-    );
-    pb.set_prefix(label.to_string());
-    pb
-}
-
-/// Set by Ctrl-C or SIGTERM: the run stops after the generation in progress.
-static STOP: AtomicBool = AtomicBool::new(false);
-
-const CHECKPOINT: &str = "checkpoint.json";
+/// The checkpoint's file name in the output folder.
+pub const CHECKPOINT: &str = "checkpoint.json";
 
 /// The checkpoint file: what it resumes, and with which parameters. (Serialised directly, not
 /// through `serde_json::Value`, which cannot hold the generator's 128-bit state.)
@@ -80,7 +62,7 @@ fn ga() -> String {
 }
 
 /// Writes a method's checkpoint into `out` after every generation or epoch and tells the
-/// method whether to go on (not after Ctrl-C, SIGTERM or `--stop-after`).
+/// method whether to go on (not once the observer cancels or after `stop_after` saves).
 struct Saver<'a> {
     out: &'a Path,
     method: &'static str,
@@ -88,7 +70,8 @@ struct Saver<'a> {
     parameters: serde_json::Value,
     stop_after: Option<usize>,
     saved: usize,
-    error: Option<anyhow::Error>,
+    error: Option<Error>,
+    observer: &'a dyn super::Observer,
 }
 
 impl<'a> Saver<'a> {
@@ -97,17 +80,18 @@ impl<'a> Saver<'a> {
         method: &'static str,
         sc: &Scenario,
         parameters: serde_json::Value,
-        stop_after: Option<usize>,
+        resume: &Resume,
+        observer: &'a dyn super::Observer,
     ) -> Saver<'a> {
-        let _ = ctrlc::set_handler(|| STOP.store(true, Ordering::SeqCst));
         Saver {
             out,
             method,
             scenario: sc.path.clone(),
             parameters,
-            stop_after,
+            stop_after: resume.stop_after,
             saved: 0,
             error: None,
+            observer,
         }
     }
 
@@ -121,17 +105,14 @@ impl<'a> Saver<'a> {
             checkpoint,
         };
         let written = serde_json::to_vec(&file)
-            .map_err(anyhow::Error::from)
-            .and_then(|b| {
-                roadsight::fsutil::write_file(&self.out.join(CHECKPOINT), &b)
-                    .map_err(anyhow::Error::from)
-            });
+            .map_err(Error::from)
+            .and_then(|b| crate::fsutil::write_file(&self.out.join(CHECKPOINT), &b));
         if let Err(e) = written {
             self.error = Some(e);
             return false;
         }
         self.saved += 1;
-        !STOP.load(Ordering::SeqCst) && self.stop_after.is_none_or(|n| self.saved <= n)
+        !self.observer.cancelled() && self.stop_after.is_none_or(|n| self.saved <= n)
     }
 
     /// The error of a failed save, if any.
@@ -146,35 +127,38 @@ impl<'a> Saver<'a> {
     }
 }
 
-/// Says how to continue a stopped run; exits with 130 after Ctrl-C or SIGTERM.
-fn stopped(sc: &Scenario, out: &Path) {
-    let interrupted = STOP.load(Ordering::SeqCst);
-    eprintln!(
-        "roadsight: {}; the checkpoint is {}. Continue with: roadsight optimize {} --resume {}",
-        if interrupted {
-            "interrupted"
-        } else {
-            "stopped (--stop-after)"
-        },
-        out.join(CHECKPOINT).display(),
-        sc.path.display(),
-        out.display()
-    );
-    if interrupted {
-        std::process::exit(130);
+/// What a stopped run hands back: its checkpoint and the command that continues it.
+fn stopped(sc: &Scenario, out: &Path, observer: &dyn super::Observer) -> Output {
+    Output::Stopped {
+        checkpoint: out.join(CHECKPOINT),
+        resume: format!(
+            "roadsight optimize {} --resume {}",
+            sc.path.display(),
+            out.display()
+        ),
+        cancelled: observer.cancelled(),
     }
 }
 
-/// Runs sequential placement with a progress bar per searched sensor, saving a checkpoint in
-/// `out` after every generation. Returns `None` when the run stopped (Ctrl-C, `stop_after`).
+/// How a GA or ES run treats its checkpoint.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Resume {
+    /// Continue from the checkpoint in the output folder.
+    pub resume: bool,
+    /// Stop after this many generations or epochs (checkpoint written), to resume later.
+    pub stop_after: Option<usize>,
+}
+
+/// Runs sequential placement with a progress stage per searched sensor, saving a checkpoint in
+/// `out` after every generation. Returns `None` when the run stopped (cancelled, `stop_after`).
 fn place(
     sc: &Scenario,
     eval: Evaluator<'_>,
     p: &GaParams,
-    quiet: bool,
+    ctx: &Ctx<'_>,
     out: &Path,
-    resume: Option<Checkpoint>,
-    stop_after: Option<usize>,
+    checkpoint: Option<Checkpoint>,
+    resume: &Resume,
 ) -> Result<Option<Vec<Placed>>> {
     let labels: Vec<String> = sc
         .sensors
@@ -182,31 +166,41 @@ fn place(
         .filter(|s| s.pose.is_none())
         .map(|s| s.label.clone())
         .collect();
-    let mut bars: Vec<Option<ProgressBar>> = vec![None; labels.len()];
-    let mut saver = Saver::new(out, "ga", sc, serde_json::to_value(p)?, stop_after);
+    let mut stages: Vec<Option<Stage<'_>>> = labels.iter().map(|_| None).collect();
+    let mut saver = Saver::new(
+        out,
+        "ga",
+        sc,
+        serde_json::to_value(p)?,
+        resume,
+        ctx.observer,
+    );
     let outcome = sequential::place_resumable(
         sc,
         eval,
         p,
-        resume,
+        checkpoint,
         |k, g: &Generation, started: &Instant| {
-            let pb = bars[k].get_or_insert_with(|| bar(quiet, &labels[k], p.generations));
+            let stage = stages[k].get_or_insert_with(|| {
+                Stage::new(ctx.observer, &labels[k], Some(p.generations as u64)).kept()
+            });
             let secs = started.elapsed().as_secs_f64().max(1e-9);
-            pb.set_position(g.generation as u64);
-            pb.set_message(format!(
-                "best LO {}  {:.0} poses/s",
-                thousands(g.best_lo),
-                g.evaluations as f64 / secs
-            ));
+            stage.step(
+                g.generation as u64,
+                Some(g.best_lo as f64),
+                Some(g.evaluations),
+                &format!(
+                    "best LO {}  {:.0} poses/s",
+                    thousands(g.best_lo),
+                    g.evaluations as f64 / secs
+                ),
+            );
             if g.generation == p.generations {
-                pb.finish();
+                stage.done(g.generation as u64);
             }
         },
         |c: &Checkpoint| saver.save(c),
     )?;
-    for b in bars.into_iter().flatten() {
-        b.finish();
-    }
     saver.finish()?;
     Ok(match outcome {
         Placement::Done(placed) => Some(placed),
@@ -253,33 +247,31 @@ fn read_checkpoint<C: serde::de::DeserializeOwned>(
     out: &Path,
 ) -> Result<C> {
     let path = out.join(CHECKPOINT);
-    let bytes = crate::commands::read_to_resume(&path)?;
+    let bytes = super::evaluate::read_to_resume(&path)?;
     let head: CheckpointFile<serde::de::IgnoredAny> =
         serde_json::from_slice(&bytes).map_err(|e| {
-            BadInput(format!(
+            Error::Input(format!(
                 "{}: not a roadsight checkpoint: {e}",
                 path.display()
             ))
         })?;
     if head.method != method {
-        return Err(BadInput(format!(
+        return Err(Error::Input(format!(
             "{}: the checkpoint of a `{}` run, not of `{method}`; resume with the same method",
             path.display(),
             head.method
-        ))
-        .into());
+        )));
     }
     if head.parameters != parameters {
-        return Err(BadInput(format!(
+        return Err(Error::Input(format!(
             "{}: made with other {} parameters ({}); resume with the same scenario and flags",
             path.display(),
             method.to_uppercase(),
             head.parameters
-        ))
-        .into());
+        )));
     }
     let file: CheckpointFile<C> = serde_json::from_slice(&bytes).map_err(|e| {
-        BadInput(format!(
+        Error::Input(format!(
             "{}: not a roadsight checkpoint: {e}",
             path.display()
         ))
@@ -287,30 +279,30 @@ fn read_checkpoint<C: serde::de::DeserializeOwned>(
     Ok(file.checkpoint)
 }
 
-/// `roadsight optimize`.
-#[allow(clippy::too_many_arguments)]
+/// `roadsight optimize` with Kim et al.'s GA: places the scenario's searched sensors in turn
+/// beside the fixed ones; writes `result.json`, `history.csv` and the report into `out`.
+///
+/// # Errors
+/// Bad input (the scenario, a checkpoint of another run), or a file that cannot be written.
 pub fn optimize(
     sc: &Scenario,
     out: &Path,
     p: &GaParams,
-    quiet: bool,
-    resume: bool,
-    stop_after: Option<usize>,
-    limit: u64,
-) -> Result<()> {
+    resume: &Resume,
+    ctx: &Ctx<'_>,
+) -> Result<Output> {
     let started = Instant::now();
-    let checkpoint = if resume {
+    let limit = ctx.limit_bytes;
+    let checkpoint = if resume.resume {
         Some(read_checkpoint("ga", serde_json::to_value(p)?, out)?)
     } else {
         None
     };
     let (space, _load_ms) = load(sc, limit)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
-    std::fs::create_dir_all(out)
-        .with_context(|| format!("creating the output folder {}", out.display()))?;
-    let Some(placed) = place(sc, eval, p, quiet, out, checkpoint, stop_after)? else {
-        stopped(sc, out);
-        return Ok(());
+    super::create_dir(out)?;
+    let Some(placed) = place(sc, eval, p, ctx, out, checkpoint, resume)? else {
+        return Ok(stopped(sc, out, ctx.observer));
     };
     let r = sequential::evaluate(eval, sc, &placed);
     let elapsed_s = started.elapsed().as_secs_f64();
@@ -335,10 +327,10 @@ pub fn optimize(
         "lo": r.total,
         "lo_percent": percent(r.total, &space),
         "evaluations": evaluations,
-        "robustness": crate::placement::robustness_lo(sc, eval, placed.iter().map(|s| (s.index, s.label.clone(), s.pose))),
+        "robustness": super::placement::robustness_lo(sc, eval, placed.iter().map(|s| (s.index, s.label.clone(), s.pose))),
         "elapsed_s": elapsed_s,
     });
-    roadsight::fsutil::write_file(
+    crate::fsutil::write_file(
         &out.join("result.json"),
         format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
     )?;
@@ -358,10 +350,10 @@ pub fn optimize(
             }
         }
     }
-    roadsight::fsutil::write_file(&out.join("history.csv"), csv.as_bytes())?;
+    crate::fsutil::write_file(&out.join("history.csv"), csv.as_bytes())?;
     // The run is complete: its checkpoint has served.
     let _ = std::fs::remove_file(out.join(CHECKPOINT));
-    let name = if sc.metric == roadsight::objective::Metric::Lo {
+    let name = if sc.metric == crate::objective::Metric::Lo {
         "LO"
     } else {
         "surface"
@@ -430,8 +422,8 @@ pub fn optimize(
         ],
         name,
     );
-    let said = crate::report::write_and_say(out, sc, &space, &rep)?;
-    stdout_text(&format!(
+    let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+    done(&format!(
         "{}\nall together: {name} {} ({:.2} % of {} voxels); {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n{said}",
         t.render(),
         thousands(r.total),
@@ -470,11 +462,11 @@ pub fn ga_report<'a>(
     title: String,
     summary: Vec<String>,
     value_name: &'static str,
-) -> crate::report::Report<'a> {
-    crate::report::Report {
+) -> super::report::Report<'a> {
+    super::report::Report {
         title,
         summary,
-        sensors: crate::report::scored(
+        sensors: super::report::scored(
             sc,
             placed
                 .iter()
@@ -503,7 +495,12 @@ pub fn ga_report<'a>(
     }
 }
 
-/// `roadsight sweep`.
+/// `roadsight sweep`: the GA over every crossover x mutation x seed (Kim et al.'s Tables 3 and
+/// 4); writes `sweep.csv`, `sweep.md` and the best run's report into `out`.
+///
+/// # Errors
+/// Bad input (a probability outside 0..1, no seed, the scenario), or a file that cannot be
+/// written.
 pub fn sweep(
     sc: &Scenario,
     out: &Path,
@@ -511,18 +508,18 @@ pub fn sweep(
     crossover: &[f64],
     mutation: &[f64],
     seeds: u64,
-    limit: u64,
-) -> Result<()> {
+    ctx: &Ctx<'_>,
+) -> Result<Output> {
+    let limit = ctx.limit_bytes;
     for &v in crossover.iter().chain(mutation) {
         if !(0.0..=1.0).contains(&v) {
-            return Err(BadInput(format!(
+            return Err(Error::Input(format!(
                 "--crossover and --mutation take probabilities from 0 to 1, got {v}"
-            ))
-            .into());
+            )));
         }
     }
     if seeds == 0 {
-        return Err(BadInput("--seeds must be at least 1".into()).into());
+        return Err(Error::Input("--seeds must be at least 1".into()));
     }
     let started = Instant::now();
     let (space, _) = load(sc, limit)?;
@@ -535,14 +532,8 @@ pub fn sweep(
                 .flat_map(move |&m| (1..=seeds).map(move |s| (c, m, s)))
         })
         .collect();
-    let pb = ProgressBar::new(runs.len() as u64);
-    pb.set_style(
-        ProgressStyle::with_template(
-            "sweep [{bar:30}] {pos}/{len} runs ({elapsed} elapsed, {eta} left)",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> "),
-    );
+    let stage = Stage::new(ctx.observer, "sweep", Some(runs.len() as u64));
+    let finished = std::sync::atomic::AtomicU64::new(0);
     let results: Vec<(f64, f64, u64, Vec<Placed>, Evaluation)> = runs
         .par_iter()
         .map(|&(c, m, s)| {
@@ -554,13 +545,13 @@ pub fn sweep(
             };
             let placed = sequential::place(sc, eval, &p, |_, _, _| {})?;
             let r = sequential::evaluate(eval, sc, &placed);
-            pb.inc(1);
+            let n = finished.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            stage.step(n, None, None, "runs");
             Ok((c, m, s, placed, r))
         })
-        .collect::<Result<_, roadsight::Error>>()?;
-    pb.finish_and_clear();
-    std::fs::create_dir_all(out)
-        .with_context(|| format!("creating the output folder {}", out.display()))?;
+        .collect::<Result<_>>()?;
+    stage.done(runs.len() as u64);
+    super::create_dir(out)?;
     let mut csv = String::from("crossover,mutation,seed,lo,lo_percent,evaluations,placed_poses\n");
     for (c, m, s, placed, r) in &results {
         let evals: usize = placed
@@ -575,7 +566,7 @@ pub fn sweep(
             placed_poses(placed, ";")
         );
     }
-    roadsight::fsutil::write_file(&out.join("sweep.csv"), csv.as_bytes())?;
+    crate::fsutil::write_file(&out.join("sweep.csv"), csv.as_bytes())?;
     // The paper's Table 3 layout: one row per setting, mean and max LO over the seeds and the
     // best placement; then Table 4: max LO by crossover (rows) and mutation (columns).
     let mut md = format!(
@@ -632,11 +623,11 @@ pub fn sweep(
         }
         md += "\n";
     }
-    roadsight::fsutil::write_file(&out.join("sweep.md"), md.as_bytes())?;
+    crate::fsutil::write_file(&out.join("sweep.md"), md.as_bytes())?;
     let best = results
         .iter()
         .max_by(|a, b| a.4.total.cmp(&b.4.total).then(b.2.cmp(&a.2)))
-        .context("the sweep ran nothing")?;
+        .ok_or_else(|| Error::Input("the sweep ran nothing".into()))?;
     let beams: Vec<Beams> = best
         .3
         .iter()
@@ -665,9 +656,9 @@ pub fn sweep(
         ],
         "LO",
     );
-    rep.extra_html = crate::report::markdown_tables(&md);
-    let said = crate::report::write_and_say(out, sc, &space, &rep)?;
-    stdout_text(&format!(
+    rep.extra_html = super::report::markdown_tables(&md);
+    let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+    done(&format!(
         "{}\n{} runs in {:.1} s; wrote {} and {}\n{said}",
         table.render(),
         results.len(),
@@ -680,14 +671,14 @@ pub fn sweep(
 /// AutoSCOOP over a scenario's target and sensor areas with `model`.
 pub fn run_autoscoop(
     sc: &Scenario,
-    space: &roadsight::grid::OccupancySpace,
-    p: &roadsight::optimize::es::EsParams,
+    space: &crate::grid::OccupancySpace,
+    p: &crate::optimize::es::EsParams,
     cell_m: f64,
-    model: &roadsight::sensor::SensorModel,
+    model: &crate::sensor::SensorModel,
     progress: impl FnMut(usize, f64),
-) -> Result<roadsight::optimize::es::EsResult> {
+) -> Result<crate::optimize::es::EsResult> {
     run_autoscoop_resumable(sc, space, p, cell_m, model, None, progress, |_| true)?
-        .ok_or_else(|| anyhow::anyhow!("the AutoSCOOP run stopped before its end"))
+        .ok_or_else(|| Error::Input("the AutoSCOOP run stopped before its end".into()))
 }
 
 /// [`run_autoscoop`] that checkpoints before every epoch (`on_epoch`, which says whether to go
@@ -695,17 +686,17 @@ pub fn run_autoscoop(
 #[allow(clippy::too_many_arguments)]
 fn run_autoscoop_resumable(
     sc: &Scenario,
-    space: &roadsight::grid::OccupancySpace,
-    p: &roadsight::optimize::es::EsParams,
+    space: &crate::grid::OccupancySpace,
+    p: &crate::optimize::es::EsParams,
     cell_m: f64,
-    model: &roadsight::sensor::SensorModel,
-    resume: Option<roadsight::optimize::es::EsCheckpoint>,
+    model: &crate::sensor::SensorModel,
+    resume: Option<crate::optimize::es::EsCheckpoint>,
     progress: impl FnMut(usize, f64),
-    on_epoch: impl FnMut(&roadsight::optimize::es::EsCheckpoint) -> bool,
-) -> Result<Option<roadsight::optimize::es::EsResult>> {
-    use roadsight::objective::Beams;
-    use roadsight::objective::coverage::GroundGrid;
-    use roadsight::optimize::es::Problem;
+    on_epoch: impl FnMut(&crate::optimize::es::EsCheckpoint) -> bool,
+) -> Result<Option<crate::optimize::es::EsResult>> {
+    use crate::objective::Beams;
+    use crate::objective::coverage::GroundGrid;
+    use crate::optimize::es::Problem;
     let grid = GroundGrid::from_polygons(&sc.target_areas, cell_m)?;
     let beams = Beams::new(model);
     let ground = |x: f64, y: f64| space.ground_z(x, y);
@@ -719,11 +710,11 @@ fn run_autoscoop_resumable(
         pitch_range_deg: model.pitch_range_deg,
         chi_per_m2: model.detection_threshold_per_m2,
     };
-    Ok(problem.run_resumable(p, resume, progress, on_epoch)?)
+    problem.run_resumable(p, resume, progress, on_epoch)
 }
 
 /// The placed sensors like AutoSCOOP's Table III: pose, fitness, covered area, epochs, mast.
-pub fn table_iii(sensors: &[roadsight::optimize::es::EsSensor]) -> Table {
+pub fn table_iii(sensors: &[crate::optimize::es::EsSensor]) -> Table {
     let mut t = Table::new(&[
         "#",
         "x",
@@ -751,17 +742,20 @@ pub fn table_iii(sensors: &[roadsight::optimize::es::EsSensor]) -> Table {
     t
 }
 
-/// `roadsight optimize` for `[objective] kind = "ground_coverage"`, `method = "es"`: AutoSCOOP.
+/// `roadsight optimize` for `[objective] kind = "ground_coverage"`, `method = "es"`: AutoSCOOP;
+/// writes `result.json` and the report into `out`.
+///
+/// # Errors
+/// Bad input (the scenario, a checkpoint of another run), or a file that cannot be written.
 pub fn optimize_es(
     sc: &Scenario,
     out: &Path,
     seed: Option<u64>,
-    quiet: bool,
-    resume: bool,
-    stop_after: Option<usize>,
-    limit: u64,
-) -> Result<()> {
-    use roadsight::optimize::es::EsParams;
+    resume: &Resume,
+    ctx: &Ctx<'_>,
+) -> Result<Output> {
+    let limit = ctx.limit_bytes;
+    use crate::optimize::es::EsParams;
     let started = Instant::now();
     let mut p = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
     if let Some(s) = seed {
@@ -772,7 +766,7 @@ pub fn optimize_es(
         Some(v) => v
             .as_float()
             .or_else(|| v.as_integer().map(|i| i as f64))
-            .ok_or_else(|| BadInput("objective.cell_m must be a number of metres".into()))?,
+            .ok_or_else(|| Error::Input("objective.cell_m must be a number of metres".into()))?,
     };
     let model = sc
         .sensors
@@ -781,31 +775,25 @@ pub fn optimize_es(
         .or(sc.sensors.first())
         .map(|s| s.model.clone())
         .ok_or_else(|| {
-            BadInput("give the model to add as [[sensors]] model = \"autoscoop-camera\"".into())
+            Error::Input("give the model to add as [[sensors]] model = \"autoscoop-camera\"".into())
         })?;
     if sc.target_areas.is_empty() || sc.sensor_areas.is_empty() {
-        return Err(BadInput(format!(
+        return Err(Error::Input(format!(
             "{}: a ground_coverage objective needs [[target_areas]] and [[sensor_areas]] polygons",
             sc.path.display()
-        ))
-        .into());
+        )));
     }
     let parameters = json!({ "es": &p, "cell_m": cell_m, "model": &model.name });
-    let checkpoint = if resume {
+    let checkpoint = if resume.resume {
         Some(read_checkpoint("es", parameters.clone(), out)?)
     } else {
         None
     };
     let (space, _) = load(sc, limit)?;
-    std::fs::create_dir_all(out)
-        .with_context(|| format!("creating the output folder {}", out.display()))?;
-    let pb = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new_spinner()
-    };
+    super::create_dir(out)?;
+    let stage = Stage::new(ctx.observer, "es", None);
     let goal = p.goal;
-    let mut saver = Saver::new(out, "es", sc, parameters, stop_after);
+    let mut saver = Saver::new(out, "es", sc, parameters, resume, ctx.observer);
     let outcome = run_autoscoop_resumable(
         sc,
         &space,
@@ -814,28 +802,35 @@ pub fn optimize_es(
         &model,
         checkpoint,
         |n, c| {
-            pb.set_message(format!(
-                "{n} sensors, {:.1} % of the target covered (goal {:.0} %)",
-                100.0 * c,
-                100.0 * goal
-            ));
-            pb.tick();
+            stage.step(
+                n as u64,
+                Some(c),
+                None,
+                &format!(
+                    "{n} sensors, {:.1} % of the target covered (goal {:.0} %)",
+                    100.0 * c,
+                    100.0 * goal
+                ),
+            );
         },
         |c| {
-            pb.set_message(format!(
-                "{} sensors placed, epoch {} of the next",
-                c.placed().len(),
-                c.epochs() + 1
-            ));
-            pb.tick();
+            stage.step(
+                c.placed().len() as u64,
+                None,
+                None,
+                &format!(
+                    "{} sensors placed, epoch {} of the next",
+                    c.placed().len(),
+                    c.epochs() + 1
+                ),
+            );
             saver.save(c)
         },
     )?;
-    pb.finish_and_clear();
+    stage.done(0);
     saver.finish()?;
     let Some(r) = outcome else {
-        stopped(sc, out);
-        return Ok(());
+        return Ok(stopped(sc, out, ctx.observer));
     };
     let elapsed_s = started.elapsed().as_secs_f64();
     let result = json!({
@@ -865,11 +860,11 @@ pub fn optimize_es(
         "overlap_of_covered": r.overlap_of_covered,
         "epochs": r.sensors.iter().map(|s| s.epochs).collect::<Vec<_>>(),
         "epochs_per_sensor": r.epochs_per_sensor,
-        "robustness": crate::placement::robustness_ground(sc, &space, &model, &p, cell_m, &r.sensors)?,
+        "robustness": super::placement::robustness_ground(sc, &space, &model, &p, cell_m, &r.sensors)?,
         "elapsed_s": elapsed_s,
         "seed": p.seed,
     });
-    roadsight::fsutil::write_file(
+    crate::fsutil::write_file(
         &out.join("result.json"),
         format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
     )?;
@@ -878,7 +873,7 @@ pub fn optimize_es(
     let t = table_iii(&r.sensors);
     let beams = Beams::new(&model);
     let cell_area = cell_m * cell_m;
-    let rep = crate::report::Report {
+    let rep = super::report::Report {
         title: format!(
             "optimize {} (AutoSCOOP's evolution strategy)",
             sc.path.display()
@@ -910,7 +905,7 @@ pub fn optimize_es(
                 };
                 let added = (s.coverage_after - before) * r.target_cells as f64 * cell_area;
                 (
-                    crate::report::sensor_out(
+                    super::report::sensor_out(
                         sc,
                         &format!("sensor {}", i + 1),
                         &model.name,
@@ -934,8 +929,8 @@ pub fn optimize_es(
         x_name: "sensors added",
         extra_html: String::new(),
     };
-    let said = crate::report::write_and_say(out, sc, &space, &rep)?;
-    stdout_text(&format!(
+    let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+    done(&format!(
         "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
          overlap factor {:.2} (of the covered area {:.2}), relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n{said}",
         t.render(),

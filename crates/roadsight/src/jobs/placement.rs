@@ -3,28 +3,28 @@
 use std::path::Path;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
-use roadsight::grid::{BitGrid, OccupancySpace};
-use roadsight::objective::coverage::GroundGrid;
-use roadsight::objective::{Beams, Evaluator};
-use roadsight::optimize::es::{EsParams, cluster};
-use roadsight::optimize::search::SearchSpace;
-use roadsight::placement::candidates::{self, area_lattice, lattice, offsets};
-use roadsight::placement::greedy::Constraints;
-use roadsight::placement::params::PlacementParams;
-use roadsight::placement::refine::{RefineParams, refine_race};
-use roadsight::placement::robust::{Robustness, robustness};
-use roadsight::placement::sets::{CoverageSets, roaring_of};
-use roadsight::placement::{self, Method, Plan};
-use roadsight::scenario::{Scenario, check_inside, read_poses_csv};
-use roadsight::sensor::Pose;
+use crate::grid::{BitGrid, OccupancySpace};
+use crate::objective::coverage::GroundGrid;
+use crate::objective::{Beams, Evaluator};
+use crate::optimize::es::{EsParams, cluster};
+use crate::optimize::search::SearchSpace;
+use crate::placement::candidates::{self, area_lattice, lattice, offsets};
+use crate::placement::greedy::Constraints;
+use crate::placement::params::PlacementParams;
+use crate::placement::refine::{RefineParams, refine_race};
+use crate::placement::robust::{Robustness, robustness};
+use crate::placement::sets::{CoverageSets, roaring_of};
+use crate::placement::{self, Method, Plan};
+use crate::scenario::{Scenario, check_inside, read_poses_csv};
+use crate::sensor::Pose;
+use crate::{Error, Result};
 use roaring::RoaringBitmap;
 use serde_json::json;
 
-use crate::commands::{BadInput, load, percent, pose_json, stdout_text};
-use crate::journal::Journal;
-use crate::output::{Table, pose_cells, thousands};
+use super::evaluate::{load, percent, pose_json};
+use super::journal::Journal;
+use super::text::{Table, pose_cells, thousands};
+use super::{Ctx, Output, Stage, done};
 
 /// One `[[sensors]]` entry the methods choose from.
 struct Group {
@@ -42,21 +42,6 @@ struct Candidates {
     of: Vec<(usize, Pose)>,
 }
 
-fn spinner(quiet: bool, len: usize, what: &str) -> ProgressBar {
-    if quiet {
-        return ProgressBar::hidden();
-    }
-    let pb = ProgressBar::new(len as u64);
-    pb.set_style(
-        ProgressStyle::with_template(&format!(
-            "{what} [{{bar:30}}] {{pos}}/{{len}} candidates ({{elapsed}} elapsed, {{eta}} left)"
-        ))
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> "),
-    );
-    pb
-}
-
 /// The poses in a candidates file: CSV rows, or GeoJSON points (at the point's z, else the
 /// model's mount height above the local ground).
 fn read_list(
@@ -71,7 +56,7 @@ fn read_list(
         .unwrap_or("")
         .to_ascii_lowercase();
     if ext != "geojson" && ext != "json" {
-        return Ok(read_poses_csv(path)?);
+        return read_poses_csv(path);
     }
     let poles = candidates::read_geojson_points(path, sc.origin.as_ref())?;
     poles
@@ -81,11 +66,10 @@ fn read_list(
                 (Some(z), _) => z,
                 (None, Some(h)) => space.ground_z(p.xy[0], p.xy[1]) + h,
                 (None, None) => {
-                    return Err(BadInput(format!(
+                    return Err(Error::Input(format!(
                         "{}: a point has no height; give it a third coordinate or a `z` property, or use a model with mount_height_m",
                         path.display()
-                    ))
-                    .into());
+                    )));
                 }
             };
             Ok(Pose {
@@ -134,7 +118,9 @@ fn lo_candidates(sc: &Scenario, space: &OccupancySpace, p: &PlacementParams) -> 
             None => {
                 let field = "optimize.candidate_step";
                 let all = lattice(
-                    search.as_ref().context("a search space")?,
+                    search
+                        .as_ref()
+                        .ok_or_else(|| Error::field(field, "give the sensor a search space"))?,
                     p.candidate_step,
                     offsets(p.seed),
                     p.max_candidates,
@@ -146,10 +132,9 @@ fn lo_candidates(sc: &Scenario, space: &OccupancySpace, p: &PlacementParams) -> 
             }
         };
         if poses.is_empty() {
-            return Err(BadInput(format!(
+            return Err(Error::Input(format!(
                 "sensors[{i}]: no candidate pose lies inside the occupancy space"
-            ))
-            .into());
+            )));
         }
         of.extend(poses.into_iter().map(|q| (g, q)));
         groups.push(Group {
@@ -162,11 +147,10 @@ fn lo_candidates(sc: &Scenario, space: &OccupancySpace, p: &PlacementParams) -> 
         });
     }
     if groups.is_empty() {
-        return Err(BadInput(format!(
+        return Err(Error::Input(format!(
             "{}: no sensor to place; give a [[sensors]] entry a `search` space or a `candidates` file",
             sc.path.display()
-        ))
-        .into());
+        )));
     }
     Ok(Candidates { groups, of })
 }
@@ -234,11 +218,11 @@ pub fn lo_report<'a>(
     title: String,
     summary: Vec<String>,
     value_name: &'static str,
-) -> crate::report::Report<'a> {
-    crate::report::Report {
+) -> super::report::Report<'a> {
+    super::report::Report {
         title,
         summary,
-        sensors: crate::report::scored(
+        sensors: super::report::scored(
             sc,
             r.sensors
                 .iter()
@@ -258,7 +242,7 @@ pub fn lo_report<'a>(
 pub fn lo_beams(sc: &Scenario, r: &LoPlacement) -> Result<Vec<Beams>> {
     r.sensors
         .iter()
-        .map(|(_, model, _, _)| crate::report::beams_of(sc, model))
+        .map(|(_, model, _, _)| super::report::beams_of(sc, model))
         .collect()
 }
 
@@ -268,11 +252,11 @@ pub fn place_lo(
     space: &OccupancySpace,
     method: Method,
     p: &PlacementParams,
-    quiet: bool,
+    observer: &dyn super::Observer,
 ) -> Result<LoPlacement> {
     let started = Instant::now();
     let eval = Evaluator::new(space, sc.traversal, sc.metric);
-    let fixed: Vec<(usize, &roadsight::scenario::ScenarioSensor, Pose)> = sc
+    let fixed: Vec<(usize, &crate::scenario::ScenarioSensor, Pose)> = sc
         .fixed_sensors(space)?
         .into_iter()
         .filter(|(_, s, _)| s.candidates.is_none() && s.search.is_none())
@@ -316,9 +300,11 @@ pub fn place_lo(
         unique.len(),
         p.memory_limit_bytes,
     )?;
-    let pb = spinner(quiet, unique.len(), "walking");
-    let walked = placement::lo_items(&eval, &fixed_union, &unique, |d| pb.set_position(d as u64));
-    pb.finish_and_clear();
+    let pb = Stage::new(observer, "walking", Some(unique.len() as u64));
+    let walked = placement::lo_items(&eval, &fixed_union, &unique, |d| {
+        pb.step(d as u64, None, None, "candidates")
+    });
+    pb.done(unique.len() as u64);
     let items: Vec<RoaringBitmap> = slot.iter().map(|&u| walked[u].clone()).collect();
     drop(walked);
     let sets = CoverageSets::from_items(&items);
@@ -443,10 +429,10 @@ pub fn robustness_lo(
 pub fn robustness_ground(
     sc: &Scenario,
     space: &OccupancySpace,
-    model: &roadsight::sensor::SensorModel,
+    model: &crate::sensor::SensorModel,
     es: &EsParams,
     cell_m: f64,
-    sensors: &[roadsight::optimize::es::EsSensor],
+    sensors: &[crate::optimize::es::EsSensor],
 ) -> Result<serde_json::Value> {
     let grid = GroundGrid::from_polygons(&sc.target_areas, cell_m)?;
     let beams = Beams::new(model);
@@ -457,8 +443,13 @@ pub fn robustness_ground(
     Ok(robust_json(&robustness(&sets), &labels))
 }
 
-/// `roadsight optimize --method greedy|exact|auto`.
-#[allow(clippy::too_many_arguments)]
+/// `roadsight optimize --method greedy|exact|auto`: a placement with its bound (an LO scenario)
+/// or the cheapest cover of the goal (ground coverage); writes `result.json` and the report into
+/// `out`.
+///
+/// # Errors
+/// Bad input (the scenario, the solver, the time limit), a memory limit, or a file that cannot
+/// be written.
 pub fn optimize(
     sc: &Scenario,
     out: &Path,
@@ -466,31 +457,32 @@ pub fn optimize(
     seed: Option<u64>,
     solver: Option<&str>,
     time_limit_s: Option<f64>,
-    quiet: bool,
-    limit: u64,
-) -> Result<()> {
+    ctx: &Ctx<'_>,
+) -> Result<Output> {
+    let limit = ctx.limit_bytes;
     let mut p = PlacementParams::from_table(sc.optimize.as_ref())?;
     if let Some(s) = seed {
         p.seed = s;
     }
     if let Some(name) = solver {
-        p.solver = roadsight::placement::exact::MilpSolver::from_name(name)?;
+        p.solver = crate::placement::exact::MilpSolver::from_name(name)?;
     }
     if let Some(t) = time_limit_s {
         if !(t.is_finite() && t > 0.0) {
-            return Err(BadInput("--time-limit takes a positive number of seconds".into()).into());
+            return Err(Error::Input(
+                "--time-limit takes a positive number of seconds".into(),
+            ));
         }
         p.time_limit_s = t;
     }
     p.memory_limit_bytes = limit;
     let ground = is_ground(sc);
     let (space, _) = load(sc, limit)?;
-    std::fs::create_dir_all(out)
-        .with_context(|| format!("creating the output folder {}", out.display()))?;
+    super::create_dir(out)?;
     if ground {
-        return optimize_ground(sc, &space, out, method, &p, quiet);
+        return optimize_ground(sc, &space, out, method, &p, ctx);
     }
-    let r = place_lo(sc, &space, method, &p, quiet)?;
+    let r = place_lo(sc, &space, method, &p, ctx.observer)?;
     let labels: Vec<String> = r.sensors.iter().map(|s| s.0.clone()).collect();
     let discrete = r.fixed_lo + r.plan.value;
     let mut result = json!({
@@ -533,11 +525,11 @@ pub fn optimize(
     } else {
         result["upper_bound"] = json!(r.fixed_lo as f64 + r.plan.bound);
     }
-    roadsight::fsutil::write_file(
+    crate::fsutil::write_file(
         &out.join("result.json"),
         format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
     )?;
-    let name = if sc.metric == roadsight::objective::Metric::Lo {
+    let name = if sc.metric == crate::objective::Metric::Lo {
         "LO"
     } else {
         "surface"
@@ -619,8 +611,8 @@ pub fn optimize(
         ],
         name,
     );
-    let said = crate::report::write_and_say(out, sc, &space, &rep)?;
-    stdout_text(&format!(
+    let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+    done(&format!(
         "{}\nall together: {name} {} ({:.2} % of {} voxels); seen by 2 or more: {}\n{bound_line}\n{} poses walked in {:.1} s ({} by {}{})\nwrote {}\n{said}",
         t.render(),
         thousands(r.lo),
@@ -668,7 +660,7 @@ fn ground_plan(
     space: &OccupancySpace,
     method: Method,
     p: &PlacementParams,
-    quiet: bool,
+    observer: &dyn super::Observer,
 ) -> Result<GroundPlan> {
     let started = Instant::now();
     let es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
@@ -679,11 +671,10 @@ fn ground_plan(
         .and_then(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
         .unwrap_or(1.0);
     if sc.target_areas.is_empty() || sc.sensor_areas.is_empty() {
-        return Err(BadInput(format!(
+        return Err(Error::Input(format!(
             "{}: a ground_coverage objective needs [[target_areas]] and [[sensor_areas]] polygons",
             sc.path.display()
-        ))
-        .into());
+        )));
     }
     let grid = GroundGrid::from_polygons(&sc.target_areas, cell_m)?;
     let mut groups = Vec::new();
@@ -715,17 +706,16 @@ fn ground_plan(
         });
     }
     if groups.is_empty() {
-        return Err(BadInput(
+        return Err(Error::Input(
             "give the model to add as [[sensors]] model = \"autoscoop-camera\"".into(),
-        )
-        .into());
+        ));
     }
     placement::check_sets_memory(
         grid.target.len().div_ceil(8) as f64,
         of.len(),
         p.memory_limit_bytes,
     )?;
-    let pb = spinner(quiet, of.len(), "casting");
+    let pb = Stage::new(observer, "casting", Some(of.len() as u64));
     let mut items = Vec::with_capacity(of.len());
     for (g, grp) in groups.iter().enumerate() {
         let pairs: Vec<(&Beams, Pose)> = of
@@ -739,10 +729,10 @@ fn ground_plan(
             &grid,
             chis[g],
             &pairs,
-            |d| pb.set_position((base + d) as u64),
+            |d| pb.step((base + d) as u64, None, None, "candidates"),
         ));
     }
-    pb.finish_and_clear();
+    pb.finish();
     let sets = CoverageSets::from_items(&items);
     let cands = Candidates { groups, of };
     let cons = constraints(
@@ -755,14 +745,13 @@ fn ground_plan(
     let target = grid.target_cells();
     let goal = (es.goal * target as f64).ceil() as u64;
     if sets.total() < goal {
-        return Err(BadInput(format!(
+        return Err(Error::Input(format!(
             "{}: all {} candidates together cover {:.1} % of the target, short of the goal {:.1} %; lower [objective] goal, widen the sensor areas or use smaller candidate steps",
             sc.path.display(),
             sets.candidates(),
             100.0 * sets.total() as f64 / target as f64,
             100.0 * es.goal
-        ))
-        .into());
+        )));
     }
     let plan = placement::min_cost(&sets, &cons, goal, method, p.solver, p.time_limit_s)?;
     let chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
@@ -798,10 +787,10 @@ fn ground_report<'a>(
     beams: &'a [Beams],
     title: String,
     summary: Vec<String>,
-) -> crate::report::Report<'a> {
+) -> super::report::Report<'a> {
     let robust = robustness(per);
     let labels: Vec<String> = (1..=chosen.len()).map(|i| format!("sensor {i}")).collect();
-    crate::report::Report {
+    super::report::Report {
         title,
         summary,
         sensors: chosen
@@ -809,7 +798,7 @@ fn ground_report<'a>(
             .enumerate()
             .map(|(i, (g, q))| {
                 (
-                    crate::report::sensor_out(
+                    super::report::sensor_out(
                         sc,
                         &labels[i],
                         &models[*g],
@@ -837,8 +826,8 @@ fn optimize_ground(
     out: &Path,
     method: Method,
     p: &PlacementParams,
-    quiet: bool,
-) -> Result<()> {
+    ctx: &Ctx<'_>,
+) -> Result<Output> {
     let GroundPlan {
         plan,
         chosen,
@@ -852,16 +841,16 @@ fn optimize_ground(
         goal,
         cell_m,
         seconds,
-    } = ground_plan(sc, space, method, p, quiet)?;
+    } = ground_plan(sc, space, method, p, ctx.observer)?;
     let robust = robustness(&per);
     let labels: Vec<String> = (1..=chosen.len()).map(|i| format!("sensor {i}")).collect();
     let coverage = plan.value as f64 / target as f64;
     // AutoSCOOP's criteria, as for its ES: covered areas summed over the target, and over the
     // covered union.
     let covered_sum: u64 = per.iter().map(|c| c.len()).sum();
-    let overlap = roadsight::optimize::es::overlap_factor(covered_sum as f64, target as f64);
+    let overlap = crate::optimize::es::overlap_factor(covered_sum as f64, target as f64);
     let overlap_of_covered =
-        roadsight::optimize::es::overlap_factor(covered_sum as f64, plan.value as f64);
+        crate::optimize::es::overlap_factor(covered_sum as f64, plan.value as f64);
     let result = json!({
         "version": env!("CARGO_PKG_VERSION"),
         "scenario": sc.path,
@@ -893,7 +882,7 @@ fn optimize_ground(
         "robustness": robust_json(&robust, &labels),
         "elapsed_s": seconds,
     });
-    roadsight::fsutil::write_file(
+    crate::fsutil::write_file(
         &out.join("result.json"),
         format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
     )?;
@@ -925,7 +914,7 @@ fn optimize_ground(
     }
     let beams: Vec<Beams> = models
         .iter()
-        .map(|m| crate::report::beams_of(sc, m))
+        .map(|m| super::report::beams_of(sc, m))
         .collect::<Result<_>>()?;
     let rep = ground_report(
         sc,
@@ -958,8 +947,8 @@ fn optimize_ground(
         .chain(miss.clone())
         .collect(),
     );
-    let said = crate::report::write_and_say(out, sc, space, &rep)?;
-    stdout_text(&format!(
+    let said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
+    done(&format!(
         "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %, overlap factor {:.2}); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\n{}wrote {}\n{said}",
         t.render(),
         chosen.len(),
@@ -995,27 +984,27 @@ fn compare_ground(
     opts: &CompareOpts,
     (run_es, methods): (bool, Vec<Method>),
     mut journal: Journal,
-) -> Result<()> {
+    ctx: &Ctx<'_>,
+) -> Result<Output> {
+    let limit = ctx.limit_bytes;
     let CompareOpts {
         population,
         generations,
         seeds,
         ga_seeds,
-        quiet,
-        limit,
         ..
     } = *opts;
     let mut es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
     if let Some(mu) = population {
         if mu == 0 {
-            return Err(BadInput("--population must be at least 1".into()).into());
+            return Err(Error::Input("--population must be at least 1".into()));
         }
         es.mu = mu;
         es.lambda = es.lambda.min(mu);
     }
     if let Some(e) = generations {
         if e == 0 {
-            return Err(BadInput("--generations must be at least 1".into()).into());
+            return Err(Error::Input("--generations must be at least 1".into()));
         }
         es.max_epochs = e;
     }
@@ -1024,7 +1013,9 @@ fn compare_ground(
         .iter()
         .find(|s| s.pose.is_none())
         .map(|s| s.model.clone())
-        .ok_or_else(|| BadInput("give the model to add as [[sensors]] model = \"...\"".into()))?;
+        .ok_or_else(|| {
+            Error::Input("give the model to add as [[sensors]] model = \"...\"".into())
+        })?;
     let cell_m = sc
         .objective
         .as_ref()
@@ -1034,17 +1025,17 @@ fn compare_ground(
     // Per seed: sensors, coverage, masts, poses cast, seconds, (lower bound, proven minimal).
     type Run = (usize, f64, usize, usize, f64, Option<(f64, bool)>);
     let mut rows: Vec<(String, Vec<Run>)> = Vec::new();
-    let pb = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new(if run_es { ga_seeds } else { 0 } + methods.len() as u64 * seeds)
-    };
+    let pb = Stage::new(
+        ctx.observer,
+        "compare",
+        Some(if run_es { ga_seeds } else { 0 } + methods.len() as u64 * seeds),
+    );
     let mut es_runs = Vec::new();
     for s in (1..=ga_seeds).filter(|_| run_es) {
         let name = format!("es seed {s}");
         if let Some(run) = journal.get::<Run>(&name) {
             es_runs.push(run);
-            pb.inc(1);
+            pb.inc();
             continue;
         }
         let started = Instant::now();
@@ -1052,7 +1043,7 @@ fn compare_ground(
             seed: s,
             ..es.clone()
         };
-        let r = crate::optimize::run_autoscoop(sc, space, &p, cell_m, &model, |_, _| {})?;
+        let r = super::optimize::run_autoscoop(sc, space, &p, cell_m, &model, |_, _| {})?;
         let cast: usize = r.sensors.iter().map(|x| p.walked(x.epochs)).sum();
         let run: Run = (
             r.sensors.len(),
@@ -1064,7 +1055,7 @@ fn compare_ground(
         );
         journal.put(&name, &run)?;
         es_runs.push(run);
-        pb.inc(1);
+        pb.inc();
     }
     if run_es {
         rows.push((format!("ES mu={} lambda={}", es.mu, es.lambda), es_runs));
@@ -1088,7 +1079,7 @@ fn compare_ground(
             let (run, plan) = match journal.get::<Run>(&name) {
                 Some(run) => (run, None),
                 None => {
-                    let g = ground_plan(sc, space, method, &params(s), true)?;
+                    let g = ground_plan(sc, space, method, &params(s), &super::Silent)?;
                     let run: Run = (
                         g.chosen.len(),
                         g.plan.value as f64 / g.target.max(1) as f64,
@@ -1108,14 +1099,14 @@ fn compare_ground(
                 best = Some((run, method, s, plan));
             }
             runs.push(run);
-            pb.inc(1);
+            pb.inc();
         }
         rows.push((method_name(method).to_string(), runs));
     }
-    pb.finish_and_clear();
+    pb.finish();
     let best = match best {
         Some((_, method, s, None)) => Some((
-            ground_plan(sc, space, method, &params(s), true)?,
+            ground_plan(sc, space, method, &params(s), &super::Silent)?,
             method_name(method),
             s,
         )),
@@ -1192,14 +1183,14 @@ fn compare_ground(
         es.max_epochs,
         100.0 * es.goal
     );
-    roadsight::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
-    roadsight::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
+    crate::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
+    crate::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
     let mut said = String::new();
     if let Some((g, how, seed)) = &best {
         let beams: Vec<Beams> = g
             .models
             .iter()
-            .map(|m| crate::report::beams_of(sc, m))
+            .map(|m| super::report::beams_of(sc, m))
             .collect::<Result<_>>()?;
         let mut rep = ground_report(
             sc,
@@ -1216,10 +1207,10 @@ fn compare_ground(
                 g.masts.len()
             )],
         );
-        rep.extra_html = crate::report::markdown_tables(&format!("{md}\n{note}"));
-        said = crate::report::write_and_say(out, sc, space, &rep)?;
+        rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
+        said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
     }
-    stdout_text(&format!(
+    done(&format!(
         "{}\n{note}wrote {} and {}\n{said}",
         t.render(),
         out.join("compare.md").display(),
@@ -1241,10 +1232,6 @@ pub struct CompareOpts {
     pub methods: Vec<String>,
     /// Poses greedy and exact may walk per run, instead of the GA's mean (`--budget`).
     pub budget: Option<usize>,
-    /// No progress bar.
-    pub quiet: bool,
-    /// The memory limit in bytes.
-    pub limit: u64,
     /// Take the runs an interrupted comparison recorded in the output folder.
     pub resume: bool,
 }
@@ -1252,7 +1239,7 @@ pub struct CompareOpts {
 impl CompareOpts {
     /// The journal of this comparison's finished runs (see [`Journal`]): what the flags that
     /// change a run's result are, checked when it resumes.
-    fn journal(&self, sc: &Scenario, out: &Path) -> Result<Journal> {
+    fn journal(&self, sc: &Scenario, out: &Path, ctx: &Ctx<'_>) -> Result<Journal> {
         let flags = json!({
             "population": self.population,
             "generations": self.generations,
@@ -1262,12 +1249,12 @@ impl CompareOpts {
             "budget": self.budget,
         });
         let journal = Journal::open(out, &sc.path, flags, self.resume)?;
-        if self.resume && !self.quiet {
-            eprintln!(
+        if self.resume {
+            ctx.observer.note(&format!(
                 "roadsight: resuming the comparison in {}: {} runs already done",
                 out.display(),
                 journal.len()
-            );
+            ));
         }
         Ok(journal)
     }
@@ -1286,18 +1273,16 @@ impl CompareOpts {
                 "greedy" => picked.push(Method::Greedy),
                 "exact" => picked.push(Method::Exact),
                 other => {
-                    return Err(BadInput(format!(
+                    return Err(Error::Input(format!(
                         "--methods: `{other}` is not a method of this comparison; use {search}, greedy or exact, separated by commas"
-                    ))
-                    .into());
+                    )));
                 }
             }
         }
         if !run_search && picked.is_empty() {
-            return Err(BadInput(format!(
+            return Err(Error::Input(format!(
                 "--methods: name at least one of {search}, greedy and exact"
-            ))
-            .into());
+            )));
         }
         let methods = [Method::Greedy, Method::Exact]
             .into_iter()
@@ -1321,35 +1306,38 @@ struct Row {
 /// table with the best bound. The GA's budget per searched sensor is population x generations;
 /// greedy and exact get the same number of walked poses in all (their lattice, then refinement
 /// with what is left).
-pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
+///
+/// # Errors
+/// Bad input (the flags, the scenario, a journal of another comparison), or a file that cannot
+/// be written.
+pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> Result<Output> {
+    let limit = ctx.limit_bytes;
+    use crate::optimize::sequential;
     use rayon::prelude::*;
-    use roadsight::optimize::sequential;
     let CompareOpts {
         population,
         generations,
         seeds,
         ga_seeds,
-        quiet,
-        limit,
         ..
     } = *opts;
     if seeds == 0 || ga_seeds == 0 {
-        return Err(BadInput("--seeds and --ga-seeds must be at least 1".into()).into());
+        return Err(Error::Input(
+            "--seeds and --ga-seeds must be at least 1".into(),
+        ));
     }
     // The flags, and the journal to resume, are checked before the map is read.
     let picked = opts.pick(if is_ground(sc) { "es" } else { "ga" })?;
-    let journal = opts.journal(sc, out)?;
+    let journal = opts.journal(sc, out, ctx)?;
     let (space, _) = load(sc, limit)?;
     if is_ground(sc) {
-        std::fs::create_dir_all(out)
-            .with_context(|| format!("creating the output folder {}", out.display()))?;
-        return compare_ground(sc, &space, out, opts, picked, journal);
+        super::create_dir(out)?;
+        return compare_ground(sc, &space, out, opts, picked, journal, ctx);
     }
     let (run_ga, methods) = picked;
-    let ga = &crate::optimize::params(sc, None, population, generations)?;
+    let ga = &super::optimize::params(sc, None, population, generations)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
-    std::fs::create_dir_all(out)
-        .with_context(|| format!("creating the output folder {}", out.display()))?;
+    super::create_dir(out)?;
     let searched = sc.sensors.iter().filter(|s| s.search.is_some()).count();
     if searched == 0
         || sc
@@ -1357,11 +1345,10 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
             .iter()
             .any(|s| s.candidates.is_some() || s.count.is_some_and(|c| c > 1))
     {
-        return Err(BadInput(format!(
+        return Err(Error::Input(format!(
             "{}: compare needs sensors with a `search` space each (the GA places one per entry), without `candidates` or `count`",
             sc.path.display()
-        ))
-        .into());
+        )));
     }
     let settings: Vec<(f64, f64)> = [0.4, 0.3, 0.2, 0.1]
         .iter()
@@ -1371,11 +1358,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
         .filter(|_| run_ga)
         .flat_map(|i| (1..=ga_seeds).map(move |s| (i, s)))
         .collect();
-    let pb = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new(runs.len() as u64)
-    };
+    let pb = Stage::new(ctx.observer, "compare", Some(runs.len() as u64));
     let journal = std::sync::Mutex::new(journal);
     let lock = || {
         journal
@@ -1387,11 +1370,11 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
         .map(|&(i, s)| {
             let name = format!("ga {i} seed {s}");
             if let Some(r) = lock().get(&name) {
-                pb.inc(1);
+                pb.inc();
                 return Ok(r);
             }
             let started = Instant::now();
-            let p = roadsight::optimize::ga::GaParams {
+            let p = crate::optimize::ga::GaParams {
                 crossover: settings[i].0,
                 mutation: settings[i].1,
                 seed: s,
@@ -1406,14 +1389,14 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
                 .sum();
             let run = (i, r.total as f64, walked, started.elapsed().as_secs_f64());
             lock().put(&name, &run)?;
-            pb.inc(1);
+            pb.inc();
             Ok(run)
         })
         .collect::<Result<_>>()?;
     let mut journal = journal
         .into_inner()
         .unwrap_or_else(std::sync::PoisonError::into_inner);
-    pb.finish_and_clear();
+    pb.finish();
     let mut rows: Vec<Row> = settings
         .iter()
         .enumerate()
@@ -1474,7 +1457,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
             let (run, placed) = match journal.get::<(usize, usize, f64, f64)>(&name) {
                 Some(run) => (run, None),
                 None => {
-                    let r = place_lo(sc, &space, method, &params(s)?, true)?;
+                    let r = place_lo(sc, &space, method, &params(s)?, &super::Silent)?;
                     let run = (r.lo, r.walked[0] + r.walked[1], r.seconds, r.plan.gap);
                     journal.put(&name, &run)?;
                     (run, Some(r))
@@ -1492,7 +1475,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
     }
     let best = match best {
         Some((_, method, s, None)) => Some((
-            place_lo(sc, &space, method, &params(s)?, true)?,
+            place_lo(sc, &space, method, &params(s)?, &super::Silent)?,
             method_name(method),
             s,
         )),
@@ -1575,8 +1558,8 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
         whose,
         thousands(budget),
     );
-    roadsight::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
-    roadsight::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
+    crate::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
+    crate::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
     let mut said = String::new();
     if let Some((r, how, seed)) = &best {
         let beams = lo_beams(sc, r)?;
@@ -1592,10 +1575,10 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts) -> Result<()> {
             )],
             "LO",
         );
-        rep.extra_html = crate::report::markdown_tables(&format!("{md}\n{note}"));
-        said = crate::report::write_and_say(out, sc, &space, &rep)?;
+        rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
+        said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
     }
-    stdout_text(&format!(
+    done(&format!(
         "{}\n{note}wrote {} and {}\n{said}",
         t.render(),
         out.join("compare.md").display(),

@@ -7,22 +7,19 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use crate::grid::OccupancySpace;
+use crate::objective::{Beams, Evaluator};
+use crate::results::{self, SensorOut};
+use crate::scenario::Scenario;
+use crate::{Error, Result};
 use base64::Engine as _;
-use roadsight::grid::OccupancySpace;
-use roadsight::objective::{Beams, Evaluator};
-use roadsight::results::{self, SensorOut};
-use roadsight::scenario::Scenario;
 use serde_json::json;
 
-use crate::output::thousands;
+use super::text::thousands;
 
 /// The 3D viewer: three.js and orbit controls, bundled once by esbuild from `viewer/`
 /// (`npm ci && npm run build`); committed, so `cargo build` never runs npm.
-const VIEWER_JS: &str = include_str!("../assets/viewer.js");
-
-/// Set by `--no-report`: the report's files are not written.
-pub static SKIP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+const VIEWER_JS: &str = include_str!("../../assets/viewer.js");
 
 /// The most voxels the 3D view draws (every n-th beyond it).
 const VIEW_POINTS: usize = 400_000;
@@ -225,7 +222,7 @@ fn view_data(
 pub fn beams_of(sc: &Scenario, name: &str) -> Result<Beams> {
     match sc.sensors.iter().find(|s| s.model.name == name) {
         Some(s) => Ok(Beams::new(&s.model)),
-        None => Ok(Beams::new(&roadsight::sensor::preset(name)?)),
+        None => Ok(Beams::new(&crate::sensor::preset(name)?)),
     }
 }
 
@@ -234,7 +231,7 @@ pub fn sensor_out(
     sc: &Scenario,
     label: &str,
     model: &str,
-    pose: roadsight::sensor::Pose,
+    pose: crate::sensor::Pose,
     alone: f64,
     gain: f64,
     mast: Option<usize>,
@@ -260,7 +257,7 @@ pub fn sensor_out(
 /// its gain (`r.alone[i]`, `r.gain[i]`), beside its beams.
 pub fn scored<'a, 'b>(
     sc: &Scenario,
-    sensors: impl Iterator<Item = (&'b str, &'b str, roadsight::sensor::Pose)>,
+    sensors: impl Iterator<Item = (&'b str, &'b str, crate::sensor::Pose)>,
     alone: &[usize],
     gain: &[usize],
     beams: &'a [Beams],
@@ -282,14 +279,16 @@ pub fn scored<'a, 'b>(
         .collect()
 }
 
-/// Writes the report unless `--no-report`, and says where it is.
+/// Writes the report unless the context turns reports off (`--no-report`), and says where it
+/// is.
 pub fn write_and_say(
+    ctx: &super::Ctx<'_>,
     out: &Path,
     sc: &Scenario,
     space: &OccupancySpace,
     rep: &Report<'_>,
 ) -> Result<String> {
-    if SKIP.load(std::sync::atomic::Ordering::Relaxed) {
+    if !ctx.reports {
         return Ok(String::new());
     }
     let files = write(out, sc, space, rep)?;
@@ -309,19 +308,24 @@ pub fn write(
     rep: &Report<'_>,
 ) -> Result<Vec<String>> {
     let eval = Evaluator::new(space, sc.traversal, sc.metric);
-    let pairs: Vec<(&Beams, roadsight::sensor::Pose)> =
+    let pairs: Vec<(&Beams, crate::sensor::Pose)> =
         rep.sensors.iter().map(|(s, b)| (*b, s.pose)).collect();
     let (counts, sets) = results::coverage_counts(&eval, &pairs);
-    let poses: Vec<roadsight::sensor::Pose> = rep.sensors.iter().map(|(s, _)| s.pose).collect();
+    let poses: Vec<crate::sensor::Pose> = rep.sensors.iter().map(|(s, _)| s.pose).collect();
     let mut written = Vec::new();
     let mut file = |name: &str, bytes: &[u8]| -> Result<()> {
-        roadsight::fsutil::write_file(&out.join(name), bytes)?;
+        crate::fsutil::write_file(&out.join(name), bytes)?;
         written.push(name.to_string());
         Ok(())
     };
     let png = results::coverage_map(space, &counts, &poses)
         .png()
-        .context("encoding coverage.png")?;
+        .map_err(|e| {
+            Error::io(
+                out.join("coverage.png"),
+                std::io::Error::other(e.to_string()),
+            )
+        })?;
     file("coverage.png", &png)?;
     let mut sensor_pngs = Vec::new();
     for (n, set) in sets.iter().enumerate() {

@@ -69,7 +69,7 @@ pub fn thousands(n: usize) -> String {
 }
 
 /// A pose as table cells: x, y, z in metres (2 decimals), roll, pitch, yaw in degrees (1).
-pub fn pose_cells(p: &roadsight::sensor::Pose) -> [String; 6] {
+pub fn pose_cells(p: &crate::sensor::Pose) -> [String; 6] {
     [
         format!("{:.2}", p.x),
         format!("{:.2}", p.y),

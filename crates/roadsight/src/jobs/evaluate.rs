@@ -1,0 +1,478 @@
+//! The jobs that read and score: `inspect` a map, list the `sensors`, `evaluate` a scenario's
+//! sensors, score candidate poses (`evaluate_poses`), `generate` the synthetic site.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use serde_json::json;
+
+use super::text::{Table, pose_cells, thousands};
+use super::{Ctx, Output, done, json_done};
+use crate::grid::OccupancySpace;
+use crate::map;
+use crate::objective::{Beams, Evaluator, Metric};
+use crate::scenario::{self, Scenario};
+use crate::sensor::{self, Pose, SensorModel};
+use crate::{Error, Result};
+
+/// The bytes of `path`, a file `--resume` continues from (a checkpoint or a journal).
+///
+/// # Errors
+/// [`Error::Input`] naming the file when it cannot be read.
+pub fn read_to_resume(path: &Path) -> Result<Vec<u8>> {
+    std::fs::read(path).map_err(|e| {
+        Error::Input(format!(
+            "--resume: cannot read {}: {e}; run without --resume to start afresh",
+            path.display()
+        ))
+    })
+}
+
+pub(crate) fn threads() -> usize {
+    rayon::current_num_threads()
+}
+
+/// `roadsight inspect`: a map's format, points, bounds, CRS, units and classes.
+///
+/// # Errors
+/// When the map cannot be read.
+pub fn inspect(path: &Path, json: bool) -> Result<Output> {
+    let cloud = map::read_map(path)?;
+    let b = cloud.bounds();
+    let classes = cloud.classification.as_ref().map(|c| {
+        let mut counts = [0usize; 256];
+        for &k in c {
+            counts[k as usize] += 1;
+        }
+        counts
+            .iter()
+            .enumerate()
+            .filter(|(_, n)| **n > 0)
+            .map(|(k, n)| (k, *n))
+            .collect::<Vec<_>>()
+    });
+    if json {
+        return json_done(&json!({
+            "path": cloud.info.path,
+            "format": cloud.info.format.name(),
+            "variant": cloud.info.variant,
+            "points": cloud.points.len(),
+            "bounds": { "min": b.min, "max": b.max },
+            "crs": cloud.info.crs,
+            "units": cloud.info.units,
+            "classes": classes.as_ref().map(|c| c.iter().map(|(k, n)| json!({"class": k, "points": n})).collect::<Vec<_>>()),
+        }));
+    }
+    let mut s = String::new();
+    s += &format!("file     {}\n", path.display());
+    s += &format!(
+        "format   {} ({})\n",
+        cloud.info.format.name(),
+        cloud.info.variant
+    );
+    s += &format!("points   {}\n", thousands(cloud.points.len()));
+    s += &format!("min      {:.3} {:.3} {:.3}\n", b.min[0], b.min[1], b.min[2]);
+    s += &format!("max      {:.3} {:.3} {:.3}\n", b.max[0], b.max[1], b.max[2]);
+    s += &format!(
+        "size     {:.3} x {:.3} x {:.3}\n",
+        b.max[0] - b.min[0],
+        b.max[1] - b.min[1],
+        b.max[2] - b.min[2]
+    );
+    let crs = cloud
+        .info
+        .crs
+        .as_deref()
+        .unwrap_or("not stated in the file");
+    let crs_line = crs.lines().next().unwrap_or(crs);
+    let crs_short: String = crs_line.chars().take(100).collect();
+    s += &format!(
+        "crs      {}{}\n",
+        crs_short,
+        if crs_short.len() < crs.len() {
+            " ..."
+        } else {
+            ""
+        }
+    );
+    s += &format!(
+        "units    {}\n",
+        cloud
+            .info
+            .units
+            .as_deref()
+            .unwrap_or("not stated (roadsight assumes metres)")
+    );
+    if let Some(c) = classes {
+        let list: Vec<String> = c
+            .iter()
+            .map(|(k, n)| format!("{k}: {}", thousands(*n)))
+            .collect();
+        s += &format!("classes  {}\n", list.join(", "));
+    }
+    done(&s)
+}
+
+/// `roadsight sensors`: the preset catalogue.
+///
+/// # Errors
+/// When a preset does not parse (a bug).
+pub fn sensors(json: bool) -> Result<Output> {
+    let all = sensor::presets()?;
+    if json {
+        let v: Vec<_> = all
+            .iter()
+            .map(|m| {
+                json!({
+                    "name": m.name,
+                    "kind": m.kind_name(),
+                    "vendor": m.vendor,
+                    "channels": m.channels(),
+                    "vertical_span_deg": m.vertical_span_deg(),
+                    "range_m": m.range_m,
+                    "min_range_m": m.min_range_m,
+                    "beams_per_revolution": m.beams_per_revolution(),
+                    "source": m.source,
+                })
+            })
+            .collect();
+        return json_done(&serde_json::Value::Array(v));
+    }
+    let mut t = Table::new(&[
+        "preset",
+        "kind",
+        "vendor",
+        "channels",
+        "vertical deg",
+        "range m",
+        "beams/rev",
+    ]);
+    for m in &all {
+        let [lo, hi] = m.vertical_span_deg();
+        t.row(vec![
+            m.name.clone(),
+            m.kind_name().into(),
+            m.vendor.clone().unwrap_or_else(|| "-".into()),
+            m.channels().to_string(),
+            format!("{lo:.2} .. {hi:.2}"),
+            format!("{}", m.range_m),
+            thousands(m.beams_per_revolution()),
+        ]);
+    }
+    done(&format!(
+        "{}\nA custom sensor is a TOML file of the same shape: `model_file = \"my-lidar.toml\"` in a scenario.\n",
+        t.render()
+    ))
+}
+
+/// The scenario's fixed sensors, prepared for walking.
+pub(crate) struct Fixed {
+    pub(crate) labels: Vec<String>,
+    pub(crate) models: Vec<String>,
+    pub(crate) beams: Vec<Beams>,
+    pub(crate) poses: Vec<Pose>,
+}
+
+pub(crate) fn fixed_sensors(sc: &Scenario, space: &OccupancySpace) -> Result<Fixed> {
+    let fixed = sc.fixed_sensors(space)?;
+    let mut f = Fixed {
+        labels: Vec::new(),
+        models: Vec::new(),
+        beams: Vec::new(),
+        poses: Vec::new(),
+    };
+    for (_, s, p) in fixed {
+        f.labels.push(s.label.clone());
+        f.models.push(s.model.name.clone());
+        f.beams.push(Beams::new(&s.model));
+        f.poses.push(p);
+    }
+    Ok(f)
+}
+
+/// A pose as the JSON object of every result file (`x`, `y`, `z`, `roll_deg`, ...).
+pub fn pose_json(p: &Pose) -> serde_json::Value {
+    json!({"x": p.x, "y": p.y, "z": p.z, "roll_deg": p.roll_deg, "pitch_deg": p.pitch_deg, "yaw_deg": p.yaw_deg})
+}
+
+/// `n` voxels as a percentage of the space.
+pub fn percent(n: usize, space: &OccupancySpace) -> f64 {
+    100.0 * n as f64 / space.voxel_count() as f64
+}
+
+/// The scenario's occupancy space within `limit` bytes, and the milliseconds it took.
+///
+/// # Errors
+/// When the map does not load or the space does not fit, naming the scenario.
+pub fn load(sc: &Scenario, limit: u64) -> Result<(OccupancySpace, f64)> {
+    let t = Instant::now();
+    let (_cloud, space) = sc
+        .load_space(threads(), limit)
+        .map_err(|e| e.context(format!("scenario {}", sc.path.display())))?;
+    Ok((space, t.elapsed().as_secs_f64() * 1e3))
+}
+
+pub(crate) fn space_json(sc: &Scenario, space: &OccupancySpace) -> serde_json::Value {
+    let (inside, outside) = space.point_counts();
+    json!({
+        "scenario": sc.path,
+        "map": sc.map_path,
+        "traversal": sc.traversal.name(),
+        "metric": sc.metric.name(),
+        "grid": space.dims(),
+        "voxel_m": space.voxel_m(),
+        "space_min": space.spec().min,
+        "space_max": space.grid_max(),
+        "voxels": space.voxel_count(),
+        "weighted_voxels": space.weighted_count(),
+        "points_inside": inside,
+        "points_outside": outside,
+        "threads": threads(),
+    })
+}
+
+/// `roadsight evaluate`: the scenario's fixed sensors scored alone and together; with `out`,
+/// `result.json` and the report there.
+///
+/// # Errors
+/// Bad input (no fixed sensor, a map that does not load), or a file that cannot be written.
+pub fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
+    let limit = ctx.limit_bytes;
+    let (space, load_ms) = load(sc, limit)?;
+    let f = fixed_sensors(sc, &space)?;
+    if f.beams.is_empty() {
+        return Err(Error::Input(format!(
+            "{}: no sensor has a fixed `pose`; add a [[sensors]] entry with `model` and `pose`",
+            sc.path.display()
+        )));
+    }
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let placed: Vec<(&Beams, Pose)> = f.beams.iter().zip(&f.poses).map(|(b, p)| (b, *p)).collect();
+    let t = Instant::now();
+    let r = eval.evaluate(&placed);
+    let elapsed_ms = t.elapsed().as_secs_f64() * 1e3;
+    let mut said = String::new();
+    if let Some(out) = out {
+        super::create_dir(out)?;
+        let mut v = space_json(sc, &space);
+        v["lo"] = json!(r.total);
+        v["sensors"] = json!((0..f.beams.len()).map(|i| json!({"label": f.labels[i], "model": f.models[i], "pose": pose_json(&f.poses[i]), "alone": r.alone[i], "gain": r.gain[i]})).collect::<Vec<_>>());
+        crate::fsutil::write_file(
+            &out.join("result.json"),
+            format!("{}\n", serde_json::to_string_pretty(&v)?).as_bytes(),
+        )?;
+        let name = if sc.metric == Metric::Lo {
+            "LO"
+        } else {
+            "surface"
+        };
+        let rep = super::report::Report {
+            title: format!("evaluate {}", sc.path.display()),
+            summary: vec![format!(
+                "{name} {} of {} voxels ({:.2} %), {} sensors",
+                thousands(r.total),
+                thousands(space.voxel_count()),
+                percent(r.total, &space),
+                f.beams.len()
+            )],
+            sensors: super::report::scored(
+                sc,
+                (0..f.beams.len())
+                    .map(|i| (f.labels[i].as_str(), f.models[i].as_str(), f.poses[i])),
+                &r.alone,
+                &r.gain,
+                &f.beams,
+            ),
+            series: Vec::new(),
+            value_name: name,
+            x_name: "generation",
+            extra_html: String::new(),
+        };
+        said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+    }
+    if json {
+        let mut v = space_json(sc, &space);
+        v["lo"] = json!(r.total);
+        v["lo_percent"] = json!(percent(r.total, &space));
+        v["sensors"] = json!(
+            (0..f.beams.len())
+                .map(|i| json!({
+                    "label": f.labels[i],
+                    "model": f.models[i],
+                    "pose": pose_json(&f.poses[i]),
+                    "lo": r.alone[i],
+                    "lo_percent": percent(r.alone[i], &space),
+                    "gain": r.gain[i],
+                }))
+                .collect::<Vec<_>>()
+        );
+        v["load_ms"] = json!(load_ms);
+        v["elapsed_ms"] = json!(elapsed_ms);
+        return json_done(&v);
+    }
+    let [w, d, h] = space.dims();
+    let (inside, outside) = space.point_counts();
+    let name = if sc.metric == Metric::Lo {
+        "LO"
+    } else {
+        "surface"
+    };
+    let mut s = format!(
+        "space    {w} x {d} x {h} voxels of {} m ({} voxels), {} weighted\n\
+         points   {} inside, {} outside the space\n\
+         walk     {}, metric {}\n\n",
+        space.voxel_m(),
+        thousands(space.voxel_count()),
+        thousands(space.weighted_count()),
+        thousands(inside),
+        thousands(outside),
+        sc.traversal.name(),
+        sc.metric.name(),
+    );
+    let mut t = Table::new(&[
+        "sensor", "model", "x", "y", "z", "roll", "pitch", "yaw", name, "%", "gain",
+    ]);
+    for i in 0..f.beams.len() {
+        let p = f.poses[i];
+        let mut row = vec![f.labels[i].clone(), f.models[i].clone()];
+        row.extend(pose_cells(&p));
+        row.extend([
+            thousands(r.alone[i]),
+            format!("{:.3}", percent(r.alone[i], &space)),
+            thousands(r.gain[i]),
+        ]);
+        t.row(row);
+    }
+    t.row(vec![
+        "all together".into(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        String::new(),
+        thousands(r.total),
+        format!("{:.3}", percent(r.total, &space)),
+        String::new(),
+    ]);
+    s += &t.render();
+    s += &format!(
+        "\nmap read and voxelised in {load_ms:.0} ms, sensors walked in {elapsed_ms:.1} ms\n{said}"
+    );
+    done(&s)
+}
+
+fn candidate_model(sc: &Scenario, model: Option<&str>) -> Result<SensorModel> {
+    match model {
+        Some(m) if m.ends_with(".toml") => Ok(SensorModel::from_file(m)?),
+        Some(m) => Ok(sensor::preset(m)?),
+        None => sc.sensors.first().map(|s| s.model.clone()).ok_or_else(|| {
+            Error::Input("--poses needs --model or a scenario with a sensor".into())
+        }),
+    }
+}
+
+/// `roadsight evaluate --poses`: each candidate pose of a CSV scored beside the fixed sensors.
+///
+/// # Errors
+/// Bad input (the CSV, a pose outside the space, the model), or a map that does not load.
+pub fn evaluate_poses(
+    sc: &Scenario,
+    poses_path: &PathBuf,
+    model: Option<&str>,
+    json: bool,
+    limit: u64,
+) -> Result<Output> {
+    let poses = scenario::read_poses_csv(poses_path)?;
+    let model = candidate_model(sc, model)?;
+    let (space, load_ms) = load(sc, limit)?;
+    for (i, p) in poses.iter().enumerate() {
+        scenario::check_inside(
+            &space,
+            p,
+            &format!("{} line of pose {}", poses_path.display(), i + 1),
+        )?;
+    }
+    let f = fixed_sensors(sc, &space)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let placed: Vec<(&Beams, Pose)> = f.beams.iter().zip(&f.poses).map(|(b, p)| (b, *p)).collect();
+    let fixed = eval.union_of(&placed);
+    let base = fixed.count_ones();
+    let beams = Beams::new(&model);
+    let t = Instant::now();
+    let scores = eval.score_all(&fixed, &beams, &poses);
+    let elapsed_ms = t.elapsed().as_secs_f64() * 1e3;
+    let ms_per_pose = elapsed_ms / poses.len() as f64;
+    if json {
+        let mut v = space_json(sc, &space);
+        v["model"] = json!(model.name);
+        v["fixed_lo"] = json!(base);
+        v["fixed_sensors"] = json!(f.labels);
+        v["results"] = json!(
+            poses
+                .iter()
+                .zip(&scores)
+                .map(|(p, s)| json!({
+                    "pose": pose_json(p),
+                    "lo": s.total,
+                    "lo_percent": percent(s.total, &space),
+                    "alone": s.alone,
+                    "gain": s.gain,
+                }))
+                .collect::<Vec<_>>()
+        );
+        v["poses"] = json!(poses.len());
+        v["load_ms"] = json!(load_ms);
+        v["elapsed_ms"] = json!(elapsed_ms);
+        v["ms_per_pose"] = json!(ms_per_pose);
+        return json_done(&v);
+    }
+    let name = if sc.metric == Metric::Lo {
+        "LO"
+    } else {
+        "surface"
+    };
+    let mut t = Table::new(&[
+        "#", "x", "y", "z", "roll", "pitch", "yaw", name, "alone", "gain",
+    ]);
+    for (i, (p, s)) in poses.iter().zip(&scores).enumerate() {
+        t.row(vec![
+            (i + 1).to_string(),
+            format!("{:.2}", p.x),
+            format!("{:.2}", p.y),
+            format!("{:.2}", p.z),
+            format!("{:.1}", p.roll_deg),
+            format!("{:.1}", p.pitch_deg),
+            format!("{:.1}", p.yaw_deg),
+            thousands(s.total),
+            thousands(s.alone),
+            thousands(s.gain),
+        ]);
+    }
+    done(&format!(
+        "{} candidate {} poses beside {} fixed sensor(s) ({name} {}):\n\n{}\n{:.2} ms per pose on {} thread(s)\n",
+        poses.len(),
+        model.name,
+        f.beams.len(),
+        thousands(base),
+        t.render(),
+        ms_per_pose,
+        threads()
+    ))
+}
+
+/// `roadsight generate intersection`: the synthetic intersection as a map file.
+///
+/// # Errors
+/// When the file cannot be written.
+pub fn generate(seed: u64, out: &Path, ctx: &Ctx<'_>) -> Result<Output> {
+    let site = crate::synth::intersection(seed);
+    map::write_map(out, &site.points, Some(&site.classification))?;
+    ctx.observer.note(&format!(
+        "wrote {} points of the synthetic intersection (seed {seed}) to {}",
+        thousands(site.points.len()),
+        out.display()
+    ));
+    done("")
+}

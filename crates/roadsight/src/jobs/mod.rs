@@ -1,0 +1,223 @@
+//! roadsight's jobs, for every front end: the command line, and from here on the Python
+//! package and the city runner, call these functions and get the same files and the same JSON.
+//!
+//! A job takes a validated [`Scenario`](crate::scenario::Scenario) (or its own typed inputs), a
+//! [`Ctx`] and writes its result files; it returns an [`Output`]: the summary for a terminal, or
+//! where a long run stopped. Progress, notes and cancellation go through the [`Observer`] of the
+//! [`Ctx`] (in the spirit of argmin's `Observe`): a GA or ES run the observer cancels stops after
+//! the generation or epoch in progress, with its checkpoint written, and resumes exactly
+//! ([`optimize::Resume`]).
+//!
+//! The jobs: [`evaluate::evaluate`] and [`evaluate::evaluate_poses`] (score the scenario's
+//! sensors or a list of poses), [`optimize::optimize`] (Kim et al.'s GA), [`optimize::optimize_es`]
+//! (AutoSCOOP), [`placement::optimize`] (greedy, exact, auto), [`placement::compare`],
+//! [`optimize::sweep`], [`site::from_osm`], [`site::from_cityjson`], [`site::from_mesh`],
+//! [`evaluate::inspect`], [`evaluate::sensors`], [`evaluate::generate`] and [`demo::demo`].
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+pub mod demo;
+pub mod evaluate;
+pub mod journal;
+pub mod optimize;
+pub mod placement;
+pub mod report;
+pub mod site;
+pub mod text;
+
+/// Where a job stands, handed to [`Observer::progress`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Progress<'a> {
+    /// What is running: `"walking"`, `"GA #1"`, `"es"`, `"compare"`. A new stage starts a new
+    /// bar.
+    pub stage: &'a str,
+    /// Steps done (generations, poses, runs).
+    pub step: u64,
+    /// Steps in all, when known (a spinner when not).
+    pub steps: Option<u64>,
+    /// The best objective value so far, where the job has one.
+    pub best: Option<f64>,
+    /// Poses walked so far, where the job counts them.
+    pub evaluations: Option<usize>,
+    /// Seconds since the stage began.
+    pub elapsed_s: f64,
+    /// Seconds left at the stage's pace so far, when the steps are known.
+    pub eta_s: Option<f64>,
+    /// A short line for a terminal: `best LO 148,203  412 poses/s`.
+    pub message: &'a str,
+    /// The stage has ended.
+    pub done: bool,
+    /// A front end that draws bars keeps this stage's bar on screen when it ends.
+    pub keep: bool,
+}
+
+/// What a job tells its caller while it runs. Every method has a default that does nothing, so
+/// an observer implements what it uses. Called from the job's worker threads, hence `Sync`.
+pub trait Observer: Sync {
+    /// Where the job stands.
+    fn progress(&self, _progress: &Progress<'_>) {}
+    /// A line for the user that is not the result: a file written, what to do next.
+    fn note(&self, _message: &str) {}
+    /// Whether to stop: a GA or ES run then stops after the generation or epoch in progress,
+    /// its checkpoint written.
+    fn cancelled(&self) -> bool {
+        false
+    }
+}
+
+/// An observer that ignores everything (nothing cancels).
+pub struct Silent;
+
+impl Observer for Silent {}
+
+/// What every job runs with.
+pub struct Ctx<'a> {
+    /// Where progress, notes and cancellation go.
+    pub observer: &'a dyn Observer,
+    /// The memory limit of the occupancy space and the coverage sets, in bytes.
+    pub limit_bytes: u64,
+    /// Write report.html (and its coverage clouds and maps) beside the result files.
+    pub reports: bool,
+}
+
+impl<'a> Ctx<'a> {
+    /// A context with `observer`, the default memory limit (8 GiB) and reports on.
+    pub fn new(observer: &'a dyn Observer) -> Ctx<'a> {
+        Ctx {
+            observer,
+            limit_bytes: 8 << 30,
+            reports: true,
+        }
+    }
+}
+
+/// What a job hands back.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Output {
+    /// The job ran to its end: the summary for a terminal (the result files are written).
+    Done(String),
+    /// A GA or ES run stopped before its end: its checkpoint, and how to continue.
+    Stopped {
+        /// The checkpoint file.
+        checkpoint: PathBuf,
+        /// The command that continues the run.
+        resume: String,
+        /// Stopped because the observer cancelled (not a `stop_after` limit).
+        cancelled: bool,
+    },
+}
+
+impl Output {
+    /// The summary of a finished job (empty for a stopped one).
+    pub fn text(&self) -> &str {
+        match self {
+            Output::Done(t) => t,
+            Output::Stopped { .. } => "",
+        }
+    }
+}
+
+/// Times one stage and reports it to an observer.
+pub(crate) struct Stage<'a> {
+    observer: &'a dyn Observer,
+    name: String,
+    steps: Option<u64>,
+    started: Instant,
+    keep: bool,
+    count: std::sync::atomic::AtomicU64,
+}
+
+impl<'a> Stage<'a> {
+    /// A stage of `steps` steps (`None`: not known).
+    pub(crate) fn new(observer: &'a dyn Observer, name: &str, steps: Option<u64>) -> Stage<'a> {
+        Stage {
+            observer,
+            name: name.to_string(),
+            steps,
+            started: Instant::now(),
+            keep: false,
+            count: std::sync::atomic::AtomicU64::new(0),
+        }
+    }
+
+    /// The stage's bar stays on screen when it ends.
+    pub(crate) fn kept(mut self) -> Self {
+        self.keep = true;
+        self
+    }
+
+    /// Reports `step` of the stage.
+    pub(crate) fn step(
+        &self,
+        step: u64,
+        best: Option<f64>,
+        evaluations: Option<usize>,
+        message: &str,
+    ) {
+        self.send(step, best, evaluations, message, false);
+    }
+
+    /// Counts one step done (from any thread) and reports it.
+    pub(crate) fn inc(&self) {
+        let n = self
+            .count
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+            + 1;
+        self.send(n, None, None, "", false);
+    }
+
+    /// Reports the end of a stage counted with [`Stage::inc`].
+    pub(crate) fn finish(&self) {
+        self.done(self.count.load(std::sync::atomic::Ordering::Relaxed));
+    }
+
+    /// Reports the stage's end.
+    pub(crate) fn done(&self, step: u64) {
+        self.send(step, None, None, "", true);
+    }
+
+    fn send(
+        &self,
+        step: u64,
+        best: Option<f64>,
+        evaluations: Option<usize>,
+        message: &str,
+        done: bool,
+    ) {
+        let elapsed_s = self.started.elapsed().as_secs_f64();
+        let eta_s = self.steps.and_then(|n| {
+            (step > 0 && step <= n).then(|| elapsed_s / step as f64 * (n - step) as f64)
+        });
+        self.observer.progress(&Progress {
+            stage: &self.name,
+            step,
+            steps: self.steps,
+            best,
+            evaluations,
+            elapsed_s,
+            eta_s,
+            message,
+            done,
+            keep: self.keep,
+        });
+    }
+}
+
+/// A finished job's summary.
+pub(crate) fn done(text: &str) -> crate::Result<Output> {
+    Ok(Output::Done(text.to_string()))
+}
+
+/// A finished job whose summary is `v` as pretty JSON (the `--json` of the commands).
+pub(crate) fn json_done(v: &serde_json::Value) -> crate::Result<Output> {
+    Ok(Output::Done(format!(
+        "{}\n",
+        serde_json::to_string_pretty(v)?
+    )))
+}
+
+/// Creates folder `dir` and its parents.
+pub(crate) fn create_dir(dir: &std::path::Path) -> crate::Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(dir, e))
+}
