@@ -4,12 +4,11 @@
 use std::io::Write;
 
 use anyhow::Result;
-use roadsight::jobs::optimize::Resume;
+use roadsight::jobs::optimize::{OptimizeOpts, Resume};
 use roadsight::jobs::{self, Ctx, Output, placement, site};
 use roadsight::objective::Metric;
-use roadsight::placement::Method;
 use roadsight::raycast::Traversal;
-use roadsight::scenario::Scenario;
+use roadsight::scenario::{MethodName, Scenario};
 
 use crate::args::{Cli, Command, GenerateSite, MethodArg, MetricArg, SiteSource, TraversalArg};
 use crate::observe::Bars;
@@ -142,87 +141,32 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                     .into());
                 }
             };
-            let resume = Resume {
-                resume: resume.is_some(),
-                stop_after,
-            };
             ctx.reports = !no_report;
             let sc = Scenario::from_file(&scenario)?;
-            let kind = sc
-                .objective
-                .as_ref()
-                .and_then(|o| o.get("kind"))
-                .and_then(|k| k.as_str());
-            let ground = match kind {
-                None | Some("lo") => false,
-                Some("ground_coverage") => true,
-                Some(other) => {
-                    return Err(BadInput(format!(
-                        "{}: objective.kind = \"{other}\" is not known; use \"lo\" (Kim et al.) or \"ground_coverage\" (AutoSCOOP)",
-                        sc.path.display()
-                    ))
-                    .into());
-                }
-            };
-            let method = match method {
-                Some(m) => m,
-                None => match sc.optimize.as_ref().and_then(|t| t.get("method")) {
-                    None => {
-                        if ground {
-                            MethodArg::Es
-                        } else {
-                            MethodArg::Ga
-                        }
-                    }
-                    Some(v) => match v.as_str() {
-                        Some("ga") => MethodArg::Ga,
-                        Some("es") => MethodArg::Es,
-                        Some("greedy") => MethodArg::Greedy,
-                        Some("exact") => MethodArg::Exact,
-                        Some("auto") => MethodArg::Auto,
-                        _ => {
-                            return Err(BadInput(format!(
-                                "{}: optimize.method = {v} is not known; use one of \"ga\", \"es\", \"greedy\", \"exact\", \"auto\"",
-                                sc.path.display()
-                            ))
-                            .into());
-                        }
-                    },
+            let opts = OptimizeOpts {
+                method: method.map(|m| match m {
+                    MethodArg::Ga => MethodName::Ga,
+                    MethodArg::Es => MethodName::Es,
+                    MethodArg::Greedy => MethodName::Greedy,
+                    MethodArg::Exact => MethodName::Exact,
+                    MethodArg::Auto => MethodName::Auto,
+                }),
+                seed,
+                population,
+                generations,
+                solver,
+                time_limit_s: time_limit,
+                resume: Resume {
+                    resume: resume.is_some(),
+                    stop_after,
                 },
             };
-            if (resume.resume || stop_after.is_some())
-                && !matches!(method, MethodArg::Ga | MethodArg::Es)
-            {
-                return Err(BadInput(
-                    "--resume and --stop-after apply to the searches that run for long, ga and es; greedy, exact and auto run to their end (exact: within --time-limit)"
-                        .into(),
-                )
-                .into());
+            // Ctrl-C stops the runs that checkpoint after their generation; it ends the others.
+            let m = opts.method.map_or_else(|| sc.method(), Ok)?;
+            if matches!(m, MethodName::Ga | MethodName::Es) {
+                bars.catch_interrupts();
             }
-            let placement = |m, ctx: &Ctx<'_>| {
-                placement::optimize(&sc, &out, m, seed, solver.as_deref(), time_limit, ctx)
-            };
-            match (method, ground) {
-                (MethodArg::Ga, false) => {
-                    bars.catch_interrupts();
-                    let p = jobs::optimize::params(&sc, seed, population, generations)?;
-                    jobs::optimize::optimize(&sc, &out, &p, &resume, ctx)?
-                }
-                (MethodArg::Es, true) => {
-                    bars.catch_interrupts();
-                    jobs::optimize::optimize_es(&sc, &out, seed, &resume, ctx)?
-                }
-                (MethodArg::Ga, true) | (MethodArg::Es, false) => {
-                    return Err(BadInput(format!(
-                        "{}: method ga places lidars for LO (objective kind \"lo\"), method es sensors for ground_coverage; use greedy, exact or auto for either",
-                        sc.path.display()
-                    ))
-                    .into());
-                }
-                (MethodArg::Greedy, _) => placement(Method::Greedy, ctx)?,
-                (MethodArg::Exact, _) => placement(Method::Exact, ctx)?,
-                (MethodArg::Auto, _) => placement(Method::Auto, ctx)?,
-            }
+            jobs::optimize::run(&sc, &out, &opts, ctx)?
         }
         Command::Sweep {
             scenario,

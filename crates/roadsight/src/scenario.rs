@@ -512,6 +512,97 @@ pub fn read_poses_csv(path: impl AsRef<Path>) -> Result<Vec<Pose>> {
     Ok(poses)
 }
 
+/// What a scenario optimises: its `[objective] kind`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ObjectiveKind {
+    /// Kim et al.'s lidar occupancy (the default).
+    Lo,
+    /// AutoSCOOP's ground coverage of target areas from sensor areas.
+    GroundCoverage,
+}
+
+/// How a scenario is optimised: its `[optimize] method`, or `--method`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MethodName {
+    /// Kim et al.'s genetic algorithm, one searched sensor after another (LO).
+    Ga,
+    /// AutoSCOOP's evolution strategy, one sensor at a time until the goal (ground coverage).
+    Es,
+    /// Lazy greedy and swap search over candidates, with an optimality bound.
+    Greedy,
+    /// The MILP over candidates, warm-started from greedy.
+    Exact,
+    /// `exact` when the model is small, else `greedy`.
+    Auto,
+}
+
+impl Scenario {
+    /// The `[objective] kind` (`lo` when the table or key is absent).
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming the file for a kind that is not known.
+    pub fn objective_kind(&self) -> Result<ObjectiveKind> {
+        match self.objective.as_ref().and_then(|o| o.get("kind")) {
+            None => Ok(ObjectiveKind::Lo),
+            Some(v) => match v.as_str() {
+                Some("lo") => Ok(ObjectiveKind::Lo),
+                Some("ground_coverage") => Ok(ObjectiveKind::GroundCoverage),
+                _ => Err(Error::field(
+                    "objective.kind",
+                    format!(
+                        "{v} is not known; use \"lo\" (Kim et al.) or \"ground_coverage\" (AutoSCOOP)"
+                    ),
+                )
+                .in_file(&self.path)),
+            },
+        }
+    }
+
+    /// The `[optimize] method`, else the objective's own search: `ga` for LO, `es` for ground
+    /// coverage.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming the file for a method that is not known, or a kind that
+    /// is not known.
+    pub fn method(&self) -> Result<MethodName> {
+        let Some(v) = self.optimize.as_ref().and_then(|t| t.get("method")) else {
+            return Ok(match self.objective_kind()? {
+                ObjectiveKind::Lo => MethodName::Ga,
+                ObjectiveKind::GroundCoverage => MethodName::Es,
+            });
+        };
+        v.clone().try_into::<MethodName>().map_err(|_| {
+            Error::field(
+                "optimize.method",
+                format!(
+                    "{v} is not known; use one of \"ga\", \"es\", \"greedy\", \"exact\", \"auto\""
+                ),
+            )
+            .in_file(&self.path)
+        })
+    }
+
+    /// The target grid's cell edge of a ground-coverage objective, `[objective] cell_m` (1 m).
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming the file when it is not a positive number.
+    pub fn cell_m(&self) -> Result<f64> {
+        match self.objective.as_ref().and_then(|o| o.get("cell_m")) {
+            None => Ok(1.0),
+            Some(v) => v
+                .as_float()
+                .or_else(|| v.as_integer().map(|i| i as f64))
+                .filter(|c| c.is_finite() && *c > 0.0)
+                .ok_or_else(|| {
+                    Error::field("objective.cell_m", "must be a positive number of metres")
+                        .in_file(&self.path)
+                }),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

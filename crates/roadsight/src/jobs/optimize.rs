@@ -9,7 +9,7 @@ use crate::objective::{Beams, Evaluation, Evaluator};
 use crate::optimize::ga::{GaParams, Generation};
 use crate::optimize::search::COMPONENTS;
 use crate::optimize::sequential::{self, Checkpoint, Placed, Placement};
-use crate::scenario::Scenario;
+use crate::scenario::{MethodName, ObjectiveKind, Scenario};
 use crate::{Error, Result};
 use rayon::prelude::*;
 use serde_json::json;
@@ -17,6 +17,71 @@ use serde_json::json;
 use super::evaluate::{load, percent, pose_json};
 use super::text::{Table, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
+
+/// What `optimize` runs with beyond the scenario: the command line's overrides.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct OptimizeOpts {
+    /// The method, instead of the scenario's (`[optimize] method`, else its objective's search).
+    pub method: Option<MethodName>,
+    /// The seed, instead of `[optimize] seed`.
+    pub seed: Option<u64>,
+    /// The GA's population, instead of `[optimize] population`.
+    pub population: Option<usize>,
+    /// The GA's generations, instead of `[optimize] generations`.
+    pub generations: Option<usize>,
+    /// The MILP solver of `exact` and `auto` (`microlp`, `highs`).
+    pub solver: Option<String>,
+    /// The MILP's time limit in seconds.
+    pub time_limit_s: Option<f64>,
+    /// Resume or stop the GA and the ES.
+    pub resume: Resume,
+}
+
+/// `roadsight optimize`: the scenario's method (or `opts.method`) on its objective, the result
+/// files written into `out`.
+///
+/// # Errors
+/// Bad input (the scenario, a method that does not fit the objective, resuming a method that
+/// does not checkpoint), or a file that cannot be written.
+pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Result<Output> {
+    let ground = sc.objective_kind()? == ObjectiveKind::GroundCoverage;
+    let method = match opts.method {
+        Some(m) => m,
+        None => sc.method()?,
+    };
+    let long = matches!(method, MethodName::Ga | MethodName::Es);
+    if (opts.resume.resume || opts.resume.stop_after.is_some()) && !long {
+        return Err(Error::Input(
+            "--resume and --stop-after apply to the searches that run for long, ga and es; greedy, exact and auto run to their end (exact: within --time-limit)"
+                .into(),
+        ));
+    }
+    let placement = |m| {
+        super::placement::optimize(
+            sc,
+            out,
+            m,
+            opts.seed,
+            opts.solver.as_deref(),
+            opts.time_limit_s,
+            ctx,
+        )
+    };
+    match (method, ground) {
+        (MethodName::Ga, false) => {
+            let p = params(sc, opts.seed, opts.population, opts.generations)?;
+            optimize(sc, out, &p, &opts.resume, ctx)
+        }
+        (MethodName::Es, true) => optimize_es(sc, out, opts.seed, &opts.resume, ctx),
+        (MethodName::Ga, true) | (MethodName::Es, false) => Err(Error::Input(format!(
+            "{}: method ga places lidars for LO (objective kind \"lo\"), method es sensors for ground_coverage; use greedy, exact or auto for either",
+            sc.path.display()
+        ))),
+        (MethodName::Greedy, _) => placement(crate::placement::Method::Greedy),
+        (MethodName::Exact, _) => placement(crate::placement::Method::Exact),
+        (MethodName::Auto, _) => placement(crate::placement::Method::Auto),
+    }
+}
 
 /// The GA's parameters from the scenario's `[optimize]`, with the command line's overrides.
 pub fn params(
@@ -761,13 +826,7 @@ pub fn optimize_es(
     if let Some(s) = seed {
         p.seed = s;
     }
-    let cell_m = match sc.objective.as_ref().and_then(|o| o.get("cell_m")) {
-        None => 1.0,
-        Some(v) => v
-            .as_float()
-            .or_else(|| v.as_integer().map(|i| i as f64))
-            .ok_or_else(|| Error::Input("objective.cell_m must be a number of metres".into()))?,
-    };
+    let cell_m = sc.cell_m()?;
     let model = sc
         .sensors
         .iter()

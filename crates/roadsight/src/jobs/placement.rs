@@ -664,12 +664,7 @@ fn ground_plan(
 ) -> Result<GroundPlan> {
     let started = Instant::now();
     let es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
-    let cell_m = sc
-        .objective
-        .as_ref()
-        .and_then(|o| o.get("cell_m"))
-        .and_then(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
-        .unwrap_or(1.0);
+    let cell_m = sc.cell_m()?;
     if sc.target_areas.is_empty() || sc.sensor_areas.is_empty() {
         return Err(Error::Input(format!(
             "{}: a ground_coverage objective needs [[target_areas]] and [[sensor_areas]] polygons",
@@ -967,11 +962,7 @@ fn optimize_ground(
 
 /// Whether the scenario asks for ground coverage (AutoSCOOP) rather than LO.
 fn is_ground(sc: &Scenario) -> bool {
-    sc.objective
-        .as_ref()
-        .and_then(|o| o.get("kind"))
-        .and_then(|k| k.as_str())
-        == Some("ground_coverage")
+    sc.objective_kind().ok() == Some(crate::scenario::ObjectiveKind::GroundCoverage)
 }
 
 /// `roadsight compare` for a ground-coverage scenario: AutoSCOOP's evolution strategy, greedy
@@ -1016,12 +1007,7 @@ fn compare_ground(
         .ok_or_else(|| {
             Error::Input("give the model to add as [[sensors]] model = \"...\"".into())
         })?;
-    let cell_m = sc
-        .objective
-        .as_ref()
-        .and_then(|o| o.get("cell_m"))
-        .and_then(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
-        .unwrap_or(1.0);
+    let cell_m = sc.cell_m()?;
     // Per seed: sensors, coverage, masts, poses cast, seconds, (lower bound, proven minimal).
     type Run = (usize, f64, usize, usize, f64, Option<(f64, bool)>);
     let mut rows: Vec<(String, Vec<Run>)> = Vec::new();

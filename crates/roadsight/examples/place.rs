@@ -1,0 +1,33 @@
+//! Places one Pandar40P beside the reference lidar of the shipped Helsinki site with Kim et
+//! al.'s GA, through the library's job API, and prints the result as JSON (the `result.json`
+//! that `roadsight optimize` writes): `cargo run --release -p roadsight --example place`.
+use roadsight::jobs::optimize::{Resume, optimize, params};
+use roadsight::jobs::{Ctx, Output, Silent};
+use roadsight::optimize::ga::TwoOpt;
+use roadsight::scenario::Scenario;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/helsinki/kim.toml"
+    );
+    let mut sc = Scenario::from_file(path)?;
+    sc.sensors.retain(|s| s.label != "GA #2"); // the reference and one lidar to place
+    // The demo's budget, seconds: population 24, 12 generations, 2-opt sampled (the scenario's
+    // is the paper's: 100 x 300, 2-opt to a local optimum).
+    let mut p = params(&sc, None, Some(24), Some(12))?;
+    p.two_opt = TwoOpt::Sampled;
+    let out = std::env::temp_dir().join(format!("roadsight-place-{}", std::process::id()));
+    let ctx = Ctx {
+        reports: false, // result.json and history.csv only
+        ..Ctx::new(&Silent)
+    };
+    if let Output::Done(summary) = optimize(&sc, &out, &p, &Resume::default(), &ctx)? {
+        eprint!("{summary}");
+    }
+    let result: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("result.json"))?)?;
+    println!("{}", serde_json::to_string_pretty(&result)?);
+    std::fs::remove_dir_all(&out)?;
+    Ok(())
+}
