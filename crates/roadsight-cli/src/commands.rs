@@ -162,7 +162,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 },
             };
             // Ctrl-C stops the runs that checkpoint after their generation; it ends the others.
-            let m = opts.method.map_or_else(|| sc.method(), Ok)?;
+            let m = opts.method.unwrap_or(sc.plan.method);
             if matches!(m, MethodName::Ga | MethodName::Es) {
                 bars.catch_interrupts();
             }

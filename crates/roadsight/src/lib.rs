@@ -47,6 +47,7 @@ pub mod map;
 pub mod objective;
 pub mod optimize;
 pub mod placement;
+pub mod plan;
 pub mod raycast;
 pub mod results;
 pub mod scenario;

@@ -23,6 +23,7 @@ use serde::Deserialize;
 use crate::grid::{self, OccupancySpace, SpaceSpec};
 use crate::map::{self, PointCloud};
 use crate::objective::Metric;
+pub use crate::plan::{MethodName, ObjectiveKind, Plan};
 use crate::raycast::Traversal;
 use crate::sensor::{self, Pose, SensorModel};
 use crate::{Error, Result};
@@ -136,10 +137,9 @@ pub struct Scenario {
     pub metric: Metric,
     /// The sensors, in file order.
     pub sensors: Vec<ScenarioSensor>,
-    /// The `[optimize]` table, kept for the optimizers.
-    pub optimize: Option<toml::Table>,
-    /// The `[objective]` table, kept for the optimizers.
-    pub objective: Option<toml::Table>,
+    /// The `[objective]` and `[optimize]` tables, typed: what to optimise, how, and every
+    /// method's parameters.
+    pub plan: Plan,
     /// The `[[target_areas]]` polygons (site x, y): the ground to cover.
     pub target_areas: Vec<Vec<[f64; 2]>>,
     /// The `[[sensor_areas]]` polygons (site x, y): where masts may stand.
@@ -203,12 +203,8 @@ impl Scenario {
             voxel_m,
         };
         probe.validate()?;
-        let ground_coverage = raw
-            .objective
-            .as_ref()
-            .and_then(|o| o.get("kind"))
-            .and_then(|k| k.as_str())
-            == Some("ground_coverage");
+        let plan = Plan::from_tables(raw.objective.as_ref(), raw.optimize.as_ref(), text, path)?;
+        let ground_coverage = plan.kind == ObjectiveKind::GroundCoverage;
         let mut sensors = Vec::with_capacity(raw.sensors.len());
         for (i, s) in raw.sensors.into_iter().enumerate() {
             let field = format!("sensors[{i}]");
@@ -322,8 +318,7 @@ impl Scenario {
             traversal: raw.evaluation.traversal,
             metric: raw.evaluation.metric,
             sensors,
-            optimize: raw.optimize,
-            objective: raw.objective,
+            plan,
         })
     }
 
@@ -510,97 +505,6 @@ pub fn read_poses_csv(path: impl AsRef<Path>) -> Result<Vec<Pose>> {
         ));
     }
     Ok(poses)
-}
-
-/// What a scenario optimises: its `[objective] kind`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ObjectiveKind {
-    /// Kim et al.'s lidar occupancy (the default).
-    Lo,
-    /// AutoSCOOP's ground coverage of target areas from sensor areas.
-    GroundCoverage,
-}
-
-/// How a scenario is optimised: its `[optimize] method`, or `--method`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum MethodName {
-    /// Kim et al.'s genetic algorithm, one searched sensor after another (LO).
-    Ga,
-    /// AutoSCOOP's evolution strategy, one sensor at a time until the goal (ground coverage).
-    Es,
-    /// Lazy greedy and swap search over candidates, with an optimality bound.
-    Greedy,
-    /// The MILP over candidates, warm-started from greedy.
-    Exact,
-    /// `exact` when the model is small, else `greedy`.
-    Auto,
-}
-
-impl Scenario {
-    /// The `[objective] kind` (`lo` when the table or key is absent).
-    ///
-    /// # Errors
-    /// [`Error::InvalidField`] naming the file for a kind that is not known.
-    pub fn objective_kind(&self) -> Result<ObjectiveKind> {
-        match self.objective.as_ref().and_then(|o| o.get("kind")) {
-            None => Ok(ObjectiveKind::Lo),
-            Some(v) => match v.as_str() {
-                Some("lo") => Ok(ObjectiveKind::Lo),
-                Some("ground_coverage") => Ok(ObjectiveKind::GroundCoverage),
-                _ => Err(Error::field(
-                    "objective.kind",
-                    format!(
-                        "{v} is not known; use \"lo\" (Kim et al.) or \"ground_coverage\" (AutoSCOOP)"
-                    ),
-                )
-                .in_file(&self.path)),
-            },
-        }
-    }
-
-    /// The `[optimize] method`, else the objective's own search: `ga` for LO, `es` for ground
-    /// coverage.
-    ///
-    /// # Errors
-    /// [`Error::InvalidField`] naming the file for a method that is not known, or a kind that
-    /// is not known.
-    pub fn method(&self) -> Result<MethodName> {
-        let Some(v) = self.optimize.as_ref().and_then(|t| t.get("method")) else {
-            return Ok(match self.objective_kind()? {
-                ObjectiveKind::Lo => MethodName::Ga,
-                ObjectiveKind::GroundCoverage => MethodName::Es,
-            });
-        };
-        v.clone().try_into::<MethodName>().map_err(|_| {
-            Error::field(
-                "optimize.method",
-                format!(
-                    "{v} is not known; use one of \"ga\", \"es\", \"greedy\", \"exact\", \"auto\""
-                ),
-            )
-            .in_file(&self.path)
-        })
-    }
-
-    /// The target grid's cell edge of a ground-coverage objective, `[objective] cell_m` (1 m).
-    ///
-    /// # Errors
-    /// [`Error::InvalidField`] naming the file when it is not a positive number.
-    pub fn cell_m(&self) -> Result<f64> {
-        match self.objective.as_ref().and_then(|o| o.get("cell_m")) {
-            None => Ok(1.0),
-            Some(v) => v
-                .as_float()
-                .or_else(|| v.as_integer().map(|i| i as f64))
-                .filter(|c| c.is_finite() && *c > 0.0)
-                .ok_or_else(|| {
-                    Error::field("objective.cell_m", "must be a positive number of metres")
-                        .in_file(&self.path)
-                }),
-        }
-    }
 }
 
 #[cfg(test)]

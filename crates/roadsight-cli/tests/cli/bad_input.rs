@@ -290,6 +290,49 @@ fn the_papers_readings_refuse_a_positive_zeta_and_unknown_variants() {
 }
 
 #[test]
+fn a_misspelt_key_in_objective_or_optimize_names_its_line_and_the_key_meant() {
+    let dir = small_site();
+    let s = super::optimize::es_scenario(dir.path());
+    let text = std::fs::read_to_string(&s).unwrap();
+    for (from, to, needle) in [
+        (
+            "seed = 2\n",
+            "seed = 2\nmax_epoch = 5\n",
+            "did you mean `max_epochs`?",
+        ),
+        (
+            "cell_m = 1.0\n",
+            "cell_m = 1.0\nzetta = -0.5\n",
+            "did you mean `zeta`?",
+        ),
+    ] {
+        let edited = text.replacen(from, to, 1);
+        let line = edited
+            .lines()
+            .position(|l| l.starts_with(to.lines().last().unwrap_or_default()))
+            .map(|i| i + 1)
+            .unwrap_or_default();
+        std::fs::write(&s, &edited).unwrap();
+        let out = dir.path().join("typo-out");
+        fails_with(
+            roadsight()
+                .args(["optimize", "--quiet", "--out"])
+                .arg(&out)
+                .arg(&s),
+            needle,
+        );
+        fails_with(
+            roadsight()
+                .args(["optimize", "--quiet", "--out"])
+                .arg(&out)
+                .arg(&s),
+            &format!("{}, line {line}", s.display()),
+        );
+        assert!(!out.exists(), "nothing is written for a bad scenario");
+    }
+}
+
+#[test]
 fn an_unknown_two_opt_is_refused() {
     let dir = small_site();
     let s = dir.path().join("ga.toml");

@@ -376,7 +376,7 @@ fn demo_helsinki(
     space: &OccupancySpace,
 ) -> Result<(usize, super::placement::LoPlacement)> {
     let sc = Scenario::from_file(hel.join("scenario.toml"))?;
-    let mut p = crate::placement::params::PlacementParams::from_table(sc.optimize.as_ref())?;
+    let mut p = sc.plan.placement.clone();
     p.refine_evaluations = p.refine_evaluations.min(100);
     let r = super::placement::place_lo(&sc, space, Method::Exact, &p, &super::Silent)?;
     Ok((space.voxel_count(), r))
@@ -406,9 +406,8 @@ const DEMO_GOAL: f64 = 0.97;
 
 /// AutoSCOOP on the Helsinki sample at the demo's budget.
 fn demo_autoscoop(dir: &Path, space: &OccupancySpace) -> Result<crate::optimize::es::EsResult> {
-    use crate::optimize::es::EsParams;
     let sc = Scenario::from_file(dir.join("autoscoop.toml"))?;
-    let mut p = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
+    let mut p = sc.plan.es.clone();
     p.goal = DEMO_GOAL;
     (p.mu, p.lambda, p.max_epochs) = (DEMO_ES[0], DEMO_ES[1], DEMO_ES[2]);
     let model = sc

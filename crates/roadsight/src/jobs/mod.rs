@@ -82,11 +82,11 @@ pub struct Ctx<'a> {
 }
 
 impl<'a> Ctx<'a> {
-    /// A context with `observer`, the default memory limit (8 GiB) and reports on.
+    /// A context with `observer`, the command line's default memory limit (4 GiB) and reports on.
     pub fn new(observer: &'a dyn Observer) -> Ctx<'a> {
         Ctx {
             observer,
-            limit_bytes: 8 << 30,
+            limit_bytes: 4 << 30,
             reports: true,
         }
     }

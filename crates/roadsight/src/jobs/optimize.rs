@@ -44,10 +44,10 @@ pub struct OptimizeOpts {
 /// Bad input (the scenario, a method that does not fit the objective, resuming a method that
 /// does not checkpoint), or a file that cannot be written.
 pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Result<Output> {
-    let ground = sc.objective_kind()? == ObjectiveKind::GroundCoverage;
+    let ground = sc.plan.kind == ObjectiveKind::GroundCoverage;
     let method = match opts.method {
         Some(m) => m,
-        None => sc.method()?,
+        None => sc.plan.method,
     };
     let long = matches!(method, MethodName::Ga | MethodName::Es);
     if (opts.resume.resume || opts.resume.stop_after.is_some()) && !long {
@@ -90,7 +90,7 @@ pub fn params(
     population: Option<usize>,
     generations: Option<usize>,
 ) -> Result<GaParams> {
-    let mut p = GaParams::from_table(sc.optimize.as_ref())?;
+    let mut p = sc.plan.ga.clone();
     if let Some(s) = seed {
         p.seed = s;
     }
@@ -820,13 +820,12 @@ pub fn optimize_es(
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
     let limit = ctx.limit_bytes;
-    use crate::optimize::es::EsParams;
     let started = Instant::now();
-    let mut p = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
+    let mut p = sc.plan.es.clone();
     if let Some(s) = seed {
         p.seed = s;
     }
-    let cell_m = sc.cell_m()?;
+    let cell_m = sc.plan.cell_m;
     let model = sc
         .sensors
         .iter()

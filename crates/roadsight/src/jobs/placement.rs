@@ -460,7 +460,7 @@ pub fn optimize(
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
     let limit = ctx.limit_bytes;
-    let mut p = PlacementParams::from_table(sc.optimize.as_ref())?;
+    let mut p = sc.plan.placement.clone();
     if let Some(s) = seed {
         p.seed = s;
     }
@@ -663,8 +663,8 @@ fn ground_plan(
     observer: &dyn super::Observer,
 ) -> Result<GroundPlan> {
     let started = Instant::now();
-    let es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
-    let cell_m = sc.cell_m()?;
+    let es = sc.plan.es.clone();
+    let cell_m = sc.plan.cell_m;
     if sc.target_areas.is_empty() || sc.sensor_areas.is_empty() {
         return Err(Error::Input(format!(
             "{}: a ground_coverage objective needs [[target_areas]] and [[sensor_areas]] polygons",
@@ -962,7 +962,7 @@ fn optimize_ground(
 
 /// Whether the scenario asks for ground coverage (AutoSCOOP) rather than LO.
 fn is_ground(sc: &Scenario) -> bool {
-    sc.objective_kind().ok() == Some(crate::scenario::ObjectiveKind::GroundCoverage)
+    sc.plan.kind == crate::scenario::ObjectiveKind::GroundCoverage
 }
 
 /// `roadsight compare` for a ground-coverage scenario: AutoSCOOP's evolution strategy, greedy
@@ -985,7 +985,7 @@ fn compare_ground(
         ga_seeds,
         ..
     } = *opts;
-    let mut es = EsParams::from_tables(sc.objective.as_ref(), sc.optimize.as_ref())?;
+    let mut es = sc.plan.es.clone();
     if let Some(mu) = population {
         if mu == 0 {
             return Err(Error::Input("--population must be at least 1".into()));
@@ -1007,7 +1007,7 @@ fn compare_ground(
         .ok_or_else(|| {
             Error::Input("give the model to add as [[sensors]] model = \"...\"".into())
         })?;
-    let cell_m = sc.cell_m()?;
+    let cell_m = sc.plan.cell_m;
     // Per seed: sensors, coverage, masts, poses cast, seconds, (lower bound, proven minimal).
     type Run = (usize, f64, usize, usize, f64, Option<(f64, bool)>);
     let mut rows: Vec<(String, Vec<Run>)> = Vec::new();
@@ -1048,7 +1048,7 @@ fn compare_ground(
     }
     let base = PlacementParams {
         memory_limit_bytes: limit,
-        ..PlacementParams::from_table(sc.optimize.as_ref())?
+        ..sc.plan.placement.clone()
     };
     let params = |s: u64| PlacementParams {
         seed: s,
@@ -1414,7 +1414,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     };
     let base = PlacementParams {
         memory_limit_bytes: limit,
-        ..PlacementParams::from_table(sc.optimize.as_ref())?
+        ..sc.plan.placement.clone()
     };
     let params = |s: u64| -> Result<PlacementParams> {
         let mut p = base.clone();

@@ -1,0 +1,324 @@
+//! A scenario's `[objective]` and `[optimize]` tables, parsed once into types when the scenario
+//! is read: what it optimises, how, and every method's parameters with their defaults
+//! ([`GaParams`], [`EsParams`], [`PlacementParams`]). A key that no method reads is an error
+//! naming the file, its line and the nearest known key, as is a value of the wrong type or range.
+//!
+//! The tables hold the keys of every method at once, since `compare` runs several methods on
+//! one scenario: `[optimize]` the GA's (`population`, `generations`, `crossover`, `mutation`,
+//! `two_opt`, ...), the ES's (`mu`, `lambda`, `epsilon`, ...) and the candidate methods'
+//! (`candidate_step`, `solver`, `refine`, ...); `[objective]` the kind, the target grid's cell and
+//! AutoSCOOP's fitness (`goal`, `zeta`, `chi_cap`, ...).
+
+use std::path::Path;
+
+use crate::optimize::es::EsParams;
+use crate::optimize::ga::GaParams;
+use crate::placement::params::PlacementParams;
+use crate::{Error, Result};
+
+/// What a scenario optimises: its `[objective] kind`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ObjectiveKind {
+    /// Kim et al.'s lidar occupancy (the default; `[evaluation] metric` says LO or surface).
+    Lo,
+    /// AutoSCOOP's ground coverage of target areas from sensor areas.
+    GroundCoverage,
+}
+
+/// How a scenario is optimised: its `[optimize] method`, or `--method`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MethodName {
+    /// Kim et al.'s genetic algorithm, one searched sensor after another (LO).
+    Ga,
+    /// AutoSCOOP's evolution strategy, one sensor at a time until the goal (ground coverage).
+    Es,
+    /// Lazy greedy and swap search over candidates, with an optimality bound.
+    Greedy,
+    /// The MILP over candidates, warm-started from greedy.
+    Exact,
+    /// `exact` when the model is small, else `greedy`.
+    Auto,
+}
+
+/// The scenario's `[objective]` and `[optimize]`, typed.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Plan {
+    /// `[objective] kind` (`lo`).
+    pub kind: ObjectiveKind,
+    /// `[optimize] method`, else the objective's own search: `ga` for LO, `es` for ground
+    /// coverage.
+    pub method: MethodName,
+    /// `[objective] cell_m`: the target grid's cell edge in metres (1).
+    pub cell_m: f64,
+    /// Kim et al.'s GA.
+    pub ga: GaParams,
+    /// AutoSCOOP (its fitness keys are `[objective]`'s, its search keys `[optimize]`'s).
+    pub es: EsParams,
+    /// Greedy, exact and auto over candidates.
+    pub placement: PlacementParams,
+}
+
+/// The keys of `[objective]`.
+const OBJECTIVE_KEYS: &[&str] = &[
+    "kind",
+    "cell_m",
+    "goal",
+    "chi_per_m2",
+    "fitness",
+    "tau",
+    "seamless",
+    "theta_ds_m",
+    "theta_sc_m",
+    "zeta",
+    "chi_cap",
+    "theta_m",
+    "mast_radius_m",
+    "max_sensors",
+];
+
+/// The keys of `[optimize]`.
+const OPTIMIZE_KEYS: &[&str] = &[
+    "method",
+    "seed",
+    // The GA.
+    "population",
+    "generations",
+    "crossover",
+    "mutation",
+    "two_opt",
+    "two_opt_samples",
+    "stall_generations",
+    // The ES.
+    "mu",
+    "lambda",
+    "selection",
+    "convergence",
+    "epsilon",
+    "sigma_decay",
+    "max_epochs",
+    "sigma_xy_m",
+    "sigma_pitch_deg",
+    "sigma_yaw_deg",
+    // Greedy, exact, auto.
+    "candidate_step",
+    "max_candidates",
+    "solver",
+    "time_limit_s",
+    "budget",
+    "goal_lo",
+    "refine",
+    "refine_evaluations",
+    "refine_halvings",
+    "refine_first_step",
+    "refine_starts",
+];
+
+impl Plan {
+    /// Parses the two tables of the scenario `text` read from `path`.
+    ///
+    /// # Errors
+    /// [`Error::Parse`] with the line for a key no method reads (with the nearest known key),
+    /// [`Error::InvalidField`] naming the key for a value of the wrong type or range.
+    pub fn from_tables(
+        objective: Option<&toml::Table>,
+        optimize: Option<&toml::Table>,
+        text: &str,
+        path: &Path,
+    ) -> Result<Plan> {
+        for (name, table, known) in [
+            ("objective", objective, OBJECTIVE_KEYS),
+            ("optimize", optimize, OPTIMIZE_KEYS),
+        ] {
+            for key in table.into_iter().flat_map(|t| t.keys()) {
+                if !known.contains(&key.as_str()) {
+                    let near = nearest(key, known)
+                        .map(|k| format!("did you mean `{k}`? "))
+                        .unwrap_or_default();
+                    return Err(Error::parse(
+                        path,
+                        line_of(text, name, key),
+                        format!(
+                            "[{name}] has no key `{key}`; {near}the keys are {}",
+                            known.join(", ")
+                        ),
+                    ));
+                }
+            }
+        }
+        let kind = match objective.and_then(|o| o.get("kind")) {
+            None => ObjectiveKind::Lo,
+            Some(v) => match v.as_str() {
+                Some("lo") => ObjectiveKind::Lo,
+                Some("ground_coverage") => ObjectiveKind::GroundCoverage,
+                _ => {
+                    return Err(Error::field(
+                        "objective.kind",
+                        format!(
+                            "{v} is not known; use \"lo\" (Kim et al.) or \"ground_coverage\" (AutoSCOOP)"
+                        ),
+                    ));
+                }
+            },
+        };
+        let method = match optimize.and_then(|t| t.get("method")) {
+            None => match kind {
+                ObjectiveKind::Lo => MethodName::Ga,
+                ObjectiveKind::GroundCoverage => MethodName::Es,
+            },
+            Some(v) => v.clone().try_into::<MethodName>().map_err(|_| {
+                Error::field(
+                    "optimize.method",
+                    format!(
+                        "{v} is not known; use one of \"ga\", \"es\", \"greedy\", \"exact\", \"auto\""
+                    ),
+                )
+            })?,
+        };
+        let cell_m = match objective.and_then(|o| o.get("cell_m")) {
+            None => 1.0,
+            Some(v) => v
+                .as_float()
+                .or_else(|| v.as_integer().map(|i| i as f64))
+                .filter(|c| c.is_finite() && *c > 0.0)
+                .ok_or_else(|| {
+                    Error::field("objective.cell_m", "must be a positive number of metres")
+                })?,
+        };
+        Ok(Plan {
+            kind,
+            method,
+            cell_m,
+            ga: GaParams::from_table(optimize)?,
+            es: EsParams::from_tables(objective, optimize)?,
+            placement: PlacementParams::from_table(optimize)?,
+        })
+    }
+}
+
+impl Default for Plan {
+    /// A scenario without `[objective]` and `[optimize]`: LO by the GA, every default.
+    fn default() -> Self {
+        Plan {
+            kind: ObjectiveKind::Lo,
+            method: MethodName::Ga,
+            cell_m: 1.0,
+            ga: GaParams::default(),
+            es: EsParams::default(),
+            placement: PlacementParams::default(),
+        }
+    }
+}
+
+/// The 1-based line of `key = ...` inside `[table]` of `text`, when it is written there.
+fn line_of(text: &str, table: &str, key: &str) -> Option<usize> {
+    let header = format!("[{table}]");
+    let mut inside = false;
+    for (i, line) in text.lines().enumerate() {
+        let t = line.trim();
+        if t.starts_with('[') {
+            inside = t.split('#').next().is_some_and(|h| h.trim() == header);
+            continue;
+        }
+        if inside
+            && t.strip_prefix(key)
+                .is_some_and(|rest| rest.trim_start().starts_with('='))
+        {
+            return Some(i + 1);
+        }
+    }
+    None
+}
+
+/// The known key nearest to `key` by edit distance, if it is a plausible typo (at most a third
+/// of the key's letters differ).
+fn nearest<'a>(key: &str, known: &[&'a str]) -> Option<&'a str> {
+    let distance = |a: &str, b: &str| {
+        let b: Vec<char> = b.chars().collect();
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.chars().enumerate() {
+            let mut diag = row[0];
+            row[0] = i + 1;
+            for (j, cb) in b.iter().enumerate() {
+                let up = row[j + 1];
+                row[j + 1] = (diag + usize::from(ca != *cb)).min(row[j] + 1).min(up + 1);
+                diag = up;
+            }
+        }
+        row[b.len()]
+    };
+    known
+        .iter()
+        .map(|k| (distance(key, k), *k))
+        .filter(|(d, _)| *d <= key.chars().count().div_ceil(3))
+        .min()
+        .map(|(_, k)| k)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plan(text: &str) -> Result<Plan> {
+        let raw: toml::Table = toml::from_str(text).map_err(|e| Error::Input(e.to_string()))?;
+        let table = |k: &str| raw.get(k).and_then(|v| v.as_table());
+        Plan::from_tables(
+            table("objective"),
+            table("optimize"),
+            text,
+            Path::new("s.toml"),
+        )
+    }
+
+    #[test]
+    fn a_misspelt_key_names_its_line_and_the_key_meant() {
+        let e = plan("[map]\npath = \"m.laz\"\n\n[optimize]\nmethod = \"ga\"\npopulaton = 10\n")
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(e.contains("s.toml, line 6"), "{e}");
+        assert!(e.contains("did you mean `population`?"), "{e}");
+        let e = plan("[objective]\nkind = \"ground_coverage\"\nzeat = -0.5\n")
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(e.contains("line 3") && e.contains("`zeta`"), "{e}");
+        // Nothing near: no guess.
+        let e = plan("[optimize]\nwhatever = 1\n")
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(
+            e.contains("no key `whatever`") && !e.contains("did you mean"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn the_tables_become_each_methods_parameters() -> Result<()> {
+        let p = plan(
+            "[objective]\nkind = \"ground_coverage\"\ncell_m = 2\ngoal = 0.9\n\n\
+             [optimize]\nmu = 10\nlambda = 5\ncandidate_step = { x = 3.0 }\nseed = 4\n",
+        )?;
+        assert_eq!(p.kind, ObjectiveKind::GroundCoverage);
+        assert_eq!(p.method, MethodName::Es);
+        assert_eq!(p.cell_m, 2.0);
+        assert_eq!(
+            (p.es.mu, p.es.lambda, p.es.goal, p.es.seed),
+            (10, 5, 0.9, 4)
+        );
+        assert_eq!((p.placement.candidate_step[0], p.placement.seed), (3.0, 4));
+        assert_eq!(p.ga.seed, 4);
+        assert_eq!(plan("")?, Plan::default());
+        let e = plan("[optimize]\nmethod = \"sa\"\n")
+            .err()
+            .map(|e| e.to_string());
+        assert!(e.is_some_and(|e| e.contains("optimize.method")));
+        let e = plan("[objective]\ncell_m = -1\n")
+            .err()
+            .map(|e| e.to_string());
+        assert!(e.is_some_and(|e| e.contains("objective.cell_m")));
+        Ok(())
+    }
+}
