@@ -21,6 +21,7 @@ pub mod demo;
 pub mod evaluate;
 pub mod journal;
 pub mod optimize;
+pub mod outputs;
 pub mod placement;
 pub mod report;
 pub mod site;

@@ -14,7 +14,10 @@ use crate::{Error, Result};
 use rayon::prelude::*;
 use serde_json::json;
 
-use super::evaluate::{load, percent, pose_json};
+use super::evaluate::{load, percent};
+use super::outputs::{
+    EsRun, EsSensorOut, GaRun, GaSensor, GaSensorRun, SearchSection, to_json_file,
+};
 use super::text::{Table, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
 
@@ -273,36 +276,37 @@ fn place(
     })
 }
 
-fn sensor_json(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> serde_json::Value {
-    let mut v = json!({
-        "label": p.label,
-        "model": p.model,
-        "fixed": p.ga.is_none(),
-        "pose": pose_json(&p.pose),
-        "lo": r.alone[i],
-        "lo_percent": percent(r.alone[i], space),
-        "gain": r.gain[i],
-    });
-    if let (Some(ga), Some(search)) = (&p.ga, &p.search) {
-        v["evaluations"] = json!(ga.evaluations);
-        v["memo_hits"] = json!(ga.memo_hits);
-        v["generations_run"] = json!(ga.history.len().saturating_sub(1));
-        v["lo_with_previous"] = json!(ga.lo);
-        v["search"] = json!(
-            search
-                .sections
-                .iter()
-                .map(|s| json!({
-                    "component": COMPONENTS[s.component],
-                    "range": [s.lo, s.hi],
-                    "bits": s.bits,
-                    "resolution": s.resolution(),
-                }))
-                .collect::<Vec<_>>()
-        );
-        v["mount_areas"] = json!(search.mount_areas);
+fn sensor_out(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> GaSensor {
+    GaSensor {
+        label: p.label.clone(),
+        model: p.model.clone(),
+        fixed: p.ga.is_none(),
+        pose: p.pose,
+        lo: r.alone[i],
+        lo_percent: percent(r.alone[i], space),
+        gain: r.gain[i],
+        ga: p
+            .ga
+            .as_ref()
+            .zip(p.search.as_ref())
+            .map(|(ga, search)| GaSensorRun {
+                evaluations: ga.evaluations,
+                memo_hits: ga.memo_hits,
+                generations_run: ga.history.len().saturating_sub(1),
+                lo_with_previous: ga.lo,
+                search: search
+                    .sections
+                    .iter()
+                    .map(|s| SearchSection {
+                        component: COMPONENTS[s.component].to_string(),
+                        range: [s.lo, s.hi],
+                        bits: s.bits,
+                        resolution: s.resolution(),
+                    })
+                    .collect(),
+                mount_areas: search.mount_areas.clone(),
+            }),
     }
-    v
 }
 
 /// Reads the checkpoint of `method` in `out`, checking that it was made with these parameters.
@@ -376,29 +380,34 @@ pub fn optimize(
         .filter_map(|s| s.ga.as_ref())
         .map(|g| g.evaluations)
         .sum();
-    let result = json!({
-        "version": env!("CARGO_PKG_VERSION"),
-        "scenario": sc.path,
-        "map": sc.map_path,
-        "method": "ga",
-        "seed": p.seed,
-        "parameters": p,
-        "grid": space.dims(),
-        "voxel_m": space.voxel_m(),
-        "traversal": sc.traversal.name(),
-        "metric": sc.metric.name(),
-        "weighted_voxels": space.weighted_count(),
-        "sensors": placed.iter().enumerate().map(|(i, s)| sensor_json(s, &r, i, &space)).collect::<Vec<_>>(),
-        "lo": r.total,
-        "lo_percent": percent(r.total, &space),
-        "evaluations": evaluations,
-        "robustness": super::placement::robustness_lo(sc, eval, placed.iter().map(|s| (s.index, s.label.clone(), s.pose))),
-        "elapsed_s": elapsed_s,
-    });
-    crate::fsutil::write_file(
-        &out.join("result.json"),
-        format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
-    )?;
+    let result = GaRun {
+        version: env!("CARGO_PKG_VERSION").into(),
+        scenario: sc.path.clone(),
+        map: sc.map_path.clone(),
+        method: "ga".into(),
+        seed: p.seed,
+        parameters: p.clone(),
+        grid: space.dims(),
+        voxel_m: space.voxel_m(),
+        traversal: sc.traversal.name().into(),
+        metric: sc.metric.name().into(),
+        weighted_voxels: space.weighted_count(),
+        sensors: placed
+            .iter()
+            .enumerate()
+            .map(|(i, s)| sensor_out(s, &r, i, &space))
+            .collect(),
+        lo: r.total,
+        lo_percent: percent(r.total, &space),
+        evaluations,
+        robustness: super::placement::robustness_lo(
+            sc,
+            eval,
+            placed.iter().map(|s| (s.index, s.label.clone(), s.pose)),
+        ),
+        elapsed_s,
+    };
+    crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
     let mut csv = String::from("sensor,label,generation,best_lo,mean_lo,evaluations\n");
     for s in &placed {
         if let Some(ga) = &s.ga {
@@ -891,41 +900,44 @@ pub fn optimize_es(
         return Ok(stopped(sc, out, ctx.observer));
     };
     let elapsed_s = started.elapsed().as_secs_f64();
-    let result = json!({
-        "version": env!("CARGO_PKG_VERSION"),
-        "scenario": sc.path,
-        "method": "es",
-        "model": model.name,
-        "parameters": p,
-        "cell_m": cell_m,
-        "target_cells": r.target_cells,
-        "coverage": r.coverage,
-        "sensors": r.sensors.iter().map(|s| json!({
-            "pose": pose_json(&s.pose),
-            "fitness": s.fitness,
-            "covered_m2": s.covered_m2,
-            "epochs": s.epochs,
-            "mast": s.mast,
-            "coverage_after": s.coverage_after,
-            "relative_coverage": s.relative_coverage,
-            "fov_outline": s.fov_outline,
-        })).collect::<Vec<_>>(),
-        "relative_coverage": r.relative_coverage,
-        "relative_coverage_per_pose": r.relative_coverage_per_pose,
-        "masts": r.masts,
-        "cluster_ratio": r.cluster_ratio,
-        "overlap_factor": r.overlap_factor,
-        "overlap_of_covered": r.overlap_of_covered,
-        "epochs": r.sensors.iter().map(|s| s.epochs).collect::<Vec<_>>(),
-        "epochs_per_sensor": r.epochs_per_sensor,
-        "robustness": super::placement::robustness_ground(sc, &space, &model, &p, cell_m, &r.sensors)?,
-        "elapsed_s": elapsed_s,
-        "seed": p.seed,
-    });
-    crate::fsutil::write_file(
-        &out.join("result.json"),
-        format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
-    )?;
+    let result = EsRun {
+        version: env!("CARGO_PKG_VERSION").into(),
+        scenario: sc.path.clone(),
+        method: "es".into(),
+        model: model.name.clone(),
+        parameters: p.clone(),
+        cell_m,
+        target_cells: r.target_cells,
+        coverage: r.coverage,
+        sensors: r
+            .sensors
+            .iter()
+            .map(|s| EsSensorOut {
+                pose: s.pose,
+                fitness: s.fitness,
+                covered_m2: s.covered_m2,
+                epochs: s.epochs,
+                mast: s.mast,
+                coverage_after: s.coverage_after,
+                relative_coverage: s.relative_coverage,
+                fov_outline: s.fov_outline.clone(),
+            })
+            .collect(),
+        relative_coverage: r.relative_coverage,
+        relative_coverage_per_pose: r.relative_coverage_per_pose,
+        masts: r.masts.clone(),
+        cluster_ratio: r.cluster_ratio,
+        overlap_factor: r.overlap_factor,
+        overlap_of_covered: r.overlap_of_covered,
+        epochs: r.sensors.iter().map(|s| s.epochs).collect(),
+        epochs_per_sensor: r.epochs_per_sensor,
+        robustness: super::placement::robustness_ground(
+            sc, &space, &model, &p, cell_m, &r.sensors,
+        )?,
+        elapsed_s,
+        seed: p.seed,
+    };
+    crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
     // The run is complete: its checkpoint has served.
     let _ = std::fs::remove_file(out.join(CHECKPOINT));
     let t = table_iii(&r.sensors);

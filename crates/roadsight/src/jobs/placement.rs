@@ -23,6 +23,7 @@ use serde_json::json;
 
 use super::evaluate::{load, percent, pose_json};
 use super::journal::Journal;
+use super::outputs::RobustnessOut;
 use super::text::{Table, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
 
@@ -402,12 +403,8 @@ pub fn place_lo(
     })
 }
 
-fn robust_json(r: &Robustness, labels: &[String]) -> serde_json::Value {
-    json!({
-        "k_coverage": r.k_coverage.iter().enumerate().map(|(k, v)| json!({"k": k + 1, "value": v})).collect::<Vec<_>>(),
-        "failure_loss": r.failure_loss.iter().zip(labels).map(|(v, l)| json!({"sensor": l, "loss": v})).collect::<Vec<_>>(),
-        "worst_failure": r.worst_failure.map(|(i, v)| json!({"sensor": labels[i], "loss": v})),
-    })
+fn robust_json(r: &Robustness, labels: &[String]) -> RobustnessOut {
+    RobustnessOut::new(r, labels)
 }
 
 /// The robustness of placed lidars (`(entry index, label, pose)`), as JSON.
@@ -415,7 +412,7 @@ pub fn robustness_lo(
     sc: &Scenario,
     eval: Evaluator<'_>,
     sensors: impl Iterator<Item = (usize, String, Pose)>,
-) -> serde_json::Value {
+) -> RobustnessOut {
     let (labels, sets): (Vec<String>, Vec<RoaringBitmap>) = sensors
         .map(|(i, label, pose)| {
             let beams = Beams::new(&sc.sensors[i].model);
@@ -433,7 +430,7 @@ pub fn robustness_ground(
     es: &EsParams,
     cell_m: f64,
     sensors: &[crate::optimize::es::EsSensor],
-) -> Result<serde_json::Value> {
+) -> Result<RobustnessOut> {
     let grid = GroundGrid::from_polygons(&sc.target_areas, cell_m)?;
     let beams = Beams::new(model);
     let chi = model.detection_threshold_per_m2.unwrap_or(es.chi_per_m2);

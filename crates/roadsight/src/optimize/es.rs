@@ -100,7 +100,7 @@ use crate::sensor::Pose;
 use crate::{Error, Result};
 
 /// The parameters of AutoSCOOP; the defaults are the paper's where it gives them.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct EsParams {
     /// Population size (paper: 40).
     pub mu: usize,
@@ -200,7 +200,9 @@ impl Default for EsParams {
 }
 
 /// AutoSCOOP's fitness (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum EsFitness {
     /// The paper's terms: density-scored cells, an overlap penalty zeta, and `f_ds` and `f_sc`
@@ -212,7 +214,9 @@ pub enum EsFitness {
 }
 
 /// Which individuals make the next epoch (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum EsSelection {
     /// The paper's: all `mu` individuals mutated once and the `lambda` best once more; the
@@ -223,7 +227,9 @@ pub enum EsSelection {
 }
 
 /// How an ES run decides it has converged (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Convergence {
     /// `(f_best - f_worst) / |f_best|` over the survivors under `epsilon`: scale-free.
@@ -234,7 +240,9 @@ pub enum Convergence {
 }
 
 /// How the paper's fitness weighs hits outside the target (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Tau {
     /// The mean of tau over all rays: at most one cell's worth.
@@ -245,7 +253,9 @@ pub enum Tau {
 }
 
 /// What `f_sc` measures the centroid of a new view's ground hits against (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Seamless {
     /// The placed sensors' positions.

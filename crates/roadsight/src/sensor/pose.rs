@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 ///
 /// # Units
 /// Metres and degrees. A positive pitch turns the sensor's forward axis (x) down.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Pose {
     /// Position x, metres.

@@ -9,4 +9,5 @@ mod oracle;
 mod placement;
 mod properties;
 mod readers;
+mod schema;
 mod site;

@@ -46,7 +46,7 @@ use crate::sensor::Pose;
 use crate::{Error, Result};
 
 /// The GA's parameters; the defaults are the paper's.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct GaParams {
     /// Chromosomes per generation (paper: 100).
     pub population: usize,
@@ -83,7 +83,9 @@ impl Default for GaParams {
 }
 
 /// The GA's 2-opt step (see the module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum TwoOpt {
     /// Every feasible neighbour of the best, repeated until none improves (the paper).

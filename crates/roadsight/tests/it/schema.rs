@@ -1,0 +1,50 @@
+//! The committed JSON Schemas of the result files (`schema/`) are the ones the result types
+//! make: change a type and this fails until the schema is rewritten with
+//! `ROADSIGHT_UPDATE_SCHEMA=1 cargo test -p roadsight --test it schema`.
+
+use std::path::Path;
+
+#[test]
+fn the_committed_schemas_are_the_result_types() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../schema");
+    let update = std::env::var_os("ROADSIGHT_UPDATE_SCHEMA").is_some();
+    for (name, schema) in roadsight::jobs::outputs::schemas() {
+        let made = format!("{}\n", serde_json::to_string_pretty(&schema).unwrap());
+        let path = dir.join(name);
+        if update {
+            std::fs::create_dir_all(&dir).unwrap();
+            std::fs::write(&path, &made).unwrap();
+            continue;
+        }
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == made,
+            "{} differs from the schema of the types; rewrite it with \
+             ROADSIGHT_UPDATE_SCHEMA=1 cargo test -p roadsight --test it schema",
+            path.display()
+        );
+    }
+}
+
+#[test]
+fn a_result_names_every_key_its_schema_requires() {
+    // The schema's required keys of a GA result are the keys the type writes.
+    let schema =
+        serde_json::to_value(schemars::schema_for!(roadsight::jobs::outputs::GaRun)).unwrap();
+    let required: Vec<&str> = schema["required"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|v| v.as_str())
+        .collect();
+    for key in [
+        "lo",
+        "sensors",
+        "parameters",
+        "robustness",
+        "elapsed_s",
+        "version",
+    ] {
+        assert!(required.contains(&key), "{key} not required: {required:?}");
+    }
+}
