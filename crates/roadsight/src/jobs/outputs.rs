@@ -1,5 +1,6 @@
 //! The typed contents of the result files the jobs write: what `result.json` holds for Kim et
-//! al.'s GA ([`GaRun`]) and for AutoSCOOP ([`EsRun`]). Each serialises to exactly the JSON the
+//! al.'s GA ([`GaRun`]), AutoSCOOP ([`EsRun`]) and the candidate methods ([`LoPlacementRun`],
+//! [`GroundCoverRun`]). Each serialises to exactly the JSON the
 //! command line writes (keys sorted, as `serde_json` writes a map), and its JSON Schema, made from
 //! these types, is committed under `schema/` (a test fails when the two differ).
 
@@ -10,6 +11,7 @@ use serde::Serialize;
 
 use crate::optimize::es::EsParams;
 use crate::optimize::ga::GaParams;
+use crate::placement::params::PlacementParams;
 use crate::placement::robust::Robustness;
 use crate::sensor::Pose;
 
@@ -227,6 +229,182 @@ pub struct EsSensorOut {
     pub fov_outline: Vec<[f64; 2]>,
 }
 
+/// `result.json` of `roadsight optimize --method greedy|exact|auto` on an LO scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct LoPlacementRun {
+    /// The roadsight that wrote it.
+    pub version: String,
+    /// The scenario file.
+    pub scenario: PathBuf,
+    /// The map file.
+    pub map: PathBuf,
+    /// `"greedy"`, `"exact"` or `"auto"`.
+    pub method: String,
+    /// What produced the answer: `"greedy"` or `"exact"`.
+    pub answered_by: String,
+    /// The MILP solver, when one ran.
+    pub solver: Option<String>,
+    /// The candidate methods' parameters.
+    pub parameters: PlacementParams,
+    /// Voxels along x, y, z.
+    pub grid: [usize; 3],
+    /// The voxel edge, metres.
+    pub voxel_m: f64,
+    /// `"exact"` or `"bresenham"`.
+    pub traversal: String,
+    /// `"lo"` or `"surface"`.
+    pub metric: String,
+    /// Candidate poses.
+    pub candidates: usize,
+    /// Merged elements of their coverage sets.
+    pub elements: usize,
+    /// Nonzeros of the model.
+    pub nonzeros: usize,
+    /// Fixed sensors first, then the chosen ones.
+    pub sensors: Vec<LoPlacedSensor>,
+    /// LO of all together after refinement.
+    pub lo: usize,
+    /// `lo` as a percentage of the space's voxels.
+    pub lo_percent: f64,
+    /// LO over the candidates, before refinement.
+    pub discrete_lo: u64,
+    /// The relative gap to the bound (0: proven optimal over the candidates).
+    pub gap: f64,
+    /// Proven optimal over the candidates.
+    pub optimal: bool,
+    /// The chosen sensors' cost.
+    pub cost: f64,
+    /// How the sensors back each other up.
+    pub robustness: RobustnessOut,
+    /// Poses walked: candidates and refinement.
+    pub poses_walked: usize,
+    /// Poses the refinement walked.
+    pub refine_poses: usize,
+    /// The start the refinement's race kept (0: the discrete answer).
+    pub refine_from_start: Option<usize>,
+    /// How many starts climbed at each step size.
+    pub refine_survivors: Option<Vec<usize>>,
+    /// Seconds the run took.
+    pub elapsed_s: f64,
+    /// With `goal_lo`: no selection reaching it costs less.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cost_lower_bound: Option<f64>,
+    /// With `goal_lo`: the cheaper selection that came nearest (null when none was found).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub nearest_miss: Option<Option<LoNearestMiss>>,
+    /// Without `goal_lo`: no selection of the same count reaches more LO over the candidates.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub upper_bound: Option<f64>,
+}
+
+/// A sensor of [`LoPlacementRun`].
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct LoPlacedSensor {
+    /// Its label.
+    pub label: String,
+    /// Its model.
+    pub model: String,
+    /// How it was placed: `"fixed"`, or the method.
+    pub placed: String,
+    /// Its pose.
+    pub pose: Pose,
+    /// Its LO alone.
+    pub alone: usize,
+    /// What it adds to the others (lost if it fails).
+    pub gain: usize,
+}
+
+/// The cheaper selection nearest to a goal of LO.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct LoNearestMiss {
+    /// Its sensors.
+    pub count: usize,
+    /// Its cost.
+    pub cost: f64,
+    /// Its LO over the candidates.
+    pub discrete_lo: u64,
+}
+
+/// `result.json` of `roadsight optimize --method greedy|exact|auto` on a ground-coverage
+/// scenario: the cheapest cover of the goal.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct GroundCoverRun {
+    /// The roadsight that wrote it.
+    pub version: String,
+    /// The scenario file.
+    pub scenario: PathBuf,
+    /// `"greedy"`, `"exact"` or `"auto"`.
+    pub method: String,
+    /// What produced the answer: `"greedy"` or `"exact"`.
+    pub answered_by: String,
+    /// The MILP solver, when one ran.
+    pub solver: Option<String>,
+    /// The candidate methods' parameters.
+    pub parameters: PlacementParams,
+    /// The fraction of the target to cover.
+    pub goal: f64,
+    /// Cells of the target grid.
+    pub target_cells: usize,
+    /// The target grid's cell edge, metres.
+    pub cell_m: f64,
+    /// Candidate poses.
+    pub candidates: usize,
+    /// Merged elements of their coverage sets.
+    pub elements: usize,
+    /// The chosen sensors.
+    pub sensors: Vec<GroundSensor>,
+    /// Mast positions (site x, y).
+    pub masts: Vec<[f64; 2]>,
+    /// Sensors chosen.
+    pub count: usize,
+    /// Their cost.
+    pub cost: f64,
+    /// No cover of the goal over the candidates costs less.
+    pub cost_lower_bound: f64,
+    /// The relative gap to the bound (0: proven minimal over the candidates).
+    pub gap: f64,
+    /// Proven minimal over the candidates.
+    pub optimal: bool,
+    /// The fraction of the target covered.
+    pub coverage: f64,
+    /// AutoSCOOP's overlap factor: covered areas summed over the target area.
+    pub overlap_factor: f64,
+    /// Covered areas summed over the covered union.
+    pub overlap_of_covered: f64,
+    /// The cheaper selection that came nearest to the goal (null when none was found).
+    pub nearest_miss: Option<GroundNearestMiss>,
+    /// How the sensors back each other up, over the target cells.
+    pub robustness: RobustnessOut,
+    /// Seconds the run took.
+    pub elapsed_s: f64,
+}
+
+/// A sensor of [`GroundCoverRun`].
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct GroundSensor {
+    /// Its label.
+    pub label: String,
+    /// Its model.
+    pub model: String,
+    /// Its pose.
+    pub pose: Pose,
+    /// Target cells it covers.
+    pub covered_cells: u64,
+    /// Its mast (an index into `masts`).
+    pub mast: usize,
+}
+
+/// The cheaper selection nearest to a coverage goal.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct GroundNearestMiss {
+    /// Its sensors.
+    pub count: usize,
+    /// Its cost.
+    pub cost: f64,
+    /// The fraction of the target it covers.
+    pub coverage: f64,
+}
+
 /// `value` as the pretty JSON the result files hold (keys sorted), with a final newline.
 ///
 /// # Errors
@@ -243,5 +421,13 @@ pub fn schemas() -> Vec<(&'static str, schemars::Schema)> {
     vec![
         ("ga-result.schema.json", schemars::schema_for!(GaRun)),
         ("es-result.schema.json", schemars::schema_for!(EsRun)),
+        (
+            "placement-lo-result.schema.json",
+            schemars::schema_for!(LoPlacementRun),
+        ),
+        (
+            "placement-ground-result.schema.json",
+            schemars::schema_for!(GroundCoverRun),
+        ),
     ]
 }

@@ -21,9 +21,12 @@ use crate::{Error, Result};
 use roaring::RoaringBitmap;
 use serde_json::json;
 
-use super::evaluate::{load, percent, pose_json};
+use super::evaluate::{load, percent};
 use super::journal::Journal;
-use super::outputs::RobustnessOut;
+use super::outputs::{
+    GroundCoverRun, GroundNearestMiss, GroundSensor, LoNearestMiss, LoPlacedSensor, LoPlacementRun,
+    RobustnessOut, to_json_file,
+};
 use super::text::{Table, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
 
@@ -482,50 +485,58 @@ pub fn optimize(
     let r = place_lo(sc, &space, method, &p, ctx.observer)?;
     let labels: Vec<String> = r.sensors.iter().map(|s| s.0.clone()).collect();
     let discrete = r.fixed_lo + r.plan.value;
-    let mut result = json!({
-        "version": env!("CARGO_PKG_VERSION"),
-        "scenario": sc.path,
-        "map": sc.map_path,
-        "method": method_name(method),
-        "answered_by": r.plan.method,
-        "solver": r.plan.solver,
-        "parameters": p,
-        "grid": space.dims(),
-        "voxel_m": space.voxel_m(),
-        "traversal": sc.traversal.name(),
-        "metric": sc.metric.name(),
-        "candidates": r.sizes[0],
-        "elements": r.sizes[1],
-        "nonzeros": r.sizes[2],
-        "sensors": r.sensors.iter().enumerate().map(|(i, (label, model, pose, how))| json!({
-            "label": label, "model": model, "placed": how, "pose": pose_json(pose),
-            "alone": r.alone[i], "gain": r.gain[i],
-        })).collect::<Vec<_>>(),
-        "lo": r.lo,
-        "lo_percent": percent(r.lo, &space),
-        "discrete_lo": discrete,
-        "gap": r.plan.gap,
-        "optimal": r.plan.optimal,
-        "cost": r.plan.cost,
-        "robustness": robust_json(&r.robust, &labels),
-        "poses_walked": r.walked[0] + r.walked[1],
-        "refine_poses": r.walked[1],
-        "refine_from_start": r.race.as_ref().map(|r| r.0),
-        "refine_survivors": r.race.as_ref().map(|r| r.1.clone()),
-        "elapsed_s": r.seconds,
-    });
-    if p.goal_lo.is_some() {
-        result["cost_lower_bound"] = json!(r.plan.bound);
-        result["nearest_miss"] = json!(r.plan.nearest_miss.as_ref().map(|m| json!({
-            "count": m.chosen.len(), "cost": m.cost, "discrete_lo": r.fixed_lo + m.value,
-        })));
-    } else {
-        result["upper_bound"] = json!(r.fixed_lo as f64 + r.plan.bound);
-    }
-    crate::fsutil::write_file(
-        &out.join("result.json"),
-        format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
-    )?;
+    let goal = p.goal_lo.is_some();
+    let result = LoPlacementRun {
+        version: env!("CARGO_PKG_VERSION").into(),
+        scenario: sc.path.clone(),
+        map: sc.map_path.clone(),
+        method: method_name(method).into(),
+        answered_by: r.plan.method.into(),
+        solver: r.plan.solver.map(Into::into),
+        parameters: p.clone(),
+        grid: space.dims(),
+        voxel_m: space.voxel_m(),
+        traversal: sc.traversal.name().into(),
+        metric: sc.metric.name().into(),
+        candidates: r.sizes[0],
+        elements: r.sizes[1],
+        nonzeros: r.sizes[2],
+        sensors: r
+            .sensors
+            .iter()
+            .enumerate()
+            .map(|(i, (label, model, pose, how))| LoPlacedSensor {
+                label: label.clone(),
+                model: model.clone(),
+                placed: (*how).into(),
+                pose: *pose,
+                alone: r.alone[i],
+                gain: r.gain[i],
+            })
+            .collect(),
+        lo: r.lo,
+        lo_percent: percent(r.lo, &space),
+        discrete_lo: discrete,
+        gap: r.plan.gap,
+        optimal: r.plan.optimal,
+        cost: r.plan.cost,
+        robustness: robust_json(&r.robust, &labels),
+        poses_walked: r.walked[0] + r.walked[1],
+        refine_poses: r.walked[1],
+        refine_from_start: r.race.as_ref().map(|r| r.0),
+        refine_survivors: r.race.as_ref().map(|r| r.1.clone()),
+        elapsed_s: r.seconds,
+        cost_lower_bound: goal.then_some(r.plan.bound),
+        nearest_miss: goal.then(|| {
+            r.plan.nearest_miss.as_ref().map(|m| LoNearestMiss {
+                count: m.chosen.len(),
+                cost: m.cost,
+                discrete_lo: r.fixed_lo + m.value,
+            })
+        }),
+        upper_bound: (!goal).then_some(r.fixed_lo as f64 + r.plan.bound),
+    };
+    crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
     let name = if sc.metric == crate::objective::Metric::Lo {
         "LO"
     } else {
@@ -843,41 +854,47 @@ fn optimize_ground(
     let overlap = crate::optimize::es::overlap_factor(covered_sum as f64, target as f64);
     let overlap_of_covered =
         crate::optimize::es::overlap_factor(covered_sum as f64, plan.value as f64);
-    let result = json!({
-        "version": env!("CARGO_PKG_VERSION"),
-        "scenario": sc.path,
-        "method": method_name(method),
-        "answered_by": plan.method,
-        "solver": plan.solver,
-        "parameters": p,
-        "goal": goal,
-        "target_cells": target,
-        "cell_m": cell_m,
-        "candidates": candidates,
-        "elements": elements,
-        "sensors": chosen.iter().enumerate().map(|(i, (g, q))| json!({
-            "label": labels[i], "model": models[*g], "pose": pose_json(q),
-            "covered_cells": per[i].len(), "mast": mast_of[i],
-        })).collect::<Vec<_>>(),
-        "masts": masts,
-        "count": chosen.len(),
-        "cost": plan.cost,
-        "cost_lower_bound": plan.bound,
-        "gap": plan.gap,
-        "optimal": plan.optimal,
-        "coverage": coverage,
-        "overlap_factor": overlap,
-        "overlap_of_covered": overlap_of_covered,
-        "nearest_miss": plan.nearest_miss.as_ref().map(|m| json!({
-            "count": m.chosen.len(), "cost": m.cost, "coverage": m.value as f64 / target as f64,
-        })),
-        "robustness": robust_json(&robust, &labels),
-        "elapsed_s": seconds,
-    });
-    crate::fsutil::write_file(
-        &out.join("result.json"),
-        format!("{}\n", serde_json::to_string_pretty(&result)?).as_bytes(),
-    )?;
+    let result = GroundCoverRun {
+        version: env!("CARGO_PKG_VERSION").into(),
+        scenario: sc.path.clone(),
+        method: method_name(method).into(),
+        answered_by: plan.method.into(),
+        solver: plan.solver.map(Into::into),
+        parameters: p.clone(),
+        goal,
+        target_cells: target,
+        cell_m,
+        candidates,
+        elements,
+        sensors: chosen
+            .iter()
+            .enumerate()
+            .map(|(i, (g, q))| GroundSensor {
+                label: labels[i].clone(),
+                model: models[*g].clone(),
+                pose: *q,
+                covered_cells: per[i].len(),
+                mast: mast_of[i],
+            })
+            .collect(),
+        masts: masts.clone(),
+        count: chosen.len(),
+        cost: plan.cost,
+        cost_lower_bound: plan.bound,
+        gap: plan.gap,
+        optimal: plan.optimal,
+        coverage,
+        overlap_factor: overlap,
+        overlap_of_covered,
+        nearest_miss: plan.nearest_miss.as_ref().map(|m| GroundNearestMiss {
+            count: m.chosen.len(),
+            cost: m.cost,
+            coverage: m.value as f64 / target as f64,
+        }),
+        robustness: robust_json(&robust, &labels),
+        elapsed_s: seconds,
+    };
+    crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
     // How near a cheaper selection came: what one sensor fewer gives up, when none reaches
     // the goal.
     let miss = plan.nearest_miss.as_ref().map(|m| {

@@ -27,7 +27,9 @@ use super::sets::CoverageSets;
 use crate::{Error, Result};
 
 /// Which MILP solver runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum MilpSolver {
     /// `microlp`: pure Rust, for small models.

@@ -23,7 +23,7 @@ use crate::optimize::search::COMPONENTS;
 use crate::{Error, Result};
 
 /// The placement settings.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct PlacementParams {
     /// Lattice steps per pose component.
     pub candidate_step: [f64; 6],
