@@ -6,11 +6,11 @@ use std::time::Instant;
 
 use serde_json::json;
 
-use super::text::{Table, pose_cells, thousands};
+use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, done, json_done};
 use crate::grid::OccupancySpace;
 use crate::map;
-use crate::objective::{Beams, Evaluator, Metric};
+use crate::objective::{Beams, Evaluator};
 use crate::scenario::{self, Scenario};
 use crate::sensor::{self, Pose, SensorModel};
 use crate::{Error, Result};
@@ -261,11 +261,7 @@ pub fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, ctx: &Ctx<'_>) ->
             &out.join("result.json"),
             format!("{}\n", serde_json::to_string_pretty(&v)?).as_bytes(),
         )?;
-        let name = if sc.metric == Metric::Lo {
-            "LO"
-        } else {
-            "surface"
-        };
+        let name = metric_title(sc.metric);
         let rep = super::report::Report {
             title: format!("evaluate {}", sc.path.display()),
             summary: vec![format!(
@@ -312,11 +308,7 @@ pub fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, ctx: &Ctx<'_>) ->
     }
     let [w, d, h] = space.dims();
     let (inside, outside) = space.point_counts();
-    let name = if sc.metric == Metric::Lo {
-        "LO"
-    } else {
-        "surface"
-    };
+    let name = metric_title(sc.metric);
     let mut s = format!(
         "space    {w} x {d} x {h} voxels of {} m ({} voxels), {} weighted\n\
          points   {} inside, {} outside the space\n\
@@ -428,27 +420,15 @@ pub fn evaluate_poses(
         v["ms_per_pose"] = json!(ms_per_pose);
         return json_done(&v);
     }
-    let name = if sc.metric == Metric::Lo {
-        "LO"
-    } else {
-        "surface"
-    };
+    let name = metric_title(sc.metric);
     let mut t = Table::new(&[
         "#", "x", "y", "z", "roll", "pitch", "yaw", name, "alone", "gain",
     ]);
     for (i, (p, s)) in poses.iter().zip(&scores).enumerate() {
-        t.row(vec![
-            (i + 1).to_string(),
-            format!("{:.2}", p.x),
-            format!("{:.2}", p.y),
-            format!("{:.2}", p.z),
-            format!("{:.1}", p.roll_deg),
-            format!("{:.1}", p.pitch_deg),
-            format!("{:.1}", p.yaw_deg),
-            thousands(s.total),
-            thousands(s.alone),
-            thousands(s.gain),
-        ]);
+        let mut row = vec![(i + 1).to_string()];
+        row.extend(pose_cells(p));
+        row.extend([thousands(s.total), thousands(s.alone), thousands(s.gain)]);
+        t.row(row);
     }
     done(&format!(
         "{} candidate {} poses beside {} fixed sensor(s) ({name} {}):\n\n{}\n{:.2} ms per pose on {} thread(s)\n",

@@ -109,16 +109,6 @@ pub enum Output {
     },
 }
 
-impl Output {
-    /// The summary of a finished job (empty for a stopped one).
-    pub fn text(&self) -> &str {
-        match self {
-            Output::Done(t) => t,
-            Output::Stopped { .. } => "",
-        }
-    }
-}
-
 /// Times one stage and reports it to an observer.
 pub(crate) struct Stage<'a> {
     observer: &'a dyn Observer,
@@ -159,13 +149,13 @@ impl<'a> Stage<'a> {
         self.send(step, best, evaluations, message, false);
     }
 
-    /// Counts one step done (from any thread) and reports it.
-    pub(crate) fn inc(&self) {
+    /// Counts one step done (from any thread) and reports it with `message`.
+    pub(crate) fn inc(&self, message: &str) {
         let n = self
             .count
             .fetch_add(1, std::sync::atomic::Ordering::Relaxed)
             + 1;
-        self.send(n, None, None, "", false);
+        self.send(n, None, None, message, false);
     }
 
     /// Reports the end of a stage counted with [`Stage::inc`].

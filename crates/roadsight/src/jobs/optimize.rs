@@ -18,7 +18,7 @@ use super::evaluate::{load, percent};
 use super::outputs::{
     EsRun, EsSensorOut, GaRun, GaSensor, GaSensorRun, SearchSection, to_json_file,
 };
-use super::text::{Table, pose_cells, thousands};
+use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
 
 /// What `optimize` runs with beyond the scenario: the command line's overrides.
@@ -427,11 +427,7 @@ pub fn optimize(
     crate::fsutil::write_file(&out.join("history.csv"), csv.as_bytes())?;
     // The run is complete: its checkpoint has served.
     let _ = std::fs::remove_file(out.join(CHECKPOINT));
-    let name = if sc.metric == crate::objective::Metric::Lo {
-        "LO"
-    } else {
-        "surface"
-    };
+    let name = metric_title(sc.metric);
     let mut t = Table::new(&[
         "sensor",
         "model",
@@ -607,7 +603,6 @@ pub fn sweep(
         })
         .collect();
     let stage = Stage::new(ctx.observer, "sweep", Some(runs.len() as u64));
-    let finished = std::sync::atomic::AtomicU64::new(0);
     let results: Vec<(f64, f64, u64, Vec<Placed>, Evaluation)> = runs
         .par_iter()
         .map(|&(c, m, s)| {
@@ -619,12 +614,11 @@ pub fn sweep(
             };
             let placed = sequential::place(sc, eval, &p, |_, _, _| {})?;
             let r = sequential::evaluate(eval, sc, &placed);
-            let n = finished.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            stage.step(n, None, None, "runs");
+            stage.inc("runs");
             Ok((c, m, s, placed, r))
         })
         .collect::<Result<_>>()?;
-    stage.done(runs.len() as u64);
+    stage.finish();
     super::create_dir(out)?;
     let mut csv = String::from("crossover,mutation,seed,lo,lo_percent,evaluations,placed_poses\n");
     for (c, m, s, placed, r) in &results {

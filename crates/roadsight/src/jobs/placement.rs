@@ -27,7 +27,7 @@ use super::outputs::{
     GroundCoverRun, GroundNearestMiss, GroundSensor, LoNearestMiss, LoPlacedSensor, LoPlacementRun,
     RobustnessOut, to_json_file,
 };
-use super::text::{Table, pose_cells, thousands};
+use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
 
 /// One `[[sensors]]` entry the methods choose from.
@@ -406,10 +406,6 @@ pub fn place_lo(
     })
 }
 
-fn robust_json(r: &Robustness, labels: &[String]) -> RobustnessOut {
-    RobustnessOut::new(r, labels)
-}
-
 /// The robustness of placed lidars (`(entry index, label, pose)`), as JSON.
 pub fn robustness_lo(
     sc: &Scenario,
@@ -422,7 +418,7 @@ pub fn robustness_lo(
             (label, roaring_of(&eval.cover(&beams, &pose), None))
         })
         .unzip();
-    robust_json(&robustness(&sets), &labels)
+    RobustnessOut::new(&robustness(&sets), &labels)
 }
 
 /// The robustness of AutoSCOOP's sensors over the target cells, as JSON.
@@ -440,7 +436,7 @@ pub fn robustness_ground(
     let pairs: Vec<(&Beams, Pose)> = sensors.iter().map(|s| (&beams, s.pose)).collect();
     let sets = placement::ground_items(space, &grid, chi, &pairs, |_| {});
     let labels: Vec<String> = (1..=sensors.len()).map(|i| format!("sensor {i}")).collect();
-    Ok(robust_json(&robustness(&sets), &labels))
+    Ok(RobustnessOut::new(&robustness(&sets), &labels))
 }
 
 /// `roadsight optimize --method greedy|exact|auto`: a placement with its bound (an LO scenario)
@@ -520,7 +516,7 @@ pub fn optimize(
         gap: r.plan.gap,
         optimal: r.plan.optimal,
         cost: r.plan.cost,
-        robustness: robust_json(&r.robust, &labels),
+        robustness: RobustnessOut::new(&r.robust, &labels),
         poses_walked: r.walked[0] + r.walked[1],
         refine_poses: r.walked[1],
         refine_from_start: r.race.as_ref().map(|r| r.0),
@@ -537,11 +533,7 @@ pub fn optimize(
         upper_bound: (!goal).then_some(r.fixed_lo as f64 + r.plan.bound),
     };
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
-    let name = if sc.metric == crate::objective::Metric::Lo {
-        "LO"
-    } else {
-        "surface"
-    };
+    let name = metric_title(sc.metric);
     let mut t = Table::new(&[
         "sensor",
         "model",
@@ -891,7 +883,7 @@ fn optimize_ground(
             cost: m.cost,
             coverage: m.value as f64 / target as f64,
         }),
-        robustness: robust_json(&robust, &labels),
+        robustness: RobustnessOut::new(&robust, &labels),
         elapsed_s: seconds,
     };
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
@@ -1035,7 +1027,7 @@ fn compare_ground(
         let name = format!("es seed {s}");
         if let Some(run) = journal.get::<Run>(&name) {
             es_runs.push(run);
-            pb.inc();
+            pb.inc("");
             continue;
         }
         let started = Instant::now();
@@ -1055,7 +1047,7 @@ fn compare_ground(
         );
         journal.put(&name, &run)?;
         es_runs.push(run);
-        pb.inc();
+        pb.inc("");
     }
     if run_es {
         rows.push((format!("ES mu={} lambda={}", es.mu, es.lambda), es_runs));
@@ -1099,7 +1091,7 @@ fn compare_ground(
                 best = Some((run, method, s, plan));
             }
             runs.push(run);
-            pb.inc();
+            pb.inc("");
         }
         rows.push((method_name(method).to_string(), runs));
     }
@@ -1370,7 +1362,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         .map(|&(i, s)| {
             let name = format!("ga {i} seed {s}");
             if let Some(r) = lock().get(&name) {
-                pb.inc();
+                pb.inc("");
                 return Ok(r);
             }
             let started = Instant::now();
@@ -1389,7 +1381,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
                 .sum();
             let run = (i, r.total as f64, walked, started.elapsed().as_secs_f64());
             lock().put(&name, &run)?;
-            pb.inc();
+            pb.inc("");
             Ok(run)
         })
         .collect::<Result<_>>()?;

@@ -79,3 +79,12 @@ pub fn pose_cells(p: &crate::sensor::Pose) -> [String; 6] {
         format!("{:.1}", p.yaw_deg),
     ]
 }
+
+/// What a metric counts, as a column title: `LO` or `surface`.
+pub fn metric_title(metric: crate::objective::Metric) -> &'static str {
+    if metric == crate::objective::Metric::Lo {
+        "LO"
+    } else {
+        "surface"
+    }
+}
