@@ -35,20 +35,40 @@ pub fn run(cli: Cli) -> Result<()> {
     let bars = Bars::new(quiet);
     let mut ctx = Ctx::new(&bars);
     ctx.limit_bytes = cli.max_memory_mb.saturating_mul(1 << 20);
+    let json = matches!(
+        cli.command,
+        Command::Inspect { json: true, .. }
+            | Command::Sensors { json: true }
+            | Command::Evaluate { json: true, .. }
+            | Command::Demo { json: true, .. }
+    );
     match job(cli.command, &mut ctx, &bars)? {
-        Output::Done(text) => stdout_text(&text),
+        Output::Done { summary, result } => {
+            if json {
+                stdout_text(&roadsight::jobs::outputs::to_json_file(&result)?)
+            } else {
+                stdout_text(&summary)
+            }
+        }
         Output::Stopped {
             checkpoint,
             resume,
             cancelled,
+            so_far,
         } => {
+            let value = if so_far.method == "es" {
+                format!("{:.1} % of the target covered", 100.0 * so_far.value)
+            } else {
+                format!("LO {:.0}", so_far.value)
+            };
             eprintln!(
-                "roadsight: {}; the checkpoint is {}. Continue with: {resume}",
+                "roadsight: {}; best so far {value} by {} sensors; the checkpoint is {}. Continue with: {resume}",
                 if cancelled {
                     "interrupted"
                 } else {
                     "stopped (--stop-after)"
                 },
+                so_far.sensors.len(),
                 checkpoint.display(),
             );
             if cancelled {
@@ -70,11 +90,11 @@ fn stdout_text(text: &str) -> Result<()> {
 fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
     let limit = ctx.limit_bytes;
     Ok(match command {
-        Command::Inspect { map, json } => jobs::evaluate::inspect(&map, json)?,
-        Command::Sensors { json } => jobs::evaluate::sensors(json)?,
+        Command::Inspect { map, json: _ } => jobs::evaluate::inspect(&map)?,
+        Command::Sensors { json: _ } => jobs::evaluate::sensors()?,
         Command::Evaluate {
             scenario,
-            json,
+            json: _,
             poses,
             model,
             traversal,
@@ -95,9 +115,9 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 };
             }
             match (poses, out) {
-                (None, out) => jobs::evaluate::evaluate(&sc, json, out.as_deref(), ctx)?,
+                (None, out) => jobs::evaluate::evaluate(&sc, out.as_deref(), ctx)?,
                 (Some(p), None) => {
-                    jobs::evaluate::evaluate_poses(&sc, &p, model.as_deref(), json, limit)?
+                    jobs::evaluate::evaluate_poses(&sc, &p, model.as_deref(), limit)?
                 }
                 (Some(_), Some(_)) => {
                     return Err(BadInput(
@@ -261,6 +281,6 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => jobs::evaluate::generate(seed, &out, ctx)?,
-        Command::Demo { json, out } => jobs::demo::demo(json, out.as_deref(), ctx)?,
+        Command::Demo { json: _, out } => jobs::demo::demo(out.as_deref(), ctx)?,
     })
 }

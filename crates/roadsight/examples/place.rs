@@ -1,7 +1,8 @@
 //! Places one Pandar40P beside the reference lidar of the shipped Helsinki site with Kim et
-//! al.'s GA, through the library's job API, and prints the result as JSON (the `result.json`
+//! al.'s GA, through the library's job API, and prints its typed result as JSON (the `result.json`
 //! that `roadsight optimize` writes): `cargo run --release -p roadsight --example place`.
 use roadsight::jobs::optimize::{Resume, optimize, params};
+use roadsight::jobs::outputs::to_json_file;
 use roadsight::jobs::{Ctx, Output, Silent};
 use roadsight::optimize::ga::TwoOpt;
 use roadsight::scenario::Scenario;
@@ -22,12 +23,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         reports: false, // result.json and history.csv only
         ..Ctx::new(&Silent)
     };
-    if let Output::Done(summary) = optimize(&sc, &out, &p, &Resume::default(), &ctx)? {
+    // The typed result is what result.json holds.
+    if let Output::Done { summary, result } = optimize(&sc, &out, &p, &Resume::default(), &ctx)? {
         eprint!("{summary}");
+        print!("{}", to_json_file(&result)?);
     }
-    let result: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("result.json"))?)?;
-    println!("{}", serde_json::to_string_pretty(&result)?);
     std::fs::remove_dir_all(&out)?;
     Ok(())
 }

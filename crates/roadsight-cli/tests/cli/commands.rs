@@ -177,3 +177,67 @@ fn generate_is_deterministic_and_demo_runs() {
         .success()
         .stdout(contains("VLS-128").and(contains("%LO")));
 }
+
+/// The top-level keys of `v` are the properties of the committed schema `name`, and every
+/// required one is there.
+fn keys_match_schema(v: &serde_json::Value, name: &str) {
+    let schema: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(repo().join("schema").join(name)).unwrap()).unwrap();
+    let obj = if v.is_array() { &v[0] } else { v };
+    let node = if v.is_array() {
+        &schema["items"]
+    } else {
+        &schema
+    };
+    let props = match node.get("$ref").and_then(|r| r.as_str()) {
+        Some(r) => &schema["$defs"][r.rsplit('/').next().unwrap()]["properties"],
+        None => &node["properties"],
+    };
+    let mut want: Vec<&String> = props.as_object().unwrap().keys().collect();
+    let mut got: Vec<&String> = obj.as_object().unwrap().keys().collect();
+    want.sort();
+    got.sort();
+    assert_eq!(got, want, "{name}");
+}
+
+#[test]
+fn every_json_output_has_the_keys_of_its_committed_schema() {
+    let dir = small_site();
+    let s = dir.path().join("scenario.toml");
+    keys_match_schema(
+        &json_of(roadsight().args(["evaluate", "--json"]).arg(&s)),
+        "evaluate.schema.json",
+    );
+    std::fs::write(dir.path().join("poses.csv"), "x,y,z\n10.1,10.1,2.0\n").unwrap();
+    keys_match_schema(
+        &json_of(
+            roadsight()
+                .args(["evaluate", "--json", "--poses"])
+                .arg(dir.path().join("poses.csv"))
+                .arg(&s),
+        ),
+        "evaluate-poses.schema.json",
+    );
+    keys_match_schema(
+        &json_of(
+            roadsight()
+                .args(["inspect", "--json"])
+                .arg(dir.path().join("ground.xyz")),
+        ),
+        "inspect.schema.json",
+    );
+    keys_match_schema(
+        &json_of(roadsight().args(["sensors", "--json"])),
+        "sensors.schema.json",
+    );
+    let out = dir.path().join("ev");
+    roadsight()
+        .args(["evaluate", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success();
+    let file: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    keys_match_schema(&file, "evaluate-result.schema.json");
+}

@@ -4,11 +4,12 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use serde_json::json;
-
-use super::evaluate::{fixed_sensors, load, percent, pose_json, space_json};
+use super::evaluate::{fixed_sensors, load, percent, space_info};
+use super::outputs::{
+    DemoAutoscoop, DemoCase, DemoGa, DemoPoles, DemoRun, DemoSensor, LabelledPose, Outcome,
+};
 use super::text::{Table, pose_cells, thousands};
-use super::{Ctx, Output, done, json_done};
+use super::{Ctx, Output, done};
 use crate::grid::OccupancySpace;
 use crate::objective::{Beams, Evaluator};
 use crate::placement::Method;
@@ -75,7 +76,7 @@ impl Drop for SampleDir {
 ///
 /// # Errors
 /// When a file cannot be written (the sample site is part of the library).
-pub fn demo(json: bool, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
+pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
     let limit = ctx.limit_bytes;
     let dir = SampleDir::new()?;
     let started = Instant::now();
@@ -143,41 +144,61 @@ pub fn demo(json: bool, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
         None => String::new(),
     };
     let elapsed_s = started.elapsed().as_secs_f64();
-    if json {
-        let mut v = space_json(&opt, &space);
-        v["site"] = json!("helsinki");
-        v["cases"] = json!(cases
+    let result = Outcome::Demo(Box::new(DemoRun {
+        space: space_info(&opt, &space),
+        site: "helsinki".into(),
+        cases: cases
             .iter()
             .zip(&results)
-            .map(|((name, s), r)| json!({
-                "case": name,
-                "lo": r.total,
-                "lo_percent": percent(r.total, &space),
-                "beams": s.iter().map(|(b, _)| b.dirs.len()).sum::<usize>(),
-                "sensors": s.iter().zip(&r.gain).map(|((b, p), g)| json!({"model": b.name, "pose": pose_json(p), "gain": g})).collect::<Vec<_>>(),
-            }))
-            .collect::<Vec<_>>());
-        v["load_ms"] = json!(load_ms);
-        v["elapsed_s"] = json!(elapsed_s);
-        v["ga"] = json!({"population": DEMO_POPULATION, "generations": DEMO_GENERATIONS, "seed": params.seed, "evaluations": ga_evaluations});
-        v["autoscoop"] = json!({
-            "coverage": autoscoop.coverage,
-            "sensors": autoscoop.sensors.len(),
-            "masts": autoscoop.masts.len(),
-            "cluster_ratio": autoscoop.cluster_ratio,
-            "overlap_factor": autoscoop.overlap_factor,
-            "epochs_per_sensor": autoscoop.epochs_per_sensor,
-        });
-        v["helsinki"] = json!({
-            "lo": hel.lo,
-            "discrete_lo": hel.fixed_lo + hel.plan.value,
-            "optimal": hel.plan.optimal,
-            "gap": hel.plan.gap,
-            "candidates": hel.sizes[0],
-            "sensors": hel.sensors.iter().map(|(l, m, p, _)| json!({"label": l, "model": m, "pose": pose_json(p)})).collect::<Vec<_>>(),
-        });
-        return json_done(&v);
-    }
+            .map(|((name, s), r)| DemoCase {
+                case: name.clone(),
+                lo: r.total,
+                lo_percent: percent(r.total, &space),
+                beams: s.iter().map(|(b, _)| b.dirs.len()).sum(),
+                sensors: s
+                    .iter()
+                    .zip(&r.gain)
+                    .map(|((b, p), &gain)| DemoSensor {
+                        model: b.name.clone(),
+                        pose: *p,
+                        gain,
+                    })
+                    .collect(),
+            })
+            .collect(),
+        load_ms,
+        elapsed_s,
+        ga: DemoGa {
+            population: DEMO_POPULATION,
+            generations: DEMO_GENERATIONS,
+            seed: params.seed,
+            evaluations: ga_evaluations,
+        },
+        autoscoop: DemoAutoscoop {
+            coverage: autoscoop.coverage,
+            sensors: autoscoop.sensors.len(),
+            masts: autoscoop.masts.len(),
+            cluster_ratio: autoscoop.cluster_ratio,
+            overlap_factor: autoscoop.overlap_factor,
+            epochs_per_sensor: autoscoop.epochs_per_sensor,
+        },
+        helsinki: DemoPoles {
+            lo: hel.lo,
+            discrete_lo: hel.fixed_lo + hel.plan.value,
+            optimal: hel.plan.optimal,
+            gap: hel.plan.gap,
+            candidates: hel.sizes[0],
+            sensors: hel
+                .sensors
+                .iter()
+                .map(|(label, model, pose, _)| LabelledPose {
+                    label: label.clone(),
+                    model: model.clone(),
+                    pose: *pose,
+                })
+                .collect(),
+        },
+    }));
     let [w, d, h] = space.dims();
     let mut s = format!(
         "roadsight demo: the comparison of Kim et al. 2023 (one VLS-128 or several Pandar40P?)\n\
@@ -274,7 +295,7 @@ pub fn demo(json: bool, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
         "\ndone in {:.1} s (map read and voxelised in {load_ms:.0} ms)\n",
         started.elapsed().as_secs_f64()
     );
-    done(&s)
+    done(&s, result)
 }
 
 /// The demo's reports: `out/kim`, `out/autoscoop`, `out/poles`.

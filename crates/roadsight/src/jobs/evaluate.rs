@@ -4,10 +4,12 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use serde_json::json;
-
+use super::outputs::{
+    Bounds, ClassCount, EvaluateFile, EvaluateFileSensor, EvaluateRun, EvaluatedSensor, MapSummary,
+    Outcome, PoseScore, PosesRun, PresetSummary, SpaceInfo, Written, to_json_file,
+};
 use super::text::{Table, metric_title, pose_cells, thousands};
-use super::{Ctx, Output, done, json_done};
+use super::{Ctx, Output, done};
 use crate::grid::OccupancySpace;
 use crate::map;
 use crate::objective::{Beams, Evaluator};
@@ -36,7 +38,7 @@ pub(crate) fn threads() -> usize {
 ///
 /// # Errors
 /// When the map cannot be read.
-pub fn inspect(path: &Path, json: bool) -> Result<Output> {
+pub fn inspect(path: &Path) -> Result<Output> {
     let cloud = map::read_map(path)?;
     let b = cloud.bounds();
     let classes = cloud.classification.as_ref().map(|c| {
@@ -51,18 +53,23 @@ pub fn inspect(path: &Path, json: bool) -> Result<Output> {
             .map(|(k, n)| (k, *n))
             .collect::<Vec<_>>()
     });
-    if json {
-        return json_done(&json!({
-            "path": cloud.info.path,
-            "format": cloud.info.format.name(),
-            "variant": cloud.info.variant,
-            "points": cloud.points.len(),
-            "bounds": { "min": b.min, "max": b.max },
-            "crs": cloud.info.crs,
-            "units": cloud.info.units,
-            "classes": classes.as_ref().map(|c| c.iter().map(|(k, n)| json!({"class": k, "points": n})).collect::<Vec<_>>()),
-        }));
-    }
+    let result = Outcome::Inspect(Box::new(MapSummary {
+        path: cloud.info.path.clone(),
+        format: cloud.info.format.name().to_string(),
+        variant: cloud.info.variant.clone(),
+        points: cloud.points.len(),
+        bounds: Bounds {
+            min: b.min,
+            max: b.max,
+        },
+        crs: cloud.info.crs.clone(),
+        units: cloud.info.units.clone(),
+        classes: classes.as_ref().map(|c| {
+            c.iter()
+                .map(|&(class, points)| ClassCount { class, points })
+                .collect()
+        }),
+    }));
     let mut s = String::new();
     s += &format!("file     {}\n", path.display());
     s += &format!(
@@ -110,34 +117,30 @@ pub fn inspect(path: &Path, json: bool) -> Result<Output> {
             .collect();
         s += &format!("classes  {}\n", list.join(", "));
     }
-    done(&s)
+    done(&s, result)
 }
 
 /// `roadsight sensors`: the preset catalogue.
 ///
 /// # Errors
 /// When a preset does not parse (a bug).
-pub fn sensors(json: bool) -> Result<Output> {
+pub fn sensors() -> Result<Output> {
     let all = sensor::presets()?;
-    if json {
-        let v: Vec<_> = all
-            .iter()
-            .map(|m| {
-                json!({
-                    "name": m.name,
-                    "kind": m.kind_name(),
-                    "vendor": m.vendor,
-                    "channels": m.channels(),
-                    "vertical_span_deg": m.vertical_span_deg(),
-                    "range_m": m.range_m,
-                    "min_range_m": m.min_range_m,
-                    "beams_per_revolution": m.beams_per_revolution(),
-                    "source": m.source,
-                })
+    let result = Outcome::Sensors(
+        all.iter()
+            .map(|m| PresetSummary {
+                name: m.name.clone(),
+                kind: m.kind_name().to_string(),
+                vendor: m.vendor.clone(),
+                channels: m.channels(),
+                vertical_span_deg: m.vertical_span_deg(),
+                range_m: m.range_m,
+                min_range_m: m.min_range_m,
+                beams_per_revolution: m.beams_per_revolution(),
+                source: m.source.clone(),
             })
-            .collect();
-        return json_done(&serde_json::Value::Array(v));
-    }
+            .collect(),
+    );
     let mut t = Table::new(&[
         "preset",
         "kind",
@@ -159,10 +162,13 @@ pub fn sensors(json: bool) -> Result<Output> {
             thousands(m.beams_per_revolution()),
         ]);
     }
-    done(&format!(
-        "{}\nA custom sensor is a TOML file of the same shape: `model_file = \"my-lidar.toml\"` in a scenario.\n",
-        t.render()
-    ))
+    done(
+        &format!(
+            "{}\nA custom sensor is a TOML file of the same shape: `model_file = \"my-lidar.toml\"` in a scenario.\n",
+            t.render()
+        ),
+        result,
+    )
 }
 
 /// The scenario's fixed sensors, prepared for walking.
@@ -190,11 +196,6 @@ pub(crate) fn fixed_sensors(sc: &Scenario, space: &OccupancySpace) -> Result<Fix
     Ok(f)
 }
 
-/// A pose as the JSON object of every result file (`x`, `y`, `z`, `roll_deg`, ...).
-pub fn pose_json(p: &Pose) -> serde_json::Value {
-    json!({"x": p.x, "y": p.y, "z": p.z, "roll_deg": p.roll_deg, "pitch_deg": p.pitch_deg, "yaw_deg": p.yaw_deg})
-}
-
 /// `n` voxels as a percentage of the space.
 pub fn percent(n: usize, space: &OccupancySpace) -> f64 {
     100.0 * n as f64 / space.voxel_count() as f64
@@ -212,23 +213,23 @@ pub fn load(sc: &Scenario, limit: u64) -> Result<(OccupancySpace, f64)> {
     Ok((space, t.elapsed().as_secs_f64() * 1e3))
 }
 
-pub(crate) fn space_json(sc: &Scenario, space: &OccupancySpace) -> serde_json::Value {
-    let (inside, outside) = space.point_counts();
-    json!({
-        "scenario": sc.path,
-        "map": sc.map_path,
-        "traversal": sc.traversal.name(),
-        "metric": sc.metric.name(),
-        "grid": space.dims(),
-        "voxel_m": space.voxel_m(),
-        "space_min": space.spec().min,
-        "space_max": space.grid_max(),
-        "voxels": space.voxel_count(),
-        "weighted_voxels": space.weighted_count(),
-        "points_inside": inside,
-        "points_outside": outside,
-        "threads": threads(),
-    })
+pub(crate) fn space_info(sc: &Scenario, space: &OccupancySpace) -> SpaceInfo {
+    let (points_inside, points_outside) = space.point_counts();
+    SpaceInfo {
+        scenario: sc.path.clone(),
+        map: sc.map_path.clone(),
+        traversal: sc.traversal.name().to_string(),
+        metric: sc.metric.name().to_string(),
+        grid: space.dims(),
+        voxel_m: space.voxel_m(),
+        space_min: space.spec().min,
+        space_max: space.grid_max(),
+        voxels: space.voxel_count(),
+        weighted_voxels: space.weighted_count(),
+        points_inside,
+        points_outside,
+        threads: threads(),
+    }
 }
 
 /// `roadsight evaluate`: the scenario's fixed sensors scored alone and together; with `out`,
@@ -236,7 +237,7 @@ pub(crate) fn space_json(sc: &Scenario, space: &OccupancySpace) -> serde_json::V
 ///
 /// # Errors
 /// Bad input (no fixed sensor, a map that does not load), or a file that cannot be written.
-pub fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
+pub fn evaluate(sc: &Scenario, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
     let limit = ctx.limit_bytes;
     let (space, load_ms) = load(sc, limit)?;
     let f = fixed_sensors(sc, &space)?;
@@ -254,13 +255,20 @@ pub fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, ctx: &Ctx<'_>) ->
     let mut said = String::new();
     if let Some(out) = out {
         super::create_dir(out)?;
-        let mut v = space_json(sc, &space);
-        v["lo"] = json!(r.total);
-        v["sensors"] = json!((0..f.beams.len()).map(|i| json!({"label": f.labels[i], "model": f.models[i], "pose": pose_json(&f.poses[i]), "alone": r.alone[i], "gain": r.gain[i]})).collect::<Vec<_>>());
-        crate::fsutil::write_file(
-            &out.join("result.json"),
-            format!("{}\n", serde_json::to_string_pretty(&v)?).as_bytes(),
-        )?;
+        let file = EvaluateFile {
+            space: space_info(sc, &space),
+            lo: r.total,
+            sensors: (0..f.beams.len())
+                .map(|i| EvaluateFileSensor {
+                    label: f.labels[i].clone(),
+                    model: f.models[i].clone(),
+                    pose: f.poses[i],
+                    alone: r.alone[i],
+                    gain: r.gain[i],
+                })
+                .collect(),
+        };
+        crate::fsutil::write_file(&out.join("result.json"), to_json_file(&file)?.as_bytes())?;
         let name = metric_title(sc.metric);
         let rep = super::report::Report {
             title: format!("evaluate {}", sc.path.display()),
@@ -286,26 +294,23 @@ pub fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, ctx: &Ctx<'_>) ->
         };
         said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
     }
-    if json {
-        let mut v = space_json(sc, &space);
-        v["lo"] = json!(r.total);
-        v["lo_percent"] = json!(percent(r.total, &space));
-        v["sensors"] = json!(
-            (0..f.beams.len())
-                .map(|i| json!({
-                    "label": f.labels[i],
-                    "model": f.models[i],
-                    "pose": pose_json(&f.poses[i]),
-                    "lo": r.alone[i],
-                    "lo_percent": percent(r.alone[i], &space),
-                    "gain": r.gain[i],
-                }))
-                .collect::<Vec<_>>()
-        );
-        v["load_ms"] = json!(load_ms);
-        v["elapsed_ms"] = json!(elapsed_ms);
-        return json_done(&v);
-    }
+    let result = Outcome::Evaluate(Box::new(EvaluateRun {
+        space: space_info(sc, &space),
+        lo: r.total,
+        lo_percent: percent(r.total, &space),
+        sensors: (0..f.beams.len())
+            .map(|i| EvaluatedSensor {
+                label: f.labels[i].clone(),
+                model: f.models[i].clone(),
+                pose: f.poses[i],
+                lo: r.alone[i],
+                lo_percent: percent(r.alone[i], &space),
+                gain: r.gain[i],
+            })
+            .collect(),
+        load_ms,
+        elapsed_ms,
+    }));
     let [w, d, h] = space.dims();
     let (inside, outside) = space.point_counts();
     let name = metric_title(sc.metric);
@@ -352,7 +357,7 @@ pub fn evaluate(sc: &Scenario, json: bool, out: Option<&Path>, ctx: &Ctx<'_>) ->
     s += &format!(
         "\nmap read and voxelised in {load_ms:.0} ms, sensors walked in {elapsed_ms:.1} ms\n{said}"
     );
-    done(&s)
+    done(&s, result)
 }
 
 fn candidate_model(sc: &Scenario, model: Option<&str>) -> Result<SensorModel> {
@@ -373,7 +378,6 @@ pub fn evaluate_poses(
     sc: &Scenario,
     poses_path: &PathBuf,
     model: Option<&str>,
-    json: bool,
     limit: u64,
 ) -> Result<Output> {
     let poses = scenario::read_poses_csv(poses_path)?;
@@ -396,30 +400,27 @@ pub fn evaluate_poses(
     let scores = eval.score_all(&fixed, &beams, &poses);
     let elapsed_ms = t.elapsed().as_secs_f64() * 1e3;
     let ms_per_pose = elapsed_ms / poses.len() as f64;
-    if json {
-        let mut v = space_json(sc, &space);
-        v["model"] = json!(model.name);
-        v["fixed_lo"] = json!(base);
-        v["fixed_sensors"] = json!(f.labels);
-        v["results"] = json!(
-            poses
-                .iter()
-                .zip(&scores)
-                .map(|(p, s)| json!({
-                    "pose": pose_json(p),
-                    "lo": s.total,
-                    "lo_percent": percent(s.total, &space),
-                    "alone": s.alone,
-                    "gain": s.gain,
-                }))
-                .collect::<Vec<_>>()
-        );
-        v["poses"] = json!(poses.len());
-        v["load_ms"] = json!(load_ms);
-        v["elapsed_ms"] = json!(elapsed_ms);
-        v["ms_per_pose"] = json!(ms_per_pose);
-        return json_done(&v);
-    }
+    let result = Outcome::Poses(Box::new(PosesRun {
+        space: space_info(sc, &space),
+        model: model.name.clone(),
+        fixed_lo: base,
+        fixed_sensors: f.labels.clone(),
+        results: poses
+            .iter()
+            .zip(&scores)
+            .map(|(p, s)| PoseScore {
+                pose: *p,
+                lo: s.total,
+                lo_percent: percent(s.total, &space),
+                alone: s.alone,
+                gain: s.gain,
+            })
+            .collect(),
+        poses: poses.len(),
+        load_ms,
+        elapsed_ms,
+        ms_per_pose,
+    }));
     let name = metric_title(sc.metric);
     let mut t = Table::new(&[
         "#", "x", "y", "z", "roll", "pitch", "yaw", name, "alone", "gain",
@@ -430,16 +431,19 @@ pub fn evaluate_poses(
         row.extend([thousands(s.total), thousands(s.alone), thousands(s.gain)]);
         t.row(row);
     }
-    done(&format!(
-        "{} candidate {} poses beside {} fixed sensor(s) ({name} {}):\n\n{}\n{:.2} ms per pose on {} thread(s)\n",
-        poses.len(),
-        model.name,
-        f.beams.len(),
-        thousands(base),
-        t.render(),
-        ms_per_pose,
-        threads()
-    ))
+    done(
+        &format!(
+            "{} candidate {} poses beside {} fixed sensor(s) ({name} {}):\n\n{}\n{:.2} ms per pose on {} thread(s)\n",
+            poses.len(),
+            model.name,
+            f.beams.len(),
+            thousands(base),
+            t.render(),
+            ms_per_pose,
+            threads()
+        ),
+        result,
+    )
 }
 
 /// `roadsight generate intersection`: the synthetic intersection as a map file.
@@ -454,5 +458,10 @@ pub fn generate(seed: u64, out: &Path, ctx: &Ctx<'_>) -> Result<Output> {
         thousands(site.points.len()),
         out.display()
     ));
-    done("")
+    done(
+        "",
+        Outcome::Written(Written {
+            files: vec![out.to_path_buf()],
+        }),
+    )
 }

@@ -2,8 +2,9 @@
 //! package and the city runner, call these functions and get the same files and the same JSON.
 //!
 //! A job takes a validated [`Scenario`](crate::scenario::Scenario) (or its own typed inputs), a
-//! [`Ctx`] and writes its result files; it returns an [`Output`]: the summary for a terminal, or
-//! where a long run stopped. Progress, notes and cancellation go through the [`Observer`] of the
+//! [`Ctx`] and writes its result files; it returns an [`Output`]: the typed result
+//! ([`Outcome`], what the files hold or the command's `--json`) and the summary for a terminal,
+//! or where a long run stopped with its best answer so far ([`SoFar`]). Progress, notes and cancellation go through the [`Observer`] of the
 //! [`Ctx`] (in the spirit of argmin's `Observe`): a GA or ES run the observer cancels stops after
 //! the generation or epoch in progress, with its checkpoint written, and resumes exactly
 //! ([`optimize::Resume`]).
@@ -16,6 +17,8 @@
 
 use std::path::PathBuf;
 use std::time::Instant;
+
+pub use outputs::{Outcome, SoFar};
 
 pub mod demo;
 pub mod evaluate;
@@ -96,9 +99,16 @@ impl<'a> Ctx<'a> {
 /// What a job hands back.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Output {
-    /// The job ran to its end: the summary for a terminal (the result files are written).
-    Done(String),
-    /// A GA or ES run stopped before its end: its checkpoint, and how to continue.
+    /// The job ran to its end; its result files are written.
+    Done {
+        /// The summary for a terminal.
+        summary: String,
+        /// The typed result: what the result file holds (`result.json`, the rows of
+        /// `compare.csv`), or the command's `--json`.
+        result: Outcome,
+    },
+    /// A GA or ES run stopped before its end: its checkpoint, how to continue, and its best
+    /// answer so far.
     Stopped {
         /// The checkpoint file.
         checkpoint: PathBuf,
@@ -106,7 +116,27 @@ pub enum Output {
         resume: String,
         /// Stopped because the observer cancelled (not a `stop_after` limit).
         cancelled: bool,
+        /// The best answer so far.
+        so_far: SoFar,
     },
+}
+
+impl Output {
+    /// The typed result of a job that ran to its end.
+    pub fn result(&self) -> Option<&Outcome> {
+        match self {
+            Output::Done { result, .. } => Some(result),
+            Output::Stopped { .. } => None,
+        }
+    }
+
+    /// The summary for a terminal (empty for a stopped run).
+    pub fn summary(&self) -> &str {
+        match self {
+            Output::Done { summary, .. } => summary,
+            Output::Stopped { .. } => "",
+        }
+    }
 }
 
 /// Times one stage and reports it to an observer.
@@ -195,20 +225,15 @@ impl<'a> Stage<'a> {
     }
 }
 
-/// A finished job's summary.
-pub(crate) fn done(text: &str) -> crate::Result<Output> {
-    Ok(Output::Done(text.to_string()))
-}
-
-/// A finished job whose summary is `v` as pretty JSON (the `--json` of the commands).
-pub(crate) fn json_done(v: &serde_json::Value) -> crate::Result<Output> {
-    Ok(Output::Done(format!(
-        "{}\n",
-        serde_json::to_string_pretty(v)?
-    )))
+/// A finished job: its summary and typed result.
+pub(crate) fn done(summary: &str, result: Outcome) -> crate::Result<Output> {
+    Ok(Output::Done {
+        summary: summary.to_string(),
+        result,
+    })
 }
 
 /// Creates folder `dir` and its parents.
 pub(crate) fn create_dir(dir: &std::path::Path) -> crate::Result<()> {
-    std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(dir, e))
+    std::fs::create_dir_all(dir).map_err(|e| crate::Error::write(dir, e))
 }

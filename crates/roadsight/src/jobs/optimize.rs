@@ -16,7 +16,8 @@ use serde_json::json;
 
 use super::evaluate::{load, percent};
 use super::outputs::{
-    EsRun, EsSensorOut, GaRun, GaSensor, GaSensorRun, SearchSection, to_json_file,
+    EsRun, EsSensorOut, GaRun, GaSensor, GaSensorRun, HistoryRow, Outcome, SearchSection, SoFar,
+    SoFarSensor, SweepRow, round_to, to_json_file, write_csv,
 };
 use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
@@ -196,8 +197,9 @@ impl<'a> Saver<'a> {
 }
 
 /// What a stopped run hands back: its checkpoint and the command that continues it.
-fn stopped(sc: &Scenario, out: &Path, observer: &dyn super::Observer) -> Output {
+fn stopped(sc: &Scenario, out: &Path, observer: &dyn super::Observer, so_far: SoFar) -> Output {
     Output::Stopped {
+        so_far,
         checkpoint: out.join(CHECKPOINT),
         resume: format!(
             "roadsight optimize {} --resume {}",
@@ -218,7 +220,8 @@ pub struct Resume {
 }
 
 /// Runs sequential placement with a progress stage per searched sensor, saving a checkpoint in
-/// `out` after every generation. Returns `None` when the run stopped (cancelled, `stop_after`).
+/// `out` after every generation. Returns the best answer so far when the run stopped
+/// (cancelled, `stop_after`).
 fn place(
     sc: &Scenario,
     eval: Evaluator<'_>,
@@ -227,7 +230,7 @@ fn place(
     out: &Path,
     checkpoint: Option<Checkpoint>,
     resume: &Resume,
-) -> Result<Option<Vec<Placed>>> {
+) -> Result<std::result::Result<Vec<Placed>, SoFar>> {
     let labels: Vec<String> = sc
         .sensors
         .iter()
@@ -271,8 +274,21 @@ fn place(
     )?;
     saver.finish()?;
     Ok(match outcome {
-        Placement::Done(placed) => Some(placed),
-        Placement::Stopped(_) => None,
+        Placement::Done(placed) => Ok(placed),
+        Placement::Stopped { so_far, lo, .. } => Err(SoFar {
+            method: "ga".into(),
+            sensors: so_far
+                .iter()
+                .map(|s| SoFarSensor {
+                    label: s.label.clone(),
+                    model: s.model.clone(),
+                    pose: s.pose,
+                    fixed: s.search.is_none(),
+                    in_progress: s.ga.is_none() && s.search.is_some(),
+                })
+                .collect(),
+            value: lo as f64,
+        }),
     })
 }
 
@@ -370,8 +386,9 @@ pub fn optimize(
     let (space, _load_ms) = load(sc, limit)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
     super::create_dir(out)?;
-    let Some(placed) = place(sc, eval, p, ctx, out, checkpoint, resume)? else {
-        return Ok(stopped(sc, out, ctx.observer));
+    let placed = match place(sc, eval, p, ctx, out, checkpoint, resume)? {
+        Ok(placed) => placed,
+        Err(so_far) => return Ok(stopped(sc, out, ctx.observer, so_far)),
     };
     let r = sequential::evaluate(eval, sc, &placed);
     let elapsed_s = started.elapsed().as_secs_f64();
@@ -408,23 +425,21 @@ pub fn optimize(
         elapsed_s,
     };
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
-    let mut csv = String::from("sensor,label,generation,best_lo,mean_lo,evaluations\n");
-    for s in &placed {
-        if let Some(ga) = &s.ga {
-            for g in &ga.history {
-                csv += &format!(
-                    "{},{},{},{},{:.1},{}\n",
-                    s.index,
-                    s.label.replace(',', ";"),
-                    g.generation,
-                    g.best_lo,
-                    g.mean_lo,
-                    g.evaluations
-                );
-            }
-        }
-    }
-    crate::fsutil::write_file(&out.join("history.csv"), csv.as_bytes())?;
+    let history: Vec<HistoryRow> = placed
+        .iter()
+        .filter_map(|s| s.ga.as_ref().map(|ga| (s, ga)))
+        .flat_map(|(s, ga)| {
+            ga.history.iter().map(|g| HistoryRow {
+                sensor: s.index,
+                label: s.label.clone(),
+                generation: g.generation,
+                best_lo: g.best_lo,
+                mean_lo: round_to(g.mean_lo, 1),
+                evaluations: g.evaluations,
+            })
+        })
+        .collect();
+    write_csv(&out.join("history.csv"), &history)?;
     // The run is complete: its checkpoint has served.
     let _ = std::fs::remove_file(out.join(CHECKPOINT));
     let name = metric_title(sc.metric);
@@ -493,7 +508,7 @@ pub fn optimize(
         name,
     );
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
-    done(&format!(
+    let summary = format!(
         "{}\nall together: {name} {} ({:.2} % of {} voxels); {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n{said}",
         t.render(),
         thousands(r.total),
@@ -504,7 +519,8 @@ pub fn optimize(
         p.seed,
         out.join("result.json").display(),
         out.join("history.csv").display(),
-    ))
+    );
+    done(&summary, Outcome::Ga(Box::new(result)))
 }
 
 /// The GA-placed poses of a run as `(x, y, z, roll, pitch, yaw)` groups joined by `sep`.
@@ -620,21 +636,23 @@ pub fn sweep(
         .collect::<Result<_>>()?;
     stage.finish();
     super::create_dir(out)?;
-    let mut csv = String::from("crossover,mutation,seed,lo,lo_percent,evaluations,placed_poses\n");
-    for (c, m, s, placed, r) in &results {
-        let evals: usize = placed
-            .iter()
-            .filter_map(|p| p.ga.as_ref())
-            .map(|g| g.evaluations)
-            .sum();
-        csv += &format!(
-            "{c},{m},{s},{},{:.4},{evals},\"{}\"\n",
-            r.total,
-            percent(r.total, &space),
-            placed_poses(placed, ";")
-        );
-    }
-    crate::fsutil::write_file(&out.join("sweep.csv"), csv.as_bytes())?;
+    let rows: Vec<SweepRow> = results
+        .iter()
+        .map(|(c, m, s, placed, r)| SweepRow {
+            crossover: *c,
+            mutation: *m,
+            seed: *s,
+            lo: r.total,
+            lo_percent: round_to(percent(r.total, &space), 4),
+            evaluations: placed
+                .iter()
+                .filter_map(|p| p.ga.as_ref())
+                .map(|g| g.evaluations)
+                .sum(),
+            placed_poses: placed_poses(placed, ";"),
+        })
+        .collect();
+    write_csv(&out.join("sweep.csv"), &rows)?;
     // The paper's Table 3 layout: one row per setting, mean and max LO over the seeds and the
     // best placement; then Table 4: max LO by crossover (rows) and mutation (columns).
     let mut md = format!(
@@ -726,14 +744,15 @@ pub fn sweep(
     );
     rep.extra_html = super::report::markdown_tables(&md);
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
-    done(&format!(
+    let summary = format!(
         "{}\n{} runs in {:.1} s; wrote {} and {}\n{said}",
         table.render(),
         results.len(),
         started.elapsed().as_secs_f64(),
         out.join("sweep.csv").display(),
         out.join("sweep.md").display()
-    ))
+    );
+    done(&summary, Outcome::Sweep(rows))
 }
 
 /// AutoSCOOP over a scenario's target and sensor areas with `model`.
@@ -855,6 +874,7 @@ pub fn optimize_es(
     let stage = Stage::new(ctx.observer, "es", None);
     let goal = p.goal;
     let mut saver = Saver::new(out, "es", sc, parameters, resume, ctx.observer);
+    let mut placed_so_far: Vec<crate::optimize::es::EsSensor> = Vec::new();
     let outcome = run_autoscoop_resumable(
         sc,
         &space,
@@ -885,13 +905,31 @@ pub fn optimize_es(
                     c.epochs() + 1
                 ),
             );
+            if placed_so_far.len() != c.placed().len() {
+                placed_so_far = c.placed().to_vec();
+            }
             saver.save(c)
         },
     )?;
     stage.done(0);
     saver.finish()?;
     let Some(r) = outcome else {
-        return Ok(stopped(sc, out, ctx.observer));
+        let so_far = SoFar {
+            method: "es".into(),
+            value: placed_so_far.last().map_or(0.0, |s| s.coverage_after),
+            sensors: placed_so_far
+                .iter()
+                .enumerate()
+                .map(|(i, s)| SoFarSensor {
+                    label: format!("sensor {}", i + 1),
+                    model: model.name.clone(),
+                    pose: s.pose,
+                    fixed: false,
+                    in_progress: false,
+                })
+                .collect(),
+        };
+        return Ok(stopped(sc, out, ctx.observer, so_far));
     };
     let elapsed_s = started.elapsed().as_secs_f64();
     let result = EsRun {
@@ -994,7 +1032,7 @@ pub fn optimize_es(
         extra_html: String::new(),
     };
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
-    done(&format!(
+    let summary = format!(
         "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
          overlap factor {:.2} (of the covered area {:.2}), relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n{said}",
         t.render(),
@@ -1011,5 +1049,6 @@ pub fn optimize_es(
         r.epochs_per_sensor,
         elapsed_s,
         out.join("result.json").display()
-    ))
+    );
+    done(&summary, Outcome::Es(Box::new(result)))
 }

@@ -405,6 +405,478 @@ pub struct GroundNearestMiss {
     pub coverage: f64,
 }
 
+/// The occupancy space a scored job ran on: the first keys of `evaluate --json`, `evaluate
+/// --poses --json`, `demo --json` and evaluate's `result.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct SpaceInfo {
+    /// The scenario file.
+    pub scenario: PathBuf,
+    /// The map file.
+    pub map: PathBuf,
+    /// `"exact"` or `"bresenham"`.
+    pub traversal: String,
+    /// `"lo"` or `"surface"`.
+    pub metric: String,
+    /// Voxels along x, y, z.
+    pub grid: [usize; 3],
+    /// The voxel edge, metres.
+    pub voxel_m: f64,
+    /// The space's lowest corner (site frame, metres).
+    pub space_min: [f64; 3],
+    /// Its highest corner.
+    pub space_max: [f64; 3],
+    /// Voxels in the space.
+    pub voxels: usize,
+    /// Voxels holding a map point.
+    pub weighted_voxels: usize,
+    /// Map points inside the space.
+    pub points_inside: usize,
+    /// Map points outside it (dropped).
+    pub points_outside: usize,
+    /// Worker threads.
+    pub threads: usize,
+}
+
+/// `roadsight evaluate --json`: the scenario's fixed sensors scored alone and together.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct EvaluateRun {
+    /// The space.
+    #[serde(flatten)]
+    pub space: SpaceInfo,
+    /// LO (or surface) of all together.
+    pub lo: usize,
+    /// `lo` as a percentage of the space's voxels.
+    pub lo_percent: f64,
+    /// Each sensor.
+    pub sensors: Vec<EvaluatedSensor>,
+    /// Milliseconds to read and voxelise the map.
+    pub load_ms: f64,
+    /// Milliseconds to walk the sensors.
+    pub elapsed_ms: f64,
+}
+
+/// One sensor of [`EvaluateRun`].
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct EvaluatedSensor {
+    /// Its label.
+    pub label: String,
+    /// Its model.
+    pub model: String,
+    /// Its pose.
+    pub pose: Pose,
+    /// Its LO alone.
+    pub lo: usize,
+    /// `lo` as a percentage of the space's voxels.
+    pub lo_percent: f64,
+    /// What it adds to the others.
+    pub gain: usize,
+}
+
+/// `result.json` of `roadsight evaluate --out DIR`.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct EvaluateFile {
+    /// The space.
+    #[serde(flatten)]
+    pub space: SpaceInfo,
+    /// LO (or surface) of all together.
+    pub lo: usize,
+    /// Each sensor.
+    pub sensors: Vec<EvaluateFileSensor>,
+}
+
+/// One sensor of [`EvaluateFile`].
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct EvaluateFileSensor {
+    /// Its label.
+    pub label: String,
+    /// Its model.
+    pub model: String,
+    /// Its pose.
+    pub pose: Pose,
+    /// Its LO alone.
+    pub alone: usize,
+    /// What it adds to the others.
+    pub gain: usize,
+}
+
+/// `roadsight evaluate --poses FILE --json`: each candidate pose scored beside the fixed sensors.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct PosesRun {
+    /// The space.
+    #[serde(flatten)]
+    pub space: SpaceInfo,
+    /// The candidate's model.
+    pub model: String,
+    /// LO of the fixed sensors together.
+    pub fixed_lo: usize,
+    /// Their labels.
+    pub fixed_sensors: Vec<String>,
+    /// Each pose, in the file's order.
+    pub results: Vec<PoseScore>,
+    /// Poses scored.
+    pub poses: usize,
+    /// Milliseconds to read and voxelise the map.
+    pub load_ms: f64,
+    /// Milliseconds to score the poses.
+    pub elapsed_ms: f64,
+    /// `elapsed_ms` per pose.
+    pub ms_per_pose: f64,
+}
+
+/// One pose of [`PosesRun`].
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct PoseScore {
+    /// The pose.
+    pub pose: Pose,
+    /// LO with the fixed sensors.
+    pub lo: usize,
+    /// `lo` as a percentage of the space's voxels.
+    pub lo_percent: f64,
+    /// LO of the pose alone.
+    pub alone: usize,
+    /// What it adds to the fixed sensors.
+    pub gain: usize,
+}
+
+/// `roadsight inspect --json`: what a map file holds.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct MapSummary {
+    /// The file.
+    pub path: PathBuf,
+    /// Its format (`las`, `laz`, `pcd`, `ply`, `xyz`).
+    pub format: String,
+    /// A format detail (LAS version and point format, PCD `DATA` kind, ...).
+    pub variant: String,
+    /// Points read.
+    pub points: usize,
+    /// Their bounds.
+    pub bounds: Bounds,
+    /// The coordinate reference system the file states.
+    pub crs: Option<String>,
+    /// The linear units the file states.
+    pub units: Option<String>,
+    /// Points per ASPRS class, where the file classifies them.
+    pub classes: Option<Vec<ClassCount>>,
+}
+
+/// Axis-aligned bounds.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct Bounds {
+    /// Lowest x, y, z.
+    pub min: [f64; 3],
+    /// Highest x, y, z.
+    pub max: [f64; 3],
+}
+
+/// Points of one class.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct ClassCount {
+    /// The ASPRS class code.
+    pub class: usize,
+    /// Its points.
+    pub points: usize,
+}
+
+/// One entry of `roadsight sensors --json`.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct PresetSummary {
+    /// The preset's name (a scenario's `model`).
+    pub name: String,
+    /// `lidar`, `camera` or `radar`.
+    pub kind: String,
+    /// Its maker.
+    pub vendor: Option<String>,
+    /// Channels (rows of beams).
+    pub channels: usize,
+    /// The lowest and highest elevation, degrees.
+    pub vertical_span_deg: [f64; 2],
+    /// Range, metres.
+    pub range_m: f64,
+    /// Shortest range, metres.
+    pub min_range_m: f64,
+    /// Beams a revolution (or frame).
+    pub beams_per_revolution: usize,
+    /// Where its table comes from.
+    pub source: String,
+}
+
+/// `roadsight demo --json`.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct DemoRun {
+    /// The Helsinki Kim scenario's space.
+    #[serde(flatten)]
+    pub space: SpaceInfo,
+    /// `"helsinki"`.
+    pub site: String,
+    /// Kim et al.'s comparison: one VLS-128 or several Pandar40P.
+    pub cases: Vec<DemoCase>,
+    /// Milliseconds to read and voxelise the map.
+    pub load_ms: f64,
+    /// Seconds the demo took.
+    pub elapsed_s: f64,
+    /// The GA's budget.
+    pub ga: DemoGa,
+    /// AutoSCOOP's run.
+    pub autoscoop: DemoAutoscoop,
+    /// Placement with proof on the poles.
+    pub helsinki: DemoPoles,
+}
+
+/// One case of [`DemoRun`].
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct DemoCase {
+    /// What is compared.
+    pub case: String,
+    /// LO of its sensors together.
+    pub lo: usize,
+    /// `lo` as a percentage of the space's voxels.
+    pub lo_percent: f64,
+    /// Beams a revolution, all sensors together.
+    pub beams: usize,
+    /// Its sensors.
+    pub sensors: Vec<DemoSensor>,
+}
+
+/// One sensor of a [`DemoCase`].
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct DemoSensor {
+    /// Its model.
+    pub model: String,
+    /// Its pose.
+    pub pose: Pose,
+    /// What it adds to the others.
+    pub gain: usize,
+}
+
+/// The demo's GA.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct DemoGa {
+    /// Population.
+    pub population: usize,
+    /// Generations per added lidar.
+    pub generations: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Poses walked.
+    pub evaluations: usize,
+}
+
+/// The demo's AutoSCOOP run.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct DemoAutoscoop {
+    /// The fraction of the target covered.
+    pub coverage: f64,
+    /// Cameras added.
+    pub sensors: usize,
+    /// Masts.
+    pub masts: usize,
+    /// Masts per sensor.
+    pub cluster_ratio: f64,
+    /// Covered areas summed over the target area.
+    pub overlap_factor: f64,
+    /// Mean epochs per sensor.
+    pub epochs_per_sensor: f64,
+}
+
+/// The demo's placement on the Helsinki poles.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct DemoPoles {
+    /// LO after refinement.
+    pub lo: usize,
+    /// LO over the poles (the discrete answer).
+    pub discrete_lo: u64,
+    /// The discrete answer is proven optimal.
+    pub optimal: bool,
+    /// Its proven gap.
+    pub gap: f64,
+    /// Candidate poses.
+    pub candidates: usize,
+    /// The placed sensors.
+    pub sensors: Vec<LabelledPose>,
+}
+
+/// A sensor's label, model and pose.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct LabelledPose {
+    /// Its label.
+    pub label: String,
+    /// Its model.
+    pub model: String,
+    /// Its pose.
+    pub pose: Pose,
+}
+
+/// A row of `compare.csv` for a ground-coverage scenario: one run of one method.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct CompareCoverRow {
+    /// `es`, `greedy` or `exact`.
+    pub method: String,
+    /// The run's seed (1, 2, ...).
+    pub seed: u64,
+    /// Sensors placed.
+    pub sensors: usize,
+    /// The fraction of the target covered (6 decimals).
+    pub coverage: f64,
+    /// Masts.
+    pub masts: usize,
+    /// Sensor poses cast.
+    pub poses_cast: usize,
+    /// Seconds (3 decimals).
+    pub seconds: f64,
+    /// The lower bound on the sensors over the run's own candidates (exact only).
+    pub lower_bound: Option<f64>,
+    /// The count equals the bound (exact only).
+    pub proven_minimal: Option<bool>,
+}
+
+/// A row of `compare.csv` for an LO scenario: one run of one method.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct CompareLoRow {
+    /// `GA c/m`, `greedy` or `exact`.
+    pub method: String,
+    /// The run's seed (1, 2, ...).
+    pub seed: u64,
+    /// LO (or surface) of the placement, voxels.
+    pub value: u64,
+    /// Poses walked.
+    pub walked: usize,
+    /// Seconds (3 decimals).
+    pub seconds: f64,
+}
+
+/// What `roadsight compare` hands back: the rows of `compare.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[serde(untagged)]
+pub enum CompareRun {
+    /// A ground-coverage scenario.
+    Cover(Vec<CompareCoverRow>),
+    /// An LO scenario.
+    Lo(Vec<CompareLoRow>),
+}
+
+/// A row of `sweep.csv`: one GA run of the sweep.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct SweepRow {
+    /// Crossover probability.
+    pub crossover: f64,
+    /// Mutation probability.
+    pub mutation: f64,
+    /// Seed.
+    pub seed: u64,
+    /// LO of the placement.
+    pub lo: usize,
+    /// `lo` as a percentage of the space's voxels (4 decimals).
+    pub lo_percent: f64,
+    /// Poses walked.
+    pub evaluations: usize,
+    /// The placed poses, `(x, y, z, roll, pitch, yaw)` joined by `;`.
+    pub placed_poses: String,
+}
+
+/// A row of `history.csv` of a GA run: one generation of one searched sensor.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct HistoryRow {
+    /// The sensor's index in the scenario's `[[sensors]]` (from 0).
+    pub sensor: usize,
+    /// Its label.
+    pub label: String,
+    /// The generation (0: the initial population).
+    pub generation: usize,
+    /// The best LO so far.
+    pub best_lo: usize,
+    /// The population's mean LO.
+    pub mean_lo: f64,
+    /// Poses walked so far.
+    pub evaluations: usize,
+}
+
+/// The best answer of a GA or ES run that stopped before its end.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct SoFar {
+    /// `"ga"` or `"es"`.
+    pub method: String,
+    /// The sensors so far: the fixed ones, those placed, and (GA) the best pose of the one in
+    /// progress.
+    pub sensors: Vec<SoFarSensor>,
+    /// LO of them together (GA) or the fraction of the target they cover (ES).
+    pub value: f64,
+}
+
+/// One sensor of [`SoFar`].
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct SoFarSensor {
+    /// Its label.
+    pub label: String,
+    /// Its model.
+    pub model: String,
+    /// Its pose.
+    pub pose: Pose,
+    /// Fixed by the scenario.
+    pub fixed: bool,
+    /// Still being searched: the best pose of the generations run.
+    pub in_progress: bool,
+}
+
+/// Files a job wrote (a site, the synthetic map).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct Written {
+    /// The files, in the order written.
+    pub files: Vec<PathBuf>,
+}
+
+/// The typed result of a job: what its files hold, or its `--json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Outcome {
+    /// `optimize` with the GA.
+    Ga(Box<GaRun>),
+    /// `optimize` with the ES.
+    Es(Box<EsRun>),
+    /// `optimize --method greedy|exact|auto` on LO.
+    LoPlacement(Box<LoPlacementRun>),
+    /// `optimize --method greedy|exact|auto` on ground coverage.
+    GroundCover(Box<GroundCoverRun>),
+    /// `evaluate`.
+    Evaluate(Box<EvaluateRun>),
+    /// `evaluate --poses`.
+    Poses(Box<PosesRun>),
+    /// `inspect`.
+    Inspect(Box<MapSummary>),
+    /// `sensors`.
+    Sensors(Vec<PresetSummary>),
+    /// `compare`.
+    Compare(CompareRun),
+    /// `sweep`.
+    Sweep(Vec<SweepRow>),
+    /// `demo`.
+    Demo(Box<DemoRun>),
+    /// `site ...`, `generate`.
+    Written(Written),
+}
+
+/// Writes `rows` as a CSV file at `path` (a header of the field names, then a line per row);
+/// through [`crate::fsutil::write_file`], so never half-written.
+///
+/// # Errors
+/// When a row does not serialise or the file cannot be written.
+pub fn write_csv<T: Serialize>(path: &std::path::Path, rows: &[T]) -> crate::Result<()> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        w.serialize(r)
+            .map_err(|e| crate::Error::Input(format!("{}: {e}", path.display())))?;
+    }
+    let bytes = w
+        .into_inner()
+        .map_err(|e| crate::Error::Input(format!("{}: {e}", path.display())))?;
+    crate::fsutil::write_file(path, &bytes)
+}
+
+/// `x` rounded to `decimals` places (the precision the CSV files keep).
+pub fn round_to(x: f64, decimals: i32) -> f64 {
+    let k = 10f64.powi(decimals);
+    (x * k).round() / k
+}
+
 /// `value` as the pretty JSON the result files hold (keys sorted), with a final newline.
 ///
 /// # Errors
@@ -429,5 +901,31 @@ pub fn schemas() -> Vec<(&'static str, schemars::Schema)> {
             "placement-ground-result.schema.json",
             schemars::schema_for!(GroundCoverRun),
         ),
+        ("evaluate.schema.json", schemars::schema_for!(EvaluateRun)),
+        (
+            "evaluate-result.schema.json",
+            schemars::schema_for!(EvaluateFile),
+        ),
+        (
+            "evaluate-poses.schema.json",
+            schemars::schema_for!(PosesRun),
+        ),
+        ("inspect.schema.json", schemars::schema_for!(MapSummary)),
+        (
+            "sensors.schema.json",
+            schemars::schema_for!(Vec<PresetSummary>),
+        ),
+        ("demo.schema.json", schemars::schema_for!(DemoRun)),
+        (
+            "compare-ground.csv.schema.json",
+            schemars::schema_for!(CompareCoverRow),
+        ),
+        (
+            "compare-lo.csv.schema.json",
+            schemars::schema_for!(CompareLoRow),
+        ),
+        ("sweep.csv.schema.json", schemars::schema_for!(SweepRow)),
+        ("history.csv.schema.json", schemars::schema_for!(HistoryRow)),
+        ("stopped.schema.json", schemars::schema_for!(SoFar)),
     ]
 }

@@ -24,8 +24,9 @@ use serde_json::json;
 use super::evaluate::{load, percent};
 use super::journal::Journal;
 use super::outputs::{
-    GroundCoverRun, GroundNearestMiss, GroundSensor, LoNearestMiss, LoPlacedSensor, LoPlacementRun,
-    RobustnessOut, to_json_file,
+    CompareCoverRow, CompareLoRow, CompareRun, GroundCoverRun, GroundNearestMiss, GroundSensor,
+    LoNearestMiss, LoPlacedSensor, LoPlacementRun, Outcome, RobustnessOut, round_to, to_json_file,
+    write_csv,
 };
 use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
@@ -612,7 +613,7 @@ pub fn optimize(
         name,
     );
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
-    done(&format!(
+    let summary = format!(
         "{}\nall together: {name} {} ({:.2} % of {} voxels); seen by 2 or more: {}\n{bound_line}\n{} poses walked in {:.1} s ({} by {}{})\nwrote {}\n{said}",
         t.render(),
         thousands(r.lo),
@@ -625,7 +626,8 @@ pub fn optimize(
         r.plan.method,
         r.plan.solver.map(|s| format!(", {s}")).unwrap_or_default(),
         out.join("result.json").display(),
-    ))
+    );
+    done(&summary, Outcome::LoPlacement(Box::new(result)))
 }
 
 /// The method's name in files.
@@ -949,7 +951,7 @@ fn optimize_ground(
         .collect(),
     );
     let said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
-    done(&format!(
+    let summary = format!(
         "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %, overlap factor {:.2}); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\n{}wrote {}\n{said}",
         t.render(),
         chosen.len(),
@@ -963,7 +965,8 @@ fn optimize_ground(
         if plan.optimal { ", proven optimal" } else { "" },
         miss.map(|m| format!("{m}\n")).unwrap_or_default(),
         out.join("result.json").display()
-    ))
+    );
+    done(&summary, Outcome::GroundCover(Box::new(result)))
 }
 
 /// Whether the scenario asks for ground coverage (AutoSCOOP) rather than LO.
@@ -1123,9 +1126,7 @@ fn compare_ground(
         heads.join(" | "),
         " --- |".repeat(heads.len())
     );
-    let mut csv = String::from(
-        "method,seed,sensors,coverage,masts,poses_cast,seconds,lower_bound,proven_minimal\n",
-    );
+    let mut csv: Vec<CompareCoverRow> = Vec::new();
     for (name, runs) in &rows {
         let n = runs.len() as f64;
         let fewest = runs.iter().map(|r| r.0).min().unwrap_or(0);
@@ -1154,19 +1155,17 @@ fn compare_ground(
         ];
         md += &format!("| {} |\n", cells.join(" | "));
         t.row(cells);
-        for (k, r) in runs.iter().enumerate() {
-            csv += &format!(
-                "{name},{},{},{:.6},{},{},{:.3},{},{}\n",
-                k + 1,
-                r.0,
-                r.1,
-                r.2,
-                r.3,
-                r.4,
-                r.5.map_or(String::new(), |b| format!("{}", b.0)),
-                r.5.map_or(String::new(), |b| b.1.to_string())
-            );
-        }
+        csv.extend(runs.iter().enumerate().map(|(k, r)| CompareCoverRow {
+            method: name.clone(),
+            seed: k as u64 + 1,
+            sensors: r.0,
+            coverage: round_to(r.1, 6),
+            masts: r.2,
+            poses_cast: r.3,
+            seconds: round_to(r.4, 3),
+            lower_bound: r.5.map(|b| b.0),
+            proven_minimal: r.5.map(|b| b.1),
+        }));
     }
     let note = format!(
         "ES: mu {}, lambda {}, at most {} epochs per sensor, goal {:.0} %, seeds 1..={ga_seeds}; greedy and exact: the [optimize] lattice over the sensor areas shifted by each seed, every candidate cast once, within [optimize] time_limit_s. Proven minimal: runs whose count equals the lower bound over their own candidates (see compare.csv for the bounds).\n",
@@ -1175,7 +1174,7 @@ fn compare_ground(
         es.max_epochs,
         100.0 * es.goal
     );
-    crate::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
+    write_csv(&out.join("compare.csv"), &csv)?;
     crate::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
     let mut said = String::new();
     if let Some((g, how, seed)) = &best {
@@ -1202,12 +1201,13 @@ fn compare_ground(
         rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
         said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
     }
-    done(&format!(
+    let summary = format!(
         "{}\n{note}wrote {} and {}\n{said}",
         t.render(),
         out.join("compare.md").display(),
         out.join("compare.csv").display()
-    ))
+    );
+    done(&summary, Outcome::Compare(CompareRun::Cover(csv)))
 }
 
 /// What `roadsight compare` runs.
@@ -1492,7 +1492,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     let mut md = String::from(
         "| method | runs | best | mean | spread % | below the best % | poses walked | time s | proven gap % |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
     );
-    let mut csv = String::from("method,seed,value,walked,seconds\n");
+    let mut csv: Vec<CompareLoRow> = Vec::new();
     for r in &rows {
         let n = r.values.len() as f64;
         let best = r.values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -1526,15 +1526,13 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
             mean,
             walked
         );
-        for (k, v) in r.values.iter().enumerate() {
-            csv += &format!(
-                "{},{},{v},{},{:.3}\n",
-                r.method,
-                k + 1,
-                r.walked[k],
-                r.seconds[k]
-            );
-        }
+        csv.extend(r.values.iter().enumerate().map(|(k, &value)| CompareLoRow {
+            method: r.method.clone(),
+            seed: k as u64 + 1,
+            value: value.round() as u64,
+            walked: r.walked[k],
+            seconds: round_to(r.seconds[k], 3),
+        }));
     }
     let note = format!(
         "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}), then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
@@ -1550,7 +1548,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         whose,
         thousands(budget),
     );
-    crate::fsutil::write_file(&out.join("compare.csv"), csv.as_bytes())?;
+    write_csv(&out.join("compare.csv"), &csv)?;
     crate::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
     let mut said = String::new();
     if let Some((r, how, seed)) = &best {
@@ -1570,10 +1568,11 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
         said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
     }
-    done(&format!(
+    let summary = format!(
         "{}\n{note}wrote {} and {}\n{said}",
         t.render(),
         out.join("compare.md").display(),
         out.join("compare.csv").display()
-    ))
+    );
+    done(&summary, Outcome::Compare(CompareRun::Lo(csv)))
 }

@@ -9,6 +9,7 @@ use crate::site::{self, SiteOptions};
 use crate::{Error, Result};
 use serde_json::json;
 
+use super::outputs::{Outcome, Written};
 use super::text::thousands;
 use super::{Ctx, Output, done};
 
@@ -141,7 +142,7 @@ pub fn from_osm(
     crate::fsutil::write_file(&out.join("scenario.toml"), scenario.as_bytes())?;
     site::preview::write_preview(&s, [0.0, 0.0], radius_m, 4.0, &out.join("preview.png"))?;
     let volume: f64 = s.buildings.iter().map(|(a, h)| a * h).sum();
-    done(&format!(
+    let summary = format!(
         "site of {:.0} x {:.0} m around {:.6}, {:.6}: {} buildings ({} m3), {} trees, {} mount candidates, {} road polygons; {} points\n\
          wrote site.laz, roads.geojson, poles.csv, poles.geojson, scenario.toml and preview.png in {} ({:.1} s)\n\
          next: roadsight optimize {} --out {}\n",
@@ -159,7 +160,33 @@ pub fn from_osm(
         started.elapsed().as_secs_f64(),
         out.join("scenario.toml").display(),
         out.join("results").display(),
-    ))
+    );
+    let files = written(
+        out,
+        &[
+            "site.laz",
+            "roads.geojson",
+            "poles.csv",
+            "poles.geojson",
+            "scenario.toml",
+            "preview.png",
+        ],
+    );
+    done(&summary, files)
+}
+
+/// The one map file written at `out`.
+fn map_written(out: &Path) -> Outcome {
+    Outcome::Written(Written {
+        files: vec![out.to_path_buf()],
+    })
+}
+
+/// The files `names` written into `out`.
+fn written(out: &Path, names: &[&str]) -> Outcome {
+    Outcome::Written(Written {
+        files: names.iter().map(|n| out.join(n)).collect(),
+    })
 }
 
 /// What `site from-mesh` and `site from-cityjson` put in their scenario.
@@ -197,7 +224,7 @@ fn map_output(out: &Path) -> bool {
 
 /// Writes a site built from a mesh or a city model: `site.laz`, `roads.geojson` (when it has
 /// roads), `scenario.toml` (a lattice of candidates over the site) and `preview.png`.
-fn write_local(s: &site::Site, how: &LocalSite<'_>, out: &Path) -> Result<String> {
+fn write_local(s: &site::Site, how: &LocalSite<'_>, out: &Path) -> Result<(String, Outcome)> {
     crate::sensor::preset(how.model)?;
     if how.count == 0 {
         return Err(Error::Input("--count must be at least 1".into()));
@@ -275,7 +302,12 @@ fn write_local(s: &site::Site, how: &LocalSite<'_>, out: &Path) -> Result<String
     let radius = 0.5 * w.max(d);
     let px = (1024.0 / (2.0 * radius)).clamp(0.5, 4.0);
     site::preview::write_preview(s, [cx, cy], radius, px, &out.join("preview.png"))?;
-    Ok(format!(
+    let names: &[&str] = if s.roads.is_empty() {
+        &["site.laz", "scenario.toml", "preview.png"]
+    } else {
+        &["site.laz", "roads.geojson", "scenario.toml", "preview.png"]
+    };
+    let text = format!(
         "site of {w:.0} x {d:.0} m ({:.1} to {:.1} m high): {} buildings, {} road polygons; {} points\n\
          wrote site.laz, {}scenario.toml and preview.png in {}\n\
          next: roadsight optimize {} --out {}\n",
@@ -292,7 +324,8 @@ fn write_local(s: &site::Site, how: &LocalSite<'_>, out: &Path) -> Result<String
         out.display(),
         out.join("scenario.toml").display(),
         out.join("results").display(),
-    ))
+    );
+    Ok((text, written(out, names)))
 }
 
 /// `roadsight site from-mesh`: the mesh's surfaces as a point cloud (when `out` is a map file)
@@ -329,10 +362,13 @@ pub fn from_mesh(
     );
     if map_output(out) {
         crate::map::write_map(out, &s.points, Some(&s.classes))?;
-        return done(&format!("{head}wrote {}\n", out.display()));
+        return done(
+            &format!("{head}wrote {}\n", out.display()),
+            map_written(out),
+        );
     }
-    let tail = write_local(&s, how, out)?;
-    done(&format!("{head}{tail}"))
+    let (tail, files) = write_local(&s, how, out)?;
+    done(&format!("{head}{tail}"), files)
 }
 
 /// Parses `MINX,MINY,MAXX,MAXY`.
@@ -417,16 +453,19 @@ pub fn from_cityjson(
     );
     if map_output(out) {
         crate::map::write_map(out, &s.points, Some(&s.classes))?;
-        return done(&format!(
-            "{head}wrote {} ({} points)\n",
-            out.display(),
-            thousands(s.points.len())
-        ));
+        return done(
+            &format!(
+                "{head}wrote {} ({} points)\n",
+                out.display(),
+                thousands(s.points.len())
+            ),
+            map_written(out),
+        );
     }
     let how = LocalSite {
         crs: model.crs.as_deref(),
         ..*how
     };
-    let tail = write_local(&s, &how, out)?;
-    done(&format!("{head}{tail}"))
+    let (tail, files) = write_local(&s, &how, out)?;
+    done(&format!("{head}{tail}"), files)
 }

@@ -46,7 +46,16 @@ pub enum Placement {
     /// Every searched sensor is placed.
     Done(Vec<Placed>),
     /// The checkpoint callback asked to stop; the checkpoint resumes it.
-    Stopped(Checkpoint),
+    Stopped {
+        /// Resumes the placement.
+        checkpoint: Box<Checkpoint>,
+        /// The best answer so far: the fixed sensors, those placed, and last the one in
+        /// progress at the best pose of its generations run (its `ga` is `None`, its `search`
+        /// given).
+        so_far: Vec<Placed>,
+        /// The LO of `so_far` together, as the GA in progress scored it.
+        lo: usize,
+    },
 }
 
 /// Places a scenario's searched sensors beside its fixed ones. `progress(k, generation, start)`
@@ -64,7 +73,7 @@ pub fn place(
 ) -> Result<Vec<Placed>> {
     match place_resumable(scenario, evaluator, params, None, progress, |_| true)? {
         Placement::Done(p) => Ok(p),
-        Placement::Stopped(_) => unreachable!("a placement without stops stopped"),
+        Placement::Stopped { .. } => unreachable!("a placement without stops stopped"),
     }
 }
 
@@ -171,10 +180,23 @@ pub fn place_resumable(
                     r
                 }
                 Outcome::Stopped(st) => {
-                    return Ok(Placement::Stopped(Checkpoint {
-                        done: done_so_far,
-                        current: Some(*st),
-                    }));
+                    let lo = st.best_lo;
+                    placed.push(Placed {
+                        index: i,
+                        label: s.label.clone(),
+                        model: s.model.name.clone(),
+                        pose: search.decode(st.best),
+                        ga: None,
+                        search: Some(search),
+                    });
+                    return Ok(Placement::Stopped {
+                        checkpoint: Box::new(Checkpoint {
+                            done: done_so_far,
+                            current: Some(*st),
+                        }),
+                        so_far: placed,
+                        lo,
+                    });
                 }
             }
         };

@@ -48,3 +48,34 @@ fn a_result_names_every_key_its_schema_requires() {
         assert!(required.contains(&key), "{key} not required: {required:?}");
     }
 }
+
+#[test]
+fn a_csv_file_has_the_columns_of_its_committed_schema() {
+    // The header `write_csv` writes is the row type's fields, the properties of its schema.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("compare.csv");
+    let row = roadsight::jobs::outputs::CompareLoRow {
+        method: "greedy".into(),
+        seed: 1,
+        value: 12,
+        walked: 40,
+        seconds: 0.5,
+    };
+    roadsight::jobs::outputs::write_csv(&path, &[row]).unwrap();
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    assert_eq!(text.lines().nth(1), Some("greedy,1,12,40,0.5"));
+    let schema = serde_json::to_value(schemars::schema_for!(
+        roadsight::jobs::outputs::CompareLoRow
+    ))
+    .unwrap();
+    let mut columns: Vec<&str> = schema["properties"]
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(|k| k.as_str())
+        .collect();
+    header.sort_unstable();
+    columns.sort_unstable();
+    assert_eq!(header, columns);
+}
