@@ -1,6 +1,8 @@
 //! The `roadsight` command-line tool. This crate is not a library: use the `roadsight` crate.
 //!
-//! Exit codes: 0 success, 1 failure, 2 bad input (a malformed file, an invalid field, a limit).
+//! Exit codes: 0 success, 1 failure (reading or writing a path that is valid as given: a full
+//! disk, permissions, `/proc`), 2 bad input (a malformed or missing file, an invalid field or
+//! argument, a limit, an impossible goal), 130 interrupted.
 
 use std::io::Write;
 use std::process::ExitCode;
@@ -28,16 +30,20 @@ fn main() -> ExitCode {
                 return ExitCode::SUCCESS;
             }
             let _ = writeln!(std::io::stderr(), "roadsight: error: {}", chain(&e));
-            if e.chain()
-                .any(|c| c.downcast_ref::<roadsight::Error>().is_some())
-                || e.downcast_ref::<commands::BadInput>().is_some()
-            {
-                ExitCode::from(2)
-            } else {
-                ExitCode::from(1)
-            }
+            ExitCode::from(exit_code(&e))
         }
     }
+}
+
+/// 2 for bad input (the library's classification of its error, or the binary's own
+/// [`commands::BadInput`]), 1 for anything else (a failure to write, a broken terminal).
+fn exit_code(e: &anyhow::Error) -> u8 {
+    if e.downcast_ref::<commands::BadInput>().is_some() {
+        return 2;
+    }
+    e.chain()
+        .find_map(|c| c.downcast_ref::<roadsight::Error>())
+        .map_or(1, roadsight::Error::exit_code)
 }
 
 /// The error and its causes, joined by `: `, leaving out a cause the message before it already

@@ -16,6 +16,16 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+    /// An output could not be written where it was asked for (a full disk, no permission, a
+    /// folder such as `/proc`): the target, never a temporary name.
+    #[error("{path}: cannot write it: {source}")]
+    Write {
+        /// The file or folder asked for.
+        path: PathBuf,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
     /// A file was read but its content is malformed.
     #[error("{path}{}: {message}", line.map(|l| format!(", line {l}")).unwrap_or_default())]
     Parse {
@@ -90,6 +100,35 @@ impl Error {
         Error::Context {
             context: context.into(),
             source: Box::new(self),
+        }
+    }
+
+    /// The exit code of a command that ends with this error: 2 for bad input (a malformed or
+    /// missing file, a key, an argument, an impossible constraint), 1 for a failure to read or
+    /// write a path that is valid as given (permissions, a full disk, `/proc`).
+    pub fn exit_code(&self) -> u8 {
+        use std::io::ErrorKind as K;
+        match self {
+            Error::Write { .. } | Error::Json(_) => 1,
+            Error::Io { source, .. } => match source.kind() {
+                K::NotFound
+                | K::InvalidInput
+                | K::InvalidData
+                | K::UnexpectedEof
+                | K::IsADirectory
+                | K::NotADirectory => 2,
+                _ => 1,
+            },
+            Error::Context { source, .. } => source.exit_code(),
+            _ => 2,
+        }
+    }
+
+    /// An [`Error::Write`] for `path`.
+    pub fn write(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Write {
+            path: path.into(),
+            source,
         }
     }
 

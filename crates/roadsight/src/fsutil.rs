@@ -6,18 +6,16 @@ use std::path::{Path, PathBuf};
 use crate::{Error, Result};
 
 /// Runs `write` on a temporary file next to `path` (`<path>.tmp-<pid>`), then renames it onto
-/// `path`; the temporary file is removed when anything fails.
+/// `path`; the temporary file is removed when anything fails, and an I/O error on either is an
+/// [`Error::Write`] naming `path`.
 pub fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
     let mut name = path
         .file_name()
         .ok_or_else(|| {
-            Error::io(
-                path,
-                std::io::Error::new(
-                    std::io::ErrorKind::InvalidInput,
-                    "the path has no file name",
-                ),
-            )
+            Error::Input(format!(
+                "{}: not a file name to write; give a file path",
+                path.display()
+            ))
         })?
         .to_os_string();
     name.push(format!(".tmp-{}", std::process::id()));
@@ -27,7 +25,12 @@ pub fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) ->
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
-    result
+    // A writer's I/O error on the temporary file or the target is a failure to write the
+    // target: named so, never by the temporary name.
+    result.map_err(|e| match e {
+        Error::Io { path: p, source } if p == tmp || p == path => Error::write(path, source),
+        other => other,
+    })
 }
 
 /// Writes `bytes` to `path` atomically (see [`write_atomically`]).

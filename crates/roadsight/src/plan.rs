@@ -127,6 +127,39 @@ impl Plan {
         text: &str,
         path: &Path,
     ) -> Result<Plan> {
+        Plan::parse(objective, optimize, text, path).map_err(|e| match e {
+            // A bad value: its line, and what was given.
+            Error::InvalidField { field, message } => {
+                let (table, key) = field.split_once('.').unwrap_or(("", &field));
+                let t = match table {
+                    "objective" => objective,
+                    "optimize" => optimize,
+                    _ => None,
+                };
+                let given = t
+                    .and_then(|t| t.get(key))
+                    .map(|v| format!(" (given: {v}, {})", a_type(v)))
+                    .unwrap_or_default();
+                match line_of(text, table, key) {
+                    Some(line) => {
+                        Error::parse(path, Some(line), format!("{field}: {message}{given}"))
+                    }
+                    None => Error::InvalidField {
+                        field,
+                        message: format!("{message}{given}"),
+                    },
+                }
+            }
+            other => other,
+        })
+    }
+
+    fn parse(
+        objective: Option<&toml::Table>,
+        optimize: Option<&toml::Table>,
+        text: &str,
+        path: &Path,
+    ) -> Result<Plan> {
         for (name, table, known) in [
             ("objective", objective, OBJECTIVE_KEYS),
             ("optimize", optimize, OPTIMIZE_KEYS),
@@ -208,6 +241,19 @@ impl Default for Plan {
             es: EsParams::default(),
             placement: PlacementParams::default(),
         }
+    }
+}
+
+/// "a string", "an integer", ...: what a TOML value is, for messages.
+fn a_type(v: &toml::Value) -> &'static str {
+    match v {
+        toml::Value::String(_) => "a string",
+        toml::Value::Integer(_) => "an integer",
+        toml::Value::Float(_) => "a number",
+        toml::Value::Boolean(_) => "a boolean",
+        toml::Value::Datetime(_) => "a date",
+        toml::Value::Array(_) => "an array",
+        toml::Value::Table(_) => "a table",
     }
 }
 

@@ -52,7 +52,25 @@ struct RawScenario {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawSite {
-    origin: Option<crate::geo::Origin>,
+    origin: Option<Named<crate::geo::Origin>>,
+}
+
+/// A value written as a table of named keys. (serde would also take an array in field order,
+/// `[x, y, z, ...]` or `[lat, lon, h]`, which lets a mis-ordered one pass unnoticed.)
+struct Named<T>(T);
+
+impl<'de, T: serde::de::DeserializeOwned> Deserialize<'de> for Named<T> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        match toml::Value::deserialize(d)? {
+            t @ toml::Value::Table(_) => T::deserialize(t)
+                .map(Named)
+                .map_err(serde::de::Error::custom),
+            other => Err(serde::de::Error::custom(format!(
+                "expected a table of named keys, e.g. {{ x = 1.0, y = 2.0, z = 4.5, yaw_deg = 90.0 }} or {{ lat = 60.17, lon = 24.94 }}, found {}",
+                other.type_str()
+            ))),
+        }
+    }
 }
 
 #[derive(Deserialize)]
@@ -90,7 +108,7 @@ struct RawEvaluation {
 struct RawSensor {
     model: Option<String>,
     model_file: Option<PathBuf>,
-    pose: Option<Pose>,
+    pose: Option<Named<Pose>>,
     search: Option<toml::Table>,
     name: Option<String>,
     candidates: Option<PathBuf>,
@@ -205,6 +223,10 @@ impl Scenario {
         probe.validate()?;
         let plan = Plan::from_tables(raw.objective.as_ref(), raw.optimize.as_ref(), text, path)?;
         let ground_coverage = plan.kind == ObjectiveKind::GroundCoverage;
+        let origin = raw.site.and_then(|s| s.origin).map(|o| o.0);
+        if let Some(o) = &origin {
+            o.validate()?;
+        }
         let mut sensors = Vec::with_capacity(raw.sensors.len());
         for (i, s) in raw.sensors.into_iter().enumerate() {
             let field = format!("sensors[{i}]");
@@ -225,6 +247,15 @@ impl Scenario {
                     ));
                 }
             };
+            // Every search space is checked when the scenario is read, whichever command runs.
+            if let Some(t) = &s.search {
+                crate::optimize::search::SearchSpace::from_table_in(
+                    t,
+                    &format!("{field}.search"),
+                    dir,
+                    origin.as_ref(),
+                )?;
+            }
             if s.pose.is_none() && s.search.is_none() && s.candidates.is_none() && !ground_coverage
             {
                 return Err(Error::field(
@@ -250,7 +281,8 @@ impl Scenario {
                     "must be a finite, non-negative number",
                 ));
             }
-            if let Some(p) = &s.pose
+            let pose = s.pose.map(|p| p.0);
+            if let Some(p) = &pose
                 && !p.is_finite()
             {
                 return Err(Error::field(
@@ -263,16 +295,12 @@ impl Scenario {
                     .name
                     .unwrap_or_else(|| format!("{} #{}", model.name, i + 1)),
                 model,
-                pose: s.pose,
+                pose,
                 search: s.search,
                 candidates: s.candidates.map(|c| dir.join(c)),
                 count,
                 price: s.price,
             });
-        }
-        let origin = raw.site.and_then(|s| s.origin);
-        if let Some(o) = &origin {
-            o.validate()?;
         }
         let areas = |raw: Vec<RawArea>, name: &str| -> Result<Vec<Vec<[f64; 2]>>> {
             let mut out = Vec::new();

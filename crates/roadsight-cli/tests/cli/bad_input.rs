@@ -351,3 +351,38 @@ fn an_unknown_two_opt_is_refused() {
         "optimize.two_opt",
     );
 }
+
+#[test]
+fn a_path_that_cannot_be_written_exits_1_naming_the_target() {
+    // Valid as given, but /proc takes no new files: a failure to write (1), not bad input (2),
+    // and the message names the file asked for, never its temporary name.
+    let dir = small_site();
+    let generate = |out: &str| {
+        let mut c = roadsight();
+        c.args(["generate", "intersection", "--out", out]);
+        c
+    };
+    let mut evaluate = roadsight();
+    evaluate
+        .args(["evaluate", "--out", "/proc/x"])
+        .arg(dir.path().join("scenario.toml"));
+    let cases = [
+        (generate("/proc/nope.laz"), "/proc/nope.laz"),
+        (generate("/proc/nope.pcd"), "/proc/nope.pcd"),
+        (generate("/proc/nope.ply"), "/proc/nope.ply"),
+        (evaluate, "/proc/x"),
+    ];
+    for (mut cmd, target) in cases {
+        let out = cmd.assert().code(1).get_output().clone();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(target), "stderr lacks `{target}`: {err}");
+        assert!(!err.contains(".tmp-"), "a temporary name: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+    // A file that is not there is bad input as given (2), as is a folder where a map goes.
+    fails_with(
+        roadsight().args(["inspect", "/no/such/map.laz"]),
+        "/no/such/map.laz",
+    );
+    fails_with(roadsight().args(["inspect", "/tmp"]), "/tmp");
+}

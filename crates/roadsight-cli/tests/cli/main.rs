@@ -13,6 +13,7 @@ mod optimize;
 mod placement;
 mod report;
 mod site;
+mod typos;
 
 fn roadsight() -> Command {
     Command::cargo_bin("roadsight").unwrap()

@@ -120,12 +120,6 @@ fn optimize_refuses_bad_settings() {
     assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("annealing"));
     std::fs::write(
         &s,
-        text.replace("crossover", "x")
-            .replace("mutation = ", "crossover = 2.0\nmutation = "),
-    )
-    .unwrap();
-    std::fs::write(
-        &s,
         text.replace("population = 8", "population = 8\ncrossover = 1.5"),
     )
     .unwrap();

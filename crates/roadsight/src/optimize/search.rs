@@ -123,7 +123,15 @@ impl SearchSpace {
         let mut fixed = [0.0; 6];
         let bits_table = match table.get("bits") {
             None => None,
-            Some(toml::Value::Table(t)) => Some(t),
+            Some(toml::Value::Table(t)) => {
+                if let Some(k) = t.keys().find(|k| !COMPONENTS.contains(&k.as_str())) {
+                    return Err(Error::field(
+                        format!("{field}.bits.{k}"),
+                        format!("unknown key; use {}", COMPONENTS.join(", ")),
+                    ));
+                }
+                Some(t)
+            }
             Some(_) => {
                 return Err(Error::field(
                     format!("{field}.bits"),

@@ -149,8 +149,73 @@ pub fn cover(
     bufs: &mut FanBuffers,
     out: &mut BitGrid,
 ) {
+    let kernel = if simd_available() && fan.elevations_rad.len() <= MAX_SIMD_CHANNELS {
+        FanKernel::Avx512
+    } else {
+        FanKernel::Layers
+    };
+    cover_with(
+        kernel,
+        space,
+        fan,
+        origin,
+        yaw_rad,
+        t_max,
+        t_min_hit,
+        record_paths,
+        bufs,
+        out,
+    );
+}
+
+/// The fan walk's two kernels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FanKernel {
+    /// 8 channels per AVX-512 vector, column by column (up to [`MAX_SIMD_CHANNELS`]).
+    Avx512,
+    /// [`cover_layers`], portable.
+    Layers,
+}
+
+impl FanKernel {
+    /// Whether this CPU runs `self` (the layer walk runs everywhere). Ignores
+    /// `ROADSIGHT_NO_SIMD`, so tests can check every kernel the CPU has.
+    pub fn supported(self) -> bool {
+        match self {
+            #[cfg(target_arch = "x86_64")]
+            FanKernel::Avx512 => {
+                std::is_x86_feature_detected!("avx512f")
+                    && std::is_x86_feature_detected!("avx512cd")
+                    && std::is_x86_feature_detected!("avx512dq")
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            FanKernel::Avx512 => false,
+            FanKernel::Layers => true,
+        }
+    }
+}
+
+/// As [`cover`], with the kernel `kernel`; the AVX-512 kernel on a CPU without it
+/// ([`FanKernel::supported`]) or for more than [`MAX_SIMD_CHANNELS`] channels runs the layer
+/// walk.
+#[allow(clippy::too_many_arguments)]
+pub fn cover_with(
+    kernel: FanKernel,
+    space: &OccupancySpace,
+    fan: &Fan,
+    origin: [f64; 3],
+    yaw_rad: f64,
+    t_max: f64,
+    t_min_hit: f64,
+    record_paths: bool,
+    bufs: &mut FanBuffers,
+    out: &mut BitGrid,
+) {
     #[cfg(target_arch = "x86_64")]
-    if simd_available() && fan.elevations_rad.len() <= MAX_SIMD_CHANNELS {
+    if kernel == FanKernel::Avx512
+        && FanKernel::Avx512.supported()
+        && fan.elevations_rad.len() <= MAX_SIMD_CHANNELS
+    {
         // SAFETY: the CPU has AVX-512F, CD and DQ (checked above).
         unsafe {
             avx512::cover(
@@ -167,6 +232,8 @@ pub fn cover(
         };
         return;
     }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = kernel;
     cover_layers(
         space,
         fan,
@@ -184,10 +251,7 @@ pub fn cover(
 pub fn simd_available() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        super::simd_allowed()
-            && std::is_x86_feature_detected!("avx512f")
-            && std::is_x86_feature_detected!("avx512cd")
-            && std::is_x86_feature_detected!("avx512dq")
+        super::simd_allowed() && FanKernel::Avx512.supported()
     }
     #[cfg(not(target_arch = "x86_64"))]
     {

@@ -4,6 +4,7 @@
 mod es;
 mod fuzz_corpus;
 mod ga;
+mod jobs;
 mod known_answers;
 mod oracle;
 mod placement;
@@ -11,3 +12,24 @@ mod properties;
 mod readers;
 mod schema;
 mod site;
+
+/// Says which kernels a test checked and which this CPU cannot run, on stderr and, where
+/// `ROADSIGHT_KERNEL_LOG` names a file, as `ran NAME` and `not-on-this-cpu NAME` lines appended
+/// to it: `.ci/run` fails when a kernel the CPU supports was not run.
+fn report_kernels(test: &str, kernels: &[(&str, bool)]) {
+    use std::io::Write;
+    let ran: Vec<&str> = kernels.iter().filter(|k| k.1).map(|k| k.0).collect();
+    let not: Vec<&str> = kernels.iter().filter(|k| !k.1).map(|k| k.0).collect();
+    eprintln!("{test}: kernels checked {ran:?}, not on this CPU {not:?}");
+    if let Some(path) = std::env::var_os("ROADSIGHT_KERNEL_LOG") {
+        let mut f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+            .unwrap();
+        for (name, run) in kernels {
+            let what = if *run { "ran" } else { "not-on-this-cpu" };
+            writeln!(f, "{what} {name} {test}").unwrap();
+        }
+    }
+}

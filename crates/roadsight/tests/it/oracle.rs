@@ -6,6 +6,12 @@ use roadsight::grid::{OccupancySpace, SpaceSpec};
 use roadsight::raycast::{self, Ray, bresenham};
 
 fn random_space(rng: &mut Pcg64, density: f64) -> OccupancySpace {
+    random_space_of(rng, density, 0.4)
+}
+
+/// As [`random_space`] with voxels of `voxel_m`; a voxel of 0.5 m puts the space's corner on
+/// whole metres, so that a sensor can stand exactly on a voxel corner.
+fn random_space_of(rng: &mut Pcg64, density: f64, voxel_m: f64) -> OccupancySpace {
     let dims = [
         rng.random_range(3..14usize),
         rng.random_range(3..14usize),
@@ -16,15 +22,16 @@ fn random_space(rng: &mut Pcg64, density: f64) -> OccupancySpace {
             rng.random_range(-50.0..50.0),
             rng.random_range(-50.0..50.0),
             0.0,
-        ],
+        ]
+        .map(|m: f64| if voxel_m == 0.5 { m.round() } else { m }),
         max: [0.0; 3],
-        voxel_m: 0.4,
+        voxel_m,
     };
     let spec = SpaceSpec {
         max: [
-            spec.min[0] + dims[0] as f64 * 0.4,
-            spec.min[1] + dims[1] as f64 * 0.4,
-            dims[2] as f64 * 0.4,
+            spec.min[0] + dims[0] as f64 * voxel_m,
+            spec.min[1] + dims[1] as f64 * voxel_m,
+            dims[2] as f64 * voxel_m,
         ],
         ..spec
     };
@@ -215,19 +222,143 @@ fn axis_aligned_beams_agree_between_traversals() {
     }
 }
 
-/// Every packet kernel this CPU runs, whatever `ROADSIGHT_NO_SIMD` says.
-fn kernels() -> Vec<roadsight::raycast::packet::Isa> {
+/// Every packet kernel this CPU runs, whatever `ROADSIGHT_NO_SIMD` says; says which (see
+/// [`crate::report_kernels`]).
+fn kernels(test: &str) -> Vec<roadsight::raycast::packet::Isa> {
     use roadsight::raycast::packet::Isa;
-    [Isa::Avx512, Isa::Avx2, Isa::Scalar]
-        .into_iter()
+    let all = [
+        (Isa::Avx512, "packet-avx512"),
+        (Isa::Avx2, "packet-avx2"),
+        (Isa::Scalar, "packet-scalar"),
+    ];
+    crate::report_kernels(test, &all.map(|(isa, name)| (name, isa.supported())));
+    all.into_iter()
+        .map(|(isa, _)| isa)
         .filter(|isa| isa.supported())
         .collect()
+}
+
+/// Each fan kernel this CPU runs ([`fan::cover_with`], the AVX-512 kernel directly) against the
+/// plain walk on random grids: LO (paths) and surface (hits), 6 and 10 channels, sensors
+/// anywhere and on voxel corners facing along an axis.
+#[test]
+fn each_fan_kernel_covers_what_the_plain_walk_covers() {
+    use std::path::Path;
+
+    use roadsight::grid::BitGrid;
+    use roadsight::objective::{Beams, Evaluator, Kernel, Metric};
+    use roadsight::raycast::Traversal;
+    use roadsight::raycast::fan::{self, FanBuffers, FanKernel};
+    use roadsight::sensor::{Pose, SensorModel};
+    let all = [
+        (FanKernel::Avx512, "fan-avx512"),
+        (FanKernel::Layers, "fan-layers"),
+    ];
+    crate::report_kernels(
+        "each_fan_kernel_covers_what_the_plain_walk_covers",
+        &all.map(|(k, name)| (name, k.supported())),
+    );
+    let mut rng = Pcg64::seed_from_u64(2718);
+    let models = [
+        "name='a'\nkind='spinning_lidar'\nrange_m=9\nmin_range_m=0.7\nhorizontal_resolution_deg=3\n\
+         elevations_deg=[-60, -30, -10, -2, 0, 0.5, 3, 20, 45, 89]\n",
+        "name='b'\nkind='spinning_lidar'\nrange_m=14\nmin_range_m=0\nhorizontal_resolution_deg=5\n\
+         elevations_deg=[-25, -15, -9, -5, -3, -1]\n",
+    ];
+    let beams: Vec<Beams> = models
+        .iter()
+        .map(|t| Beams::new(&SensorModel::from_toml_str(t, Path::new("t.toml")).unwrap()))
+        .collect();
+    let mut bufs = FanBuffers::default();
+    let mut checked = 0;
+    for case in 0..120 {
+        let density = rng.random_range(0.0..0.15);
+        let space = random_space_of(&mut rng, density, if case % 5 == 0 { 0.5 } else { 0.4 });
+        let spec = space.spec();
+        let b = &beams[case % beams.len()];
+        let f = b.fan.as_ref().unwrap();
+        let mut pose = Pose {
+            x: rng.random_range(spec.min[0]..spec.max[0]),
+            y: rng.random_range(spec.min[1]..spec.max[1]),
+            z: rng.random_range(0.0..spec.max[2]),
+            yaw_deg: rng.random_range(-180.0..180.0),
+            ..Pose::default()
+        };
+        let inv = 1.0 / space.voxel_m();
+        let mut origin = [
+            (pose.x - spec.min[0]) * inv,
+            (pose.y - spec.min[1]) * inv,
+            (pose.z - spec.min[2]) * inv,
+        ];
+        if case % 5 == 0 {
+            // On a voxel corner, facing along an axis.
+            origin[0] = origin[0].round().max(1.0);
+            origin[1] = origin[1].round().max(1.0);
+            pose.x = spec.min[0] + origin[0] / inv;
+            pose.y = spec.min[1] + origin[1] / inv;
+            pose.yaw_deg = 90.0 * (case % 4) as f64;
+        }
+        if !fan::applies(&space, origin) {
+            continue;
+        }
+        for metric in [Metric::Lo, Metric::Surface] {
+            let plain = Evaluator::new(&space, Traversal::Exact, metric)
+                .with_kernel(Kernel::Plain)
+                .union_of(&[(b, pose)]);
+            let mut first: Option<BitGrid> = None;
+            for (kernel, name) in all.iter().filter(|k| k.0.supported()) {
+                let mut out = BitGrid::new(space.voxel_count());
+                fan::cover_with(
+                    *kernel,
+                    &space,
+                    f,
+                    origin,
+                    pose.yaw_deg.to_radians(),
+                    b.range_m * inv,
+                    b.min_range_m * inv,
+                    metric == Metric::Lo,
+                    &mut bufs,
+                    &mut out,
+                );
+                // Generic poses: exactly the plain walk's voxels. A sensor on a voxel corner
+                // facing along an axis sends beams exactly through voxel edges (the 45 degree
+                // azimuths): which of the two voxels an edge divides such a beam enters is
+                // decided by the last bit of its direction, which the fan walk computes as
+                // cos and sin of its azimuth and the plain walk by rotating the beam, so there
+                // the two may differ by a voxel a beam (ARCHITECTURE.md, the kernels).
+                let differ = (0..out.len())
+                    .filter(|&v| out.get(v) != plain.get(v))
+                    .count();
+                if case % 5 == 0 {
+                    assert!(
+                        differ <= 3 + plain.count_ones() / 50,
+                        "case {case} {name} {metric:?} {pose:?}: {differ} voxels differ"
+                    );
+                } else {
+                    assert!(
+                        differ == 0,
+                        "case {case} {name} {metric:?} {pose:?} dims {:?}: {} voxels against {}",
+                        space.dims(),
+                        out.count_ones(),
+                        plain.count_ones()
+                    );
+                }
+                // The two kernels agree exactly everywhere, ties included.
+                match &first {
+                    None => first = Some(out),
+                    Some(f) => assert!(*f == out, "case {case} {metric:?}: the kernels differ"),
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 150, "{checked}");
 }
 
 #[test]
 fn packets_report_the_hits_and_paths_of_the_plain_walk() {
     use roadsight::raycast::packet::{self, LANES, Packet};
-    let isas = &kernels();
+    let isas = &kernels("packets_report_the_hits_and_paths_of_the_plain_walk");
     let mut rng = Pcg64::seed_from_u64(4242);
     let mut path = Vec::new();
     let mut pk = Packet::default();
@@ -285,7 +416,6 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
         }
     }
     assert!(hits > 1000, "{hits}");
-    eprintln!("packet kernels checked on this CPU: {isas:?}");
 }
 
 /// Beams whose crossings of two axes nearly coincide at every step (times within 10^-9 to 10^-4
@@ -294,7 +424,7 @@ fn packets_report_the_hits_and_paths_of_the_plain_walk() {
 #[test]
 fn packets_decide_near_ties_as_the_plain_walk() {
     use roadsight::raycast::packet::{self, LANES, Packet};
-    let isas = kernels();
+    let isas = kernels("packets_decide_near_ties_as_the_plain_walk");
     let mut rng = Pcg64::seed_from_u64(77);
     let mut path = Vec::new();
     let mut pk = Packet::default();

@@ -1,0 +1,56 @@
+//! The job layer as a library caller sees it: typed results, and the best answer so far of a
+//! run that stops.
+
+use roadsight::jobs::optimize::{Resume, optimize, params};
+use roadsight::jobs::{Ctx, Outcome, Output, Silent};
+use roadsight::optimize::ga::TwoOpt;
+use roadsight::scenario::Scenario;
+
+fn scenario() -> Scenario {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/intersection/optimize.toml"
+    );
+    Scenario::from_file(path).unwrap()
+}
+
+#[test]
+fn a_stopped_ga_hands_back_its_best_answer_so_far_and_a_finished_one_its_result() {
+    let sc = scenario();
+    let mut p = params(&sc, Some(3), Some(4), Some(3)).unwrap();
+    p.two_opt = TwoOpt::Sampled;
+    let dir = tempfile::tempdir().unwrap();
+    let ctx = Ctx {
+        reports: false,
+        ..Ctx::new(&Silent)
+    };
+    let stop = Resume {
+        resume: false,
+        stop_after: Some(2),
+    };
+    let Output::Stopped {
+        so_far, cancelled, ..
+    } = optimize(&sc, dir.path(), &p, &stop, &ctx).unwrap()
+    else {
+        panic!("stop_after 2 ran to the end");
+    };
+    assert!(!cancelled);
+    assert_eq!(so_far.method, "ga");
+    let last = so_far.sensors.last().unwrap();
+    assert!(last.in_progress && !last.fixed, "{so_far:?}");
+    assert!(so_far.sensors.iter().filter(|s| s.in_progress).count() == 1);
+    assert!(so_far.value > 0.0);
+    // Resumed to the end: the typed result is what result.json holds.
+    let go_on = Resume {
+        resume: true,
+        stop_after: None,
+    };
+    let out = optimize(&sc, dir.path(), &p, &go_on, &ctx).unwrap();
+    let Some(Outcome::Ga(run)) = out.result() else {
+        panic!("{out:?}");
+    };
+    let file: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("result.json")).unwrap()).unwrap();
+    assert_eq!(serde_json::to_value(run).unwrap(), file);
+    assert!(run.lo as f64 >= so_far.value);
+}
