@@ -61,7 +61,7 @@ pub struct Plan {
 }
 
 /// The keys of `[objective]`.
-const OBJECTIVE_KEYS: &[&str] = &[
+pub const OBJECTIVE_KEYS: &[&str] = &[
     "kind",
     "cell_m",
     "goal",
@@ -79,7 +79,7 @@ const OBJECTIVE_KEYS: &[&str] = &[
 ];
 
 /// The keys of `[optimize]`.
-const OPTIMIZE_KEYS: &[&str] = &[
+pub const OPTIMIZE_KEYS: &[&str] = &[
     "method",
     "seed",
     // The GA.

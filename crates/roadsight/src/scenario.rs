@@ -28,6 +28,30 @@ use crate::raycast::Traversal;
 use crate::sensor::{self, Pose, SensorModel};
 use crate::{Error, Result};
 
+/// Where byte `at` of a TOML `text` is, for a message: ` at [table] key `k``, from the line's
+/// key and the table header above it.
+fn where_in(text: &str, at: usize) -> String {
+    let at = at.min(text.len());
+    let start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+    let line = text[start..].lines().next().unwrap_or("");
+    let key = line
+        .split_once('=')
+        .map(|(k, _)| k.trim().trim_matches('"'))
+        .filter(|k| !k.is_empty() && !k.starts_with('['));
+    let header = text[..start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('['))
+        .map(|h| h.split('#').next().unwrap_or(h).trim().to_string());
+    match (header, key) {
+        (Some(h), Some(k)) => format!(" at {h} key `{k}`"),
+        (Some(h), None) => format!(" at {h}"),
+        (None, Some(k)) => format!(" at key `{k}`"),
+        (None, None) => String::new(),
+    }
+}
+
 /// The voxel edge used when a scenario gives none: the paper's 0.4 m.
 pub const DEFAULT_VOXEL_M: f64 = 0.4;
 
@@ -191,10 +215,14 @@ impl Scenario {
 
     fn parse(text: &str, path: &Path) -> Result<Scenario> {
         let raw: RawScenario = toml::from_str(text).map_err(|e| {
+            let at = e
+                .span()
+                .map(|s| where_in(text, s.start))
+                .unwrap_or_default();
             Error::parse(
                 path,
                 None,
-                format!("invalid scenario: {}", e.to_string().trim_end()),
+                format!("invalid scenario{at}: {}", e.to_string().trim_end()),
             )
         })?;
         let dir = path.parent().unwrap_or(Path::new("."));

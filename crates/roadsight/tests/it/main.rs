@@ -10,6 +10,7 @@ mod oracle;
 mod placement;
 mod properties;
 mod readers;
+mod scenario_keys;
 mod schema;
 mod site;
 
