@@ -11,6 +11,7 @@ mod commands;
 mod malformed;
 mod optimize;
 mod placement;
+mod readme;
 mod report;
 mod site;
 mod typos;

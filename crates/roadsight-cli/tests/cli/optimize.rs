@@ -497,3 +497,74 @@ fn sigterm_mid_es_run_leaves_a_checkpoint_that_resumes() {
     std::fs::write(&s, text).unwrap();
     sigterm_and_resume(dir.path(), &s);
 }
+
+#[test]
+fn the_printed_continue_line_resumes_the_run_as_it_was_started() {
+    let dir = ga_site();
+    let s = dir.path().join("scenario.toml");
+    let flags = ["--population", "6", "--generations", "4", "--seed", "3"];
+    let whole = dir.path().join("whole");
+    roadsight()
+        .args(["optimize", "--quiet", "--no-report"])
+        .args(flags)
+        .arg("--out")
+        .arg(&whole)
+        .arg(&s)
+        .assert()
+        .success();
+    let part = dir.path().join("part");
+    let out = roadsight()
+        .args(["optimize", "--quiet", "--no-report", "--stop-after", "2"])
+        .args(flags)
+        .arg("--out")
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .success()
+        .get_output()
+        .clone();
+    let err = String::from_utf8_lossy(&out.stderr);
+    let line = err
+        .lines()
+        .find_map(|l| l.split_once("Continue with: ").map(|(_, c)| c.to_string()))
+        .unwrap_or_else(|| panic!("no `Continue with:` in {err}"));
+    assert!(err.contains("best so far LO"), "{err}");
+    // Exactly as printed (the paths of a temporary folder hold no spaces).
+    let words: Vec<&str> = line.split_whitespace().collect();
+    assert_eq!(words[0], "roadsight", "{line}");
+    // A flag given again with another value is named.
+    roadsight()
+        .args(&words[1..])
+        .args(["--population", "5"])
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("--population 5").and(predicates::str::contains("6")));
+    roadsight().args(&words[1..]).assert().success();
+    assert_eq!(result_without_timing(&part), result_without_timing(&whole));
+}
+
+#[test]
+fn an_es_run_writes_one_history_row_per_added_sensor() {
+    let dir = small_site();
+    let s = es_scenario(dir.path());
+    let out = dir.path().join("es");
+    roadsight()
+        .args(["optimize", "--quiet", "--no-report", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success();
+    let r: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    let history = std::fs::read_to_string(out.join("history.csv")).unwrap();
+    let mut lines = history.lines();
+    assert_eq!(
+        lines.next(),
+        Some("sensor,coverage_after,fitness,covered_m2,epochs,mast")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let sensors = r["sensors"].as_array().unwrap();
+    assert_eq!(rows.len(), sensors.len(), "{history}");
+    let last: f64 = rows.last().unwrap()[1].parse().unwrap();
+    assert!((last - r["coverage"].as_f64().unwrap()).abs() < 1e-6, "{history}");
+}

@@ -16,8 +16,8 @@ use serde_json::json;
 
 use super::evaluate::{load, percent};
 use super::outputs::{
-    EsRun, EsSensorOut, GaRun, GaSensor, GaSensorRun, HistoryRow, Outcome, SearchSection, SoFar,
-    SoFarSensor, SweepRow, round_to, to_json_file, write_csv,
+    EsHistoryRow, EsRun, EsSensorOut, GaRun, GaSensor, GaSensorRun, HistoryRow, Outcome,
+    SearchSection, SoFar, SoFarSensor, SweepRow, round_to, to_json_file, write_csv,
 };
 use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
@@ -60,6 +60,14 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
                 .into(),
         ));
     }
+    // Resumed, the flags not given again are the checkpoint's; those given must match it.
+    let resumed;
+    let opts = if opts.resume.resume && long {
+        resumed = from_checkpoint(opts, method, out)?;
+        &resumed
+    } else {
+        opts
+    };
     let placement = |m| {
         super::placement::optimize(
             sc,
@@ -85,6 +93,47 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
         (MethodName::Exact, _) => placement(crate::placement::Method::Exact),
         (MethodName::Auto, _) => placement(crate::placement::Method::Auto),
     }
+}
+
+/// `opts` with the seed, population and generations of the checkpoint in `out` where they are
+/// not given, so that `--resume DIR` alone continues the run as it was started.
+///
+/// # Errors
+/// [`Error::Input`] naming the flag given with another value than the checkpoint's.
+fn from_checkpoint(opts: &OptimizeOpts, method: MethodName, out: &Path) -> Result<OptimizeOpts> {
+    let path = out.join(CHECKPOINT);
+    let bytes = super::evaluate::read_to_resume(&path)?;
+    let head: CheckpointFile<serde::de::IgnoredAny> =
+        serde_json::from_slice(&bytes).map_err(|e| {
+            Error::Input(format!(
+                "{}: not a roadsight checkpoint: {e}",
+                path.display()
+            ))
+        })?;
+    let saved = match method {
+        MethodName::Es => head.parameters.get("es").cloned().unwrap_or_default(),
+        _ => head.parameters,
+    };
+    let pick = |flag: &str, given: Option<u64>| -> Result<Option<u64>> {
+        let kept = saved.get(flag).and_then(serde_json::Value::as_u64);
+        match (given, kept) {
+            (Some(g), Some(k)) if g != k => Err(Error::Input(format!(
+                "--{flag} {g}, but the run in {} was started with other {} parameters ({flag} {k}): leave --{flag} out to resume it, or run without --resume to start afresh",
+                out.display(),
+                if method == MethodName::Es { "ES" } else { "GA" },
+            ))),
+            (Some(g), _) => Ok(Some(g)),
+            (None, k) => Ok(k),
+        }
+    };
+    let mut o = opts.clone();
+    o.seed = pick("seed", opts.seed)?;
+    if method == MethodName::Ga {
+        o.population = pick("population", opts.population.map(|n| n as u64))?.map(|n| n as usize);
+        o.generations =
+            pick("generations", opts.generations.map(|n| n as u64))?.map(|n| n as usize);
+    }
+    Ok(o)
 }
 
 /// The GA's parameters from the scenario's `[optimize]`, with the command line's overrides.
@@ -970,6 +1019,20 @@ pub fn optimize_es(
         seed: p.seed,
     };
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
+    let history: Vec<EsHistoryRow> = r
+        .sensors
+        .iter()
+        .enumerate()
+        .map(|(i, s)| EsHistoryRow {
+            sensor: i + 1,
+            coverage_after: round_to(s.coverage_after, 6),
+            fitness: s.fitness,
+            covered_m2: round_to(s.covered_m2, 2),
+            epochs: s.epochs,
+            mast: s.mast,
+        })
+        .collect();
+    write_csv(&out.join("history.csv"), &history)?;
     // The run is complete: its checkpoint has served.
     let _ = std::fs::remove_file(out.join(CHECKPOINT));
     let t = table_iii(&r.sensors);
@@ -1034,7 +1097,7 @@ pub fn optimize_es(
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
     let summary = format!(
         "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
-         overlap factor {:.2} (of the covered area {:.2}), relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {}\n{said}",
+         overlap factor {:.2} (of the covered area {:.2}), relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {} and history.csv\n{said}",
         t.render(),
         r.sensors.len(),
         model.name,

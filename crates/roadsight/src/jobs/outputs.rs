@@ -790,6 +790,23 @@ pub struct HistoryRow {
     pub evaluations: usize,
 }
 
+/// A row of `history.csv` of an ES run: one added sensor.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct EsHistoryRow {
+    /// The sensor, in the order added (1, 2, ...).
+    pub sensor: usize,
+    /// The fraction of the target covered by the sensors up to it (6 decimals).
+    pub coverage_after: f64,
+    /// Its fitness when it was placed.
+    pub fitness: f64,
+    /// The target area it covers alone, m^2 (2 decimals).
+    pub covered_m2: f64,
+    /// Epochs its ES ran.
+    pub epochs: usize,
+    /// Its mast (from 0).
+    pub mast: usize,
+}
+
 /// The best answer of a GA or ES run that stopped before its end.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 pub struct SoFar {
@@ -926,6 +943,10 @@ pub fn schemas() -> Vec<(&'static str, schemars::Schema)> {
         ),
         ("sweep.csv.schema.json", schemars::schema_for!(SweepRow)),
         ("history.csv.schema.json", schemars::schema_for!(HistoryRow)),
+        (
+            "es-history.csv.schema.json",
+            schemars::schema_for!(EsHistoryRow),
+        ),
         ("stopped.schema.json", schemars::schema_for!(SoFar)),
     ]
 }
