@@ -47,10 +47,18 @@ fn exit_code(e: &anyhow::Error) -> u8 {
 }
 
 /// The error and its causes, joined by `: `, leaving out a cause the message before it already
-/// ends with (a library error that names its file also shows its cause).
+/// ends with, and the I/O error under a library error (which words it already).
 fn chain(e: &anyhow::Error) -> String {
     let mut msg = e.to_string();
-    for cause in e.chain().skip(1) {
+    let causes: Vec<&(dyn std::error::Error + 'static)> = e.chain().collect();
+    for pair in causes.windows(2) {
+        let (parent, cause) = (pair[0], pair[1]);
+        // The library words its I/O errors itself (`FILE: no such file`).
+        if parent.downcast_ref::<roadsight::Error>().is_some()
+            && cause.downcast_ref::<std::io::Error>().is_some()
+        {
+            continue;
+        }
         let text = cause.to_string();
         if !msg.ends_with(&text) {
             msg = format!("{msg}: {text}");

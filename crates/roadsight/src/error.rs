@@ -7,8 +7,9 @@ use std::path::PathBuf;
 #[non_exhaustive]
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    /// A file could not be opened, read or written.
-    #[error("{path}: {source}")]
+    /// A file could not be opened, read or written. A missing file reads `FILE: no such file`
+    /// whichever reader looked for it.
+    #[error("{path}: {}", describe_io(source))]
     Io {
         /// The file.
         path: PathBuf,
@@ -18,7 +19,7 @@ pub enum Error {
     },
     /// An output could not be written where it was asked for (a full disk, no permission, a
     /// folder such as `/proc`): the target, never a temporary name.
-    #[error("{path}: cannot write it: {source}")]
+    #[error("{path}: cannot write it: {}", describe_io(source))]
     Write {
         /// The file or folder asked for.
         path: PathBuf,
@@ -92,6 +93,23 @@ pub enum Error {
         #[source]
         source: Box<Error>,
     },
+}
+
+/// The operating system's error in one wording per kind: `no such file`, `permission denied`,
+/// else its own text without the `(os error N)` suffix.
+fn describe_io(e: &std::io::Error) -> String {
+    use std::io::ErrorKind as K;
+    match e.kind() {
+        K::NotFound => "no such file".into(),
+        K::PermissionDenied => "permission denied".into(),
+        _ => {
+            let text = e.to_string();
+            match text.find(" (os error") {
+                Some(i) => text[..i].to_string(),
+                None => text,
+            }
+        }
+    }
 }
 
 impl Error {

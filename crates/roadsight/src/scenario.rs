@@ -439,8 +439,12 @@ impl Scenario {
         let mut out = Vec::new();
         for (i, s) in self.sensors.iter().enumerate() {
             if let Some(p) = s.pose {
-                check_inside(space, &p, &format!("sensors[{i}].pose"))
-                    .map_err(|e| e.in_file(&self.path))?;
+                check_inside(
+                    space,
+                    &p,
+                    &format!("sensors[{i}].pose (sensor \"{}\")", s.label),
+                )
+                .map_err(|e| e.in_file(&self.path))?;
                 out.push((i, s, p));
             }
         }
@@ -485,6 +489,17 @@ fn strip_field(e: Error) -> String {
 /// [`Error::Io`] when the file cannot be read, [`Error::Parse`] naming the line for a row that
 /// is not 3 to 6 finite numbers, [`Error::EmptyMap`]-like [`Error::Parse`] when no pose is found.
 pub fn read_poses_csv(path: impl AsRef<Path>) -> Result<Vec<Pose>> {
+    Ok(read_poses_csv_lines(path)?
+        .into_iter()
+        .map(|(_, p)| p)
+        .collect())
+}
+
+/// As [`read_poses_csv`], each pose with its 1-based line in the file (for messages).
+///
+/// # Errors
+/// As [`read_poses_csv`].
+pub fn read_poses_csv_lines(path: impl AsRef<Path>) -> Result<Vec<(usize, Pose)>> {
     let path = path.as_ref();
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     let text = String::from_utf8(bytes).map_err(|e| {
@@ -549,7 +564,7 @@ pub fn read_poses_csv(path: impl AsRef<Path>) -> Result<Vec<Pose>> {
                         "every value must be a finite number",
                     ));
                 }
-                poses.push(pose);
+                poses.push((n + 1, pose));
             }
         }
     }

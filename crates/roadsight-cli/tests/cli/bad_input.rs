@@ -138,7 +138,7 @@ fn a_pose_outside_the_space() {
             .args(["evaluate", "--poses"])
             .arg(dir.path().join("poses.csv"))
             .arg(dir.path().join("scenario.toml")),
-        "pose 2",
+        "poses.csv, line 2",
     );
     std::fs::write(dir.path().join("poses.csv"), "1,1,1\n1,1\n").unwrap();
     fails_with(
@@ -385,4 +385,108 @@ fn a_path_that_cannot_be_written_exits_1_naming_the_target() {
         "/no/such/map.laz",
     );
     fails_with(roadsight().args(["inspect", "/tmp"]), "/tmp");
+}
+
+#[test]
+fn one_wording_per_error_kind() {
+    // A missing file reads `FILE: no such file`, whichever reader looked for it.
+    let dir = small_site();
+    let gone = |name: &str| dir.path().join(name).display().to_string();
+    let s = dir.path().join("scenario.toml");
+    let cases: Vec<(Vec<String>, String)> = vec![
+        (vec!["inspect".into(), gone("a.laz")], gone("a.laz")),
+        (vec!["inspect".into(), gone("a.pcd")], gone("a.pcd")),
+        (vec!["evaluate".into(), gone("a.toml")], gone("a.toml")),
+        (
+            vec![
+                "site".into(),
+                "from-osm".into(),
+                gone("a.osm.pbf"),
+                "--center".into(),
+                "60,24".into(),
+                "--out".into(),
+                gone("o"),
+            ],
+            gone("a.osm.pbf"),
+        ),
+        (
+            vec![
+                "site".into(),
+                "from-osm".into(),
+                gone("a.osm"),
+                "--center".into(),
+                "60,24".into(),
+                "--out".into(),
+                gone("o"),
+            ],
+            gone("a.osm"),
+        ),
+        (
+            vec![
+                "site".into(),
+                "from-mesh".into(),
+                gone("a.obj"),
+                "--out".into(),
+                gone("o.laz"),
+            ],
+            gone("a.obj"),
+        ),
+        (
+            vec![
+                "site".into(),
+                "from-cityjson".into(),
+                gone("a.city.json"),
+                "--out".into(),
+                gone("o"),
+            ],
+            gone("a.city.json"),
+        ),
+        (
+            vec![
+                "evaluate".into(),
+                "--poses".into(),
+                gone("a.csv"),
+                s.display().to_string(),
+            ],
+            gone("a.csv"),
+        ),
+    ];
+    for (args, file) in cases {
+        let out = roadsight()
+            .args(&args)
+            .assert()
+            .code(2)
+            .get_output()
+            .clone();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.trim_end().ends_with(&format!("{file}: no such file")),
+            "{args:?}: {err}"
+        );
+    }
+    // A pose error names the sensor; a CSV error its line.
+    let text = std::fs::read_to_string(&s).unwrap();
+    std::fs::write(
+        &s,
+        text.replace(
+            "model = \"vlp16\"",
+            "model = \"vlp16\"\nname = \"north pole\"",
+        )
+        .replace("x = 10.1, y = 10.1, z = 2.0", "x = 99.0, y = 10.1, z = 2.0"),
+    )
+    .unwrap();
+    fails_with(roadsight().arg("evaluate").arg(&s), "\"north pole\"");
+    std::fs::write(&s, &text).unwrap();
+    std::fs::write(
+        dir.path().join("poses.csv"),
+        "x,y,z\n# a comment\n10.1,10.1,2.0\n99.0,1.0,2.0\n",
+    )
+    .unwrap();
+    fails_with(
+        roadsight()
+            .args(["evaluate", "--poses"])
+            .arg(dir.path().join("poses.csv"))
+            .arg(&s),
+        "poses.csv, line 4",
+    );
 }

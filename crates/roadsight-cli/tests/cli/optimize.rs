@@ -566,5 +566,8 @@ fn an_es_run_writes_one_history_row_per_added_sensor() {
     let sensors = r["sensors"].as_array().unwrap();
     assert_eq!(rows.len(), sensors.len(), "{history}");
     let last: f64 = rows.last().unwrap()[1].parse().unwrap();
-    assert!((last - r["coverage"].as_f64().unwrap()).abs() < 1e-6, "{history}");
+    assert!(
+        (last - r["coverage"].as_f64().unwrap()).abs() < 1e-6,
+        "{history}"
+    );
 }

@@ -271,3 +271,37 @@ fn compare_runs_the_methods_named_with_their_own_seeds() {
             .stderr(predicates::str::contains("--methods"));
     }
 }
+
+#[test]
+fn compare_coarsens_a_lattice_above_the_budget_and_a_finished_one_resumes_without_running() {
+    let dir = small_site();
+    // A lattice of 4 x 4 x 2 = 32 candidates against a budget of 12.
+    let text = std::fs::read_to_string(dir.path().join("scenario.toml")).unwrap()
+        + "[[sensors]]\nname = \"added\"\nmodel = \"vlp16\"\n\
+           search = { x = [1.0, 19.0], y = [1.0, 19.0], z = [1.5, 3.0] }\n\
+           [optimize]\ncandidate_step = { x = 6.0, y = 6.0, z = 1.5 }\n";
+    let s = dir.path().join("cmp.toml");
+    std::fs::write(&s, text).unwrap();
+    let out = dir.path().join("cmp");
+    let run = |resume: bool| {
+        let mut cmd = roadsight();
+        cmd.args(["compare", "--quiet", "--seeds", "1", "--methods", "greedy,exact"])
+            .args(["--budget", "12", "--out"])
+            .arg(&out)
+            .arg(&s);
+        if resume {
+            cmd.arg("--resume");
+        }
+        cmd.assert().success().get_output().clone()
+    };
+    let first = String::from_utf8_lossy(&run(false).stdout).to_string();
+    assert!(first.contains("to fit the budget"), "{first}");
+    let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
+    for line in csv.lines().skip(1) {
+        let walked: usize = line.split(',').nth(3).unwrap().parse().unwrap();
+        assert!(walked <= 12, "{csv}");
+    }
+    let again = String::from_utf8_lossy(&run(true).stdout).to_string();
+    assert!(again.contains("is the finished comparison's"), "{again}");
+    assert_eq!(std::fs::read_to_string(out.join("compare.csv")).unwrap(), csv);
+}

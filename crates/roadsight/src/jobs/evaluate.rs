@@ -24,8 +24,8 @@ use crate::{Error, Result};
 pub fn read_to_resume(path: &Path) -> Result<Vec<u8>> {
     std::fs::read(path).map_err(|e| {
         Error::Input(format!(
-            "--resume: cannot read {}: {e}; run without --resume to start afresh",
-            path.display()
+            "--resume: {}; run without --resume to start afresh",
+            Error::io(path, e)
         ))
     })
 }
@@ -380,15 +380,12 @@ pub fn evaluate_poses(
     model: Option<&str>,
     limit: u64,
 ) -> Result<Output> {
-    let poses = scenario::read_poses_csv(poses_path)?;
+    let lines = scenario::read_poses_csv_lines(poses_path)?;
+    let poses: Vec<Pose> = lines.iter().map(|(_, p)| *p).collect();
     let model = candidate_model(sc, model)?;
     let (space, load_ms) = load(sc, limit)?;
-    for (i, p) in poses.iter().enumerate() {
-        scenario::check_inside(
-            &space,
-            p,
-            &format!("{} line of pose {}", poses_path.display(), i + 1),
-        )?;
+    for (line, p) in &lines {
+        scenario::check_inside(&space, p, &format!("{}, line {line}", poses_path.display()))?;
     }
     let f = fixed_sensors(sc, &space)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);

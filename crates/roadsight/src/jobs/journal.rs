@@ -153,7 +153,7 @@ mod tests {
         assert_eq!(fresh.len(), 0);
         std::fs::remove_file(dir.join(JOURNAL))?;
         let e = refused(Journal::open(&dir, &scenario, flags, true));
-        assert!(e.contains("cannot read"), "{e}");
+        assert!(e.contains("no such file"), "{e}");
         std::fs::remove_dir_all(&dir)?;
         Ok(())
     }

@@ -15,7 +15,7 @@ use crate::placement::refine::{RefineParams, refine_race};
 use crate::placement::robust::{Robustness, robustness};
 use crate::placement::sets::{CoverageSets, roaring_of};
 use crate::placement::{self, Method, Plan};
-use crate::scenario::{Scenario, check_inside, read_poses_csv};
+use crate::scenario::{Scenario, check_inside, read_poses_csv_lines};
 use crate::sensor::Pose;
 use crate::{Error, Result};
 use roaring::RoaringBitmap;
@@ -47,26 +47,30 @@ struct Candidates {
     of: Vec<(usize, Pose)>,
 }
 
-/// The poses in a candidates file: CSV rows, or GeoJSON points (at the point's z, else the
-/// model's mount height above the local ground).
+/// The poses in a candidates file, each with where it is (`line N`, `point N`): CSV rows, or
+/// GeoJSON points (at the point's z, else the model's mount height above the local ground).
 fn read_list(
     sc: &Scenario,
     space: &OccupancySpace,
     path: &Path,
     mount_height_m: Option<f64>,
-) -> Result<Vec<Pose>> {
+) -> Result<Vec<(String, Pose)>> {
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
         .unwrap_or("")
         .to_ascii_lowercase();
     if ext != "geojson" && ext != "json" {
-        return read_poses_csv(path);
+        return Ok(read_poses_csv_lines(path)?
+            .into_iter()
+            .map(|(line, p)| (format!("line {line}"), p))
+            .collect());
     }
     let poles = candidates::read_geojson_points(path, sc.origin.as_ref())?;
     poles
         .iter()
-        .map(|p| {
+        .enumerate()
+        .map(|(n, p)| {
             let z = match (p.z, mount_height_m) {
                 (Some(z), _) => z,
                 (None, Some(h)) => space.ground_z(p.xy[0], p.xy[1]) + h,
@@ -77,14 +81,15 @@ fn read_list(
                     )));
                 }
             };
-            Ok(Pose {
+            let pose = Pose {
                 x: p.xy[0],
                 y: p.xy[1],
                 z,
                 roll_deg: p.angles_deg[0],
                 pitch_deg: p.angles_deg[1],
                 yaw_deg: p.angles_deg[2],
-            })
+            };
+            Ok((format!("point {}", n + 1), pose))
         })
         .collect()
 }
@@ -111,14 +116,10 @@ fn lo_candidates(sc: &Scenario, space: &OccupancySpace, p: &PlacementParams) -> 
         let poses = match &s.candidates {
             Some(path) => {
                 let poses = read_list(sc, space, path, s.model.mount_height_m)?;
-                for (n, pose) in poses.iter().enumerate() {
-                    check_inside(
-                        space,
-                        pose,
-                        &format!("{} (candidate {})", path.display(), n + 1),
-                    )?;
+                for (at, pose) in &poses {
+                    check_inside(space, pose, &format!("{}, {at}", path.display()))?;
                 }
-                poses
+                poses.into_iter().map(|(_, p)| p).collect::<Vec<Pose>>()
             }
             None => {
                 let field = "optimize.candidate_step";
@@ -681,7 +682,10 @@ fn ground_plan(
         let g = groups.len();
         let h = s.model.mount_height_m.unwrap_or(es.mount_height_m);
         let poses = match &s.candidates {
-            Some(path) => read_list(sc, space, path, Some(h))?,
+            Some(path) => read_list(sc, space, path, Some(h))?
+                .into_iter()
+                .map(|(_, p)| p)
+                .collect(),
             None => area_lattice(
                 &sc.sensor_areas,
                 s.model.pitch_range_deg.unwrap_or(es.pitch_range_deg),
@@ -1099,7 +1103,10 @@ fn compare_ground(
         rows.push((method_name(method).to_string(), runs));
     }
     pb.finish();
+    // A comparison resumed after it finished has its report already: not run again.
+    let reported = report_is_current(out);
     let best = match best {
+        Some((_, _, _, None)) if reported => None,
         Some((_, method, s, None)) => Some((
             ground_plan(sc, space, method, &params(s), &super::Silent)?,
             method_name(method),
@@ -1200,6 +1207,11 @@ fn compare_ground(
         );
         rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
         said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
+    } else if reported {
+        said = format!(
+            "{} is the finished comparison's\n",
+            out.join("report.html").display()
+        );
     }
     let summary = format!(
         "{}\n{note}wrote {} and {}\n{said}",
@@ -1281,6 +1293,36 @@ impl CompareOpts {
             .filter(|m| picked.contains(m))
             .collect();
         Ok((run_search, methods))
+    }
+}
+
+/// How the lattice of greedy and exact was sized, for the compare note: as the scenario gives it,
+/// or coarsened to fit the budget.
+fn lattice_note(base: usize, sizes: &[usize], budget: usize) -> String {
+    let lo = sizes.iter().copied().min().unwrap_or(0);
+    let hi = sizes.iter().copied().max().unwrap_or(0);
+    let held = if lo == hi {
+        thousands(lo)
+    } else {
+        format!("{} to {}", thousands(lo), thousands(hi))
+    };
+    if base > budget {
+        format!(
+            ", coarsened from {} to {held} candidates to fit the budget",
+            thousands(base)
+        )
+    } else {
+        format!(", {held} candidates")
+    }
+}
+
+/// Whether `out/report.html` was written after the last run of the comparison's journal: the
+/// report of the finished comparison, which a resumed one need not make again.
+fn report_is_current(out: &Path) -> bool {
+    let modified = |name: &str| std::fs::metadata(out.join(name)).and_then(|m| m.modified());
+    match (modified("report.html"), modified(super::journal::JOURNAL)) {
+        (Ok(report), Ok(journal)) => report >= journal,
+        _ => false,
     }
 }
 
@@ -1425,8 +1467,15 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     let params = |s: u64| -> Result<PlacementParams> {
         let mut p = base.clone();
         p.seed = s;
-        // Equal budgets: what the lattice leaves of the GA's walked poses goes to refinement.
-        let probe = lo_candidates(sc, &space, &p)?.of.len();
+        // Equal budgets: a lattice above the budget is coarsened until it fits (its steps
+        // widened by a quarter at a time), and what it leaves of the budget goes to refinement.
+        let mut probe = lo_candidates(sc, &space, &p)?.of.len();
+        let mut widen = 0;
+        while probe > budget && widen < 40 {
+            p.candidate_step = p.candidate_step.map(|d| d * 1.25);
+            probe = lo_candidates(sc, &space, &p)?.of.len();
+            widen += 1;
+        }
         p.refine_evaluations = budget.saturating_sub(probe);
         p.refine = p.refine_evaluations > 0;
         // The refinement climbs from the discrete answer, then races up to 63 more.
@@ -1465,7 +1514,10 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         }
         rows.push(row);
     }
+    // A comparison resumed after it finished has its report already: not run again.
+    let reported = report_is_current(out);
     let best = match best {
+        Some((_, _, _, None)) if reported => None,
         Some((_, method, s, None)) => Some((
             place_lo(sc, &space, method, &params(s)?, &super::Silent)?,
             method_name(method),
@@ -1474,6 +1526,10 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         Some((_, method, s, Some(r))) => Some((r, method_name(method), s)),
         None => None,
     };
+    let lattice_sizes: Vec<usize> = (1..=seeds)
+        .map(|s| lo_candidates(sc, &space, &params(s)?).map(|c| c.of.len()))
+        .collect::<Result<_>>()?;
+    let base_lattice = lo_candidates(sc, &space, &base)?.of.len();
     let overall = rows
         .iter()
         .flat_map(|r| r.values.iter().copied())
@@ -1535,7 +1591,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         }));
     }
     let note = format!(
-        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}), then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}){}, then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
         if run_ga { "" } else { " (not run)" },
         ga.population,
         ga.generations,
@@ -1545,6 +1601,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         } else {
             String::new()
         },
+        lattice_note(base_lattice, &lattice_sizes, budget),
         whose,
         thousands(budget),
     );
@@ -1567,6 +1624,11 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         );
         rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
         said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+    } else if reported {
+        said = format!(
+            "{} is the finished comparison's\n",
+            out.join("report.html").display()
+        );
     }
     let summary = format!(
         "{}\n{note}wrote {} and {}\n{said}",

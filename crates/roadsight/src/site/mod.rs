@@ -248,6 +248,31 @@ fn buffer(a: [f64; 2], b: [f64; 2], half: f64) -> Option<Vec<[f64; 2]>> {
     ])
 }
 
+/// `poly` clipped to the crop square `|x|, |y| <= half` (Sutherland and Hodgman: the square is
+/// convex), without repeated corners; fewer than three corners when it lies outside.
+fn clip_to_square(poly: &[[f64; 2]], half: f64) -> Vec<[f64; 2]> {
+    let mut out: Vec<[f64; 2]> = poly.to_vec();
+    if out.len() > 1 && out.first() == out.last() {
+        out.pop();
+    }
+    for (axis, sign) in [(0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0)] {
+        let input = std::mem::take(&mut out);
+        let inside = |p: &[f64; 2]| sign * p[axis] <= half;
+        for (i, a) in input.iter().enumerate() {
+            let b = input[(i + 1) % input.len()];
+            if inside(a) {
+                out.push(*a);
+            }
+            if inside(a) != inside(&b) {
+                let t = (sign * half - a[axis]) / (b[axis] - a[axis]);
+                out.push([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]);
+            }
+        }
+    }
+    out.dedup_by(|a, b| (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9);
+    out
+}
+
 /// Builds the site around `opts.origin` from `osm`.
 ///
 /// # Errors
@@ -277,6 +302,25 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
         r.iter()
             .any(|p| p[0].abs() <= opts.radius_m + margin && p[1].abs() <= opts.radius_m + margin)
     };
+    // Whether the bounding box of `r` meets the crop widened by `margin` (a way may cross the
+    // crop with every node outside it).
+    let meets = |r: &[[f64; 2]], margin: f64| {
+        let reach = opts.radius_m + margin;
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in r {
+            for a in 0..2 {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+        }
+        (0..2).all(|a| lo[a] <= reach && hi[a] >= -reach)
+    };
+    // A road polygon cut to the crop, kept when something of it is inside.
+    let half = opts.radius_m;
+    let clipped = |poly: &[[f64; 2]]| {
+        let c = clip_to_square(poly, half);
+        (c.len() >= 3 && area(&c) > 1e-6).then_some(c)
+    };
     // Ground.
     let n = (2.0 * opts.radius_m / opts.spacing_m).floor() as usize;
     for i in 0..=n {
@@ -288,7 +332,7 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
     }
     for w in &osm.ways {
         let ring: Vec<[f64; 2]> = osm.way_coords(w).into_iter().map(xy).collect();
-        if ring.len() < 2 || !near(&ring, 100.0) {
+        if ring.len() < 2 || !meets(&ring, 100.0) {
             continue;
         }
         let closed = ring.len() >= 4 && w.refs.first() == w.refs.last();
@@ -322,15 +366,15 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
                 b.site.buildings.push((area(&ring), h));
             }
         } else if closed && w.tags.contains_key("area:highway") {
-            if near(&ring, 0.0) {
-                b.site.roads.push(ring);
+            if let Some(c) = clipped(&ring) {
+                b.site.roads.push(c);
             }
         } else if let Some(l) = lanes(&w.tags) {
             for s in ring.windows(2) {
                 if let Some(poly) = buffer(s[0], s[1], l * LANE_WIDTH_M / 2.0)
-                    && near(&poly, 0.0)
+                    && let Some(c) = clipped(&poly)
                 {
-                    b.site.roads.push(poly);
+                    b.site.roads.push(c);
                 }
             }
         }
@@ -364,8 +408,11 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
             }
         }
         poly.extend(other);
-        if poly.len() >= 3 && near(&poly, 0.0) && area(&poly) > 0.5 {
-            b.site.roads.push(poly);
+        if poly.len() >= 3
+            && area(&poly) > 0.5
+            && let Some(c) = clipped(&poly)
+        {
+            b.site.roads.push(c);
         }
     }
     for m in &osm.multipolygons {

@@ -628,3 +628,35 @@ mod city_models {
         }
     }
 }
+
+#[test]
+fn a_road_that_crosses_the_crop_is_clipped_to_it_not_dropped() {
+    // One segment from x = -300 to 300 m, both nodes far outside the 50 m crop.
+    let node = |id: i64, x: f64, y: f64| {
+        let [lon, lat] = ORIGIN.to_wgs84(x, y);
+        format!("<node id=\"{id}\" lat=\"{lat:.10}\" lon=\"{lon:.10}\"/>\n")
+    };
+    let mut s = String::from("<?xml version=\"1.0\"?>\n<osm version=\"0.6\">\n");
+    s += &node(1, -300.0, 10.0);
+    s += &node(2, 300.0, 10.0);
+    s += &node(3, 0.0, 0.0);
+    s += "<node id=\"4\" lat=\"60.17\" lon=\"24.94\"><tag k=\"highway\" v=\"street_lamp\"/></node>\n";
+    s += "<way id=\"10\"><nd ref=\"1\"/><nd ref=\"2\"/><tag k=\"highway\" v=\"residential\"/></way>\n";
+    s += "</osm>\n";
+    let osm = read_xml(&s, Path::new("long.osm")).unwrap();
+    let opts = SiteOptions {
+        origin: ORIGIN,
+        radius_m: 50.0,
+        spacing_m: 0.5,
+    };
+    let site = from_osm(&osm, &opts).unwrap();
+    assert_eq!(site.roads.len(), 1, "{:?}", site.roads);
+    let road = &site.roads[0];
+    assert!(
+        road.iter()
+            .all(|p| p[0].abs() <= 50.0 + 1e-9 && p[1].abs() <= 50.0 + 1e-9)
+    );
+    // 100 m of the crop, 2 lanes of 3.25 m.
+    let area = roadsight::objective::coverage::ring_area(road).abs();
+    assert!((area - 100.0 * 6.5).abs() < 0.5, "{area}");
+}
