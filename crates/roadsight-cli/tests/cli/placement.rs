@@ -148,8 +148,9 @@ fn an_unknown_method_is_refused() {
         .stderr(predicates::str::contains("optimize.method"));
 }
 
-#[test]
-fn compare_runs_the_methods_named_with_their_own_seeds() {
+/// The small site with one vlp16 to add over a lattice of 4 x 4 x 2 candidates: the folder and
+/// the scenario `cmp.toml`.
+fn compare_site() -> (tempfile::TempDir, std::path::PathBuf) {
     let dir = small_site();
     let text = std::fs::read_to_string(dir.path().join("scenario.toml")).unwrap()
         + "[[sensors]]\nname = \"added\"\nmodel = \"vlp16\"\n\
@@ -157,6 +158,12 @@ fn compare_runs_the_methods_named_with_their_own_seeds() {
            [optimize]\ncandidate_step = { x = 6.0, y = 6.0, z = 1.5 }\n";
     let s = dir.path().join("cmp.toml");
     std::fs::write(&s, text).unwrap();
+    (dir, s)
+}
+
+#[test]
+fn compare_runs_the_methods_named_with_their_own_seeds() {
+    let (dir, s) = compare_site();
     let out = dir.path().join("cmp");
     roadsight()
         .args(["compare", "--quiet", "--ga-seeds", "1", "--seeds", "2"])
@@ -274,21 +281,22 @@ fn compare_runs_the_methods_named_with_their_own_seeds() {
 
 #[test]
 fn compare_coarsens_a_lattice_above_the_budget_and_a_finished_one_resumes_without_running() {
-    let dir = small_site();
     // A lattice of 4 x 4 x 2 = 32 candidates against a budget of 12.
-    let text = std::fs::read_to_string(dir.path().join("scenario.toml")).unwrap()
-        + "[[sensors]]\nname = \"added\"\nmodel = \"vlp16\"\n\
-           search = { x = [1.0, 19.0], y = [1.0, 19.0], z = [1.5, 3.0] }\n\
-           [optimize]\ncandidate_step = { x = 6.0, y = 6.0, z = 1.5 }\n";
-    let s = dir.path().join("cmp.toml");
-    std::fs::write(&s, text).unwrap();
+    let (dir, s) = compare_site();
     let out = dir.path().join("cmp");
     let run = |resume: bool| {
         let mut cmd = roadsight();
-        cmd.args(["compare", "--quiet", "--seeds", "1", "--methods", "greedy,exact"])
-            .args(["--budget", "12", "--out"])
-            .arg(&out)
-            .arg(&s);
+        cmd.args([
+            "compare",
+            "--quiet",
+            "--seeds",
+            "1",
+            "--methods",
+            "greedy,exact",
+        ])
+        .args(["--budget", "12", "--out"])
+        .arg(&out)
+        .arg(&s);
         if resume {
             cmd.arg("--resume");
         }
@@ -303,5 +311,8 @@ fn compare_coarsens_a_lattice_above_the_budget_and_a_finished_one_resumes_withou
     }
     let again = String::from_utf8_lossy(&run(true).stdout).to_string();
     assert!(again.contains("is the finished comparison's"), "{again}");
-    assert_eq!(std::fs::read_to_string(out.join("compare.csv")).unwrap(), csv);
+    assert_eq!(
+        std::fs::read_to_string(out.join("compare.csv")).unwrap(),
+        csv
+    );
 }

@@ -101,15 +101,7 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
 /// # Errors
 /// [`Error::Input`] naming the flag given with another value than the checkpoint's.
 fn from_checkpoint(opts: &OptimizeOpts, method: MethodName, out: &Path) -> Result<OptimizeOpts> {
-    let path = out.join(CHECKPOINT);
-    let bytes = super::evaluate::read_to_resume(&path)?;
-    let head: CheckpointFile<serde::de::IgnoredAny> =
-        serde_json::from_slice(&bytes).map_err(|e| {
-            Error::Input(format!(
-                "{}: not a roadsight checkpoint: {e}",
-                path.display()
-            ))
-        })?;
+    let (_, _, head) = checkpoint_head(out)?;
     let saved = match method {
         MethodName::Es => head.parameters.get("es").cloned().unwrap_or_default(),
         _ => head.parameters,
@@ -374,21 +366,33 @@ fn sensor_out(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> G
     }
 }
 
+/// The checkpoint file in `out`: its path, its bytes and its head (what it resumes, with which
+/// parameters).
+fn checkpoint_head(
+    out: &Path,
+) -> Result<(
+    std::path::PathBuf,
+    Vec<u8>,
+    CheckpointFile<serde::de::IgnoredAny>,
+)> {
+    let path = out.join(CHECKPOINT);
+    let bytes = super::evaluate::read_to_resume(&path)?;
+    let head = serde_json::from_slice(&bytes).map_err(|e| {
+        Error::Input(format!(
+            "{}: not a roadsight checkpoint: {e}",
+            path.display()
+        ))
+    })?;
+    Ok((path, bytes, head))
+}
+
 /// Reads the checkpoint of `method` in `out`, checking that it was made with these parameters.
 fn read_checkpoint<C: serde::de::DeserializeOwned>(
     method: &str,
     parameters: serde_json::Value,
     out: &Path,
 ) -> Result<C> {
-    let path = out.join(CHECKPOINT);
-    let bytes = super::evaluate::read_to_resume(&path)?;
-    let head: CheckpointFile<serde::de::IgnoredAny> =
-        serde_json::from_slice(&bytes).map_err(|e| {
-            Error::Input(format!(
-                "{}: not a roadsight checkpoint: {e}",
-                path.display()
-            ))
-        })?;
+    let (path, bytes, head) = checkpoint_head(out)?;
     if head.method != method {
         return Err(Error::Input(format!(
             "{}: the checkpoint of a `{}` run, not of `{method}`; resume with the same method",
