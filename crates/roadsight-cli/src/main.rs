@@ -54,9 +54,9 @@ fn chain(e: &anyhow::Error) -> String {
     for pair in causes.windows(2) {
         let (parent, cause) = (pair[0], pair[1]);
         // The library words its I/O errors itself (`FILE: no such file`).
-        if parent.downcast_ref::<roadsight::Error>().is_some()
-            && cause.downcast_ref::<std::io::Error>().is_some()
-        {
+        let library = parent.downcast_ref::<roadsight::Error>().is_some()
+            || parent.downcast_ref::<Box<roadsight::Error>>().is_some();
+        if library && cause.downcast_ref::<std::io::Error>().is_some() {
             continue;
         }
         let text = cause.to_string();

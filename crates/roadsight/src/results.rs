@@ -220,7 +220,15 @@ impl Raster {
             .unwrap_or(2.0);
         let len = (bar_m * px_per_m) as usize;
         let (x0, y0) = (self.w / 20, self.h - self.h / 20);
-        let s = (size / 200).max(1);
+        let s = (size / 200).max(2);
+        // A white panel under the bar and its label.
+        self.rect(
+            x0.saturating_sub(2 * s),
+            y0.saturating_sub(10 * s),
+            len + 30 * s,
+            13 * s,
+            [255, 255, 255],
+        );
         self.rect(x0, y0.saturating_sub(3 * s), len, 3 * s, [0, 0, 0]);
         for k in 0..=2 {
             self.rect(
@@ -311,9 +319,25 @@ pub fn coverage_map(space: &OccupancySpace, counts: &[u8], sensors: &[Pose]) -> 
             img.rect(x as usize - r, y as usize - r, 2 * r, 2 * r, [0, 0, 0]);
         }
     }
-    // Legend: k = blind 0, 1, 2, 3, 4+.
-    let s = (img.w.min(img.h) / 200).max(1);
+    // Legend: k = blind 0, 1, 2, 3, 4+, on a white panel with a border, so that every swatch
+    // shows whatever lies beneath.
+    let s = (img.w.min(img.h) / 200).max(2);
     let (lx, ly) = (img.w / 40, img.h / 40);
+    let (pw, ph) = (22 * s, 50 * s);
+    img.rect(
+        lx.saturating_sub(2 * s),
+        ly.saturating_sub(2 * s),
+        pw,
+        ph,
+        [0, 0, 0],
+    );
+    img.rect(
+        lx.saturating_sub(s),
+        ly.saturating_sub(s),
+        pw - 2 * s,
+        ph - 2 * s,
+        [255, 255, 255],
+    );
     img.text(lx, ly, s, "k=", [0, 0, 0]);
     for (n, (label, c)) in [
         ("0", [140, 20, 20]),
@@ -326,7 +350,8 @@ pub fn coverage_map(space: &OccupancySpace, counts: &[u8], sensors: &[Pose]) -> 
     .enumerate()
     {
         let y = ly + (n + 1) * 8 * s;
-        img.rect(lx, y, 5 * s, 5 * s, *c);
+        img.rect(lx, y, 5 * s, 5 * s, [0, 0, 0]);
+        img.rect(lx + 1, y + 1, 5 * s - 2, 5 * s - 2, *c);
         img.text(lx + 7 * s, y, s, label, [0, 0, 0]);
     }
     img.scale_and_north(px);

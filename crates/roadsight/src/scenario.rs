@@ -38,12 +38,13 @@ fn where_in(text: &str, at: usize) -> String {
         .split_once('=')
         .map(|(k, _)| k.trim().trim_matches('"'))
         .filter(|k| !k.is_empty() && !k.starts_with('['));
-    let header = text[..start]
-        .lines()
-        .rev()
-        .map(str::trim)
-        .find(|l| l.starts_with('['))
-        .map(|h| h.split('#').next().unwrap_or(h).trim().to_string());
+    // A table header: `[name]` or `[[name]]` alone on its line (not a row of an array).
+    let header_of = |l: &str| {
+        let h = l.split('#').next().unwrap_or(l).trim();
+        (h.starts_with('[') && h.ends_with(']') && !h.contains(['=', ',', '"']))
+            .then(|| h.to_string())
+    };
+    let header = header_of(line).or_else(|| text[..start].lines().rev().find_map(header_of));
     match (header, key) {
         (Some(h), Some(k)) => format!(" at {h} key `{k}`"),
         (Some(h), None) => format!(" at {h}"),

@@ -245,3 +245,83 @@ fn evaluate_out_reports_the_scenarios_sensors() {
         .code(2)
         .stderr(predicates::str::contains("without --poses"));
 }
+
+/// The page Chromium renders from `report` (its DOM after the scripts ran), or `None` without
+/// Chromium (refused when `ROADSIGHT_REQUIRE_BROWSER` is set).
+fn rendered(report: &Path) -> Option<String> {
+    let chromium = ["/usr/bin/chromium", "/usr/bin/chromium-browser"]
+        .into_iter()
+        .find(|p| Path::new(p).exists());
+    let Some(chromium) = chromium else {
+        assert!(
+            std::env::var_os("ROADSIGHT_REQUIRE_BROWSER").is_none(),
+            "ROADSIGHT_REQUIRE_BROWSER is set but Chromium is not installed (apt install chromium)"
+        );
+        return None;
+    };
+    let profile = tempfile::tempdir().unwrap();
+    let out = std::process::Command::new(chromium)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--use-angle=swiftshader",
+            "--enable-unsafe-swiftshader",
+            "--virtual-time-budget=8000",
+        ])
+        .arg(format!("--user-data-dir={}", profile.path().display()))
+        .arg("--dump-dom")
+        .arg(format!("file://{}", report.display()))
+        .output()
+        .unwrap();
+    Some(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+#[test]
+fn each_report_kind_renders_readable_figures_without_console_errors() {
+    let dir = small_site();
+    let ga = run(dir.path(), &[]);
+    let es_dir = small_site();
+    let es = es_dir.path().join("es");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&es)
+        .arg(super::optimize::es_scenario(es_dir.path()))
+        .assert()
+        .success();
+    for (out, y_title, dashed) in [(&ga, "LO", true), (&es, "target covered, %", false)] {
+        let Some(dom) = rendered(&out.join("report.html")) else {
+            eprintln!("note: Chromium is not installed; the figures are not checked");
+            return;
+        };
+        let html = &dom[dom.find("<html").unwrap()..];
+        let tag = &html[..html.find('>').unwrap()];
+        assert!(tag.contains("data-rendered=\"yes\""), "{tag}");
+        assert!(
+            !tag.contains("data-error"),
+            "a console or script error: {tag}"
+        );
+        // The convergence plot: labelled ticks on the y axis, its title, a dashed mean only
+        // where there is one, text of 13 px.
+        let svg = &dom[dom.find("<svg").unwrap()..dom.find("</svg>").unwrap()];
+        assert!(svg.contains("font-size=\"13\""), "{svg}");
+        assert!(svg.matches("text-anchor=\"end\"").count() >= 3, "{svg}");
+        assert!(svg.contains(&format!(">{y_title}</text>")), "{svg}");
+        assert_eq!(svg.contains("stroke-dasharray"), dashed, "{svg}");
+        // Both legends, with a swatch for every class.
+        assert!(
+            dom.contains("k = 0: a surface no sensor reaches"),
+            "top-view legend"
+        );
+        assert!(
+            dom.contains("k = 0: a map voxel no sensor reaches"),
+            "3D legend"
+        );
+        assert!(
+            dom.contains("no map surface in the space there"),
+            "white explained"
+        );
+    }
+}

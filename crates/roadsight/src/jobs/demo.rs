@@ -372,7 +372,7 @@ fn demo_reports(
             .collect(),
         series: Vec::new(),
         value_name: "covered m2",
-        x_name: "sensors added",
+        axes: ["sensors added", "target covered, %"],
         extra_html: String::new(),
     };
     said += &write_and_say(ctx, &folder("autoscoop")?, &as_sc, space, &auto)?;

@@ -289,7 +289,7 @@ pub fn evaluate(sc: &Scenario, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Outp
             ),
             series: Vec::new(),
             value_name: name,
-            x_name: "generation",
+            axes: ["generation", name],
             extra_html: String::new(),
         };
         said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;

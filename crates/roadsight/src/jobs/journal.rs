@@ -23,6 +23,9 @@ struct File {
     /// flags; a resumed comparison must match it.
     parameters: serde_json::Value,
     runs: BTreeMap<String, serde_json::Value>,
+    /// The report written from these runs: the runs' hash and the report file's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    report: Option<String>,
 }
 
 /// Finished runs by name.
@@ -64,6 +67,7 @@ impl Journal {
                 file: File {
                     parameters,
                     runs: BTreeMap::new(),
+                    report: None,
                 },
             });
         }
@@ -100,6 +104,28 @@ impl Journal {
     /// Whether no run is recorded.
     pub fn is_empty(&self) -> bool {
         self.file.runs.is_empty()
+    }
+
+    /// What ties a report to these runs: their hash and the report file's.
+    fn report_tag(&self, report: &Path) -> Option<String> {
+        let runs = serde_json::to_vec(&self.file.runs).ok()?;
+        let file = std::fs::read(report).ok()?;
+        Some(format!("{:016x}-{:016x}", fnv1a(&runs), fnv1a(&file)))
+    }
+
+    /// Whether `report` is the one written from exactly these runs (by [`Journal::reported`]),
+    /// unchanged since: a finished comparison resumed need not make it again.
+    pub fn report_is_current(&self, report: &Path) -> bool {
+        self.file.report.is_some() && self.file.report == self.report_tag(report)
+    }
+
+    /// Records that `report` was written from these runs, and writes the journal.
+    ///
+    /// # Errors
+    /// When the journal cannot be written.
+    pub fn reported(&mut self, report: &Path) -> Result<()> {
+        self.file.report = self.report_tag(report);
+        crate::fsutil::write_file(&self.path, &serde_json::to_vec_pretty(&self.file)?)
     }
 
     /// Records run `name` and writes the journal.

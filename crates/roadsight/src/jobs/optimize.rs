@@ -60,6 +60,12 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
                 .into(),
         ));
     }
+    if matches!(
+        (method, ground),
+        (MethodName::Ga, true) | (MethodName::Es, false)
+    ) {
+        return Err(wrong_method(sc));
+    }
     // Resumed, the flags not given again are the checkpoint's; those given must match it.
     let resumed;
     let opts = if opts.resume.resume && long {
@@ -85,14 +91,19 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
             optimize(sc, out, &p, &opts.resume, ctx)
         }
         (MethodName::Es, true) => optimize_es(sc, out, opts.seed, &opts.resume, ctx),
-        (MethodName::Ga, true) | (MethodName::Es, false) => Err(Error::Input(format!(
-            "{}: method ga places lidars for LO (objective kind \"lo\"), method es sensors for ground_coverage; use greedy, exact or auto for either",
-            sc.path.display()
-        ))),
+        (MethodName::Ga, true) | (MethodName::Es, false) => Err(wrong_method(sc)),
         (MethodName::Greedy, _) => placement(crate::placement::Method::Greedy),
         (MethodName::Exact, _) => placement(crate::placement::Method::Exact),
         (MethodName::Auto, _) => placement(crate::placement::Method::Auto),
     }
+}
+
+/// The error of a method that does not fit the scenario's objective.
+fn wrong_method(sc: &Scenario) -> Error {
+    Error::Input(format!(
+        "{}: method ga places lidars for LO (objective kind \"lo\"), method es sensors for ground_coverage; use greedy, exact or auto for either",
+        sc.path.display()
+    ))
 }
 
 /// `opts` with the seed, population and generations of the checkpoint in `out` where they are
@@ -629,7 +640,7 @@ pub fn ga_report<'a>(
             })
             .collect(),
         value_name,
-        x_name: "generation",
+        axes: ["generation", value_name],
         extra_html: String::new(),
     }
 }
@@ -1095,7 +1106,7 @@ pub fn optimize_es(
                 .collect(),
         )],
         value_name: "covered m2",
-        x_name: "sensors added",
+        axes: ["sensors added", "target covered, %"],
         extra_html: String::new(),
     };
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;

@@ -239,7 +239,7 @@ pub fn lo_report<'a>(
         ),
         series: Vec::new(),
         value_name,
-        x_name: "generation",
+        axes: ["generation", value_name],
         extra_html: String::new(),
     }
 }
@@ -814,7 +814,7 @@ fn ground_report<'a>(
             .collect(),
         series: Vec::new(),
         value_name: "covered m2",
-        x_name: "generation",
+        axes: ["generation", "covered m2"],
         extra_html: String::new(),
     }
 }
@@ -1104,7 +1104,7 @@ fn compare_ground(
     }
     pb.finish();
     // A comparison resumed after it finished has its report already: not run again.
-    let reported = report_is_current(out);
+    let reported = journal.report_is_current(&out.join("report.html"));
     let best = match best {
         Some((_, _, _, None)) if reported => None,
         Some((_, method, s, None)) => Some((
@@ -1207,6 +1207,7 @@ fn compare_ground(
         );
         rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
         said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
+        journal.reported(&out.join("report.html"))?;
     } else if reported {
         said = format!(
             "{} is the finished comparison's\n",
@@ -1296,34 +1297,34 @@ impl CompareOpts {
     }
 }
 
-/// How the lattice of greedy and exact was sized, for the compare note: as the scenario gives it,
-/// or coarsened to fit the budget.
-fn lattice_note(base: usize, sizes: &[usize], budget: usize) -> String {
-    let lo = sizes.iter().copied().min().unwrap_or(0);
-    let hi = sizes.iter().copied().max().unwrap_or(0);
-    let held = if lo == hi {
-        thousands(lo)
-    } else {
-        format!("{} to {}", thousands(lo), thousands(hi))
+/// How the lattice of greedy and exact was sized, for the compare note: per seed, its size as
+/// the scenario gives it (`None`: above max_candidates) and as run.
+fn lattice_note(sizes: &[(Option<usize>, usize)]) -> String {
+    let range = |v: &[usize]| {
+        let (lo, hi) = (
+            v.iter().copied().min().unwrap_or(0),
+            v.iter().copied().max().unwrap_or(0),
+        );
+        if lo == hi {
+            thousands(lo)
+        } else {
+            format!("{} to {}", thousands(lo), thousands(hi))
+        }
     };
-    if base > budget {
-        format!(
-            ", coarsened from {} to {held} candidates to fit the budget",
-            thousands(base)
-        )
+    let run: Vec<usize> = sizes.iter().map(|s| s.1).collect();
+    if sizes.iter().all(|s| s.0 == Some(s.1)) {
+        return format!(", {} candidates", range(&run));
+    }
+    let given: Vec<usize> = sizes.iter().filter_map(|s| s.0).collect();
+    let from = if given.len() == sizes.len() {
+        range(&given)
     } else {
-        format!(", {held} candidates")
-    }
-}
-
-/// Whether `out/report.html` was written after the last run of the comparison's journal: the
-/// report of the finished comparison, which a resumed one need not make again.
-fn report_is_current(out: &Path) -> bool {
-    let modified = |name: &str| std::fs::metadata(out.join(name)).and_then(|m| m.modified());
-    match (modified("report.html"), modified(super::journal::JOURNAL)) {
-        (Ok(report), Ok(journal)) => report >= journal,
-        _ => false,
-    }
+        "above max_candidates".into()
+    };
+    format!(
+        ", coarsened from {from} to {} candidates to fit the budget",
+        range(&run)
+    )
 }
 
 /// One row of the `compare` table: a method (and setting) over several seeds.
@@ -1464,24 +1465,66 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         memory_limit_bytes: limit,
         ..sc.plan.placement.clone()
     };
-    let params = |s: u64| -> Result<PlacementParams> {
+    // The parameters of seed `s`, and its lattice's size as the scenario gives it and as run.
+    let sized = |s: u64| -> Result<(PlacementParams, Option<usize>, usize)> {
         let mut p = base.clone();
         p.seed = s;
-        // Equal budgets: a lattice above the budget is coarsened until it fits (its steps
-        // widened by a quarter at a time), and what it leaves of the budget goes to refinement.
-        let mut probe = lo_candidates(sc, &space, &p)?.of.len();
-        let mut widen = 0;
-        while probe > budget && widen < 40 {
-            p.candidate_step = p.candidate_step.map(|d| d * 1.25);
-            probe = lo_candidates(sc, &space, &p)?.of.len();
-            widen += 1;
+        let size = |p: &PlacementParams| lo_candidates(sc, &space, p).map(|c| c.of.len());
+        let wider = |p: &PlacementParams| {
+            let mut q = p.clone();
+            q.candidate_step = q.candidate_step.map(|d| d * 1.25);
+            q
+        };
+        // Equal budgets: a lattice above the budget (or above max_candidates) is coarsened
+        // until it fits, its steps widened by a quarter at a time; what it leaves of the budget
+        // goes to refinement.
+        let before = size(&p);
+        let mut probe = match &before {
+            Ok(n) => *n,
+            Err(_) => {
+                let mut q = wider(&p);
+                let mut found = None;
+                for _ in 0..40 {
+                    if let Ok(n) = size(&q) {
+                        found = Some(n);
+                        break;
+                    }
+                    q = wider(&q);
+                }
+                match found {
+                    Some(n) => {
+                        p = q;
+                        n
+                    }
+                    None => {
+                        return Err(before
+                            .err()
+                            .unwrap_or_else(|| Error::Input("no lattice".into())));
+                    }
+                }
+            }
+        };
+        for _ in 0..40 {
+            if probe <= budget {
+                break;
+            }
+            let q = wider(&p);
+            match size(&q) {
+                Ok(n) => {
+                    p = q;
+                    probe = n;
+                }
+                // A coarser lattice that leaves a group no pose: keep the last that built.
+                Err(_) => break,
+            }
         }
         p.refine_evaluations = budget.saturating_sub(probe);
         p.refine = p.refine_evaluations > 0;
         // The refinement climbs from the discrete answer, then races up to 63 more.
         p.refine_starts = 64;
-        Ok(p)
+        Ok((p, before.ok(), probe))
     };
+    let params = |s: u64| sized(s).map(|r| r.0);
     // The best run: its LO, method and seed, and its placement unless it was recorded by an
     // earlier, interrupted comparison (it is then run again for the report: seeded, the same).
     let mut best: Option<(usize, Method, u64, Option<LoPlacement>)> = None;
@@ -1515,7 +1558,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         rows.push(row);
     }
     // A comparison resumed after it finished has its report already: not run again.
-    let reported = report_is_current(out);
+    let reported = journal.report_is_current(&out.join("report.html"));
     let best = match best {
         Some((_, _, _, None)) if reported => None,
         Some((_, method, s, None)) => Some((
@@ -1526,10 +1569,9 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         Some((_, method, s, Some(r))) => Some((r, method_name(method), s)),
         None => None,
     };
-    let lattice_sizes: Vec<usize> = (1..=seeds)
-        .map(|s| lo_candidates(sc, &space, &params(s)?).map(|c| c.of.len()))
+    let lattice_sizes: Vec<(Option<usize>, usize)> = (1..=seeds)
+        .map(|s| sized(s).map(|r| (r.1, r.2)))
         .collect::<Result<_>>()?;
-    let base_lattice = lo_candidates(sc, &space, &base)?.of.len();
     let overall = rows
         .iter()
         .flat_map(|r| r.values.iter().copied())
@@ -1601,7 +1643,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         } else {
             String::new()
         },
-        lattice_note(base_lattice, &lattice_sizes, budget),
+        lattice_note(&lattice_sizes),
         whose,
         thousands(budget),
     );
@@ -1624,6 +1666,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         );
         rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
         said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+        journal.reported(&out.join("report.html"))?;
     } else if reported {
         said = format!(
             "{} is the finished comparison's\n",

@@ -36,8 +36,9 @@ pub struct Report<'a> {
     pub series: Vec<(String, Vec<(f64, f64)>)>,
     /// The score's name: "LO", "covered m2".
     pub value_name: &'static str,
-    /// What the convergence plot's steps are: "generation", "sensors added".
-    pub x_name: &'static str,
+    /// The convergence plot's axes: its steps ("generation", "sensors added") and what it
+    /// plots ("LO", "target covered, %").
+    pub axes: [&'static str; 2],
     /// More HTML after the sensor table (the sweep's or the comparison's tables).
     pub extra_html: String,
 }
@@ -96,67 +97,192 @@ fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// An SVG line plot of each series' best (solid) and mean (dashed).
-fn convergence_svg(series: &[(String, Vec<(f64, f64)>)], value_name: &str, x_name: &str) -> String {
-    let (w, h, m) = (760.0, 300.0, 56.0);
+/// The legends beside the coverage map (`top`) and the 3D view: a bordered swatch for every
+/// class.
+fn legend(top: bool) -> String {
+    let hex = |c: [u8; 3]| format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2]);
+    let mut classes = vec![if top {
+        (
+            hex([140, 20, 20]),
+            "k = 0: a surface no sensor reaches (blind spot)",
+        )
+    } else {
+        (
+            hex(results::k_colour(0)),
+            "k = 0: a map voxel no sensor reaches",
+        )
+    }];
+    classes.extend([
+        (hex(results::k_colour(1)), "k = 1: seen by one sensor"),
+        (hex(results::k_colour(2)), "k = 2"),
+        (hex(results::k_colour(3)), "k = 3"),
+        (hex(results::k_colour(4)), "k = 4 or more"),
+    ]);
+    if top {
+        classes.extend([
+            (
+                "#ffffff".to_string(),
+                "no map surface in the space there (open ground outside the map, a roof above the space's top)",
+            ),
+            ("#000000".to_string(), "a sensor"),
+        ]);
+    } else {
+        classes.push((
+            "#d01010".to_string(),
+            "a sensor (sphere) and its range (ring)",
+        ));
+    }
+    let mut s = String::from("<ul style=\"list-style:none;padding:0;font-size:14px\">");
+    for (colour, what) in classes {
+        let _ = write!(
+            s,
+            "<li><span style=\"display:inline-block;width:14px;height:14px;border:1px solid #333;\
+             background:{colour};vertical-align:middle;margin-right:8px\"></span>{}</li>",
+            escape(what)
+        );
+    }
+    s += "</ul>";
+    s
+}
+
+/// Round steps for `n` ticks over `lo ..= hi`: 1, 2 or 5 times a power of ten.
+fn nice_step(lo: f64, hi: f64, n: f64) -> f64 {
+    let raw = ((hi - lo) / n).max(f64::MIN_POSITIVE);
+    let p = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|k| k * p)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * p)
+}
+
+/// A tick label: thousands separated, with the decimals `step` needs.
+fn tick_label(v: f64, step: f64) -> String {
+    if step >= 1.0 {
+        thousands(v.round().max(0.0) as usize)
+    } else {
+        let d = (-step.log10()).ceil().clamp(1.0, 6.0) as usize;
+        format!("{v:.d$}")
+    }
+}
+
+/// An SVG line plot of each series' best (solid) and, where it differs, mean (dashed): ticks
+/// and labels on both axes, the axes' titles, and the legend below the plot, outside the data.
+fn convergence_svg(series: &[(String, Vec<(f64, f64)>)], axes: [&str; 2]) -> String {
+    let [x_name, y_name] = axes;
+    let two_lines = series.iter().any(|s| s.1.iter().any(|p| p.0 != p.1));
+    let (w, left, right, top, plot_h) = (760.0, 78.0, 20.0, 14.0, 250.0);
+    let legend_top = top + plot_h + 52.0;
+    let h = legend_top + 18.0 * series.len() as f64 + 8.0;
     let n = series.iter().map(|s| s.1.len()).max().unwrap_or(0);
-    let hi = series
-        .iter()
-        .flat_map(|s| s.1.iter().map(|p| p.0))
-        .fold(0.0f64, f64::max)
-        .max(1.0);
-    let lo = series
-        .iter()
-        .flat_map(|s| s.1.iter().map(|p| p.1))
-        .fold(hi, f64::min)
-        .min(hi);
-    let x = |i: usize| m + (w - 1.5 * m) * i as f64 / (n.max(2) - 1) as f64;
-    let y = |v: f64| h - m + (m - (h - m)) * (v - lo) / (hi - lo).max(1.0);
+    let values = || {
+        series
+            .iter()
+            .flat_map(|s| s.1.iter().flat_map(|p| [p.0, p.1]))
+    };
+    let (mut lo, mut hi) = (
+        values().fold(f64::INFINITY, f64::min),
+        values().fold(f64::NEG_INFINITY, f64::max),
+    );
+    if !(lo.is_finite() && hi.is_finite()) {
+        (lo, hi) = (0.0, 1.0);
+    }
+    if hi - lo < 1e-9 {
+        (lo, hi) = (lo - 1.0, hi + 1.0);
+    }
+    let step = nice_step(lo, hi, 5.0);
+    let (lo, hi) = ((lo / step).floor() * step, (hi / step).ceil() * step);
+    let bottom = top + plot_h;
+    let last = (n.max(2) - 1) as f64;
+    let x = |i: f64| left + (w - left - right) * i / last;
+    let y = |v: f64| bottom - plot_h * (v - lo) / (hi - lo);
     let colours = [
         "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
     ];
     let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" role=\"img\">\
-         <rect width=\"{w}\" height=\"{h}\" fill=\"#fff\"/>\
-         <line x1=\"{m}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#000\"/>\
-         <line x1=\"{m}\" y1=\"{m}\" x2=\"{m}\" y2=\"{}\" stroke=\"#000\"/>\
-         <text x=\"{}\" y=\"{}\" font-size=\"12\" text-anchor=\"middle\">{}</text>\
-         <text x=\"4\" y=\"{}\" font-size=\"12\">{}</text>\
-         <text x=\"4\" y=\"{}\" font-size=\"11\">{}</text><text x=\"4\" y=\"{}\" font-size=\"11\">{}</text>",
-        h - m,
-        w - m / 2.0,
-        h - m,
-        h - m,
-        w / 2.0,
-        h - 16.0,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" role=\"img\" \
+         font-family=\"system-ui, sans-serif\" font-size=\"13\">\
+         <rect width=\"{w}\" height=\"{h}\" fill=\"#fff\"/>"
+    );
+    // The y axis: gridlines and labels at round values.
+    let mut v = lo;
+    while v <= hi + step * 1e-6 {
+        let _ = write!(
+            s,
+            "<line x1=\"{left}\" y1=\"{yv:.1}\" x2=\"{}\" y2=\"{yv:.1}\" stroke=\"#e4e4e4\"/>\
+             <text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>",
+            w - right,
+            left - 6.0,
+            y(v) + 4.0,
+            tick_label(v, step),
+            yv = y(v),
+        );
+        v += step;
+    }
+    // The x axis: integer steps.
+    let xstep = nice_step(0.0, last, 8.0).max(1.0);
+    let mut i = 0.0;
+    while i <= last + 1e-9 {
+        let _ = write!(
+            s,
+            "<line x1=\"{xi:.1}\" y1=\"{bottom}\" x2=\"{xi:.1}\" y2=\"{}\" stroke=\"#000\"/>\
+             <text x=\"{xi:.1}\" y=\"{}\" text-anchor=\"middle\">{}</text>",
+            bottom + 5.0,
+            bottom + 20.0,
+            i as usize,
+            xi = x(i),
+        );
+        i += xstep;
+    }
+    let _ = write!(
+        s,
+        "<line x1=\"{left}\" y1=\"{bottom}\" x2=\"{}\" y2=\"{bottom}\" stroke=\"#000\"/>\
+         <line x1=\"{left}\" y1=\"{top}\" x2=\"{left}\" y2=\"{bottom}\" stroke=\"#000\"/>\
+         <text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\
+         <text transform=\"translate(16 {}) rotate(-90)\" text-anchor=\"middle\">{}</text>",
+        w - right,
+        (left + w - right) / 2.0,
+        bottom + 40.0,
         escape(x_name),
-        m - 20.0,
-        escape(value_name),
-        m + 4.0,
-        thousands(hi.round() as usize),
-        h - m,
-        thousands(lo.round() as usize),
+        top + plot_h / 2.0,
+        escape(y_name),
     );
     for (k, (label, pts)) in series.iter().enumerate() {
         let c = colours[k % colours.len()];
-        for (which, dash) in [(0, ""), (1, " stroke-dasharray=\"4 3\"")] {
+        let lines: &[(usize, &str)] = if two_lines {
+            &[(0, ""), (1, " stroke-dasharray=\"5 4\"")]
+        } else {
+            &[(0, "")]
+        };
+        for &(which, dash) in lines {
             let line: Vec<String> = pts
                 .iter()
                 .enumerate()
-                .map(|(i, p)| format!("{:.1},{:.1}", x(i), y(if which == 0 { p.0 } else { p.1 })))
+                .map(|(i, p)| {
+                    let v = if which == 0 { p.0 } else { p.1 };
+                    format!("{:.1},{:.1}", x(i as f64), y(v))
+                })
                 .collect();
             let _ = write!(
                 s,
-                "<polyline fill=\"none\" stroke=\"{c}\" stroke-width=\"1.6\"{dash} points=\"{}\"/>",
+                "<polyline fill=\"none\" stroke=\"{c}\" stroke-width=\"1.8\"{dash} points=\"{}\"/>",
                 line.join(" ")
             );
         }
+        let ly = legend_top + 18.0 * k as f64;
         let _ = write!(
             s,
-            "<text x=\"{}\" y=\"{}\" font-size=\"12\" fill=\"{c}\">{} (best solid, mean dashed)</text>",
-            m + 10.0,
-            m + 16.0 * (k as f64 + 1.0),
-            escape(label)
+            "<line x1=\"{left}\" y1=\"{ly}\" x2=\"{}\" y2=\"{ly}\" stroke=\"{c}\" stroke-width=\"2.5\"/>\
+             <text x=\"{}\" y=\"{}\">{}{}</text>",
+            left + 26.0,
+            left + 34.0,
+            ly + 4.5,
+            escape(label),
+            if two_lines {
+                ": best so far (solid), population mean (dashed)"
+            } else {
+                ""
+            }
         );
     }
     s += "</svg>";
@@ -377,7 +503,7 @@ pub fn write(
     let convergence = if rep.series.iter().any(|s| s.1.len() > 1) {
         format!(
             "<h2>Convergence</h2>{}",
-            convergence_svg(&rep.series, rep.value_name, rep.x_name)
+            convergence_svg(&rep.series, rep.axes)
         )
     } else {
         String::new()
@@ -396,12 +522,11 @@ pub fn write(
          <p>Coordinates in metres in the site frame (x east, y north, z up); angles in degrees, \
          rotation R<sub>z</sub>(yaw) R<sub>y</sub>(pitch) R<sub>x</sub>(roll).</p>\n\
          {extra}\n{convergence}\n\
-         <h2>Coverage</h2><p>Top view: each column coloured by the most sensors that see any of its voxels \
-         (k = 1 yellow, 2 green, 3 blue, 4+ purple); dark red: surfaces no sensor reaches (blind spots); black squares: sensors. \
-         One map per sensor: {sensor_pngs}.</p><img alt=\"coverage map\" src=\"data:image/png;base64,{png}\">\n\
+         <h2>Coverage</h2><p>Top view, north up, {extent}: each column coloured by the most sensors that see any of its \
+         voxels. One map per sensor: {sensor_pngs}.</p>{legend}<img alt=\"coverage map\" src=\"data:image/png;base64,{png}\">\n\
          <h2>3D view</h2><p>The map's weighted voxels, grey where no sensor reaches them and coloured by k where \
          sensors do; red markers: sensors, with their range. Drag to turn, wheel to zoom, right-drag to pan.</p>\
-         <div id=\"view\"></div>\n\
+         <div id=\"view\"></div>{legend_3d}\n\
          <h2>Files</h2><p><code>coverage.ply</code> and <code>coverage.pcd</code> (CloudCompare: scalar field \
          <code>count</code>), <code>sensors.geojson</code> (QGIS), <code>sensors.csv</code>, \
          <code>static_transforms.launch.py</code> (<code>ros2 launch</code>) and <code>static_transforms.yaml</code>, \
@@ -417,6 +542,16 @@ pub fn write(
         value = escape(rep.value_name),
         extra = rep.extra_html,
         sensor_pngs = sensor_pngs.join(", "),
+        legend = legend(true),
+        legend_3d = legend(false),
+        extent = {
+            let [w, d, _] = space.dims();
+            format!(
+                "{:.0} m x {:.0} m",
+                w as f64 * space.voxel_m(),
+                d as f64 * space.voxel_m()
+            )
+        },
         png = b64(&png),
         viewer = VIEWER_JS,
     );

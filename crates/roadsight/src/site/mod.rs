@@ -269,7 +269,12 @@ fn clip_to_square(poly: &[[f64; 2]], half: f64) -> Vec<[f64; 2]> {
             }
         }
     }
-    out.dedup_by(|a, b| (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9);
+    let same =
+        |a: &[f64; 2], b: &[f64; 2]| (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9;
+    out.dedup_by(|a, b| same(a, b));
+    while out.len() > 1 && same(&out[0], &out[out.len() - 1]) {
+        out.pop();
+    }
     out
 }
 

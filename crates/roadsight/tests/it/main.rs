@@ -28,9 +28,11 @@ fn report_kernels(test: &str, kernels: &[(&str, bool)]) {
             .append(true)
             .open(path)
             .unwrap();
+        // One write a line: tests on other threads append to the same file.
         for (name, run) in kernels {
             let what = if *run { "ran" } else { "not-on-this-cpu" };
-            writeln!(f, "{what} {name} {test}").unwrap();
+            f.write_all(format!("{what} {name} {test}\n").as_bytes())
+                .unwrap();
         }
     }
 }

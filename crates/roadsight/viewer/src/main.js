@@ -24,7 +24,8 @@ window.roadsightView = function (el, data) {
   camera.up.set(0, 0, 1);
   const c = data.centre;
   const span = data.span;
-  camera.position.set(c[0] - 0.6 * span, c[1] - 0.9 * span, c[2] + 0.7 * span);
+  // Near enough that the site, not the range rings around it, fills the view.
+  camera.position.set(c[0] - 0.32 * span, c[1] - 0.5 * span, c[2] + 0.42 * span);
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.target.set(c[0], c[1], c[2]);
   controls.update();
