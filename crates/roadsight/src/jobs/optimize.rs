@@ -1100,9 +1100,13 @@ pub fn optimize_es(
             .collect(),
         series: vec![(
             "target covered, %".into(),
-            r.sensors
-                .iter()
-                .map(|s| (100.0 * s.coverage_after, 100.0 * s.coverage_after))
+            // From none added (nothing covered) to every sensor.
+            std::iter::once((0.0, 0.0))
+                .chain(
+                    r.sensors
+                        .iter()
+                        .map(|s| (100.0 * s.coverage_after, 100.0 * s.coverage_after)),
+                )
                 .collect(),
         )],
         value_name: "covered m2",
