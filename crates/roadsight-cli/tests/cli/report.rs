@@ -120,16 +120,22 @@ fn no_report_writes_only_the_result() {
 /// The report in headless Chromium: no script or console error, the 3D view drawn (not blank). Skipped
 /// with a note when Chromium is not installed, unless `ROADSIGHT_REQUIRE_BROWSER` is set (as
 /// `.ci/run` does).
-#[test]
-fn the_report_opens_in_headless_chromium() {
-    let chromium = ["/usr/bin/chromium", "/usr/bin/chromium-browser"]
+/// Chromium, where it is installed; without it, a refusal when `ROADSIGHT_REQUIRE_BROWSER` is
+/// set (CI), else `None`.
+fn chromium() -> Option<&'static str> {
+    let found = ["/usr/bin/chromium", "/usr/bin/chromium-browser"]
         .into_iter()
         .find(|p| Path::new(p).exists());
-    let Some(chromium) = chromium else {
-        assert!(
-            std::env::var_os("ROADSIGHT_REQUIRE_BROWSER").is_none(),
-            "ROADSIGHT_REQUIRE_BROWSER is set but Chromium is not installed (apt install chromium)"
-        );
+    assert!(
+        found.is_some() || std::env::var_os("ROADSIGHT_REQUIRE_BROWSER").is_none(),
+        "ROADSIGHT_REQUIRE_BROWSER is set but Chromium is not installed (apt install chromium)"
+    );
+    found
+}
+
+#[test]
+fn the_report_opens_in_headless_chromium() {
+    let Some(chromium) = chromium() else {
         eprintln!("note: Chromium is not installed; the browser test is skipped");
         return;
     };
@@ -249,16 +255,7 @@ fn evaluate_out_reports_the_scenarios_sensors() {
 /// The page Chromium renders from `report` (its DOM after the scripts ran), or `None` without
 /// Chromium (refused when `ROADSIGHT_REQUIRE_BROWSER` is set).
 fn rendered(report: &Path) -> Option<String> {
-    let chromium = ["/usr/bin/chromium", "/usr/bin/chromium-browser"]
-        .into_iter()
-        .find(|p| Path::new(p).exists());
-    let Some(chromium) = chromium else {
-        assert!(
-            std::env::var_os("ROADSIGHT_REQUIRE_BROWSER").is_none(),
-            "ROADSIGHT_REQUIRE_BROWSER is set but Chromium is not installed (apt install chromium)"
-        );
-        return None;
-    };
+    let chromium = chromium()?;
     let profile = tempfile::tempdir().unwrap();
     let out = std::process::Command::new(chromium)
         .args([

@@ -129,14 +129,6 @@ impl Output {
             Output::Stopped { .. } => None,
         }
     }
-
-    /// The summary for a terminal (empty for a stopped run).
-    pub fn summary(&self) -> &str {
-        match self {
-            Output::Done { summary, .. } => summary,
-            Output::Stopped { .. } => "",
-        }
-    }
 }
 
 /// Times one stage and reports it to an observer.

@@ -1209,10 +1209,7 @@ fn compare_ground(
         said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
         journal.reported(&out.join("report.html"))?;
     } else if reported {
-        said = format!(
-            "{} is the finished comparison's\n",
-            out.join("report.html").display()
-        );
+        said = finished_report(out);
     }
     let summary = format!(
         "{}\n{note}wrote {} and {}\n{said}",
@@ -1324,6 +1321,14 @@ fn lattice_note(sizes: &[(Option<usize>, usize)]) -> String {
     format!(
         ", coarsened from {from} to {} candidates to fit the budget",
         range(&run)
+    )
+}
+
+/// What a comparison resumed after it finished says of its report, which it keeps.
+fn finished_report(out: &Path) -> String {
+    format!(
+        "{} is the finished comparison's\n",
+        out.join("report.html").display()
     )
 }
 
@@ -1524,7 +1529,10 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         p.refine_starts = 64;
         Ok((p, before.ok(), probe))
     };
-    let params = |s: u64| sized(s).map(|r| r.0);
+    // Each seed's lattice sized once: the runs, the best's report and the note use it.
+    let by_seed: Vec<(PlacementParams, Option<usize>, usize)> =
+        (1..=seeds).map(sized).collect::<Result<_>>()?;
+    let params = |s: u64| -> Result<PlacementParams> { Ok(by_seed[(s - 1) as usize].0.clone()) };
     // The best run: its LO, method and seed, and its placement unless it was recorded by an
     // earlier, interrupted comparison (it is then run again for the report: seeded, the same).
     let mut best: Option<(usize, Method, u64, Option<LoPlacement>)> = None;
@@ -1569,9 +1577,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         Some((_, method, s, Some(r))) => Some((r, method_name(method), s)),
         None => None,
     };
-    let lattice_sizes: Vec<(Option<usize>, usize)> = (1..=seeds)
-        .map(|s| sized(s).map(|r| (r.1, r.2)))
-        .collect::<Result<_>>()?;
+    let lattice_sizes: Vec<(Option<usize>, usize)> = by_seed.iter().map(|r| (r.1, r.2)).collect();
     let overall = rows
         .iter()
         .flat_map(|r| r.values.iter().copied())
@@ -1668,10 +1674,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
         journal.reported(&out.join("report.html"))?;
     } else if reported {
-        said = format!(
-            "{} is the finished comparison's\n",
-            out.join("report.html").display()
-        );
+        said = finished_report(out);
     }
     let summary = format!(
         "{}\n{note}wrote {} and {}\n{said}",
