@@ -136,27 +136,18 @@ pub fn write_coverage_pcd(path: &Path, space: &OccupancySpace, counts: &[u8]) ->
     crate::fsutil::write_file(path, &bytes)
 }
 
-/// A 3 x 5 pixel font: digits, `m`, `+`, `k`, `=`, `N`, `-`.
-fn glyph(c: char) -> [u8; 5] {
-    match c {
-        '0' => [7, 5, 5, 5, 7],
-        '1' => [2, 6, 2, 2, 7],
-        '2' => [7, 1, 7, 4, 7],
-        '3' => [7, 1, 7, 1, 7],
-        '4' => [5, 5, 7, 1, 1],
-        '5' => [7, 4, 7, 1, 7],
-        '6' => [7, 4, 7, 5, 7],
-        '7' => [7, 1, 1, 1, 1],
-        '8' => [7, 5, 7, 5, 7],
-        '9' => [7, 5, 7, 1, 7],
-        'm' => [0, 0, 7, 7, 5],
-        '+' => [0, 2, 7, 2, 0],
-        'k' => [4, 5, 6, 5, 5],
-        '=' => [0, 7, 0, 7, 0],
-        'N' => [6, 5, 5, 5, 5],
-        '-' => [0, 0, 7, 0, 0],
-        _ => [0; 5],
-    }
+/// The maps' typeface: DejaVu Sans (Bitstream Vera licence, `assets/fonts/LICENSE`), cut to
+/// printable ASCII and a few symbols (`°`, `±`, `×`, `–`, `—`, `≤`, `≥`).
+static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans-subset.ttf");
+
+/// The bundled font (parsed on each call: a `FontRef` only indexes the tables).
+fn font() -> Option<ab_glyph::FontRef<'static>> {
+    ab_glyph::FontRef::try_from_slice(FONT).ok()
+}
+
+/// The size of a map's text, pixels: a 40th of its smaller side, 14 px at least, 28 at most.
+pub fn text_px(w: usize, h: usize) -> f32 {
+    (w.min(h) as f32 / 40.0).clamp(14.0, 28.0)
 }
 
 /// An RGB image with the drawing every map needs.
@@ -196,64 +187,161 @@ impl Raster {
         }
     }
 
-    /// Writes `text` with its top left at `(x, y)`, each font pixel `s` x `s`.
-    pub fn text(&mut self, x: usize, y: usize, s: usize, text: &str, c: [u8; 3]) {
-        for (n, ch) in text.chars().enumerate() {
-            let g = glyph(ch);
-            for (row, bits) in g.iter().enumerate() {
-                for col in 0..3 {
-                    if bits >> (2 - col) & 1 == 1 {
-                        self.rect(x + (4 * n + col) * s, y + row * s, s, s, c);
-                    }
-                }
+    /// Blends `c` into one pixel with opacity `a` (0 to 1; ignored outside).
+    fn blend(&mut self, x: usize, y: usize, c: [u8; 3], a: f32) {
+        if x < self.w && y < self.h {
+            let i = 3 * (y * self.w + x);
+            for k in 0..3 {
+                let old = f32::from(self.rgb[i + k]);
+                self.rgb[i + k] = (old + (f32::from(c[k]) - old) * a.clamp(0.0, 1.0)).round() as u8;
             }
         }
     }
 
-    /// A scale bar of a round length at the bottom left (labelled in metres) and a north arrow
-    /// at the top right; `px_per_m` is the image's scale.
-    pub fn scale_and_north(&mut self, px_per_m: f64) {
-        let size = self.w.min(self.h);
-        let bar_m = [100.0, 50.0, 20.0, 10.0, 5.0]
-            .into_iter()
-            .find(|m| m * px_per_m <= self.w as f64 / 3.0)
-            .unwrap_or(2.0);
-        let len = (bar_m * px_per_m) as usize;
-        let (x0, y0) = (self.w / 20, self.h - self.h / 20);
-        let s = (size / 200).max(2);
-        // A white panel under the bar and its label.
-        self.rect(
-            x0.saturating_sub(2 * s),
-            y0.saturating_sub(10 * s),
-            len + 30 * s,
-            13 * s,
-            [255, 255, 255],
-        );
-        self.rect(x0, y0.saturating_sub(3 * s), len, 3 * s, [0, 0, 0]);
-        for k in 0..=2 {
-            self.rect(
-                x0 + k * len / 2,
-                y0.saturating_sub(7 * s),
-                s.max(2),
-                7 * s,
-                [0, 0, 0],
-            );
+    /// The width in pixels of `text` at `px` pixels high.
+    pub fn text_width(px: f32, text: &str) -> usize {
+        use ab_glyph::{Font as _, ScaleFont as _};
+        let Some(f) = font() else { return 0 };
+        let f = f.as_scaled(px);
+        let mut w = 0.0;
+        let mut last = None;
+        for ch in text.chars() {
+            let id = f.glyph_id(ch);
+            if let Some(prev) = last {
+                w += f.kern(prev, id);
+            }
+            w += f.h_advance(id);
+            last = Some(id);
         }
-        self.text(
-            x0 + len + 3 * s,
-            y0.saturating_sub(6 * s),
-            s,
-            &format!("{bar_m}m"),
-            [0, 0, 0],
-        );
-        let (ax, ay, ah) = (self.w - self.w / 12, self.h / 12, (size / 15).max(8));
-        for k in 0..ah {
-            for dx in 0..=k / 3 {
-                self.put(ax + dx, ay + k, [0, 0, 0]);
-                self.put(ax.saturating_sub(dx), ay + k, [0, 0, 0]);
+        w.ceil() as usize
+    }
+
+    /// Writes `text` antialiased in the bundled font, `px` pixels high (ascent plus descent),
+    /// with its top left at `(x, y)`; returns its width in pixels.
+    pub fn text(&mut self, x: usize, y: usize, px: f32, text: &str, c: [u8; 3]) -> usize {
+        use ab_glyph::{Font as _, ScaleFont as _, point};
+        let Some(f) = font() else { return 0 };
+        let f = f.as_scaled(px);
+        let mut caret = x as f32;
+        let mut last = None;
+        for ch in text.chars() {
+            let id = f.glyph_id(ch);
+            if let Some(prev) = last {
+                caret += f.kern(prev, id);
+            }
+            let glyph = id.with_scale_and_position(px, point(caret, y as f32 + f.ascent()));
+            caret += f.h_advance(id);
+            last = Some(id);
+            if let Some(o) = f.outline_glyph(glyph) {
+                let b = o.px_bounds();
+                o.draw(|gx, gy, a| {
+                    let (px_x, px_y) = (b.min.x + gx as f32, b.min.y + gy as f32);
+                    if px_x >= 0.0 && px_y >= 0.0 {
+                        self.blend(px_x as usize, px_y as usize, c, a);
+                    }
+                });
             }
         }
-        self.text(ax.saturating_sub(s), ay + ah + 2 * s, s, "N", [0, 0, 0]);
+        (caret - x as f32).ceil() as usize
+    }
+
+    /// The width of [`Raster::legend`]'s panel.
+    pub fn legend_width(px: f32, title: &str, entries: &[(&str, [u8; 3])]) -> usize {
+        let (sw, pad) = (px.round() as usize, (px / 2.0).round() as usize);
+        entries
+            .iter()
+            .map(|(l, _)| sw + pad + Raster::text_width(px, l))
+            .chain([Raster::text_width(px, title)])
+            .max()
+            .unwrap_or(0)
+            + 2 * pad
+    }
+
+    /// A legend panel with its top left at `(x, y)`: a title, then one bordered swatch and label
+    /// per entry, on white with a black border, in text `px` high.
+    pub fn legend(
+        &mut self,
+        x: usize,
+        y: usize,
+        px: f32,
+        title: &str,
+        entries: &[(&str, [u8; 3])],
+    ) {
+        let line = (px * 1.35).ceil() as usize;
+        let sw = px.round() as usize;
+        let pad = (px / 2.0).round() as usize;
+        let width = Raster::legend_width(px, title, entries);
+        let height = line * (entries.len() + 1) + 2 * pad;
+        self.rect(x, y, width, height, [0, 0, 0]);
+        self.rect(x + 1, y + 1, width - 2, height - 2, [255, 255, 255]);
+        self.text(x + pad, y + pad, px, title, [0, 0, 0]);
+        for (n, (label, c)) in entries.iter().enumerate() {
+            let ty = y + pad + (n + 1) * line;
+            let sy = ty + (line - sw) / 2;
+            self.rect(x + pad, sy, sw, sw, [0, 0, 0]);
+            self.rect(x + pad + 1, sy + 1, sw - 2, sw - 2, *c);
+            self.text(x + 2 * pad + sw, ty, px, label, [0, 0, 0]);
+        }
+    }
+
+    /// The map with a margin on its right, outside the data, holding (top to bottom) a north
+    /// arrow, the legend (`title`, then a swatch and label per entry) and a scale bar of a round
+    /// length labelled in metres; `px_per_m` is the map's scale (north up).
+    pub fn framed(self, px_per_m: f64, title: &str, entries: &[(&str, [u8; 3])]) -> Raster {
+        let px = text_px(self.w, self.h);
+        let pad = (px / 2.0).round() as usize;
+        let line = (px * 1.35).ceil() as usize;
+        let th = px.ceil() as usize;
+        let legend_w = Raster::legend_width(px, title, entries);
+        let margin = legend_w.max(Raster::text_width(px, "100 m") + 2 * pad) + 2 * pad;
+        let bar_m = [100.0, 50.0, 20.0, 10.0, 5.0, 2.0, 1.0, 0.5]
+            .into_iter()
+            .find(|m| m * px_per_m <= (margin - 2 * pad) as f64)
+            .unwrap_or(0.5);
+        let bar = ((bar_m * px_per_m) as usize).max(1);
+        let arrow = 2 * th;
+        let legend_h = line * (entries.len() + 1) + 2 * pad;
+        let needed = pad + arrow + pad + th + 2 * pad + legend_h + 2 * pad + th + th + 2 * pad;
+        let (w, h) = (self.w + margin, self.h.max(needed));
+        let mut img = Raster::new(w, h, [255, 255, 255]);
+        for y in 0..self.h {
+            let row = 3 * y * self.w;
+            img.rgb[3 * y * w..3 * y * w + 3 * self.w]
+                .copy_from_slice(&self.rgb[row..row + 3 * self.w]);
+        }
+        // A thin line between the data and the margin.
+        img.rect(self.w, 0, 1, h, [160, 160, 160]);
+        let x0 = self.w + pad;
+        // The north arrow: a filled triangle over an "N", centred in the margin.
+        let ax = self.w + margin / 2;
+        let mut y = pad;
+        for k in 0..arrow {
+            for dx in 0..=k / 3 {
+                img.put(ax + dx, y + k, [0, 0, 0]);
+                img.put(ax.saturating_sub(dx), y + k, [0, 0, 0]);
+            }
+        }
+        y += arrow + pad / 2;
+        let nw = Raster::text_width(px, "N");
+        img.text(ax.saturating_sub(nw / 2), y, px, "N", [0, 0, 0]);
+        y += th + 2 * pad;
+        img.legend(x0, y, px, title, entries);
+        y += legend_h + 2 * pad;
+        // The scale bar: a bar with ticks at its ends and middle, its length below.
+        let t = (px / 5.0).round().max(2.0) as usize;
+        img.rect(x0, y + th / 2, bar, t, [0, 0, 0]);
+        for k in 0..=2 {
+            let tx = (x0 + k * bar / 2).min(x0 + bar - t);
+            img.rect(tx, y, t, th / 2 + t, [0, 0, 0]);
+        }
+        img.text(
+            x0,
+            y + th / 2 + t + pad / 2,
+            px,
+            &format!("{bar_m} m"),
+            [0, 0, 0],
+        );
+        img
     }
 
     /// Encodes the image as PNG and writes it atomically.
@@ -285,7 +373,8 @@ impl Raster {
 
 /// A top view of coverage: each column coloured by the most sensors that see any of its voxels;
 /// columns holding weighted voxels that no sensor reaches are blind spots (dark red); sensors
-/// as black squares; a legend (`k` = 0 for blind, 1, 2, 3, 4+), a scale bar and a north arrow.
+/// as black squares; a legend (`k` = 0 for blind, 1, 2, 3, 4+), a scale bar and a north arrow in
+/// a margin on the right, outside the data.
 pub fn coverage_map(space: &OccupancySpace, counts: &[u8], sensors: &[Pose]) -> Raster {
     let [w, d, h] = space.dims();
     let v = space.voxel_m();
@@ -315,47 +404,27 @@ pub fn coverage_map(space: &OccupancySpace, counts: &[u8], sensors: &[Pose]) -> 
     for p in sensors {
         let x = ((p.x - spec.min[0]) * px) as isize;
         let y = (img.h as f64 - (p.y - spec.min[1]) * px) as isize;
-        if x >= r as isize && y >= r as isize {
-            img.rect(x as usize - r, y as usize - r, 2 * r, 2 * r, [0, 0, 0]);
+        // Black on a white outline, so that a sensor shows on every colour.
+        if x >= r as isize + 2 && y >= r as isize + 2 {
+            let (x, y) = (x as usize, y as usize);
+            img.rect(x - r - 2, y - r - 2, 2 * r + 4, 2 * r + 4, [255, 255, 255]);
+            img.rect(x - r, y - r, 2 * r, 2 * r, [0, 0, 0]);
         }
     }
-    // Legend: k = blind 0, 1, 2, 3, 4+, on a white panel with a border, so that every swatch
-    // shows whatever lies beneath.
-    let s = (img.w.min(img.h) / 200).max(2);
-    let (lx, ly) = (img.w / 40, img.h / 40);
-    let (pw, ph) = (22 * s, 50 * s);
-    img.rect(
-        lx.saturating_sub(2 * s),
-        ly.saturating_sub(2 * s),
-        pw,
-        ph,
-        [0, 0, 0],
-    );
-    img.rect(
-        lx.saturating_sub(s),
-        ly.saturating_sub(s),
-        pw - 2 * s,
-        ph - 2 * s,
-        [255, 255, 255],
-    );
-    img.text(lx, ly, s, "k=", [0, 0, 0]);
-    for (n, (label, c)) in [
-        ("0", [140, 20, 20]),
-        ("1", k_colour(1)),
-        ("2", k_colour(2)),
-        ("3", k_colour(3)),
-        ("4+", k_colour(4)),
-    ]
-    .iter()
-    .enumerate()
-    {
-        let y = ly + (n + 1) * 8 * s;
-        img.rect(lx, y, 5 * s, 5 * s, [0, 0, 0]);
-        img.rect(lx + 1, y + 1, 5 * s - 2, 5 * s - 2, *c);
-        img.text(lx + 7 * s, y, s, label, [0, 0, 0]);
-    }
-    img.scale_and_north(px);
-    img
+    // The legend, the north arrow and the scale bar in a margin beside the data.
+    img.framed(
+        px,
+        "sensors that see it",
+        &[
+            ("0: blind spot", [140, 20, 20]),
+            ("1", k_colour(1)),
+            ("2", k_colour(2)),
+            ("3", k_colour(3)),
+            ("4 or more", k_colour(4)),
+            ("no map surface", [255, 255, 255]),
+            ("a sensor", [0, 0, 0]),
+        ],
+    )
 }
 
 /// The rotation of `pose` as a unit quaternion `[x, y, z, w]` (ROS order): the same
@@ -557,6 +626,7 @@ pub fn sensors_geojson(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::grid::SpaceSpec;
 
     #[test]
     fn quaternions_match_the_rotation_matrix() {
@@ -590,6 +660,92 @@ mod tests {
                 for b in 0..3 {
                     assert!((m[a][b] - q[a][b]).abs() < 1e-12, "{r} {p} {y}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn the_bundled_font_has_every_glyph_the_maps_write() {
+        use ab_glyph::Font as _;
+        let f = font().unwrap();
+        for ch in (' '..='~').chain(['°', '±', '×', '–', '—', '≤', '≥']) {
+            assert_ne!(f.glyph_id(ch).0, 0, "no glyph for {ch:?}");
+        }
+    }
+
+    /// Rows and columns of `img` holding a pixel darker than mid grey.
+    fn ink(img: &Raster) -> (usize, usize) {
+        let dark = |x: usize, y: usize| img.rgb[3 * (y * img.w + x)] < 128;
+        let rows = (0..img.h)
+            .filter(|&y| (0..img.w).any(|x| dark(x, y)))
+            .count();
+        let cols = (0..img.w)
+            .filter(|&x| (0..img.h).any(|y| dark(x, y)))
+            .count();
+        (rows, cols)
+    }
+
+    #[test]
+    fn map_text_is_12_px_or_more_antialiased_in_the_font() {
+        for (w, h) in [(16, 16), (200, 300), (900, 900), (4096, 4096)] {
+            assert!(text_px(w, h) >= 14.0, "{w} x {h}");
+        }
+        let mut img = Raster::new(120, 40, [255; 3]);
+        let width = img.text(2, 2, 14.0, "N 50 m", [0, 0, 0]);
+        assert_eq!(width, Raster::text_width(14.0, "N 50 m"));
+        let (rows, cols) = ink(&img);
+        // DejaVu Sans' capitals are 0.73 em: 10 px of a 14 px line.
+        assert!((9..=12).contains(&rows), "{rows} rows of ink");
+        assert!(
+            cols > 25 && cols <= width,
+            "{cols} columns of ink, width {width}"
+        );
+        // Antialiased: edge pixels are grey, not only black and white.
+        assert!(img.rgb.iter().any(|&v| (40..215).contains(&v)));
+    }
+
+    #[test]
+    fn every_class_of_the_coverage_map_has_a_swatch_even_when_absent() {
+        let spec = SpaceSpec {
+            min: [0.0; 3],
+            max: [80.0, 80.0, 4.0],
+            voxel_m: 0.4,
+        };
+        let space = OccupancySpace::empty(spec).unwrap();
+        let counts = vec![0u8; space.voxel_count()];
+        let img = coverage_map(&space, &counts, &[]);
+        for c in [
+            [140, 20, 20],
+            k_colour(1),
+            k_colour(2),
+            k_colour(3),
+            k_colour(4),
+        ] {
+            let found = img.rgb.chunks(3).any(|p| p == c);
+            assert!(found, "no swatch of {c:?}");
+        }
+    }
+
+    #[test]
+    fn the_legend_scale_and_arrow_sit_outside_the_data() {
+        let spec = SpaceSpec {
+            min: [0.0; 3],
+            max: [80.0, 20.0, 4.0],
+            voxel_m: 0.4,
+        };
+        let space = OccupancySpace::empty(spec).unwrap();
+        // Every column seen once: the data is yellow wherever nothing is drawn over it.
+        let img = coverage_map(&space, &vec![1u8; space.voxel_count()], &[]);
+        let (data_w, data_h) = (200 * 4, 50 * 4);
+        assert!(img.w > data_w && img.h >= data_h, "{} x {}", img.w, img.h);
+        for y in 0..data_h {
+            for x in 0..data_w {
+                let i = 3 * (y * img.w + x);
+                assert_eq!(
+                    img.rgb[i..i + 3],
+                    k_colour(1),
+                    "pixel ({x}, {y}) drawn over"
+                );
             }
         }
     }

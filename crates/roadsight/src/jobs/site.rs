@@ -119,8 +119,9 @@ pub fn from_osm(
     // At most 64 layers, so the fan walk serves level lidars.
     let zmax = (top + 1.0).min(-1.0 + 64.0 * voxel_m);
     let scenario = format!(
-        "# Built by `roadsight site from-osm {}` (OpenStreetMap data, (c) OpenStreetMap contributors,\n\
-         # ODbL 1.0). Site frame: east-north-up metres around the centre below.\n\
+        "# Built by `roadsight site from-osm {} --center {:.5},{:.5} --radius {radius_m}`\n\
+         # (OpenStreetMap data, (c) OpenStreetMap contributors, ODbL 1.0).\n\
+         # Site frame: east-north-up metres around the centre below.\n\
          #   roadsight optimize scenario.toml --out results/\n\n\
          [site]\norigin = {{ lat = {:.7}, lon = {:.7}, height_m = 0.0 }}\n\n\
          [map]\npath = \"site.laz\"\n\n\
@@ -130,6 +131,8 @@ pub fn from_osm(
          [[target_areas]]\ngeojson = \"roads.geojson\"\n\n\
          {sensors}",
         file.display(),
+        origin.lat,
+        origin.lon,
         origin.lat,
         origin.lon,
         -radius_m,

@@ -1,5 +1,5 @@
 //! A top-view preview of a site as a PNG: buildings by height, trees, roads to cover, mount
-//! candidates, with a scale bar and a north arrow (north is up).
+//! candidates, with a legend, a scale bar and a north arrow (north is up) beside the picture.
 
 use std::path::Path;
 
@@ -67,6 +67,7 @@ pub fn write_preview(
         }
     }
     let hmax = top.iter().copied().fold(1.0f64, f64::max);
+    let mut shown = [false; 256];
     for i in 0..size * size {
         let c = match class[i] {
             6 => {
@@ -77,9 +78,10 @@ pub fn write_preview(
             5 => [70, 150, 70],
             9 => [120, 160, 220],
             11 => [250, 222, 140],
-            64 => [200, 40, 40],
+            64 => [110, 70, 40],
             _ => continue,
         };
+        shown[usize::from(class[i])] = true;
         img.put(i % size, i / size, c);
     }
     // Mount candidates as red squares.
@@ -96,7 +98,25 @@ pub fn write_preview(
             }
         }
     }
-    // A scale bar at the bottom left and a north arrow at the top right.
-    img.scale_and_north(scale);
-    img.write_png(path)
+    // The legend: what the picture shows, each with its swatch.
+    let mut entries = vec![("ground", [235, 235, 235])];
+    for (class, label, c) in [
+        (6, "building (darker is taller)", [120, 120, 130]),
+        (17, "bridge", [150, 130, 120]),
+        (5, "tree", [70, 150, 70]),
+        (9, "water", [120, 160, 220]),
+        (64, "pole or other object", [110, 70, 40]),
+    ] {
+        if shown[class] {
+            entries.push((label, c));
+        }
+    }
+    if !site.roads.is_empty() || shown[11] {
+        entries.push(("road", [250, 222, 140]));
+    }
+    if !site.mounts.is_empty() {
+        entries.push(("mount candidate", [220, 20, 20]));
+    }
+    // The legend, a north arrow and a scale bar in a margin beside the picture.
+    img.framed(scale, "legend", &entries).write_png(path)
 }
