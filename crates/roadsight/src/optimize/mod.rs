@@ -2,9 +2,11 @@
 //!
 //! - [`search`]: the search space of one added sensor (bounds, bits, mount areas).
 //! - [`ga`]: the genetic algorithm of Kim et al. 2023.
+//! - [`cmaes`]: CMA-ES with IPOP and BIPOP restarts, for the same placements.
 //! - [`sequential`]: the paper's sequential placement: the fixed sensors stay, each searched
 //!   sensor is added in turn, maximising the LO of all together.
 
+pub mod cmaes;
 pub mod es;
 pub mod ga;
 pub mod search;
