@@ -75,17 +75,20 @@ pub enum Command {
         /// The seed (overrides `[optimize] seed`).
         #[arg(long)]
         seed: Option<u64>,
-        /// Chromosomes per generation (overrides `[optimize] population`).
+        /// Chromosomes per generation (overrides `[optimize] population`; CMA-ES's lambda).
         #[arg(long)]
         population: Option<usize>,
         /// Generations (overrides `[optimize] generations`).
         #[arg(long)]
         generations: Option<usize>,
+        /// CMA-ES's budget of poses per searched sensor (overrides `[optimize] evaluations`).
+        #[arg(long)]
+        evaluations: Option<usize>,
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
         /// Continue the run whose checkpoint is in DIR (default: `--out`), written every GA
-        /// generation or ES epoch and on Ctrl-C or SIGTERM; the result equals an uninterrupted
+        /// or CMA-ES generation or ES epoch and on Ctrl-C or SIGTERM; the result equals an uninterrupted
         /// run, and goes into the same folder.
         #[arg(long, value_name = "DIR", num_args = 0..=1)]
         resume: Option<Option<PathBuf>>,
@@ -93,7 +96,9 @@ pub enum Command {
         /// checkpoint to resume (for time-boxed runs).
         #[arg(long, value_name = "N")]
         stop_after: Option<usize>,
-        /// The method (overrides `[optimize] method`): `ga` (Kim et al.), `es` (AutoSCOOP),
+        /// The method (overrides `[optimize] method`): `ga` (Kim et al.), `cmaes` (CMA-ES with
+        /// restarts; `[optimize] joint = true` then moves all searched lidars together), `es`
+        /// (AutoSCOOP),
         /// `greedy` (lazy greedy and swaps over candidates, with a bound), `exact` (the MILP,
         /// warm-started from greedy) or `auto` (exact when the model is small).
         #[arg(long, value_enum)]
@@ -331,6 +336,8 @@ pub enum MetricArg {
 pub enum MethodArg {
     /// Kim et al.'s genetic algorithm, one searched sensor after another.
     Ga,
+    /// CMA-ES with IPOP restarts, one searched sensor after another (then jointly).
+    Cmaes,
     /// AutoSCOOP's evolution strategy, one sensor at a time until the goal.
     Es,
     /// Lazy greedy and swap search over candidates, with an optimality bound.

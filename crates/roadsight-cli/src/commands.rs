@@ -134,6 +134,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             seed,
             population,
             generations,
+            evaluations,
             quiet: _,
             resume,
             stop_after,
@@ -166,6 +167,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             let opts = OptimizeOpts {
                 method: method.map(|m| match m {
                     MethodArg::Ga => MethodName::Ga,
+                    MethodArg::Cmaes => MethodName::Cmaes,
                     MethodArg::Es => MethodName::Es,
                     MethodArg::Greedy => MethodName::Greedy,
                     MethodArg::Exact => MethodName::Exact,
@@ -174,6 +176,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 seed,
                 population,
                 generations,
+                evaluations,
                 solver,
                 time_limit_s: time_limit,
                 resume: Resume {
@@ -183,7 +186,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             };
             // Ctrl-C stops the runs that checkpoint after their generation; it ends the others.
             let m = opts.method.unwrap_or(sc.plan.method);
-            if matches!(m, MethodName::Ga | MethodName::Es) {
+            if matches!(m, MethodName::Ga | MethodName::Cmaes | MethodName::Es) {
                 bars.catch_interrupts();
             }
             jobs::optimize::run(&sc, &out, &opts, ctx)?

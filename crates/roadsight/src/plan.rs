@@ -5,7 +5,7 @@
 //!
 //! The tables hold the keys of every method at once, since `compare` runs several methods on
 //! one scenario: `[optimize]` the GA's (`population`, `generations`, `crossover`, `mutation`,
-//! `two_opt`, ...), the ES's (`mu`, `lambda`, `epsilon`, ...) and the candidate methods'
+//! `two_opt`, ...), CMA-ES's (`evaluations`, `sigma0`, `restarts`, `joint`, ...), the ES's (`mu`, `lambda`, `epsilon`, ...) and the candidate methods'
 //! (`candidate_step`, `solver`, `refine`, ...); `[objective]` the kind, the target grid's cell and
 //! AutoSCOOP's fitness (`goal`, `zeta`, `chi_cap`, ...).
 
@@ -13,6 +13,7 @@ use std::path::Path;
 
 use crate::optimize::es::EsParams;
 use crate::optimize::ga::GaParams;
+use crate::optimize::pose_cmaes::PoseCmaes;
 use crate::placement::params::PlacementParams;
 use crate::{Error, Result};
 
@@ -32,6 +33,8 @@ pub enum ObjectiveKind {
 pub enum MethodName {
     /// Kim et al.'s genetic algorithm, one searched sensor after another (LO).
     Ga,
+    /// CMA-ES, one searched sensor after another, then optionally all together (LO).
+    Cmaes,
     /// AutoSCOOP's evolution strategy, one sensor at a time until the goal (ground coverage).
     Es,
     /// Lazy greedy and swap search over candidates, with an optimality bound.
@@ -54,6 +57,8 @@ pub struct Plan {
     pub cell_m: f64,
     /// Kim et al.'s GA.
     pub ga: GaParams,
+    /// CMA-ES for the same placements.
+    pub cmaes: PoseCmaes,
     /// AutoSCOOP (its fitness keys are `[objective]`'s, its search keys `[optimize]`'s).
     pub es: EsParams,
     /// Greedy, exact and auto over candidates.
@@ -90,6 +95,13 @@ pub const OPTIMIZE_KEYS: &[&str] = &[
     "two_opt",
     "two_opt_samples",
     "stall_generations",
+    // CMA-ES (and `population`, `seed`).
+    "evaluations",
+    "sigma0",
+    "restarts",
+    "joint",
+    "joint_evaluations",
+    "joint_sigma0",
     // The ES.
     "mu",
     "lambda",
@@ -204,7 +216,7 @@ impl Plan {
                 Error::field(
                     "optimize.method",
                     format!(
-                        "{v} is not known; use one of \"ga\", \"es\", \"greedy\", \"exact\", \"auto\""
+                        "{v} is not known; use one of \"ga\", \"cmaes\", \"es\", \"greedy\", \"exact\", \"auto\""
                     ),
                 )
             })?,
@@ -224,6 +236,7 @@ impl Plan {
             method,
             cell_m,
             ga: GaParams::from_table(optimize)?,
+            cmaes: PoseCmaes::from_table(optimize)?,
             es: EsParams::from_tables(objective, optimize)?,
             placement: PlacementParams::from_table(optimize)?,
         })
@@ -238,6 +251,7 @@ impl Default for Plan {
             method: MethodName::Ga,
             cell_m: 1.0,
             ga: GaParams::default(),
+            cmaes: PoseCmaes::default(),
             es: EsParams::default(),
             placement: PlacementParams::default(),
         }

@@ -7,8 +7,9 @@ use std::time::Instant;
 use crate::grid::OccupancySpace;
 use crate::objective::{Beams, Evaluation, Evaluator};
 use crate::optimize::ga::{GaParams, Generation};
+use crate::optimize::pose_cmaes::{self, JointOutcome, JointSensor, PoseCmaes};
 use crate::optimize::search::COMPONENTS;
-use crate::optimize::sequential::{self, Checkpoint, Placed, Placement};
+use crate::optimize::sequential::{self, Checkpoint, Placed, Placement, Searcher};
 use crate::scenario::{MethodName, ObjectiveKind, Scenario};
 use crate::{Error, Result};
 use rayon::prelude::*;
@@ -17,7 +18,8 @@ use serde_json::json;
 use super::evaluate::{load, percent};
 use super::outputs::{
     EsHistoryRow, EsRun, EsSensorOut, GaRun, GaSensor, GaSensorRun, HistoryRow, Outcome,
-    SearchSection, SoFar, SoFarSensor, SweepRow, round_to, to_json_file, write_csv,
+    SearchParameters, SearchSection, SoFar, SoFarSensor, SweepRow, round_to, to_json_file,
+    write_csv,
 };
 use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
@@ -33,6 +35,8 @@ pub struct OptimizeOpts {
     pub population: Option<usize>,
     /// The GA's generations, instead of `[optimize] generations`.
     pub generations: Option<usize>,
+    /// CMA-ES's budget per searched sensor, instead of `[optimize] evaluations`.
+    pub evaluations: Option<usize>,
     /// The MILP solver of `exact` and `auto` (`microlp`, `highs`).
     pub solver: Option<String>,
     /// The MILP's time limit in seconds.
@@ -53,16 +57,16 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
         Some(m) => m,
         None => sc.plan.method,
     };
-    let long = matches!(method, MethodName::Ga | MethodName::Es);
+    let long = matches!(method, MethodName::Ga | MethodName::Cmaes | MethodName::Es);
     if (opts.resume.resume || opts.resume.stop_after.is_some()) && !long {
         return Err(Error::Input(
-            "--resume and --stop-after apply to the searches that run for long, ga and es; greedy, exact and auto run to their end (exact: within --time-limit)"
+            "--resume and --stop-after apply to the searches that run for long, ga, cmaes and es; greedy, exact and auto run to their end (exact: within --time-limit)"
                 .into(),
         ));
     }
     if matches!(
         (method, ground),
-        (MethodName::Ga, true) | (MethodName::Es, false)
+        (MethodName::Ga | MethodName::Cmaes, true) | (MethodName::Es, false)
     ) {
         return Err(wrong_method(sc));
     }
@@ -88,10 +92,16 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
     match (method, ground) {
         (MethodName::Ga, false) => {
             let p = params(sc, opts.seed, opts.population, opts.generations)?;
-            optimize(sc, out, &p, &opts.resume, ctx)
+            optimize(sc, out, &Searcher::Ga(p), &opts.resume, ctx)
+        }
+        (MethodName::Cmaes, false) => {
+            let p = cmaes_params(sc, opts)?;
+            optimize(sc, out, &Searcher::Cmaes(p), &opts.resume, ctx)
         }
         (MethodName::Es, true) => optimize_es(sc, out, opts.seed, &opts.resume, ctx),
-        (MethodName::Ga, true) | (MethodName::Es, false) => Err(wrong_method(sc)),
+        (MethodName::Ga | MethodName::Cmaes, true) | (MethodName::Es, false) => {
+            Err(wrong_method(sc))
+        }
         (MethodName::Greedy, _) => placement(crate::placement::Method::Greedy),
         (MethodName::Exact, _) => placement(crate::placement::Method::Exact),
         (MethodName::Auto, _) => placement(crate::placement::Method::Auto),
@@ -101,7 +111,7 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
 /// The error of a method that does not fit the scenario's objective.
 fn wrong_method(sc: &Scenario) -> Error {
     Error::Input(format!(
-        "{}: method ga places lidars for LO (objective kind \"lo\"), method es sensors for ground_coverage; use greedy, exact or auto for either",
+        "{}: methods ga and cmaes place lidars for LO (objective kind \"lo\"), method es sensors for ground_coverage; use greedy, exact or auto for either",
         sc.path.display()
     ))
 }
@@ -123,7 +133,11 @@ fn from_checkpoint(opts: &OptimizeOpts, method: MethodName, out: &Path) -> Resul
             (Some(g), Some(k)) if g != k => Err(Error::Input(format!(
                 "--{flag} {g}, but the run in {} was started with other {} parameters ({flag} {k}): leave --{flag} out to resume it, or run without --resume to start afresh",
                 out.display(),
-                if method == MethodName::Es { "ES" } else { "GA" },
+                match method {
+                    MethodName::Es => "ES",
+                    MethodName::Cmaes => "CMA-ES",
+                    _ => "GA",
+                },
             ))),
             (Some(g), _) => Ok(Some(g)),
             (None, k) => Ok(k),
@@ -131,12 +145,42 @@ fn from_checkpoint(opts: &OptimizeOpts, method: MethodName, out: &Path) -> Resul
     };
     let mut o = opts.clone();
     o.seed = pick("seed", opts.seed)?;
-    if method == MethodName::Ga {
+    if matches!(method, MethodName::Ga | MethodName::Cmaes) {
         o.population = pick("population", opts.population.map(|n| n as u64))?.map(|n| n as usize);
+    }
+    if method == MethodName::Ga {
         o.generations =
             pick("generations", opts.generations.map(|n| n as u64))?.map(|n| n as usize);
     }
+    if method == MethodName::Cmaes {
+        o.evaluations =
+            pick("evaluations", opts.evaluations.map(|n| n as u64))?.map(|n| n as usize);
+    }
     Ok(o)
+}
+
+/// CMA-ES's parameters from the scenario's `[optimize]`, with the command line's overrides.
+///
+/// # Errors
+/// [`Error::Input`] for a population under 2 or a budget of 0.
+pub fn cmaes_params(sc: &Scenario, opts: &OptimizeOpts) -> Result<PoseCmaes> {
+    let mut p = sc.plan.cmaes.clone();
+    if let Some(s) = opts.seed {
+        p.seed = s;
+    }
+    if let Some(n) = opts.population {
+        if n < 2 {
+            return Err(Error::Input("--population must be at least 2".into()));
+        }
+        p.population = Some(n);
+    }
+    if let Some(n) = opts.evaluations {
+        if n == 0 {
+            return Err(Error::Input("--evaluations must be at least 1".into()));
+        }
+        p.evaluations = n;
+    }
+    Ok(p)
 }
 
 /// The GA's parameters from the scenario's `[optimize]`, with the command line's overrides.
@@ -277,12 +321,12 @@ pub struct Resume {
 fn place(
     sc: &Scenario,
     eval: Evaluator<'_>,
-    p: &GaParams,
+    searcher: &Searcher,
     ctx: &Ctx<'_>,
     out: &Path,
     checkpoint: Option<Checkpoint>,
     resume: &Resume,
-) -> Result<std::result::Result<Vec<Placed>, SoFar>> {
+) -> Result<std::result::Result<(Vec<Placed>, Option<pose_cmaes::Joint>), SoFar>> {
     let labels: Vec<String> = sc
         .sensors
         .iter()
@@ -290,58 +334,167 @@ fn place(
         .map(|s| s.label.clone())
         .collect();
     let mut stages: Vec<Option<Stage<'_>>> = labels.iter().map(|_| None).collect();
+    let (method, steps) = match searcher {
+        Searcher::Ga(p) => ("ga", p.generations),
+        Searcher::Cmaes(p) => ("cmaes", p.evaluations),
+    };
     let mut saver = Saver::new(
         out,
-        "ga",
+        method,
         sc,
-        serde_json::to_value(p)?,
+        search_parameters(searcher)?,
         resume,
         ctx.observer,
     );
+    // The GA's steps are its generations, CMA-ES's the poses it scored.
+    let at = |g: &Generation| match searcher {
+        Searcher::Ga(_) => g.generation,
+        Searcher::Cmaes(_) => g.evaluations,
+    };
+    let step = |stage: &mut Stage<'_>, g: &Generation, started: &Instant| {
+        let secs = started.elapsed().as_secs_f64().max(1e-9);
+        stage.step(
+            at(g) as u64,
+            Some(g.best_lo as f64),
+            Some(g.evaluations),
+            &format!(
+                "best LO {}  {:.0} poses/s",
+                thousands(g.best_lo),
+                g.evaluations as f64 / secs
+            ),
+        );
+    };
+    let joint_state = checkpoint.as_ref().and_then(|c| c.joint.clone());
     let outcome = sequential::place_resumable(
         sc,
         eval,
-        p,
+        searcher,
         checkpoint,
         |k, g: &Generation, started: &Instant| {
             let stage = stages[k].get_or_insert_with(|| {
-                Stage::new(ctx.observer, &labels[k], Some(p.generations as u64)).kept()
+                Stage::new(ctx.observer, &labels[k], Some(steps as u64)).kept()
             });
-            let secs = started.elapsed().as_secs_f64().max(1e-9);
-            stage.step(
-                g.generation as u64,
-                Some(g.best_lo as f64),
-                Some(g.evaluations),
-                &format!(
-                    "best LO {}  {:.0} poses/s",
-                    thousands(g.best_lo),
-                    g.evaluations as f64 / secs
-                ),
-            );
-            if g.generation == p.generations {
-                stage.done(g.generation as u64);
+            step(stage, g, started);
+            if at(g) >= steps {
+                stage.done(at(g) as u64);
             }
         },
         |c: &Checkpoint| saver.save(c),
     )?;
+    let placed = match outcome {
+        Placement::Done(placed) => placed,
+        Placement::Stopped { so_far, lo, .. } => {
+            saver.finish()?;
+            return Ok(Err(so_far_of(method, &so_far, lo)));
+        }
+    };
+    // The joint stage, after the sequential one.
+    let Searcher::Cmaes(p) = searcher else {
+        saver.finish()?;
+        return Ok(Ok((placed, None)));
+    };
+    if !p.joint {
+        saver.finish()?;
+        return Ok(Ok((placed, None)));
+    }
+    let done: Vec<crate::optimize::ga::GaResult> =
+        placed.iter().filter_map(|s| s.ga.clone()).collect();
+    let fixed_set: Vec<(Beams, crate::sensor::Pose)> = placed
+        .iter()
+        .filter(|s| s.search.is_none())
+        .map(|s| (Beams::new(&sc.sensors[s.index].model), s.pose))
+        .collect();
+    let fixed_refs: Vec<(&Beams, crate::sensor::Pose)> =
+        fixed_set.iter().map(|(b, q)| (b, *q)).collect();
+    let fixed = eval.union_of(&fixed_refs);
+    let searched: Vec<(
+        Beams,
+        crate::optimize::search::SearchSpace,
+        crate::sensor::Pose,
+    )> = placed
+        .iter()
+        .filter_map(|s| {
+            s.search
+                .clone()
+                .map(|space| (Beams::new(&sc.sensors[s.index].model), space, s.pose))
+        })
+        .collect();
+    let sensors: Vec<JointSensor<'_>> = searched
+        .iter()
+        .map(|(beams, space, pose)| JointSensor {
+            beams,
+            space,
+            pose: *pose,
+        })
+        .collect();
+    let budget = p.joint_evaluations.unwrap_or(p.evaluations * sensors.len());
+    let mut stage = Stage::new(ctx.observer, "joint", Some(budget as u64)).kept();
+    let outcome = pose_cmaes::place_joint(
+        eval,
+        &fixed,
+        &sensors,
+        p,
+        joint_state,
+        |g, started| step(&mut stage, g, started),
+        |st| {
+            saver.save(&Checkpoint {
+                done: done.clone(),
+                current: None,
+                cmaes: None,
+                joint: Some(st.clone()),
+            })
+        },
+    );
     saver.finish()?;
-    Ok(match outcome {
-        Placement::Done(placed) => Ok(placed),
-        Placement::Stopped { so_far, lo, .. } => Err(SoFar {
-            method: "ga".into(),
-            sensors: so_far
-                .iter()
-                .map(|s| SoFarSensor {
-                    label: s.label.clone(),
-                    model: s.model.clone(),
-                    pose: s.pose,
-                    fixed: s.search.is_none(),
-                    in_progress: s.ga.is_none() && s.search.is_some(),
-                })
-                .collect(),
-            value: lo as f64,
-        }),
+    match outcome {
+        JointOutcome::Done(j) => {
+            stage.done(budget as u64);
+            let mut placed = placed;
+            for (s, pose) in placed
+                .iter_mut()
+                .filter(|s| s.search.is_some())
+                .zip(&j.poses)
+            {
+                s.pose = *pose;
+            }
+            Ok(Ok((placed, Some(j))))
+        }
+        JointOutcome::Stopped(st) => {
+            let mut so_far = placed;
+            let poses = pose_cmaes::joint_poses(&sensors, &st.best_x);
+            for (s, pose) in so_far.iter_mut().filter(|s| s.search.is_some()).zip(&poses) {
+                s.pose = *pose;
+            }
+            let lo = (-st.best_f).max(0.0) as usize;
+            Ok(Err(so_far_of(method, &so_far, lo)))
+        }
+    }
+}
+
+/// The parameters a checkpoint of `searcher` is made with.
+fn search_parameters(searcher: &Searcher) -> Result<serde_json::Value> {
+    Ok(match searcher {
+        Searcher::Ga(p) => serde_json::to_value(p)?,
+        Searcher::Cmaes(p) => serde_json::to_value(p)?,
     })
+}
+
+/// The best answer so far of a stopped placement.
+fn so_far_of(method: &str, so_far: &[Placed], lo: usize) -> SoFar {
+    SoFar {
+        method: method.into(),
+        sensors: so_far
+            .iter()
+            .map(|s| SoFarSensor {
+                label: s.label.clone(),
+                model: s.model.clone(),
+                pose: s.pose,
+                fixed: s.search.is_none(),
+                in_progress: s.ga.is_none() && s.search.is_some(),
+            })
+            .collect(),
+        value: lo as f64,
+    }
 }
 
 fn sensor_out(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> GaSensor {
@@ -353,14 +506,13 @@ fn sensor_out(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> G
         lo: r.alone[i],
         lo_percent: percent(r.alone[i], space),
         gain: r.gain[i],
-        ga: p
-            .ga
-            .as_ref()
-            .zip(p.search.as_ref())
-            .map(|(ga, search)| GaSensorRun {
+        ga: p.ga.as_ref().zip(p.search.as_ref()).map(|(ga, search)| {
+            // CMA-ES (which reports its runs) searches continuously and has no generation 0.
+            let continuous = !ga.runs.is_empty();
+            GaSensorRun {
                 evaluations: ga.evaluations,
                 memo_hits: ga.memo_hits,
-                generations_run: ga.history.len().saturating_sub(1),
+                generations_run: ga.history.len() - usize::from(!continuous).min(ga.history.len()),
                 lo_with_previous: ga.lo,
                 search: search
                     .sections
@@ -368,12 +520,14 @@ fn sensor_out(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> G
                     .map(|s| SearchSection {
                         component: COMPONENTS[s.component].to_string(),
                         range: [s.lo, s.hi],
-                        bits: s.bits,
-                        resolution: s.resolution(),
+                        bits: if continuous { 0 } else { s.bits },
+                        resolution: if continuous { 0.0 } else { s.resolution() },
                     })
                     .collect(),
                 mount_areas: search.mount_areas.clone(),
-            }),
+                runs: ga.runs.clone(),
+            }
+        }),
     }
 }
 
@@ -436,21 +590,25 @@ fn read_checkpoint<C: serde::de::DeserializeOwned>(
 pub fn optimize(
     sc: &Scenario,
     out: &Path,
-    p: &GaParams,
+    searcher: &Searcher,
     resume: &Resume,
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
     let started = Instant::now();
     let limit = ctx.limit_bytes;
+    let (method, by) = match searcher {
+        Searcher::Ga(_) => ("ga", "GA"),
+        Searcher::Cmaes(_) => ("cmaes", "CMA-ES"),
+    };
     let checkpoint = if resume.resume {
-        Some(read_checkpoint("ga", serde_json::to_value(p)?, out)?)
+        Some(read_checkpoint(method, search_parameters(searcher)?, out)?)
     } else {
         None
     };
     let (space, _load_ms) = load(sc, limit)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
     super::create_dir(out)?;
-    let placed = match place(sc, eval, p, ctx, out, checkpoint, resume)? {
+    let (placed, joint) = match place(sc, eval, searcher, ctx, out, checkpoint, resume)? {
         Ok(placed) => placed,
         Err(so_far) => return Ok(stopped(sc, out, ctx.observer, so_far)),
     };
@@ -460,14 +618,18 @@ pub fn optimize(
         .iter()
         .filter_map(|s| s.ga.as_ref())
         .map(|g| g.evaluations)
-        .sum();
+        .sum::<usize>()
+        + joint.as_ref().map_or(0, |j| j.evaluations);
     let result = GaRun {
         version: env!("CARGO_PKG_VERSION").into(),
         scenario: sc.path.clone(),
         map: sc.map_path.clone(),
-        method: "ga".into(),
-        seed: p.seed,
-        parameters: p.clone(),
+        method: method.into(),
+        seed: searcher.seed(),
+        parameters: match searcher {
+            Searcher::Ga(p) => SearchParameters::Ga(p.clone()),
+            Searcher::Cmaes(p) => SearchParameters::Cmaes(p.clone()),
+        },
         grid: space.dims(),
         voxel_m: space.voxel_m(),
         traversal: sc.traversal.name().into(),
@@ -481,6 +643,8 @@ pub fn optimize(
         lo: r.total,
         lo_percent: percent(r.total, &space),
         evaluations,
+        sequential_lo: joint.as_ref().map(|j| j.sequential_lo),
+        joint: joint.clone(),
         robustness: super::placement::robustness_lo(
             sc,
             eval,
@@ -522,7 +686,7 @@ pub fn optimize(
         "evaluations",
     ]);
     for (i, s) in placed.iter().enumerate() {
-        let placed_by = if s.ga.is_some() { "GA" } else { "fixed" };
+        let placed_by = if s.ga.is_some() { by } else { "fixed" };
         let mut row = vec![s.label.clone(), s.model.clone(), placed_by.into()];
         row.extend(pose_cells(&s.pose));
         row.extend([
@@ -543,7 +707,10 @@ pub fn optimize(
         &placed,
         &r,
         &beams,
-        format!("optimize {} (Kim et al.'s GA)", sc.path.display()),
+        match searcher {
+            Searcher::Ga(_) => format!("optimize {} (Kim et al.'s GA)", sc.path.display()),
+            Searcher::Cmaes(_) => format!("optimize {} (CMA-ES)", sc.path.display()),
+        },
         vec![
             format!(
                 "{name} {} of {} voxels ({:.2} %), {} sensors",
@@ -552,16 +719,34 @@ pub fn optimize(
                 percent(r.total, &space),
                 placed.len()
             ),
-            format!(
-                "GA: population {}, {} generations, crossover {}, mutation {}, seed {}; {} poses walked in {:.1} s",
-                p.population,
-                p.generations,
-                p.crossover,
-                p.mutation,
-                p.seed,
-                thousands(evaluations),
-                elapsed_s
-            ),
+            match searcher {
+                Searcher::Ga(p) => format!(
+                    "GA: population {}, {} generations, crossover {}, mutation {}, seed {}; {} poses walked in {:.1} s",
+                    p.population,
+                    p.generations,
+                    p.crossover,
+                    p.mutation,
+                    p.seed,
+                    thousands(evaluations),
+                    elapsed_s
+                ),
+                Searcher::Cmaes(p) => format!(
+                    "CMA-ES: population {}, sigma0 {}, restarts {}, {} evaluations a sensor{}, seed {}; {} poses scored in {:.1} s",
+                    p.population
+                        .map_or("4 + 3 ln n".to_string(), |n| n.to_string()),
+                    p.sigma0,
+                    p.restarts.name(),
+                    thousands(p.evaluations),
+                    joint.as_ref().map_or(String::new(), |j| format!(
+                        ", then joint: LO {} from the sequential {}",
+                        thousands(j.lo),
+                        thousands(j.sequential_lo)
+                    )),
+                    p.seed,
+                    thousands(evaluations),
+                    elapsed_s
+                ),
+            },
             format!(
                 "map {}, voxel {} m, walk {}",
                 sc.map_path.display(),
@@ -573,14 +758,19 @@ pub fn optimize(
     );
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
     let summary = format!(
-        "{}\nall together: {name} {} ({:.2} % of {} voxels); {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n{said}",
+        "{}\nall together: {name} {} ({:.2} % of {} voxels){}; {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n{said}",
         t.render(),
         thousands(r.total),
         percent(r.total, &space),
         thousands(space.voxel_count()),
+        joint.as_ref().map_or(String::new(), |j| format!(
+            "; the joint stage moved all searched sensors together from the sequential answer's {} ({:+.2} %)",
+            thousands(j.sequential_lo),
+            100.0 * (j.lo as f64 / j.sequential_lo.max(1) as f64 - 1.0)
+        )),
         thousands(evaluations),
         elapsed_s,
-        p.seed,
+        searcher.seed(),
         out.join("result.json").display(),
         out.join("history.csv").display(),
     );

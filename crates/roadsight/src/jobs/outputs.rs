@@ -11,6 +11,7 @@ use serde::Serialize;
 
 use crate::optimize::es::EsParams;
 use crate::optimize::ga::GaParams;
+use crate::optimize::pose_cmaes::{Joint, PoseCmaes};
 use crate::placement::params::PlacementParams;
 use crate::placement::robust::Robustness;
 use crate::sensor::Pose;
@@ -81,12 +82,12 @@ pub struct GaRun {
     pub scenario: PathBuf,
     /// The map file.
     pub map: PathBuf,
-    /// `"ga"`.
+    /// `"ga"` or `"cmaes"`.
     pub method: String,
-    /// The GA's seed.
+    /// The search's seed.
     pub seed: u64,
-    /// The GA's parameters.
-    pub parameters: GaParams,
+    /// The GA's or CMA-ES's parameters.
+    pub parameters: SearchParameters,
     /// Voxels along x, y, z.
     pub grid: [usize; 3],
     /// The voxel edge, metres.
@@ -103,8 +104,15 @@ pub struct GaRun {
     pub lo: usize,
     /// `lo` as a percentage of the space's voxels.
     pub lo_percent: f64,
-    /// Poses walked by all the GA runs.
+    /// Poses walked by all the GA runs (CMA-ES: poses scored, the joint stage's included).
     pub evaluations: usize,
+    /// The LO of the sequential answer, when the joint stage ran after it (`lo` is the joint
+    /// answer's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sequential_lo: Option<usize>,
+    /// The joint stage, when it ran.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub joint: Option<Joint>,
     /// How the sensors back each other up.
     pub robustness: RobustnessOut,
     /// Seconds the run took.
@@ -146,6 +154,9 @@ pub struct GaSensorRun {
     pub lo_with_previous: usize,
     /// Its chromosome's sections.
     pub search: Vec<SearchSection>,
+    /// How each CMA-ES run ended (its restarts), when CMA-ES placed it.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub runs: Vec<crate::optimize::cmaes::RunEnd>,
     /// Where it may stand (site x, y polygons; empty for anywhere).
     pub mount_areas: Vec<Vec<[f64; 2]>>,
 }
@@ -157,10 +168,20 @@ pub struct SearchSection {
     pub component: String,
     /// Its bounds.
     pub range: [f64; 2],
-    /// Its bits.
+    /// Its bits (the GA's; CMA-ES searches it continuously, 0).
     pub bits: u32,
-    /// The step between neighbouring values, metres or degrees.
+    /// The step between neighbouring values, metres or degrees (0 for CMA-ES: continuous).
     pub resolution: f64,
+}
+
+/// The parameters of the search behind a [`GaRun`].
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[serde(untagged)]
+pub enum SearchParameters {
+    /// Kim et al.'s GA.
+    Ga(GaParams),
+    /// CMA-ES.
+    Cmaes(PoseCmaes),
 }
 
 /// `result.json` of `roadsight optimize` with AutoSCOOP's evolution strategy.

@@ -373,6 +373,20 @@ impl<'a> Evaluator<'a> {
         }
     }
 
+    /// The value of several sensors together beside the fixed sensors' union `fixed`.
+    pub fn score_set_with(
+        &self,
+        fixed: &BitGrid,
+        sensors: &[(&Beams, Pose)],
+        scratch: &mut Scratch,
+    ) -> usize {
+        scratch.set.clear();
+        for (b, p) in sensors {
+            self.cover_into(b, p, &mut scratch.bufs, &mut scratch.set);
+        }
+        scratch.set.count_union(fixed)
+    }
+
     /// Scores every candidate pose on its own beside the fixed sensors' union `fixed`, in
     /// parallel (one [`Scratch`] per worker). Results are in the order of `poses` and do not
     /// depend on the thread count.

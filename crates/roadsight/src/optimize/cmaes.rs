@@ -403,7 +403,7 @@ pub struct CmaesGeneration {
 }
 
 /// How one run ended.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
 pub struct RunEnd {
     /// Its population.
     pub lambda: usize,

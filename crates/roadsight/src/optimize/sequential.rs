@@ -1,13 +1,16 @@
 //! Sequential placement (Kim et al. 2023): the fixed sensors (those with a `pose`, the reference
 //! lidar first) stay where they are; the sensors with a `search` are added one at a time, in file
-//! order, each placed by the GA to maximise the LO of all sensors placed so far together. Each
-//! added sensor has its own model, so mixed models are fine.
+//! order, each placed by the GA (or by CMA-ES, [`Searcher::Cmaes`]) to maximise the LO of all
+//! sensors placed so far together. Each added sensor has its own model, so mixed models are
+//! fine.
 
 use std::time::Instant;
 
 use crate::grid::OccupancySpace;
 use crate::objective::{Beams, Evaluator};
+use crate::optimize::cmaes::CmaesState;
 use crate::optimize::ga::{GaParams, GaResult, GaState, Generation, Outcome, Problem};
+use crate::optimize::pose_cmaes::{self, PoseCmaes, PoseOutcome};
 use crate::optimize::search::SearchSpace;
 use crate::scenario::Scenario;
 use crate::sensor::Pose;
@@ -36,8 +39,33 @@ pub struct Placed {
 pub struct Checkpoint {
     /// The GA runs of the searched sensors placed so far, in order.
     pub done: Vec<GaResult>,
-    /// The state of the run in progress, after its last completed generation.
+    /// The state of the GA run in progress, after its last completed generation.
     pub current: Option<GaState>,
+    /// The state of the CMA-ES run in progress.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cmaes: Option<CmaesState>,
+    /// The state of the joint stage, once every searched sensor is placed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint: Option<CmaesState>,
+}
+
+/// What places each searched sensor.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Searcher {
+    /// Kim et al.'s GA.
+    Ga(GaParams),
+    /// CMA-ES.
+    Cmaes(PoseCmaes),
+}
+
+impl Searcher {
+    /// The base seed (the `k`-th searched sensor runs with `seed + k`).
+    pub fn seed(&self) -> u64 {
+        match self {
+            Searcher::Ga(p) => p.seed,
+            Searcher::Cmaes(p) => p.seed,
+        }
+    }
 }
 
 /// How a resumable placement ended.
@@ -71,7 +99,8 @@ pub fn place(
     params: &GaParams,
     progress: impl FnMut(usize, &Generation, &Instant),
 ) -> Result<Vec<Placed>> {
-    match place_resumable(scenario, evaluator, params, None, progress, |_| true)? {
+    let searcher = Searcher::Ga(params.clone());
+    match place_resumable(scenario, evaluator, &searcher, None, progress, |_| true)? {
         Placement::Done(p) => Ok(p),
         Placement::Stopped { .. } => unreachable!("a placement without stops stopped"),
     }
@@ -86,7 +115,7 @@ pub fn place(
 pub fn place_resumable(
     scenario: &Scenario,
     evaluator: Evaluator<'_>,
-    params: &GaParams,
+    searcher: &Searcher,
     resume: Option<Checkpoint>,
     mut progress: impl FnMut(usize, &Generation, &Instant),
     mut checkpoint: impl FnMut(&Checkpoint) -> bool,
@@ -131,9 +160,12 @@ pub fn place_resumable(
     let mut state = resume.unwrap_or(Checkpoint {
         done: Vec::new(),
         current: None,
+        cmaes: None,
+        joint: None,
     });
     if state.done.len() > searched.len()
-        || (state.done.len() == searched.len() && state.current.is_some())
+        || (state.done.len() == searched.len()
+            && (state.current.is_some() || state.cmaes.is_some()))
     {
         return Err(Error::field(
             "checkpoint",
@@ -157,43 +189,92 @@ pub fn place_resumable(
                 beams: &model,
                 space: &search,
             };
-            let run_params = GaParams {
-                seed: params.seed.wrapping_add(k as u64),
-                ..params.clone()
-            };
-            let start = state.current.take();
+            let seed = searcher.seed().wrapping_add(k as u64);
             let done_so_far = state.done.clone();
-            let outcome = problem.run_resumable(
-                &run_params,
-                start,
-                |g, t| progress(k, g, t),
-                |st| {
-                    checkpoint(&Checkpoint {
-                        done: done_so_far.clone(),
-                        current: Some(st.clone()),
-                    })
-                },
-            );
-            match outcome {
-                Outcome::Done(r) => {
+            // The best pose so far of the run in progress, when it stopped, and its LO.
+            let stopped: std::result::Result<GaResult, (Checkpoint, Pose, usize)> = match searcher {
+                Searcher::Ga(params) => {
+                    let run_params = GaParams {
+                        seed,
+                        ..params.clone()
+                    };
+                    let start = state.current.take();
+                    match problem.run_resumable(
+                        &run_params,
+                        start,
+                        |g, t| progress(k, g, t),
+                        |st| {
+                            checkpoint(&Checkpoint {
+                                done: done_so_far.clone(),
+                                current: Some(st.clone()),
+                                cmaes: None,
+                                joint: None,
+                            })
+                        },
+                    ) {
+                        Outcome::Done(r) => Ok(r),
+                        Outcome::Stopped(st) => {
+                            let (pose, lo) = (search.decode(st.best), st.best_lo);
+                            Err((
+                                Checkpoint {
+                                    done: done_so_far,
+                                    current: Some(*st),
+                                    cmaes: None,
+                                    joint: None,
+                                },
+                                pose,
+                                lo,
+                            ))
+                        }
+                    }
+                }
+                Searcher::Cmaes(params) => {
+                    let start = state.cmaes.take();
+                    match pose_cmaes::place_one(
+                        &problem,
+                        params,
+                        seed,
+                        start,
+                        |g, t| progress(k, g, t),
+                        |st| {
+                            checkpoint(&Checkpoint {
+                                done: done_so_far.clone(),
+                                current: None,
+                                cmaes: Some(st.clone()),
+                                joint: None,
+                            })
+                        },
+                    ) {
+                        PoseOutcome::Done(r) => Ok(r),
+                        PoseOutcome::Stopped(st, pose, lo) => Err((
+                            Checkpoint {
+                                done: done_so_far,
+                                current: None,
+                                cmaes: Some(*st),
+                                joint: None,
+                            },
+                            pose,
+                            lo,
+                        )),
+                    }
+                }
+            };
+            match stopped {
+                Ok(r) => {
                     state.done.push(r.clone());
                     r
                 }
-                Outcome::Stopped(st) => {
-                    let lo = st.best_lo;
+                Err((checkpoint, pose, lo)) => {
                     placed.push(Placed {
                         index: i,
                         label: s.label.clone(),
                         model: s.model.name.clone(),
-                        pose: search.decode(st.best),
+                        pose,
                         ga: None,
                         search: Some(search),
                     });
                     return Ok(Placement::Stopped {
-                        checkpoint: Box::new(Checkpoint {
-                            done: done_so_far,
-                            current: Some(*st),
-                        }),
+                        checkpoint: Box::new(checkpoint),
                         so_far: placed,
                         lo,
                     });

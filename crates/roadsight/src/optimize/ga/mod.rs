@@ -197,6 +197,9 @@ pub struct GaResult {
     pub memo_hits: usize,
     /// One entry per generation, the initial population first.
     pub history: Vec<Generation>,
+    /// How each CMA-ES run ended, when CMA-ES placed the sensor (empty for the GA).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub runs: Vec<crate::optimize::cmaes::RunEnd>,
 }
 
 /// Everything a GA run needs to go on after a generation: saved in checkpoints, so that a
@@ -450,6 +453,7 @@ impl Problem<'_> {
             evaluations: memo.evaluations,
             memo_hits: memo.hits,
             history,
+            runs: Vec::new(),
         })
     }
 
