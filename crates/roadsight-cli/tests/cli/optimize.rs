@@ -571,3 +571,90 @@ fn an_es_run_writes_one_history_row_per_added_sensor() {
         "{history}"
     );
 }
+
+/// The GA site's scenario with CMA-ES and its joint stage instead.
+fn cmaes_site() -> tempfile::TempDir {
+    let dir = ga_site();
+    let s = dir.path().join("scenario.toml");
+    let text = std::fs::read_to_string(&s).unwrap().replace(
+        "[optimize]\nmethod = \"ga\"\npopulation = 8\ngenerations = 3\nseed = 5\n",
+        "[[sensors]]\nname = \"second\"\nmodel = \"vlp16\"\n\
+         search = { x = [1.0, 19.0], y = [1.0, 19.0], z = [1.5, 3.0] }\n\
+         [optimize]\nmethod = \"cmaes\"\nevaluations = 40\njoint = true\njoint_evaluations = 60\nseed = 5\n",
+    );
+    std::fs::write(&s, text).unwrap();
+    dir
+}
+
+#[test]
+fn cmaes_places_then_moves_all_together_and_resumes_from_either_stage() {
+    let dir = cmaes_site();
+    let s = dir.path().join("scenario.toml");
+    let whole = dir.path().join("whole");
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&whole)
+        .arg(&s)
+        .assert()
+        .success()
+        .stdout(contains("CMA-ES"))
+        .stdout(contains(
+            "the joint stage moved all searched sensors together",
+        ));
+    let r = result_without_timing(&whole);
+    assert_eq!(r["method"], "cmaes");
+    assert_eq!(r["parameters"]["joint"], true);
+    let (lo, seq) = (
+        r["lo"].as_u64().unwrap(),
+        r["sequential_lo"].as_u64().unwrap(),
+    );
+    assert!(lo >= seq, "joint {lo} below the sequential {seq}");
+    assert_eq!(r["joint"]["lo"], r["lo"]);
+    // 40 a sensor, then the joint stage's 60 walked poses (and its start).
+    let evaluations = r["evaluations"].as_u64().unwrap();
+    assert!((140..=144).contains(&evaluations), "{evaluations}");
+    assert!(
+        r["sensors"][1]["runs"]
+            .as_array()
+            .is_some_and(|a| !a.is_empty())
+    );
+    // Stopped in the first sensor's search, in the second's and in the joint stage.
+    for stop in ["2", "7", "10"] {
+        let part = dir.path().join(format!("part{stop}"));
+        roadsight()
+            .args(["optimize", "--quiet", "--stop-after", stop, "--out"])
+            .arg(&part)
+            .arg(&s)
+            .assert()
+            .success()
+            .stderr(contains("--resume"));
+        let cp = std::fs::read_to_string(part.join("checkpoint.json")).unwrap();
+        let stage = if stop == "10" { "\"joint\":" } else { "\"cmaes\":" };
+        assert!(cp.contains(stage), "stopped after {stop}: no {stage} in the checkpoint");
+        roadsight()
+            .args(["--threads", "1", "optimize", "--quiet", "--resume"])
+            .arg(&part)
+            .arg(&s)
+            .assert()
+            .success();
+        assert_eq!(
+            result_without_timing(&part),
+            r,
+            "stopped after {stop} generations"
+        );
+    }
+    roadsight()
+        .args(["optimize", "--quiet", "--stop-after", "1", "--out"])
+        .arg(dir.path().join("p"))
+        .arg(&s)
+        .assert()
+        .success();
+    roadsight()
+        .args(["optimize", "--quiet", "--resume"])
+        .arg(dir.path().join("p"))
+        .args(["--evaluations", "99"])
+        .arg(&s)
+        .assert()
+        .code(2)
+        .stderr(contains("other CMA-ES parameters"));
+}

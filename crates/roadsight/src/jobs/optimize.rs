@@ -326,7 +326,7 @@ fn place(
     out: &Path,
     checkpoint: Option<Checkpoint>,
     resume: &Resume,
-) -> Result<std::result::Result<(Vec<Placed>, Option<pose_cmaes::Joint>), SoFar>> {
+) -> Result<std::result::Result<Finished, SoFar>> {
     let labels: Vec<String> = sc
         .sensors
         .iter()
@@ -470,6 +470,9 @@ fn place(
         }
     }
 }
+
+/// A finished placement: every sensor, and the joint stage when it ran.
+type Finished = (Vec<Placed>, Option<pose_cmaes::Joint>);
 
 /// The parameters a checkpoint of `searcher` is made with.
 fn search_parameters(searcher: &Searcher) -> Result<serde_json::Value> {
