@@ -629,8 +629,15 @@ fn cmaes_places_then_moves_all_together_and_resumes_from_either_stage() {
             .success()
             .stderr(contains("--resume"));
         let cp = std::fs::read_to_string(part.join("checkpoint.json")).unwrap();
-        let stage = if stop == "10" { "\"joint\":" } else { "\"cmaes\":" };
-        assert!(cp.contains(stage), "stopped after {stop}: no {stage} in the checkpoint");
+        let stage = if stop == "10" {
+            "\"joint\":"
+        } else {
+            "\"cmaes\":"
+        };
+        assert!(
+            cp.contains(stage),
+            "stopped after {stop}: no {stage} in the checkpoint"
+        );
         roadsight()
             .args(["--threads", "1", "optimize", "--quiet", "--resume"])
             .arg(&part)
@@ -657,4 +664,55 @@ fn cmaes_places_then_moves_all_together_and_resumes_from_either_stage() {
         .assert()
         .code(2)
         .stderr(contains("other CMA-ES parameters"));
+}
+
+#[test]
+fn an_unreachable_goal_is_said_with_the_reachable_maximum() {
+    let dir = small_site();
+    let s = es_scenario(dir.path());
+    // Cameras of 6 m on the two strips leave the middle of the target out of reach.
+    let cam = dir.path().join("cam.toml");
+    let text = std::fs::read_to_string(&cam)
+        .unwrap()
+        .replace("range_m=30", "range_m=6");
+    std::fs::write(&cam, text).unwrap();
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace("goal = 0.9", "goal = 0.99");
+    std::fs::write(&s, text).unwrap();
+    let out = dir.path().join("o");
+    roadsight()
+        .args(["optimize", "--no-report", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success()
+        .stdout(contains("is unreachable: the sensor areas reach at most"))
+        .stderr(contains("is out of reach"));
+    let r = result_without_timing(&out);
+    assert_eq!(r["goal_reachable"], false);
+    let reach = r["reachable_coverage"].as_f64().unwrap();
+    let got = r["coverage"].as_f64().unwrap();
+    assert!(
+        reach < 0.99 && got <= reach + 1e-12,
+        "reach {reach}, covered {got}"
+    );
+    assert!(r["reachable_candidates"].as_u64().unwrap() > 0);
+    // The reachable goal of the scenario as shipped is said to be so.
+    let out = dir.path().join("o2");
+    let text = std::fs::read_to_string(&cam)
+        .unwrap()
+        .replace("range_m=6", "range_m=30");
+    std::fs::write(&cam, text).unwrap();
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace("goal = 0.99", "goal = 0.9");
+    std::fs::write(&s, text).unwrap();
+    roadsight()
+        .args(["optimize", "--quiet", "--no-report", "--out"])
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success();
+    assert_eq!(result_without_timing(&out)["goal_reachable"], true);
 }

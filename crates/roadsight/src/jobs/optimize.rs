@@ -1128,6 +1128,16 @@ pub fn optimize_es(
     };
     let (space, _) = load(sc, limit)?;
     super::create_dir(out)?;
+    // What the sensor areas can reach at all: the union of the [optimize] lattice's candidates.
+    let reach = super::placement::ground_reach(sc, &space, ctx.observer)?;
+    if reach.fraction() < p.goal {
+        ctx.observer.note(&format!(
+            "roadsight: note: the goal {:.1} % is out of reach: all {} candidate poses of the [optimize] lattice over the sensor areas together cover {:.2} % of the target; the ES runs until a new sensor adds nothing (lower [objective] goal, or widen the sensor areas)",
+            100.0 * p.goal,
+            thousands(reach.candidates),
+            100.0 * reach.fraction()
+        ));
+    }
     let stage = Stage::new(ctx.observer, "es", None);
     let goal = p.goal;
     let mut saver = Saver::new(out, "es", sc, parameters, resume, ctx.observer);
@@ -1198,6 +1208,10 @@ pub fn optimize_es(
         cell_m,
         target_cells: r.target_cells,
         coverage: r.coverage,
+        goal_reachable: reach.fraction() >= p.goal,
+        reachable_coverage: reach.fraction().max(r.coverage),
+        reachable_candidates: reach.candidates,
+        stalled: r.stalled,
         sensors: r
             .sensors
             .iter()
@@ -1307,9 +1321,36 @@ pub fn optimize_es(
         extra_html: String::new(),
     };
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+    let short = if r.coverage >= p.goal {
+        String::new()
+    } else if result.goal_reachable {
+        format!(
+            "the goal {:.1} % was not reached, though the sensor areas reach {:.2} %: {}\n",
+            100.0 * p.goal,
+            100.0 * result.reachable_coverage,
+            if r.stalled {
+                "the best new sensor added no target cell, so the run stopped; try another seed, more epochs, or method greedy"
+            } else {
+                "max_sensors was placed; raise [objective] max_sensors"
+            }
+        )
+    } else {
+        format!(
+            "the goal {:.1} % is unreachable: the sensor areas reach at most {:.2} % of the target (the union of {} candidate poses); the run reached {:.2} %{}\n",
+            100.0 * p.goal,
+            100.0 * result.reachable_coverage,
+            thousands(reach.candidates),
+            100.0 * r.coverage,
+            if r.stalled {
+                " and stopped when the best new sensor added no target cell"
+            } else {
+                ""
+            }
+        )
+    };
     let summary = format!(
         "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
-         overlap factor {:.2} (of the covered area {:.2}), relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\nwrote {} and history.csv\n{said}",
+         overlap factor {:.2} (of the covered area {:.2}), relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\n{short}wrote {} and history.csv\n{said}",
         t.render(),
         r.sensors.len(),
         model.name,

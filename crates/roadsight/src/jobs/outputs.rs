@@ -203,6 +203,16 @@ pub struct EsRun {
     pub target_cells: usize,
     /// The fraction of the target covered.
     pub coverage: f64,
+    /// Whether the goal is within reach: the union of every candidate of the scenario's
+    /// `[optimize]` lattice over the sensor areas covers it.
+    pub goal_reachable: bool,
+    /// The target that can be covered from the sensor areas, as a fraction: that union, or the
+    /// run's own coverage where that is more (the lattice is a sample of the poses).
+    pub reachable_coverage: f64,
+    /// The candidate poses of that lattice.
+    pub reachable_candidates: usize,
+    /// Whether the run stopped short of the goal because its best new sensor added no cell.
+    pub stalled: bool,
     /// The sensors in the order they were added.
     pub sensors: Vec<EsSensorOut>,
     /// The paper's relative sensor coverage.

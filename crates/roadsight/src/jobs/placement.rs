@@ -656,16 +656,21 @@ struct GroundPlan {
     seconds: f64,
 }
 
-/// Casts every candidate of the scenario's sensor areas (or pole lists) onto the target grid,
-/// then finds the cheapest cover of the goal with `method`.
-fn ground_plan(
+/// The candidates of a ground cover, cast onto the target grid: each one's covered cells.
+struct GroundCast {
+    grid: GroundGrid,
+    groups: Vec<Group>,
+    of: Vec<(usize, Pose)>,
+    items: Vec<RoaringBitmap>,
+}
+
+/// Casts every candidate of the scenario's sensor areas (or pole lists) onto the target grid.
+fn ground_cast(
     sc: &Scenario,
     space: &OccupancySpace,
-    method: Method,
     p: &PlacementParams,
     observer: &dyn super::Observer,
-) -> Result<GroundPlan> {
-    let started = Instant::now();
+) -> Result<GroundCast> {
     let es = sc.plan.es.clone();
     let cell_m = sc.plan.cell_m;
     if sc.target_areas.is_empty() || sc.sensor_areas.is_empty() {
@@ -734,6 +739,69 @@ fn ground_plan(
         ));
     }
     pb.finish();
+    Ok(GroundCast {
+        grid,
+        groups,
+        of,
+        items,
+    })
+}
+
+/// What a ground cover can reach from the sensor areas: the union of the cells of every
+/// candidate of the scenario's `[optimize]` lattice (the bound of the ES's goal).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reach {
+    /// Target cells some candidate covers.
+    pub cells: u64,
+    /// Target cells.
+    pub target: usize,
+    /// Candidate poses cast.
+    pub candidates: usize,
+}
+
+impl Reach {
+    /// `cells` as a fraction of the target.
+    pub fn fraction(&self) -> f64 {
+        self.cells as f64 / self.target.max(1) as f64
+    }
+}
+
+/// The target cells that some candidate of the scenario's lattice over its sensor areas covers.
+///
+/// # Errors
+/// As the greedy cover's casting: no target or sensor areas, no sensor, a lattice too large.
+pub fn ground_reach(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    observer: &dyn super::Observer,
+) -> Result<Reach> {
+    let c = ground_cast(sc, space, &sc.plan.placement, observer)?;
+    let sets = CoverageSets::from_items(&c.items);
+    Ok(Reach {
+        cells: sets.total(),
+        target: c.grid.target_cells(),
+        candidates: sets.candidates(),
+    })
+}
+
+/// Casts every candidate of the scenario's sensor areas (or pole lists) onto the target grid,
+/// then finds the cheapest cover of the goal with `method`.
+fn ground_plan(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    method: Method,
+    p: &PlacementParams,
+    observer: &dyn super::Observer,
+) -> Result<GroundPlan> {
+    let started = Instant::now();
+    let es = sc.plan.es.clone();
+    let cell_m = sc.plan.cell_m;
+    let GroundCast {
+        grid,
+        groups,
+        of,
+        items,
+    } = ground_cast(sc, space, p, observer)?;
     let sets = CoverageSets::from_items(&items);
     let cands = Candidates { groups, of };
     let cons = constraints(

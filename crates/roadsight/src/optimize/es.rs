@@ -480,6 +480,9 @@ pub struct EsResult {
     pub relative_coverage_per_pose: f64,
     /// The number of target cells.
     pub target_cells: usize,
+    /// Whether it stopped short of the goal because the best new sensor added no target cell
+    /// (not for the goal or `max_sensors`).
+    pub stalled: bool,
 }
 
 /// What AutoSCOOP places and where.
@@ -974,6 +977,7 @@ impl Problem<'_> {
             },
             relative_coverage_per_pose: placed.iter().map(|s| s.relative_coverage).sum::<f64>() / n,
             target_cells: n_target,
+            stalled: fraction(&covered) < p.goal && placed.len() < p.max_sensors,
             masts,
             sensors: placed,
         }))
