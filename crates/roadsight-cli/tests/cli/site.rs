@@ -50,7 +50,7 @@ fn from_osm_writes_a_site_that_optimizes() {
         .arg(&out)
         .assert()
         .success()
-        .stdout(contains("1 buildings").and(contains("3 mount candidates")));
+        .stdout(contains("1 building (").and(contains("3 mount candidates")));
     for f in [
         "site.laz",
         "roads.geojson",

@@ -10,7 +10,7 @@ use crate::{Error, Result};
 use serde_json::json;
 
 use super::outputs::{Outcome, Written};
-use super::text::thousands;
+use super::text::{counted, thousands};
 use super::{Ctx, Output, done};
 
 /// Parses `LAT,LON`.
@@ -146,18 +146,18 @@ pub fn from_osm(
     site::preview::write_preview(&s, [0.0, 0.0], radius_m, 4.0, &out.join("preview.png"))?;
     let volume: f64 = s.buildings.iter().map(|(a, h)| a * h).sum();
     let summary = format!(
-        "site of {:.0} x {:.0} m around {:.6}, {:.6}: {} buildings ({} m3), {} trees, {} mount candidates, {} road polygons; {} points\n\
+        "site of {:.0} x {:.0} m around {:.6}, {:.6}: {} ({} m3), {}, {}, {}; {} points\n\
          wrote site.laz, roads.geojson, poles.csv, poles.geojson, scenario.toml and preview.png in {} ({:.1} s)\n\
          next: roadsight optimize {} --out {}\n",
         2.0 * radius_m,
         2.0 * radius_m,
         origin.lat,
         origin.lon,
-        s.buildings.len(),
+        counted(s.buildings.len(), "building", "buildings"),
         thousands(volume.round() as usize),
-        s.trees,
-        s.mounts.len(),
-        s.roads.len(),
+        counted(s.trees, "tree", "trees"),
+        counted(s.mounts.len(), "mount candidate", "mount candidates"),
+        counted(s.roads.len(), "road polygon", "road polygons"),
         thousands(s.points.len()),
         out.display(),
         started.elapsed().as_secs_f64(),
@@ -311,13 +311,13 @@ fn write_local(s: &site::Site, how: &LocalSite<'_>, out: &Path) -> Result<(Strin
         &["site.laz", "roads.geojson", "scenario.toml", "preview.png"]
     };
     let text = format!(
-        "site of {w:.0} x {d:.0} m ({:.1} to {:.1} m high): {} buildings, {} road polygons; {} points\n\
+        "site of {w:.0} x {d:.0} m ({:.1} to {:.1} m high): {}, {}; {} points\n\
          wrote site.laz, {}scenario.toml and preview.png in {}\n\
          next: roadsight optimize {} --out {}\n",
         b.min[2],
         b.max[2],
-        s.buildings.len(),
-        s.roads.len(),
+        counted(s.buildings.len(), "building", "buildings"),
+        counted(s.roads.len(), "road polygon", "road polygons"),
         thousands(s.points.len()),
         if s.roads.is_empty() {
             ""

@@ -55,6 +55,11 @@ impl Table {
     }
 }
 
+/// `n` and the noun, singular for one: "1 building", "3 buildings" (`n` with thousands).
+pub fn counted(n: usize, one: &str, many: &str) -> String {
+    format!("{} {}", thousands(n), if n == 1 { one } else { many })
+}
+
 /// A number with thousands separators: 148203 -> "148,203".
 pub fn thousands(n: usize) -> String {
     let s = n.to_string();
