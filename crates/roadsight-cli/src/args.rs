@@ -155,8 +155,9 @@ pub enum Command {
         /// runs greedy and exact over 10 seeds.
         #[arg(long)]
         ga_seeds: Option<u64>,
-        /// The methods to run, of `ga` (or `es` for a ground-coverage scenario), `greedy`
-        /// and `exact` (default: all three). Without the GA, greedy and exact get its nominal
+        /// The methods to run, of `ga`, `cmaes`, `joint` (CMA-ES then its joint stage, half
+        /// the budget each), `greedy` and `exact` (default: all), or for a ground-coverage
+        /// scenario `es`, `greedy` and `exact`. Without the GA, the others get its nominal
         /// budget (population x generations per searched sensor) instead of the poses it walked.
         #[arg(long, value_delimiter = ',')]
         methods: Vec<String>,

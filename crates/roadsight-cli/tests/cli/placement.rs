@@ -316,3 +316,34 @@ fn compare_coarsens_a_lattice_above_the_budget_and_a_finished_one_resumes_withou
         csv
     );
 }
+
+#[test]
+fn compare_puts_cmaes_and_its_joint_stage_beside_the_ga_at_its_budget() {
+    let (dir, s) = compare_site();
+    let out = dir.path().join("cmp");
+    roadsight()
+        .args(["compare", "--quiet", "--ga-seeds", "1", "--seeds", "2"])
+        .args(["--methods", "cmaes,joint", "--budget", "60"])
+        .arg("--out")
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success()
+        .stdout(contains("cmaes + joint"));
+    let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    for name in ["cmaes", "cmaes + joint"] {
+        let mine: Vec<&Vec<&str>> = rows.iter().filter(|r| r[0] == name).collect();
+        assert_eq!(mine.len(), 2, "{name}: {csv}");
+        for r in mine {
+            // The budget, and for the joint stage the one scoring of its start per sensor.
+            let walked: usize = r[3].parse().unwrap();
+            assert!((50..=64).contains(&walked), "{name} walked {walked}: {csv}");
+        }
+    }
+    assert!(!rows.iter().any(|r| r[0].starts_with("GA ") || r[0] == "greedy"), "{csv}");
+}

@@ -6,6 +6,7 @@ use std::time::Instant;
 
 use crate::grid::OccupancySpace;
 use crate::objective::{Beams, Evaluation, Evaluator};
+use crate::optimize::cmaes::CmaesState;
 use crate::optimize::ga::{GaParams, Generation};
 use crate::optimize::pose_cmaes::{self, JointOutcome, JointSensor, PoseCmaes};
 use crate::optimize::search::COMPONENTS;
@@ -399,6 +400,60 @@ fn place(
     }
     let done: Vec<crate::optimize::ga::GaResult> =
         placed.iter().filter_map(|s| s.ga.clone()).collect();
+    let budget = p.joint_evaluations.unwrap_or(p.evaluations * done.len());
+    let mut stage = Stage::new(ctx.observer, "joint", Some(budget as u64)).kept();
+    let outcome = joint_stage(
+        sc,
+        eval,
+        &placed,
+        p,
+        joint_state,
+        |g, started| step(&mut stage, g, started),
+        |st| {
+            saver.save(&Checkpoint {
+                done: done.clone(),
+                current: None,
+                cmaes: None,
+                joint: Some(st.clone()),
+            })
+        },
+    );
+    saver.finish()?;
+    match outcome {
+        Ok(j) => {
+            stage.done(budget as u64);
+            let mut placed = placed;
+            for (s, pose) in placed
+                .iter_mut()
+                .filter(|s| s.search.is_some())
+                .zip(&j.poses)
+            {
+                s.pose = *pose;
+            }
+            Ok(Ok((placed, Some(j))))
+        }
+        Err((st, poses)) => {
+            let mut so_far = placed;
+            for (s, pose) in so_far.iter_mut().filter(|s| s.search.is_some()).zip(&poses) {
+                s.pose = *pose;
+            }
+            let lo = (-st.best_f).max(0.0) as usize;
+            Ok(Err(so_far_of(method, &so_far, lo)))
+        }
+    }
+}
+
+/// The joint stage after a sequential placement `placed` (see [`pose_cmaes`]): its result, or,
+/// stopped, its state and best poses so far.
+pub(crate) fn joint_stage(
+    sc: &Scenario,
+    eval: Evaluator<'_>,
+    placed: &[Placed],
+    p: &PoseCmaes,
+    start: Option<CmaesState>,
+    progress: impl FnMut(&Generation, &Instant),
+    checkpoint: impl FnMut(&CmaesState) -> bool,
+) -> std::result::Result<pose_cmaes::Joint, (Box<CmaesState>, Vec<crate::sensor::Pose>)> {
     let fixed_set: Vec<(Beams, crate::sensor::Pose)> = placed
         .iter()
         .filter(|s| s.search.is_none())
@@ -427,46 +482,11 @@ fn place(
             pose: *pose,
         })
         .collect();
-    let budget = p.joint_evaluations.unwrap_or(p.evaluations * sensors.len());
-    let mut stage = Stage::new(ctx.observer, "joint", Some(budget as u64)).kept();
-    let outcome = pose_cmaes::place_joint(
-        eval,
-        &fixed,
-        &sensors,
-        p,
-        joint_state,
-        |g, started| step(&mut stage, g, started),
-        |st| {
-            saver.save(&Checkpoint {
-                done: done.clone(),
-                current: None,
-                cmaes: None,
-                joint: Some(st.clone()),
-            })
-        },
-    );
-    saver.finish()?;
-    match outcome {
-        JointOutcome::Done(j) => {
-            stage.done(budget as u64);
-            let mut placed = placed;
-            for (s, pose) in placed
-                .iter_mut()
-                .filter(|s| s.search.is_some())
-                .zip(&j.poses)
-            {
-                s.pose = *pose;
-            }
-            Ok(Ok((placed, Some(j))))
-        }
+    match pose_cmaes::place_joint(eval, &fixed, &sensors, p, start, progress, checkpoint) {
+        JointOutcome::Done(j) => Ok(j),
         JointOutcome::Stopped(st) => {
-            let mut so_far = placed;
             let poses = pose_cmaes::joint_poses(&sensors, &st.best_x);
-            for (s, pose) in so_far.iter_mut().filter(|s| s.search.is_some()).zip(&poses) {
-                s.pose = *pose;
-            }
-            let lo = (-st.best_f).max(0.0) as usize;
-            Ok(Err(so_far_of(method, &so_far, lo)))
+            Err((st, poses))
         }
     }
 }

@@ -1335,6 +1335,12 @@ impl CompareOpts {
         if self.methods.is_empty() {
             return Ok((true, vec![Method::Greedy, Method::Exact]));
         }
+        let lo = search == "ga";
+        let names = if lo {
+            "ga, cmaes, joint, greedy or exact"
+        } else {
+            "es, greedy or exact"
+        };
         let mut run_search = false;
         let mut picked = Vec::new();
         for m in &self.methods {
@@ -1342,16 +1348,17 @@ impl CompareOpts {
                 s if s == search => run_search = true,
                 "greedy" => picked.push(Method::Greedy),
                 "exact" => picked.push(Method::Exact),
+                "cmaes" | "joint" if lo => {}
                 other => {
                     return Err(Error::Input(format!(
-                        "--methods: `{other}` is not a method of this comparison; use {search}, greedy or exact, separated by commas"
+                        "--methods: `{other}` is not a method of this comparison; use {names}, separated by commas"
                     )));
                 }
             }
         }
-        if !run_search && picked.is_empty() {
+        if !run_search && picked.is_empty() && self.pose_searches() == (false, false) {
             return Err(Error::Input(format!(
-                "--methods: name at least one of {search}, greedy and exact"
+                "--methods: name at least one of {names}"
             )));
         }
         let methods = [Method::Greedy, Method::Exact]
@@ -1359,6 +1366,18 @@ impl CompareOpts {
             .filter(|m| picked.contains(m))
             .collect();
         Ok((run_search, methods))
+    }
+}
+
+impl CompareOpts {
+    /// Whether CMA-ES (sequential) and CMA-ES with the joint stage run: both when `--methods`
+    /// names none.
+    fn pose_searches(&self) -> (bool, bool) {
+        if self.methods.is_empty() {
+            return (true, true);
+        }
+        let has = |n: &str| self.methods.iter().any(|m| m.trim() == n);
+        (has("cmaes"), has("joint"))
     }
 }
 
@@ -1534,6 +1553,81 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
             "the GA's mean of",
         ),
     };
+    // CMA-ES at the same budget: per searched sensor its share; with the joint stage, half of
+    // it sequentially and the other half for all together.
+    let (run_cmaes, run_joint) = opts.pose_searches();
+    for (joint, run) in [(false, run_cmaes), (true, run_joint)] {
+        if !run {
+            continue;
+        }
+        let name = if joint { "cmaes + joint" } else { "cmaes" };
+        let mut row = Row {
+            method: name.into(),
+            values: Vec::new(),
+            walked: Vec::new(),
+            seconds: Vec::new(),
+            gaps: Vec::new(),
+        };
+        for s in 1..=seeds {
+            let key = format!("{name} seed {s}");
+            let run = match journal.get::<(f64, usize, f64)>(&key) {
+                Some(run) => run,
+                None => {
+                    let started = Instant::now();
+                    let share = if joint { budget / 2 } else { budget };
+                    let p = crate::optimize::pose_cmaes::PoseCmaes {
+                        evaluations: (share / searched.max(1)).max(1),
+                        joint,
+                        joint_evaluations: Some((budget - share).max(1)),
+                        seed: s,
+                        ..sc.plan.cmaes.clone()
+                    };
+                    let searcher = sequential::Searcher::Cmaes(p.clone());
+                    let placed = match sequential::place_resumable(
+                        sc,
+                        eval,
+                        &searcher,
+                        None,
+                        |_, _, _| {},
+                        |_| true,
+                    )? {
+                        sequential::Placement::Done(placed) => placed,
+                        sequential::Placement::Stopped { .. } => {
+                            return Err(Error::Input("a CMA-ES run of compare stopped".into()));
+                        }
+                    };
+                    let mut walked: usize = placed
+                        .iter()
+                        .filter_map(|x| x.ga.as_ref())
+                        .map(|g| g.evaluations)
+                        .sum();
+                    let lo = if joint {
+                        let j = super::optimize::joint_stage(
+                            sc,
+                            eval,
+                            &placed,
+                            &p,
+                            None,
+                            |_, _| {},
+                            |_| true,
+                        )
+                        .map_err(|_| Error::Input("a CMA-ES run of compare stopped".into()))?;
+                        walked += j.evaluations;
+                        j.lo
+                    } else {
+                        sequential::evaluate(eval, sc, &placed).total
+                    };
+                    let run = (lo as f64, walked, started.elapsed().as_secs_f64());
+                    journal.put(&key, &run)?;
+                    run
+                }
+            };
+            row.values.push(run.0);
+            row.walked.push(run.1);
+            row.seconds.push(run.2);
+        }
+        rows.push(row);
+    }
     let base = PlacementParams {
         memory_limit_bytes: limit,
         ..sc.plan.placement.clone()
