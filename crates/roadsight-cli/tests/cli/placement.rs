@@ -345,5 +345,10 @@ fn compare_puts_cmaes_and_its_joint_stage_beside_the_ga_at_its_budget() {
             assert!((50..=64).contains(&walked), "{name} walked {walked}: {csv}");
         }
     }
-    assert!(!rows.iter().any(|r| r[0].starts_with("GA ") || r[0] == "greedy"), "{csv}");
+    assert!(
+        !rows
+            .iter()
+            .any(|r| r[0].starts_with("GA ") || r[0] == "greedy"),
+        "{csv}"
+    );
 }

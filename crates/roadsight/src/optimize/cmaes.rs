@@ -32,7 +32,8 @@
 //! `sigma0 10^(-2U)`, `U` uniform), a small run whenever the small runs have used fewer
 //! evaluations than the large ones. The first run starts at `x0`; every restart at a point drawn
 //! uniformly in the box `restart_box` (pycma restarts at `x0` unless it is a callable; a random
-//! start is what its docs advise for multimodal functions).
+//! start is what its docs advise for multimodal functions), or with `restart_at_best` at the
+//! best point so far.
 //!
 //! **Determinism.** Every random draw comes from one `Pcg64` seeded with `seed`, in a fixed
 //! order (normal deviates by Box-Muller); the caller evaluates a generation's points in any
@@ -86,6 +87,9 @@ pub struct CmaesParams {
     pub tolx: f64,
     /// Restarts at a point uniform in this box, per coordinate.
     pub restart_box: [f64; 2],
+    /// Restarts at the best point so far instead (a local search that widens its population).
+    #[serde(default)]
+    pub restart_at_best: bool,
     /// The seed.
     pub seed: u64,
 }
@@ -101,6 +105,7 @@ impl Default for CmaesParams {
             tolfun: 1e-11,
             tolx: 1e-11,
             restart_box: [0.0, 1.0],
+            restart_at_best: false,
             seed: 1,
         }
     }
@@ -578,7 +583,11 @@ fn end_run(st: &mut CmaesState, reason: &str) {
 /// The next run of IPOP or BIPOP.
 fn restart(st: &mut CmaesState, params: &CmaesParams, n: usize, lambda_def: usize) {
     let [lo, hi] = params.restart_box;
+    let best = st.best_x.clone();
     let draw = |rng: &mut Pcg64| -> Vec<f64> {
+        if params.restart_at_best {
+            return best.clone();
+        }
         (0..n)
             .map(|_| lo + (hi - lo) * rng.random::<f64>())
             .collect()

@@ -23,8 +23,10 @@
 //! poses of all searched sensors at once (`n` the sum of their searched components), started
 //! at the sequential answer with step `joint_sigma0` (0.1 of each side), its fitness the LO of
 //! every sensor together, within `joint_evaluations` walked poses (each candidate walks every
-//! searched sensor, so it costs `k` of them). The sequential answer is scored first and kept
-//! unless something better is found, so the joint answer is never worse.
+//! searched sensor, so it costs `k` of them). A run that converges before the budget restarts
+//! at the best answer so far with twice the population (IPOP at the best, not at a random
+//! point: the joint stage refines). The sequential answer is scored first and kept unless
+//! something better is found, so the joint answer is never worse.
 
 use std::time::Instant;
 
@@ -164,6 +166,7 @@ impl PoseCmaes {
             // A millionth of each box side.
             tolx: 1e-6,
             restart_box: [0.0, 1.0],
+            restart_at_best: false,
             seed,
         }
     }
@@ -407,8 +410,10 @@ pub fn place_joint(
         .collect();
     let budget = p.joint_evaluations.unwrap_or(p.evaluations * k) / k;
     let params = CmaesParams {
-        // The start is the sequential answer: a restart elsewhere would search from nothing.
-        restarts: Restarts::None,
+        // The start is the sequential answer: a restart elsewhere would search from nothing,
+        // so IPOP restarts at the best so far, with a population twice as large each time.
+        restarts: Restarts::Ipop,
+        restart_at_best: true,
         ..p.core(p.seed, budget.max(1), p.joint_sigma0)
     };
     // The sequential answer, scored first, is the start's value.
