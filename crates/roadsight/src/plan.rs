@@ -113,6 +113,8 @@ pub const OPTIMIZE_KEYS: &[&str] = &[
     "sigma_xy_m",
     "sigma_pitch_deg",
     "sigma_yaw_deg",
+    "inner_search",
+    "inner_evaluations",
     // Greedy, exact, auto.
     "candidate_step",
     "max_candidates",

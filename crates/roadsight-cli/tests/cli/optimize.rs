@@ -716,3 +716,47 @@ fn an_unreachable_goal_is_said_with_the_reachable_maximum() {
         .success();
     assert_eq!(result_without_timing(&out)["goal_reachable"], true);
 }
+
+#[test]
+fn autoscoop_with_cmaes_as_its_inner_search_covers_the_target() {
+    let dir = small_site();
+    let s = es_scenario(dir.path());
+    let text = std::fs::read_to_string(&s).unwrap().replace(
+        "method = \"es\"\n",
+        "method = \"es\"\ninner_search = \"cmaes\"\ninner_evaluations = 80\n",
+    );
+    std::fs::write(&s, text).unwrap();
+    let out = dir.path().join("o");
+    let run = |out: &Path| {
+        roadsight()
+            .args(["optimize", "--quiet", "--no-report", "--out"])
+            .arg(out)
+            .arg(&s)
+            .assert()
+            .success();
+        result_without_timing(out)
+    };
+    let r = run(&out);
+    assert_eq!(r["parameters"]["inner_search"], "cmaes");
+    assert!(r["coverage"].as_f64().unwrap() >= 0.9, "{}", r["coverage"]);
+    // Epochs are CMA-ES's generations: 80 poses at lambda 8 are 10 a sensor.
+    for e in r["epochs"].as_array().unwrap() {
+        assert_eq!(e.as_u64(), Some(10), "{}", r["epochs"]);
+    }
+    // Seeded: the same run again gives the same result; stopped before a sensor, it resumes.
+    assert_eq!(run(&dir.path().join("again")), r);
+    let part = dir.path().join("part");
+    roadsight()
+        .args(["optimize", "--quiet", "--no-report", "--stop-after", "1", "--out"])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .success();
+    roadsight()
+        .args(["optimize", "--quiet", "--no-report", "--resume"])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .success();
+    assert_eq!(result_without_timing(&part), r);
+}

@@ -74,6 +74,14 @@
 //! fitness units), which with a fixed sigma hardly ever fires. Either way at most
 //! `max_epochs` (100).
 //!
+//! **CMA-ES instead** (`inner_search = "cmaes"`, not the paper's): each added sensor's pose
+//! (x, y over the sensor areas' bounding box, pitch, yaw) is searched by
+//! [`crate::optimize::cmaes`] with IPOP restarts within `inner_evaluations` poses (1,000),
+//! maximising the same fitness; a position outside every sensor area ranks below all inside
+//! by its distance to the nearest. Its generations are reported as the sensor's epochs. The
+//! checkpoint is written before each added sensor (its search, seeded by `seed` plus the
+//! sensor's number, runs again whole on resume).
+//!
 //! **Criteria** (the paper's definitions, [`EsResult`]): the overlap factor is the sum of the
 //! sensors' covered target areas over the whole target area (`overlap_of_covered` divides by the
 //! covered union instead); the relative sensor coverage is the mean area of the sensors' fields
@@ -160,8 +168,24 @@ pub struct EsParams {
     pub mount_height_m: f64,
     /// Pitch limits when the model states none.
     pub pitch_range_deg: [f64; 2],
+    /// The per-sensor search: the paper's (mu, lambda) ES, or CMA-ES (see the module docs).
+    pub inner_search: InnerSearch,
+    /// CMA-ES's budget of poses per added sensor (`inner_search = "cmaes"`).
+    pub inner_evaluations: usize,
     /// The seed.
     pub seed: u64,
+}
+
+/// How AutoSCOOP searches each added sensor's pose.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum InnerSearch {
+    /// The paper's (mu, lambda) evolution strategy.
+    Es,
+    /// CMA-ES with IPOP restarts over (x, y, pitch, yaw).
+    Cmaes,
 }
 
 impl Default for EsParams {
@@ -194,6 +218,8 @@ impl Default for EsParams {
             mast_radius_m: 1.5,
             mount_height_m: 7.0,
             pitch_range_deg: [31.0, 70.0],
+            inner_search: InnerSearch::Es,
+            inner_evaluations: 1000,
             seed: 1,
         }
     }
@@ -340,6 +366,21 @@ impl EsParams {
                 EsFitness::Threshold
             };
         }
+        if let Some(w) = word(z, "optimize", "inner_search", &["es", "cmaes"])? {
+            p.inner_search = if w == "es" {
+                InnerSearch::Es
+            } else {
+                InnerSearch::Cmaes
+            };
+        }
+        set!(
+            z,
+            "optimize",
+            "inner_evaluations",
+            inner_evaluations as usize,
+            1.0,
+            1e9
+        );
         if let Some(w) = word(o, "objective", "tau", &["mean", "sum"])? {
             p.tau = if w == "mean" { Tau::Mean } else { Tau::Sum };
         }
@@ -681,6 +722,88 @@ impl Problem<'_> {
         p.w_ca * f_ca + p.w_ds * f_ds + p.w_sc * f_sc
     }
 
+    /// One added sensor's pose by CMA-ES (`inner_search = "cmaes"`): (x, y) over the sensor
+    /// areas' bounding box and pitch over its range by reflection at the bounds, yaw periodic;
+    /// a position outside every sensor area ranks below every one inside, by its distance. The
+    /// first run starts at a uniform point of the areas (from `rng`), restarts (IPOP) anywhere
+    /// in the box. Returns the best, its hits, and the generations run (its "epochs").
+    #[allow(clippy::type_complexity)]
+    fn cmaes_sensor(
+        &self,
+        p: &EsParams,
+        covered: &[bool],
+        placed: &[EsSensor],
+        rng: &mut Pcg64,
+    ) -> Result<(Option<(f64, Individual, GroundHits)>, usize)> {
+        use crate::optimize::cmaes::{self, CmaesOutcome, CmaesParams, Restarts, reflect01};
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for c in self.sensor_areas.iter().flatten() {
+            for a in 0..2 {
+                lo[a] = lo[a].min(c[a]);
+                hi[a] = hi[a].max(c[a]);
+            }
+        }
+        let [pl, ph] = self.pitch_range_deg.unwrap_or(p.pitch_range_deg);
+        let ind_of = |u: &[f64]| Individual {
+            x: lo[0] + (hi[0] - lo[0]) * reflect01(u[0]),
+            y: lo[1] + (hi[1] - lo[1]) * reflect01(u[1]),
+            pitch: pl + (ph - pl) * reflect01(u[2]),
+            yaw: 360.0 * u[3].rem_euclid(1.0) - 180.0,
+        };
+        let start = self.random(rng, p)?;
+        let unit = |v: f64, a: f64, b: f64| if b > a { (v - a) / (b - a) } else { 0.5 };
+        let x0 = vec![
+            unit(start.x, lo[0], hi[0]),
+            unit(start.y, lo[1], hi[1]),
+            unit(start.pitch, pl, ph),
+            (start.yaw + 180.0) / 360.0,
+        ];
+        let f = |xs: &[Vec<f64>]| -> Vec<f64> {
+            xs.par_iter()
+                .map(|u| {
+                    let ind = ind_of(u);
+                    if !self.in_areas(ind.x, ind.y) {
+                        let d = self
+                            .sensor_areas
+                            .iter()
+                            .map(|a| {
+                                crate::optimize::pose_cmaes::distance_to_ring(a, [ind.x, ind.y])
+                            })
+                            .fold(f64::INFINITY, f64::min);
+                        return 1e12 + d;
+                    }
+                    let pose = self.pose(&ind, p);
+                    let hits = ground_hits(self.space, self.beams, &pose, self.grid);
+                    -self.fitness(&hits, &pose, covered, placed, p)
+                })
+                .collect()
+        };
+        let params = CmaesParams {
+            population: None,
+            sigma0: 0.3,
+            restarts: Restarts::Ipop,
+            evaluations: p.inner_evaluations,
+            ftarget: None,
+            // Fitness is counted in cells: a hundredth of one is flat.
+            tolfun: 0.01,
+            tolx: 1e-6,
+            restart_box: [0.0, 1.0],
+            restart_at_best: false,
+            seed: p.seed.wrapping_add(placed.len() as u64),
+        };
+        let r = match cmaes::minimize(&x0, &params, None, f, |_| {}, |_| true) {
+            CmaesOutcome::Done(r) => r,
+            CmaesOutcome::Stopped(_) => return Ok((None, 0)),
+        };
+        let ind = ind_of(&r.x);
+        if r.f >= 1e12 || !self.in_areas(ind.x, ind.y) {
+            return Ok((None, r.history.len()));
+        }
+        let pose = self.pose(&ind, p);
+        let hits = ground_hits(self.space, self.beams, &pose, self.grid);
+        Ok((Some((-r.f, ind, hits)), r.history.len()))
+    }
+
     fn evaluate(
         &self,
         pop: &[Individual],
@@ -828,91 +951,116 @@ impl Problem<'_> {
         };
         loop {
             let resumed = current.is_some();
-            let (mut pop, best_so_far, mut epochs) = match current.take() {
-                Some(state) => state,
-                None => {
+            // CMA-ES: one checkpoint before each added sensor; its search, seeded by the
+            // sensor's number, is run again whole on resume.
+            let (best, epochs) = if p.inner_search == InnerSearch::Cmaes {
+                if current.take().is_none() {
                     if fraction(&covered) >= p.goal || placed.len() >= p.max_sensors {
                         break;
                     }
-                    let pop: Vec<Individual> = (0..p.mu)
-                        .map(|_| self.random(&mut rng, p))
-                        .collect::<Result<_>>()?;
-                    (pop, None, 0)
-                }
-            };
-            let mut scored = self.evaluate(&pop, &covered, &placed, p);
-            // The best so far, its hits walked again (the checkpoint keeps its pose only).
-            let mut best: Option<(f64, Individual, GroundHits)> = match best_so_far {
-                None => None,
-                Some((f, ind)) => self
-                    .evaluate(&[ind], &covered, &placed, p)
-                    .pop()
-                    .map(|(_, hits)| (f, ind, hits)),
-            };
-            let mut skip_checkpoint = resumed;
-            loop {
-                if !skip_checkpoint {
                     let state = EsCheckpoint {
                         rng: rng.clone(),
                         cells,
                         covered: (0..cells as u32).filter(|&i| covered[i as usize]).collect(),
                         placed: placed.clone(),
-                        pop: pop.clone(),
-                        best: best.as_ref().map(|b| (b.0, b.1)),
-                        epochs,
+                        pop: Vec::new(),
+                        best: None,
+                        epochs: 0,
                     };
                     if !on_epoch(&state) {
                         return Ok(None);
                     }
                 }
-                skip_checkpoint = false;
-                epochs += 1;
-                let mut order: Vec<usize> = (0..pop.len()).collect();
-                order.sort_by(|&a, &b| scored[b].0.total_cmp(&scored[a].0));
-                let top = order[0];
-                if best.as_ref().is_none_or(|b| scored[top].0 > b.0) {
-                    best = Some((scored[top].0, pop[top], scored[top].1.clone()));
-                }
-                // The survivors: the mu best of the offspring (the whole population when it
-                // holds no more than mu).
-                let survivors = &order[..order.len().min(p.mu)];
-                let converged = match p.convergence {
-                    Convergence::Absolute => {
-                        scored[top].0 - scored[order[order.len() - 1]].0 < p.epsilon
-                    }
-                    Convergence::Relative => {
-                        let worst = scored[survivors[survivors.len() - 1]].0;
-                        let f = scored[top].0;
-                        f.abs() > 0.0 && (f - worst) / f.abs() < p.epsilon
+                self.cmaes_sensor(p, &covered, &placed, &mut rng)?
+            } else {
+                let (mut pop, best_so_far, mut epochs) = match current.take() {
+                    Some(state) => state,
+                    None => {
+                        if fraction(&covered) >= p.goal || placed.len() >= p.max_sensors {
+                            break;
+                        }
+                        let pop: Vec<Individual> = (0..p.mu)
+                            .map(|_| self.random(&mut rng, p))
+                            .collect::<Result<_>>()?;
+                        (pop, None, 0)
                     }
                 };
-                if converged || epochs >= p.max_epochs {
-                    break;
-                }
-                let sigma = p.sigma_decay.powi(epochs as i32);
-                pop = match p.selection {
-                    EsSelection::Truncation => {
-                        let parents: Vec<Individual> =
-                            order[..p.lambda].iter().map(|&i| pop[i]).collect();
-                        (0..p.mu)
-                            .map(|_| {
-                                let parent = parents[rng.random_range(0..parents.len())];
-                                self.mutate(&parent, &mut rng, p, sigma)
-                            })
-                            .collect()
-                    }
-                    EsSelection::Paper => {
-                        let parents: Vec<Individual> = survivors.iter().map(|&i| pop[i]).collect();
-                        let again = p.lambda.min(parents.len());
-                        parents
-                            .iter()
-                            .chain(&parents[..again])
-                            .map(|parent| self.mutate(parent, &mut rng, p, sigma))
-                            .collect()
-                    }
+                let mut scored = self.evaluate(&pop, &covered, &placed, p);
+                // The best so far, its hits walked again (the checkpoint keeps its pose only).
+                let mut best: Option<(f64, Individual, GroundHits)> = match best_so_far {
+                    None => None,
+                    Some((f, ind)) => self
+                        .evaluate(&[ind], &covered, &placed, p)
+                        .pop()
+                        .map(|(_, hits)| (f, ind, hits)),
                 };
-                scored = self.evaluate(&pop, &covered, &placed, p);
-            }
+                let mut skip_checkpoint = resumed;
+                loop {
+                    if !skip_checkpoint {
+                        let state = EsCheckpoint {
+                            rng: rng.clone(),
+                            cells,
+                            covered: (0..cells as u32).filter(|&i| covered[i as usize]).collect(),
+                            placed: placed.clone(),
+                            pop: pop.clone(),
+                            best: best.as_ref().map(|b| (b.0, b.1)),
+                            epochs,
+                        };
+                        if !on_epoch(&state) {
+                            return Ok(None);
+                        }
+                    }
+                    skip_checkpoint = false;
+                    epochs += 1;
+                    let mut order: Vec<usize> = (0..pop.len()).collect();
+                    order.sort_by(|&a, &b| scored[b].0.total_cmp(&scored[a].0));
+                    let top = order[0];
+                    if best.as_ref().is_none_or(|b| scored[top].0 > b.0) {
+                        best = Some((scored[top].0, pop[top], scored[top].1.clone()));
+                    }
+                    // The survivors: the mu best of the offspring (the whole population when it
+                    // holds no more than mu).
+                    let survivors = &order[..order.len().min(p.mu)];
+                    let converged = match p.convergence {
+                        Convergence::Absolute => {
+                            scored[top].0 - scored[order[order.len() - 1]].0 < p.epsilon
+                        }
+                        Convergence::Relative => {
+                            let worst = scored[survivors[survivors.len() - 1]].0;
+                            let f = scored[top].0;
+                            f.abs() > 0.0 && (f - worst) / f.abs() < p.epsilon
+                        }
+                    };
+                    if converged || epochs >= p.max_epochs {
+                        break;
+                    }
+                    let sigma = p.sigma_decay.powi(epochs as i32);
+                    pop = match p.selection {
+                        EsSelection::Truncation => {
+                            let parents: Vec<Individual> =
+                                order[..p.lambda].iter().map(|&i| pop[i]).collect();
+                            (0..p.mu)
+                                .map(|_| {
+                                    let parent = parents[rng.random_range(0..parents.len())];
+                                    self.mutate(&parent, &mut rng, p, sigma)
+                                })
+                                .collect()
+                        }
+                        EsSelection::Paper => {
+                            let parents: Vec<Individual> =
+                                survivors.iter().map(|&i| pop[i]).collect();
+                            let again = p.lambda.min(parents.len());
+                            parents
+                                .iter()
+                                .chain(&parents[..again])
+                                .map(|parent| self.mutate(parent, &mut rng, p, sigma))
+                                .collect()
+                        }
+                    };
+                    scored = self.evaluate(&pop, &covered, &placed, p);
+                }
+                (best, epochs)
+            };
             let Some((fitness, ind, hits)) = best else {
                 break;
             };

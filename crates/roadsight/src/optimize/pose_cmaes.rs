@@ -221,7 +221,7 @@ fn penalty(space: &SearchSpace, eval: &Evaluator<'_>, pose: &Pose) -> Option<f64
 }
 
 /// The distance from `p` to the boundary of the ring `poly`.
-fn distance_to_ring(poly: &[[f64; 2]], p: [f64; 2]) -> f64 {
+pub(crate) fn distance_to_ring(poly: &[[f64; 2]], p: [f64; 2]) -> f64 {
     (0..poly.len())
         .map(|i| {
             let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
