@@ -747,7 +747,14 @@ fn autoscoop_with_cmaes_as_its_inner_search_covers_the_target() {
     assert_eq!(run(&dir.path().join("again")), r);
     let part = dir.path().join("part");
     roadsight()
-        .args(["optimize", "--quiet", "--no-report", "--stop-after", "1", "--out"])
+        .args([
+            "optimize",
+            "--quiet",
+            "--no-report",
+            "--stop-after",
+            "1",
+            "--out",
+        ])
         .arg(&part)
         .arg(&s)
         .assert()
