@@ -400,7 +400,8 @@ fn place(
     }
     let done: Vec<crate::optimize::ga::GaResult> =
         placed.iter().filter_map(|s| s.ga.clone()).collect();
-    let budget = p.joint_evaluations.unwrap_or(p.evaluations * done.len());
+    // The joint stage's steps are its candidates: each walks every searched lidar.
+    let budget = p.joint_evaluations.unwrap_or(p.evaluations * done.len()) / done.len().max(1);
     let mut stage = Stage::new(ctx.observer, "joint", Some(budget as u64)).kept();
     let outcome = joint_stage(
         sc,
