@@ -335,9 +335,10 @@ fn place(
         .map(|s| s.label.clone())
         .collect();
     let mut stages: Vec<Option<Stage<'_>>> = labels.iter().map(|_| None).collect();
-    let (method, steps) = match searcher {
-        Searcher::Ga(p) => ("ga", p.generations),
-        Searcher::Cmaes(p) => ("cmaes", p.evaluations),
+    let method = searcher.name();
+    let steps = match searcher {
+        Searcher::Ga(p) => p.generations,
+        Searcher::Cmaes(p) => p.evaluations,
     };
     let mut saver = Saver::new(
         out,
@@ -620,10 +621,7 @@ pub fn optimize(
 ) -> Result<Output> {
     let started = Instant::now();
     let limit = ctx.limit_bytes;
-    let (method, by) = match searcher {
-        Searcher::Ga(_) => ("ga", "GA"),
-        Searcher::Cmaes(_) => ("cmaes", "CMA-ES"),
-    };
+    let (method, by) = (searcher.name(), searcher.label());
     let checkpoint = if resume.resume {
         Some(read_checkpoint(method, search_parameters(searcher)?, out)?)
     } else {

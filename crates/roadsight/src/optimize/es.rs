@@ -571,7 +571,8 @@ impl Problem<'_> {
         self.sensor_areas.iter().any(|a| inside(a, [x, y]))
     }
 
-    fn random(&self, rng: &mut Pcg64, p: &EsParams) -> Result<Individual> {
+    /// The bounding box of the sensor areas: its lowest and highest (x, y).
+    fn areas_box(&self) -> ([f64; 2], [f64; 2]) {
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for c in self.sensor_areas.iter().flatten() {
             for a in 0..2 {
@@ -579,6 +580,11 @@ impl Problem<'_> {
                 hi[a] = hi[a].max(c[a]);
             }
         }
+        (lo, hi)
+    }
+
+    fn random(&self, rng: &mut Pcg64, p: &EsParams) -> Result<Individual> {
+        let (lo, hi) = self.areas_box();
         let [pl, ph] = self.pitch_range_deg.unwrap_or(p.pitch_range_deg);
         for _ in 0..100_000 {
             let x = rng.random_range(lo[0]..=hi[0]);
@@ -736,13 +742,7 @@ impl Problem<'_> {
         rng: &mut Pcg64,
     ) -> Result<(Option<(f64, Individual, GroundHits)>, usize)> {
         use crate::optimize::cmaes::{self, CmaesOutcome, CmaesParams, Restarts, reflect01};
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for c in self.sensor_areas.iter().flatten() {
-            for a in 0..2 {
-                lo[a] = lo[a].min(c[a]);
-                hi[a] = hi[a].max(c[a]);
-            }
-        }
+        let (lo, hi) = self.areas_box();
         let [pl, ph] = self.pitch_range_deg.unwrap_or(p.pitch_range_deg);
         let ind_of = |u: &[f64]| Individual {
             x: lo[0] + (hi[0] - lo[0]) * reflect01(u[0]),
@@ -763,13 +763,10 @@ impl Problem<'_> {
                 .map(|u| {
                     let ind = ind_of(u);
                     if !self.in_areas(ind.x, ind.y) {
-                        let d = self
-                            .sensor_areas
-                            .iter()
-                            .map(|a| {
-                                crate::optimize::pose_cmaes::distance_to_ring(a, [ind.x, ind.y])
-                            })
-                            .fold(f64::INFINITY, f64::min);
+                        let d = crate::optimize::pose_cmaes::distance_to_areas(
+                            self.sensor_areas,
+                            [ind.x, ind.y],
+                        );
                         return 1e12 + d;
                     }
                     let pose = self.pose(&ind, p);

@@ -178,26 +178,12 @@ pub fn pose_of(space: &SearchSpace, u: &[f64]) -> Pose {
     for (s, &y) in space.sections.iter().zip(u) {
         v[s.component] = s.lo + (s.hi - s.lo) * reflect01(y);
     }
-    Pose {
-        x: v[0],
-        y: v[1],
-        z: v[2],
-        roll_deg: v[3],
-        pitch_deg: v[4],
-        yaw_deg: v[5],
-    }
+    Pose::from_components(v)
 }
 
 /// The point of `space` whose pose is `pose` (clamped into the box).
 pub fn unit_of(space: &SearchSpace, pose: &Pose) -> Vec<f64> {
-    let v = [
-        pose.x,
-        pose.y,
-        pose.z,
-        pose.roll_deg,
-        pose.pitch_deg,
-        pose.yaw_deg,
-    ];
+    let v = pose.components();
     space
         .sections
         .iter()
@@ -209,19 +195,22 @@ pub fn unit_of(space: &SearchSpace, pose: &Pose) -> Vec<f64> {
 /// to the nearest mount area.
 fn penalty(space: &SearchSpace, eval: &Evaluator<'_>, pose: &Pose) -> Option<f64> {
     if !space.feasible(pose) {
-        let p = [pose.x, pose.y];
-        let d = space
-            .mount_areas
-            .iter()
-            .map(|poly| distance_to_ring(poly, p))
-            .fold(f64::INFINITY, f64::min);
+        let d = distance_to_areas(&space.mount_areas, [pose.x, pose.y]);
         return Some(-(1.0 + d));
     }
     (!eval.space.contains(pose.position())).then_some(-1.0)
 }
 
+/// The distance from `p` to the nearest of the rings `areas` (their boundaries).
+pub(crate) fn distance_to_areas(areas: &[Vec<[f64; 2]>], p: [f64; 2]) -> f64 {
+    areas
+        .iter()
+        .map(|poly| distance_to_ring(poly, p))
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// The distance from `p` to the boundary of the ring `poly`.
-pub(crate) fn distance_to_ring(poly: &[[f64; 2]], p: [f64; 2]) -> f64 {
+fn distance_to_ring(poly: &[[f64; 2]], p: [f64; 2]) -> f64 {
     (0..poly.len())
         .map(|i| {
             let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);

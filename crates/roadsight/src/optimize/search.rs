@@ -283,26 +283,12 @@ impl SearchSpace {
             let n = (chromosome & s.mask()) >> s.offset;
             v[s.component] = s.lo + (s.hi - s.lo) * n as f64 / ((1u64 << s.bits) - 1) as f64;
         }
-        Pose {
-            x: v[0],
-            y: v[1],
-            z: v[2],
-            roll_deg: v[3],
-            pitch_deg: v[4],
-            yaw_deg: v[5],
-        }
+        Pose::from_components(v)
     }
 
     /// The chromosome whose pose is nearest to `pose` in every searched component.
     pub fn encode(&self, pose: &Pose) -> u64 {
-        let v = [
-            pose.x,
-            pose.y,
-            pose.z,
-            pose.roll_deg,
-            pose.pitch_deg,
-            pose.yaw_deg,
-        ];
+        let v = pose.components();
         self.sections.iter().fold(0u64, |acc, s| {
             let max = ((1u64 << s.bits) - 1) as f64;
             let n = ((v[s.component] - s.lo) / (s.hi - s.lo) * max)

@@ -59,6 +59,22 @@ pub enum Searcher {
 }
 
 impl Searcher {
+    /// Its method name in files: `ga`, `cmaes`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Searcher::Ga(_) => "ga",
+            Searcher::Cmaes(_) => "cmaes",
+        }
+    }
+
+    /// Its name in tables: `GA`, `CMA-ES`.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Searcher::Ga(_) => "GA",
+            Searcher::Cmaes(_) => "CMA-ES",
+        }
+    }
+
     /// The base seed (the `k`-th searched sensor runs with `seed + k`).
     pub fn seed(&self) -> u64 {
         match self {

@@ -43,8 +43,8 @@ impl Pose {
         [self.x, self.y, self.z]
     }
 
-    /// Whether every component is finite.
-    pub fn is_finite(&self) -> bool {
+    /// The components in search order: x, y, z, roll, pitch, yaw.
+    pub fn components(&self) -> [f64; 6] {
         [
             self.x,
             self.y,
@@ -53,8 +53,23 @@ impl Pose {
             self.pitch_deg,
             self.yaw_deg,
         ]
-        .iter()
-        .all(|v| v.is_finite())
+    }
+
+    /// The pose of [`Pose::components`].
+    pub fn from_components(v: [f64; 6]) -> Pose {
+        Pose {
+            x: v[0],
+            y: v[1],
+            z: v[2],
+            roll_deg: v[3],
+            pitch_deg: v[4],
+            yaw_deg: v[5],
+        }
+    }
+
+    /// Whether every component is finite.
+    pub fn is_finite(&self) -> bool {
+        self.components().iter().all(|v| v.is_finite())
     }
 
     /// The `world_from_sensor` rotation matrix `Rz(yaw) Ry(pitch) Rx(roll)`, row-major.

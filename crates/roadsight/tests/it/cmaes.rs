@@ -1,10 +1,7 @@
 //! CMA-ES placing lidars (`method = "cmaes"`) on the two-room site of the GA's tests, whose
 //! optimum is known: the second room.
 
-use std::path::Path;
-
-use roadsight::grid::{OccupancySpace, SpaceSpec};
-use roadsight::objective::{Beams, Evaluator, Metric};
+use roadsight::objective::{Evaluator, Metric};
 use roadsight::optimize::cmaes::CmaesState;
 use roadsight::optimize::ga::Problem;
 use roadsight::optimize::pose_cmaes::{
@@ -12,36 +9,10 @@ use roadsight::optimize::pose_cmaes::{
 };
 use roadsight::optimize::search::SearchSpace;
 use roadsight::raycast::Traversal;
-use roadsight::sensor::{Pose, SensorModel};
+use roadsight::sensor::Pose;
 
-/// Two rooms of 10 x 10 m, 3 m high, joined by a 1 m door at x = 10 m (as in `ga.rs`).
-fn two_rooms() -> OccupancySpace {
-    let spec = SpaceSpec {
-        min: [0.0, 0.0, 0.0],
-        max: [20.0, 10.0, 3.0],
-        voxel_m: 0.5,
-    };
-    let mut s = OccupancySpace::empty(spec).unwrap();
-    let [w, d, h] = s.dims();
-    for i in 0..w {
-        for j in 0..d {
-            for k in 0..h {
-                let outer = i == 0 || j == 0 || i == w - 1 || j == d - 1 || k == 0 || k == h - 1;
-                let wall = i == 20 && !(9..11).contains(&j) && k < h - 1;
-                if outer || wall {
-                    s.set_weighted([i, j, k]);
-                }
-            }
-        }
-    }
-    s
-}
-
-fn lidar() -> Beams {
-    let text = "name='small'\nkind='spinning_lidar'\nrange_m=50\nhorizontal_resolution_deg=2\n\
-                elevations_deg=[-30, -15, -5, 0, 5, 15, 30]\n";
-    Beams::new(&SensorModel::from_toml_str(text, Path::new("small.toml")).unwrap())
-}
+// The two rooms of 10 x 10 m joined by a door at x = 10 m, and the small lidar, of `ga.rs`.
+use super::ga::{lidar, two_rooms};
 
 fn search(extra: &str) -> SearchSpace {
     let t: toml::Table = toml::from_str(&format!(

@@ -11,7 +11,7 @@ use roadsight::sensor::{Pose, SensorModel};
 
 /// Two rooms of 10 x 10 m, 3 m high, joined by a 1 m door in the wall at x = 10 m; floor,
 /// ceiling and walls weighted; 0.5 m voxels.
-fn two_rooms() -> OccupancySpace {
+pub(crate) fn two_rooms() -> OccupancySpace {
     let spec = SpaceSpec {
         min: [0.0, 0.0, 0.0],
         max: [20.0, 10.0, 3.0],
@@ -33,7 +33,7 @@ fn two_rooms() -> OccupancySpace {
     s
 }
 
-fn lidar() -> Beams {
+pub(crate) fn lidar() -> Beams {
     let text = "name='small'\nkind='spinning_lidar'\nrange_m=50\nhorizontal_resolution_deg=2\n\
                 elevations_deg=[-30, -15, -5, 0, 5, 15, 30]\n";
     Beams::new(&SensorModel::from_toml_str(text, Path::new("small.toml")).unwrap())
