@@ -189,6 +189,34 @@ pub enum Command {
         #[command(subcommand)]
         source: SiteSource,
     },
+    /// Make the traffic of a site built by `site from-osm` with SUMO: DIR/fcd.xml,
+    /// DIR/traffic.csv and a [traffic] block in DIR/scenario.toml. Needs SUMO (`pip install
+    /// eclipse-sumo`, or `apt install sumo sumo-tools`).
+    Traffic {
+        /// The site's folder (site.osm and scenario.toml, as `site from-osm` writes them).
+        dir: PathBuf,
+        /// Seconds of traffic.
+        #[arg(long, default_value_t = 120.0)]
+        duration: f64,
+        /// The seed of SUMO and its trip generator.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Cars inserted per hour over the network.
+        #[arg(long, default_value_t = 1200.0)]
+        vehicles_per_hour: f64,
+        /// Bicycles inserted per hour.
+        #[arg(long, default_value_t = 200.0)]
+        bicycles_per_hour: f64,
+        /// Pedestrians inserted per hour.
+        #[arg(long, default_value_t = 1200.0)]
+        pedestrians_per_hour: f64,
+        /// Frames per second in traffic.csv.
+        #[arg(long, default_value_t = 10.0)]
+        rate: f64,
+        /// SUMO's simulation step in seconds.
+        #[arg(long, default_value_t = 0.1)]
+        step: f64,
+    },
     /// Write a synthetic site.
     Generate {
         /// Which site.

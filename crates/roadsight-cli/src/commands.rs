@@ -281,6 +281,28 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 site::LocalSite::new(&source, scenario.voxel, &scenario.model, scenario.count);
             site::from_cityjson(&file, lod, bbox.as_deref(), spacing, &ground, &how, &out)?
         }
+        Command::Traffic {
+            dir,
+            duration,
+            seed,
+            vehicles_per_hour,
+            bicycles_per_hour,
+            pedestrians_per_hour,
+            rate,
+            step,
+        } => jobs::traffic::make_traffic(
+            &dir,
+            &jobs::traffic::TrafficOpts {
+                duration_s: duration,
+                seed,
+                vehicles_per_hour,
+                bicycles_per_hour,
+                pedestrians_per_hour,
+                rate_hz: rate,
+                step_s: step,
+            },
+            ctx,
+        )?,
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => jobs::evaluate::generate(seed, &out, ctx)?,

@@ -54,5 +54,6 @@ pub mod scenario;
 pub mod sensor;
 pub mod site;
 pub mod synth;
+pub mod traffic;
 
 pub use error::{Error, Result};

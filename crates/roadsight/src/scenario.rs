@@ -72,6 +72,7 @@ struct RawScenario {
     target_areas: Vec<RawArea>,
     #[serde(default)]
     sensor_areas: Vec<RawArea>,
+    traffic: Option<crate::traffic::RawTraffic>,
 }
 
 #[derive(Deserialize)]
@@ -189,6 +190,8 @@ pub struct Scenario {
     pub sensor_areas: Vec<Vec<[f64; 2]>>,
     /// Where the site frame sits on the Earth (`[site] origin`), if stated.
     pub origin: Option<crate::geo::Origin>,
+    /// The road users (`[traffic]`), if any: where they come from and the metrics' settings.
+    pub traffic: Option<crate::traffic::TrafficSpec>,
 }
 
 impl Scenario {
@@ -362,9 +365,23 @@ impl Scenario {
             }
             Ok(out)
         };
+        let traffic = raw
+            .traffic
+            .map(|t| crate::traffic::TrafficSpec::from_raw(t, dir))
+            .transpose()?;
+        if raw.evaluation.metric.needs_traffic() && traffic.is_none() {
+            return Err(Error::field(
+                "evaluation.metric",
+                format!(
+                    "`{}` scores road users: add a `[traffic]` table with `path = \"traffic.csv\"` or `fcd = \"fcd.xml\"` (`roadsight traffic DIR` makes them with SUMO)",
+                    raw.evaluation.metric.name()
+                ),
+            ));
+        }
         let target_areas = areas(raw.target_areas, "target_areas")?;
         let sensor_areas = areas(raw.sensor_areas, "sensor_areas")?;
         Ok(Scenario {
+            traffic,
             origin,
             target_areas,
             sensor_areas,

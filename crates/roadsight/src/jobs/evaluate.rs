@@ -247,10 +247,14 @@ pub fn evaluate(sc: &Scenario, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Outp
             sc.path.display()
         )));
     }
-    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let model = super::traffic::load(sc, &space)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric.static_part());
     let placed: Vec<(&Beams, Pose)> = f.beams.iter().zip(&f.poses).map(|(b, p)| (b, *p)).collect();
     let t = Instant::now();
     let r = eval.evaluate(&placed);
+    let traffic = model
+        .as_ref()
+        .map(|m| super::traffic::summarize(sc, &space, m, &placed));
     let elapsed_ms = t.elapsed().as_secs_f64() * 1e3;
     let mut said = String::new();
     if let Some(out) = out {
@@ -267,6 +271,7 @@ pub fn evaluate(sc: &Scenario, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Outp
                     gain: r.gain[i],
                 })
                 .collect(),
+            traffic: traffic.clone(),
         };
         crate::fsutil::write_file(&out.join("result.json"), to_json_file(&file)?.as_bytes())?;
         let name = metric_title(sc.metric);
@@ -308,6 +313,7 @@ pub fn evaluate(sc: &Scenario, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Outp
                 gain: r.gain[i],
             })
             .collect(),
+        traffic: traffic.clone(),
         load_ms,
         elapsed_ms,
     }));
@@ -354,6 +360,10 @@ pub fn evaluate(sc: &Scenario, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Outp
         String::new(),
     ]);
     s += &t.render();
+    if let Some(tr) = &traffic {
+        s.push('\n');
+        s += &tr.lines();
+    }
     s += &format!(
         "\nmap read and voxelised in {load_ms:.0} ms, sensors walked in {elapsed_ms:.1} ms\n{said}"
     );
@@ -391,7 +401,7 @@ pub fn evaluate_poses(
     let eval = Evaluator::new(&space, sc.traversal, sc.metric);
     let placed: Vec<(&Beams, Pose)> = f.beams.iter().zip(&f.poses).map(|(b, p)| (b, *p)).collect();
     let fixed = eval.union_of(&placed);
-    let base = fixed.count_ones();
+    let base = fixed.value;
     let beams = Beams::new(&model);
     let t = Instant::now();
     let scores = eval.score_all(&fixed, &beams, &poses);

@@ -29,6 +29,7 @@ pub mod placement;
 pub mod report;
 pub mod site;
 pub mod text;
+pub mod traffic;
 
 /// Where a job stands, handed to [`Observer::progress`].
 #[derive(Debug, Clone, PartialEq)]

@@ -628,13 +628,28 @@ pub fn optimize(
         None
     };
     let (space, _load_ms) = load(sc, limit)?;
-    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let model = super::traffic::load(sc, &space)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric).with_traffic(model.as_ref());
     super::create_dir(out)?;
     let (placed, joint) = match place(sc, eval, searcher, ctx, out, checkpoint, resume)? {
         Ok(placed) => placed,
         Err(so_far) => return Ok(stopped(sc, out, ctx.observer, so_far)),
     };
-    let r = sequential::evaluate(eval, sc, &placed);
+    // The `lo` fields keep the static LO (or surface) whatever the metric.
+    let lo_eval = Evaluator::new(&space, sc.traversal, sc.metric.static_part());
+    let r = sequential::evaluate(lo_eval, sc, &placed);
+    let beams: Vec<Beams> = placed
+        .iter()
+        .map(|s| Beams::new(&sc.sensors[s.index].model))
+        .collect();
+    let traffic = model.as_ref().map(|m| {
+        let set: Vec<(&Beams, crate::sensor::Pose)> = beams
+            .iter()
+            .zip(&placed)
+            .map(|(b, s)| (b, s.pose))
+            .collect();
+        super::traffic::summarize(sc, &space, m, &set)
+    });
     let elapsed_s = started.elapsed().as_secs_f64();
     let evaluations: usize = placed
         .iter()
@@ -669,9 +684,10 @@ pub fn optimize(
         joint: joint.clone(),
         robustness: super::placement::robustness_lo(
             sc,
-            eval,
+            lo_eval,
             placed.iter().map(|s| (s.index, s.label.clone(), s.pose)),
         ),
+        traffic: traffic.clone(),
         elapsed_s,
     };
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
@@ -720,10 +736,6 @@ pub fn optimize(
         ]);
         t.row(row);
     }
-    let beams: Vec<Beams> = placed
-        .iter()
-        .map(|s| Beams::new(&sc.sensors[s.index].model))
-        .collect();
     let rep = ga_report(
         sc,
         &placed,
@@ -780,7 +792,7 @@ pub fn optimize(
     );
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
     let summary = format!(
-        "{}\nall together: {name} {} ({:.2} % of {} voxels){}; {} poses walked in {:.1} s (seed {})\nwrote {} and {}\n{said}",
+        "{}\nall together: {name} {} ({:.2} % of {} voxels){}; {} poses walked in {:.1} s (seed {})\n{}wrote {} and {}\n{said}",
         t.render(),
         thousands(r.total),
         percent(r.total, &space),
@@ -793,6 +805,11 @@ pub fn optimize(
         thousands(evaluations),
         elapsed_s,
         searcher.seed(),
+        traffic.as_ref().map_or(String::new(), |t| format!(
+            "optimised for {}; {}",
+            sc.metric.name(),
+            t.lines()
+        )),
         out.join("result.json").display(),
         out.join("history.csv").display(),
     );

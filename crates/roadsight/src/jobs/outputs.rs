@@ -115,6 +115,10 @@ pub struct GaRun {
     pub joint: Option<Joint>,
     /// How the sensors back each other up.
     pub robustness: RobustnessOut,
+    /// The road users and what the placement sees of them, when the scenario has `[traffic]`
+    /// (its `metric` may be `road_users_seen` or `traffic_entropy`; `lo` stays the static LO).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub traffic: Option<super::traffic::TrafficResult>,
     /// Seconds the run took.
     pub elapsed_s: f64,
 }
@@ -480,6 +484,9 @@ pub struct EvaluateRun {
     pub lo_percent: f64,
     /// Each sensor.
     pub sensors: Vec<EvaluatedSensor>,
+    /// The road users and what the sensors see of them, when the scenario has `[traffic]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub traffic: Option<super::traffic::TrafficResult>,
     /// Milliseconds to read and voxelise the map.
     pub load_ms: f64,
     /// Milliseconds to walk the sensors.
@@ -513,6 +520,9 @@ pub struct EvaluateFile {
     pub lo: usize,
     /// Each sensor.
     pub sensors: Vec<EvaluateFileSensor>,
+    /// The road users and what the sensors see of them, when the scenario has `[traffic]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub traffic: Option<super::traffic::TrafficResult>,
 }
 
 /// One sensor of [`EvaluateFile`].

@@ -274,7 +274,8 @@ pub fn place_lo(
         .map(|(b, (_, _, pose))| (b, *pose))
         .collect();
     let fixed_union = eval.union_of(&fixed_pairs);
-    let fixed_lo = fixed_union.count_ones() as u64;
+    let fixed_lo = fixed_union.value as u64;
+    let fixed_union = fixed_union.voxels;
     let cands = lo_candidates(sc, space, p)?;
     let pairs: Vec<(&Beams, Pose)> = cands
         .of

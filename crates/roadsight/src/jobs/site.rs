@@ -34,6 +34,9 @@ pub fn parse_center(s: &str) -> Result<Origin> {
     Ok(o)
 }
 
+/// How far beyond the site `site.osm` reaches, metres on every side.
+pub const CUT_MARGIN_M: f64 = 150.0;
+
 /// Writes the site's files into `out`.
 #[allow(clippy::too_many_arguments)]
 pub fn from_osm(
@@ -91,6 +94,14 @@ pub fn from_osm(
         );
     }
     crate::fsutil::write_file(&out.join("poles.csv"), csv.as_bytes())?;
+    // The OpenStreetMap cut, as XML, for `roadsight traffic` (netconvert reads XML, not PBF):
+    // the site widened by CUT_MARGIN_M, so that traffic enters it from the streets around.
+    site::osm::write_cut_xml(
+        &osm,
+        &origin,
+        radius_m + CUT_MARGIN_M,
+        &out.join("site.osm"),
+    )?;
     let top = s.points.iter().map(|p| p[2]).fold(0.0f64, f64::max);
     let sensors_toml = if s.mounts.is_empty() {
         ctx.observer.note(&format!(
@@ -147,7 +158,7 @@ pub fn from_osm(
     let volume: f64 = s.buildings.iter().map(|(a, h)| a * h).sum();
     let summary = format!(
         "site of {:.0} x {:.0} m around {:.6}, {:.6}: {} ({} m3), {}, {}, {}; {} points\n\
-         wrote site.laz, roads.geojson, poles.csv, poles.geojson, scenario.toml and preview.png in {} ({:.1} s)\n\
+         wrote site.laz, roads.geojson, poles.csv, poles.geojson, site.osm, scenario.toml and preview.png in {} ({:.1} s)\n\
          next: roadsight optimize {} --out {}\n",
         2.0 * radius_m,
         2.0 * radius_m,
@@ -171,6 +182,7 @@ pub fn from_osm(
             "roads.geojson",
             "poles.csv",
             "poles.geojson",
+            "site.osm",
             "scenario.toml",
             "preview.png",
         ],

@@ -87,9 +87,10 @@ pub fn pose_cells(p: &crate::sensor::Pose) -> [String; 6] {
 
 /// What a metric counts, as a column title: `LO` or `surface`.
 pub fn metric_title(metric: crate::objective::Metric) -> &'static str {
-    if metric == crate::objective::Metric::Lo {
-        "LO"
-    } else {
+    // The traffic metrics keep the static LO in the `lo` fields.
+    if metric == crate::objective::Metric::Surface {
         "surface"
+    } else {
+        "LO"
     }
 }

@@ -18,6 +18,8 @@ use crate::raycast::horizon::{Horizon, TileTops};
 use crate::raycast::packet::{self, LANES, Packet};
 use crate::raycast::{self, Ray, Traversal};
 use crate::sensor::{Pose, SensorKind, SensorModel, rotate};
+use crate::traffic::TrafficModel;
+use crate::traffic::seen::{self, Scene, SeenBuffers};
 
 /// Which voxels a beam contributes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -28,6 +30,12 @@ pub enum Metric {
     Lo,
     /// The first-hit voxel only.
     Surface,
+    /// LO's voxels, each weighted by the entropy of its occupancy by road users (after Hu et
+    /// al.'s S-MIG; [`crate::traffic::occupancy`]), in millibits.
+    TrafficEntropy,
+    /// The (frame, road user) pairs seen, road users hiding one another
+    /// ([`crate::traffic::seen`]).
+    RoadUsersSeen,
 }
 
 impl Metric {
@@ -36,7 +44,29 @@ impl Metric {
         match self {
             Metric::Lo => "lo",
             Metric::Surface => "surface",
+            Metric::TrafficEntropy => "traffic_entropy",
+            Metric::RoadUsersSeen => "road_users_seen",
         }
+    }
+
+    /// Whether the metric scores road users, so that the scenario needs `[traffic]`.
+    pub fn needs_traffic(self) -> bool {
+        matches!(self, Metric::TrafficEntropy | Metric::RoadUsersSeen)
+    }
+
+    /// The metric of the `lo` fields of results: the metric itself for `lo` and `surface`, LO
+    /// for the traffic metrics (whose own values are reported beside).
+    pub fn static_part(self) -> Metric {
+        if self == Metric::Surface {
+            Metric::Surface
+        } else {
+            Metric::Lo
+        }
+    }
+
+    /// Whether the beams' traversed voxels (LO's set) are walked, rather than their hits only.
+    pub fn walks_paths(self) -> bool {
+        self != Metric::Surface
     }
 }
 
@@ -137,6 +167,9 @@ const HORIZON_BEAMS_PER_TILE: usize = 4;
 pub struct Scratch {
     bufs: WalkBuffers,
     set: BitGrid,
+    seen: SeenBuffers,
+    points: Vec<u16>,
+    touched: Vec<u32>,
 }
 
 impl Scratch {
@@ -145,6 +178,9 @@ impl Scratch {
         Scratch {
             bufs: WalkBuffers::default(),
             set: BitGrid::new(space.voxel_count()),
+            seen: SeenBuffers::default(),
+            points: Vec::new(),
+            touched: Vec::new(),
         }
     }
 }
@@ -160,6 +196,20 @@ pub struct Evaluator<'a> {
     pub metric: Metric,
     /// Which implementation walks the beams.
     pub kernel: Kernel,
+    /// The road users, for the traffic metrics (without them those count as LO).
+    pub traffic: Option<&'a TrafficModel>,
+}
+
+/// What the fixed sensors of a sequential placement already give: their voxel set and, for
+/// `road_users_seen`, their points on each (frame, road user) pair; `value` is their score.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Fixed {
+    /// The union of their voxel sets.
+    pub voxels: BitGrid,
+    /// Their beams on each pair (`road_users_seen` only; empty otherwise).
+    pub points: Vec<u16>,
+    /// Their value under the evaluator's metric.
+    pub value: usize,
 }
 
 /// The result of scoring a set of sensors together.
@@ -192,7 +242,79 @@ impl<'a> Evaluator<'a> {
             traversal,
             metric,
             kernel: Kernel::from_env(),
+            traffic: None,
         }
+    }
+
+    /// The same evaluator scoring against `traffic` (for the traffic metrics).
+    pub fn with_traffic(self, traffic: Option<&'a TrafficModel>) -> Evaluator<'a> {
+        Evaluator { traffic, ..self }
+    }
+
+    /// The value of a voxel set under the metric: its size, or its entropy weight.
+    pub fn value(&self, set: &BitGrid) -> usize {
+        match (self.metric, self.traffic) {
+            (Metric::TrafficEntropy, Some(t)) => t.weights.sum_over(set),
+            _ => set.count_ones(),
+        }
+    }
+
+    fn value_union(&self, a: &BitGrid, b: &BitGrid) -> usize {
+        match (self.metric, self.traffic) {
+            (Metric::TrafficEntropy, Some(t)) => t.weights.sum_over_union(a, b),
+            _ => a.count_union(b),
+        }
+    }
+
+    /// The road users when the metric is `road_users_seen` and they are known.
+    fn seen_scene(&self) -> Option<&'a Scene> {
+        match (self.metric, self.traffic) {
+            (Metric::RoadUsersSeen, Some(t)) => Some(&t.scene),
+            _ => None,
+        }
+    }
+
+    /// Adds one sensor's beams on each (frame, road user) pair to `points` (one per pair of
+    /// the traffic), `touched` receiving the pairs that had none; nothing without traffic.
+    pub fn points_into(
+        &self,
+        beams: &Beams,
+        pose: &Pose,
+        bufs: &mut SeenBuffers,
+        points: &mut Vec<u16>,
+        touched: &mut Vec<u32>,
+    ) {
+        let Some(t) = self.traffic else { return };
+        points.resize(t.scene.pairs(), 0);
+        seen::points_on(
+            self.space,
+            self.traversal,
+            self.kernel,
+            &t.scene,
+            beams,
+            pose,
+            bufs,
+            points,
+            touched,
+        );
+    }
+
+    /// Each sensor's beams on each pair (`road_users_seen`), in parallel.
+    pub fn points_of(&self, sensors: &[(&Beams, Pose)]) -> Vec<Vec<u16>> {
+        sensors
+            .par_iter()
+            .map(|(b, p)| {
+                let mut points = Vec::new();
+                self.points_into(
+                    b,
+                    p,
+                    &mut SeenBuffers::default(),
+                    &mut points,
+                    &mut Vec::new(),
+                );
+                points
+            })
+            .collect()
     }
 
     /// The same evaluator with another kernel.
@@ -236,7 +358,7 @@ impl<'a> Evaluator<'a> {
             && fan::applies(self.space, origin)
             && let Some(f) = &beams.fan
         {
-            let record = self.metric == Metric::Lo;
+            let record = self.metric.walks_paths();
             fan::cover(
                 self.space,
                 f,
@@ -251,7 +373,7 @@ impl<'a> Evaluator<'a> {
             return;
         }
         if kernel == "avx512" || kernel == "avx2" {
-            let record = self.metric == Metric::Lo;
+            let record = self.metric.walks_paths();
             // Beams that can meet no weighted voxel any more stop there (horizon.rs): worth its
             // table when the beams far outnumber the tiles it is built from.
             let [tx, ty] = TileTops::dims_of(self.space);
@@ -302,13 +424,12 @@ impl<'a> Evaluator<'a> {
     /// Marks what a beam that hit contributes: its path (LO) or its hit (surface).
     #[inline]
     fn mark(&self, path: impl IntoIterator<Item = u32>, hit: u32, out: &mut BitGrid) {
-        match self.metric {
-            Metric::Lo => {
-                for i in path {
-                    out.set(i as usize);
-                }
+        if self.metric.walks_paths() {
+            for i in path {
+                out.set(i as usize);
             }
-            Metric::Surface => out.set(hit as usize),
+        } else {
+            out.set(hit as usize);
         }
     }
 
@@ -322,13 +443,33 @@ impl<'a> Evaluator<'a> {
     /// Scores sensors together: the value of the union, each one's value alone and its gain.
     /// The sensors are walked in parallel; the result does not depend on the thread count.
     pub fn evaluate(&self, sensors: &[(&Beams, Pose)]) -> Evaluation {
+        if let Some(scene) = self.seen_scene() {
+            let each = self.points_of(sensors);
+            let sum = |skip: Option<usize>| -> Vec<u16> {
+                let mut out = vec![0u16; scene.pairs()];
+                for (j, p) in each.iter().enumerate() {
+                    if Some(j) != skip {
+                        for (o, v) in out.iter_mut().zip(p) {
+                            *o = o.saturating_add(*v);
+                        }
+                    }
+                }
+                out
+            };
+            let total = scene.seen(&sum(None));
+            let alone = each.iter().map(|p| scene.seen(p)).collect();
+            let gain = (0..each.len())
+                .map(|i| total - scene.seen(&sum(Some(i))))
+                .collect();
+            return Evaluation { total, alone, gain };
+        }
         let sets: Vec<BitGrid> = sensors.par_iter().map(|(b, p)| self.cover(b, p)).collect();
         let mut union = BitGrid::new(self.space.voxel_count());
         for s in &sets {
             union.union_with(s);
         }
-        let total = union.count_ones();
-        let alone = sets.iter().map(BitGrid::count_ones).collect();
+        let total = self.value(&union);
+        let alone = sets.iter().map(|s| self.value(s)).collect();
         let gain = (0..sets.len())
             .into_par_iter()
             .map(|i| {
@@ -338,59 +479,125 @@ impl<'a> Evaluator<'a> {
                         others.union_with(s);
                     }
                 }
-                total - others.count_ones()
+                total - self.value(&others)
             })
             .collect();
         Evaluation { total, alone, gain }
     }
 
-    /// The union of the voxel sets of `sensors`: the fixed part of a sequential placement.
-    pub fn union_of(&self, sensors: &[(&Beams, Pose)]) -> BitGrid {
-        let mut union = BitGrid::new(self.space.voxel_count());
+    /// What `sensors` give together: the fixed part of a sequential placement.
+    pub fn union_of(&self, sensors: &[(&Beams, Pose)]) -> Fixed {
+        let mut voxels = BitGrid::new(self.space.voxel_count());
         let mut bufs = WalkBuffers::default();
+        let mut points = Vec::new();
+        let mut seen = SeenBuffers::default();
+        let mut touched = Vec::new();
         for (b, p) in sensors {
-            self.cover_into(b, p, &mut bufs, &mut union);
+            self.cover_into(b, p, &mut bufs, &mut voxels);
+            if self.seen_scene().is_some() {
+                self.points_into(b, p, &mut seen, &mut points, &mut touched);
+            }
         }
-        union
+        let value = match self.seen_scene() {
+            Some(scene) => {
+                points.resize(scene.pairs(), 0);
+                scene.seen(&points)
+            }
+            None => self.value(&voxels),
+        };
+        Fixed {
+            voxels,
+            points,
+            value,
+        }
     }
 
-    /// Scores one candidate pose beside the fixed sensors whose union is `fixed`.
+    /// The candidate's own points (in `scratch.points`, the touched pairs listed) scored beside
+    /// the fixed sensors' points: (alone, total).
+    fn seen_with(&self, scene: &Scene, fixed: &Fixed, scratch: &mut Scratch) -> (usize, usize) {
+        let mut alone = 0;
+        let mut added = 0;
+        for &p in &scratch.touched {
+            let p = p as usize;
+            let need = scene.min_points[p];
+            let own = scratch.points[p];
+            let before = fixed.points.get(p).copied().unwrap_or(0);
+            if own >= need {
+                alone += 1;
+            }
+            if before < need && before.saturating_add(own) >= need {
+                added += 1;
+            }
+            scratch.points[p] = 0;
+        }
+        scratch.touched.clear();
+        (alone, fixed.value + added)
+    }
+
+    /// Scores one candidate pose beside the fixed sensors `fixed`.
     pub fn score_with(
         &self,
-        fixed: &BitGrid,
+        fixed: &Fixed,
         beams: &Beams,
         pose: &Pose,
         scratch: &mut Scratch,
     ) -> PoseScore {
+        if let Some(scene) = self.seen_scene() {
+            let Scratch {
+                seen,
+                points,
+                touched,
+                ..
+            } = scratch;
+            self.points_into(beams, pose, seen, points, touched);
+            let (alone, total) = self.seen_with(scene, fixed, scratch);
+            return PoseScore {
+                alone,
+                total,
+                gain: total - fixed.value,
+            };
+        }
         scratch.set.clear();
         self.cover_into(beams, pose, &mut scratch.bufs, &mut scratch.set);
-        let alone = scratch.set.count_ones();
-        let total = scratch.set.count_union(fixed);
+        let alone = self.value(&scratch.set);
+        let total = self.value_union(&scratch.set, &fixed.voxels);
         PoseScore {
             alone,
             total,
-            gain: total - fixed.count_ones(),
+            gain: total - fixed.value,
         }
     }
 
-    /// The value of several sensors together beside the fixed sensors' union `fixed`.
+    /// The value of several sensors together beside the fixed sensors `fixed`.
     pub fn score_set_with(
         &self,
-        fixed: &BitGrid,
+        fixed: &Fixed,
         sensors: &[(&Beams, Pose)],
         scratch: &mut Scratch,
     ) -> usize {
+        if let Some(scene) = self.seen_scene() {
+            for (b, p) in sensors {
+                let Scratch {
+                    seen,
+                    points,
+                    touched,
+                    ..
+                } = &mut *scratch;
+                self.points_into(b, p, seen, points, touched);
+            }
+            return self.seen_with(scene, fixed, scratch).1;
+        }
         scratch.set.clear();
         for (b, p) in sensors {
             self.cover_into(b, p, &mut scratch.bufs, &mut scratch.set);
         }
-        scratch.set.count_union(fixed)
+        self.value_union(&scratch.set, &fixed.voxels)
     }
 
     /// Scores every candidate pose on its own beside the fixed sensors' union `fixed`, in
     /// parallel (one [`Scratch`] per worker). Results are in the order of `poses` and do not
     /// depend on the thread count.
-    pub fn score_all(&self, fixed: &BitGrid, beams: &Beams, poses: &[Pose]) -> Vec<PoseScore> {
+    pub fn score_all(&self, fixed: &Fixed, beams: &Beams, poses: &[Pose]) -> Vec<PoseScore> {
         poses
             .par_iter()
             .map_init(

@@ -37,8 +37,7 @@ use super::cmaes::{
 };
 use super::ga::{GaResult, Generation, Problem};
 use super::search::SearchSpace;
-use crate::grid::BitGrid;
-use crate::objective::{Beams, Evaluator, Scratch};
+use crate::objective::{Beams, Evaluator, Fixed, Scratch};
 use crate::sensor::Pose;
 use crate::{Error, Result};
 
@@ -359,7 +358,7 @@ pub enum JointOutcome {
 /// union; `sequential_lo` is the LO of the starting poses.
 pub fn place_joint(
     eval: Evaluator<'_>,
-    fixed: &BitGrid,
+    fixed: &Fixed,
     sensors: &[JointSensor<'_>],
     p: &PoseCmaes,
     start: Option<CmaesState>,

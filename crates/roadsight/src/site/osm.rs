@@ -316,3 +316,117 @@ pub fn read_xml(text: &str, path: &Path) -> Result<Osm> {
     }
     Ok(osm)
 }
+
+/// `s` escaped for an XML attribute value.
+fn xml_escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\n' => out.push_str("&#10;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Writes the part of `osm` within the square of half side `half_m` around `origin` as OSM XML
+/// (API 0.6, what `netconvert --osm-files` reads): every way with a node inside, with all its
+/// nodes (complete ways, as `osmium extract --strategy complete_ways` cuts), and the tagged
+/// nodes inside. Relations are left out: SUMO builds its roads from the ways. Elements are in
+/// id order, so the file depends only on the data.
+///
+/// # Errors
+/// [`Error::Write`] when the file cannot be written.
+pub fn write_cut_xml(
+    osm: &Osm,
+    origin: &crate::geo::Origin,
+    half_m: f64,
+    path: &Path,
+) -> Result<usize> {
+    use std::fmt::Write as _;
+    let inside = |ll: &[f64; 2]| {
+        let p = origin.to_site(ll[0], ll[1]);
+        p[0].abs() <= half_m && p[1].abs() <= half_m
+    };
+    let mut ways: Vec<&Way> = osm
+        .ways
+        .iter()
+        .filter(|w| {
+            w.refs
+                .iter()
+                .any(|r| osm.nodes.get(r).is_some_and(|ll| inside(ll)))
+        })
+        .collect();
+    ways.sort_by_key(|w| w.id);
+    let mut nodes: Vec<i64> = ways.iter().flat_map(|w| w.refs.iter().copied()).collect();
+    nodes.extend(
+        osm.node_tags
+            .keys()
+            .filter(|id| osm.nodes.get(id).is_some_and(|ll| inside(ll))),
+    );
+    nodes.sort_unstable();
+    nodes.dedup();
+    let tags_xml = |s: &mut String, t: &Tags| {
+        let mut keys: Vec<&String> = t.keys().collect();
+        keys.sort();
+        for k in keys {
+            let _ = writeln!(
+                s,
+                "    <tag k=\"{}\" v=\"{}\"/>",
+                xml_escape(k),
+                xml_escape(&t[k])
+            );
+        }
+    };
+    let (lo, hi) = (
+        origin.to_wgs84(-half_m, -half_m),
+        origin.to_wgs84(half_m, half_m),
+    );
+    let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        s,
+        "<osm version=\"0.6\" generator=\"roadsight\">\n  <bounds minlat=\"{:.7}\" minlon=\"{:.7}\" maxlat=\"{:.7}\" maxlon=\"{:.7}\"/>",
+        lo[1], lo[0], hi[1], hi[0]
+    );
+    let mut written = 0;
+    for id in &nodes {
+        let Some(ll) = osm.nodes.get(id) else {
+            continue;
+        };
+        written += 1;
+        match osm.node_tags.get(id).filter(|t| !t.is_empty()) {
+            None => {
+                let _ = writeln!(
+                    s,
+                    "  <node id=\"{id}\" lat=\"{:.7}\" lon=\"{:.7}\"/>",
+                    ll[1], ll[0]
+                );
+            }
+            Some(t) => {
+                let _ = writeln!(
+                    s,
+                    "  <node id=\"{id}\" lat=\"{:.7}\" lon=\"{:.7}\">",
+                    ll[1], ll[0]
+                );
+                tags_xml(&mut s, t);
+                s.push_str("  </node>\n");
+            }
+        }
+    }
+    for w in &ways {
+        let _ = writeln!(s, "  <way id=\"{}\">", w.id);
+        for r in w.refs.iter().filter(|r| osm.nodes.contains_key(r)) {
+            let _ = writeln!(s, "    <nd ref=\"{r}\"/>");
+        }
+        tags_xml(&mut s, &w.tags);
+        s.push_str("  </way>\n");
+    }
+    s.push_str("</osm>\n");
+    crate::fsutil::write_file(path, s.as_bytes())?;
+    Ok(written + ways.len())
+}

@@ -39,8 +39,7 @@ use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
 use rayon::prelude::*;
 
-use crate::grid::BitGrid;
-use crate::objective::{Beams, Evaluator, Scratch};
+use crate::objective::{Beams, Evaluator, Fixed, Scratch};
 use crate::optimize::search::SearchSpace;
 use crate::sensor::Pose;
 use crate::{Error, Result};
@@ -244,7 +243,7 @@ pub struct Problem<'a> {
     /// Walks the beams.
     pub evaluator: Evaluator<'a>,
     /// The union of the fixed sensors' voxel sets.
-    pub fixed: &'a BitGrid,
+    pub fixed: &'a Fixed,
     /// The model of the sensor being placed.
     pub beams: &'a Beams,
     /// Its search space.
