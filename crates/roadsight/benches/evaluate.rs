@@ -62,7 +62,7 @@ fn one_pose(c: &mut Criterion) {
                 continue;
             }
             let eval = Evaluator::new(&space, traversal, metric).with_kernel(kernel);
-            let fixed = roadsight::grid::BitGrid::new(space.voxel_count());
+            let fixed = eval.union_of(&[]);
             let mut scratch = Scratch::new(&space);
             group.bench_function(
                 format!("{name}/{}/{}/{kname}", metric.name(), traversal.name()),
@@ -81,7 +81,7 @@ fn one_pose(c: &mut Criterion) {
     group.throughput(Throughput::Elements(beams.dirs.len() as u64));
     for (kernel, kname) in [(Kernel::Plain, "plain"), (Kernel::Auto, "fast")] {
         let eval = Evaluator::new(&space, Traversal::Exact, Metric::Lo).with_kernel(kernel);
-        let fixed = roadsight::grid::BitGrid::new(space.voxel_count());
+        let fixed = eval.union_of(&[]);
         let mut scratch = Scratch::new(&space);
         group.bench_function(format!("pandar40p-tilted/lo/exact/{kname}"), |b| {
             b.iter(|| eval.score_with(&fixed, &beams, &tilted, &mut scratch))

@@ -4,7 +4,6 @@
 //!
 //! `cargo build --release -p roadsight --example levelpose`
 //! `valgrind --tool=cachegrind --cache-sim=no target/release/examples/levelpose [lo|surface] [tilted]`
-use roadsight::grid::BitGrid;
 use roadsight::objective::{Beams, Evaluator, Kernel, Metric, Scratch};
 use roadsight::raycast::Traversal;
 use roadsight::sensor::{Pose, preset};
@@ -27,8 +26,8 @@ fn main() -> roadsight::Result<()> {
     } else {
         Pose::at(x, y, z)
     };
-    let fixed = BitGrid::new(space.voxel_count());
     let eval = Evaluator::new(&space, Traversal::Exact, metric).with_kernel(Kernel::Auto);
+    let fixed = eval.union_of(&[]);
     let mut scratch = Scratch::new(&space);
     for _ in 0..3 {
         let score = eval.score_with(&fixed, &beams, &pose, &mut scratch);

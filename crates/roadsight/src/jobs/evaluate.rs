@@ -398,7 +398,8 @@ pub fn evaluate_poses(
         scenario::check_inside(&space, p, &format!("{}, line {line}", poses_path.display()))?;
     }
     let f = fixed_sensors(sc, &space)?;
-    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let users = super::traffic::load(sc, &space)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric).with_traffic(users.as_ref());
     let placed: Vec<(&Beams, Pose)> = f.beams.iter().zip(&f.poses).map(|(b, p)| (b, *p)).collect();
     let fixed = eval.union_of(&placed);
     let base = fixed.value;

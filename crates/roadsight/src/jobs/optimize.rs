@@ -902,7 +902,8 @@ pub fn sweep(
     }
     let started = Instant::now();
     let (space, _) = load(sc, limit)?;
-    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let users = super::traffic::load(sc, &space)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric).with_traffic(users.as_ref());
     let runs: Vec<(f64, f64, u64)> = crossover
         .iter()
         .flat_map(|&c| {

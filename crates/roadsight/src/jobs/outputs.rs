@@ -330,6 +330,11 @@ pub struct LoPlacementRun {
     /// Without `goal_lo`: no selection of the same count reaches more LO over the candidates.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub upper_bound: Option<f64>,
+    /// The road users and what the placement sees of them, when the scenario has `[traffic]`.
+    /// With `metric = "road_users_seen"` or `"traffic_entropy"` the values above (`lo`,
+    /// `discrete_lo`, the bounds) are in the metric's units: pairs seen, or millibits.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub traffic: Option<super::traffic::TrafficResult>,
 }
 
 /// A sensor of [`LoPlacementRun`].

@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use crate::grid::{BitGrid, OccupancySpace};
 use crate::objective::coverage::GroundGrid;
-use crate::objective::{Beams, Evaluator};
+use crate::objective::{Beams, Evaluator, Scratch};
 use crate::optimize::es::{EsParams, cluster};
 use crate::optimize::search::SearchSpace;
 use crate::placement::candidates::{self, area_lattice, lattice, offsets};
@@ -28,7 +28,7 @@ use super::outputs::{
     LoNearestMiss, LoPlacedSensor, LoPlacementRun, Outcome, RobustnessOut, round_to, to_json_file,
     write_csv,
 };
-use super::text::{Table, metric_title, pose_cells, thousands};
+use super::text::{Table, pose_cells, thousands, value_title};
 use super::{Ctx, Output, Stage, done};
 
 /// One `[[sensors]]` entry the methods choose from.
@@ -212,6 +212,8 @@ pub struct LoPlacement {
     /// The refinement's race: which start won (0: the discrete answer), and how many starts
     /// climbed at each step size.
     pub race: Option<(usize, Vec<usize>)>,
+    /// The road users and what the placement sees of them, when the scenario has `[traffic]`.
+    pub traffic: Option<super::traffic::TrafficResult>,
     /// Wall time.
     pub seconds: f64,
 }
@@ -261,7 +263,8 @@ pub fn place_lo(
     observer: &dyn super::Observer,
 ) -> Result<LoPlacement> {
     let started = Instant::now();
-    let eval = Evaluator::new(space, sc.traversal, sc.metric);
+    let model = super::traffic::load(sc, space)?;
+    let eval = Evaluator::new(space, sc.traversal, sc.metric).with_traffic(model.as_ref());
     let fixed: Vec<(usize, &crate::scenario::ScenarioSensor, Pose)> = sc
         .fixed_sensors(space)?
         .into_iter()
@@ -275,7 +278,6 @@ pub fn place_lo(
         .collect();
     let fixed_union = eval.union_of(&fixed_pairs);
     let fixed_lo = fixed_union.value as u64;
-    let fixed_union = fixed_union.voxels;
     let cands = lo_candidates(sc, space, p)?;
     let pairs: Vec<(&Beams, Pose)> = cands
         .of
@@ -314,7 +316,7 @@ pub fn place_lo(
     pb.done(unique.len() as u64);
     let items: Vec<RoaringBitmap> = slot.iter().map(|&u| walked[u].clone()).collect();
     drop(walked);
-    let sets = CoverageSets::from_items(&items);
+    let sets = CoverageSets::from_weighted_items(&items, |v| eval.item_weight(v));
     let cons = constraints(&cands, p);
     let plan = match p.goal_lo {
         None => placement::max_coverage_starts(
@@ -359,9 +361,11 @@ pub fn place_lo(
             &RoaringBitmap::new(),
             |k, i, q| allowed(&cands.groups[starts[k][i].0], &start_poses[k][i], q, space),
             |k, i, q| {
-                roaring_of(
-                    &eval.cover(&cands.groups[starts[k][i].0].beams, q),
-                    Some(&fixed_union),
+                eval.items(
+                    &fixed_union,
+                    &cands.groups[starts[k][i].0].beams,
+                    q,
+                    &mut Scratch::new(space),
                 )
             },
         );
@@ -394,7 +398,11 @@ pub fn place_lo(
         .iter()
         .map(|(b, q)| roaring_of(&eval.cover(b, q), None::<&BitGrid>))
         .collect();
+    let traffic = model
+        .as_ref()
+        .map(|m| super::traffic::summarize(sc, space, m, &all));
     Ok(LoPlacement {
+        traffic,
         sensors,
         fixed_lo,
         lo: r.total,
@@ -534,9 +542,10 @@ pub fn optimize(
             })
         }),
         upper_bound: (!goal).then_some(r.fixed_lo as f64 + r.plan.bound),
+        traffic: r.traffic.clone(),
     };
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
-    let name = metric_title(sc.metric);
+    let name = value_title(sc.metric);
     let mut t = Table::new(&[
         "sensor",
         "model",
@@ -616,17 +625,25 @@ pub fn optimize(
     );
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
     let summary = format!(
-        "{}\nall together: {name} {} ({:.2} % of {} voxels); seen by 2 or more: {}\n{bound_line}\n{} poses walked in {:.1} s ({} by {}{})\nwrote {}\n{said}",
+        "{}\nall together: {name} {}{}; seen by 2 or more: {}\n{bound_line}\n{} poses walked in {:.1} s ({} by {}{})\n{}wrote {}\n{said}",
         t.render(),
         thousands(r.lo),
-        percent(r.lo, &space),
-        thousands(space.voxel_count()),
+        if sc.metric.needs_traffic() {
+            String::new()
+        } else {
+            format!(
+                " ({:.2} % of {} voxels)",
+                percent(r.lo, &space),
+                thousands(space.voxel_count())
+            )
+        },
         thousands(r.robust.k_coverage.get(1).copied().unwrap_or(0) as usize),
         thousands(r.walked[0] + r.walked[1]),
         r.seconds,
         method_name(method),
         r.plan.method,
         r.plan.solver.map(|s| format!(", {s}")).unwrap_or_default(),
+        r.traffic.as_ref().map_or(String::new(), |t| t.lines()),
         out.join("result.json").display(),
     );
     done(&summary, Outcome::LoPlacement(Box::new(result)))
@@ -1464,7 +1481,8 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     }
     let (run_ga, methods) = picked;
     let ga = &super::optimize::params(sc, None, population, generations)?;
-    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let users = super::traffic::load(sc, &space)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric).with_traffic(users.as_ref());
     super::create_dir(out)?;
     let searched = sc.sensors.iter().filter(|s| s.search.is_some()).count();
     if searched == 0

@@ -94,3 +94,15 @@ pub fn metric_title(metric: crate::objective::Metric) -> &'static str {
         "LO"
     }
 }
+
+/// The name of a metric's own values, for tables of the placement methods (which optimise and
+/// bound them directly): `LO`, `surface`, `entropy mbit`, `pairs seen`.
+pub fn value_title(metric: crate::objective::Metric) -> &'static str {
+    use crate::objective::Metric;
+    match metric {
+        Metric::Lo => "LO",
+        Metric::Surface => "surface",
+        Metric::TrafficEntropy => "entropy mbit",
+        Metric::RoadUsersSeen => "pairs seen",
+    }
+}

@@ -594,6 +594,65 @@ impl<'a> Evaluator<'a> {
         self.value_union(&scratch.set, &fixed.voxels)
     }
 
+    /// What one candidate adds beyond `fixed`, as items for the placement methods' coverage
+    /// sets: for `lo` and `surface` its voxels outside the fixed union; for `traffic_entropy`
+    /// those of them with an entropy weight ([`Evaluator::item_weight`]); for
+    /// `road_users_seen` the (frame, road user) pairs it brings to `min_points` together with the
+    /// fixed sensors (so a pair two new sensors see only together counts for neither: the
+    /// methods' values and bounds are of that model, and the chosen placement is then scored
+    /// with the full rule, which can only be higher).
+    pub fn items(
+        &self,
+        fixed: &Fixed,
+        beams: &Beams,
+        pose: &Pose,
+        scratch: &mut Scratch,
+    ) -> roaring::RoaringBitmap {
+        if let Some(scene) = self.seen_scene() {
+            let Scratch {
+                seen,
+                points,
+                touched,
+                ..
+            } = scratch;
+            self.points_into(beams, pose, seen, points, touched);
+            let mut out = roaring::RoaringBitmap::new();
+            touched.sort_unstable();
+            for &p in touched.iter() {
+                let i = p as usize;
+                let before = fixed.points.get(i).copied().unwrap_or(0);
+                let need = scene.min_points[i];
+                if before < need && before.saturating_add(points[i]) >= need {
+                    out.insert(p);
+                }
+                points[i] = 0;
+            }
+            touched.clear();
+            return out;
+        }
+        scratch.set.clear();
+        self.cover_into(beams, pose, &mut scratch.bufs, &mut scratch.set);
+        let mut out = crate::placement::sets::roaring_of(&scratch.set, Some(&fixed.voxels));
+        if let (Metric::TrafficEntropy, Some(t)) = (self.metric, self.traffic) {
+            let weighted: roaring::RoaringBitmap = t.weights.voxels.iter().copied().collect();
+            out &= weighted;
+        }
+        out
+    }
+
+    /// The weight of one item of [`Evaluator::items`]: a voxel's entropy in millibits for
+    /// `traffic_entropy`, else 1.
+    pub fn item_weight(&self, item: u32) -> u64 {
+        match (self.metric, self.traffic) {
+            (Metric::TrafficEntropy, Some(t)) => t
+                .weights
+                .voxels
+                .binary_search(&item)
+                .map_or(0, |k| u64::from(t.weights.weights[k])),
+            _ => 1,
+        }
+    }
+
     /// Scores every candidate pose on its own beside the fixed sensors' union `fixed`, in
     /// parallel (one [`Scratch`] per worker). Results are in the order of `poses` and do not
     /// depend on the thread count.

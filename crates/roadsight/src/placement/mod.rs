@@ -34,9 +34,9 @@ use std::time::Instant;
 use rayon::prelude::*;
 use roaring::RoaringBitmap;
 
-use crate::grid::{BitGrid, OccupancySpace};
+use crate::grid::OccupancySpace;
 use crate::objective::coverage::{GroundGrid, ground_hits};
-use crate::objective::{Beams, Evaluator, WalkBuffers};
+use crate::objective::{Beams, Evaluator, Fixed, Scratch};
 use crate::sensor::Pose;
 use crate::{Error, Result};
 use exact::MilpSolver;
@@ -89,12 +89,12 @@ pub fn sample_indices(len: usize, n: usize) -> Vec<usize> {
     (0..n).map(|i| i * len / n).collect()
 }
 
-/// What each candidate sees beyond `fixed`: its voxel set under the evaluator's metric.
-/// `progress(done)` is called as candidates finish. The result does not depend on the thread
-/// count.
+/// What each candidate sees beyond `fixed`: its items under the evaluator's metric
+/// ([`Evaluator::items`]). `progress(done)` is called as candidates finish. The result does not
+/// depend on the thread count.
 pub fn lo_items(
     eval: &Evaluator<'_>,
-    fixed: &BitGrid,
+    fixed: &Fixed,
     candidates: &[(&Beams, Pose)],
     progress: impl Fn(usize) + Sync,
 ) -> Vec<RoaringBitmap> {
@@ -102,16 +102,9 @@ pub fn lo_items(
     candidates
         .par_iter()
         .map_init(
-            || {
-                (
-                    WalkBuffers::default(),
-                    BitGrid::new(eval.space.voxel_count()),
-                )
-            },
-            |(bufs, set), (beams, pose)| {
-                set.clear();
-                eval.cover_into(beams, pose, bufs, set);
-                let items = sets::roaring_of(set, Some(fixed));
+            || Scratch::new(eval.space),
+            |scratch, (beams, pose)| {
+                let items = eval.items(fixed, beams, pose, scratch);
                 progress(done.fetch_add(1, Ordering::Relaxed) + 1);
                 items
             },

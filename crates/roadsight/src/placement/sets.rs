@@ -38,6 +38,15 @@ impl CoverageSets {
     /// Merges the raw item sets of candidates into weighted elements. Element ids follow the
     /// order of each element's lowest item, so the result depends only on `items`.
     pub fn from_items(items: &[RoaringBitmap]) -> CoverageSets {
+        CoverageSets::from_weighted_items(items, |_| 1)
+    }
+
+    /// As [`CoverageSets::from_items`], each raw item weighing `weight(item)` (an element weighs
+    /// the sum of its items').
+    pub fn from_weighted_items(
+        items: &[RoaringBitmap],
+        weight: impl Fn(u32) -> u64,
+    ) -> CoverageSets {
         let universe = items
             .iter()
             .filter_map(RoaringBitmap::max)
@@ -65,7 +74,7 @@ impl CoverageSets {
             if e == next {
                 weights.push(0);
             }
-            weights[e as usize] += 1;
+            weights[e as usize] += weight(v);
             element_of[v as usize] = e;
         }
         let sets = items

@@ -102,7 +102,7 @@ fn cmaes_keeps_to_the_mount_areas() {
         "placed outside the areas at {:?}",
         r.pose
     );
-    assert!(r.lo > fixed.count_ones(), "it adds something");
+    assert!(r.lo > fixed.value, "it adds something");
 }
 
 #[test]

@@ -14,6 +14,7 @@ mod readers;
 mod scenario_keys;
 mod schema;
 mod site;
+mod traffic;
 
 /// Says which kernels a test checked and which this CPU cannot run, on stderr and, where
 /// `ROADSIGHT_KERNEL_LOG` names a file, as `ran NAME` and `not-on-this-cpu NAME` lines appended

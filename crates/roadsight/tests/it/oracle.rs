@@ -304,7 +304,8 @@ fn each_fan_kernel_covers_what_the_plain_walk_covers() {
         for metric in [Metric::Lo, Metric::Surface] {
             let plain = Evaluator::new(&space, Traversal::Exact, metric)
                 .with_kernel(Kernel::Plain)
-                .union_of(&[(b, pose)]);
+                .union_of(&[(b, pose)])
+                .voxels;
             let mut first: Option<BitGrid> = None;
             for (kernel, name) in all.iter().filter(|k| k.0.supported()) {
                 let mut out = BitGrid::new(space.voxel_count());
