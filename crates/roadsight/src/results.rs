@@ -398,19 +398,8 @@ pub fn coverage_map(space: &OccupancySpace, counts: &[u8], sensors: &[Pose]) -> 
             img.rect(i * scale, (d - 1 - j) * scale, scale, scale, c);
         }
     }
-    let spec = space.spec();
     let px = scale as f64 / v;
-    let r = (scale * 2).max(3);
-    for p in sensors {
-        let x = ((p.x - spec.min[0]) * px) as isize;
-        let y = (img.h as f64 - (p.y - spec.min[1]) * px) as isize;
-        // Black on a white outline, so that a sensor shows on every colour.
-        if x >= r as isize + 2 && y >= r as isize + 2 {
-            let (x, y) = (x as usize, y as usize);
-            img.rect(x - r - 2, y - r - 2, 2 * r + 4, 2 * r + 4, [255, 255, 255]);
-            img.rect(x - r, y - r, 2 * r, 2 * r, [0, 0, 0]);
-        }
-    }
+    mark_sensors(&mut img, space, px, sensors);
     // The legend, the north arrow and the scale bar in a margin beside the data.
     img.framed(
         px,
@@ -425,6 +414,22 @@ pub fn coverage_map(space: &OccupancySpace, counts: &[u8], sensors: &[Pose]) -> 
             ("a sensor", [0, 0, 0]),
         ],
     )
+}
+
+/// Marks `sensors` on a top view of `space` drawn at `px` pixels a metre: black squares on
+/// a white outline, so that a sensor shows on every colour.
+pub fn mark_sensors(img: &mut Raster, space: &OccupancySpace, px: f64, sensors: &[Pose]) {
+    let spec = space.spec();
+    let r = ((px * space.voxel_m()).round() as usize * 2).max(3);
+    for p in sensors {
+        let x = ((p.x - spec.min[0]) * px) as isize;
+        let y = (img.h as f64 - (p.y - spec.min[1]) * px) as isize;
+        if x >= r as isize + 2 && y >= r as isize + 2 {
+            let (x, y) = (x as usize, y as usize);
+            img.rect(x - r - 2, y - r - 2, 2 * r + 4, 2 * r + 4, [255, 255, 255]);
+            img.rect(x - r, y - r, 2 * r, 2 * r, [0, 0, 0]);
+        }
+    }
 }
 
 /// The rotation of `pose` as a unit quaternion `[x, y, z, w]` (ROS order): the same

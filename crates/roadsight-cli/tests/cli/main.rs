@@ -14,6 +14,7 @@ mod placement;
 mod readme;
 mod report;
 mod site;
+mod traffic;
 mod typos;
 
 fn roadsight() -> Command {

@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use crate::grid::{BitGrid, OccupancySpace};
 use crate::objective::coverage::GroundGrid;
-use crate::objective::{Beams, Evaluator, Scratch};
+use crate::objective::{Beams, Evaluator, Metric, Scratch};
 use crate::optimize::es::{EsParams, cluster};
 use crate::optimize::search::SearchSpace;
 use crate::placement::candidates::{self, area_lattice, lattice, offsets};
@@ -1437,6 +1437,63 @@ fn finished_report(out: &Path) -> String {
     )
 }
 
+/// The traffic-optimal and the LO-optimal placement side by side, as Markdown: each scored by
+/// the static LO and by the road users it sees, and its sensors' poses.
+fn side_by_side(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    model: &crate::traffic::TrafficModel,
+    placements: [(&LoPlacement, Metric); 2],
+    how: &str,
+    seed: u64,
+) -> Result<String> {
+    let lo_eval = Evaluator::new(space, sc.traversal, Metric::Lo);
+    let mut md = format!(
+        "\n## Traffic-optimal and LO-optimal\n\n{how}, seed {seed}, run for each metric; both placements scored both ways.\n\n\
+         | optimized for | LO | road users seen | seen % | traffic entropy bits | sensors (x, y, z, roll, pitch, yaw) |\n\
+         | --- | ---: | ---: | ---: | ---: | --- |\n"
+    );
+    let mut seen = [0usize; 2];
+    for (k, (r, metric)) in placements.iter().enumerate() {
+        let beams = lo_beams(sc, r)?;
+        let pairs: Vec<(&Beams, Pose)> = beams
+            .iter()
+            .zip(&r.sensors)
+            .map(|(b, s)| (b, s.2))
+            .collect();
+        let lo = lo_eval.evaluate(&pairs).total;
+        let t = super::traffic::summarize(sc, space, model, &pairs);
+        seen[k] = t.road_users.seen;
+        let poses: Vec<String> = r
+            .sensors
+            .iter()
+            .map(|(l, _, q, _)| {
+                format!(
+                    "{l}: {:.1}, {:.1}, {:.1}, {:.1}, {:.1}, {:.1}",
+                    q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg
+                )
+            })
+            .collect();
+        md += &format!(
+            "| {} | {lo} | {} of {} | {:.1} | {:.1} | {} |\n",
+            metric.name(),
+            t.road_users.seen,
+            t.road_users.pairs,
+            100.0 * t.road_users.seen_fraction,
+            t.traffic_entropy_bits,
+            poses.join("; "),
+        );
+    }
+    let more = seen[0] as f64 - seen[1] as f64;
+    md += &format!(
+        "\nThe traffic-optimal placement sees {} (frame, road user) pairs {} than the LO-optimal one ({:+.1} %).\n",
+        more.abs(),
+        if more >= 0.0 { "more" } else { "fewer" },
+        100.0 * more / (seen[1].max(1) as f64),
+    );
+    Ok(md)
+}
+
 /// One row of the `compare` table: a method (and setting) over several seeds.
 struct Row {
     method: String,
@@ -1834,6 +1891,32 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         whose,
         thousands(budget),
     );
+    // With `[traffic]`, the best placement beside the best method's placement for the other
+    // kind of metric (static LO against road users), both scored both ways.
+    let side = match (&best, users.as_ref()) {
+        (Some((r, how, seed)), Some(model)) => {
+            let method = if *how == method_name(Method::Exact) {
+                Method::Exact
+            } else {
+                Method::Greedy
+            };
+            let mut other = sc.clone();
+            other.metric = if sc.metric.needs_traffic() {
+                Metric::Lo
+            } else {
+                Metric::RoadUsersSeen
+            };
+            let o = place_lo(&other, &space, method, &params(*seed)?, &super::Silent)?;
+            let (traffic_r, lo_r) = if sc.metric.needs_traffic() {
+                ((r, sc.metric), (&o, other.metric))
+            } else {
+                ((&o, other.metric), (r, sc.metric))
+            };
+            side_by_side(sc, &space, model, [traffic_r, lo_r], how, *seed)?
+        }
+        _ => String::new(),
+    };
+    let note = format!("{note}{side}");
     write_csv(&out.join("compare.csv"), &csv)?;
     crate::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
     let mut said = String::new();

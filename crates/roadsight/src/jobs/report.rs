@@ -1,6 +1,7 @@
 //! The files people open, written next to `result.json` by `optimize` (and skipped with
 //! `--no-report`): `report.html` (self-contained: summary, sensor table, convergence, coverage
-//! map, 3D view), `coverage.png` and `sensor_N.png`, `coverage.ply` and `coverage.pcd`,
+//! map, 3D view; with `[traffic]` the road users seen, per frame and in a 3D view of the
+//! frame that lost the most), `coverage.png` and `sensor_N.png`, `traffic.png` (p(v)), `coverage.ply` and `coverage.pcd`,
 //! `sensors.geojson`, `sensors.csv`, and the ROS 2 static transforms
 //! (`static_transforms.launch.py`, `static_transforms.yaml`).
 
@@ -296,6 +297,23 @@ fn view_data(
     counts: &[u8],
     sensors: &[(SensorOut, &Beams)],
 ) -> serde_json::Value {
+    let weighted = space.weighted_count();
+    let step = weighted.div_ceil(VIEW_POINTS).max(1);
+    let voxels = (0..space.voxel_count())
+        .filter(|&i| space.is_weighted(i))
+        .enumerate()
+        .filter(|(n, _)| n % step == 0)
+        .map(|(_, i)| (i, results::k_colour(counts[i])));
+    view_json(space, voxels, sensors)
+}
+
+/// The 3D viewer's data for `voxels` (each with its colour), relative to the site's centre,
+/// and the sensors.
+fn view_json(
+    space: &OccupancySpace,
+    voxels: impl Iterator<Item = (usize, [u8; 3])>,
+    sensors: &[(SensorOut, &Beams)],
+) -> serde_json::Value {
     let spec = space.spec();
     let v = spec.voxel_m;
     let [w, d, _] = space.dims();
@@ -303,17 +321,9 @@ fn view_data(
         spec.min[0] + 0.5 * w as f64 * v,
         spec.min[1] + 0.5 * d as f64 * v,
     ];
-    let weighted = space.weighted_count();
-    let step = weighted.div_ceil(VIEW_POINTS).max(1);
     let (mut pos, mut col) = (Vec::new(), Vec::new());
     let (mut zlo, mut zhi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for (n, i) in (0..space.voxel_count())
-        .filter(|&i| space.is_weighted(i))
-        .enumerate()
-    {
-        if n % step != 0 {
-            continue;
-        }
+    for (i, colour) in voxels {
         let [a, b, c] = space.voxel(i);
         let p = [
             spec.min[0] + (a as f64 + 0.5) * v - centre[0],
@@ -325,7 +335,7 @@ fn view_data(
         for q in p {
             pos.extend_from_slice(&(q as f32).to_le_bytes());
         }
-        col.extend_from_slice(&results::k_colour(counts[i]));
+        col.extend_from_slice(&colour);
     }
     let b64 = |b: &[u8]| base64::engine::general_purpose::STANDARD.encode(b);
     let span = (w.max(d) as f64 * v).max(10.0);
@@ -342,6 +352,206 @@ fn view_data(
             "yaw": s.pose.yaw_deg, "hfov": s.hfov_deg, "range": s.range_m.min(span),
         })).collect::<Vec<_>>(),
     })
+}
+
+/// The colours of the traffic heat map, by p(v): its bins' upper ends and colours.
+const P_BINS: [(f64, [u8; 3], &str); 4] = [
+    (0.01, [254, 224, 139], "p up to 1 %"),
+    (0.05, [253, 174, 97], "1 to 5 %"),
+    (0.2, [244, 109, 67], "5 to 20 %"),
+    (1.0, [165, 0, 38], "over 20 %"),
+];
+
+/// The top view of p(v) over all classes: each column coloured by its largest p, light grey
+/// where the map has a surface and no road user came, and the sensors.
+fn traffic_map(
+    space: &OccupancySpace,
+    p: &[f64],
+    sensors: &[crate::sensor::Pose],
+) -> results::Raster {
+    let [w, d, h] = space.dims();
+    let scale = (900 / w.max(d)).clamp(1, 8);
+    let mut img = results::Raster::new(w * scale, d * scale, [255, 255, 255]);
+    for j in 0..d {
+        for i in 0..w {
+            let c = match p[j * w + i] {
+                q if q > 0.0 => P_BINS
+                    .iter()
+                    .find(|b| q <= b.0)
+                    .map_or(P_BINS[3].1, |b| b.1),
+                _ if (0..h).any(|z| space.is_weighted(space.index([i, j, z]))) => [215, 215, 215],
+                _ => continue,
+            };
+            img.rect(i * scale, (d - 1 - j) * scale, scale, scale, c);
+        }
+    }
+    let px = scale as f64 / space.voxel_m();
+    results::mark_sensors(&mut img, space, px, sensors);
+    let mut entries: Vec<(&str, [u8; 3])> = P_BINS.iter().map(|b| (b.2, b.1)).collect();
+    entries.push(("no road user", [215, 215, 215]));
+    entries.push(("a sensor", [0, 0, 0]));
+    img.framed(px, "frames occupied, p(v)", &entries)
+}
+
+/// Per frame, the road users seen (green) and missed (red) as stacked bars.
+fn per_frame_svg(per_frame: &[(u64, usize, usize)]) -> String {
+    let (w, left, right, top, plot_h) = (760.0, 60.0, 20.0, 14.0, 200.0);
+    let bottom = top + plot_h;
+    let most = per_frame.iter().map(|f| f.1).max().unwrap_or(0).max(1) as f64;
+    let step = nice_step(0.0, most, 4.0);
+    let hi = (most / step).ceil() * step;
+    let n = per_frame.len().max(1) as f64;
+    let bar = (w - left - right) / n;
+    let y = |v: f64| bottom - plot_h * v / hi;
+    let mut s = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{}\" font-size=\"12\">",
+        bottom + 60.0
+    );
+    let mut t = 0.0;
+    while t <= hi + 1e-9 {
+        let _ = write!(
+            s,
+            "<line x1=\"{left}\" x2=\"{}\" y1=\"{0:.1}\" y2=\"{0:.1}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>",
+            w - right,
+            left - 6.0,
+            y(t) + 4.0,
+            tick_label(t, step),
+        );
+        t += step;
+    }
+    for (k, &(_, all, seen)) in per_frame.iter().enumerate() {
+        let x = left + bar * k as f64;
+        let _ = write!(
+            s,
+            "<rect x=\"{x:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"#2ca02c\"/><rect x=\"{x:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"#d62728\"/>",
+            y(seen as f64),
+            bar.max(0.5),
+            bottom - y(seen as f64),
+            y(all as f64),
+            bar.max(0.5),
+            y(seen as f64) - y(all as f64),
+        );
+    }
+    let first = per_frame.first().map_or(0, |f| f.0);
+    let last = per_frame.last().map_or(0, |f| f.0);
+    let _ = write!(
+        s,
+        "<line x1=\"{left}\" x2=\"{}\" y1=\"{bottom}\" y2=\"{bottom}\" stroke=\"#444\"/>\
+         <text x=\"{left}\" y=\"{}\">frame {first}</text><text x=\"{}\" y=\"{1}\" text-anchor=\"end\">frame {last}</text>\
+         <text x=\"{}\" y=\"{1}\" text-anchor=\"middle\">frame</text>\
+         <rect x=\"{left}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"#2ca02c\"/><text x=\"{}\" y=\"{}\">seen</text>\
+         <rect x=\"{}\" y=\"{3}\" width=\"12\" height=\"12\" fill=\"#d62728\"/><text x=\"{}\" y=\"{5}\">missed</text>\
+         <text transform=\"translate(14 {}) rotate(-90)\" text-anchor=\"middle\">road users</text></svg>",
+        w - right,
+        bottom + 16.0,
+        w - right,
+        0.5 * (left + w - right),
+        bottom + 30.0,
+        left + 16.0,
+        bottom + 40.0,
+        left + 70.0,
+        left + 86.0,
+        top + 0.5 * plot_h,
+    );
+    s
+}
+
+/// The report's traffic section and its file, when the scenario has `[traffic]`: the heat
+/// map of p(v), the road users seen and missed per frame, and a 3D view of the frame that
+/// lost the most, its boxes coloured seen or missed.
+fn traffic_section(
+    out: &Path,
+    sc: &Scenario,
+    space: &OccupancySpace,
+    sensors: &[(SensorOut, &Beams)],
+) -> Result<Option<(String, Vec<u8>, String)>> {
+    let Some(model) = super::traffic::load(sc, space)? else {
+        return Ok(None);
+    };
+    let pairs: Vec<(&Beams, crate::sensor::Pose)> =
+        sensors.iter().map(|(s, b)| (*b, s.pose)).collect();
+    let t = super::traffic::summarize(sc, space, &model, &pairs);
+    let poses: Vec<crate::sensor::Pose> = sensors.iter().map(|(s, _)| s.pose).collect();
+    let png = traffic_map(space, &model.occupancy.top_view(space), &poses)
+        .png()
+        .map_err(|e| {
+            Error::io(
+                out.join("traffic.png"),
+                std::io::Error::other(e.to_string()),
+            )
+        })?;
+    let scene = &model.scene;
+    // The frame that lost the most road users (the first of equals).
+    let worst = (0..t.per_frame.len()).fold(None::<usize>, |best, f| {
+        let missed = |f: usize| t.per_frame[f].1 - t.per_frame[f].2;
+        match best {
+            Some(b) if missed(b) >= missed(f) => Some(b),
+            _ => Some(f),
+        }
+    });
+    let r = &t.road_users;
+    let mut html = format!(
+        "<h2>Road users</h2><p>{} of {} (frame, road user) pairs seen ({:.1} %), {} by two or more sensors, over {} frames of <code>{}</code>; traffic entropy covered: {:.1} of {:.1} bits.</p>",
+        thousands(r.seen),
+        thousands(r.pairs),
+        100.0 * r.seen_fraction,
+        thousands(r.seen_by_two_or_more),
+        t.frames,
+        escape(&t.source.display().to_string()),
+        t.traffic_entropy_bits,
+        t.traffic_entropy_total_bits,
+    );
+    html += "<table><tr><th>class</th><th>pairs</th><th>seen</th><th>seen %</th></tr>";
+    for (c, v) in &r.by_class {
+        let _ = write!(
+            html,
+            "<tr><td>{c}</td><td>{}</td><td>{}</td><td>{:.1}</td></tr>",
+            thousands(v.pairs),
+            thousands(v.seen),
+            100.0 * v.seen as f64 / v.pairs.max(1) as f64
+        );
+    }
+    html += "</table>";
+    let _ = write!(
+        html,
+        "<h3>Where road users are</h3><p>Top view, north up: each column coloured by the largest fraction of frames          in which a road user's box holds one of its voxels (all classes).</p>         <img alt=\"traffic occupancy map\" src=\"data:image/png;base64,{}\">\
+         <h3>Seen and missed, per frame</h3>{}",
+        base64::engine::general_purpose::STANDARD.encode(&png),
+        per_frame_svg(&t.per_frame),
+    );
+    let mut frame_data = String::new();
+    if let Some(f) = worst {
+        let (frame, all, seen) = t.per_frame[f];
+        let _ = write!(
+            html,
+            "<p>Frame {frame} lost the most: {} of its {all} road users missed.</p>\
+             <h3>3D view of frame {frame}</h3><p>The map's weighted voxels in grey; the frame's road users              green where seen and red where missed.</p><div id=\"frame-view\" class=\"view\"></div>",
+            all - seen,
+        );
+        let first = scene.first_pair[f];
+        let mut inside = Vec::new();
+        let mut boxes: Vec<(usize, [u8; 3])> = Vec::new();
+        for (k, b) in scene.traffic.frames[f].boxes.iter().enumerate() {
+            inside.clear();
+            crate::traffic::occupancy::voxels_in(space, b, &mut inside);
+            let c = if t.pair_seen[first + k] {
+                [30, 160, 60]
+            } else {
+                [215, 40, 40]
+            };
+            boxes.extend(inside.iter().map(|&v| (v as usize, c)));
+        }
+        let step = space.weighted_count().div_ceil(VIEW_POINTS / 2).max(1);
+        let statics = (0..space.voxel_count())
+            .filter(|&i| space.is_weighted(i))
+            .enumerate()
+            .filter(|(n, _)| n % step == 0)
+            .map(|(_, i)| (i, [175, 175, 175]));
+        frame_data = view_json(space, statics.chain(boxes), sensors)
+            .to_string()
+            .replace("</", "<\\/");
+    }
+    Ok(Some((html, png, frame_data)))
 }
 
 /// The beams of the scenario's model called `name` (a preset when no entry has it).
@@ -500,6 +710,21 @@ pub fn write(
     let data = view_data(space, &counts, &rep.sensors)
         .to_string()
         .replace("</", "<\\/");
+    let traffic = traffic_section(out, sc, space, &rep.sensors)?;
+    let (traffic_html, frame_view) = match &traffic {
+        Some((html, png, data)) => {
+            file("traffic.png", png)?;
+            let view = if data.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    "<script>roadsightView(document.getElementById('frame-view'), {data});</script>\n"
+                )
+            };
+            (html.clone(), view)
+        }
+        None => (String::new(), String::new()),
+    };
     let convergence = if rep.series.iter().any(|s| s.1.len() > 1) {
         format!(
             "<h2>Convergence</h2>{}",
@@ -512,7 +737,7 @@ pub fn write(
         "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>roadsight: {title}</title>\n\
          <style>body{{font:14px system-ui,sans-serif;margin:24px;max-width:1100px;color:#222}}\
          table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:3px 8px;text-align:right}}\
-         td:first-child,td:nth-child(2),th{{text-align:left}}#view{{width:100%;height:560px;border:1px solid #ccc}}\
+         td:first-child,td:nth-child(2),th{{text-align:left}}#view,.view{{width:100%;height:560px;border:1px solid #ccc}}\
          img{{max-width:100%;border:1px solid #ccc}}code{{background:#f3f3f3;padding:1px 4px}}</style></head><body>\n\
          <script>window.addEventListener('error', function (e) {{ document.documentElement.setAttribute('data-error', String(e.message)); }});\
          (function () {{ var err = console.error; console.error = function () {{ document.documentElement.setAttribute('data-error', Array.prototype.join.call(arguments, ' ')); err.apply(console, arguments); }}; }})();</script>\n\
@@ -521,7 +746,7 @@ pub fn write(
          <th>pitch</th><th>yaw</th><th>{value} alone</th><th>gain</th><th>mast</th></tr>{rows}</table>\n\
          <p>Coordinates in metres in the site frame (x east, y north, z up); angles in degrees, \
          rotation R<sub>z</sub>(yaw) R<sub>y</sub>(pitch) R<sub>x</sub>(roll).</p>\n\
-         {extra}\n{convergence}\n\
+         {extra}\n{convergence}\n{traffic_html}\n\
          <h2>Coverage</h2><p>Top view, north up, {extent}: each column coloured by the most sensors that see any of its \
          voxels. One map per sensor: {sensor_pngs}.</p>{legend}<img alt=\"coverage map\" src=\"data:image/png;base64,{png}\">\n\
          <h2>3D view</h2><p>The map's weighted voxels, grey where no sensor reaches them and coloured by k where \
@@ -531,7 +756,8 @@ pub fn write(
          <code>count</code>), <code>sensors.geojson</code> (QGIS), <code>sensors.csv</code>, \
          <code>static_transforms.launch.py</code> (<code>ros2 launch</code>) and <code>static_transforms.yaml</code>, \
          <code>result.json</code>.</p>\n\
-         <script>{viewer}</script>\n<script>roadsightView(document.getElementById('view'), {data}); document.documentElement.setAttribute('data-rendered', 'yes');</script>\n\
+         <script>{viewer}</script>\n<script>roadsightView(document.getElementById('view'), {data});</script>\n{frame_view}\
+         <script>document.documentElement.setAttribute('data-rendered', 'yes');</script>\n\
          </body></html>\n",
         title = escape(&rep.title),
         summary = rep

@@ -79,6 +79,9 @@ pub struct TrafficResult {
     /// Seen and missed pairs per frame, for the report (frame number, pairs, seen).
     #[serde(skip)]
     pub per_frame: Vec<(u64, usize, usize)>,
+    /// Whether each (frame, road user) pair is seen, in the scene's order (for the report).
+    #[serde(skip)]
+    pub pair_seen: Vec<bool>,
 }
 
 impl TrafficResult {
@@ -205,6 +208,7 @@ pub fn summarize(
             seen_alone: each.iter().map(|p| scene.seen(p)).collect(),
         },
         per_frame,
+        pair_seen: (0..pairs).map(is_seen).collect(),
     }
 }
 
@@ -401,6 +405,10 @@ pub fn make_traffic(dir: &Path, opts: &TrafficOpts, ctx: &Ctx<'_>) -> Result<Out
             p(&net),
             "-o".into(),
             p(&file),
+            // --validate routes the trips through duarouter, whose routes go here and not
+            // to ./routes.rou.xml.
+            "-r".into(),
+            p(&work.join(format!("{name}.routes.xml"))),
             "-b".into(),
             "0".into(),
             "-e".into(),

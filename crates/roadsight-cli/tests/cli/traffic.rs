@@ -1,0 +1,271 @@
+//! Road users: the shipped traffic example, its bad input, and SUMO making traffic on the
+//! shipped Helsinki site.
+
+use super::*;
+
+fn traffic_example() -> PathBuf {
+    repo().join("examples/intersection/traffic.toml")
+}
+
+/// The example scenario copied into `dir` with `edit` applied, its map and traffic beside it.
+fn edited(dir: &Path, edit: impl Fn(String) -> String) -> PathBuf {
+    for f in ["site.laz", "traffic.csv"] {
+        std::fs::copy(repo().join("examples/intersection").join(f), dir.join(f)).unwrap();
+    }
+    let text = std::fs::read_to_string(traffic_example()).unwrap();
+    let p = dir.join("traffic.toml");
+    std::fs::write(&p, edit(text)).unwrap();
+    p
+}
+
+fn code_and_stderr(cmd: &mut Command) -> (Option<i32>, String) {
+    let out = cmd.output().unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn evaluate_counts_the_road_users_seen_and_keeps_the_static_lo() {
+    let v = json_of(
+        roadsight()
+            .args(["evaluate", "--json"])
+            .arg(traffic_example()),
+    );
+    let t = &v["traffic"];
+    let r = &t["road_users"];
+    let pairs = r["pairs"].as_u64().unwrap();
+    let seen = r["seen"].as_u64().unwrap();
+    assert!(pairs > 1000 && seen > 0 && seen < pairs, "{r}");
+    let by: u64 = r["by_class"]
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|c| c["pairs"].as_u64().unwrap())
+        .sum();
+    assert_eq!(by, pairs);
+    assert_eq!(r["seen_alone"][0].as_u64(), Some(seen), "one fixed sensor");
+    assert!(t["traffic_entropy_bits"].as_f64().unwrap() > 0.0);
+    // `lo` is the static LO: what the same sensor gives with metric = "lo".
+    let dir = tempfile::tempdir().unwrap();
+    let lo = edited(dir.path(), |t| {
+        t.replace("metric = \"road_users_seen\"", "metric = \"lo\"")
+    });
+    let w = json_of(roadsight().args(["evaluate", "--json"]).arg(&lo));
+    assert_eq!(v["lo"], w["lo"]);
+    assert!(w["lo"].as_u64().unwrap() > 100_000);
+}
+
+#[test]
+fn optimizing_for_road_users_sees_more_of_them_than_the_fixed_sensor_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    roadsight()
+        .args([
+            "optimize",
+            "--no-report",
+            "--quiet",
+            "--evaluations",
+            "60",
+            "--out",
+        ])
+        .arg(&out)
+        .arg(traffic_example())
+        .assert()
+        .success();
+    let v: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    assert_eq!(v["metric"], "road_users_seen");
+    let r = &v["traffic"]["road_users"];
+    let seen = r["seen"].as_u64().unwrap();
+    let fixed_alone = r["seen_alone"][0].as_u64().unwrap();
+    assert!(seen > fixed_alone, "{r}");
+    // The GA takes the metric too.
+    let ga = dir.path().join("ga");
+    roadsight()
+        .args([
+            "optimize",
+            "--no-report",
+            "--quiet",
+            "--method",
+            "ga",
+            "--population",
+            "6",
+            "--generations",
+            "2",
+            "--out",
+        ])
+        .arg(&ga)
+        .arg(traffic_example())
+        .assert()
+        .success();
+    let g: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(ga.join("result.json")).unwrap()).unwrap();
+    assert!(g["traffic"]["road_users"]["seen"].as_u64().unwrap() > fixed_alone);
+}
+
+#[test]
+fn greedy_places_over_pole_candidates_for_road_users() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("poles.csv"),
+        "x,y,z,roll_deg,pitch_deg,yaw_deg\n-20,10,5,0,0,0\n0,12,5,0,0,0\n20,-10,5,0,0,0\n40,10,5,0,0,0\n",
+    )
+    .unwrap();
+    let p = edited(dir.path(), |t| {
+        t.replace(
+            "search = { x = [-40.0, 40.0], y = [-14.0, 14.0], z = [3.0, 6.0], roll_deg = [-10.0, 10.0], pitch_deg = [-10.0, 10.0] }",
+            "candidates = \"poles.csv\"",
+        )
+        .replace("method = \"cmaes\"", "method = \"exact\"")
+    });
+    let out = dir.path().join("out");
+    roadsight()
+        .args(["optimize", "--no-report", "--quiet", "--out"])
+        .arg(&out)
+        .arg(&p)
+        .assert()
+        .success();
+    let v: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    assert_eq!(v["optimal"], true, "{v}");
+    // The model's value and bound are pairs; the full rule sees at least as many.
+    let discrete = v["discrete_lo"].as_f64().unwrap();
+    assert!(v["upper_bound"].as_f64().unwrap() >= discrete);
+    assert!(v["traffic"]["road_users"]["seen"].as_f64().unwrap() >= discrete);
+}
+
+#[test]
+fn bad_traffic_input_names_the_line_or_the_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = edited(dir.path(), |t| t);
+    let csv = dir.path().join("traffic.csv");
+    let mut text = std::fs::read_to_string(&csv).unwrap();
+    text = text.replacen("car", "lorry", 1);
+    std::fs::write(&csv, text).unwrap();
+    let (code, err) = code_and_stderr(roadsight().arg("evaluate").arg(&p));
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("traffic.csv, line 2") && err.contains("`class`"),
+        "{err}"
+    );
+    let p = edited(dir.path(), |t| {
+        t.replace(
+            "path = \"traffic.csv\"",
+            "path = \"traffic.csv\"\nclass_weights = { lorry = 2.0 }",
+        )
+    });
+    let (code, err) = code_and_stderr(roadsight().arg("evaluate").arg(&p));
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("lorry") && err.contains("[traffic]"), "{err}");
+    let p = edited(dir.path(), |t| {
+        let i = t.find("[traffic]").unwrap();
+        let j = t[i..].find("[[sensors]]").unwrap() + i;
+        format!("{}{}", &t[..i], &t[j..])
+    });
+    let (code, err) = code_and_stderr(roadsight().arg("evaluate").arg(&p));
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("evaluation.metric") && err.contains("[traffic]"),
+        "{err}"
+    );
+    let p = edited(dir.path(), |t| {
+        t.replace(
+            "path = \"traffic.csv\"",
+            "path = \"traffic.csv\"\nmin_points = { car = 0 }",
+        )
+    });
+    let (code, err) = code_and_stderr(roadsight().arg("evaluate").arg(&p));
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("traffic.min_points.car"), "{err}");
+}
+
+#[test]
+fn traffic_without_sumo_names_the_install_command() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("site.osm"), "<osm version=\"0.6\"/>\n").unwrap();
+    std::fs::write(
+        dir.path().join("scenario.toml"),
+        "[site]\norigin = { lat = 60.17, lon = 24.94 }\n[map]\npath = \"site.laz\"\n",
+    )
+    .unwrap();
+    let (code, err) = code_and_stderr(
+        roadsight()
+            .arg("traffic")
+            .arg(dir.path())
+            .env("PATH", "/nonexistent")
+            .env_remove("SUMO_HOME"),
+    );
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("pip install eclipse-sumo"), "{err}");
+    // A folder that is not a site made from OpenStreetMap.
+    let empty = tempfile::tempdir().unwrap();
+    let (code, err) = code_and_stderr(roadsight().arg("traffic").arg(empty.path()));
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("site.osm") && err.contains("site from-osm"),
+        "{err}"
+    );
+}
+
+#[test]
+fn sumo_makes_traffic_on_the_shipped_helsinki_site() {
+    let found = std::env::var_os("PATH").is_some_and(|p| {
+        std::env::split_paths(&p)
+            .any(|d| d.join("sumo").is_file() && d.join("netconvert").is_file())
+    });
+    if !found {
+        assert!(
+            std::env::var_os("ROADSIGHT_REQUIRE_SUMO").is_none(),
+            "ROADSIGHT_REQUIRE_SUMO is set but sumo and netconvert are not on PATH"
+        );
+        eprintln!("note: SUMO is not installed (pip install eclipse-sumo==1.28.0): skipped");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let site = dir.path().join("hel");
+    roadsight()
+        .args(["site", "from-osm"])
+        .arg(repo().join("examples/helsinki/helsinki-center.osm.pbf"))
+        .args(["--center", "60.17045,24.93985", "--radius", "80", "--out"])
+        .arg(&site)
+        .assert()
+        .success();
+    assert!(site.join("site.osm").is_file());
+    roadsight()
+        .args(["traffic", "--duration", "30", "--seed", "2"])
+        .arg(&site)
+        .assert()
+        .success();
+    let csv = std::fs::read_to_string(site.join("traffic.csv")).unwrap();
+    assert!(csv.starts_with("frame,id,class,x,y,z,length_m,width_m,height_m,yaw_deg\n"));
+    assert!(csv.lines().count() > 100, "{} lines", csv.lines().count());
+    assert!(site.join("fcd.xml").is_file());
+    let scenario = std::fs::read_to_string(site.join("scenario.toml")).unwrap();
+    assert!(scenario.contains("[traffic]\n"), "{scenario}");
+    // SUMO drove through the site, not only around it.
+    let inside = csv
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let c: Vec<&str> = l.split(',').collect();
+            Some((
+                c.get(3)?.parse::<f64>().ok()?,
+                c.get(4)?.parse::<f64>().ok()?,
+            ))
+        })
+        .filter(|(x, y)| x.abs() < 80.0 && y.abs() < 80.0)
+        .count();
+    assert!(inside > 0);
+    // Evaluated with the reference lidar of kim.toml beside it.
+    let text = scenario.replace("metric = \"lo\"", "metric = \"road_users_seen\"")
+        + "\n[[sensors]]\nname = \"reference\"\nmodel = \"pandar40p\"\npose = { x = 0.222, y = 2.039, z = 6.5, roll_deg = 0.0, pitch_deg = 0.0, yaw_deg = 0.0 }\n";
+    let ev = site.join("ev.toml");
+    std::fs::write(&ev, text).unwrap();
+    let v = json_of(roadsight().args(["evaluate", "--json"]).arg(&ev));
+    assert!(
+        v["traffic"]["road_users"]["pairs"].as_u64().unwrap() > 0,
+        "{v}"
+    );
+}
