@@ -12,6 +12,7 @@ use roadsight::grid::{OccupancySpace, SpaceSpec};
 use roadsight::objective::{Beams, Evaluator, Kernel, Metric, Scratch};
 use roadsight::raycast::Traversal;
 use roadsight::sensor::{Pose, preset};
+use roadsight::traffic::{Class, RoadBox, Traffic, TrafficModel, TrafficSource, TrafficSpec};
 
 fn site() -> (OccupancySpace, Pose) {
     match std::env::var_os("ROADSIGHT_BENCH_MAP") {
@@ -90,9 +91,122 @@ fn one_pose(c: &mut Criterion) {
     group.finish();
 }
 
+/// 100 frames at 10 Hz of 50 road users on the sample's roads (road A along x, |y| < 8 m;
+/// road B along y, |x| < 7 m; sidewalks beyond): 24 cars, 4 trucks, 2 buses on their lanes, 10
+/// cyclists by the kerb and 10 pedestrians on the sidewalks, at constant speeds. No randomness.
+fn bench_traffic() -> Traffic {
+    let mut rows = Vec::new();
+    let mut id = 0u32;
+    let mut user = |class: Class, x0: f64, y0: f64, yaw_deg: f64, speed: f64, rows: &mut Vec<_>| {
+        id += 1;
+        let [length_m, width_m, height_m] = class.default_dims();
+        let (s, c) = yaw_deg.to_radians().sin_cos();
+        for f in 0..100u64 {
+            let t = f as f64 / 10.0;
+            // Round the sample's 160 m along x (or 72 m along y) so that no one leaves.
+            let wrap = |v: f64, half: f64| (v + half).rem_euclid(2.0 * half) - half;
+            let (x, y) = (
+                wrap(x0 + c * speed * t, 76.0),
+                wrap(y0 + s * speed * t, 32.0),
+            );
+            rows.push((
+                f,
+                RoadBox {
+                    id,
+                    class,
+                    x,
+                    y,
+                    z: 0.0,
+                    length_m,
+                    width_m,
+                    height_m,
+                    yaw_deg,
+                },
+            ));
+        }
+    };
+    let lanes_a = [(-6.0, 0.0), (-2.0, 0.0), (2.0, 180.0), (6.0, 180.0)];
+    for k in 0..30 {
+        let class = match k % 15 {
+            0 | 7 => Class::Truck,
+            11 => Class::Bus,
+            _ => Class::Car,
+        };
+        if k < 22 {
+            let (y, yaw) = lanes_a[k % 4];
+            user(
+                class,
+                -70.0 + 6.5 * k as f64,
+                y,
+                yaw,
+                8.0 + (k % 5) as f64,
+                &mut rows,
+            );
+        } else {
+            let (x, yaw) = [(-4.0, 90.0), (4.0, 270.0)][k % 2];
+            user(class, x, -28.0 + 7.0 * (k - 22) as f64, yaw, 7.0, &mut rows);
+        }
+    }
+    for k in 0..10 {
+        let (y, yaw) = [(-7.3, 0.0), (7.3, 180.0)][k % 2];
+        user(
+            Class::Bicycle,
+            -70.0 + 14.0 * k as f64,
+            y,
+            yaw,
+            4.5,
+            &mut rows,
+        );
+    }
+    for k in 0..10 {
+        let (y, yaw) = [(-10.0, 0.0), (10.0, 180.0)][k % 2];
+        user(
+            Class::Pedestrian,
+            -60.0 + 12.0 * k as f64,
+            y,
+            yaw,
+            1.4,
+            &mut rows,
+        );
+    }
+    Traffic::from_rows(rows)
+}
+
+/// `road_users_seen` and `traffic_entropy` for one Pandar40P pose, beside LO, over
+/// [`bench_traffic`].
+fn traffic(c: &mut Criterion) {
+    let space = roadsight::synth::bench_space().expect("sample space");
+    let [x, y, z] = roadsight::synth::BENCH_SENSOR;
+    let pose = Pose::at(x, y, z);
+    let mut users = bench_traffic();
+    users.keep_inside(&space);
+    assert_eq!(users.frames.len(), 100);
+    let spec = TrafficSpec {
+        source: TrafficSource::Csv {
+            path: "bench".into(),
+        },
+        every: 1,
+        class_weights: [1.0; 6],
+        min_points: Class::ALL.map(Class::default_min_points),
+    };
+    let model = TrafficModel::new(&space, users, &spec);
+    let beams = Beams::new(&preset("pandar40p").expect("preset"));
+    let mut group = c.benchmark_group("traffic");
+    for metric in [Metric::Lo, Metric::TrafficEntropy, Metric::RoadUsersSeen] {
+        let eval = Evaluator::new(&space, Traversal::Exact, metric).with_traffic(Some(&model));
+        let fixed = eval.union_of(&[]);
+        let mut scratch = Scratch::new(&space);
+        group.bench_function(
+            format!("pandar40p/{}/100-frames-50-users", metric.name()),
+            |b| b.iter(|| eval.score_with(&fixed, &beams, &pose, &mut scratch)),
+        );
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = one_pose
+    targets = one_pose, traffic
 }
 criterion_main!(benches);

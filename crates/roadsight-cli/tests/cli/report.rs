@@ -254,7 +254,7 @@ fn evaluate_out_reports_the_scenarios_sensors() {
 
 /// The page Chromium renders from `report` (its DOM after the scripts ran), or `None` without
 /// Chromium (refused when `ROADSIGHT_REQUIRE_BROWSER` is set).
-fn rendered(report: &Path) -> Option<String> {
+pub fn rendered(report: &Path) -> Option<String> {
     let chromium = chromium()?;
     let profile = tempfile::tempdir().unwrap();
     let out = std::process::Command::new(chromium)

@@ -269,3 +269,39 @@ fn sumo_makes_traffic_on_the_shipped_helsinki_site() {
         "{v}"
     );
 }
+
+#[test]
+fn the_report_shows_where_road_users_are_and_which_were_missed() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("eval");
+    roadsight()
+        .args(["evaluate", "--out"])
+        .arg(&out)
+        .arg(traffic_example())
+        .assert()
+        .success();
+    let png = std::fs::read(out.join("traffic.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    for want in [
+        "<h2>Road users</h2>",
+        "Seen and missed, per frame",
+        "lost the most",
+        "id=\"frame-view\"",
+    ] {
+        assert!(html.contains(want), "no {want:?} in the report");
+    }
+    let Some(dom) = super::report::rendered(&out.join("report.html")) else {
+        eprintln!("note: Chromium is not installed; the traffic report is not rendered");
+        return;
+    };
+    let page = &dom[dom.find("<html").unwrap()..];
+    let tag = &page[..page.find('>').unwrap()];
+    assert!(tag.contains("data-rendered=\"yes\""), "{tag}");
+    assert!(
+        !tag.contains("data-error"),
+        "a console or script error: {tag}"
+    );
+    // Both 3D views drew a canvas.
+    assert_eq!(dom.matches("<canvas").count(), 2, "two 3D views");
+}

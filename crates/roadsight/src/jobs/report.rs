@@ -404,7 +404,7 @@ fn per_frame_svg(per_frame: &[(u64, usize, usize)]) -> String {
     let bar = (w - left - right) / n;
     let y = |v: f64| bottom - plot_h * v / hi;
     let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{}\" font-size=\"12\">",
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{}\" font-size=\"13\">",
         bottom + 60.0
     );
     let mut t = 0.0;
@@ -436,22 +436,21 @@ fn per_frame_svg(per_frame: &[(u64, usize, usize)]) -> String {
     let last = per_frame.last().map_or(0, |f| f.0);
     let _ = write!(
         s,
-        "<line x1=\"{left}\" x2=\"{}\" y1=\"{bottom}\" y2=\"{bottom}\" stroke=\"#444\"/>\
-         <text x=\"{left}\" y=\"{}\">frame {first}</text><text x=\"{}\" y=\"{1}\" text-anchor=\"end\">frame {last}</text>\
-         <text x=\"{}\" y=\"{1}\" text-anchor=\"middle\">frame</text>\
-         <rect x=\"{left}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"#2ca02c\"/><text x=\"{}\" y=\"{}\">seen</text>\
-         <rect x=\"{}\" y=\"{3}\" width=\"12\" height=\"12\" fill=\"#d62728\"/><text x=\"{}\" y=\"{5}\">missed</text>\
-         <text transform=\"translate(14 {}) rotate(-90)\" text-anchor=\"middle\">road users</text></svg>",
-        w - right,
-        bottom + 16.0,
-        w - right,
-        0.5 * (left + w - right),
-        bottom + 30.0,
-        left + 16.0,
-        bottom + 40.0,
-        left + 70.0,
-        left + 86.0,
-        top + 0.5 * plot_h,
+        "<line x1=\"{left}\" x2=\"{right_x}\" y1=\"{bottom}\" y2=\"{bottom}\" stroke=\"#444\"/>\
+         <text x=\"{left}\" y=\"{ticks}\">frame {first}</text><text x=\"{right_x}\" y=\"{ticks}\" text-anchor=\"end\">frame {last}</text>\
+         <text x=\"{mid}\" y=\"{ticks}\" text-anchor=\"middle\">frame</text>\
+         <rect x=\"{left}\" y=\"{key}\" width=\"12\" height=\"12\" fill=\"#2ca02c\"/><text x=\"{seen_x}\" y=\"{key_text}\">seen</text>\
+         <rect x=\"{missed_box}\" y=\"{key}\" width=\"12\" height=\"12\" fill=\"#d62728\"/><text x=\"{missed_x}\" y=\"{key_text}\">missed</text>\
+         <text transform=\"translate(14 {axis_y}) rotate(-90)\" text-anchor=\"middle\">road users</text></svg>",
+        right_x = w - right,
+        ticks = bottom + 16.0,
+        mid = 0.5 * (left + w - right),
+        key = bottom + 30.0,
+        key_text = bottom + 40.0,
+        seen_x = left + 16.0,
+        missed_box = left + 70.0,
+        missed_x = left + 86.0,
+        axis_y = top + 0.5 * plot_h,
     );
     s
 }
