@@ -305,3 +305,23 @@ fn the_report_shows_where_road_users_are_and_which_were_missed() {
     // Both 3D views drew a canvas.
     assert_eq!(dom.matches("<canvas").count(), 2, "two 3D views");
 }
+
+#[test]
+fn road_users_seen_does_not_depend_on_the_thread_count() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut results = Vec::new();
+    for threads in ["1", "2"] {
+        let out = dir.path().join(format!("t{threads}"));
+        roadsight()
+            .args(["--threads", threads, "optimize", "--no-report", "--quiet"])
+            .args(["--evaluations", "24", "--out"])
+            .arg(&out)
+            .arg(traffic_example())
+            .assert()
+            .success();
+        let v: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+        results.push((v["sensors"].clone(), v["traffic"].clone(), v["lo"].clone()));
+    }
+    assert_eq!(results[0], results[1]);
+}
