@@ -68,6 +68,18 @@ put("ply", "cube.ply", b"ply\nformat binary_little_endian 1.0\nelement vertex 8\
 put("xyz", "points.xyz", "".join(f"{x} {y} {z}\n" for x, y, z in pts))
 put("csv", "points.csv", "x,y,z,classification\n" + "".join(f"{x},{y},{z},2\n" for x, y, z in pts))
 put("poses", "poses.csv", "x,y,z,roll_deg,pitch_deg,yaw_deg\n1,2,4.5,0,0,0\n-3,4,5,1.5,-2,90\n")
+put("traffic", "traffic.csv", "frame,id,class,x,y,z,length_m,width_m,height_m,yaw_deg\n0,1,car,-10,2,0,4.5,1.8,1.5,0\n0,2,pedestrian,3,9,0,0.5,0.5,1.75,90\n1,1,car,-9,2,0,4.5,1.8,1.5,0\n")
+put("fcd", "fcd.xml", """<?xml version="1.0" encoding="UTF-8"?>
+<fcd-export>
+ <timestep time="0.00">
+  <vehicle id="a" x="24.94010" y="60.17010" angle="90.00" type="bus1" speed="5" pos="1" lane="e_0" slope="0"/>
+  <person id="p" x="24.94000" y="60.17000" angle="180.00" speed="1.2" pos="0" edge="e" slope="0"/>
+ </timestep>
+ <timestep time="0.10">
+  <vehicle id="a" x="24.94011" y="60.17010" angle="90.00" type="bus1" speed="5" pos="1.5" lane="e_0" slope="0"/>
+ </timestep>
+</fcd-export>
+""")
 
 # OSM XML: a building, a signal, a road; and the same as PBF.
 osm = """<?xml version='1.0' encoding='UTF-8'?>

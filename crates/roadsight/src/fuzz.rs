@@ -30,6 +30,8 @@ pub const READERS: &[(&str, &str)] = &[
     ("scenario", "toml"),
     ("sensor", "toml"),
     ("poses", "csv"),
+    ("traffic", "csv"),
+    ("fcd", "xml"),
 ];
 
 /// Feeds `bytes` to the reader named `reader` (one of [`READERS`]).
@@ -88,6 +90,18 @@ fn read_path(reader: &str, path: &Path) -> Result<()> {
         "scenario" => crate::scenario::Scenario::from_file(path).map(drop),
         "sensor" => crate::sensor::SensorModel::from_file(path).map(drop),
         "poses" => crate::scenario::read_poses_csv(path).map(drop),
+        "traffic" => crate::traffic::csv::read_csv(path).map(drop),
+        "fcd" => {
+            // The bytes as a SUMO network's location (which must not panic either), then as FCD in
+            // longitude and latitude with its own vTypes.
+            let source = crate::traffic::fcd::FcdSource {
+                path: path.to_path_buf(),
+                coordinates: crate::traffic::fcd::Coordinates::Geo,
+                vtypes: vec![path.to_path_buf()],
+            };
+            let _ = crate::traffic::fcd::read_net_location(path);
+            crate::traffic::fcd::read_fcd_at(&source, Some(&helsinki), Some(10.0)).map(drop)
+        }
         other => Err(Error::field(
             "reader",
             format!("`{other}` is not one of roadsight::fuzz::READERS"),

@@ -73,6 +73,8 @@ fn the_seed_inputs_are_read() {
         ("sensor", "pandar40p.toml"),
         ("sensor", "camera.toml"),
         ("poses", "poses.csv"),
+        ("traffic", "traffic.csv"),
+        ("fcd", "fcd.xml"),
     ] {
         let path = fuzz_dir().join("seeds").join(reader).join(seed);
         let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));

@@ -1,0 +1,6 @@
+//! Fuzzes the `fcd` reader (see `roadsight::fuzz`).
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    let _ = roadsight::fuzz::read_bytes("fcd", data);
+});
