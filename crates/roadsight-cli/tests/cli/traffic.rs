@@ -139,10 +139,26 @@ fn greedy_places_over_pole_candidates_for_road_users() {
 #[test]
 fn bad_traffic_input_names_the_line_or_the_field() {
     let dir = tempfile::tempdir().unwrap();
+    // `evaluate` of the example edited by `edit`: exit 2, and its message.
+    let refused = |edit: &dyn Fn(String) -> String| {
+        let p = edited(dir.path(), edit);
+        let (code, err) = code_and_stderr(roadsight().arg("evaluate").arg(&p));
+        assert_eq!(code, Some(2), "{err}");
+        err
+    };
+    let with_key = |key: &'static str| {
+        move |t: String| {
+            t.replace(
+                "path = \"traffic.csv\"",
+                &format!("path = \"traffic.csv\"\n{key}"),
+            )
+        }
+    };
     let p = edited(dir.path(), |t| t);
     let csv = dir.path().join("traffic.csv");
-    let mut text = std::fs::read_to_string(&csv).unwrap();
-    text = text.replacen("car", "lorry", 1);
+    let text = std::fs::read_to_string(&csv)
+        .unwrap()
+        .replacen("car", "lorry", 1);
     std::fs::write(&csv, text).unwrap();
     let (code, err) = code_and_stderr(roadsight().arg("evaluate").arg(&p));
     assert_eq!(code, Some(2), "{err}");
@@ -150,34 +166,18 @@ fn bad_traffic_input_names_the_line_or_the_field() {
         err.contains("traffic.csv, line 2") && err.contains("`class`"),
         "{err}"
     );
-    let p = edited(dir.path(), |t| {
-        t.replace(
-            "path = \"traffic.csv\"",
-            "path = \"traffic.csv\"\nclass_weights = { lorry = 2.0 }",
-        )
-    });
-    let (code, err) = code_and_stderr(roadsight().arg("evaluate").arg(&p));
-    assert_eq!(code, Some(2), "{err}");
+    let err = refused(&with_key("class_weights = { lorry = 2.0 }"));
     assert!(err.contains("lorry") && err.contains("[traffic]"), "{err}");
-    let p = edited(dir.path(), |t| {
+    let err = refused(&|t: String| {
         let i = t.find("[traffic]").unwrap();
         let j = t[i..].find("[[sensors]]").unwrap() + i;
         format!("{}{}", &t[..i], &t[j..])
     });
-    let (code, err) = code_and_stderr(roadsight().arg("evaluate").arg(&p));
-    assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("evaluation.metric") && err.contains("[traffic]"),
         "{err}"
     );
-    let p = edited(dir.path(), |t| {
-        t.replace(
-            "path = \"traffic.csv\"",
-            "path = \"traffic.csv\"\nmin_points = { car = 0 }",
-        )
-    });
-    let (code, err) = code_and_stderr(roadsight().arg("evaluate").arg(&p));
-    assert_eq!(code, Some(2), "{err}");
+    let err = refused(&with_key("min_points = { car = 0 }"));
     assert!(err.contains("traffic.min_points.car"), "{err}");
 }
 

@@ -367,6 +367,17 @@ impl OccupancySpace {
         min[2] + (top + 1) as f64 * vm
     }
 
+    /// A point in world metres in grid units: `(p - min) / voxel_m` (where rays start).
+    pub fn grid_point(&self, p: [f64; 3]) -> [f64; 3] {
+        let inv = 1.0 / self.spec.voxel_m;
+        let min = self.spec.min;
+        [
+            (p[0] - min[0]) * inv,
+            (p[1] - min[1]) * inv,
+            (p[2] - min[2]) * inv,
+        ]
+    }
+
     /// The highest corner of the grid in world metres (`min + dims * voxel_m`, which may differ
     /// from the spec's `max` by less than half a voxel).
     pub fn grid_max(&self) -> [f64; 3] {

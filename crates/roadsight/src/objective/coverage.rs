@@ -157,12 +157,7 @@ pub fn ground_hits_with(
     simd: bool,
 ) -> GroundHits {
     let inv = 1.0 / space.voxel_m();
-    let min = space.spec().min;
-    let origin = [
-        (pose.x - min[0]) * inv,
-        (pose.y - min[1]) * inv,
-        (pose.z - min[2]) * inv,
-    ];
+    let origin = space.grid_point([pose.x, pose.y, pose.z]);
     let r = pose.world_from_sensor();
     let mut counts = vec![0u32; grid.dims[0] * grid.dims[1]];
     let mut points = Vec::new();

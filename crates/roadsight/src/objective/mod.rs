@@ -299,6 +299,17 @@ impl<'a> Evaluator<'a> {
         );
     }
 
+    /// [`Evaluator::points_into`] into `scratch`'s buffers.
+    fn points_scratch(&self, beams: &Beams, pose: &Pose, scratch: &mut Scratch) {
+        let Scratch {
+            seen,
+            points,
+            touched,
+            ..
+        } = scratch;
+        self.points_into(beams, pose, seen, points, touched);
+    }
+
     /// Each sensor's beams on each pair (`road_users_seen`), in parallel.
     pub fn points_of(&self, sensors: &[(&Beams, Pose)]) -> Vec<Vec<u16>> {
         sensors
@@ -337,12 +348,7 @@ impl<'a> Evaluator<'a> {
         out: &mut BitGrid,
     ) {
         let inv = 1.0 / self.space.voxel_m();
-        let min = self.space.spec().min;
-        let origin = [
-            (pose.x - min[0]) * inv,
-            (pose.y - min[1]) * inv,
-            (pose.z - min[2]) * inv,
-        ];
+        let origin = self.space.grid_point([pose.x, pose.y, pose.z]);
         let r = pose.world_from_sensor();
         let mut ray = Ray {
             origin,
@@ -543,13 +549,7 @@ impl<'a> Evaluator<'a> {
         scratch: &mut Scratch,
     ) -> PoseScore {
         if let Some(scene) = self.seen_scene() {
-            let Scratch {
-                seen,
-                points,
-                touched,
-                ..
-            } = scratch;
-            self.points_into(beams, pose, seen, points, touched);
+            self.points_scratch(beams, pose, scratch);
             let (alone, total) = self.seen_with(scene, fixed, scratch);
             return PoseScore {
                 alone,
@@ -577,13 +577,7 @@ impl<'a> Evaluator<'a> {
     ) -> usize {
         if let Some(scene) = self.seen_scene() {
             for (b, p) in sensors {
-                let Scratch {
-                    seen,
-                    points,
-                    touched,
-                    ..
-                } = &mut *scratch;
-                self.points_into(b, p, seen, points, touched);
+                self.points_scratch(b, p, scratch);
             }
             return self.seen_with(scene, fixed, scratch).1;
         }
@@ -609,13 +603,10 @@ impl<'a> Evaluator<'a> {
         scratch: &mut Scratch,
     ) -> roaring::RoaringBitmap {
         if let Some(scene) = self.seen_scene() {
+            self.points_scratch(beams, pose, scratch);
             let Scratch {
-                seen,
-                points,
-                touched,
-                ..
+                points, touched, ..
             } = scratch;
-            self.points_into(beams, pose, seen, points, touched);
             let mut out = roaring::RoaringBitmap::new();
             touched.sort_unstable();
             for &p in touched.iter() {

@@ -102,12 +102,7 @@ fn static_reach(
     bufs: &mut SeenBuffers,
 ) {
     let inv = 1.0 / space.voxel_m();
-    let min = space.spec().min;
-    let origin = [
-        (pose.x - min[0]) * inv,
-        (pose.y - min[1]) * inv,
-        (pose.z - min[2]) * inv,
-    ];
+    let origin = space.grid_point([pose.x, pose.y, pose.z]);
     let r = pose.world_from_sensor();
     bufs.dirs.clear();
     bufs.dirs.extend(beams.dirs.iter().map(|d| rotate(&r, *d)));
