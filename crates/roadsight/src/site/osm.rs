@@ -359,7 +359,7 @@ pub fn write_cut_xml(
         .filter(|w| {
             w.refs
                 .iter()
-                .any(|r| osm.nodes.get(r).is_some_and(|ll| inside(ll)))
+                .any(|r| osm.nodes.get(r).is_some_and(&inside))
         })
         .collect();
     ways.sort_by_key(|w| w.id);
@@ -367,7 +367,7 @@ pub fn write_cut_xml(
     nodes.extend(
         osm.node_tags
             .keys()
-            .filter(|id| osm.nodes.get(id).is_some_and(|ll| inside(ll))),
+            .filter(|id| osm.nodes.get(id).is_some_and(&inside)),
     );
     nodes.sort_unstable();
     nodes.dedup();

@@ -36,6 +36,9 @@ use super::{Class, RoadBox, Traffic};
 use crate::geo::Origin;
 use crate::{Error, Result};
 
+/// An XML start element: its name and its attributes, in order.
+type Element = (String, Vec<(String, String)>);
+
 /// How an FCD file's `x`, `y` reach site metres.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -152,7 +155,7 @@ impl Xml {
 
     /// The next start or empty element's name and attributes, or `None` at the end; end tags
     /// are reported as `Some(("/name", []))`.
-    fn next(&mut self) -> Result<Option<(String, Vec<(String, String)>)>> {
+    fn next(&mut self) -> Result<Option<Element>> {
         loop {
             self.buf.clear();
             let ev = match self.reader.read_event_into(&mut self.buf) {
@@ -551,10 +554,10 @@ mod tests {
     fn utm_goes_back_to_the_degrees_pyproj_gives() {
         // pyproj 3 (PROJ), `Proj('+proj=utm +zone=Z [+south] +ellps=WGS84')(lon, lat)`.
         let cases = [
-            (24.93985, 60.17045, 385_693.6638, 6_672_177.1032, 35, false),
-            (27.0, 60.0, 500_000.0, 6_651_411.1904, 35, false),
-            (21.5, -33.9, 546_228.1763, 6_248_819.2302, 34, true),
-            (11.2, 48.1, 663_788.4020, 5_329_755.9495, 32, false),
+            (24.93985, 60.17045, 385693.6638, 6672177.1032, 35, false),
+            (27.0, 60.0, 500000.0, 6651411.1904, 35, false),
+            (21.5, -33.9, 546228.1763, 6248819.2302, 34, true),
+            (11.2, 48.1, 663788.4020, 5329755.9495, 32, false),
         ];
         for (lon, lat, e, n, zone, south) in cases {
             let [lo, la] = utm_to_wgs84(e, n, zone, south);

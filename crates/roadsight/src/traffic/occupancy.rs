@@ -39,7 +39,7 @@ pub fn voxels_in(space: &OccupancySpace, b: &super::RoadBox, out: &mut Vec<u32>)
         let last = ((hi[a] - min[a]) / v - 0.5)
             .floor()
             .min(dims[a] as f64 - 1.0);
-        if !(first <= last) {
+        if first.is_nan() || last.is_nan() || first > last {
             return;
         }
         range[a] = (first as usize, last as usize);
