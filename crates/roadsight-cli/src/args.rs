@@ -217,6 +217,25 @@ pub enum Command {
         #[arg(long, default_value_t = 0.1)]
         step: f64,
     },
+    /// Simulate the scans of the scenario's sensors with a `pose`, frame by frame with the road
+    /// users of its [traffic], for detection pipelines: KITTI (velodyne/*.bin, label_2/*.txt,
+    /// calib/*.txt, labels/*.label) or binary PCD with a label field, and DIR/manifest.json.
+    Simulate {
+        /// The scenario TOML file.
+        scenario: PathBuf,
+        /// The output folder: one folder per sensor.
+        #[arg(long)]
+        out: PathBuf,
+        /// The frames by number, from A to before B (e.g. 0..100); default all.
+        #[arg(long, value_name = "A..B", value_parser = parse_frames)]
+        frames: Option<(u64, u64)>,
+        /// Every N-th of those frames.
+        #[arg(long, default_value_t = 1)]
+        every: usize,
+        /// The layout.
+        #[arg(long, value_enum, default_value = "kitti")]
+        format: SimFormat,
+    },
     /// Write a synthetic site.
     Generate {
         /// Which site.
@@ -375,4 +394,30 @@ pub enum MethodArg {
     Exact,
     /// `exact` when the model is small, else `greedy`.
     Auto,
+}
+
+/// `simulate --format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum SimFormat {
+    /// velodyne/*.bin, label_2/*.txt, calib/*.txt, labels/*.label per sensor.
+    Kitti,
+    /// NNNNNN.pcd per sensor, binary, fields x y z intensity label.
+    Pcd,
+}
+
+/// `A..B`: frames from A to before B.
+fn parse_frames(s: &str) -> Result<(u64, u64), String> {
+    let (a, b) = s
+        .split_once("..")
+        .ok_or_else(|| format!("`{s}` is not a range A..B of frame numbers (e.g. 0..100)"))?;
+    let num = |v: &str| {
+        v.trim()
+            .parse::<u64>()
+            .map_err(|_| format!("`{v}` in `{s}` is not a frame number (A..B, e.g. 0..100)"))
+    };
+    let (a, b) = (num(a)?, num(b)?);
+    if b <= a {
+        return Err(format!("`{s}` selects no frame: B must be above A"));
+    }
+    Ok((a, b))
 }

@@ -10,7 +10,9 @@ use roadsight::objective::Metric;
 use roadsight::raycast::Traversal;
 use roadsight::scenario::{MethodName, Scenario};
 
-use crate::args::{Cli, Command, GenerateSite, MethodArg, MetricArg, SiteSource, TraversalArg};
+use crate::args::{
+    Cli, Command, GenerateSite, MethodArg, MetricArg, SimFormat, SiteSource, TraversalArg,
+};
 use crate::observe::Bars;
 
 /// Bad input found by the binary itself (exit code 2).
@@ -300,6 +302,25 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 pedestrians_per_hour,
                 rate_hz: rate,
                 step_s: step,
+            },
+            ctx,
+        )?,
+        Command::Simulate {
+            scenario,
+            out,
+            frames,
+            every,
+            format,
+        } => jobs::simulate::simulate(
+            &Scenario::from_file(&scenario)?,
+            &out,
+            &jobs::simulate::SimulateOpts {
+                frames,
+                every,
+                layout: match format {
+                    SimFormat::Kitti => jobs::simulate::Layout::Kitti,
+                    SimFormat::Pcd => jobs::simulate::Layout::Pcd,
+                },
             },
             ctx,
         )?,

@@ -204,9 +204,55 @@ fn traffic(c: &mut Criterion) {
     group.finish();
 }
 
+/// `roadsight simulate`'s work for one frame: three Pandar40P (216,000 beams) each walked,
+/// the frame's 50 road users met, and the KITTI point files written, the sensors in parallel.
+fn simulate_frame(c: &mut Criterion) {
+    use rayon::prelude::*;
+    use roadsight::jobs::simulate::{Scan, kitti_bin, scan_frame};
+    use roadsight::traffic::seen::{self, SeenBuffers};
+    let space = roadsight::synth::bench_space().expect("sample space");
+    let [x, y, z] = roadsight::synth::BENCH_SENSOR;
+    let poses = [
+        Pose::at(x, y, z),
+        Pose::at(20.0, 10.0, 5.0),
+        Pose::at(-45.0, 10.5, 5.0),
+    ];
+    let mut users = bench_traffic();
+    users.keep_inside(&space);
+    let boxes = &users.frames[0].boxes;
+    assert_eq!(boxes.len(), 50);
+    let beams = Beams::new(&preset("pandar40p").expect("preset"));
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let mut group = c.benchmark_group("simulate");
+    group.throughput(Throughput::Elements(3 * beams.dirs.len() as u64));
+    group.bench_function("three-pandar40p/one-frame-50-users/kitti", |b| {
+        b.iter(|| {
+            poses.par_iter().enumerate().for_each(|(k, pose)| {
+                let mut bufs = SeenBuffers::default();
+                seen::prepare(
+                    &space,
+                    Traversal::Exact,
+                    Kernel::Auto,
+                    &beams,
+                    pose,
+                    &mut bufs,
+                );
+                let mut scan = Scan::default();
+                scan_frame(boxes, &beams, pose, &mut bufs, &mut scan);
+                roadsight::fsutil::write_file(
+                    &dir.path().join(format!("{k}.bin")),
+                    &kitti_bin(&scan),
+                )
+                .expect("written");
+            });
+        })
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = one_pose, traffic
+    targets = one_pose, traffic, simulate_frame
 }
 criterion_main!(benches);

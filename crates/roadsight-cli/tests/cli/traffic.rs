@@ -325,3 +325,52 @@ fn road_users_seen_does_not_depend_on_the_thread_count() {
     }
     assert_eq!(results[0], results[1]);
 }
+
+#[test]
+fn simulate_writes_kitti_and_refuses_what_selects_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("scans");
+    roadsight()
+        .args(["simulate", "--frames", "10..13", "--out"])
+        .arg(&out)
+        .arg(traffic_example())
+        .assert()
+        .success()
+        .stdout(contains("3 frames of 1 sensors"));
+    for f in [
+        "manifest.json",
+        "reference/velodyne/000012.bin",
+        "reference/labels/000012.label",
+        "reference/label_2/000012.txt",
+        "reference/calib/000012.txt",
+    ] {
+        assert!(out.join(f).is_file(), "no {f}");
+    }
+    // Points and labels agree in number.
+    let bin = std::fs::metadata(out.join("reference/velodyne/000012.bin")).unwrap();
+    let lab = std::fs::metadata(out.join("reference/labels/000012.label")).unwrap();
+    assert_eq!(bin.len(), 4 * lab.len());
+    let (code, err) = code_and_stderr(
+        roadsight()
+            .args(["simulate", "--frames", "500..600", "--out"])
+            .arg(dir.path().join("none"))
+            .arg(traffic_example()),
+    );
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("selects no frame") && err.contains("0 to 99"),
+        "{err}"
+    );
+    let (code, err) = code_and_stderr(
+        roadsight()
+            .args(["simulate", "--frames", "5-9", "--out"])
+            .arg(dir.path().join("none"))
+            .arg(traffic_example()),
+    );
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("A..B"), "{err}");
+    assert!(
+        !dir.path().join("none").exists(),
+        "nothing written on bad input"
+    );
+}

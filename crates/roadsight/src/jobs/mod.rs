@@ -27,6 +27,7 @@ pub mod optimize;
 pub mod outputs;
 pub mod placement;
 pub mod report;
+pub mod simulate;
 pub mod site;
 pub mod text;
 pub mod traffic;

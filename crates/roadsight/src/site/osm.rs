@@ -356,11 +356,7 @@ pub fn write_cut_xml(
     let mut ways: Vec<&Way> = osm
         .ways
         .iter()
-        .filter(|w| {
-            w.refs
-                .iter()
-                .any(|r| osm.nodes.get(r).is_some_and(&inside))
-        })
+        .filter(|w| w.refs.iter().any(|r| osm.nodes.get(r).is_some_and(&inside)))
         .collect();
     ways.sort_by_key(|w| w.id);
     let mut nodes: Vec<i64> = ways.iter().flat_map(|w| w.refs.iter().copied()).collect();

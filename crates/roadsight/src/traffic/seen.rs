@@ -74,6 +74,8 @@ impl Scene {
 pub struct SeenBuffers {
     dirs: Vec<[f64; 3]>,
     reach: Vec<f64>,
+    hit: Vec<bool>,
+    reachable: Vec<u32>,
     bins: Vec<Vec<(f32, u32)>>,
     best: Vec<(f64, u32)>,
     touched: Vec<u32>,
@@ -108,6 +110,8 @@ fn static_reach(
     bufs.dirs.extend(beams.dirs.iter().map(|d| rotate(&r, *d)));
     bufs.reach.clear();
     bufs.reach.resize(beams.dirs.len(), beams.range_m);
+    bufs.hit.clear();
+    bufs.hit.resize(beams.dirs.len(), false);
     let ray = Ray {
         origin,
         dir: [0.0; 3],
@@ -125,6 +129,7 @@ fn static_reach(
             for l in 0..end - start {
                 if bufs.packet.hits[l].is_some() {
                     bufs.reach[start + l] = bufs.packet.hit_t[l] * space.voxel_m();
+                    bufs.hit[start + l] = true;
                 }
             }
         }
@@ -143,24 +148,21 @@ fn static_reach(
                     }
                 }
                 bufs.reach[i] = t0 * space.voxel_m();
+                bufs.hit[i] = true;
             }
         }
     }
 }
 
-/// Adds to `points` (one entry per pair of `scene`) the beams of one sensor at `pose` that end
-/// on each road user, frame by frame; `touched` receives the pairs that got any point.
-#[allow(clippy::too_many_arguments)]
-pub fn points_on(
+/// Prepares `bufs` for one sensor at `pose`: each beam's world direction and static reach,
+/// and the beams sorted into azimuth bins by elevation (for [`frame_hits`]).
+pub fn prepare(
     space: &OccupancySpace,
     traversal: Traversal,
     kernel: Kernel,
-    scene: &Scene,
     beams: &Beams,
     pose: &Pose,
     bufs: &mut SeenBuffers,
-    points: &mut [u16],
-    touched: &mut Vec<u32>,
 ) {
     static_reach(space, traversal, kernel, beams, pose, bufs);
     let n = bufs.dirs.len();
@@ -178,102 +180,176 @@ pub fn points_on(
     }
     bufs.best.clear();
     bufs.best.resize(n, (f64::INFINITY, u32::MAX));
+    bufs.touched.clear();
+}
+
+/// Where each beam of one sensor ends in one frame, after [`prepare`] for its pose.
+pub struct BeamEnds<'a> {
+    bufs: &'a SeenBuffers,
+}
+
+impl BeamEnds<'_> {
+    /// The beam's end: its distance from the sensor in metres, and what stopped it (`Some(k)`:
+    /// the frame's box `k`; `None`: the static map), or `None` when nothing did.
+    pub fn end(&self, beam: usize) -> Option<(f64, Option<usize>)> {
+        let (t, k) = self.bufs.best[beam];
+        if k != u32::MAX {
+            Some((t, Some(k as usize)))
+        } else if self.bufs.hit[beam] {
+            Some((self.bufs.reach[beam], None))
+        } else {
+            None
+        }
+    }
+
+    /// Per box of the frame, the beams that enter it before the static map stops them: what
+    /// it would receive without the other road users.
+    pub fn reachable(&self) -> &[u32] {
+        &self.bufs.reachable
+    }
+
+    /// The beams that ended on a box, each once, in no order.
+    pub fn on_boxes(&self) -> &[u32] {
+        &self.bufs.touched
+    }
+}
+
+/// The beams of one frame's `boxes` that end on them (sensor at `pose`, `bufs` prepared by
+/// [`prepare`]), handed to `then`; `bufs` is reset for the next frame afterwards.
+pub fn frame_hits<R>(
+    boxes: &[super::RoadBox],
+    beams: &Beams,
+    pose: &Pose,
+    bufs: &mut SeenBuffers,
+    then: impl FnOnce(BeamEnds<'_>) -> R,
+) -> R {
     let o = [pose.x, pose.y, pose.z];
     let min_t = beams.min_range_m;
+    bufs.touched.clear();
+    bufs.reachable.clear();
+    bufs.reachable.resize(boxes.len(), 0);
+    for (bi, b) in boxes.iter().enumerate() {
+        let corners = b.corners();
+        let mut r_min = f64::INFINITY;
+        let mut r_max = 0.0f64;
+        let inside = b.contains([o[0], o[1], b.z]);
+        // Horizontal distance from the sensor to the footprint: its nearest edge point.
+        for k in 0..4 {
+            let (p, q) = (corners[k], corners[(k + 1) % 4]);
+            let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
+            let len2 = ex * ex + ey * ey;
+            let s = if len2 > 0.0 {
+                (((o[0] - p[0]) * ex + (o[1] - p[1]) * ey) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            r_min = r_min.min((p[0] + s * ex - o[0]).hypot(p[1] + s * ey - o[1]));
+            r_max = r_max.max((p[0] - o[0]).hypot(p[1] - o[1]));
+        }
+        if inside {
+            r_min = 0.0;
+        }
+        if r_min > beams.range_m {
+            continue;
+        }
+        let (dz_bot, dz_top) = (b.z - o[2], b.z + b.height_m - o[2]);
+        let el_hi = dz_top.atan2(if dz_top >= 0.0 { r_min } else { r_max });
+        let el_lo = dz_bot.atan2(if dz_bot >= 0.0 { r_max } else { r_min });
+        // The azimuths of the corners around the centre's: a convex footprint that does not
+        // hold the sensor spans less than half a turn.
+        let (lo_bin, hi_bin) = if inside || r_min < 1e-9 {
+            (0, BINS - 1)
+        } else {
+            let ac = (b.y - o[1]).atan2(b.x - o[0]);
+            let mut dmin = 0.0f64;
+            let mut dmax = 0.0f64;
+            for p in corners {
+                let mut d = (p[1] - o[1]).atan2(p[0] - o[0]) - ac;
+                d = (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                    - std::f64::consts::PI;
+                dmin = dmin.min(d);
+                dmax = dmax.max(d);
+            }
+            let a0 = ac + dmin;
+            let a1 = ac + dmax;
+            let w = |a: f64| {
+                (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+            };
+            let (b0, b1) = (bin_of(w(a0)), bin_of(w(a1)));
+            (b0, b1)
+        };
+        let visit = |bin: usize, bufs: &mut SeenBuffers| {
+            let list = &bufs.bins[bin];
+            let start = list.partition_point(|e| f64::from(e.0) < el_lo - 1e-6);
+            for &(el, i) in &list[start..] {
+                if f64::from(el) > el_hi + 1e-6 {
+                    break;
+                }
+                let i = i as usize;
+                let Some(t) = b.ray_entry(o, bufs.dirs[i]) else {
+                    continue;
+                };
+                if t < min_t || t >= bufs.reach[i] {
+                    continue;
+                }
+                bufs.reachable[bi] += 1;
+                if t >= bufs.best[i].0 {
+                    continue;
+                }
+                if bufs.best[i].1 == u32::MAX {
+                    bufs.touched.push(i as u32);
+                }
+                bufs.best[i] = (t, bi as u32);
+            }
+        };
+        if lo_bin <= hi_bin {
+            for bin in lo_bin..=hi_bin {
+                visit(bin, bufs);
+            }
+        } else {
+            // The window wraps around the turn.
+            for bin in (lo_bin..BINS).chain(0..=hi_bin) {
+                visit(bin, bufs);
+            }
+        }
+    }
+    let r = then(BeamEnds { bufs });
+    for &i in &bufs.touched {
+        bufs.best[i as usize] = (f64::INFINITY, u32::MAX);
+    }
+    bufs.touched.clear();
+    r
+}
+
+/// Adds to `points` (one entry per pair of `scene`) the beams of one sensor at `pose` that end
+/// on each road user, frame by frame; `touched` receives the pairs that got any point.
+#[allow(clippy::too_many_arguments)]
+pub fn points_on(
+    space: &OccupancySpace,
+    traversal: Traversal,
+    kernel: Kernel,
+    scene: &Scene,
+    beams: &Beams,
+    pose: &Pose,
+    bufs: &mut SeenBuffers,
+    points: &mut [u16],
+    touched: &mut Vec<u32>,
+) {
+    prepare(space, traversal, kernel, beams, pose, bufs);
+    let mut counts = std::mem::take(&mut bufs.counts);
     for (fi, frame) in scene.traffic.frames.iter().enumerate() {
-        bufs.touched.clear();
-        for (bi, b) in frame.boxes.iter().enumerate() {
-            let corners = b.corners();
-            let mut r_min = f64::INFINITY;
-            let mut r_max = 0.0f64;
-            let inside = b.contains([o[0], o[1], b.z]);
-            // Horizontal distance from the sensor to the footprint: its nearest edge point.
-            for k in 0..4 {
-                let (p, q) = (corners[k], corners[(k + 1) % 4]);
-                let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
-                let len2 = ex * ex + ey * ey;
-                let s = if len2 > 0.0 {
-                    (((o[0] - p[0]) * ex + (o[1] - p[1]) * ey) / len2).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                r_min = r_min.min((p[0] + s * ex - o[0]).hypot(p[1] + s * ey - o[1]));
-                r_max = r_max.max((p[0] - o[0]).hypot(p[1] - o[1]));
-            }
-            if inside {
-                r_min = 0.0;
-            }
-            if r_min > beams.range_m {
-                continue;
-            }
-            let (dz_bot, dz_top) = (b.z - o[2], b.z + b.height_m - o[2]);
-            let el_hi = dz_top.atan2(if dz_top >= 0.0 { r_min } else { r_max });
-            let el_lo = dz_bot.atan2(if dz_bot >= 0.0 { r_max } else { r_min });
-            // The azimuths of the corners around the centre's: a convex footprint that does not
-            // hold the sensor spans less than half a turn.
-            let (lo_bin, hi_bin) = if inside || r_min < 1e-9 {
-                (0, BINS - 1)
-            } else {
-                let ac = (b.y - o[1]).atan2(b.x - o[0]);
-                let mut dmin = 0.0f64;
-                let mut dmax = 0.0f64;
-                for p in corners {
-                    let mut d = (p[1] - o[1]).atan2(p[0] - o[0]) - ac;
-                    d = (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                        - std::f64::consts::PI;
-                    dmin = dmin.min(d);
-                    dmax = dmax.max(d);
-                }
-                let a0 = ac + dmin;
-                let a1 = ac + dmax;
-                let w = |a: f64| {
-                    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                        - std::f64::consts::PI
-                };
-                let (b0, b1) = (bin_of(w(a0)), bin_of(w(a1)));
-                (b0, b1)
-            };
-            let visit = |bin: usize, bufs: &mut SeenBuffers| {
-                let list = &bufs.bins[bin];
-                let start = list.partition_point(|e| f64::from(e.0) < el_lo - 1e-6);
-                for &(el, i) in &list[start..] {
-                    if f64::from(el) > el_hi + 1e-6 {
-                        break;
-                    }
-                    let i = i as usize;
-                    let Some(t) = b.ray_entry(o, bufs.dirs[i]) else {
-                        continue;
-                    };
-                    if t < min_t || t >= bufs.reach[i] || t >= bufs.best[i].0 {
-                        continue;
-                    }
-                    if bufs.best[i].1 == u32::MAX {
-                        bufs.touched.push(i as u32);
-                    }
-                    bufs.best[i] = (t, bi as u32);
-                }
-            };
-            if lo_bin <= hi_bin {
-                for bin in lo_bin..=hi_bin {
-                    visit(bin, bufs);
-                }
-            } else {
-                // The window wraps around the turn.
-                for bin in (lo_bin..BINS).chain(0..=hi_bin) {
-                    visit(bin, bufs);
-                }
-            }
-        }
         // Each beam that ended on a box is one point of that box.
-        bufs.counts.clear();
-        bufs.counts.resize(frame.boxes.len(), 0);
-        for &i in &bufs.touched {
-            let (_, bi) = bufs.best[i as usize];
-            bufs.counts[bi as usize] += 1;
-            bufs.best[i as usize] = (f64::INFINITY, u32::MAX);
-        }
+        counts.clear();
+        counts.resize(frame.boxes.len(), 0);
+        frame_hits(&frame.boxes, beams, pose, bufs, |ends| {
+            for &i in ends.on_boxes() {
+                if let Some((_, Some(k))) = ends.end(i as usize) {
+                    counts[k] += 1;
+                }
+            }
+        });
         let first = scene.first_pair[fi];
-        for (bi, &c) in bufs.counts.iter().enumerate() {
+        for (bi, &c) in counts.iter().enumerate() {
             if c > 0 {
                 let p = first + bi;
                 if points[p] == 0 {
@@ -283,4 +359,5 @@ pub fn points_on(
             }
         }
     }
+    bufs.counts = counts;
 }

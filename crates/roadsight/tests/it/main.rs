@@ -13,6 +13,7 @@ mod properties;
 mod readers;
 mod scenario_keys;
 mod schema;
+mod simulate;
 mod site;
 mod traffic;
 

@@ -40,7 +40,7 @@ fn boxed(id: u32, class: Class, x: f64, y: f64, dims: [f64; 3], yaw: f64) -> Roa
 
 /// The sample's reference lidar sees a car 34 m down road A; in frame 0 a truck stands across
 /// the line between them, in frame 1 it has driven on.
-fn hidden_car() -> Traffic {
+pub fn hidden_car() -> Traffic {
     let car = boxed(1, Class::Car, 25.0, -4.0, [4.5, 1.8, 1.5], 0.0);
     let across = boxed(2, Class::Truck, 10.0, -6.5, [10.0, 2.5, 3.5], 99.46);
     let gone = boxed(2, Class::Truck, 45.0, 4.0, [10.0, 2.5, 3.5], 0.0);
@@ -59,7 +59,7 @@ fn hidden_car() -> Traffic {
     }
 }
 
-const REFERENCE: Pose = Pose {
+pub const REFERENCE: Pose = Pose {
     x: -8.6,
     y: -9.6,
     z: 4.5,

@@ -1,0 +1,424 @@
+//! `roadsight simulate`: the scans a placement's lidars would deliver, frame by frame, with the
+//! road users of `[traffic]` in them, written for detection pipelines.
+//!
+//! Each beam of each fixed sensor gives one point where it ends: on the static map (where it
+//! enters its first weighted voxel: static points lie on the voxel faces the beam meets, so
+//! they are quantised to the map's voxels) or on the first road user's box it enters before
+//! that. The point lies at that distance along the beam, in the sensor frame (x forward, y
+//! left, z up), and is labelled 0 (static) or the road user's id. Frames are streamed: each is
+//! written, atomically, before the next is scanned.
+//!
+//! Layouts (`DIR/<sensor>/`, `<sensor>` the sensor's frame name as in the ROS 2 transforms,
+//! files numbered by the frame, six digits):
+//! - `kitti`: `velodyne/NNNNNN.bin` (float32 x, y, z, intensity; intensity 0),
+//!   `labels/NNNNNN.label` (uint32 per point: the road user's id, 0 static),
+//!   `label_2/NNNNNN.txt` (one line per road user the sensor puts a point on, below) and
+//!   `calib/NNNNNN.txt` (identity: there is no camera);
+//! - `pcd`: `NNNNNN.pcd`, binary, fields `x y z intensity label` (label uint32).
+//!
+//! `label_2` lines keep KITTI's 15 fields in a camera-free lidar convention: `type` (Car,
+//! Truck, Bus, Cyclist, Motorcyclist, Pedestrian), truncation 0, occlusion (0: at least 80 %
+//! of the beams that would reach the box without other road users do, 1: at least 40 %, 2:
+//! fewer), alpha -10 and a 2D box of 0 (no image), dimensions `h w l` in metres, the location of
+//! the box's bottom centre in the sensor frame (x forward, y left, z up, metres), and
+//! `rotation_y` the box's heading in the sensor frame (radians, counter-clockwise about z from
+//! x); then a 16th field, the points on the box (which OpenPCDet's KITTI reader takes as a
+//! score and ignores for ground truth). The points equal `road_users_seen`'s count for that
+//! box, frame and sensor.
+
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::outputs::Outcome;
+use super::text::thousands;
+use super::{Ctx, Output, Stage};
+use crate::objective::Beams;
+use crate::scenario::Scenario;
+use crate::sensor::Pose;
+use crate::traffic::seen::{self, SeenBuffers};
+use crate::traffic::{Class, Frame, RoadBox};
+use crate::{Error, Result};
+
+/// The files `simulate` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    /// KITTI's `velodyne/*.bin`, `label_2/*.txt`, `calib/*.txt`, and `labels/*.label`.
+    Kitti,
+    /// One binary PCD a frame and sensor, with a `label` field.
+    Pcd,
+}
+
+impl Layout {
+    /// Its name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Layout::Kitti => "kitti",
+            Layout::Pcd => "pcd",
+        }
+    }
+}
+
+/// What `simulate` scans.
+#[derive(Debug, Clone)]
+pub struct SimulateOpts {
+    /// The frames, by number: from the first to before the second (Python's and Rust's
+    /// ranges); `None`: all.
+    pub frames: Option<(u64, u64)>,
+    /// Every n-th of those frames.
+    pub every: usize,
+    /// The layout.
+    pub layout: Layout,
+}
+
+/// One sensor in the manifest.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimSensor {
+    /// Its label.
+    pub label: String,
+    /// Its folder below the output.
+    pub folder: String,
+    /// Its model.
+    pub model: String,
+    /// Its pose, site frame.
+    pub pose: Pose,
+    /// Points written over all frames.
+    pub points: usize,
+    /// Label lines (road users with points) over all frames.
+    pub boxes: usize,
+}
+
+/// `manifest.json`: what `simulate` wrote.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimulateRun {
+    /// The layout's name.
+    pub layout: String,
+    /// The frames written, by number.
+    pub frames: Vec<u64>,
+    /// The sensors.
+    pub sensors: Vec<SimSensor>,
+    /// Points over all frames and sensors.
+    pub points: usize,
+    /// Road users over all frames (each once, whether a sensor saw it or not).
+    pub road_users: usize,
+    /// Wall time, seconds.
+    pub elapsed_s: f64,
+}
+
+/// One sensor's scan of one frame.
+#[derive(Debug, Default)]
+pub struct Scan {
+    /// Points in the sensor frame.
+    pub xyz: Vec<[f32; 3]>,
+    /// Each point's label: 0 static, else the road user's id.
+    pub label: Vec<u32>,
+    /// Per box of the frame: the points on it, and the beams that would reach it without the
+    /// other road users.
+    pub per_box: Vec<(u32, u32)>,
+}
+
+/// Scans `boxes` (one frame) with a sensor at `pose` prepared in `bufs` by
+/// [`seen::prepare`], into `scan`.
+pub fn scan_frame(
+    boxes: &[RoadBox],
+    beams: &Beams,
+    pose: &Pose,
+    bufs: &mut SeenBuffers,
+    scan: &mut Scan,
+) {
+    scan.xyz.clear();
+    scan.label.clear();
+    scan.per_box.clear();
+    scan.per_box.resize(boxes.len(), (0, 0));
+    seen::frame_hits(boxes, beams, pose, bufs, |ends| {
+        for (i, d) in beams.dirs.iter().enumerate() {
+            let Some((t, on)) = ends.end(i) else { continue };
+            scan.xyz
+                .push([(d[0] * t) as f32, (d[1] * t) as f32, (d[2] * t) as f32]);
+            scan.label.push(match on {
+                Some(k) => {
+                    scan.per_box[k].0 += 1;
+                    boxes[k].id
+                }
+                None => 0,
+            });
+        }
+        for (k, n) in ends.reachable().iter().enumerate() {
+            scan.per_box[k].1 = *n;
+        }
+    });
+}
+
+/// KITTI's name of a class.
+fn kitti_type(c: Class) -> &'static str {
+    match c {
+        Class::Car => "Car",
+        Class::Truck => "Truck",
+        Class::Bus => "Bus",
+        Class::Bicycle => "Cyclist",
+        Class::Motorcycle => "Motorcyclist",
+        Class::Pedestrian => "Pedestrian",
+    }
+}
+
+/// The `label_2` lines of one sensor's scan of a frame: the boxes with points.
+fn kitti_labels(boxes: &[RoadBox], scan: &Scan, pose: &Pose) -> String {
+    let r = pose.world_from_sensor();
+    // Sensor frame = R^T (world - origin).
+    let to_sensor = |v: [f64; 3]| {
+        [
+            r[0][0] * v[0] + r[1][0] * v[1] + r[2][0] * v[2],
+            r[0][1] * v[0] + r[1][1] * v[1] + r[2][1] * v[2],
+            r[0][2] * v[0] + r[1][2] * v[1] + r[2][2] * v[2],
+        ]
+    };
+    let mut s = String::new();
+    for (b, &(points, reach)) in boxes.iter().zip(&scan.per_box) {
+        if points == 0 {
+            continue;
+        }
+        let frac = f64::from(points) / f64::from(reach.max(points));
+        let occluded = if frac >= 0.8 {
+            0
+        } else if frac >= 0.4 {
+            1
+        } else {
+            2
+        };
+        let p = to_sensor([b.x - pose.x, b.y - pose.y, b.z - pose.z]);
+        let (sy, cy) = b.yaw_deg.to_radians().sin_cos();
+        let h = to_sensor([cy, sy, 0.0]);
+        let yaw = h[1].atan2(h[0]);
+        s += &format!(
+            "{} 0.00 {occluded} -10.00 0.00 0.00 0.00 0.00 {:.2} {:.2} {:.2} {:.3} {:.3} {:.3} {:.4} {points}\n",
+            kitti_type(b.class),
+            b.height_m,
+            b.width_m,
+            b.length_m,
+            p[0],
+            p[1],
+            p[2],
+            yaw,
+        );
+    }
+    s
+}
+
+/// KITTI's calibration file without a camera: identity projections and transforms.
+const KITTI_CALIB: &str = "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nP1: 1 0 0 0 0 1 0 0 0 0 1 0\n\
+P2: 1 0 0 0 0 1 0 0 0 0 1 0\nP3: 1 0 0 0 0 1 0 0 0 0 1 0\nR0_rect: 1 0 0 0 1 0 0 0 1\n\
+Tr_velo_to_cam: 1 0 0 0 0 1 0 0 0 0 1 0\nTr_imu_to_velo: 1 0 0 0 0 1 0 0 0 0 1 0\n";
+
+/// A binary PCD of a scan: `x y z intensity label`.
+pub fn pcd_bytes(scan: &Scan) -> Vec<u8> {
+    let n = scan.xyz.len();
+    let mut out = format!(
+        "# .PCD v0.7 - written by roadsight simulate (sensor frame: x forward, y left, z up; label 0 static, else the road user's id)\n\
+         VERSION 0.7\nFIELDS x y z intensity label\nSIZE 4 4 4 4 4\nTYPE F F F F U\nCOUNT 1 1 1 1 1\n\
+         WIDTH {n}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {n}\nDATA binary\n"
+    )
+    .into_bytes();
+    out.reserve(n * 20);
+    for (p, l) in scan.xyz.iter().zip(&scan.label) {
+        for v in p {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out.extend_from_slice(&0f32.to_le_bytes());
+        out.extend_from_slice(&l.to_le_bytes());
+    }
+    out
+}
+
+/// KITTI's `velodyne` bytes of a scan: float32 x, y, z, intensity.
+pub fn kitti_bin(scan: &Scan) -> Vec<u8> {
+    let mut out = Vec::with_capacity(scan.xyz.len() * 16);
+    for p in &scan.xyz {
+        for v in p {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out.extend_from_slice(&0f32.to_le_bytes());
+    }
+    out
+}
+
+/// Writes one sensor's scan of frame `n` in `layout` under `dir`.
+fn write_scan(
+    dir: &Path,
+    layout: Layout,
+    n: u64,
+    boxes: &[RoadBox],
+    scan: &Scan,
+    pose: &Pose,
+) -> Result<()> {
+    let name = format!("{n:06}");
+    let put = |sub: &str, ext: &str, bytes: &[u8]| {
+        crate::fsutil::write_file(&dir.join(sub).join(format!("{name}.{ext}")), bytes)
+    };
+    match layout {
+        Layout::Pcd => put("", "pcd", &pcd_bytes(scan)),
+        Layout::Kitti => {
+            put("velodyne", "bin", &kitti_bin(scan))?;
+            let labels: Vec<u8> = scan.label.iter().flat_map(|l| l.to_le_bytes()).collect();
+            put("labels", "label", &labels)?;
+            put("label_2", "txt", kitti_labels(boxes, scan, pose).as_bytes())?;
+            put("calib", "txt", KITTI_CALIB.as_bytes())
+        }
+    }
+}
+
+/// `roadsight simulate`: scans of the scenario's fixed sensors, frame by frame, written in
+/// `opts.layout` under `out`, with `manifest.json`.
+///
+/// # Errors
+/// Bad input (no sensor with a pose, frames that select nothing, the scenario or its traffic),
+/// or a file that cannot be written.
+pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -> Result<Output> {
+    let started = Instant::now();
+    if opts.every == 0 {
+        return Err(Error::Input("--every must be at least 1".into()));
+    }
+    let (space, _) = super::evaluate::load(sc, ctx.limit_bytes)?;
+    let f = super::evaluate::fixed_sensors(sc, &space)?;
+    if f.poses.is_empty() {
+        return Err(Error::Input(format!(
+            "{}: simulate scans the sensors with a `pose`, and this scenario has none: place them first (roadsight optimize) and copy the poses in",
+            sc.path.display()
+        )));
+    }
+    let model = super::traffic::load(sc, &space)?;
+    // Without traffic, one frame of the static map alone.
+    let empty = [Frame {
+        frame: 0,
+        boxes: Vec::new(),
+    }];
+    let all: &[Frame] = model
+        .as_ref()
+        .map_or(&empty[..], |m| &m.scene.traffic.frames[..]);
+    let frames: Vec<&Frame> = all
+        .iter()
+        .filter(|fr| {
+            opts.frames
+                .is_none_or(|(a, b)| fr.frame >= a && fr.frame < b)
+        })
+        .step_by(opts.every)
+        .collect();
+    if frames.is_empty() {
+        let (a, b) = opts.frames.unwrap_or((0, 0));
+        return Err(Error::Input(format!(
+            "--frames {a}..{b} selects no frame: the traffic has frames {} to {}",
+            all.first().map_or(0, |f| f.frame),
+            all.last().map_or(0, |f| f.frame)
+        )));
+    }
+    super::create_dir(out)?;
+    let folders: Vec<String> = f
+        .labels
+        .iter()
+        .map(|l| crate::results::frame_name(l))
+        .collect();
+    for (k, name) in folders.iter().enumerate() {
+        if folders[..k].contains(name) {
+            return Err(Error::Input(format!(
+                "{}: two sensors would write to the folder {name}: give them distinct names",
+                sc.path.display()
+            )));
+        }
+    }
+    let subs: &[&str] = match opts.layout {
+        Layout::Pcd => &[""],
+        Layout::Kitti => &["velodyne", "labels", "label_2", "calib"],
+    };
+    for folder in &folders {
+        for sub in subs {
+            super::create_dir(&out.join(folder).join(sub))?;
+        }
+    }
+    let mut bufs: Vec<SeenBuffers> = f
+        .beams
+        .par_iter()
+        .zip(&f.poses)
+        .map(|(b, p)| {
+            let mut buf = SeenBuffers::default();
+            seen::prepare(
+                &space,
+                sc.traversal,
+                crate::objective::Kernel::Auto,
+                b,
+                p,
+                &mut buf,
+            );
+            buf
+        })
+        .collect();
+    let mut scans: Vec<Scan> = f.poses.iter().map(|_| Scan::default()).collect();
+    let mut totals = vec![(0usize, 0usize); f.poses.len()];
+    let pb = Stage::new(ctx.observer, "simulate", Some(frames.len() as u64));
+    for (n, fr) in frames.iter().enumerate() {
+        if ctx.observer.cancelled() {
+            return Err(Error::Input(format!(
+                "interrupted after {n} of {} frames; the frames written are complete",
+                frames.len()
+            )));
+        }
+        bufs.par_iter_mut()
+            .zip(scans.par_iter_mut())
+            .zip(f.beams.par_iter().zip(&f.poses).zip(&folders))
+            .zip(totals.par_iter_mut())
+            .try_for_each(|(((buf, scan), ((beams, pose), folder)), total)| {
+                scan_frame(&fr.boxes, beams, pose, buf, scan);
+                total.0 += scan.xyz.len();
+                total.1 += scan.per_box.iter().filter(|b| b.0 > 0).count();
+                write_scan(
+                    &out.join(folder),
+                    opts.layout,
+                    fr.frame,
+                    &fr.boxes,
+                    scan,
+                    pose,
+                )
+            })?;
+        pb.step(n as u64 + 1, None, None, "");
+    }
+    pb.done(frames.len() as u64);
+    let sensors: Vec<SimSensor> = (0..f.poses.len())
+        .map(|k| SimSensor {
+            label: f.labels[k].clone(),
+            folder: folders[k].clone(),
+            model: f.models[k].clone(),
+            pose: f.poses[k],
+            points: totals[k].0,
+            boxes: totals[k].1,
+        })
+        .collect();
+    let run = SimulateRun {
+        layout: opts.layout.name().into(),
+        frames: frames.iter().map(|f| f.frame).collect(),
+        points: totals.iter().map(|t| t.0).sum(),
+        road_users: frames.iter().map(|f| f.boxes.len()).sum(),
+        sensors,
+        elapsed_s: started.elapsed().as_secs_f64(),
+    };
+    let manifest = out.join("manifest.json");
+    let mut text = serde_json::to_vec_pretty(&run)
+        .map_err(|e| Error::Input(format!("{}: {e}", manifest.display())))?;
+    let _ = writeln!(text);
+    crate::fsutil::write_file(&manifest, &text)?;
+    let summary = format!(
+        "{} frames of {} sensors in the {} layout: {} points, {} road users in the frames\nwrote {} ({:.1} s)\n",
+        run.frames.len(),
+        run.sensors.len(),
+        run.layout,
+        thousands(run.points),
+        thousands(run.road_users),
+        out.display(),
+        run.elapsed_s
+    );
+    let files: Vec<PathBuf> = vec![manifest];
+    super::done(
+        &summary,
+        Outcome::Written(super::outputs::Written { files }),
+    )
+}

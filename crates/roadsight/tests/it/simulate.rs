@@ -1,0 +1,183 @@
+//! Simulated scans: points on their beams, hidden road users without points, and the labels'
+//! counts equal to `road_users_seen`'s.
+
+use std::path::Path;
+
+use roadsight::jobs::simulate::{Layout, Scan, SimulateOpts, scan_frame, simulate};
+use roadsight::jobs::{Ctx, Silent};
+use roadsight::objective::{Beams, Evaluator, Kernel, Metric};
+use roadsight::raycast::Traversal;
+use roadsight::scenario::Scenario;
+use roadsight::sensor::preset;
+use roadsight::traffic::seen::{self, SeenBuffers};
+
+fn example() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/intersection/traffic.toml")
+}
+
+/// The float32 values of a file, `stride` a point, from byte `from`.
+fn floats(bytes: &[u8], from: usize, stride: usize) -> Vec<Vec<f32>> {
+    bytes[from..]
+        .chunks_exact(4 * stride)
+        .map(|c| {
+            c.chunks_exact(4)
+                .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+                .collect()
+        })
+        .collect()
+}
+
+/// Every point lies on a beam, in beam order (each beam gives at most one point), within
+/// 1e-4 m of its line; returns how many beams gave none.
+fn on_beams(points: &[[f64; 3]], beams: &Beams) -> usize {
+    let mut b = 0;
+    for (k, p) in points.iter().enumerate() {
+        loop {
+            assert!(
+                b < beams.dirs.len(),
+                "point {k} {p:?} lies on no beam after the last"
+            );
+            let d = beams.dirs[b];
+            b += 1;
+            let t = p[0] * d[0] + p[1] * d[1] + p[2] * d[2];
+            let off = [p[0] - t * d[0], p[1] - t * d[1], p[2] - t * d[2]];
+            if t > 0.0 && (off[0] * off[0] + off[1] * off[1] + off[2] * off[2]).sqrt() < 1e-4 {
+                break;
+            }
+        }
+    }
+    beams.dirs.len() - points.len()
+}
+
+#[test]
+fn the_written_points_lie_on_their_beams_and_the_labels_count_what_road_users_seen_counts()
+-> roadsight::Result<()> {
+    let sc = Scenario::from_file(&example())?;
+    let dir = tempfile::tempdir().unwrap();
+    let ctx = Ctx::new(&Silent);
+    for layout in [Layout::Kitti, Layout::Pcd] {
+        let out = dir.path().join(layout.name());
+        let opts = SimulateOpts {
+            frames: Some((40, 46)),
+            every: 2,
+            layout,
+        };
+        simulate(&sc, &out, &opts, &ctx)?;
+        let manifest: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join("manifest.json")).unwrap()).unwrap();
+        assert_eq!(manifest["frames"], serde_json::json!([40, 42, 44]));
+        let beams = Beams::new(&preset("pandar40p")?);
+        let mut written = 0u64;
+        for frame in [40, 42, 44] {
+            let points: Vec<[f64; 3]> = match layout {
+                Layout::Kitti => {
+                    let bin = std::fs::read(out.join(format!("reference/velodyne/{frame:06}.bin")))
+                        .unwrap();
+                    floats(&bin, 0, 4)
+                        .iter()
+                        .map(|p| {
+                            assert_eq!(p[3], 0.0, "intensity");
+                            [f64::from(p[0]), f64::from(p[1]), f64::from(p[2])]
+                        })
+                        .collect()
+                }
+                Layout::Pcd => {
+                    let pcd = std::fs::read(out.join(format!("reference/{frame:06}.pcd"))).unwrap();
+                    let at = pcd.windows(12).position(|w| w == b"DATA binary\n").unwrap() + 12;
+                    let head = String::from_utf8_lossy(&pcd[..at]);
+                    assert!(head.contains("FIELDS x y z intensity label\n"), "{head}");
+                    floats(&pcd, at, 5)
+                        .iter()
+                        .map(|p| [f64::from(p[0]), f64::from(p[1]), f64::from(p[2])])
+                        .collect()
+                }
+            };
+            written += points.len() as u64;
+            let missed = on_beams(&points, &beams);
+            assert!(
+                missed > 0 && points.len() > 10_000,
+                "{missed} beams hit nothing"
+            );
+        }
+        assert_eq!(manifest["points"].as_u64(), Some(written));
+    }
+    // The labels' 16th field: road_users_seen's points on each box of the frame.
+    let space = roadsight::jobs::evaluate::load(&sc, 4 << 30)?.0;
+    let model = roadsight::jobs::traffic::load(&sc, &space)?.unwrap();
+    let eval =
+        Evaluator::new(&space, sc.traversal, Metric::RoadUsersSeen).with_traffic(Some(&model));
+    let reference = &sc.sensors[0];
+    let beams = Beams::new(&reference.model);
+    let pose = sc.fixed_sensors(&space)?[0].2;
+    let points = &eval.points_of(&[(&beams, pose)])[0];
+    let scene = &model.scene;
+    for frame in [40u64, 42, 44] {
+        let f = scene
+            .traffic
+            .frames
+            .iter()
+            .position(|x| x.frame == frame)
+            .unwrap();
+        let text = std::fs::read_to_string(
+            dir.path()
+                .join(format!("kitti/reference/label_2/{frame:06}.txt")),
+        )
+        .unwrap();
+        let from_labels: Vec<u64> = text
+            .lines()
+            .map(|l| l.split(' ').nth(15).unwrap().parse().unwrap())
+            .collect();
+        let from_metric: Vec<u64> = (scene.first_pair[f]..scene.first_pair[f + 1])
+            .map(|p| u64::from(points[p]))
+            .filter(|&n| n > 0)
+            .collect();
+        assert_eq!(from_labels, from_metric, "frame {frame}");
+        assert!(!from_labels.is_empty());
+    }
+    Ok(())
+}
+
+#[test]
+fn a_car_hidden_by_a_truck_has_no_points() -> roadsight::Result<()> {
+    let space = roadsight::synth::bench_space()?;
+    let beams = Beams::new(&preset("pandar40p")?);
+    let traffic = super::traffic::hidden_car();
+    let mut bufs = SeenBuffers::default();
+    let pose = super::traffic::REFERENCE;
+    seen::prepare(
+        &space,
+        Traversal::Exact,
+        Kernel::Auto,
+        &beams,
+        &pose,
+        &mut bufs,
+    );
+    let mut scan = Scan::default();
+    let car = |scan: &Scan| scan.label.iter().filter(|&&l| l == 1).count();
+    scan_frame(
+        &traffic.frames[0].boxes,
+        &beams,
+        &pose,
+        &mut bufs,
+        &mut scan,
+    );
+    assert_eq!(car(&scan), 0, "hidden by the truck");
+    assert!(scan.label.iter().any(|&l| l == 2), "the truck has points");
+    assert!(
+        scan.per_box[0].1 > 0,
+        "the car would be reached without the truck"
+    );
+    scan_frame(
+        &traffic.frames[1].boxes,
+        &beams,
+        &pose,
+        &mut bufs,
+        &mut scan,
+    );
+    assert!(
+        car(&scan) >= 10,
+        "seen once the truck has gone: {}",
+        car(&scan)
+    );
+    Ok(())
+}
