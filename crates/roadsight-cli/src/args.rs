@@ -219,7 +219,8 @@ pub enum Command {
     },
     /// Simulate the scans of the scenario's sensors with a `pose`, frame by frame with the road
     /// users of its [traffic], for detection pipelines: KITTI (velodyne/*.bin, label_2/*.txt,
-    /// calib/*.txt, labels/*.label) or binary PCD with a label field, and DIR/manifest.json.
+    /// calib/*.txt, labels/*.label), binary PCD with a label field, or OpenCOOD's layout
+    /// (NNNNNN.pcd and NNNNNN.yaml per roadside unit), and DIR/manifest.json.
     Simulate {
         /// The scenario TOML file.
         scenario: PathBuf,
@@ -403,6 +404,8 @@ pub enum SimFormat {
     Kitti,
     /// NNNNNN.pcd per sensor, binary, fields x y z intensity label.
     Pcd,
+    /// OpenCOOD/OPV2V: DIR/-1, DIR/-2, ... (roadside units) with NNNNNN.pcd and NNNNNN.yaml.
+    Opencood,
 }
 
 /// `A..B`: frames from A to before B.

@@ -320,6 +320,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 layout: match format {
                     SimFormat::Kitti => jobs::simulate::Layout::Kitti,
                     SimFormat::Pcd => jobs::simulate::Layout::Pcd,
+                    SimFormat::Opencood => jobs::simulate::Layout::Opencood,
                 },
             },
             ctx,

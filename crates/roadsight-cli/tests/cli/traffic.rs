@@ -374,3 +374,54 @@ fn simulate_writes_kitti_and_refuses_what_selects_nothing() {
         "nothing written on bad input"
     );
 }
+
+/// `python3` on PATH when it imports Open3D; else `None` (a refusal when
+/// `ROADSIGHT_REQUIRE_OPEN3D` is set, as `.ci/run` sets it).
+fn python_with_open3d() -> Option<&'static str> {
+    let ok = std::process::Command::new("python3")
+        .args(["-c", "import open3d, numpy"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    assert!(
+        ok || std::env::var_os("ROADSIGHT_REQUIRE_OPEN3D").is_none(),
+        "ROADSIGHT_REQUIRE_OPEN3D is set but python3 cannot import open3d (pip install open3d)"
+    );
+    ok.then_some("python3")
+}
+
+#[test]
+fn open3d_reads_every_layout_of_two_sensors() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = edited(dir.path(), |t| {
+        t.replace(
+            "search = { x = [-40.0, 40.0], y = [-14.0, 14.0], z = [3.0, 6.0], roll_deg = [-10.0, 10.0], pitch_deg = [-10.0, 10.0] }",
+            "pose = { x = 20.0, y = 10.0, z = 5.0, roll_deg = 2.0, pitch_deg = -3.0, yaw_deg = 30.0 }",
+        )
+    });
+    let Some(python) = python_with_open3d() else {
+        eprintln!("note: python3 with open3d is not installed (pip install open3d): skipped");
+        return;
+    };
+    for format in ["kitti", "pcd", "opencood"] {
+        let out = dir.path().join(format);
+        roadsight()
+            .args([
+                "simulate", "--frames", "20..30", "--every", "3", "--format", format, "--out",
+            ])
+            .arg(&out)
+            .arg(&p)
+            .assert()
+            .success()
+            .stdout(contains("4 frames of 2 sensors"));
+        let check = std::process::Command::new(python)
+            .arg(repo().join("tools/check_scans.py"))
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            check.status.success(),
+            "{format}: {}",
+            String::from_utf8_lossy(&check.stderr)
+        );
+    }
+}

@@ -14,7 +14,10 @@
 //!   `labels/NNNNNN.label` (uint32 per point: the road user's id, 0 static),
 //!   `label_2/NNNNNN.txt` (one line per road user the sensor puts a point on, below) and
 //!   `calib/NNNNNN.txt` (identity: there is no camera);
-//! - `pcd`: `NNNNNN.pcd`, binary, fields `x y z intensity label` (label uint32).
+//! - `pcd`: `NNNNNN.pcd`, binary, fields `x y z intensity label` (label uint32);
+//! - `opencood` (OPV2V, V2XSet): `DIR/-1/`, `DIR/-2/`, ... (OpenCOOD's roadside units are
+//!   numbered below 0), `NNNNNN.pcd` (fields `x y z rgb label`: OpenCOOD reads the intensity
+//!   from the colours) and `NNNNNN.yaml` ([`opencood_yaml`]).
 //!
 //! `label_2` lines keep KITTI's 15 fields in a camera-free lidar convention: `type` (Car,
 //! Truck, Bus, Cyclist, Motorcyclist, Pedestrian), truncation 0, occlusion (0: at least 80 %
@@ -50,6 +53,9 @@ pub enum Layout {
     Kitti,
     /// One binary PCD a frame and sensor, with a `label` field.
     Pcd,
+    /// OpenCOOD / OPV2V: a folder per sensor (`-1`, `-2`, ...: roadside units), `NNNNNN.pcd` and
+    /// `NNNNNN.yaml` (`lidar_pose`, `vehicles`).
+    Opencood,
 }
 
 impl Layout {
@@ -58,6 +64,7 @@ impl Layout {
         match self {
             Layout::Kitti => "kitti",
             Layout::Pcd => "pcd",
+            Layout::Opencood => "opencood",
         }
     }
 }
@@ -212,12 +219,14 @@ const KITTI_CALIB: &str = "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nP1: 1 0 0 0 0 1 0 0 0 0 
 P2: 1 0 0 0 0 1 0 0 0 0 1 0\nP3: 1 0 0 0 0 1 0 0 0 0 1 0\nR0_rect: 1 0 0 0 1 0 0 0 1\n\
 Tr_velo_to_cam: 1 0 0 0 0 1 0 0 0 0 1 0\nTr_imu_to_velo: 1 0 0 0 0 1 0 0 0 0 1 0\n";
 
-/// A binary PCD of a scan: `x y z intensity label`.
-pub fn pcd_bytes(scan: &Scan) -> Vec<u8> {
+/// A binary PCD of a scan: `x y z intensity label`, or with `rgb` for `intensity` (OpenCOOD
+/// reads the intensity from the colours' first channel; 0 here, as the intensity).
+pub fn pcd_bytes(scan: &Scan, rgb: bool) -> Vec<u8> {
     let n = scan.xyz.len();
+    let fourth = if rgb { "rgb" } else { "intensity" };
     let mut out = format!(
         "# .PCD v0.7 - written by roadsight simulate (sensor frame: x forward, y left, z up; label 0 static, else the road user's id)\n\
-         VERSION 0.7\nFIELDS x y z intensity label\nSIZE 4 4 4 4 4\nTYPE F F F F U\nCOUNT 1 1 1 1 1\n\
+         VERSION 0.7\nFIELDS x y z {fourth} label\nSIZE 4 4 4 4 4\nTYPE F F F F U\nCOUNT 1 1 1 1 1\n\
          WIDTH {n}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {n}\nDATA binary\n"
     )
     .into_bytes();
@@ -244,9 +253,53 @@ pub fn kitti_bin(scan: &Scan) -> Vec<u8> {
     out
 }
 
+/// OpenCOOD's `NNNNNN.yaml` of one sensor's scan: its `lidar_pose` as OpenCOOD's `x_to_world`
+/// reads it (`[x, y, z, roll, yaw, pitch]`, degrees; that matrix is `Rz(yaw) Ry(-pitch)
+/// Rx(-roll)`, so roll and pitch are written negated to give roadsight's pose), and every road
+/// user of the frame in `vehicles` (`location` the box's bottom centre, `center` the offset to its
+/// middle, `extent` half its length, width and height, `angle` `[roll, yaw, pitch]`), with
+/// `obj_type` and the sensor's `points` on it.
+fn opencood_yaml(label: &str, boxes: &[RoadBox], scan: &Scan, pose: &Pose) -> String {
+    let lidar = format!(
+        "[{:.4}, {:.4}, {:.4}, {:.4}, {:.4}, {:.4}]",
+        pose.x,
+        pose.y,
+        pose.z,
+        0.0 - pose.roll_deg,
+        pose.yaw_deg,
+        0.0 - pose.pitch_deg
+    );
+    let mut s = format!(
+        "# roadsight simulate: sensor {label:?}, a roadside unit. Site frame: x east, y north, z up (right-handed), metres, degrees.\n\
+         lidar_pose: {lidar}\ntrue_ego_pos: {lidar}\npredicted_ego_pos: {lidar}\nego_speed: 0.0\nRSU: true\n"
+    );
+    if boxes.is_empty() {
+        s += "vehicles: {}\n";
+        return s;
+    }
+    s += "vehicles:\n";
+    for (b, &(points, _)) in boxes.iter().zip(&scan.per_box) {
+        s += &format!(
+            "  {}:\n    angle: [0.0, {:.4}, 0.0]\n    center: [0.0, 0.0, {:.4}]\n    extent: [{:.4}, {:.4}, {:.4}]\n    location: [{:.4}, {:.4}, {:.4}]\n    obj_type: {}\n    points: {points}\n",
+            b.id,
+            b.yaw_deg,
+            0.5 * b.height_m,
+            0.5 * b.length_m,
+            0.5 * b.width_m,
+            0.5 * b.height_m,
+            b.x,
+            b.y,
+            b.z,
+            kitti_type(b.class),
+        );
+    }
+    s
+}
+
 /// Writes one sensor's scan of frame `n` in `layout` under `dir`.
 fn write_scan(
     dir: &Path,
+    label: &str,
     layout: Layout,
     n: u64,
     boxes: &[RoadBox],
@@ -258,7 +311,15 @@ fn write_scan(
         crate::fsutil::write_file(&dir.join(sub).join(format!("{name}.{ext}")), bytes)
     };
     match layout {
-        Layout::Pcd => put("", "pcd", &pcd_bytes(scan)),
+        Layout::Pcd => put("", "pcd", &pcd_bytes(scan, false)),
+        Layout::Opencood => {
+            put("", "pcd", &pcd_bytes(scan, true))?;
+            put(
+                "",
+                "yaml",
+                opencood_yaml(label, boxes, scan, pose).as_bytes(),
+            )
+        }
         Layout::Kitti => {
             put("velodyne", "bin", &kitti_bin(scan))?;
             let labels: Vec<u8> = scan.label.iter().flat_map(|l| l.to_le_bytes()).collect();
@@ -314,10 +375,15 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
         )));
     }
     super::create_dir(out)?;
+    // OpenCOOD names its agents by number, roadside units below 0.
     let folders: Vec<String> = f
         .labels
         .iter()
-        .map(|l| crate::results::frame_name(l))
+        .enumerate()
+        .map(|(k, l)| match opts.layout {
+            Layout::Opencood => format!("-{}", k + 1),
+            _ => crate::results::frame_name(l),
+        })
         .collect();
     for (k, name) in folders.iter().enumerate() {
         if folders[..k].contains(name) {
@@ -328,7 +394,7 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
         }
     }
     let subs: &[&str] = match opts.layout {
-        Layout::Pcd => &[""],
+        Layout::Pcd | Layout::Opencood => &[""],
         Layout::Kitti => &["velodyne", "labels", "label_2", "calib"],
     };
     for folder in &folders {
@@ -366,19 +432,13 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
         bufs.par_iter_mut()
             .zip(scans.par_iter_mut())
             .zip(f.beams.par_iter().zip(&f.poses).zip(&folders))
-            .zip(totals.par_iter_mut())
-            .try_for_each(|(((buf, scan), ((beams, pose), folder)), total)| {
+            .zip(totals.par_iter_mut().zip(&f.labels))
+            .try_for_each(|(((buf, scan), ((beams, pose), folder)), (total, label))| {
                 scan_frame(&fr.boxes, beams, pose, buf, scan);
                 total.0 += scan.xyz.len();
                 total.1 += scan.per_box.iter().filter(|b| b.0 > 0).count();
-                write_scan(
-                    &out.join(folder),
-                    opts.layout,
-                    fr.frame,
-                    &fr.boxes,
-                    scan,
-                    pose,
-                )
+                let dir = out.join(folder);
+                write_scan(&dir, label, opts.layout, fr.frame, &fr.boxes, scan, pose)
             })?;
         pb.step(n as u64 + 1, None, None, "");
     }

@@ -55,7 +55,7 @@ fn the_written_points_lie_on_their_beams_and_the_labels_count_what_road_users_se
     let sc = Scenario::from_file(&example())?;
     let dir = tempfile::tempdir().unwrap();
     let ctx = Ctx::new(&Silent);
-    for layout in [Layout::Kitti, Layout::Pcd] {
+    for layout in [Layout::Kitti, Layout::Pcd, Layout::Opencood] {
         let out = dir.path().join(layout.name());
         let opts = SimulateOpts {
             frames: Some((40, 46)),
@@ -81,11 +81,16 @@ fn the_written_points_lie_on_their_beams_and_the_labels_count_what_road_users_se
                         })
                         .collect()
                 }
-                Layout::Pcd => {
-                    let pcd = std::fs::read(out.join(format!("reference/{frame:06}.pcd"))).unwrap();
+                Layout::Pcd | Layout::Opencood => {
+                    let (file, fields) = if layout == Layout::Pcd {
+                        (format!("reference/{frame:06}.pcd"), "x y z intensity label")
+                    } else {
+                        (format!("-1/{frame:06}.pcd"), "x y z rgb label")
+                    };
+                    let pcd = std::fs::read(out.join(file)).unwrap();
                     let at = pcd.windows(12).position(|w| w == b"DATA binary\n").unwrap() + 12;
                     let head = String::from_utf8_lossy(&pcd[..at]);
-                    assert!(head.contains("FIELDS x y z intensity label\n"), "{head}");
+                    assert!(head.contains(&format!("FIELDS {fields}\n")), "{head}");
                     floats(&pcd, at, 5)
                         .iter()
                         .map(|p| [f64::from(p[0]), f64::from(p[1]), f64::from(p[2])])
