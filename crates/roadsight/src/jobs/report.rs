@@ -303,15 +303,15 @@ fn view_data(
         .filter(|&i| space.is_weighted(i))
         .enumerate()
         .filter(|(n, _)| n % step == 0)
-        .map(|(_, i)| (i, results::k_colour(counts[i])));
+        .map(|(_, i)| (space.centre(space.voxel(i)), results::k_colour(counts[i])));
     view_json(space, voxels, sensors)
 }
 
-/// The 3D viewer's data for `voxels` (each with its colour), relative to the site's centre,
-/// and the sensors.
+/// The 3D viewer's data for `points` (site metres, each with its colour), relative to the
+/// site's centre, and the sensors.
 fn view_json(
     space: &OccupancySpace,
-    voxels: impl Iterator<Item = (usize, [u8; 3])>,
+    points: impl Iterator<Item = ([f64; 3], [u8; 3])>,
     sensors: &[(SensorOut, &Beams)],
 ) -> serde_json::Value {
     let spec = space.spec();
@@ -323,13 +323,8 @@ fn view_json(
     ];
     let (mut pos, mut col) = (Vec::new(), Vec::new());
     let (mut zlo, mut zhi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for (i, colour) in voxels {
-        let [a, b, c] = space.voxel(i);
-        let p = [
-            spec.min[0] + (a as f64 + 0.5) * v - centre[0],
-            spec.min[1] + (b as f64 + 0.5) * v - centre[1],
-            spec.min[2] + (c as f64 + 0.5) * v,
-        ];
+    for (q, colour) in points {
+        let p = [q[0] - centre[0], q[1] - centre[1], q[2]];
         zlo = zlo.min(p[2]);
         zhi = zhi.max(p[2]);
         for q in p {
@@ -353,6 +348,17 @@ fn view_json(
         })).collect::<Vec<_>>(),
     })
 }
+
+/// The colours of the sensors' simulated points in the frame view (none green or red, the
+/// colours of the road users seen and missed).
+const SENSOR_COLOURS: [[u8; 3]; 6] = [
+    [31, 119, 180],
+    [255, 127, 14],
+    [148, 103, 189],
+    [140, 86, 75],
+    [23, 190, 207],
+    [227, 119, 194],
+];
 
 /// The colours of the traffic heat map, by p(v): its bins' upper ends and colours.
 const P_BINS: [(f64, [u8; 3], &str); 4] = [
@@ -513,7 +519,7 @@ fn traffic_section(
     html += "</table>";
     let _ = write!(
         html,
-        "<h3>Where road users are</h3><p>Top view, north up: each column coloured by the largest fraction of frames          in which a road user's box holds one of its voxels (all classes).</p>         <img alt=\"traffic occupancy map\" src=\"data:image/png;base64,{}\">\
+        "<h3>Where road users are</h3><p>Top view, north up: each column coloured by the largest fraction of frames in which a road user's box holds one of its voxels (all classes).</p>         <img alt=\"traffic occupancy map\" src=\"data:image/png;base64,{}\">\
          <h3>Seen and missed, per frame</h3>{}",
         base64::engine::general_purpose::STANDARD.encode(&png),
         per_frame_svg(&t.per_frame),
@@ -524,13 +530,54 @@ fn traffic_section(
         let _ = write!(
             html,
             "<p>Frame {frame} lost the most: {} of its {all} road users missed.</p>\
-             <h3>3D view of frame {frame}</h3><p>The map's weighted voxels in grey; the frame's road users              green where seen and red where missed.</p><div id=\"frame-view\" class=\"view\"></div>",
+             <h3>3D view of frame {frame}</h3><p>What the sensors' beams would return in this frame              (<code>roadsight simulate</code>): each sensor's points in its colour ({legend}); the frame's road users'              voxels green where seen and red where missed.</p><div id=\"frame-view\" class=\"view\"></div>",
             all - seen,
+            legend = sensors
+                .iter()
+                .enumerate()
+                .map(|(k, (o, _))| {
+                    let [r, g, b] = SENSOR_COLOURS[k % SENSOR_COLOURS.len()];
+                    format!(
+                        "<span style=\"color:rgb({r},{g},{b})\">&#9632;</span> {}",
+                        escape(&o.label)
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join(", "),
         );
         let first = scene.first_pair[f];
+        let boxes = &scene.traffic.frames[f].boxes;
+        let mut points: Vec<([f64; 3], [u8; 3])> = Vec::new();
+        for (k, (o, beams)) in sensors.iter().enumerate() {
+            let mut bufs = crate::traffic::seen::SeenBuffers::default();
+            let pose = &o.pose;
+            crate::traffic::seen::prepare(
+                space,
+                sc.traversal,
+                crate::objective::Kernel::Auto,
+                beams,
+                pose,
+                &mut bufs,
+            );
+            let mut scan = super::simulate::Scan::default();
+            super::simulate::scan_frame(boxes, beams, pose, &mut bufs, &mut scan);
+            let r = pose.world_from_sensor();
+            let colour = SENSOR_COLOURS[k % SENSOR_COLOURS.len()];
+            let step = (scan.xyz.len() * sensors.len())
+                .div_ceil(VIEW_POINTS / 2)
+                .max(1);
+            for (n, (p, l)) in scan.xyz.iter().zip(&scan.label).enumerate() {
+                // Every point on a road user; the static ones thinned to fit.
+                if *l == 0 && n % step != 0 {
+                    continue;
+                }
+                let d =
+                    crate::sensor::rotate(&r, [f64::from(p[0]), f64::from(p[1]), f64::from(p[2])]);
+                points.push(([pose.x + d[0], pose.y + d[1], pose.z + d[2]], colour));
+            }
+        }
         let mut inside = Vec::new();
-        let mut boxes: Vec<(usize, [u8; 3])> = Vec::new();
-        for (k, b) in scene.traffic.frames[f].boxes.iter().enumerate() {
+        for (k, b) in boxes.iter().enumerate() {
             inside.clear();
             crate::traffic::occupancy::voxels_in(space, b, &mut inside);
             let c = if t.pair_seen[first + k] {
@@ -538,15 +585,13 @@ fn traffic_section(
             } else {
                 [215, 40, 40]
             };
-            boxes.extend(inside.iter().map(|&v| (v as usize, c)));
+            points.extend(
+                inside
+                    .iter()
+                    .map(|&v| (space.centre(space.voxel(v as usize)), c)),
+            );
         }
-        let step = space.weighted_count().div_ceil(VIEW_POINTS / 2).max(1);
-        let statics = (0..space.voxel_count())
-            .filter(|&i| space.is_weighted(i))
-            .enumerate()
-            .filter(|(n, _)| n % step == 0)
-            .map(|(_, i)| (i, [175, 175, 175]));
-        frame_data = view_json(space, statics.chain(boxes), sensors)
+        frame_data = view_json(space, points.into_iter(), sensors)
             .to_string()
             .replace("</", "<\\/");
     }
