@@ -236,6 +236,12 @@ pub enum Command {
         /// The layout.
         #[arg(long, value_enum, default_value = "kitti")]
         format: SimFormat,
+        /// Add each sensor model's range noise (`range_noise_m`) and dropout (`dropout`).
+        #[arg(long)]
+        noise: bool,
+        /// The seed of the noise.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
     },
     /// Write a synthetic site.
     Generate {

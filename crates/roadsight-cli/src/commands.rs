@@ -311,6 +311,8 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             frames,
             every,
             format,
+            noise,
+            seed,
         } => jobs::simulate::simulate(
             &Scenario::from_file(&scenario)?,
             &out,
@@ -322,6 +324,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                     SimFormat::Pcd => jobs::simulate::Layout::Pcd,
                     SimFormat::Opencood => jobs::simulate::Layout::Opencood,
                 },
+                noise_seed: noise.then_some(seed),
             },
             ctx,
         )?,

@@ -33,6 +33,8 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -79,6 +81,35 @@ pub struct SimulateOpts {
     pub every: usize,
     /// The layout.
     pub layout: Layout,
+    /// Range noise and dropout from each sensor model's `range_noise_m` and `dropout`, drawn
+    /// with this seed (`None`: off).
+    pub noise_seed: Option<u64>,
+}
+
+/// Range noise and dropout for one sensor's scan of one frame.
+pub struct Noise {
+    /// The range noise's standard deviation, metres.
+    pub sigma_m: f64,
+    /// The chance a return is lost.
+    pub dropout: f64,
+    /// The generator, seeded for this sensor and frame alone.
+    pub rng: Pcg64,
+}
+
+impl Noise {
+    /// The noise of sensor `k` of `model` in frame `frame` with `seed`: the same draws whatever
+    /// the thread count, since every (sensor, frame) has a generator of its own.
+    pub fn new(model: &crate::sensor::SensorModel, seed: u64, frame: u64, k: usize) -> Noise {
+        let mix = seed
+            .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            .wrapping_add(frame.wrapping_mul(0xBF58_476D_1CE4_E5B9))
+            .wrapping_add((k as u64).wrapping_mul(0x94D0_49BB_1331_11EB));
+        Noise {
+            sigma_m: model.range_noise_m,
+            dropout: model.dropout,
+            rng: Pcg64::seed_from_u64(mix),
+        }
+    }
 }
 
 /// One sensor in the manifest.
@@ -128,13 +159,15 @@ pub struct Scan {
 }
 
 /// Scans `boxes` (one frame) with a sensor at `pose` prepared in `bufs` by
-/// [`seen::prepare`], into `scan`.
+/// [`seen::prepare`], into `scan`; with `noise`, each return is lost with its chance and its
+/// range moved by a normal deviate (a lost return on a box is not counted on it).
 pub fn scan_frame(
     boxes: &[RoadBox],
     beams: &Beams,
     pose: &Pose,
     bufs: &mut SeenBuffers,
     scan: &mut Scan,
+    mut noise: Option<&mut Noise>,
 ) {
     scan.xyz.clear();
     scan.label.clear();
@@ -142,7 +175,17 @@ pub fn scan_frame(
     scan.per_box.resize(boxes.len(), (0, 0));
     seen::frame_hits(boxes, beams, pose, bufs, |ends| {
         for (i, d) in beams.dirs.iter().enumerate() {
-            let Some((t, on)) = ends.end(i) else { continue };
+            let Some((mut t, on)) = ends.end(i) else {
+                continue;
+            };
+            if let Some(n) = noise.as_deref_mut() {
+                if n.dropout > 0.0 && n.rng.random::<f64>() < n.dropout {
+                    continue;
+                }
+                if n.sigma_m > 0.0 {
+                    t = (t + n.sigma_m * crate::optimize::cmaes::normal(&mut n.rng)).max(0.0);
+                }
+            }
             scan.xyz
                 .push([(d[0] * t) as f32, (d[1] * t) as f32, (d[2] * t) as f32]);
             scan.label.push(match on {
@@ -349,6 +392,11 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
             sc.path.display()
         )));
     }
+    let models: Vec<crate::sensor::SensorModel> = sc
+        .fixed_sensors(&space)?
+        .into_iter()
+        .map(|(_, s, _)| s.model.clone())
+        .collect();
     let model = super::traffic::load(sc, &space)?;
     // Without traffic, one frame of the static map alone.
     let empty = [Frame {
@@ -433,13 +481,17 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
             .zip(scans.par_iter_mut())
             .zip(f.beams.par_iter().zip(&f.poses).zip(&folders))
             .zip(totals.par_iter_mut().zip(&f.labels))
-            .try_for_each(|(((buf, scan), ((beams, pose), folder)), (total, label))| {
-                scan_frame(&fr.boxes, beams, pose, buf, scan);
-                total.0 += scan.xyz.len();
-                total.1 += scan.per_box.iter().filter(|b| b.0 > 0).count();
-                let dir = out.join(folder);
-                write_scan(&dir, label, opts.layout, fr.frame, &fr.boxes, scan, pose)
-            })?;
+            .zip(models.par_iter().enumerate())
+            .try_for_each(
+                |((((buf, scan), ((beams, pose), folder)), (total, label)), (k, model))| {
+                    let mut noise = opts.noise_seed.map(|s| Noise::new(model, s, fr.frame, k));
+                    scan_frame(&fr.boxes, beams, pose, buf, scan, noise.as_mut());
+                    total.0 += scan.xyz.len();
+                    total.1 += scan.per_box.iter().filter(|b| b.0 > 0).count();
+                    let dir = out.join(folder);
+                    write_scan(&dir, label, opts.layout, fr.frame, &fr.boxes, scan, pose)
+                },
+            )?;
         pb.step(n as u64 + 1, None, None, "");
     }
     pb.done(frames.len() as u64);

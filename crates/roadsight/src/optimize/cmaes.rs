@@ -333,7 +333,7 @@ impl Run {
 }
 
 /// A standard normal deviate by Box-Muller (one of the pair; the order of draws is fixed).
-fn normal(rng: &mut Pcg64) -> f64 {
+pub(crate) fn normal(rng: &mut Pcg64) -> f64 {
     let u1: f64 = 1.0 - rng.random::<f64>();
     let u2: f64 = rng.random::<f64>();
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()

@@ -10,6 +10,8 @@
 //! kind = "spinning_lidar"
 //! range_m = 120.0
 //! min_range_m = 0.5            # optional, default 0.5
+//! range_noise_m = 0.02         # optional: range noise (std dev, m) of `simulate --noise`
+//! dropout = 0.05               # optional: the chance a return is lost in `simulate --noise`
 //! horizontal_fov_deg = 360.0
 //! horizontal_resolution_deg = 0.2
 //! elevations_deg = [15, 5, 0, -5, -15]
@@ -100,6 +102,12 @@ pub struct SensorModel {
     /// The detection threshold for ground coverage in hits per square metre (AutoSCOOP's chi),
     /// where the model states one.
     pub detection_threshold_per_m2: Option<f64>,
+    /// The standard deviation of the range noise of `roadsight simulate --noise`, metres
+    /// (`range_noise_m`, default 0).
+    pub range_noise_m: f64,
+    /// The chance that a return is lost in `roadsight simulate --noise` (`dropout`, 0 to 1,
+    /// default 0).
+    pub dropout: f64,
     /// The comment lines at the top of the model's file: where its numbers come from.
     pub source: String,
 }
@@ -126,6 +134,8 @@ struct RawSensor {
     rows: Option<usize>,
     columns: Option<usize>,
     detection_threshold_per_m2: Option<f64>,
+    range_noise_m: Option<f64>,
+    dropout: Option<f64>,
 }
 
 /// `uniform_elevations_deg = { min, max, channels }`: channels spread evenly from `max` down
@@ -391,6 +401,20 @@ impl SensorModel {
                 "must be a positive density (hits per square metre)",
             ));
         }
+        let range_noise_m = raw.range_noise_m.unwrap_or(0.0);
+        if !(range_noise_m.is_finite() && range_noise_m >= 0.0) {
+            return Err(Error::field(
+                field("range_noise_m"),
+                format!("must be a standard deviation of at least 0 metres, got {range_noise_m}"),
+            ));
+        }
+        let dropout = raw.dropout.unwrap_or(0.0);
+        if !(0.0..=1.0).contains(&dropout) {
+            return Err(Error::field(
+                field("dropout"),
+                format!("must be a chance from 0 to 1, got {dropout}"),
+            ));
+        }
         Ok(SensorModel {
             name: raw.name,
             vendor: raw.vendor,
@@ -400,6 +424,8 @@ impl SensorModel {
             mount_height_m: raw.mount_height_m,
             pitch_range_deg: raw.pitch_range_deg,
             detection_threshold_per_m2: raw.detection_threshold_per_m2,
+            range_noise_m,
+            dropout,
             source,
         })
     }
@@ -693,6 +719,19 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("min_range_m"), "{e}");
+        for (key, bad) in [("dropout", "1.5"), ("range_noise_m", "-0.1")] {
+            let e =
+                SensorModel::from_toml_str(&format!("{base}elevations_deg=[0]\n{key}={bad}"), p)
+                    .unwrap_err()
+                    .to_string();
+            assert!(e.contains(&format!("x.toml: {key}")), "{e}");
+        }
+        let ok = SensorModel::from_toml_str(
+            &format!("{base}elevations_deg=[0]\nrange_noise_m=0.02\ndropout=0.1"),
+            p,
+        )
+        .unwrap();
+        assert_eq!((ok.range_noise_m, ok.dropout), (0.02, 0.1));
         let e = SensorModel::from_toml_str("name='a'\nkind='sonar'\nrange_m=1", p)
             .unwrap_err()
             .to_string();

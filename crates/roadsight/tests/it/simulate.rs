@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use roadsight::jobs::simulate::{Layout, Scan, SimulateOpts, scan_frame, simulate};
+use roadsight::jobs::simulate::{Layout, Noise, Scan, SimulateOpts, scan_frame, simulate};
 use roadsight::jobs::{Ctx, Silent};
 use roadsight::objective::{Beams, Evaluator, Kernel, Metric};
 use roadsight::raycast::Traversal;
@@ -61,6 +61,7 @@ fn the_written_points_lie_on_their_beams_and_the_labels_count_what_road_users_se
             frames: Some((40, 46)),
             every: 2,
             layout,
+            noise_seed: None,
         };
         simulate(&sc, &out, &opts, &ctx)?;
         let manifest: serde_json::Value =
@@ -165,6 +166,7 @@ fn a_car_hidden_by_a_truck_has_no_points() -> roadsight::Result<()> {
         &pose,
         &mut bufs,
         &mut scan,
+        None,
     );
     assert_eq!(car(&scan), 0, "hidden by the truck");
     assert!(scan.label.iter().any(|&l| l == 2), "the truck has points");
@@ -178,11 +180,74 @@ fn a_car_hidden_by_a_truck_has_no_points() -> roadsight::Result<()> {
         &pose,
         &mut bufs,
         &mut scan,
+        None,
     );
     assert!(
         car(&scan) >= 10,
         "seen once the truck has gone: {}",
         car(&scan)
     );
+    Ok(())
+}
+
+#[test]
+fn noise_and_dropout_are_seeded_and_of_the_models_size() -> roadsight::Result<()> {
+    let space = roadsight::synth::bench_space()?;
+    let mut model = preset("pandar40p")?;
+    model.range_noise_m = 0.05;
+    model.dropout = 0.1;
+    let beams = Beams::new(&model);
+    let pose = super::traffic::REFERENCE;
+    let boxes = &super::traffic::hidden_car().frames[1].boxes;
+    let mut bufs = SeenBuffers::default();
+    seen::prepare(
+        &space,
+        Traversal::Exact,
+        Kernel::Auto,
+        &beams,
+        &pose,
+        &mut bufs,
+    );
+    let scan = |noise: Option<Noise>, bufs: &mut SeenBuffers| {
+        let mut s = Scan::default();
+        let mut noise = noise;
+        scan_frame(boxes, &beams, &pose, bufs, &mut s, noise.as_mut());
+        s
+    };
+    let clean = scan(None, &mut bufs);
+    let a = scan(Some(Noise::new(&model, 7, 3, 0)), &mut bufs);
+    let b = scan(Some(Noise::new(&model, 7, 3, 0)), &mut bufs);
+    let c = scan(Some(Noise::new(&model, 8, 3, 0)), &mut bufs);
+    assert_eq!(a.xyz, b.xyz, "the same seed, the same scan");
+    assert_ne!(a.xyz, c.xyz, "another seed, another scan");
+    let kept = a.xyz.len() as f64 / clean.xyz.len() as f64;
+    assert!(
+        (kept - 0.9).abs() < 0.01,
+        "{kept} of the returns kept, 0.9 asked"
+    );
+    // The kept points are the clean ones moved along their beams by about 5 cm.
+    let norm = |p: &[f32; 3]| (p.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>()).sqrt();
+    let clean_by_dir: std::collections::HashMap<[i64; 3], f64> = clean
+        .xyz
+        .iter()
+        .map(|p| {
+            let r = norm(p);
+            (
+                [p[0], p[1], p[2]].map(|v| (f64::from(v) / r * 1e5).round() as i64),
+                r,
+            )
+        })
+        .collect();
+    let mut dev = Vec::new();
+    for p in &a.xyz {
+        let r = norm(p);
+        let key = [p[0], p[1], p[2]].map(|v| (f64::from(v) / r * 1e5).round() as i64);
+        if let Some(r0) = clean_by_dir.get(&key) {
+            dev.push(r - r0);
+        }
+    }
+    assert!(dev.len() > a.xyz.len() / 2);
+    let sd = (dev.iter().map(|d| d * d).sum::<f64>() / dev.len() as f64).sqrt();
+    assert!((sd - 0.05).abs() < 0.005, "range noise {sd} m, 0.05 asked");
     Ok(())
 }
