@@ -242,6 +242,10 @@ pub enum Command {
         /// The seed of the noise.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// Static returns at the map's own points (in the hit voxel, the point nearest to the
+        /// beam) instead of on the voxel face the beam meets.
+        #[arg(long)]
+        map_points: bool,
     },
     /// Write a synthetic site.
     Generate {

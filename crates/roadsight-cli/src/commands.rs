@@ -313,6 +313,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             format,
             noise,
             seed,
+            map_points,
         } => jobs::simulate::simulate(
             &Scenario::from_file(&scenario)?,
             &out,
@@ -325,6 +326,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                     SimFormat::Opencood => jobs::simulate::Layout::Opencood,
                 },
                 noise_seed: noise.then_some(seed),
+                map_points,
             },
             ctx,
         )?,

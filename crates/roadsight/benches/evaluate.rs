@@ -238,7 +238,7 @@ fn simulate_frame(c: &mut Criterion) {
                     &mut bufs,
                 );
                 let mut scan = Scan::default();
-                scan_frame(boxes, &beams, pose, &mut bufs, &mut scan, None);
+                scan_frame(boxes, &beams, pose, &mut bufs, &mut scan, None, None);
                 roadsight::fsutil::write_file(
                     &dir.path().join(format!("{k}.bin")),
                     &kitti_bin(&scan),

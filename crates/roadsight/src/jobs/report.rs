@@ -560,7 +560,7 @@ fn traffic_section(
                 &mut bufs,
             );
             let mut scan = super::simulate::Scan::default();
-            super::simulate::scan_frame(boxes, beams, pose, &mut bufs, &mut scan, None);
+            super::simulate::scan_frame(boxes, beams, pose, &mut bufs, &mut scan, None, None);
             let r = pose.world_from_sensor();
             let colour = SENSOR_COLOURS[k % SENSOR_COLOURS.len()];
             let step = (scan.xyz.len() * sensors.len())

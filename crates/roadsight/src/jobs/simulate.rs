@@ -84,6 +84,39 @@ pub struct SimulateOpts {
     /// Range noise and dropout from each sensor model's `range_noise_m` and `dropout`, drawn
     /// with this seed (`None`: off).
     pub noise_seed: Option<u64>,
+    /// Static returns at the map's own points: in the voxel a beam hits, the map point nearest
+    /// to the beam (where the voxel holds points), instead of where the beam enters the voxel.
+    pub map_points: bool,
+}
+
+/// The map's points by voxel, for [`SimulateOpts::map_points`].
+pub struct MapPoints {
+    /// (voxel index, point in site metres), sorted by voxel.
+    by_voxel: Vec<(u32, [f64; 3])>,
+}
+
+impl MapPoints {
+    /// Sorts `points` by their voxel of `space` (points outside it are left out).
+    pub fn new(space: &crate::grid::OccupancySpace, points: &[[f64; 3]]) -> MapPoints {
+        let mut by_voxel: Vec<(u32, [f64; 3])> = points
+            .iter()
+            .filter_map(|p| space.voxel_of(*p).map(|v| (space.index(v) as u32, *p)))
+            .collect();
+        by_voxel.sort_unstable_by(|a, b| {
+            a.0.cmp(&b.0)
+                .then(a.1[0].total_cmp(&b.1[0]))
+                .then(a.1[1].total_cmp(&b.1[1]))
+                .then(a.1[2].total_cmp(&b.1[2]))
+        });
+        MapPoints { by_voxel }
+    }
+
+    /// The points in voxel `v`.
+    pub fn in_voxel(&self, v: u32) -> &[(u32, [f64; 3])] {
+        let a = self.by_voxel.partition_point(|e| e.0 < v);
+        let b = self.by_voxel.partition_point(|e| e.0 <= v);
+        &self.by_voxel[a..b]
+    }
 }
 
 /// Range noise and dropout for one sensor's scan of one frame.
@@ -168,7 +201,9 @@ pub fn scan_frame(
     bufs: &mut SeenBuffers,
     scan: &mut Scan,
     mut noise: Option<&mut Noise>,
+    map: Option<&MapPoints>,
 ) {
+    let r = pose.world_from_sensor();
     scan.xyz.clear();
     scan.label.clear();
     scan.per_box.clear();
@@ -178,6 +213,7 @@ pub fn scan_frame(
             let Some((mut t, on)) = ends.end(i) else {
                 continue;
             };
+            let t0 = t;
             if let Some(n) = noise.as_deref_mut() {
                 if n.dropout > 0.0 && n.rng.random::<f64>() < n.dropout {
                     continue;
@@ -186,8 +222,40 @@ pub fn scan_frame(
                     t = (t + n.sigma_m * crate::optimize::cmaes::normal(&mut n.rng)).max(0.0);
                 }
             }
-            scan.xyz
-                .push([(d[0] * t) as f32, (d[1] * t) as f32, (d[2] * t) as f32]);
+            // The map's own point nearest to the beam in its hit voxel, in the sensor frame.
+            let own = match (map, on, ends.static_voxel(i)) {
+                (Some(m), None, Some(v)) => {
+                    let w = crate::sensor::rotate(&r, *d);
+                    m.in_voxel(v)
+                        .iter()
+                        .map(|(_, p)| {
+                            let q = [p[0] - pose.x, p[1] - pose.y, p[2] - pose.z];
+                            let along = q[0] * w[0] + q[1] * w[1] + q[2] * w[2];
+                            let off = [
+                                q[0] - along * w[0],
+                                q[1] - along * w[1],
+                                q[2] - along * w[2],
+                            ];
+                            (off[0] * off[0] + off[1] * off[1] + off[2] * off[2], q)
+                        })
+                        .min_by(|a, b| a.0.total_cmp(&b.0))
+                        .map(|(_, q)| {
+                            // Sensor frame = R^T q.
+                            [0, 1, 2].map(|k| r[0][k] * q[0] + r[1][k] * q[1] + r[2][k] * q[2])
+                        })
+                }
+                _ => None,
+            };
+            let p = match own {
+                Some(q) => {
+                    // Noise moves the point along its own direction by as much.
+                    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt().max(1e-12);
+                    let k = ((n + t - t0) / n).max(0.0);
+                    [q[0] * k, q[1] * k, q[2] * k]
+                }
+                None => [d[0] * t, d[1] * t, d[2] * t],
+            };
+            scan.xyz.push([p[0] as f32, p[1] as f32, p[2] as f32]);
             scan.label.push(match on {
                 Some(k) => {
                     scan.per_box[k].0 += 1;
@@ -384,7 +452,13 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
     if opts.every == 0 {
         return Err(Error::Input("--every must be at least 1".into()));
     }
-    let (space, _) = super::evaluate::load(sc, ctx.limit_bytes)?;
+    let (cloud, space) = sc
+        .load_space(rayon::current_num_threads(), ctx.limit_bytes)
+        .map_err(|e| e.context(format!("scenario {}", sc.path.display())))?;
+    let map = opts
+        .map_points
+        .then(|| MapPoints::new(&space, &cloud.points));
+    drop(cloud);
     let f = super::evaluate::fixed_sensors(sc, &space)?;
     if f.poses.is_empty() {
         return Err(Error::Input(format!(
@@ -485,7 +559,15 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
             .try_for_each(
                 |((((buf, scan), ((beams, pose), folder)), (total, label)), (k, model))| {
                     let mut noise = opts.noise_seed.map(|s| Noise::new(model, s, fr.frame, k));
-                    scan_frame(&fr.boxes, beams, pose, buf, scan, noise.as_mut());
+                    scan_frame(
+                        &fr.boxes,
+                        beams,
+                        pose,
+                        buf,
+                        scan,
+                        noise.as_mut(),
+                        map.as_ref(),
+                    );
                     total.0 += scan.xyz.len();
                     total.1 += scan.per_box.iter().filter(|b| b.0 > 0).count();
                     let dir = out.join(folder);

@@ -75,6 +75,7 @@ pub struct SeenBuffers {
     dirs: Vec<[f64; 3]>,
     reach: Vec<f64>,
     hit: Vec<bool>,
+    hit_voxel: Vec<u32>,
     reachable: Vec<u32>,
     bins: Vec<Vec<(f32, u32)>>,
     best: Vec<(f64, u32)>,
@@ -112,6 +113,8 @@ fn static_reach(
     bufs.reach.resize(beams.dirs.len(), beams.range_m);
     bufs.hit.clear();
     bufs.hit.resize(beams.dirs.len(), false);
+    bufs.hit_voxel.clear();
+    bufs.hit_voxel.resize(beams.dirs.len(), u32::MAX);
     let ray = Ray {
         origin,
         dir: [0.0; 3],
@@ -127,9 +130,10 @@ fn static_reach(
                 .extend(bufs.dirs[start..end].iter().map(|d| Ray { dir: *d, ..ray }));
             packet::walk(space, &bufs.rays, false, simd, &mut bufs.packet);
             for l in 0..end - start {
-                if bufs.packet.hits[l].is_some() {
+                if let Some(v) = bufs.packet.hits[l] {
                     bufs.reach[start + l] = bufs.packet.hit_t[l] * space.voxel_m();
                     bufs.hit[start + l] = true;
+                    bufs.hit_voxel[start + l] = v;
                 }
             }
         }
@@ -149,6 +153,7 @@ fn static_reach(
                 }
                 bufs.reach[i] = t0 * space.voxel_m();
                 bufs.hit[i] = true;
+                bufs.hit_voxel[i] = hit;
             }
         }
     }
@@ -200,6 +205,11 @@ impl BeamEnds<'_> {
         } else {
             None
         }
+    }
+
+    /// The voxel a beam's static hit lies in (whether or not a box stopped it first).
+    pub fn static_voxel(&self, beam: usize) -> Option<u32> {
+        self.bufs.hit[beam].then(|| self.bufs.hit_voxel[beam])
     }
 
     /// Per box of the frame, the beams that enter it before the static map stops them: what

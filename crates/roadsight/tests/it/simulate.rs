@@ -62,6 +62,7 @@ fn the_written_points_lie_on_their_beams_and_the_labels_count_what_road_users_se
             every: 2,
             layout,
             noise_seed: None,
+            map_points: false,
         };
         simulate(&sc, &out, &opts, &ctx)?;
         let manifest: serde_json::Value =
@@ -167,6 +168,7 @@ fn a_car_hidden_by_a_truck_has_no_points() -> roadsight::Result<()> {
         &mut bufs,
         &mut scan,
         None,
+        None,
     );
     assert_eq!(car(&scan), 0, "hidden by the truck");
     assert!(scan.label.iter().any(|&l| l == 2), "the truck has points");
@@ -180,6 +182,7 @@ fn a_car_hidden_by_a_truck_has_no_points() -> roadsight::Result<()> {
         &pose,
         &mut bufs,
         &mut scan,
+        None,
         None,
     );
     assert!(
@@ -211,7 +214,7 @@ fn noise_and_dropout_are_seeded_and_of_the_models_size() -> roadsight::Result<()
     let scan = |noise: Option<Noise>, bufs: &mut SeenBuffers| {
         let mut s = Scan::default();
         let mut noise = noise;
-        scan_frame(boxes, &beams, &pose, bufs, &mut s, noise.as_mut());
+        scan_frame(boxes, &beams, &pose, bufs, &mut s, noise.as_mut(), None);
         s
     };
     let clean = scan(None, &mut bufs);
@@ -249,5 +252,57 @@ fn noise_and_dropout_are_seeded_and_of_the_models_size() -> roadsight::Result<()
     assert!(dev.len() > a.xyz.len() / 2);
     let sd = (dev.iter().map(|d| d * d).sum::<f64>() / dev.len() as f64).sqrt();
     assert!((sd - 0.05).abs() < 0.005, "range noise {sd} m, 0.05 asked");
+    Ok(())
+}
+
+#[test]
+fn map_points_are_the_maps_own_points() -> roadsight::Result<()> {
+    let sc = Scenario::from_file(&example())?;
+    let dir = tempfile::tempdir().unwrap();
+    let opts = SimulateOpts {
+        frames: Some((0, 1)),
+        every: 1,
+        layout: Layout::Pcd,
+        noise_seed: None,
+        map_points: true,
+    };
+    simulate(&sc, dir.path(), &opts, &Ctx::new(&Silent))?;
+    let pcd = std::fs::read(dir.path().join("reference/000000.pcd")).unwrap();
+    let at = pcd.windows(12).position(|w| w == b"DATA binary\n").unwrap() + 12;
+    let rows: Vec<Vec<u8>> = pcd[at..].chunks_exact(20).map(<[u8]>::to_vec).collect();
+    let cloud = roadsight::map::read_map(&sc.map_path)?;
+    let space = roadsight::jobs::evaluate::load(&sc, 4 << 30)?.0;
+    let mut by_voxel: std::collections::HashMap<usize, Vec<[f64; 3]>> = Default::default();
+    for p in &cloud.points {
+        if let Some(v) = space.voxel_of(*p) {
+            by_voxel.entry(space.index(v)).or_default().push(*p);
+        }
+    }
+    let o = sc.fixed_sensors(&space)?[0].2;
+    assert_eq!((o.roll_deg, o.pitch_deg, o.yaw_deg), (0.0, 0.0, 0.0));
+    let mut statics = 0;
+    for r in &rows {
+        let f = |k: usize| f64::from(f32::from_le_bytes([r[k], r[k + 1], r[k + 2], r[k + 3]]));
+        let label = u32::from_le_bytes([r[16], r[17], r[18], r[19]]);
+        if label != 0 {
+            continue;
+        }
+        statics += 1;
+        // A level sensor: site = sensor frame + its position.
+        let w = [f(0) + o.x, f(4) + o.y, f(8) + o.z];
+        // Its voxel and the neighbours (a point on a face may round to either side in f32).
+        let [a, b, c] = space.voxel_of(w).unwrap();
+        let mut near = f64::INFINITY;
+        for v in (0..27).map(|k| [a + k % 3, b + k / 3 % 3, c + k / 9].map(|x| x.saturating_sub(1)))
+        {
+            for p in by_voxel.get(&space.index(v)).into_iter().flatten() {
+                let d =
+                    ((p[0] - w[0]).powi(2) + (p[1] - w[1]).powi(2) + (p[2] - w[2]).powi(2)).sqrt();
+                near = near.min(d);
+            }
+        }
+        assert!(near < 1e-4, "{w:?} is {near} m from the nearest map point");
+    }
+    assert!(statics > 10_000);
     Ok(())
 }
