@@ -246,6 +246,9 @@ pub enum Command {
         /// beam) instead of on the voxel face the beam meets.
         #[arg(long)]
         map_points: bool,
+        /// Continue the simulation in --out (its manifest.json): the frames it wrote are kept.
+        #[arg(long)]
+        resume: bool,
     },
     /// Write a synthetic site.
     Generate {

@@ -58,13 +58,16 @@ pub fn run(cli: Cli) -> Result<()> {
             cancelled,
             so_far,
         } => {
-            let value = if so_far.method == "es" {
-                format!("{:.1} % of the target covered", 100.0 * so_far.value)
-            } else {
-                format!("LO {:.0}", so_far.value)
+            let value = match so_far.method.as_str() {
+                "es" => format!(
+                    "best so far {:.1} % of the target covered",
+                    100.0 * so_far.value
+                ),
+                "simulate" => format!("so far {:.0} frames written", so_far.value),
+                _ => format!("best so far LO {:.0}", so_far.value),
             };
             eprintln!(
-                "roadsight: {}; best so far {value} by {} sensors; the checkpoint is {}. Continue with: {resume}",
+                "roadsight: {}; {value} by {} sensors; the checkpoint is {}. Continue with: {resume}",
                 if cancelled {
                     "interrupted"
                 } else {
@@ -314,22 +317,28 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             noise,
             seed,
             map_points,
-        } => jobs::simulate::simulate(
-            &Scenario::from_file(&scenario)?,
-            &out,
-            &jobs::simulate::SimulateOpts {
-                frames,
-                every,
-                layout: match format {
-                    SimFormat::Kitti => jobs::simulate::Layout::Kitti,
-                    SimFormat::Pcd => jobs::simulate::Layout::Pcd,
-                    SimFormat::Opencood => jobs::simulate::Layout::Opencood,
+            resume,
+        } => {
+            // Ctrl-C stops after the frame in progress, its manifest written (`--resume`).
+            bars.catch_interrupts();
+            jobs::simulate::simulate(
+                &Scenario::from_file(&scenario)?,
+                &out,
+                &jobs::simulate::SimulateOpts {
+                    frames,
+                    every,
+                    layout: match format {
+                        SimFormat::Kitti => jobs::simulate::Layout::Kitti,
+                        SimFormat::Pcd => jobs::simulate::Layout::Pcd,
+                        SimFormat::Opencood => jobs::simulate::Layout::Opencood,
+                    },
+                    noise_seed: noise.then_some(seed),
+                    map_points,
+                    resume,
                 },
-                noise_seed: noise.then_some(seed),
-                map_points,
-            },
-            ctx,
-        )?,
+                ctx,
+            )?
+        }
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => jobs::evaluate::generate(seed, &out, ctx)?,

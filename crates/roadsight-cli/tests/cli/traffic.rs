@@ -425,3 +425,79 @@ fn open3d_reads_every_layout_of_two_sensors() {
         );
     }
 }
+
+/// The manifest of a simulation without its timing.
+fn manifest_without_timing(dir: &Path) -> serde_json::Value {
+    let mut v: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("manifest.json")).unwrap()).unwrap();
+    v["elapsed_s"] = serde_json::Value::Null;
+    v
+}
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_simulation_resumes_to_the_same_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("killed");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("roadsight"))
+        .args(["simulate", "--format", "pcd", "--out"])
+        .arg(&out)
+        .arg(traffic_example())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while !out.join("manifest.json").exists() && start.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    std::process::Command::new("kill")
+        .arg("-TERM")
+        .arg(child.id().to_string())
+        .status()
+        .unwrap();
+    let status = child.wait().unwrap();
+    if !status.success() {
+        assert_eq!(status.code(), Some(130));
+        let m = manifest_without_timing(&out);
+        assert_eq!(m["complete"], false, "{m}");
+    }
+    // Another layout is refused; the same flags continue it.
+    let (code, err) = code_and_stderr(
+        roadsight()
+            .args(["simulate", "--format", "kitti", "--resume", "--out"])
+            .arg(&out)
+            .arg(traffic_example()),
+    );
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("another simulation"), "{err}");
+    roadsight()
+        .args(["simulate", "--format", "pcd", "--resume", "--out"])
+        .arg(&out)
+        .arg(traffic_example())
+        .assert()
+        .success();
+    let whole = dir.path().join("whole");
+    roadsight()
+        .args(["simulate", "--format", "pcd", "--out"])
+        .arg(&whole)
+        .arg(traffic_example())
+        .assert()
+        .success();
+    assert_eq!(
+        manifest_without_timing(&out),
+        manifest_without_timing(&whole)
+    );
+    assert_eq!(manifest_without_timing(&out)["complete"], true);
+    for f in [
+        "reference/000000.pcd",
+        "reference/000057.pcd",
+        "reference/000099.pcd",
+    ] {
+        assert_eq!(
+            std::fs::read(out.join(f)).unwrap(),
+            std::fs::read(whole.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+}

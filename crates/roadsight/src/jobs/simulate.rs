@@ -87,6 +87,34 @@ pub struct SimulateOpts {
     /// Static returns at the map's own points: in the voxel a beam hits, the map point nearest
     /// to the beam (where the voxel holds points), instead of where the beam enters the voxel.
     pub map_points: bool,
+    /// Continue the simulation whose `manifest.json` is in the output folder: the frames it
+    /// lists are kept, the others written.
+    pub resume: bool,
+}
+
+impl SimulateOpts {
+    /// The command line that continues a simulation of `scenario` into `out` with these options.
+    fn resume_command(&self, scenario: &Path, out: &Path) -> String {
+        let mut c = format!(
+            "roadsight simulate {} --out {} --format {}",
+            scenario.display(),
+            out.display(),
+            self.layout.name()
+        );
+        if let Some((a, b)) = self.frames {
+            c += &format!(" --frames {a}..{b}");
+        }
+        if self.every != 1 {
+            c += &format!(" --every {}", self.every);
+        }
+        if let Some(seed) = self.noise_seed {
+            c += &format!(" --noise --seed {seed}");
+        }
+        if self.map_points {
+            c += " --map-points";
+        }
+        c + " --resume"
+    }
 }
 
 /// The map's points by voxel, for [`SimulateOpts::map_points`].
@@ -146,7 +174,7 @@ impl Noise {
 }
 
 /// One sensor in the manifest.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct SimSensor {
     /// Its label.
     pub label: String,
@@ -163,10 +191,17 @@ pub struct SimSensor {
 }
 
 /// `manifest.json`: what `simulate` wrote.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct SimulateRun {
+    /// Whether every frame asked for is written (false while it runs, or after an interrupt:
+    /// `--resume` continues it).
+    pub complete: bool,
     /// The layout's name.
     pub layout: String,
+    /// The seed of `--noise`, when it was on.
+    pub noise_seed: Option<u64>,
+    /// Whether `--map-points` was on.
+    pub map_points: bool,
     /// The frames written, by number.
     pub frames: Vec<u64>,
     /// The sensors.
@@ -441,6 +476,50 @@ fn write_scan(
     }
 }
 
+/// Writes `manifest.json`.
+fn write_manifest(path: &Path, run: &SimulateRun) -> Result<()> {
+    let mut text = serde_json::to_vec_pretty(run)
+        .map_err(|e| Error::Input(format!("{}: {e}", path.display())))?;
+    let _ = writeln!(text);
+    crate::fsutil::write_file(path, &text)
+}
+
+/// The run recorded in `path` to continue, checked against `fresh` (the same layout, options
+/// and sensors), or why it cannot be continued.
+fn resumed(path: &Path, fresh: SimulateRun) -> Result<SimulateRun> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        Error::Input(format!(
+            "{}: {e}: --resume continues a simulation in its output folder; without one, drop --resume",
+            path.display()
+        ))
+    })?;
+    let old: SimulateRun = serde_json::from_str(&text).map_err(|e| {
+        Error::parse(
+            path,
+            None,
+            format!("not a manifest of roadsight simulate: {e}"),
+        )
+    })?;
+    let same_sensors = old.sensors.len() == fresh.sensors.len()
+        && old.sensors.iter().zip(&fresh.sensors).all(|(a, b)| {
+            (&a.label, &a.folder, &a.model, a.pose) == (&b.label, &b.folder, &b.model, b.pose)
+        });
+    if old.layout != fresh.layout
+        || old.noise_seed != fresh.noise_seed
+        || old.map_points != fresh.map_points
+        || !same_sensors
+    {
+        return Err(Error::Input(format!(
+            "{}: another simulation (its layout, noise, map points or sensors differ): give --resume the flags it was started with, or write to another --out",
+            path.display()
+        )));
+    }
+    Ok(SimulateRun {
+        complete: false,
+        ..old
+    })
+}
+
 /// `roadsight simulate`: scans of the scenario's fixed sensors, frame by frame, written in
 /// `opts.layout` under `out`, with `manifest.json`.
 ///
@@ -542,14 +621,58 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
         })
         .collect();
     let mut scans: Vec<Scan> = f.poses.iter().map(|_| Scan::default()).collect();
-    let mut totals = vec![(0usize, 0usize); f.poses.len()];
+    let manifest = out.join("manifest.json");
+    let mut run = SimulateRun {
+        complete: false,
+        layout: opts.layout.name().into(),
+        noise_seed: opts.noise_seed,
+        map_points: opts.map_points,
+        frames: Vec::new(),
+        sensors: (0..f.poses.len())
+            .map(|k| SimSensor {
+                label: f.labels[k].clone(),
+                folder: folders[k].clone(),
+                model: f.models[k].clone(),
+                pose: f.poses[k],
+                points: 0,
+                boxes: 0,
+            })
+            .collect(),
+        points: 0,
+        road_users: 0,
+        elapsed_s: 0.0,
+    };
+    if opts.resume {
+        run = resumed(&manifest, run)?;
+    }
+    let done: std::collections::HashSet<u64> = run.frames.iter().copied().collect();
+    let mut totals: Vec<(usize, usize)> = run.sensors.iter().map(|s| (s.points, s.boxes)).collect();
     let pb = Stage::new(ctx.observer, "simulate", Some(frames.len() as u64));
     for (n, fr) in frames.iter().enumerate() {
+        if done.contains(&fr.frame) {
+            continue;
+        }
         if ctx.observer.cancelled() {
-            return Err(Error::Input(format!(
-                "interrupted after {n} of {} frames; the frames written are complete",
-                frames.len()
-            )));
+            return Ok(Output::Stopped {
+                checkpoint: manifest.clone(),
+                resume: opts.resume_command(&sc.path, out),
+                cancelled: true,
+                so_far: super::outputs::SoFar {
+                    method: "simulate".into(),
+                    sensors: run
+                        .sensors
+                        .iter()
+                        .map(|s| super::outputs::SoFarSensor {
+                            label: s.label.clone(),
+                            model: s.model.clone(),
+                            pose: s.pose,
+                            fixed: true,
+                            in_progress: false,
+                        })
+                        .collect(),
+                    value: run.frames.len() as f64,
+                },
+            });
         }
         bufs.par_iter_mut()
             .zip(scans.par_iter_mut())
@@ -574,32 +697,22 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
                     write_scan(&dir, label, opts.layout, fr.frame, &fr.boxes, scan, pose)
                 },
             )?;
+        // The manifest after every frame: what an interrupted run keeps.
+        run.frames.push(fr.frame);
+        run.road_users += fr.boxes.len();
+        for (s, t) in run.sensors.iter_mut().zip(&totals) {
+            (s.points, s.boxes) = *t;
+        }
+        run.points = totals.iter().map(|t| t.0).sum();
+        run.elapsed_s = started.elapsed().as_secs_f64();
+        write_manifest(&manifest, &run)?;
         pb.step(n as u64 + 1, None, None, "");
     }
     pb.done(frames.len() as u64);
-    let sensors: Vec<SimSensor> = (0..f.poses.len())
-        .map(|k| SimSensor {
-            label: f.labels[k].clone(),
-            folder: folders[k].clone(),
-            model: f.models[k].clone(),
-            pose: f.poses[k],
-            points: totals[k].0,
-            boxes: totals[k].1,
-        })
-        .collect();
-    let run = SimulateRun {
-        layout: opts.layout.name().into(),
-        frames: frames.iter().map(|f| f.frame).collect(),
-        points: totals.iter().map(|t| t.0).sum(),
-        road_users: frames.iter().map(|f| f.boxes.len()).sum(),
-        sensors,
-        elapsed_s: started.elapsed().as_secs_f64(),
-    };
-    let manifest = out.join("manifest.json");
-    let mut text = serde_json::to_vec_pretty(&run)
-        .map_err(|e| Error::Input(format!("{}: {e}", manifest.display())))?;
-    let _ = writeln!(text);
-    crate::fsutil::write_file(&manifest, &text)?;
+    run.complete = true;
+    run.frames.sort_unstable();
+    run.elapsed_s = started.elapsed().as_secs_f64();
+    write_manifest(&manifest, &run)?;
     let summary = format!(
         "{} frames of {} sensors in the {} layout: {} points, {} road users in the frames\nwrote {} ({:.1} s)\n",
         run.frames.len(),

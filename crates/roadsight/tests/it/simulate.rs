@@ -63,6 +63,7 @@ fn the_written_points_lie_on_their_beams_and_the_labels_count_what_road_users_se
             layout,
             noise_seed: None,
             map_points: false,
+            resume: false,
         };
         simulate(&sc, &out, &opts, &ctx)?;
         let manifest: serde_json::Value =
@@ -265,6 +266,7 @@ fn map_points_are_the_maps_own_points() -> roadsight::Result<()> {
         layout: Layout::Pcd,
         noise_seed: None,
         map_points: true,
+        resume: false,
     };
     simulate(&sc, dir.path(), &opts, &Ctx::new(&Silent))?;
     let pcd = std::fs::read(dir.path().join("reference/000000.pcd")).unwrap();
