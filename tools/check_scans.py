@@ -8,11 +8,55 @@ points, labels per point, and (KITTI) one label line per road user with points.
 Needs numpy and open3d (pip install open3d).
 """
 import json
+import math
 import os
 import sys
 
 import numpy as np
 import open3d as o3d
+
+
+def x_to_world(pose):
+    """OpenCOOD's transformation_utils.x_to_world: [x, y, z, roll, yaw, pitch], degrees."""
+    x, y, z, roll, yaw, pitch = pose
+    cy, sy = math.cos(math.radians(yaw)), math.sin(math.radians(yaw))
+    cr, sr = math.cos(math.radians(roll)), math.sin(math.radians(roll))
+    cp, sp = math.cos(math.radians(pitch)), math.sin(math.radians(pitch))
+    m = np.identity(4)
+    m[0, 3], m[1, 3], m[2, 3] = x, y, z
+    m[0, 0] = cp * cy
+    m[0, 1] = cy * sp * sr - sy * cr
+    m[0, 2] = -cy * sp * cr - sy * sr
+    m[1, 0] = sy * cp
+    m[1, 1] = sy * sp * sr + cy * cr
+    m[1, 2] = -sy * sp * cr + cy * sr
+    m[2, 0] = sp
+    m[2, 1] = -cp * sr
+    m[2, 2] = cp * cr
+    return m
+
+
+def opencood_yaml(path):
+    """lidar_pose and vehicles of a roadsight OpenCOOD yaml (the subset it writes)."""
+    pose, vehicles, current = None, {}, None
+    for line in open(path):
+        if line.startswith("lidar_pose:"):
+            pose = json.loads(line.split(":", 1)[1])
+        elif line.startswith("  ") and not line.startswith("    ") and line.strip().endswith(":"):
+            current = int(line.strip()[:-1])
+            vehicles[current] = {}
+        elif line.startswith("    ") and current is not None:
+            key, value = line.strip().split(":", 1)
+            value = value.strip()
+            vehicles[current][key] = json.loads(value) if value.startswith("[") or value[0].isdigit() else value
+    return pose, vehicles
+
+
+def inside(local, half, what):
+    """Points (n, 3) in a box's frame within its half sizes, to a millimetre."""
+    out = np.abs(local) > np.asarray(half) + 1e-3
+    if out.any():
+        fail(f"{what}: {int(out.any(axis=1).sum())} of {len(local)} points of the road user lie outside its box")
 
 
 def fail(msg):
@@ -49,6 +93,28 @@ def main(root):
                 if sum(int(l.split(" ")[15]) for l in lines) != int((ids != 0).sum()):
                     fail(f"{d}/label_2/{n}.txt: the points per box do not add up to the labelled points")
                 xyz = np.asarray(pc.points)
+                # Each road user's points inside a label_2 box: bottom centre, h w l, heading
+                # about z, all in the sensor frame. KITTI boxes turn about z alone, so for a
+                # tilted sensor a box stands off the road user's by up to the tilt: allowed.
+                pose = s["pose"]
+                tilt = math.acos(min(1.0, math.cos(math.radians(pose["roll_deg"])) * math.cos(math.radians(pose["pitch_deg"]))))
+                for i in users:
+                    p = xyz[ids == i]
+                    best = None
+                    for line in lines:
+                        f_ = line.split(" ")
+                        h, w, l = map(float, f_[8:11])
+                        loc = np.array(list(map(float, f_[11:14])))
+                        ry = float(f_[14])
+                        c, s_ = math.cos(ry), math.sin(ry)
+                        q = p - (loc + [0, 0, h / 2])
+                        local = np.stack([q[:, 0] * c + q[:, 1] * s_, -q[:, 0] * s_ + q[:, 1] * c, q[:, 2]], 1)
+                        tol = 1e-3 + math.sin(tilt) * max(h, w, l)
+                        if (np.abs(local) <= np.array([l / 2, w / 2, h / 2]) + tol).all():
+                            best = line
+                            break
+                    if best is None:
+                        fail(f"{d}/label_2/{n}.txt: the points of road user {i} lie in no label box")
             else:
                 path = os.path.join(d, n + ".pcd")
                 t = o3d.t.io.read_point_cloud(path)
@@ -62,9 +128,24 @@ def main(root):
                     # OpenCOOD's pcd_to_np: the intensity is the colours' first channel.
                     if np.asarray(legacy.colors).shape != xyz.shape:
                         fail(f"{path}: no colours for OpenCOOD's intensity")
-                    yaml = open(os.path.join(d, n + ".yaml")).read()
-                    if "lidar_pose: [" not in yaml or "vehicles:" not in yaml:
-                        fail(f"{d}/{n}.yaml: no lidar_pose or vehicles")
+                    pose, vehicles = opencood_yaml(os.path.join(d, n + ".yaml"))
+                    if pose is None:
+                        fail(f"{d}/{n}.yaml: no lidar_pose")
+                    # As OpenCOOD projects: lidar -> world by x_to_world(lidar_pose), world ->
+                    # object by the inverse of x_to_world(location + center, angle).
+                    labels = t.point.label.numpy().reshape(-1)
+                    hom = np.c_[xyz, np.ones(len(xyz))]
+                    world = hom @ x_to_world(pose).T
+                    for i in np.unique(labels):
+                        if i == 0:
+                            continue
+                        v = vehicles.get(int(i))
+                        if v is None:
+                            fail(f"{d}/{n}.yaml: no vehicle {int(i)}, whose points the .pcd has")
+                        loc = np.add(v["location"], v["center"])
+                        obj = x_to_world([*loc, *v["angle"]])
+                        local = (world[labels == i] @ np.linalg.inv(obj).T)[:, :3]
+                        inside(local, v["extent"], f"{d}/{n}.yaml vehicle {int(i)}")
             if not np.isfinite(xyz).all():
                 fail(f"{d} frame {n}: a point is not finite")
             points += len(xyz)
