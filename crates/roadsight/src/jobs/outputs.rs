@@ -980,6 +980,10 @@ pub fn schemas() -> Vec<(&'static str, schemars::Schema)> {
         ),
         ("demo.schema.json", schemars::schema_for!(DemoRun)),
         (
+            "simulate-manifest.schema.json",
+            schemars::schema_for!(super::simulate::SimulateRun),
+        ),
+        (
             "compare-ground.csv.schema.json",
             schemars::schema_for!(CompareCoverRow),
         ),

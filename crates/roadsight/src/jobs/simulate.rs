@@ -174,7 +174,7 @@ impl Noise {
 }
 
 /// One sensor in the manifest.
-#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize, schemars::JsonSchema)]
 pub struct SimSensor {
     /// Its label.
     pub label: String,
@@ -191,7 +191,7 @@ pub struct SimSensor {
 }
 
 /// `manifest.json`: what `simulate` wrote.
-#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize, schemars::JsonSchema)]
 pub struct SimulateRun {
     /// Whether every frame asked for is written (false while it runs, or after an interrupt:
     /// `--resume` continues it).
@@ -405,7 +405,7 @@ pub fn kitti_bin(scan: &Scan) -> Vec<u8> {
 /// user of the frame in `vehicles` (`location` the box's bottom centre, `center` the offset to its
 /// middle, `extent` half its length, width and height, `angle` `[roll, yaw, pitch]`), with
 /// `obj_type` and the sensor's `points` on it.
-fn opencood_yaml(label: &str, boxes: &[RoadBox], scan: &Scan, pose: &Pose) -> String {
+pub fn opencood_yaml(label: &str, boxes: &[RoadBox], scan: &Scan, pose: &Pose) -> String {
     let lidar = format!(
         "[{:.4}, {:.4}, {:.4}, {:.4}, {:.4}, {:.4}]",
         pose.x,

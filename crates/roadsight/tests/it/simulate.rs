@@ -52,7 +52,7 @@ fn on_beams(points: &[[f64; 3]], beams: &Beams) -> usize {
 #[test]
 fn the_written_points_lie_on_their_beams_and_the_labels_count_what_road_users_seen_counts()
 -> roadsight::Result<()> {
-    let sc = Scenario::from_file(&example())?;
+    let sc = Scenario::from_file(example())?;
     let dir = tempfile::tempdir().unwrap();
     let ctx = Ctx::new(&Silent);
     for layout in [Layout::Kitti, Layout::Pcd, Layout::Opencood] {
@@ -172,7 +172,7 @@ fn a_car_hidden_by_a_truck_has_no_points() -> roadsight::Result<()> {
         None,
     );
     assert_eq!(car(&scan), 0, "hidden by the truck");
-    assert!(scan.label.iter().any(|&l| l == 2), "the truck has points");
+    assert!(scan.label.contains(&2), "the truck has points");
     assert!(
         scan.per_box[0].1 > 0,
         "the car would be reached without the truck"
@@ -258,7 +258,7 @@ fn noise_and_dropout_are_seeded_and_of_the_models_size() -> roadsight::Result<()
 
 #[test]
 fn map_points_are_the_maps_own_points() -> roadsight::Result<()> {
-    let sc = Scenario::from_file(&example())?;
+    let sc = Scenario::from_file(example())?;
     let dir = tempfile::tempdir().unwrap();
     let opts = SimulateOpts {
         frames: Some((0, 1)),
