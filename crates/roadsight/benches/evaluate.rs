@@ -209,7 +209,7 @@ fn traffic(c: &mut Criterion) {
 fn simulate_frame(c: &mut Criterion) {
     use rayon::prelude::*;
     use roadsight::jobs::simulate::{Scan, kitti_bin, scan_frame};
-    use roadsight::traffic::seen::{self, SeenBuffers};
+    use roadsight::traffic::seen;
     let space = roadsight::synth::bench_space().expect("sample space");
     let [x, y, z] = roadsight::synth::BENCH_SENSOR;
     let poses = [
@@ -228,15 +228,7 @@ fn simulate_frame(c: &mut Criterion) {
     group.bench_function("three-pandar40p/one-frame-50-users/kitti", |b| {
         b.iter(|| {
             poses.par_iter().enumerate().for_each(|(k, pose)| {
-                let mut bufs = SeenBuffers::default();
-                seen::prepare(
-                    &space,
-                    Traversal::Exact,
-                    Kernel::Auto,
-                    &beams,
-                    pose,
-                    &mut bufs,
-                );
+                let mut bufs = seen::prepared(&space, Traversal::Exact, &beams, pose);
                 let mut scan = Scan::default();
                 scan_frame(boxes, &beams, pose, &mut bufs, &mut scan, None, None);
                 roadsight::fsutil::write_file(

@@ -549,16 +549,8 @@ fn traffic_section(
         let boxes = &scene.traffic.frames[f].boxes;
         let mut points: Vec<([f64; 3], [u8; 3])> = Vec::new();
         for (k, (o, beams)) in sensors.iter().enumerate() {
-            let mut bufs = crate::traffic::seen::SeenBuffers::default();
             let pose = &o.pose;
-            crate::traffic::seen::prepare(
-                space,
-                sc.traversal,
-                crate::objective::Kernel::Auto,
-                beams,
-                pose,
-                &mut bufs,
-            );
+            let mut bufs = crate::traffic::seen::prepared(space, sc.traversal, beams, pose);
             let mut scan = super::simulate::Scan::default();
             super::simulate::scan_frame(boxes, beams, pose, &mut bufs, &mut scan, None, None);
             let r = pose.world_from_sensor();

@@ -607,18 +607,7 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
         .beams
         .par_iter()
         .zip(&f.poses)
-        .map(|(b, p)| {
-            let mut buf = SeenBuffers::default();
-            seen::prepare(
-                &space,
-                sc.traversal,
-                crate::objective::Kernel::Auto,
-                b,
-                p,
-                &mut buf,
-            );
-            buf
-        })
+        .map(|(b, p)| seen::prepared(&space, sc.traversal, b, p))
         .collect();
     let mut scans: Vec<Scan> = f.poses.iter().map(|_| Scan::default()).collect();
     let manifest = out.join("manifest.json");

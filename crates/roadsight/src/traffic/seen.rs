@@ -188,6 +188,18 @@ pub fn prepare(
     bufs.touched.clear();
 }
 
+/// New buffers [`prepare`]d for one sensor at `pose` (the fastest kernel of `traversal`).
+pub fn prepared(
+    space: &OccupancySpace,
+    traversal: Traversal,
+    beams: &Beams,
+    pose: &Pose,
+) -> SeenBuffers {
+    let mut bufs = SeenBuffers::default();
+    prepare(space, traversal, Kernel::Auto, beams, pose, &mut bufs);
+    bufs
+}
+
 /// Where each beam of one sensor ends in one frame, after [`prepare`] for its pose.
 pub struct BeamEnds<'a> {
     bufs: &'a SeenBuffers,
