@@ -178,7 +178,7 @@ fn generate_is_deterministic_and_demo_runs() {
         .stdout(contains("VLS-128").and(contains("%LO")));
 }
 
-/// The top-level keys of `v` are the properties of the committed schema `name`, and every
+/// The top-level keys of `v` are properties of the committed schema `name`, and every
 /// required one is there.
 fn keys_match_schema(v: &serde_json::Value, name: &str) {
     let schema: serde_json::Value =
@@ -193,11 +193,31 @@ fn keys_match_schema(v: &serde_json::Value, name: &str) {
         Some(r) => &schema["$defs"][r.rsplit('/').next().unwrap()]["properties"],
         None => &node["properties"],
     };
-    let mut want: Vec<&String> = props.as_object().unwrap().keys().collect();
-    let mut got: Vec<&String> = obj.as_object().unwrap().keys().collect();
-    want.sort();
-    got.sort();
-    assert_eq!(got, want, "{name}");
+    let want: Vec<&String> = props.as_object().unwrap().keys().collect();
+    let got: Vec<&String> = obj.as_object().unwrap().keys().collect();
+    for k in &got {
+        assert!(
+            want.contains(k),
+            "{name}: `{k}` is not in the schema ({want:?})"
+        );
+    }
+    // What the schema requires is there; optional keys (`traffic` without `[traffic]`) may
+    // be left out.
+    let def = match node.get("$ref").and_then(|r| r.as_str()) {
+        Some(r) => &schema["$defs"][r.rsplit('/').next().unwrap()],
+        None => node,
+    };
+    for k in def["required"].as_array().into_iter().flatten() {
+        let k = k.as_str().unwrap();
+        assert!(
+            got.iter().any(|g| *g == k),
+            "{name}: required `{k}` missing"
+        );
+    }
+    assert!(
+        got.len() + 4 >= want.len(),
+        "{name}: {got:?} against {want:?}"
+    );
 }
 
 #[test]
