@@ -257,7 +257,6 @@ fn every_json_output_has_the_keys_of_its_committed_schema() {
         .arg(&s)
         .assert()
         .success();
-    let file: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    let file = result(&out);
     keys_match_schema(&file, "evaluate-result.schema.json");
 }

@@ -61,6 +61,11 @@ fn write_scenario(dir: &Path, map: &str, min: &str, max: &str, voxel: &str, pose
     .unwrap();
 }
 
+/// The `result.json` a job wrote into `out`.
+fn result(out: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap()
+}
+
 fn json_of(cmd: &mut Command) -> serde_json::Value {
     let out = cmd.assert().success().get_output().stdout.clone();
     serde_json::from_slice(&out).unwrap()

@@ -25,8 +25,7 @@ fn optimize_writes_the_result_and_the_history() {
         .assert()
         .success()
         .stdout(predicates::str::contains("all together"));
-    let r: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    let r = result(&out);
     for key in [
         "sensors",
         "lo",
@@ -65,8 +64,7 @@ fn optimize_writes_the_result_and_the_history() {
         .arg(dir.path().join("scenario.toml"))
         .assert()
         .success();
-    let r2: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out2.join("result.json")).unwrap()).unwrap();
+    let r2 = result(&out2);
     assert_eq!(r["sensors"][1]["pose"], r2["sensors"][1]["pose"]);
     assert_eq!(r["lo"], r2["lo"]);
     assert_eq!(
@@ -148,8 +146,7 @@ fn optimize_refuses_bad_settings() {
 }
 
 fn result_without_timing(dir: &Path) -> serde_json::Value {
-    let mut r: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(dir.join("result.json")).unwrap()).unwrap();
+    let mut r = result(dir);
     r["elapsed_s"] = serde_json::Value::Null;
     r
 }
@@ -305,8 +302,7 @@ fn optimize_es_covers_the_target_and_reports_the_papers_metrics() {
         .assert()
         .success()
         .stdout(predicates::str::contains("target cells covered"));
-    let r: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    let r = result(&out);
     for key in [
         "coverage",
         "sensors",
@@ -554,8 +550,7 @@ fn an_es_run_writes_one_history_row_per_added_sensor() {
         .arg(&s)
         .assert()
         .success();
-    let r: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    let r = result(&out);
     let history = std::fs::read_to_string(out.join("history.csv")).unwrap();
     let mut lines = history.lines();
     assert_eq!(

@@ -13,10 +13,6 @@ fn placement_site(extra: &str) -> tempfile::TempDir {
     dir
 }
 
-fn result(out: &std::path::Path) -> serde_json::Value {
-    serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap()
-}
-
 #[test]
 fn greedy_and_exact_report_a_bound_and_exact_is_never_worse() {
     let dir = placement_site(

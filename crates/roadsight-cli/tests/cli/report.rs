@@ -94,8 +94,7 @@ fn optimize_writes_what_gis_cloudcompare_and_ros_open() {
     let launch = std::fs::read_to_string(out.join("static_transforms.launch.py")).unwrap();
     assert_eq!(launch.matches("static_transform_publisher").count(), 2);
     assert!(launch.contains("'--child-frame-id', 'ga_1'"));
-    let result: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    let result = result(&out);
     insta::assert_json_snapshot!("result_json", result, {
         ".scenario" => "[path]",
         ".map" => "[path]",

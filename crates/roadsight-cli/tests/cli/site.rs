@@ -74,8 +74,7 @@ fn from_osm_writes_a_site_that_optimizes() {
         .assert()
         .success()
         .stdout(contains("proven optimal"));
-    let r: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(results.join("result.json")).unwrap()).unwrap();
+    let r = result(&results);
     assert_eq!(r["candidates"], 3);
     assert_eq!(r["sensors"].as_array().unwrap().len(), 2);
 }
@@ -155,8 +154,7 @@ fn from_cityjson_writes_a_site_that_optimizes() {
         .arg(out.join("scenario.toml"))
         .assert()
         .success();
-    let r: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(results.join("result.json")).unwrap()).unwrap();
+    let r = result(&results);
     let s = &r["sensors"][0]["pose"];
     assert!(
         s["x"].as_f64().unwrap() > 120_990.0 && s["y"].as_f64().unwrap() > 486_990.0,

@@ -74,8 +74,7 @@ fn optimizing_for_road_users_sees_more_of_them_than_the_fixed_sensor_alone() {
         .arg(traffic_example())
         .assert()
         .success();
-    let v: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    let v = result(&out);
     assert_eq!(v["metric"], "road_users_seen");
     let r = &v["traffic"]["road_users"];
     let seen = r["seen"].as_u64().unwrap();
@@ -100,8 +99,7 @@ fn optimizing_for_road_users_sees_more_of_them_than_the_fixed_sensor_alone() {
         .arg(traffic_example())
         .assert()
         .success();
-    let g: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(ga.join("result.json")).unwrap()).unwrap();
+    let g = result(&ga);
     assert!(g["traffic"]["road_users"]["seen"].as_u64().unwrap() > fixed_alone);
 }
 
@@ -127,8 +125,7 @@ fn greedy_places_over_pole_candidates_for_road_users() {
         .arg(&p)
         .assert()
         .success();
-    let v: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    let v = result(&out);
     assert_eq!(v["optimal"], true, "{v}");
     // The model's value and bound are pairs; the full rule sees at least as many.
     let discrete = v["discrete_lo"].as_f64().unwrap();
@@ -319,8 +316,7 @@ fn road_users_seen_does_not_depend_on_the_thread_count() {
             .arg(traffic_example())
             .assert()
             .success();
-        let v: serde_json::Value =
-            serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+        let v = result(&out);
         results.push((v["sensors"].clone(), v["traffic"].clone(), v["lo"].clone()));
     }
     assert_eq!(results[0], results[1]);
