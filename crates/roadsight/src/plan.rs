@@ -295,7 +295,7 @@ fn line_of(text: &str, table: &str, key: &str) -> Option<usize> {
 
 /// The known key nearest to `key` by edit distance, if it is a plausible typo (at most a third
 /// of the key's letters differ).
-fn nearest<'a>(key: &str, known: &[&'a str]) -> Option<&'a str> {
+pub(crate) fn nearest<'a>(key: &str, known: &[&'a str]) -> Option<&'a str> {
     let distance = |a: &str, b: &str| {
         let b: Vec<char> = b.chars().collect();
         let mut row: Vec<usize> = (0..=b.len()).collect();

@@ -217,8 +217,36 @@ impl Scenario {
         Scenario::parse(text, path).map_err(|e| e.in_file(path))
     }
 
+    /// The scenario of the same file with `overrides` for keys of its `[optimize]` table (the
+    /// Python package's `optimize(**params)`), checked as the file's own keys are.
+    ///
+    /// # Errors
+    /// As [`Scenario::from_file`]; an unknown key names `optimize.KEY` and the nearest known key.
+    pub fn with_optimize(&self, overrides: &toml::Table) -> Result<Scenario> {
+        for key in overrides.keys() {
+            if !crate::plan::OPTIMIZE_KEYS.contains(&key.as_str()) {
+                let near = crate::plan::nearest(key, crate::plan::OPTIMIZE_KEYS)
+                    .map(|k| format!("did you mean `{k}`? "))
+                    .unwrap_or_default();
+                return Err(Error::field(
+                    format!("optimize.{key}"),
+                    format!(
+                        "no method reads it; {near}the keys are {}",
+                        crate::plan::OPTIMIZE_KEYS.join(", ")
+                    ),
+                ));
+            }
+        }
+        let text = std::fs::read_to_string(&self.path).map_err(|e| Error::io(&self.path, e))?;
+        Scenario::parse_with(&text, &self.path, Some(overrides)).map_err(|e| e.in_file(&self.path))
+    }
+
     fn parse(text: &str, path: &Path) -> Result<Scenario> {
-        let raw: RawScenario = toml::from_str(text).map_err(|e| {
+        Scenario::parse_with(text, path, None)
+    }
+
+    fn parse_with(text: &str, path: &Path, overrides: Option<&toml::Table>) -> Result<Scenario> {
+        let mut raw: RawScenario = toml::from_str(text).map_err(|e| {
             let at = e
                 .span()
                 .map(|s| where_in(text, s.start))
@@ -253,6 +281,12 @@ impl Scenario {
             voxel_m,
         };
         probe.validate()?;
+        if let Some(o) = overrides {
+            let table = raw.optimize.get_or_insert_with(toml::Table::new);
+            for (k, v) in o {
+                table.insert(k.clone(), v.clone());
+            }
+        }
         let plan = Plan::from_tables(raw.objective.as_ref(), raw.optimize.as_ref(), text, path)?;
         let ground_coverage = plan.kind == ObjectiveKind::GroundCoverage;
         let origin = raw.site.and_then(|s| s.origin).map(|o| o.0);

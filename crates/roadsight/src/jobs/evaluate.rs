@@ -12,9 +12,11 @@ use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, done};
 use crate::grid::OccupancySpace;
 use crate::map;
-use crate::objective::{Beams, Evaluator};
+use crate::objective::{Beams, Evaluator, Metric};
+use crate::raycast::Traversal;
 use crate::scenario::{self, Scenario};
 use crate::sensor::{self, Pose, SensorModel};
+use crate::traffic::TrafficModel;
 use crate::{Error, Result};
 
 /// The bytes of `path`, a file `--resume` continues from (a checkpoint or a journal).
@@ -214,12 +216,22 @@ pub fn load(sc: &Scenario, limit: u64) -> Result<(OccupancySpace, f64)> {
 }
 
 pub(crate) fn space_info(sc: &Scenario, space: &OccupancySpace) -> SpaceInfo {
+    describe(space, &sc.path, &sc.map_path, sc.traversal, sc.metric)
+}
+
+fn describe(
+    space: &OccupancySpace,
+    scenario: &Path,
+    map: &Path,
+    traversal: Traversal,
+    metric: Metric,
+) -> SpaceInfo {
     let (points_inside, points_outside) = space.point_counts();
     SpaceInfo {
-        scenario: sc.path.clone(),
-        map: sc.map_path.clone(),
-        traversal: sc.traversal.name().to_string(),
-        metric: sc.metric.name().to_string(),
+        scenario: scenario.to_path_buf(),
+        map: map.to_path_buf(),
+        traversal: traversal.name().to_string(),
+        metric: metric.name().to_string(),
         grid: space.dims(),
         voxel_m: space.voxel_m(),
         space_min: space.spec().min,
@@ -232,91 +244,284 @@ pub(crate) fn space_info(sc: &Scenario, space: &OccupancySpace) -> SpaceInfo {
     }
 }
 
+/// A sensor placed for scoring: its label, its model's name, its beams and its pose.
+#[derive(Debug, Clone)]
+pub struct Placed {
+    /// Its label (`reference`, `GA #1`, ...).
+    pub label: String,
+    /// Its model's name.
+    pub model: String,
+    /// Its beams.
+    pub beams: Beams,
+    /// Its pose.
+    pub pose: Pose,
+}
+
+impl Placed {
+    /// `model` at `pose`, labelled `label`.
+    pub fn new(label: impl Into<String>, model: &SensorModel, pose: Pose) -> Placed {
+        Placed {
+            label: label.into(),
+            model: model.name.clone(),
+            beams: Beams::new(model),
+            pose,
+        }
+    }
+}
+
+fn pairs(sensors: &[Placed]) -> Vec<(&Beams, Pose)> {
+    sensors.iter().map(|s| (&s.beams, s.pose)).collect()
+}
+
+/// An occupancy space and what scores in it: the traversal, the metric, the road users and the
+/// scenario it came from. `evaluate`, `evaluate --poses` and the Python package's `Space` score
+/// through it, so they give the same numbers and the same JSON.
+pub struct Scoring {
+    /// The occupancy space.
+    pub space: OccupancySpace,
+    /// How beams are walked.
+    pub traversal: Traversal,
+    /// What they count.
+    pub metric: Metric,
+    /// The road users (`[traffic]`), for the traffic metrics and the `traffic` block.
+    pub traffic: Option<TrafficModel>,
+    /// The scenario the space was built from, if any.
+    pub scenario: Option<Scenario>,
+    /// The map file (empty for a space built from points in memory).
+    pub map: PathBuf,
+    /// Milliseconds to read and voxelise the map.
+    pub load_ms: f64,
+}
+
+impl Scoring {
+    /// The scenario's space, metric and road users, within `limit` bytes.
+    ///
+    /// # Errors
+    /// When the map or the road users do not load, or the space does not fit.
+    pub fn load(sc: &Scenario, limit: u64) -> Result<Scoring> {
+        let (space, load_ms) = load(sc, limit)?;
+        let traffic = super::traffic::load(sc, &space)?;
+        Ok(Scoring {
+            space,
+            traversal: sc.traversal,
+            metric: sc.metric,
+            traffic,
+            scenario: Some(sc.clone()),
+            map: sc.map_path.clone(),
+            load_ms,
+        })
+    }
+
+    /// A space of its own (no scenario, no road users), scored by `traversal` and `metric`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming `metric` for a traffic metric, which needs `[traffic]`.
+    pub fn of_space(
+        space: OccupancySpace,
+        traversal: Traversal,
+        metric: Metric,
+        map: PathBuf,
+    ) -> Result<Scoring> {
+        let s = Scoring {
+            space,
+            traversal,
+            metric: Metric::Lo,
+            traffic: None,
+            scenario: None,
+            map,
+            load_ms: 0.0,
+        };
+        s.check_metric(metric)?;
+        Ok(Scoring { metric, ..s })
+    }
+
+    /// Refuses a traffic metric without road users.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming `metric`.
+    pub fn check_metric(&self, metric: Metric) -> Result<()> {
+        if metric.needs_traffic() && self.traffic.is_none() {
+            return Err(Error::field(
+                "metric",
+                format!(
+                    "\"{}\" scores road users, and this space has none: load it from a scenario with a [traffic] table",
+                    metric.name()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// What the first keys of every scored JSON say about the space.
+    pub fn info(&self) -> SpaceInfo {
+        let scenario = self.scenario.as_ref().map(|s| s.path.as_path());
+        describe(
+            &self.space,
+            scenario.unwrap_or(Path::new("")),
+            &self.map,
+            self.traversal,
+            self.metric,
+        )
+    }
+
+    /// An evaluator of `metric` (with the road users).
+    pub fn evaluator(&self, metric: Metric) -> Evaluator<'_> {
+        Evaluator::new(&self.space, self.traversal, metric).with_traffic(self.traffic.as_ref())
+    }
+
+    /// The scenario's fixed sensors (those with a `pose`), checked to stand inside the space.
+    ///
+    /// # Errors
+    /// A sensor outside the space, naming its entry.
+    pub fn fixed(&self) -> Result<Vec<Placed>> {
+        let Some(sc) = &self.scenario else {
+            return Ok(Vec::new());
+        };
+        Ok(sc
+            .fixed_sensors(&self.space)?
+            .into_iter()
+            .map(|(_, s, p)| Placed::new(s.label.clone(), &s.model, p))
+            .collect())
+    }
+
+    /// `sensors` scored alone and together (the static part of the metric, and the road users
+    /// seen when there are any): what `roadsight evaluate --json` prints.
+    pub fn evaluate(&self, sensors: &[Placed]) -> EvaluateRun {
+        let placed = pairs(sensors);
+        let t = Instant::now();
+        let r = self.evaluator(self.metric.static_part()).evaluate(&placed);
+        let traffic = self.traffic.as_ref().map(|m| {
+            super::traffic::summarize(
+                self.traversal,
+                self.scenario.as_ref(),
+                &self.space,
+                m,
+                &placed,
+            )
+        });
+        let elapsed_ms = t.elapsed().as_secs_f64() * 1e3;
+        let space = &self.space;
+        EvaluateRun {
+            space: self.info(),
+            lo: r.total,
+            lo_percent: percent(r.total, space),
+            sensors: sensors
+                .iter()
+                .enumerate()
+                .map(|(i, s)| EvaluatedSensor {
+                    label: s.label.clone(),
+                    model: s.model.clone(),
+                    pose: s.pose,
+                    lo: r.alone[i],
+                    lo_percent: percent(r.alone[i], space),
+                    gain: r.gain[i],
+                })
+                .collect(),
+            traffic,
+            load_ms: self.load_ms,
+            elapsed_ms,
+        }
+    }
+
+    /// Each of `poses` of `beams` scored on its own beside `fixed` under `metric`, in parallel
+    /// (the result does not depend on the thread count): the value of `fixed` and each pose's
+    /// score. What `roadsight evaluate --poses` and the Python package's `score_poses` run.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] for a traffic metric without road users, or a pose outside the
+    /// space (`where_(i)` names pose `i`).
+    pub fn score_poses(
+        &self,
+        metric: Metric,
+        fixed: &[Placed],
+        beams: &Beams,
+        poses: &[Pose],
+        where_: impl Fn(usize) -> String,
+    ) -> Result<(usize, Vec<crate::objective::PoseScore>)> {
+        self.check_metric(metric)?;
+        for (i, p) in poses.iter().enumerate() {
+            scenario::check_inside(&self.space, p, &where_(i))?;
+        }
+        let eval = self.evaluator(metric);
+        let base = eval.union_of(&pairs(fixed));
+        let scores = eval.score_all(&base, beams, poses);
+        Ok((base.value, scores))
+    }
+
+    /// The voxels `sensors` cover together (LO's voxels, or the hits for `surface`).
+    pub fn covered(&self, sensors: &[Placed]) -> crate::grid::BitGrid {
+        self.evaluator(self.metric.static_part())
+            .union_of(&pairs(sensors))
+            .voxels
+    }
+}
+
 /// `roadsight evaluate`: the scenario's fixed sensors scored alone and together; with `out`,
 /// `result.json` and the report there.
 ///
 /// # Errors
 /// Bad input (no fixed sensor, a map that does not load), or a file that cannot be written.
 pub fn evaluate(sc: &Scenario, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
-    let limit = ctx.limit_bytes;
-    let (space, load_ms) = load(sc, limit)?;
-    let f = fixed_sensors(sc, &space)?;
-    if f.beams.is_empty() {
+    let scoring = Scoring::load(sc, ctx.limit_bytes)?;
+    let fixed = scoring.fixed()?;
+    if fixed.is_empty() {
         return Err(Error::Input(format!(
             "{}: no sensor has a fixed `pose`; add a [[sensors]] entry with `model` and `pose`",
             sc.path.display()
         )));
     }
-    let model = super::traffic::load(sc, &space)?;
-    let eval = Evaluator::new(&space, sc.traversal, sc.metric.static_part());
-    let placed: Vec<(&Beams, Pose)> = f.beams.iter().zip(&f.poses).map(|(b, p)| (b, *p)).collect();
-    let t = Instant::now();
-    let r = eval.evaluate(&placed);
-    let traffic = model
-        .as_ref()
-        .map(|m| super::traffic::summarize(sc, &space, m, &placed));
-    let elapsed_ms = t.elapsed().as_secs_f64() * 1e3;
+    let run = scoring.evaluate(&fixed);
+    let space = &scoring.space;
     let mut said = String::new();
     if let Some(out) = out {
         super::create_dir(out)?;
         let file = EvaluateFile {
-            space: space_info(sc, &space),
-            lo: r.total,
-            sensors: (0..f.beams.len())
-                .map(|i| EvaluateFileSensor {
-                    label: f.labels[i].clone(),
-                    model: f.models[i].clone(),
-                    pose: f.poses[i],
-                    alone: r.alone[i],
-                    gain: r.gain[i],
+            space: run.space.clone(),
+            lo: run.lo,
+            sensors: run
+                .sensors
+                .iter()
+                .map(|s| EvaluateFileSensor {
+                    label: s.label.clone(),
+                    model: s.model.clone(),
+                    pose: s.pose,
+                    alone: s.lo,
+                    gain: s.gain,
                 })
                 .collect(),
-            traffic: traffic.clone(),
+            traffic: run.traffic.clone(),
         };
         crate::fsutil::write_file(&out.join("result.json"), to_json_file(&file)?.as_bytes())?;
         let name = metric_title(sc.metric);
+        let alone: Vec<usize> = run.sensors.iter().map(|s| s.lo).collect();
+        let gain: Vec<usize> = run.sensors.iter().map(|s| s.gain).collect();
+        let beams: Vec<Beams> = fixed.iter().map(|s| s.beams.clone()).collect();
         let rep = super::report::Report {
             title: format!("evaluate {}", sc.path.display()),
             summary: vec![format!(
                 "{name} {} of {} voxels ({:.2} %), {} sensors",
-                thousands(r.total),
+                thousands(run.lo),
                 thousands(space.voxel_count()),
-                percent(r.total, &space),
-                f.beams.len()
+                run.lo_percent,
+                fixed.len()
             )],
             sensors: super::report::scored(
                 sc,
-                (0..f.beams.len())
-                    .map(|i| (f.labels[i].as_str(), f.models[i].as_str(), f.poses[i])),
-                &r.alone,
-                &r.gain,
-                &f.beams,
+                fixed
+                    .iter()
+                    .map(|s| (s.label.as_str(), s.model.as_str(), s.pose)),
+                &alone,
+                &gain,
+                &beams,
             ),
             series: Vec::new(),
             value_name: name,
             axes: ["generation", name],
             extra_html: String::new(),
         };
-        said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+        said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
     }
-    let result = Outcome::Evaluate(Box::new(EvaluateRun {
-        space: space_info(sc, &space),
-        lo: r.total,
-        lo_percent: percent(r.total, &space),
-        sensors: (0..f.beams.len())
-            .map(|i| EvaluatedSensor {
-                label: f.labels[i].clone(),
-                model: f.models[i].clone(),
-                pose: f.poses[i],
-                lo: r.alone[i],
-                lo_percent: percent(r.alone[i], &space),
-                gain: r.gain[i],
-            })
-            .collect(),
-        traffic: traffic.clone(),
-        load_ms,
-        elapsed_ms,
-    }));
+    let (load_ms, elapsed_ms) = (run.load_ms, run.elapsed_ms);
     let [w, d, h] = space.dims();
     let (inside, outside) = space.point_counts();
     let name = metric_title(sc.metric);
@@ -335,39 +540,33 @@ pub fn evaluate(sc: &Scenario, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Outp
     let mut t = Table::new(&[
         "sensor", "model", "x", "y", "z", "roll", "pitch", "yaw", name, "%", "gain",
     ]);
-    for i in 0..f.beams.len() {
-        let p = f.poses[i];
-        let mut row = vec![f.labels[i].clone(), f.models[i].clone()];
-        row.extend(pose_cells(&p));
+    for e in &run.sensors {
+        let mut row = vec![e.label.clone(), e.model.clone()];
+        row.extend(pose_cells(&e.pose));
         row.extend([
-            thousands(r.alone[i]),
-            format!("{:.3}", percent(r.alone[i], &space)),
-            thousands(r.gain[i]),
+            thousands(e.lo),
+            format!("{:.3}", e.lo_percent),
+            thousands(e.gain),
         ]);
         t.row(row);
     }
-    t.row(vec![
-        "all together".into(),
-        String::new(),
-        String::new(),
-        String::new(),
-        String::new(),
-        String::new(),
-        String::new(),
-        String::new(),
-        thousands(r.total),
-        format!("{:.3}", percent(r.total, &space)),
+    let mut last = vec!["all together".to_string()];
+    last.extend(std::iter::repeat_n(String::new(), 7));
+    last.extend([
+        thousands(run.lo),
+        format!("{:.3}", run.lo_percent),
         String::new(),
     ]);
+    t.row(last);
     s += &t.render();
-    if let Some(tr) = &traffic {
+    if let Some(tr) = &run.traffic {
         s.push('\n');
         s += &tr.lines();
     }
     s += &format!(
         "\nmap read and voxelised in {load_ms:.0} ms, sensors walked in {elapsed_ms:.1} ms\n{said}"
     );
-    done(&s, result)
+    done(&s, Outcome::Evaluate(Box::new(run)))
 }
 
 fn candidate_model(sc: &Scenario, model: Option<&str>) -> Result<SensorModel> {
@@ -393,42 +592,23 @@ pub fn evaluate_poses(
     let lines = scenario::read_poses_csv_lines(poses_path)?;
     let poses: Vec<Pose> = lines.iter().map(|(_, p)| *p).collect();
     let model = candidate_model(sc, model)?;
-    let (space, load_ms) = load(sc, limit)?;
-    for (line, p) in &lines {
-        scenario::check_inside(&space, p, &format!("{}, line {line}", poses_path.display()))?;
-    }
-    let f = fixed_sensors(sc, &space)?;
-    let users = super::traffic::load(sc, &space)?;
-    let eval = Evaluator::new(&space, sc.traversal, sc.metric).with_traffic(users.as_ref());
-    let placed: Vec<(&Beams, Pose)> = f.beams.iter().zip(&f.poses).map(|(b, p)| (b, *p)).collect();
-    let fixed = eval.union_of(&placed);
-    let base = fixed.value;
+    let scoring = Scoring::load(sc, limit)?;
+    let fixed = scoring.fixed()?;
     let beams = Beams::new(&model);
     let t = Instant::now();
-    let scores = eval.score_all(&fixed, &beams, &poses);
+    let (base, scores) = scoring.score_poses(sc.metric, &fixed, &beams, &poses, |i| {
+        format!("{}, line {}", poses_path.display(), lines[i].0)
+    })?;
     let elapsed_ms = t.elapsed().as_secs_f64() * 1e3;
-    let ms_per_pose = elapsed_ms / poses.len() as f64;
-    let result = Outcome::Poses(Box::new(PosesRun {
-        space: space_info(sc, &space),
-        model: model.name.clone(),
-        fixed_lo: base,
-        fixed_sensors: f.labels.clone(),
-        results: poses
-            .iter()
-            .zip(&scores)
-            .map(|(p, s)| PoseScore {
-                pose: *p,
-                lo: s.total,
-                lo_percent: percent(s.total, &space),
-                alone: s.alone,
-                gain: s.gain,
-            })
-            .collect(),
-        poses: poses.len(),
-        load_ms,
+    let result = Outcome::Poses(Box::new(poses_run(
+        &scoring,
+        &model.name,
+        base,
+        &fixed,
+        &poses,
+        &scores,
         elapsed_ms,
-        ms_per_pose,
-    }));
+    )));
     let name = metric_title(sc.metric);
     let mut t = Table::new(&[
         "#", "x", "y", "z", "roll", "pitch", "yaw", name, "alone", "gain",
@@ -444,14 +624,49 @@ pub fn evaluate_poses(
             "{} candidate {} poses beside {} fixed sensor(s) ({name} {}):\n\n{}\n{:.2} ms per pose on {} thread(s)\n",
             poses.len(),
             model.name,
-            f.beams.len(),
+            fixed.len(),
             thousands(base),
             t.render(),
-            ms_per_pose,
+            elapsed_ms / poses.len() as f64,
             threads()
         ),
         result,
     )
+}
+
+/// What `evaluate --poses --json` prints of `scores`, the scores of `poses` of `model` beside
+/// `fixed` (of value `base`), scored in `elapsed_ms`.
+pub fn poses_run(
+    scoring: &Scoring,
+    model: &str,
+    base: usize,
+    fixed: &[Placed],
+    poses: &[Pose],
+    scores: &[crate::objective::PoseScore],
+    elapsed_ms: f64,
+) -> PosesRun {
+    let space = &scoring.space;
+    PosesRun {
+        space: scoring.info(),
+        model: model.to_string(),
+        fixed_lo: base,
+        fixed_sensors: fixed.iter().map(|s| s.label.clone()).collect(),
+        results: poses
+            .iter()
+            .zip(scores)
+            .map(|(p, s)| PoseScore {
+                pose: *p,
+                lo: s.total,
+                lo_percent: percent(s.total, space),
+                alone: s.alone,
+                gain: s.gain,
+            })
+            .collect(),
+        poses: poses.len(),
+        load_ms: scoring.load_ms,
+        elapsed_ms,
+        ms_per_pose: elapsed_ms / poses.len() as f64,
+    }
 }
 
 /// `roadsight generate intersection`: the synthetic intersection as a map file.

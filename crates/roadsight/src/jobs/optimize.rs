@@ -648,7 +648,7 @@ pub fn optimize(
             .zip(&placed)
             .map(|(b, s)| (b, s.pose))
             .collect();
-        super::traffic::summarize(sc, &space, m, &set)
+        super::traffic::summarize(sc.traversal, Some(sc), &space, m, &set)
     });
     let elapsed_s = started.elapsed().as_secs_f64();
     let evaluations: usize = placed

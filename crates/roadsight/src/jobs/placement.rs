@@ -400,7 +400,7 @@ pub fn place_lo(
         .collect();
     let traffic = model
         .as_ref()
-        .map(|m| super::traffic::summarize(sc, space, m, &all));
+        .map(|m| super::traffic::summarize(sc.traversal, Some(sc), space, m, &all));
     Ok(LoPlacement {
         traffic,
         sensors,
@@ -1462,7 +1462,7 @@ fn side_by_side(
             .map(|(b, s)| (b, s.2))
             .collect();
         let lo = lo_eval.evaluate(&pairs).total;
-        let t = super::traffic::summarize(sc, space, model, &pairs);
+        let t = super::traffic::summarize(sc.traversal, Some(sc), space, model, &pairs);
         seen[k] = t.road_users.seen;
         let poses: Vec<String> = r
             .sensors

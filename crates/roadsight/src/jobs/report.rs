@@ -475,7 +475,7 @@ fn traffic_section(
     };
     let pairs: Vec<(&Beams, crate::sensor::Pose)> =
         sensors.iter().map(|(s, b)| (*b, s.pose)).collect();
-    let t = super::traffic::summarize(sc, space, &model, &pairs);
+    let t = super::traffic::summarize(sc.traversal, Some(sc), space, &model, &pairs);
     let poses: Vec<crate::sensor::Pose> = sensors.iter().map(|(s, _)| s.pose).collect();
     let png = traffic_map(space, &model.occupancy.top_view(space), &poses)
         .png()

@@ -14,6 +14,7 @@ use super::text::thousands;
 use super::{Ctx, Outcome, Output, done};
 use crate::grid::OccupancySpace;
 use crate::objective::{Beams, Evaluator, Metric};
+use crate::raycast::Traversal;
 use crate::scenario::Scenario;
 use crate::sensor::Pose;
 use crate::traffic::{Class, TrafficModel, fcd, sumo};
@@ -126,17 +127,19 @@ impl TrafficResult {
     }
 }
 
-/// What `sensors` see of `model`'s road users, and their traffic entropy.
+/// What `sensors` see of `model`'s road users, and their traffic entropy, their beams walked by
+/// `traversal`; `sc` (the scenario, if any) names the traffic file.
 pub fn summarize(
-    sc: &Scenario,
+    traversal: Traversal,
+    sc: Option<&Scenario>,
     space: &OccupancySpace,
     model: &TrafficModel,
     sensors: &[(&Beams, Pose)],
 ) -> TrafficResult {
     let seen_eval =
-        Evaluator::new(space, sc.traversal, Metric::RoadUsersSeen).with_traffic(Some(model));
+        Evaluator::new(space, traversal, Metric::RoadUsersSeen).with_traffic(Some(model));
     let entropy_eval =
-        Evaluator::new(space, sc.traversal, Metric::TrafficEntropy).with_traffic(Some(model));
+        Evaluator::new(space, traversal, Metric::TrafficEntropy).with_traffic(Some(model));
     let each = seen_eval.points_of(sensors);
     let scene = &model.scene;
     let mut sum = vec![0u16; scene.pairs()];
@@ -180,8 +183,7 @@ pub fn summarize(
     let entropy = entropy_eval.evaluate(sensors).total;
     TrafficResult {
         source: sc
-            .traffic
-            .as_ref()
+            .and_then(|sc| sc.traffic.as_ref())
             .map(|t| t.file().to_path_buf())
             .unwrap_or_default(),
         frames: scene.traffic.frames.len(),
