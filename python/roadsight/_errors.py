@@ -31,3 +31,8 @@ class Interrupted(KeyboardInterrupt):
         self.so_far = so_far
         self.checkpoint = checkpoint
         self.resume = resume
+
+
+# Shown as roadsight.Error etc. in tracebacks.
+for _cls in (Error, BadInput, Interrupted):
+    _cls.__module__ = "roadsight"

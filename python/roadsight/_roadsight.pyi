@@ -1,0 +1,191 @@
+"""Type stubs of roadsight's native module (re-exported by ``roadsight``)."""
+
+import os
+import pathlib
+from typing import Any, Callable, Dict, List, Literal, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+PathLike = Union[str, os.PathLike[str]]
+#: ``[x, y, z, roll_deg, pitch_deg, yaw_deg]`` (metres, degrees), ``[x, y, z]`` (untilted,
+#: facing +x), or a dict of those keys.
+PoseLike = Union[Sequence[float], npt.NDArray[np.floating[Any]], Dict[str, float]]
+#: ``(sensor, pose)`` or ``(sensor, pose, label)``.
+PlacedLike = Union[Tuple["Sensor", PoseLike], Tuple["Sensor", PoseLike, str]]
+Metric = Literal["lo", "surface", "traffic_entropy", "road_users_seen"]
+Traversal = Literal["exact", "bresenham"]
+Method = Literal["ga", "cmaes", "es", "greedy", "exact", "auto"]
+#: Called as a run goes with the step (generation, epoch, run), the best value so far and the
+#: poses walked so far; returning ``False`` stops the run.
+ProgressCallback = Callable[[int, Optional[float], Optional[int]], Optional[bool]]
+
+class Sensor:
+    """A sensor model: a preset, a TOML file or a dict of the same keys."""
+
+    @staticmethod
+    def preset(name: str) -> Sensor:
+        """A built-in preset by name (``roadsight.presets()`` lists them)."""
+    @staticmethod
+    def from_toml(path: PathLike) -> Sensor:
+        """A sensor model file (the TOML of ``model_file = ...`` in a scenario)."""
+    @staticmethod
+    def from_dict(model: Dict[str, Any]) -> Sensor:
+        """A sensor model from a dict of the TOML file's keys (``name``, ``kind``, ``range_m``, ...)."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def kind(self) -> Literal["spinning_lidar", "solid_state_lidar", "camera", "radar"]: ...
+    @property
+    def range_m(self) -> float: ...
+    @property
+    def channels(self) -> int: ...
+    @property
+    def beams(self) -> int:
+        """Beams in one revolution or frame."""
+    def beam_directions(self) -> npt.NDArray[np.float64]:
+        """The unit beam directions in the sensor frame, shape (beams, 3)."""
+
+class Space:
+    """The voxel Lidar Occupancy Space of a map, and how it is scored."""
+
+    @staticmethod
+    def from_points(
+        points: npt.ArrayLike,
+        min: Sequence[float],
+        max: Sequence[float],
+        voxel_m: float = 0.4,
+        *,
+        traversal: Traversal = "exact",
+        metric: Metric = "lo",
+        max_memory_mb: int = 4096,
+    ) -> Space:
+        """The space of ``points`` (shape (N, 3), metres; any real dtype) between the corners
+        ``min`` and ``max``, in voxels of ``voxel_m``. Points outside are counted and dropped."""
+    @staticmethod
+    def from_file(
+        path: PathLike,
+        min: Optional[Sequence[float]] = None,
+        max: Optional[Sequence[float]] = None,
+        voxel_m: Optional[float] = None,
+        *,
+        traversal: Optional[Traversal] = None,
+        metric: Optional[Metric] = None,
+        max_memory_mb: int = 4096,
+    ) -> Space:
+        """A scenario (``.toml``: its map, space, traversal, metric, sensors and road users) or a
+        map (LAS, LAZ, PCD, PLY, XYZ), whose bounds are the space's unless ``min`` and ``max``
+        are given."""
+    @property
+    def shape(self) -> Tuple[int, int, int]:
+        """Voxels along x, y and z: (W, D, H)."""
+    @property
+    def voxel_m(self) -> float: ...
+    @property
+    def min(self) -> Tuple[float, float, float]: ...
+    @property
+    def max(self) -> Tuple[float, float, float]: ...
+    @property
+    def voxels(self) -> int: ...
+    @property
+    def weighted_voxels(self) -> int:
+        """Voxels holding a map point (occupied)."""
+    @property
+    def traversal(self) -> Traversal: ...
+    @property
+    def metric(self) -> Metric: ...
+    @property
+    def has_traffic(self) -> bool: ...
+    def weighted_mask(self) -> npt.NDArray[np.bool_]:
+        """The occupied voxels, shape (W, D, H), indexed ``[i, j, k]`` along x, y, z."""
+    def voxel_centre(self, i: int, j: int, k: int) -> Tuple[float, float, float]: ...
+    def evaluate(self, sensors: Optional[Sequence[PlacedLike]] = None) -> Dict[str, Any]:
+        """The sensors (default: the scenario's fixed ones) scored alone and together: the keys
+        of ``roadsight evaluate --json``."""
+    def score_poses(
+        self,
+        sensor: Sensor,
+        poses: npt.ArrayLike,
+        fixed: Optional[Sequence[PlacedLike]] = None,
+        *,
+        metric: Optional[Metric] = None,
+        returns: Literal["total", "alone", "gain"] = "total",
+    ) -> npt.NDArray[np.int64]:
+        """Each row of ``poses`` (shape (K, 6)) scored beside ``fixed`` (default: the scenario's
+        fixed sensors), in parallel with the GIL released: as ``evaluate --poses``."""
+    def covered_mask(self, sensors: Optional[Sequence[PlacedLike]] = None) -> npt.NDArray[np.bool_]:
+        """The voxels the sensors cover together (LO's voxels), shape (W, D, H)."""
+
+class Scenario:
+    """A scenario file: a site, its sensors and what to optimise."""
+
+    @staticmethod
+    def from_file(path: PathLike, *, max_memory_mb: int = 4096) -> Scenario: ...
+    @staticmethod
+    def site_from_osm(
+        file: PathLike,
+        center: Union[str, Tuple[float, float]],
+        out: PathLike,
+        *,
+        radius: float = 80.0,
+        spacing: float = 0.2,
+        voxel: float = 0.4,
+        model: str = "pandar40p",
+        count: int = 2,
+    ) -> Scenario:
+        """``roadsight site from-osm``: the site around ``center`` ("LAT,LON" or (lat, lon))
+        written into ``out``; its scenario."""
+    @property
+    def path(self) -> pathlib.Path: ...
+    @property
+    def map_path(self) -> pathlib.Path: ...
+    @property
+    def method(self) -> Method: ...
+    @property
+    def sensors(self) -> List[Dict[str, Any]]:
+        """The ``[[sensors]]`` entries: label, model, pose (or None) and count."""
+    def sensor(self, index: int = 0) -> Sensor: ...
+    def space(self) -> Space: ...
+    def evaluate(self, out: Optional[PathLike] = None) -> Dict[str, Any]:
+        """``roadsight evaluate``: the keys of ``evaluate --json``; with ``out``, the report."""
+    def optimize(
+        self,
+        out: Optional[PathLike] = None,
+        *,
+        method: Optional[Method] = None,
+        seed: Optional[int] = None,
+        progress: Optional[ProgressCallback] = None,
+        resume: bool = False,
+        stop_after: Optional[int] = None,
+        report: bool = True,
+        **params: Any,
+    ) -> Dict[str, Any]:
+        """``roadsight optimize``: ``result.json``'s keys. ``params`` override keys of the
+        scenario's ``[optimize]`` table. Ctrl-C raises ``roadsight.Interrupted`` with the best
+        so far (GA, CMA-ES, ES); ``stop_after`` returns ``{"stopped": True, "checkpoint", "resume",
+        "so_far"}``."""
+    def compare(
+        self,
+        out: PathLike,
+        *,
+        seeds: int = 3,
+        ga_seeds: Optional[int] = None,
+        methods: Optional[Sequence[str]] = None,
+        budget: Optional[int] = None,
+        population: Optional[int] = None,
+        generations: Optional[int] = None,
+        resume: bool = False,
+        progress: Optional[ProgressCallback] = None,
+    ) -> List[Dict[str, Any]]:
+        """``roadsight compare``: the rows of ``compare.csv``."""
+
+def sensor(name: str) -> Sensor:
+    """A built-in sensor preset by name."""
+
+def presets() -> List[str]:
+    """The names of the built-in sensor presets."""
+
+def covered_mask(space: Space, sensors: Optional[Sequence[PlacedLike]] = None) -> npt.NDArray[np.bool_]:
+    """``space.covered_mask(sensors)``."""
