@@ -2,26 +2,27 @@
 
 import os
 import pathlib
-from typing import Any, Callable, Dict, List, Literal, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Literal, Optional, Sequence, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
 
 __version__: str
 
-PathLike = Union[str, os.PathLike[str]]
+_PathLike = Union[str, os.PathLike[str]]
 #: ``[x, y, z, roll_deg, pitch_deg, yaw_deg]`` (metres, degrees), ``[x, y, z]`` (untilted,
 #: facing +x), or a dict of those keys.
-PoseLike = Union[Sequence[float], npt.NDArray[np.floating[Any]], Dict[str, float]]
+_PoseLike = Union[Sequence[float], npt.NDArray[np.floating[Any]], Dict[str, float]]
 #: ``(sensor, pose)`` or ``(sensor, pose, label)``.
-PlacedLike = Union[Tuple["Sensor", PoseLike], Tuple["Sensor", PoseLike, str]]
-Metric = Literal["lo", "surface", "traffic_entropy", "road_users_seen"]
-Traversal = Literal["exact", "bresenham"]
-Method = Literal["ga", "cmaes", "es", "greedy", "exact", "auto"]
+_PlacedLike = Union[Tuple["Sensor", _PoseLike], Tuple["Sensor", _PoseLike, str]]
+_Metric = Literal["lo", "surface", "traffic_entropy", "road_users_seen"]
+_Traversal = Literal["exact", "bresenham"]
+_Method = Literal["ga", "cmaes", "es", "greedy", "exact", "auto"]
 #: Called as a run goes with the step (generation, epoch, run), the best value so far and the
 #: poses walked so far; returning ``False`` stops the run.
-ProgressCallback = Callable[[int, Optional[float], Optional[int]], Optional[bool]]
+_ProgressCallback = Callable[[int, Optional[float], Optional[int]], Optional[bool]]
 
+@final
 class Sensor:
     """A sensor model: a preset, a TOML file or a dict of the same keys."""
 
@@ -29,7 +30,7 @@ class Sensor:
     def preset(name: str) -> Sensor:
         """A built-in preset by name (``roadsight.presets()`` lists them)."""
     @staticmethod
-    def from_toml(path: PathLike) -> Sensor:
+    def from_toml(path: _PathLike) -> Sensor:
         """A sensor model file (the TOML of ``model_file = ...`` in a scenario)."""
     @staticmethod
     def from_dict(model: Dict[str, Any]) -> Sensor:
@@ -48,6 +49,7 @@ class Sensor:
     def beam_directions(self) -> npt.NDArray[np.float64]:
         """The unit beam directions in the sensor frame, shape (beams, 3)."""
 
+@final
 class Space:
     """The voxel Lidar Occupancy Space of a map, and how it is scored."""
 
@@ -58,21 +60,21 @@ class Space:
         max: Sequence[float],
         voxel_m: float = 0.4,
         *,
-        traversal: Traversal = "exact",
-        metric: Metric = "lo",
+        traversal: _Traversal = "exact",
+        metric: _Metric = "lo",
         max_memory_mb: int = 4096,
     ) -> Space:
         """The space of ``points`` (shape (N, 3), metres; any real dtype) between the corners
         ``min`` and ``max``, in voxels of ``voxel_m``. Points outside are counted and dropped."""
     @staticmethod
     def from_file(
-        path: PathLike,
+        path: _PathLike,
         min: Optional[Sequence[float]] = None,
         max: Optional[Sequence[float]] = None,
         voxel_m: Optional[float] = None,
         *,
-        traversal: Optional[Traversal] = None,
-        metric: Optional[Metric] = None,
+        traversal: Optional[_Traversal] = None,
+        metric: Optional[_Metric] = None,
         max_memory_mb: int = 4096,
     ) -> Space:
         """A scenario (``.toml``: its map, space, traversal, metric, sensors and road users) or a
@@ -93,41 +95,42 @@ class Space:
     def weighted_voxels(self) -> int:
         """Voxels holding a map point (occupied)."""
     @property
-    def traversal(self) -> Traversal: ...
+    def traversal(self) -> _Traversal: ...
     @property
-    def metric(self) -> Metric: ...
+    def metric(self) -> _Metric: ...
     @property
     def has_traffic(self) -> bool: ...
     def weighted_mask(self) -> npt.NDArray[np.bool_]:
         """The occupied voxels, shape (W, D, H), indexed ``[i, j, k]`` along x, y, z."""
     def voxel_centre(self, i: int, j: int, k: int) -> Tuple[float, float, float]: ...
-    def evaluate(self, sensors: Optional[Sequence[PlacedLike]] = None) -> Dict[str, Any]:
+    def evaluate(self, sensors: Optional[Sequence[_PlacedLike]] = None) -> Dict[str, Any]:
         """The sensors (default: the scenario's fixed ones) scored alone and together: the keys
         of ``roadsight evaluate --json``."""
     def score_poses(
         self,
         sensor: Sensor,
         poses: npt.ArrayLike,
-        fixed: Optional[Sequence[PlacedLike]] = None,
+        fixed: Optional[Sequence[_PlacedLike]] = None,
         *,
-        metric: Optional[Metric] = None,
+        metric: Optional[_Metric] = None,
         returns: Literal["total", "alone", "gain"] = "total",
     ) -> npt.NDArray[np.int64]:
         """Each row of ``poses`` (shape (K, 6)) scored beside ``fixed`` (default: the scenario's
         fixed sensors), in parallel with the GIL released: as ``evaluate --poses``."""
-    def covered_mask(self, sensors: Optional[Sequence[PlacedLike]] = None) -> npt.NDArray[np.bool_]:
+    def covered_mask(self, sensors: Optional[Sequence[_PlacedLike]] = None) -> npt.NDArray[np.bool_]:
         """The voxels the sensors cover together (LO's voxels), shape (W, D, H)."""
 
+@final
 class Scenario:
     """A scenario file: a site, its sensors and what to optimise."""
 
     @staticmethod
-    def from_file(path: PathLike, *, max_memory_mb: int = 4096) -> Scenario: ...
+    def from_file(path: _PathLike, *, max_memory_mb: int = 4096) -> Scenario: ...
     @staticmethod
     def site_from_osm(
-        file: PathLike,
+        file: _PathLike,
         center: Union[str, Tuple[float, float]],
-        out: PathLike,
+        out: _PathLike,
         *,
         radius: float = 80.0,
         spacing: float = 0.2,
@@ -142,21 +145,21 @@ class Scenario:
     @property
     def map_path(self) -> pathlib.Path: ...
     @property
-    def method(self) -> Method: ...
+    def method(self) -> _Method: ...
     @property
     def sensors(self) -> List[Dict[str, Any]]:
         """The ``[[sensors]]`` entries: label, model, pose (or None) and count."""
     def sensor(self, index: int = 0) -> Sensor: ...
     def space(self) -> Space: ...
-    def evaluate(self, out: Optional[PathLike] = None) -> Dict[str, Any]:
+    def evaluate(self, out: Optional[_PathLike] = None) -> Dict[str, Any]:
         """``roadsight evaluate``: the keys of ``evaluate --json``; with ``out``, the report."""
     def optimize(
         self,
-        out: Optional[PathLike] = None,
+        out: Optional[_PathLike] = None,
         *,
-        method: Optional[Method] = None,
+        method: Optional[_Method] = None,
         seed: Optional[int] = None,
-        progress: Optional[ProgressCallback] = None,
+        progress: Optional[_ProgressCallback] = None,
         resume: bool = False,
         stop_after: Optional[int] = None,
         report: bool = True,
@@ -168,7 +171,7 @@ class Scenario:
         "so_far"}``."""
     def compare(
         self,
-        out: PathLike,
+        out: _PathLike,
         *,
         seeds: int = 3,
         ga_seeds: Optional[int] = None,
@@ -177,7 +180,7 @@ class Scenario:
         population: Optional[int] = None,
         generations: Optional[int] = None,
         resume: bool = False,
-        progress: Optional[ProgressCallback] = None,
+        progress: Optional[_ProgressCallback] = None,
     ) -> List[Dict[str, Any]]:
         """``roadsight compare``: the rows of ``compare.csv``."""
 
@@ -187,5 +190,5 @@ def sensor(name: str) -> Sensor:
 def presets() -> List[str]:
     """The names of the built-in sensor presets."""
 
-def covered_mask(space: Space, sensors: Optional[Sequence[PlacedLike]] = None) -> npt.NDArray[np.bool_]:
+def covered_mask(space: Space, sensors: Optional[Sequence[_PlacedLike]] = None) -> npt.NDArray[np.bool_]:
     """``space.covered_mask(sensors)``."""

@@ -30,7 +30,7 @@ mod errors {
 }
 
 /// The default memory limit of a space and its coverage sets, as the command line's
-/// `--max-memory-mb`.
+/// `--max-memory-mb` (the signatures spell it out: 4096).
 const DEFAULT_MEMORY_MB: u64 = 4096;
 
 /// A library error as the Python exception of its kind: `BadInput` for what the command line
@@ -402,12 +402,8 @@ struct PySpace {
 }
 
 fn check_memory(spec: &SpaceSpec, max_memory_mb: u64) -> PyResult<()> {
-    let threads = rayon_threads();
+    let threads = jobs::evaluate::threads();
     grid::check_memory(spec, threads, 2, max_memory_mb.saturating_mul(1 << 20)).py()
-}
-
-fn rayon_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, std::num::NonZero::get)
 }
 
 impl PySpace {
@@ -434,7 +430,7 @@ impl PySpace {
     /// The space of `points` (an array of shape (N, 3), metres) between the corners `min` and
     /// `max`, in voxels of `voxel_m`. Points outside are counted and dropped.
     #[staticmethod]
-    #[pyo3(signature = (points, min, max, voxel_m = 0.4, *, traversal = "exact", metric = "lo", max_memory_mb = DEFAULT_MEMORY_MB))]
+    #[pyo3(signature = (points, min, max, voxel_m = 0.4, *, traversal = "exact", metric = "lo", max_memory_mb = 4096))]
     #[allow(clippy::too_many_arguments)]
     fn from_points(
         py: Python<'_>,
@@ -471,7 +467,7 @@ impl PySpace {
     /// users) or a map (LAS, LAZ, PCD, PLY, XYZ), whose bounds are the space's unless `min` and
     /// `max` are given.
     #[staticmethod]
-    #[pyo3(signature = (path, min = None, max = None, voxel_m = None, *, traversal = None, metric = None, max_memory_mb = DEFAULT_MEMORY_MB))]
+    #[pyo3(signature = (path, min = None, max = None, voxel_m = None, *, traversal = None, metric = None, max_memory_mb = 4096))]
     #[allow(clippy::too_many_arguments)]
     fn from_file(
         py: Python<'_>,
@@ -521,7 +517,7 @@ impl PySpace {
                     None => SpaceSpec::around(cloud.bounds(), voxel_m),
                 };
                 spec.validate()?;
-                grid::check_memory(&spec, rayon_threads(), 2, limit)?;
+                grid::check_memory(&spec, jobs::evaluate::threads(), 2, limit)?;
                 let space = OccupancySpace::from_cloud(spec, &cloud)?;
                 Scoring::of_space(space, traversal, metric, path.clone())
             })
@@ -904,7 +900,7 @@ struct PyScenario {
 impl PyScenario {
     /// Reads and checks a scenario (the map is read when a job needs it).
     #[staticmethod]
-    #[pyo3(signature = (path, *, max_memory_mb = DEFAULT_MEMORY_MB))]
+    #[pyo3(signature = (path, *, max_memory_mb = 4096))]
     fn from_file(path: PathBuf, max_memory_mb: u64) -> PyResult<PyScenario> {
         Ok(PyScenario {
             sc: Arc::new(roadsight::scenario::Scenario::from_file(&path).py()?),

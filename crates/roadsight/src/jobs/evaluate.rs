@@ -32,7 +32,8 @@ pub fn read_to_resume(path: &Path) -> Result<Vec<u8>> {
     })
 }
 
-pub(crate) fn threads() -> usize {
+/// The worker threads the jobs run on (rayon's pool: one per core, or `RAYON_NUM_THREADS`).
+pub fn threads() -> usize {
     rayon::current_num_threads()
 }
 
