@@ -753,19 +753,23 @@ impl Observer for PyObserver {
     }
 
     fn note(&self, message: &str) {
-        Python::attach(|py| {
-            let r = py
-                .import("logging")
-                .and_then(|l| l.call_method1("getLogger", ("roadsight",)))
-                .and_then(|l| l.call_method1("info", (message,)));
-            if let Err(e) = r {
-                e.write_unraisable(py, None);
-            }
-        });
+        Python::attach(|py| log(py, message));
     }
 
     fn cancelled(&self) -> bool {
         self.cancel.load(Ordering::SeqCst)
+    }
+}
+
+/// `message` at INFO on the `roadsight` logger (what the command line prints on stderr, and
+/// a job's summary).
+fn log(py: Python<'_>, message: &str) {
+    let r = py
+        .import("logging")
+        .and_then(|l| l.call_method1("getLogger", ("roadsight",)))
+        .and_then(|l| l.call_method1("info", (message.trim_end(),)));
+    if let Err(e) = r {
+        e.write_unraisable(py, None);
     }
 }
 
@@ -820,6 +824,11 @@ fn run_job(
         return Err(e);
     }
     let output = output.py()?;
+    if let Output::Done { summary, .. } = &output
+        && !summary.is_empty()
+    {
+        log(py, summary);
+    }
     match (&output, interrupted) {
         (
             Output::Stopped {

@@ -28,7 +28,8 @@ def test_scenario_properties(small):
     assert "small.toml" in repr(sc)
 
 
-def test_optimize_equals_the_command_line(small, cli, tmp_path):
+def test_optimize_equals_the_command_line(small, cli, tmp_path, caplog):
+    caplog.set_level("INFO", logger="roadsight")
     subprocess.run([cli, "optimize", str(small), "--out", str(tmp_path / "cli"), "--quiet"], check=True, capture_output=True)
     want = json.loads((tmp_path / "cli" / "result.json").read_text())
     steps = []
@@ -44,6 +45,8 @@ def test_optimize_equals_the_command_line(small, cli, tmp_path):
     bests = [b for _, b, _ in steps if b is not None]
     assert bests == sorted(bests) and bests[-1] <= want["lo"]
     assert all(isinstance(s, int) for s, _, _ in steps)
+    # The summary the command line prints (the files written) goes to the `roadsight` logger.
+    assert any("report.html" in r.getMessage() for r in caplog.records if r.name == "roadsight")
 
 
 def test_optimize_overrides_are_the_command_lines_flags(small, cli, tmp_path):

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import roadsight
-from conftest import HELSINKI, INTERSECTION, ROOT, without_timings
+from conftest import HELSINKI, INTERSECTION, without_timings
 
 
 def ground(n=100, step=0.2, z=0.1):
@@ -322,3 +322,33 @@ def test_covered_mask(kim):
     assert kim.covered_mask().sum() == kim.evaluate()["lo"]
     # A covered voxel is reachable: every occupied covered voxel is a first hit.
     assert (m & kim.weighted_mask()).sum() > 0
+
+
+# Road users
+
+
+def test_road_users_equal_the_command_line(cli, tmp_path):
+    """A scenario with [traffic]: evaluate's `traffic` block and road_users_seen per pose, as the
+    command line gives them."""
+    scenario = str(INTERSECTION / "traffic.toml")
+    space = roadsight.Space.from_file(scenario)
+    assert space.has_traffic and space.metric == "road_users_seen"
+    want = json.loads(subprocess.run([cli, "evaluate", scenario, "--json"], check=True, capture_output=True, text=True).stdout)
+    got = space.evaluate()
+    assert without_timings(got) == without_timings(want)
+    assert got["traffic"]["road_users"]["pairs"] > 0
+    poses = np.array([[x, y, 4.5, 0.0, 5.0, yaw] for x in (-30.0, 0.0, 25.0) for y in (-10.0, 10.0) for yaw in (0.0, 90.0)])
+    f = tmp_path / "poses.csv"
+    np.savetxt(f, poses, delimiter=",", fmt="%.17g")
+    run = subprocess.run(
+        [cli, "evaluate", scenario, "--poses", str(f), "--json"], check=True, capture_output=True, text=True
+    )
+    want_poses = [r["lo"] for r in json.loads(run.stdout)["results"]]
+    lidar = roadsight.sensor("pandar40p")
+    seen = space.score_poses(lidar, poses)
+    assert seen.tolist() == want_poses
+    # Road users seen are counted in (frame, road user) pairs, at most all of them.
+    assert (seen <= got["traffic"]["road_users"]["pairs"]).all()
+    entropy = space.score_poses(lidar, poses, metric="traffic_entropy")
+    lo = space.score_poses(lidar, poses, metric="lo")
+    assert entropy.shape == lo.shape == seen.shape and (lo > 0).all()
