@@ -67,57 +67,40 @@ fn outcome_dict<'py>(py: Python<'py>, outcome: &Outcome) -> PyResult<Bound<'py, 
     from_json(py, &to_json_file(outcome).py()?)
 }
 
+/// One of the library's names of `T` (its serde names, as in scenario files), or a `BadInput`
+/// naming `what` and listing `known`.
+fn named<T: serde::de::DeserializeOwned>(what: &str, name: &str, known: &str) -> PyResult<T> {
+    toml::Value::String(name.to_string())
+        .try_into()
+        .map_err(|_| bad(format!("{what}: \"{name}\" is not known; use {known}")))
+}
+
 fn parse_metric(name: &str) -> PyResult<Metric> {
-    Ok(match name {
-        "lo" => Metric::Lo,
-        "surface" => Metric::Surface,
-        "traffic_entropy" => Metric::TrafficEntropy,
-        "road_users_seen" => Metric::RoadUsersSeen,
-        other => {
-            return Err(bad(format!(
-                "metric: \"{other}\" is not known; use \"lo\", \"surface\", \"traffic_entropy\" or \"road_users_seen\""
-            )));
-        }
-    })
+    named(
+        "metric",
+        name,
+        "\"lo\", \"surface\", \"traffic_entropy\" or \"road_users_seen\"",
+    )
 }
 
 fn parse_traversal(name: &str) -> PyResult<Traversal> {
-    Ok(match name {
-        "exact" => Traversal::Exact,
-        "bresenham" => Traversal::Bresenham,
-        other => {
-            return Err(bad(format!(
-                "traversal: \"{other}\" is not known; use \"exact\" or \"bresenham\""
-            )));
-        }
-    })
+    named("traversal", name, "\"exact\" or \"bresenham\"")
 }
 
 fn parse_method(name: &str) -> PyResult<MethodName> {
-    Ok(match name {
-        "ga" => MethodName::Ga,
-        "cmaes" => MethodName::Cmaes,
-        "es" => MethodName::Es,
-        "greedy" => MethodName::Greedy,
-        "exact" => MethodName::Exact,
-        "auto" => MethodName::Auto,
-        other => {
-            return Err(bad(format!(
-                "method: \"{other}\" is not known; use \"ga\", \"cmaes\", \"es\", \"greedy\", \"exact\" or \"auto\""
-            )));
-        }
-    })
+    named(
+        "method",
+        name,
+        "\"ga\", \"cmaes\", \"es\", \"greedy\", \"exact\" or \"auto\"",
+    )
 }
 
-fn method_name(m: MethodName) -> &'static str {
-    match m {
-        MethodName::Ga => "ga",
-        MethodName::Cmaes => "cmaes",
-        MethodName::Es => "es",
-        MethodName::Greedy => "greedy",
-        MethodName::Exact => "exact",
-        MethodName::Auto => "auto",
-    }
+/// The library's name of `m`, as in scenario files.
+fn method_name(m: MethodName) -> String {
+    toml::Value::try_from(m)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
 }
 
 /// Three numbers (a corner of the space).
@@ -968,7 +951,7 @@ impl PyScenario {
 
     /// The method `optimize` runs unless told.
     #[getter]
-    fn method(&self) -> &'static str {
+    fn method(&self) -> String {
         method_name(self.sc.plan.method)
     }
 
