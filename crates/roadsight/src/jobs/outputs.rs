@@ -330,6 +330,10 @@ pub struct LoPlacementRun {
     /// Without `goal_lo`: no selection of the same count reaches more LO over the candidates.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub upper_bound: Option<f64>,
+    /// Without `goal_lo`, one sensor entry and no budget: entry `k - 1` bounds LO over the
+    /// candidates of any `k` of them (the greedy's bounds; the city's budget uses them).
+    #[serde(skip_serializing_if = "Vec::is_empty", default)]
+    pub upper_bounds_by_count: Vec<f64>,
     /// The road users and what the placement sees of them, when the scenario has `[traffic]`.
     /// With `metric = "road_users_seen"` or `"traffic_entropy"` the values above (`lo`,
     /// `discrete_lo`, the bounds) are in the metric's units: pairs seen, or millibits.

@@ -542,6 +542,15 @@ pub fn optimize(
             })
         }),
         upper_bound: (!goal).then_some(r.fixed_lo as f64 + r.plan.bound),
+        upper_bounds_by_count: if goal {
+            Vec::new()
+        } else {
+            r.plan
+                .prefix_bounds
+                .iter()
+                .map(|b| r.fixed_lo as f64 + b)
+                .collect()
+        },
         traffic: r.traffic.clone(),
     };
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;

@@ -143,6 +143,10 @@ pub struct Selection {
     pub bound: f64,
     /// Marginal gains computed.
     pub evaluations: u64,
+    /// For a single group without a budget: entry `k - 1` bounds the value of any selection of
+    /// `k` candidates (`k` up to the group's cap), the least over the greedy's rounds of
+    /// `value(S_j) + the k largest gains over S_j` (submodularity); empty otherwise.
+    pub prefix_bounds: Vec<f64>,
 }
 
 impl Selection {
@@ -262,6 +266,8 @@ pub fn lazy_greedy(sets: &CoverageSets, cons: &Constraints) -> Result<Selection>
     let mut spent = 0.0;
     let mut chosen = Vec::new();
     let mut bound = cons.gain_bound(&upper);
+    let mut prefix = PrefixBounds::new(cons, n);
+    prefix.update(0, &upper);
     while let Some(top) = heap.pop() {
         if !cons.fits(&counts, spent, top.cand) {
             continue;
@@ -287,6 +293,7 @@ pub fn lazy_greedy(sets: &CoverageSets, cons: &Constraints) -> Result<Selection>
         spent += cons.cost[top.cand];
         chosen.push(top.cand);
         bound = bound.min(cover.value as f64 + cons.gain_bound(&upper));
+        prefix.update(cover.value, &upper);
     }
     let mut value = cover.value;
     if by_ratio {
@@ -309,12 +316,45 @@ pub fn lazy_greedy(sets: &CoverageSets, cons: &Constraints) -> Result<Selection>
     let gains: Vec<u64> = (0..n).into_par_iter().map(|c| last.gain(c)).collect();
     evaluations += n as u64;
     bound = bound.min(value as f64 + cons.gain_bound(&gains));
+    prefix.update(last.value, &gains);
     Ok(Selection {
         chosen,
         value,
         bound: bound.max(value as f64),
         evaluations,
+        prefix_bounds: prefix.bounds,
     })
+}
+
+/// The greedy's bounds on the best selection of each count (see [`Selection::prefix_bounds`]).
+struct PrefixBounds {
+    bounds: Vec<f64>,
+}
+
+impl PrefixBounds {
+    fn new(cons: &Constraints, n: usize) -> PrefixBounds {
+        let k = match (cons.budget, cons.max_per_group.as_slice()) {
+            (None, [k]) => (*k).min(n),
+            _ => 0,
+        };
+        PrefixBounds {
+            bounds: vec![f64::INFINITY; k],
+        }
+    }
+
+    /// The bounds from a selection of value `value` whose candidates gain at most `gains`.
+    fn update(&mut self, value: u64, gains: &[u64]) {
+        if self.bounds.is_empty() {
+            return;
+        }
+        let mut g = gains.to_vec();
+        g.sort_unstable_by(|a, b| b.cmp(a));
+        let mut sum = value as f64;
+        for (b, gain) in self.bounds.iter_mut().zip(g) {
+            sum += gain as f64;
+            *b = b.min(sum);
+        }
+    }
 }
 
 /// Swap search: replaces one chosen candidate by one unchosen one while that covers more and
@@ -481,6 +521,7 @@ pub fn cover_and_miss(
         value: sets.value(&chosen),
         chosen,
         evaluations,
+        prefix_bounds: Vec::new(),
     };
     let miss = shrink_cover(sets, cons, goal, &mut sel);
     Ok((sel, miss))
@@ -570,6 +611,7 @@ pub fn shrink_cover(
                 chosen: rest,
                 bound: sel.bound,
                 evaluations: 0,
+                prefix_bounds: Vec::new(),
             };
             swap_search(sets, &within, &mut tried);
             sel.evaluations += tried.evaluations;

@@ -196,6 +196,10 @@ pub struct Plan {
     /// Minimum cost only: the cheaper selection that came nearest the goal in the greedy's
     /// descent (see [`greedy::cover_and_miss`]), when it is still cheaper than the answer.
     pub nearest_miss: Option<Miss>,
+    /// Maximum coverage of one group without a budget: entry `k - 1` bounds the value of any
+    /// selection of `k` candidates ([`greedy::Selection::prefix_bounds`]; the last is at most
+    /// `bound`); empty otherwise.
+    pub prefix_bounds: Vec<f64>,
 }
 
 /// A selection cheaper than a cover's answer, short of its goal.
@@ -277,6 +281,7 @@ pub fn max_coverage_starts(
         seconds: 0.0,
         starts: Vec::new(),
         nearest_miss: None,
+        prefix_bounds: sel.prefix_bounds.clone(),
     };
     let big = sets.nonzeros() > milp_limit(solver);
     // A proven greedy answer still goes through branch and bound when more starts are asked
@@ -309,6 +314,9 @@ pub fn max_coverage_starts(
     if plan.starts.first() != Some(&plan.chosen) {
         plan.starts.retain(|s| *s != plan.chosen);
         plan.starts.insert(0, plan.chosen.clone());
+    }
+    if let Some(last) = plan.prefix_bounds.last_mut() {
+        *last = last.min(plan.bound);
     }
     plan.seconds = started.elapsed().as_secs_f64();
     Ok(plan)
@@ -367,6 +375,7 @@ pub fn min_cost(
         seconds: 0.0,
         starts: Vec::new(),
         nearest_miss: None,
+        prefix_bounds: Vec::new(),
     };
     if use_exact(method, plan.gap) && !plan.optimal {
         // The MILP over the undominated candidates only: the same optimum, a smaller model.

@@ -64,6 +64,38 @@ fn fits(cons: &Constraints, chosen: &[usize]) -> bool {
 }
 
 #[test]
+fn greedy_prefix_bounds_bound_every_count() {
+    for seed in 0..25 {
+        let n = 11;
+        let sets = CoverageSets::from_items(&instance(seed, n, 80));
+        let cons = Constraints::cardinality(n, 4);
+        let sel = greedy::lazy_greedy(&sets, &cons).unwrap();
+        assert_eq!(sel.prefix_bounds.len(), 4, "seed {seed}");
+        for k in 1..=4 {
+            let (opt, _) = brute_force(&sets, |c| c.len() <= k).unwrap();
+            let b = sel.prefix_bounds[k - 1];
+            assert!(b >= opt as f64, "seed {seed}, k {k}: bound {b} < {opt}");
+            // The greedy's own first k are a selection of k: the bound is above them too, and
+            // never looser than summing the k best sensors alone.
+            assert!(b >= sets.value(&sel.chosen[..k.min(sel.chosen.len())]) as f64);
+            let mut alone = sets.alone();
+            alone.sort_unstable_by(|a, b| b.cmp(a));
+            assert!(
+                b <= alone.iter().take(k).sum::<u64>() as f64,
+                "seed {seed}, k {k}"
+            );
+        }
+        // A budget or several groups: no prefix bounds.
+        assert!(
+            greedy::lazy_greedy(&sets, &constraints(seed, n, 2))
+                .unwrap()
+                .prefix_bounds
+                .is_empty()
+        );
+    }
+}
+
+#[test]
 fn merged_elements_keep_every_value() {
     let items = instance(3, 10, 60);
     let sets = CoverageSets::from_items(&items);
@@ -293,6 +325,7 @@ fn the_cover_descent_finds_a_smaller_cover_the_greedy_misses() {
         chosen: start,
         bound: 0.0,
         evaluations: 0,
+        prefix_bounds: Vec::new(),
     };
     greedy::shrink_cover(&sets, &cons, goal, &mut sel);
     let mut chosen = sel.chosen.clone();
@@ -313,6 +346,7 @@ fn the_cover_descent_finds_a_smaller_cover_the_greedy_misses() {
             chosen: all,
             bound: 0.0,
             evaluations: 0,
+            prefix_bounds: Vec::new(),
         };
         greedy::shrink_cover(&sets, &cons, goal, &mut sel);
         assert!(sets.value(&sel.chosen) >= goal, "seed {seed}");
