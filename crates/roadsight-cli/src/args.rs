@@ -189,6 +189,12 @@ pub enum Command {
         #[command(subcommand)]
         source: SiteSource,
     },
+    /// Plan a whole area: every signal-controlled junction a site of its own, one budget.
+    City {
+        /// What to do.
+        #[command(subcommand)]
+        action: CityAction,
+    },
     /// Make the traffic of a site built by `site from-osm` with SUMO: DIR/fcd.xml,
     /// DIR/traffic.csv and a [traffic] block in DIR/scenario.toml. Needs SUMO (`pip install
     /// eclipse-sumo`, or `apt install sumo sumo-tools`).
@@ -359,6 +365,88 @@ pub struct ScenarioOpts {
     /// How many of it.
     #[arg(long, default_value_t = 2)]
     pub count: usize,
+}
+
+/// `roadsight city`'s subcommands.
+#[derive(Debug, Subcommand)]
+pub enum CityAction {
+    /// Every junction of the area's `highway=traffic_signals` nodes (clustered within
+    /// --radius) as a site built by `site from-osm`, its sensors placed on its poles, then the
+    /// budget shared by marginal gain: DIR/sites/ID/, DIR/city.csv, city.geojson, city.json and
+    /// city.html.
+    Plan {
+        /// The OpenStreetMap extract (.osm.pbf or .osm XML).
+        file: PathBuf,
+        /// The area: MINLON,MINLAT,MAXLON,MAXLAT in degrees.
+        #[arg(
+            long,
+            value_name = "MINLON,MINLAT,MAXLON,MAXLAT",
+            conflicts_with = "polygon",
+            required_unless_present = "polygon"
+        )]
+        bbox: Option<String>,
+        /// The area: a GeoJSON Polygon or MultiPolygon in WGS84.
+        #[arg(long, value_name = "FILE.geojson")]
+        polygon: Option<PathBuf>,
+        /// The output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// Sensors each site may get at most.
+        #[arg(long, default_value_t = 2)]
+        sensors_per_site: usize,
+        /// Sensors in all, shared by marginal gain (default: every site its --sensors-per-site).
+        #[arg(long)]
+        budget: Option<usize>,
+        /// A budget in money instead: as many sensors as it buys at --price each.
+        #[arg(long, requires = "price", conflicts_with = "budget")]
+        budget_price: Option<f64>,
+        /// The price of one sensor (the city's cost; --budget-price).
+        #[arg(long)]
+        price: Option<f64>,
+        /// How each site is placed on its poles.
+        #[arg(long, value_enum, default_value_t = CityMethod::Greedy)]
+        method: CityMethod,
+        /// Signals closer than this are one junction, metres.
+        #[arg(long, default_value_t = 30.0)]
+        radius: f64,
+        /// Half the side of each site's square, metres.
+        #[arg(long, default_value_t = 60.0)]
+        site_radius: f64,
+        /// Point spacing of the sites' surfaces, metres.
+        #[arg(long, default_value_t = 0.2)]
+        spacing: f64,
+        /// The sites' voxel edge, metres.
+        #[arg(long, default_value_t = 0.4)]
+        voxel: f64,
+        /// The sensor model placed (a preset).
+        #[arg(long, default_value = "pandar40p")]
+        model: String,
+        /// Keep the sites an earlier run of the same plan finished.
+        #[arg(long)]
+        resume: bool,
+        /// Only junction I of every N (a job array's task), without the merge: then run
+        /// `roadsight city merge DIR`.
+        #[arg(long, value_name = "I/N")]
+        shard: Option<String>,
+    },
+    /// Share the budget among the finished sites of DIR (every shard's) and write the city's
+    /// files.
+    Merge {
+        /// The plan's folder.
+        dir: PathBuf,
+        /// Sensors in all, instead of the plan's --budget.
+        #[arg(long)]
+        budget: Option<usize>,
+    },
+}
+
+/// How a city plan places each site.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum CityMethod {
+    /// Lazy greedy with its bound.
+    Greedy,
+    /// The MILP, warm-started from greedy.
+    Exact,
 }
 
 /// The synthetic sites.

@@ -11,7 +11,8 @@ use roadsight::raycast::Traversal;
 use roadsight::scenario::{MethodName, Scenario};
 
 use crate::args::{
-    Cli, Command, GenerateSite, MethodArg, MetricArg, SimFormat, SiteSource, TraversalArg,
+    CityAction, CityMethod, Cli, Command, GenerateSite, MethodArg, MetricArg, SimFormat,
+    SiteSource, TraversalArg,
 };
 use crate::observe::Bars;
 
@@ -339,6 +340,83 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 ctx,
             )?
         }
+        Command::City {
+            action:
+                CityAction::Plan {
+                    file,
+                    bbox,
+                    polygon,
+                    out,
+                    sensors_per_site,
+                    budget,
+                    budget_price,
+                    price,
+                    method,
+                    radius,
+                    site_radius,
+                    spacing,
+                    voxel,
+                    model,
+                    resume,
+                    shard,
+                },
+        } => {
+            let area = match (bbox, polygon) {
+                (Some(b), _) => roadsight::city::Area::parse_bbox(&b)?,
+                (None, Some(p)) => roadsight::city::Area::from_geojson(&p)?,
+                (None, None) => {
+                    return Err(BadInput("give the area: --bbox or --polygon".into()).into());
+                }
+            };
+            let budget = match (budget, budget_price, price) {
+                (Some(b), _, _) => Some(b),
+                (None, Some(money), Some(p)) if p > 0.0 && money >= 0.0 => {
+                    Some((money / p + 1e-9).floor() as usize)
+                }
+                (None, Some(_), _) => {
+                    return Err(BadInput(
+                        "--budget-price needs a positive --price and a budget of 0 or more".into(),
+                    )
+                    .into());
+                }
+                (None, None, _) => None,
+            };
+            let shard = match shard {
+                None => None,
+                Some(s) => {
+                    let parsed = s
+                        .split_once('/')
+                        .and_then(|(i, n)| Some((i.trim().parse().ok()?, n.trim().parse().ok()?)));
+                    Some(parsed.ok_or_else(|| {
+                        BadInput(format!(
+                            "--shard {s}: give I/N, e.g. 0/4 for the first of four"
+                        ))
+                    })?)
+                }
+            };
+            let opts = jobs::city::CityOpts {
+                osm: file,
+                area,
+                radius_m: radius,
+                site_radius_m: site_radius,
+                spacing_m: spacing,
+                voxel_m: voxel,
+                model,
+                sensors_per_site,
+                budget,
+                price,
+                method: match method {
+                    CityMethod::Greedy => MethodName::Greedy,
+                    CityMethod::Exact => MethodName::Exact,
+                },
+                resume,
+                shard,
+            };
+            jobs::city::plan(&opts, &out, ctx)?
+        }
+        Command::City {
+            action: CityAction::Merge { dir, budget },
+        } => jobs::city::merge(&dir, budget, ctx)?,
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => jobs::evaluate::generate(seed, &out, ctx)?,

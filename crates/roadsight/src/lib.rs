@@ -37,6 +37,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod city;
 pub mod error;
 pub mod fsutil;
 pub mod fuzz;

@@ -20,6 +20,7 @@ use std::time::Instant;
 
 pub use outputs::{Outcome, SoFar};
 
+pub mod city;
 pub mod demo;
 pub mod evaluate;
 pub mod journal;

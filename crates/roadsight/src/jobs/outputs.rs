@@ -919,6 +919,8 @@ pub enum Outcome {
     Demo(Box<DemoRun>),
     /// `site ...`, `generate`.
     Written(Written),
+    /// `city plan`, `city merge`.
+    City(Box<super::city::CityRun>),
 }
 
 /// Writes `rows` as a CSV file at `path` (a header of the field names, then a line per row);

@@ -56,14 +56,43 @@ pub fn from_osm(
             "--voxel must be a positive number of metres".into(),
         ));
     }
-    let started = std::time::Instant::now();
     let osm = site::osm::read_osm(file)?;
+    from_osm_parsed(
+        &osm, file, origin, radius_m, spacing_m, voxel_m, model, count, out, ctx,
+    )
+}
+
+/// [`from_osm`] on an extract already read (`file` names it in the scenario's header): the city
+/// runner reads its extract once for all its sites.
+///
+/// # Errors
+/// As [`from_osm`].
+#[allow(clippy::too_many_arguments)]
+pub fn from_osm_parsed(
+    osm: &site::osm::Osm,
+    file: &Path,
+    origin: Origin,
+    radius_m: f64,
+    spacing_m: f64,
+    voxel_m: f64,
+    model: &str,
+    count: usize,
+    out: &Path,
+    ctx: &Ctx<'_>,
+) -> Result<Output> {
+    crate::sensor::preset(model)?;
+    if !(voxel_m.is_finite() && voxel_m > 0.0) {
+        return Err(Error::Input(
+            "--voxel must be a positive number of metres".into(),
+        ));
+    }
+    let started = std::time::Instant::now();
     let opts = SiteOptions {
         origin,
         radius_m,
         spacing_m,
     };
-    let s = site::from_osm(&osm, &opts)?;
+    let s = site::from_osm(osm, &opts)?;
     super::create_dir(out)?;
     crate::map::write_map(out.join("site.laz"), &s.points, Some(&s.classes))?;
     let ll = |p: &[f64; 2]| origin.to_wgs84(p[0], p[1]);
@@ -96,12 +125,7 @@ pub fn from_osm(
     crate::fsutil::write_file(&out.join("poles.csv"), csv.as_bytes())?;
     // The OpenStreetMap cut, as XML, for `roadsight traffic` (netconvert reads XML, not PBF):
     // the site widened by CUT_MARGIN_M, so that traffic enters it from the streets around.
-    site::osm::write_cut_xml(
-        &osm,
-        &origin,
-        radius_m + CUT_MARGIN_M,
-        &out.join("site.osm"),
-    )?;
+    site::osm::write_cut_xml(osm, &origin, radius_m + CUT_MARGIN_M, &out.join("site.osm"))?;
     let top = s.points.iter().map(|p| p[2]).fold(0.0f64, f64::max);
     let sensors_toml = if s.mounts.is_empty() {
         ctx.observer.note(&format!(

@@ -1,0 +1,850 @@
+//! `roadsight city plan` and `city merge`: every signal-controlled junction of an area as a
+//! site of its own (built by `site from-osm`, its sensors placed on its poles), and one budget
+//! shared among the sites by marginal gain ([`crate::city`]).
+//!
+//! A plan is three steps, so that a cluster can run the middle one anywhere:
+//! 1. [`prepare`]: the junctions of the area, written with the plan's settings to
+//!    `DIR/city-plan.json` (every shard and every Ray task reads it);
+//! 2. [`run_site`] for each junction: `DIR/sites/ID/` with the site's files, its placement in
+//!    `results/` and, written last and atomically, `site.json` (the sensors in greedy order
+//!    with their gains, and the bound for every count): a site with `site.json` is done, and
+//!    a killed run loses only the sites in flight;
+//! 3. [`merge`]: the budget shared among the finished sites, and `city.csv`, `city.geojson`,
+//!    `city.json` and `city.html`.
+//!
+//! [`plan`] runs the three on this machine, the sites in parallel over the cores within the
+//! memory limit.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+use super::optimize::OptimizeOpts;
+use super::outputs::{Outcome, to_json_file, write_csv};
+use super::text::thousands;
+use super::{Ctx, Observer, Output, Progress, Stage, done};
+use crate::city::{self, Area, Junction, SiteGains};
+use crate::geo::Origin;
+use crate::grid::BitGrid;
+use crate::objective::{Beams, Metric};
+use crate::scenario::{MethodName, Scenario};
+use crate::sensor::Pose;
+use crate::{Error, Result};
+
+/// The plan's file in its folder.
+pub const PLAN_FILE: &str = "city-plan.json";
+
+/// What a city plan runs with (`roadsight city plan`'s flags).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CityOpts {
+    /// The OpenStreetMap extract (PBF or XML).
+    pub osm: PathBuf,
+    /// Where the junctions are sought.
+    pub area: Area,
+    /// Signals closer than this are one junction, metres (30).
+    pub radius_m: f64,
+    /// Half the side of each site's square, metres (60).
+    pub site_radius_m: f64,
+    /// Point spacing of the sites' surfaces, metres (0.2).
+    pub spacing_m: f64,
+    /// The sites' voxel edge, metres (0.4).
+    pub voxel_m: f64,
+    /// The sensor model placed (a preset).
+    pub model: String,
+    /// Sensors each site may get at most (2).
+    pub sensors_per_site: usize,
+    /// Sensors in all (none: every site gets its `sensors_per_site`).
+    pub budget: Option<usize>,
+    /// The price of one sensor, for a budget in money and the city's cost.
+    pub price: Option<f64>,
+    /// `greedy` or `exact`.
+    pub method: MethodName,
+    /// Take the sites an earlier run finished.
+    pub resume: bool,
+    /// Only the junctions `i` of `n` (index modulo `n`), for a job array; then no merge.
+    pub shard: Option<(usize, usize)>,
+}
+
+/// `DIR/city-plan.json`: the settings and the junctions of a plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CityPlan {
+    /// The roadsight that wrote it.
+    pub version: String,
+    /// The extract.
+    pub osm: PathBuf,
+    /// The area's `[min_lon, min_lat, max_lon, max_lat]`.
+    pub area_bounds: [f64; 4],
+    /// Signals closer than this are one junction, metres.
+    pub radius_m: f64,
+    /// Half the side of each site's square, metres.
+    pub site_radius_m: f64,
+    /// Point spacing, metres.
+    pub spacing_m: f64,
+    /// Voxel edge, metres.
+    pub voxel_m: f64,
+    /// The sensor model.
+    pub model: String,
+    /// Sensors per site at most.
+    pub sensors_per_site: usize,
+    /// Sensors in all, if limited.
+    pub budget: Option<usize>,
+    /// The price of one sensor, if given.
+    pub price: Option<f64>,
+    /// `greedy` or `exact`.
+    pub method: String,
+    /// The junctions, by id.
+    pub junctions: Vec<Junction>,
+}
+
+/// One sensor of a site, in the greedy order the city takes them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CitySensor {
+    /// Its label.
+    pub label: String,
+    /// Its model.
+    pub model: String,
+    /// Its pose in the site's frame (east-north-up metres around the junction's centre).
+    pub pose: Pose,
+    /// Its longitude and latitude, degrees.
+    pub lon_lat: [f64; 2],
+    /// LO it adds to the site's sensors before it.
+    pub gain: usize,
+}
+
+/// `DIR/sites/ID/site.json`: a finished site.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SiteRun {
+    /// The junction.
+    pub junction: Junction,
+    /// Its sensors in greedy order.
+    pub sensors: Vec<CitySensor>,
+    /// LO of the first 1, 2, ... sensors.
+    pub lo_by_count: Vec<usize>,
+    /// No `k` candidates reach more LO than entry `k - 1`.
+    pub bounds: Vec<f64>,
+    /// Voxels of the site's space.
+    pub voxels: usize,
+    /// Mount candidates (poses) the placement chose from.
+    pub candidates: usize,
+    /// What answered: `greedy` or `exact`.
+    pub answered_by: String,
+    /// Seconds the site took.
+    pub elapsed_s: f64,
+}
+
+/// One row of `city.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct CityRow {
+    /// The junction's id (the site's folder under `sites/`).
+    pub junction: String,
+    /// Its centre's latitude.
+    pub lat: f64,
+    /// Its centre's longitude.
+    pub lon: f64,
+    /// Its traffic signals.
+    pub signals: usize,
+    /// Sensors the city gives it.
+    pub sensors: usize,
+    /// LO of those sensors.
+    pub lo: usize,
+    /// No as many sensors there reach more than this.
+    pub bound: f64,
+    /// The LO each added sensor gains, in order, `;`-separated.
+    pub gains: String,
+}
+
+/// `roadsight city plan` and `city merge`'s result (`DIR/city.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct CityRun {
+    /// The roadsight that wrote it.
+    pub version: String,
+    /// Junctions of the area.
+    pub junctions: usize,
+    /// Sensors in all, if limited.
+    pub budget: Option<usize>,
+    /// Sensors the city places.
+    pub sensors: usize,
+    /// Their cost, with a price.
+    pub cost: Option<f64>,
+    /// The LO of all sites together (each site's sensors count in its own space).
+    pub total_lo: usize,
+    /// No split of the budget among the sites reaches more (the sum of per-site bounds).
+    pub bound: f64,
+    /// `(bound - total) / bound`.
+    pub gap: f64,
+    /// One row per site, as in `city.csv`.
+    pub sites: Vec<CityRow>,
+}
+
+/// The plan's settings and junctions, written to `DIR/city-plan.json` (an existing plan there
+/// must have the same settings).
+///
+/// # Errors
+/// Bad input (the extract, the area, a setting), an area without signals, or a plan in `DIR`
+/// made with other settings.
+pub fn prepare(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<CityPlan> {
+    if opts.sensors_per_site == 0 {
+        return Err(Error::Input("--sensors-per-site must be at least 1".into()));
+    }
+    if !matches!(opts.method, MethodName::Greedy | MethodName::Exact) {
+        return Err(Error::Input(
+            "--method: a city plan places on the junctions' poles with greedy or exact (ga and cmaes search a site's space, not its poles)".into(),
+        ));
+    }
+    if let Some((i, n)) = opts.shard
+        && (n == 0 || i >= n)
+    {
+        return Err(Error::Input(format!(
+            "--shard {i}/{n}: give I/N with 0 <= I < N"
+        )));
+    }
+    crate::sensor::preset(&opts.model)?;
+    let stage = Stage::new(ctx.observer, "reading the extract", None);
+    let osm = crate::site::osm::read_osm(&opts.osm)?;
+    stage.done(1);
+    let junctions = city::junctions(&osm, &opts.area, opts.radius_m)?;
+    if junctions.is_empty() {
+        return Err(Error::Input(format!(
+            "{}: no node tagged highway=traffic_signals inside the area; widen --bbox or --polygon",
+            opts.osm.display()
+        )));
+    }
+    let plan = CityPlan {
+        version: env!("CARGO_PKG_VERSION").into(),
+        osm: opts.osm.clone(),
+        area_bounds: opts.area.bounds(),
+        radius_m: opts.radius_m,
+        site_radius_m: opts.site_radius_m,
+        spacing_m: opts.spacing_m,
+        voxel_m: opts.voxel_m,
+        model: opts.model.clone(),
+        sensors_per_site: opts.sensors_per_site,
+        budget: opts.budget,
+        price: opts.price,
+        method: super::placement::method_name(match opts.method {
+            MethodName::Exact => crate::placement::Method::Exact,
+            _ => crate::placement::Method::Greedy,
+        })
+        .to_string(),
+        junctions,
+    };
+    let path = out.join(PLAN_FILE);
+    if path.exists() {
+        let old = read_plan(out)?;
+        if old != plan {
+            return Err(Error::Input(format!(
+                "{}: a plan with other settings or junctions is there ({}); use another --out, or the same flags",
+                path.display(),
+                differing(&old, &plan)
+            )));
+        }
+        if !opts.resume && opts.shard.is_none() {
+            return Err(Error::Input(format!(
+                "{} holds a plan already: add --resume to continue it (finished sites are kept), or use another --out",
+                out.display()
+            )));
+        }
+    } else {
+        super::create_dir(out)?;
+        crate::fsutil::write_file(&path, to_json_file(&plan)?.as_bytes())?;
+    }
+    Ok(plan)
+}
+
+/// The first field two plans differ in, for the message.
+fn differing(a: &CityPlan, b: &CityPlan) -> String {
+    let (a, b) = (serde_json::to_value(a), serde_json::to_value(b));
+    if let (Ok(serde_json::Value::Object(a)), Ok(serde_json::Value::Object(b))) = (a, b) {
+        for (k, v) in &a {
+            if b.get(k) != Some(v) {
+                let given = b.get(k).map(ToString::to_string).unwrap_or_default();
+                return format!("`{k}` was {v}, now {given}");
+            }
+        }
+    }
+    "they differ".into()
+}
+
+/// The plan in `out` (`city-plan.json`).
+///
+/// # Errors
+/// [`Error::Input`] when there is none, or it does not parse.
+pub fn read_plan(out: &Path) -> Result<CityPlan> {
+    let path = out.join(PLAN_FILE);
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        Error::Input(format!(
+            "{}; run `roadsight city plan ... --out {}` first",
+            Error::io(&path, e),
+            out.display()
+        ))
+    })?;
+    serde_json::from_str(&text)
+        .map_err(|e| Error::parse(&path, Some(e.line()), format!("not a city plan: {e}")))
+}
+
+/// The finished site `id` in `out`, if its `site.json` is there.
+///
+/// # Errors
+/// A `site.json` that does not parse.
+pub fn read_site(out: &Path, id: &str) -> Result<Option<SiteRun>> {
+    let path = out.join("sites").join(id).join("site.json");
+    match std::fs::read_to_string(&path) {
+        Ok(text) => serde_json::from_str(&text)
+            .map(Some)
+            .map_err(|e| Error::parse(&path, Some(e.line()), format!("not a finished site: {e}"))),
+        Err(_) => Ok(None),
+    }
+}
+
+/// An observer for one site among many: its own progress is not shown (the city's bar is),
+/// cancellation is the city's.
+struct Quiet<'a>(&'a dyn Observer);
+
+impl Observer for Quiet<'_> {
+    fn cancelled(&self) -> bool {
+        self.0.cancelled()
+    }
+}
+
+/// Builds and places the site of junction `id` of the plan in `out` (`sites/ID/`, `site.json`
+/// last): what one shard's loop or one Ray task runs. `osm` is the extract, when the caller
+/// has read it already.
+///
+/// # Errors
+/// Bad input (an unknown junction), or what the site's jobs fail with.
+pub fn run_site(
+    plan: &CityPlan,
+    out: &Path,
+    id: &str,
+    osm: Option<&crate::site::osm::Osm>,
+    ctx: &Ctx<'_>,
+) -> Result<SiteRun> {
+    let started = std::time::Instant::now();
+    let j = plan.junctions.iter().find(|j| j.id == id).ok_or_else(|| {
+        Error::Input(format!(
+            "no junction {id} in {}",
+            out.join(PLAN_FILE).display()
+        ))
+    })?;
+    let dir = out.join("sites").join(id);
+    if dir.exists() {
+        std::fs::remove_dir_all(&dir).map_err(|e| Error::write(&dir, e))?;
+    }
+    let read;
+    let osm = match osm {
+        Some(o) => o,
+        None => {
+            read = crate::site::osm::read_osm(&plan.osm)?;
+            &read
+        }
+    };
+    let quiet = Quiet(ctx.observer);
+    let sctx = Ctx {
+        observer: &quiet,
+        ..*ctx
+    };
+    let origin = Origin {
+        lat: j.lat,
+        lon: j.lon,
+        height_m: 0.0,
+    };
+    super::site::from_osm_parsed(
+        osm,
+        &plan.osm,
+        origin,
+        plan.site_radius_m,
+        plan.spacing_m,
+        plan.voxel_m,
+        &plan.model,
+        plan.sensors_per_site,
+        &dir,
+        &sctx,
+    )
+    .map_err(|e| e.context(format!("junction {id}")))?;
+    // Over the candidates only (no refinement), so that every value has its bound.
+    let mut no_refine = toml::Table::new();
+    no_refine.insert("refine".into(), toml::Value::Boolean(false));
+    let sc = Scenario::from_file(dir.join("scenario.toml"))?.with_optimize(&no_refine)?;
+    let method = if plan.method == "exact" {
+        MethodName::Exact
+    } else {
+        MethodName::Greedy
+    };
+    let opts = OptimizeOpts {
+        method: Some(method),
+        ..OptimizeOpts::default()
+    };
+    let output = super::optimize::run(&sc, &dir.join("results"), &opts, &sctx)
+        .map_err(|e| e.context(format!("junction {id}")))?;
+    let Some(Outcome::LoPlacement(run)) = output.result() else {
+        return Err(Error::Input(format!(
+            "junction {id}: its placement did not run to its end"
+        )));
+    };
+    // The chosen sensors in greedy order: each the one adding the most to those before it.
+    let scoring = super::evaluate::Scoring::load(&sc, ctx.limit_bytes)?;
+    let eval = scoring.evaluator(Metric::Lo);
+    let beams = Beams::new(&crate::sensor::preset(&plan.model)?);
+    let sets: Vec<BitGrid> = run
+        .sensors
+        .par_iter()
+        .map(|s| eval.cover(&beams, &s.pose))
+        .collect();
+    let mut union = BitGrid::new(scoring.space.voxel_count());
+    let mut left: Vec<usize> = (0..sets.len()).collect();
+    let mut sensors = Vec::new();
+    let mut lo_by_count = Vec::new();
+    while !left.is_empty() {
+        let before = union.count_ones();
+        let (at, gain) = left
+            .iter()
+            .enumerate()
+            .map(|(at, &i)| (at, union.count_union(&sets[i]) - before))
+            .max_by(|a, b| a.1.cmp(&b.1).then_with(|| b.0.cmp(&a.0)))
+            .unwrap_or((0, 0));
+        let i = left.remove(at);
+        union.union_with(&sets[i]);
+        let s = &run.sensors[i];
+        sensors.push(CitySensor {
+            label: s.label.clone(),
+            model: s.model.clone(),
+            pose: s.pose,
+            lon_lat: origin.to_wgs84(s.pose.x, s.pose.y),
+            gain,
+        });
+        lo_by_count.push(union.count_ones());
+    }
+    let mut bounds = run.upper_bounds_by_count.clone();
+    // The bounds of counts the greedy gave none for (a budget, several entries): the bound of
+    // all the site's sensors holds for fewer too.
+    let all = run.upper_bound.unwrap_or(f64::INFINITY);
+    bounds.resize(sensors.len(), all);
+    for (b, v) in bounds.iter_mut().zip(&lo_by_count) {
+        *b = b.max(*v as f64);
+    }
+    let site = SiteRun {
+        junction: j.clone(),
+        sensors,
+        lo_by_count,
+        bounds,
+        voxels: scoring.space.voxel_count(),
+        candidates: run.candidates,
+        answered_by: run.answered_by.clone(),
+        elapsed_s: started.elapsed().as_secs_f64(),
+    };
+    crate::fsutil::write_file(&dir.join("site.json"), to_json_file(&site)?.as_bytes())?;
+    Ok(site)
+}
+
+/// Runs the plan's sites in `out` that `shard` selects (all without one), in parallel within
+/// the memory limit, skipping finished ones when `resume`; returns how many ran.
+///
+/// # Errors
+/// As [`run_site`]; the first failing site stops the others after their site.
+pub fn run_sites(
+    plan: &CityPlan,
+    out: &Path,
+    shard: Option<(usize, usize)>,
+    resume: bool,
+    ctx: &Ctx<'_>,
+) -> Result<usize> {
+    let mine: Vec<&Junction> = plan
+        .junctions
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| shard.is_none_or(|(k, n)| i % n == k))
+        .map(|(_, j)| j)
+        .collect();
+    let mut todo = Vec::new();
+    for j in &mine {
+        if !(resume && read_site(out, &j.id)?.is_some()) {
+            todo.push(*j);
+        }
+    }
+    if todo.is_empty() {
+        return Ok(0);
+    }
+    let osm = crate::site::osm::read_osm(&plan.osm)?;
+    // Sites in flight at once: as many as the memory limit holds (each its space, the
+    // workers' scratch and a set per sensor), at most one per core.
+    let side = (2.0 * plan.site_radius_m / plan.voxel_m).ceil() as u64;
+    let per_site = crate::grid::estimate_bytes([side, side, 64], 1, plan.sensors_per_site + 1);
+    let threads = super::evaluate::threads();
+    let at_once = ((ctx.limit_bytes / per_site.max(1)) as usize).clamp(1, threads);
+    let stage = Stage::new(ctx.observer, "sites", Some(todo.len() as u64)).kept();
+    let run = |j: &&Junction| -> Result<()> {
+        if ctx.observer.cancelled() {
+            return Ok(());
+        }
+        let site_ctx = Ctx {
+            limit_bytes: ctx.limit_bytes / at_once as u64,
+            ..*ctx
+        };
+        let s = run_site(plan, out, &j.id, Some(&osm), &site_ctx)?;
+        stage.inc(&format!(
+            "{}: LO {} with {} sensors",
+            j.id,
+            thousands(s.lo_by_count.last().copied().unwrap_or(0)),
+            s.sensors.len()
+        ));
+        Ok(())
+    };
+    let results: Vec<Result<()>> = if at_once == 1 {
+        todo.iter().map(run).collect()
+    } else {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(at_once)
+            .build()
+            .map_err(|e| Error::Input(format!("cannot start {at_once} threads: {e}")))?;
+        pool.install(|| todo.par_iter().map(run).collect())
+    };
+    stage.finish();
+    for r in results {
+        r?;
+    }
+    Ok(todo.len())
+}
+
+/// The budget shared among the finished sites of the plan in `out` (`budget` instead of the
+/// plan's), and the city's files: `city.csv`, `city.geojson`, `city.json`, `city.html`.
+///
+/// # Errors
+/// A site of the plan not finished (naming it and how to run it), or a file that cannot be
+/// written.
+pub fn merge(out: &Path, budget: Option<usize>, ctx: &Ctx<'_>) -> Result<Output> {
+    let plan = read_plan(out)?;
+    let budget = budget.or(plan.budget);
+    let mut sites = Vec::new();
+    let mut missing = Vec::new();
+    for j in &plan.junctions {
+        match read_site(out, &j.id)? {
+            Some(s) => sites.push(s),
+            None => missing.push(j.id.clone()),
+        }
+    }
+    if !missing.is_empty() {
+        return Err(Error::Input(format!(
+            "{}: {} of {} sites are not finished ({}{}); run their shards, or `roadsight city plan ... --out {} --resume`",
+            out.display(),
+            missing.len(),
+            plan.junctions.len(),
+            missing
+                .iter()
+                .take(5)
+                .cloned()
+                .collect::<Vec<_>>()
+                .join(", "),
+            if missing.len() > 5 { ", ..." } else { "" },
+            out.display()
+        )));
+    }
+    let gains: Vec<SiteGains> = sites
+        .iter()
+        .map(|s| SiteGains {
+            gains: s.sensors.iter().map(|x| x.gain as f64).collect(),
+            bounds: s.bounds.clone(),
+        })
+        .collect();
+    let counts = city::allocate(&gains, budget);
+    let total = city::total(&gains, &counts) as usize;
+    let bound = city::bound(&gains, budget).max(total as f64);
+    let rows: Vec<CityRow> = sites
+        .iter()
+        .zip(&counts)
+        .map(|(s, &k)| CityRow {
+            junction: s.junction.id.clone(),
+            lat: s.junction.lat,
+            lon: s.junction.lon,
+            signals: s.junction.signals.len(),
+            sensors: k,
+            lo: if k == 0 { 0 } else { s.lo_by_count[k - 1] },
+            bound: if k == 0 { 0.0 } else { s.bounds[k - 1] },
+            gains: s.sensors[..k]
+                .iter()
+                .map(|x| x.gain.to_string())
+                .collect::<Vec<_>>()
+                .join(";"),
+        })
+        .collect();
+    let placed: usize = counts.iter().sum();
+    let run = CityRun {
+        version: env!("CARGO_PKG_VERSION").into(),
+        junctions: sites.len(),
+        budget,
+        sensors: placed,
+        cost: plan.price.map(|p| p * placed as f64),
+        total_lo: total,
+        bound,
+        gap: crate::placement::greedy::relative_gap(total as f64, bound),
+        sites: rows.clone(),
+    };
+    write_csv(&out.join("city.csv"), &rows)?;
+    crate::fsutil::write_file(
+        &out.join("city.geojson"),
+        geojson(&sites, &counts).as_bytes(),
+    )?;
+    crate::fsutil::write_file(&out.join("city.json"), to_json_file(&run)?.as_bytes())?;
+    let osm = crate::site::osm::read_osm(&plan.osm)?;
+    crate::fsutil::write_file(
+        &out.join("city.html"),
+        html(&plan, &osm, &sites, &counts, &run).as_bytes(),
+    )?;
+    ctx.observer.progress(&Progress {
+        stage: "merge",
+        step: 1,
+        steps: Some(1),
+        best: Some(total as f64),
+        evaluations: None,
+        elapsed_s: 0.0,
+        eta_s: None,
+        message: "",
+        done: true,
+        keep: false,
+    });
+    let summary = format!(
+        "{} junctions, {} sensors{}: LO {} in all, bound {} (gap {:.2} %)\n\
+         wrote city.csv, city.geojson, city.json and city.html in {} (open city.html; each marker links to its site's report)\n",
+        sites.len(),
+        placed,
+        budget
+            .map(|b| format!(" of a budget of {b}"))
+            .unwrap_or_default(),
+        thousands(total),
+        thousands(bound.round() as usize),
+        100.0 * run.gap,
+        out.display()
+    );
+    done(&summary, Outcome::City(Box::new(run)))
+}
+
+/// `roadsight city plan`: [`prepare`], [`run_sites`] and, without a shard, [`merge`].
+///
+/// # Errors
+/// As the three.
+pub fn plan(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<Output> {
+    let plan = prepare(opts, out, ctx)?;
+    let ran = run_sites(&plan, out, opts.shard, opts.resume, ctx)?;
+    if let Some((i, n)) = opts.shard {
+        return done(
+            &format!(
+                "shard {i}/{n}: {ran} sites placed in {}; when every shard is done: roadsight city merge {}\n",
+                out.display(),
+                out.display()
+            ),
+            Outcome::Written(super::outputs::Written {
+                files: vec![out.join(PLAN_FILE)],
+            }),
+        );
+    }
+    merge(out, opts.budget, ctx)
+}
+
+/// The city's sensors as GeoJSON points (WGS84), each with its site, model, pose and gain.
+fn geojson(sites: &[SiteRun], counts: &[usize]) -> String {
+    let features: Vec<serde_json::Value> = sites
+        .iter()
+        .zip(counts)
+        .flat_map(|(s, &k)| {
+            s.sensors[..k].iter().enumerate().map(move |(r, x)| {
+                serde_json::json!({
+                    "type": "Feature",
+                    "geometry": {"type": "Point", "coordinates": [x.lon_lat[0], x.lon_lat[1]]},
+                    "properties": {
+                        "site": s.junction.id,
+                        "rank": r + 1,
+                        "model": x.model,
+                        "x": x.pose.x, "y": x.pose.y, "z": x.pose.z,
+                        "roll_deg": x.pose.roll_deg, "pitch_deg": x.pose.pitch_deg, "yaw_deg": x.pose.yaw_deg,
+                        "gain": x.gain,
+                    }
+                })
+            })
+        })
+        .collect();
+    format!(
+        "{}\n",
+        serde_json::json!({"type": "FeatureCollection", "features": features})
+    )
+}
+
+/// A colour of the viridis ramp for `t` in [0, 1].
+fn ramp(t: f64) -> String {
+    const STOPS: [[u8; 3]; 5] = [
+        [68, 1, 84],
+        [59, 82, 139],
+        [33, 145, 140],
+        [94, 201, 98],
+        [253, 231, 37],
+    ];
+    let t = t.clamp(0.0, 1.0) * 4.0;
+    let i = (t.floor() as usize).min(3);
+    let f = t - i as f64;
+    let c: Vec<u8> = (0..3)
+        .map(|a| {
+            (f64::from(STOPS[i][a]) * (1.0 - f) + f64::from(STOPS[i + 1][a]) * f).round() as u8
+        })
+        .collect();
+    format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// `city.html`: an SVG map of the area (the extract's roads as the base layer, so nothing is
+/// fetched when it is viewed), a marker per site coloured by its LO and linked to its report,
+/// and the table of `city.csv`.
+fn html(
+    plan: &CityPlan,
+    osm: &crate::site::osm::Osm,
+    sites: &[SiteRun],
+    counts: &[usize],
+    run: &CityRun,
+) -> String {
+    let [a, b, c, d] = plan.area_bounds;
+    // The area and a site's half side around it, on the local east-north plane.
+    let margin = plan.site_radius_m / 111_320.0;
+    let (lat0, lon0) = (0.5 * (b + d), 0.5 * (a + c));
+    let origin = Origin {
+        lat: lat0,
+        lon: lon0,
+        height_m: 0.0,
+    };
+    let lo = origin.to_site(a - margin * 2.0, b - margin);
+    let hi = origin.to_site(c + margin * 2.0, d + margin);
+    let (w, h) = (hi[0] - lo[0], hi[1] - lo[1]);
+    let px = 900.0;
+    let scale = px / w.max(1.0);
+    let height = (h * scale).ceil();
+    let xy = |lon: f64, lat: f64| {
+        let p = origin.to_site(lon, lat);
+        ((p[0] - lo[0]) * scale, (hi[1] - p[1]) * scale)
+    };
+    let inside = |lon: f64, lat: f64| {
+        lon >= a - 2.0 * margin && lon <= c + 2.0 * margin && lat >= b - margin && lat <= d + margin
+    };
+    let mut svg = String::new();
+    let _ = write!(
+        svg,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{px:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {px:.0} {height:.0}\" role=\"img\" aria-label=\"the city's sites\">\
+         <rect width=\"100%\" height=\"100%\" fill=\"#f4f4f0\"/>"
+    );
+    for way in &osm.ways {
+        let Some(kind) = way.tags.get("highway") else {
+            continue;
+        };
+        let width = match kind.as_str() {
+            "motorway" | "trunk" | "primary" => 3.0,
+            "secondary" | "tertiary" => 2.2,
+            "residential" | "unclassified" | "living_street" | "service" => 1.3,
+            _ => 0.7,
+        };
+        let pts: Vec<[f64; 2]> = osm.way_coords(way);
+        if !pts.iter().any(|p| inside(p[0], p[1])) {
+            continue;
+        }
+        let path: Vec<String> = pts
+            .iter()
+            .map(|p| {
+                let (x, y) = xy(p[0], p[1]);
+                format!("{x:.1},{y:.1}")
+            })
+            .collect();
+        let _ = write!(
+            svg,
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"#9a9a9a\" stroke-width=\"{width}\" stroke-linecap=\"round\"/>",
+            path.join(" ")
+        );
+    }
+    let (x0, y0) = xy(a, d);
+    let (x1, y1) = xy(c, b);
+    let _ = write!(
+        svg,
+        "<rect x=\"{x0:.1}\" y=\"{y0:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"none\" stroke=\"#555\" stroke-dasharray=\"6 4\"/>",
+        x1 - x0,
+        y1 - y0
+    );
+    let los: Vec<usize> = run.sites.iter().map(|r| r.lo).collect();
+    let (min, max) = (
+        los.iter().copied().min().unwrap_or(0) as f64,
+        los.iter().copied().max().unwrap_or(1) as f64,
+    );
+    for ((s, &k), row) in sites.iter().zip(counts).zip(&run.sites) {
+        let (x, y) = xy(s.junction.lon, s.junction.lat);
+        let t = if max > min {
+            (row.lo as f64 - min) / (max - min)
+        } else {
+            1.0
+        };
+        for sensor in &s.sensors[..k] {
+            let (sx, sy) = xy(sensor.lon_lat[0], sensor.lon_lat[1]);
+            let _ = write!(
+                svg,
+                "<line x1=\"{x:.1}\" y1=\"{y:.1}\" x2=\"{sx:.1}\" y2=\"{sy:.1}\" stroke=\"#333\" stroke-width=\"0.8\"/><circle cx=\"{sx:.1}\" cy=\"{sy:.1}\" r=\"2.5\" fill=\"#d62728\"/>"
+            );
+        }
+        let _ = write!(
+            svg,
+            "<a href=\"sites/{id}/results/report.html\"><circle class=\"site\" cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"8\" fill=\"{fill}\" stroke=\"#222\" stroke-width=\"1.2\"><title>{id}: {k} sensors, LO {lo}</title></circle></a>",
+            id = escape(&s.junction.id),
+            fill = ramp(t),
+            lo = thousands(row.lo),
+        );
+    }
+    svg.push_str("</svg>");
+    let mut table = String::from(
+        "<table><tr><th>junction</th><th>lat</th><th>lon</th><th>signals</th><th>sensors</th><th>LO</th><th>bound</th><th>gains</th></tr>",
+    );
+    for r in &run.sites {
+        let _ = write!(
+            table,
+            "<tr><td><a href=\"sites/{id}/results/report.html\">{id}</a></td><td>{:.6}</td><td>{:.6}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            r.lat,
+            r.lon,
+            r.signals,
+            r.sensors,
+            thousands(r.lo),
+            thousands(r.bound.round() as usize),
+            escape(&r.gains),
+            id = escape(&r.junction),
+        );
+    }
+    table.push_str("</table>");
+    let legend = format!(
+        "<div class=\"legend\"><span style=\"background:linear-gradient(to right,{},{},{},{},{})\"></span> LO of a site's sensors, {} to {}; red dots: the sensors</div>",
+        ramp(0.0),
+        ramp(0.25),
+        ramp(0.5),
+        ramp(0.75),
+        ramp(1.0),
+        thousands(min as usize),
+        thousands(max as usize)
+    );
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>roadsight city plan</title>\
+         <style>body{{font:14px sans-serif;margin:16px;color:#222}}table{{border-collapse:collapse;margin-top:12px}}\
+         td,th{{border:1px solid #ccc;padding:2px 8px;text-align:right}}td:first-child{{text-align:left}}\
+         .legend span{{display:inline-block;width:160px;height:12px;vertical-align:middle;border:1px solid #888}}</style></head>\
+         <body><h1>City plan: {n} junctions, {k} sensors</h1>\
+         <p>LO {total} in all; bound {bound} (gap {gap:.2} %){budget}. Roads: OpenStreetMap, (c) OpenStreetMap contributors, ODbL 1.0.</p>\
+         {svg}{legend}{table}</body></html>\n",
+        n = sites.len(),
+        k = run.sensors,
+        total = thousands(run.total_lo),
+        bound = thousands(run.bound.round() as usize),
+        gap = 100.0 * run.gap,
+        budget = run
+            .budget
+            .map(|b| format!("; a budget of {b} sensors"))
+            .unwrap_or_default(),
+    )
+}
