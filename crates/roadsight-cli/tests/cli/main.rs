@@ -7,6 +7,7 @@ use assert_cmd::Command;
 use predicates::str::contains;
 
 mod bad_input;
+mod city;
 mod commands;
 mod malformed;
 mod optimize;

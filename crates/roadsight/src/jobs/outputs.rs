@@ -998,6 +998,22 @@ pub fn schemas() -> Vec<(&'static str, schemars::Schema)> {
             schemars::schema_for!(CompareLoRow),
         ),
         ("sweep.csv.schema.json", schemars::schema_for!(SweepRow)),
+        (
+            "city.schema.json",
+            schemars::schema_for!(super::city::CityRun),
+        ),
+        (
+            "city-plan.schema.json",
+            schemars::schema_for!(super::city::CityPlan),
+        ),
+        (
+            "city-site.schema.json",
+            schemars::schema_for!(super::city::SiteRun),
+        ),
+        (
+            "city.csv.schema.json",
+            schemars::schema_for!(super::city::CityRow),
+        ),
         ("history.csv.schema.json", schemars::schema_for!(HistoryRow)),
         (
             "es-history.csv.schema.json",

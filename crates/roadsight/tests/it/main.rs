@@ -1,6 +1,7 @@
 //! Integration tests of the roadsight library: one binary made of modules.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod city;
 mod cmaes;
 mod es;
 mod fuzz_corpus;

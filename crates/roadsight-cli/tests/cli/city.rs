@@ -1,0 +1,254 @@
+//! `roadsight city plan` and `city merge` on a corner of the shipped Helsinki extract: the
+//! outputs, shards and merge against one run, resume after a kill, the budget, bad input.
+
+use std::path::{Path, PathBuf};
+
+use super::{repo, roadsight};
+
+const BBOX: &str = "24.9395,60.1700,24.9428,60.1707";
+
+fn extract() -> PathBuf {
+    repo().join("examples/helsinki/helsinki-center.osm.pbf")
+}
+
+fn plan(out: &Path, extra: &[&str]) -> assert_cmd::assert::Assert {
+    roadsight()
+        .args(["city", "plan"])
+        .arg(extract())
+        .args(["--bbox", BBOX, "--site-radius", "30", "--out"])
+        .arg(out)
+        .args(extra)
+        .assert()
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+#[test]
+fn a_plan_writes_every_output_and_renders() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("city");
+    plan(&out, &["--budget", "5"])
+        .success()
+        .stdout(predicates::str::contains(
+            "4 junctions, 5 sensors of a budget of 5",
+        ));
+    let csv = read(&out.join("city.csv"));
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows[0], "junction,lat,lon,signals,sensors,lo,bound,gains");
+    assert_eq!(rows.len(), 5, "{csv}");
+    let run: serde_json::Value = serde_json::from_str(&read(&out.join("city.json"))).unwrap();
+    assert_eq!(run["sensors"], 5);
+    assert_eq!(run["junctions"], 4);
+    let total = run["total_lo"].as_u64().unwrap();
+    let bound = run["bound"].as_f64().unwrap();
+    assert!(total > 0 && bound >= total as f64);
+    let sites = run["sites"].as_array().unwrap();
+    assert_eq!(
+        sites.iter().map(|s| s["lo"].as_u64().unwrap()).sum::<u64>(),
+        total
+    );
+    let geo: serde_json::Value = serde_json::from_str(&read(&out.join("city.geojson"))).unwrap();
+    let features = geo["features"].as_array().unwrap();
+    assert_eq!(features.len(), 5);
+    for f in features {
+        let site = f["properties"]["site"].as_str().unwrap();
+        assert!(
+            out.join("sites")
+                .join(site)
+                .join("results/report.html")
+                .exists()
+        );
+        let [lon, lat] = [0, 1].map(|i| f["geometry"]["coordinates"][i].as_f64().unwrap());
+        assert!((24.93..24.95).contains(&lon) && (60.16..60.18).contains(&lat));
+        assert!(f["properties"]["gain"].as_u64().unwrap() > 0);
+    }
+    // Every site's usual outputs, and its greedy order: gains that do not grow.
+    for s in sites {
+        let id = s["junction"].as_str().unwrap();
+        let site: serde_json::Value =
+            serde_json::from_str(&read(&out.join("sites").join(id).join("site.json"))).unwrap();
+        let gains: Vec<u64> = site["sensors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x["gain"].as_u64().unwrap())
+            .collect();
+        assert_eq!(gains.len(), 2);
+        assert!(gains[0] >= gains[1]);
+        for f in [
+            "site.laz",
+            "scenario.toml",
+            "results/result.json",
+            "preview.png",
+        ] {
+            assert!(out.join("sites").join(id).join(f).exists(), "{id}/{f}");
+        }
+    }
+    let html = read(&out.join("city.html"));
+    assert_eq!(html.matches("class=\"site\"").count(), 4);
+    assert!(html.contains("<polyline"), "no roads drawn");
+    // Nothing to fetch when it is viewed: no script, no remote image or tile.
+    assert!(
+        !html.contains("<script") && !html.contains("src=\"http") && !html.contains("href=\"http")
+    );
+    let Some(dom) = super::report::rendered(&out.join("city.html")) else {
+        eprintln!("note: Chromium is not installed; city.html is not rendered");
+        return;
+    };
+    assert_eq!(
+        dom.matches("class=\"site\"").count(),
+        4,
+        "Chromium did not draw the markers"
+    );
+    assert!(dom.contains("sites/j25413711/results/report.html"));
+}
+
+#[test]
+fn shards_and_merge_give_the_one_runs_result_and_resume_skips_finished_sites() {
+    let dir = tempfile::tempdir().unwrap();
+    let one = dir.path().join("one");
+    plan(&one, &[]).success();
+    // Two shards into one folder, then the merge.
+    let two = dir.path().join("two");
+    plan(&two, &["--shard", "0/2"])
+        .success()
+        .stdout(predicates::str::contains("roadsight city merge"));
+    assert!(!two.join("city.csv").exists());
+    roadsight()
+        .args(["city", "merge"])
+        .arg(&two)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("2 of 4 sites are not finished"));
+    plan(&two, &["--shard", "1/2"]).success();
+    roadsight()
+        .args(["city", "merge"])
+        .arg(&two)
+        .assert()
+        .success();
+    let merged = read(&two.join("city.csv"));
+    assert_eq!(read(&one.join("city.csv")), merged);
+    // The budget of the merge instead of the plan's.
+    roadsight()
+        .args(["city", "merge"])
+        .arg(&two)
+        .args(["--budget", "3"])
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("3 sensors of a budget of 3"));
+    // A second plan into the folder needs --resume; with it the finished sites are kept as
+    // they are (a site removed is placed again, to the same result).
+    plan(&one, &[])
+        .code(2)
+        .stderr(predicates::str::contains("--resume"));
+    let site = one.join("sites/j25413711/site.json");
+    let kept = one.join("sites/j314765526/site.json");
+    let before = std::fs::metadata(&kept).unwrap().modified().unwrap();
+    let first = read(&site);
+    std::fs::remove_file(&site).unwrap();
+    plan(&one, &["--resume"]).success();
+    assert_eq!(
+        std::fs::metadata(&kept).unwrap().modified().unwrap(),
+        before
+    );
+    assert_eq!(
+        read(&site),
+        first.replace(&elapsed(&first), &elapsed(&read(&site)))
+    );
+    assert_eq!(read(&one.join("city.csv")), merged);
+    // Other settings for the same folder are refused, naming the setting.
+    plan(&one, &["--resume", "--sensors-per-site", "3"])
+        .code(2)
+        .stderr(predicates::str::contains("sensors_per_site"));
+}
+
+/// The `elapsed_s` line of a site.json (the one value a rerun changes).
+fn elapsed(site: &str) -> String {
+    site.lines()
+        .find(|l| l.contains("\"elapsed_s\""))
+        .unwrap_or_default()
+        .to_string()
+}
+
+#[test]
+fn a_killed_plan_resumes_to_the_same_result() {
+    let dir = tempfile::tempdir().unwrap();
+    let whole = dir.path().join("whole");
+    plan(&whole, &[]).success();
+    let cut = dir.path().join("cut");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin!("roadsight"))
+        .args(["city", "plan"])
+        .arg(extract())
+        .args(["--bbox", BBOX, "--site-radius", "30", "--out"])
+        .arg(&cut)
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // Killed once the first site is finished.
+    let started = std::time::Instant::now();
+    while std::fs::read_dir(cut.join("sites"))
+        .map(|d| d.flatten().all(|e| !e.path().join("site.json").exists()))
+        .unwrap_or(true)
+        && started.elapsed().as_secs() < 60
+    {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(
+        !cut.join("city.csv").exists()
+            || read(&cut.join("city.csv")) == read(&whole.join("city.csv"))
+    );
+    plan(&cut, &["--resume"]).success();
+    assert_eq!(read(&cut.join("city.csv")), read(&whole.join("city.csv")));
+    assert_eq!(
+        read(&cut.join("city.geojson")),
+        read(&whole.join("city.geojson"))
+    );
+}
+
+#[test]
+fn bad_city_input_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x");
+    for (args, says) in [
+        (&["--bbox", "24.94,60.17"][..], "--bbox"),
+        (
+            &["--bbox", "24.0,59.0,24.001,59.001"][..],
+            "no node tagged highway=traffic_signals",
+        ),
+        (&["--bbox", BBOX, "--shard", "3/2"][..], "--shard"),
+        (&["--bbox", BBOX, "--shard", "one"][..], "--shard"),
+        (
+            &["--bbox", BBOX, "--sensors-per-site", "0"][..],
+            "--sensors-per-site",
+        ),
+        (&["--bbox", BBOX, "--radius", "0"][..], "--radius"),
+        (
+            &["--bbox", BBOX, "--budget-price", "100", "--price", "0"][..],
+            "--price",
+        ),
+    ] {
+        roadsight()
+            .args(["city", "plan"])
+            .arg(extract())
+            .args(args)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .code(2)
+            .stderr(predicates::str::contains(says));
+    }
+    roadsight()
+        .args(["city", "merge"])
+        .arg(dir.path().join("nothing"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("run `roadsight city plan"));
+    // A budget in money: as many sensors as it buys.
+    plan(&out, &["--budget-price", "25000", "--price", "10000"])
+        .success()
+        .stdout(predicates::str::contains("2 sensors of a budget of 2"));
+}
