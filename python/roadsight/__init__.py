@@ -18,9 +18,11 @@ x, y, z.
 
 from ._errors import BadInput, Error, Interrupted
 from ._roadsight import Scenario, Sensor, Space, __version__, covered_mask, presets, sensor
+from . import city
 
 __all__ = [
     "BadInput",
+    "city",
     "Error",
     "Interrupted",
     "Scenario",

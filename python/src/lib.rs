@@ -1132,6 +1132,256 @@ impl PyScenario {
     }
 }
 
+/// The city plan's settings from the Python call's arguments.
+#[allow(clippy::too_many_arguments)]
+fn city_opts(
+    osm: PathBuf,
+    bbox: Option<&Bound<'_, PyAny>>,
+    polygon: Option<PathBuf>,
+    sensors_per_site: usize,
+    budget: Option<usize>,
+    budget_price: Option<f64>,
+    price: Option<f64>,
+    method: &str,
+    radius: f64,
+    site_radius: f64,
+    spacing: f64,
+    voxel: f64,
+    model: &str,
+    resume: bool,
+) -> PyResult<jobs::city::CityOpts> {
+    let area = match (bbox, polygon) {
+        (Some(_), Some(_)) => return Err(bad("give bbox or polygon, not both")),
+        (Some(b), None) => {
+            let text = match b.extract::<String>() {
+                Ok(s) => s,
+                Err(_) => {
+                    let v: Vec<f64> = b.extract().map_err(|_| {
+                        bad("bbox: give (min_lon, min_lat, max_lon, max_lat) or \"MINLON,MINLAT,MAXLON,MAXLAT\"")
+                    })?;
+                    v.iter()
+                        .map(ToString::to_string)
+                        .collect::<Vec<_>>()
+                        .join(",")
+                }
+            };
+            roadsight::city::Area::parse_bbox(&text).py()?
+        }
+        (None, Some(p)) => roadsight::city::Area::from_geojson(&p).py()?,
+        (None, None) => {
+            return Err(bad(
+                "give the area: bbox=(min_lon, min_lat, max_lon, max_lat) or polygon=FILE.geojson",
+            ));
+        }
+    };
+    let budget = match (budget, budget_price) {
+        (Some(_), Some(_)) => return Err(bad("give budget (sensors) or budget_price, not both")),
+        (Some(b), None) => Some(b),
+        (None, Some(money)) => match price {
+            Some(p) if p > 0.0 && money >= 0.0 => Some((money / p + 1e-9).floor() as usize),
+            _ => return Err(bad("budget_price needs a positive price per sensor")),
+        },
+        (None, None) => None,
+    };
+    let method = match method {
+        "greedy" => MethodName::Greedy,
+        "exact" => MethodName::Exact,
+        other => {
+            return Err(bad(format!(
+                "method: \"{other}\" is not known for a city plan; use \"greedy\" or \"exact\""
+            )));
+        }
+    };
+    Ok(jobs::city::CityOpts {
+        osm,
+        area,
+        radius_m: radius,
+        site_radius_m: site_radius,
+        spacing_m: spacing,
+        voxel_m: voxel,
+        model: model.to_string(),
+        sensors_per_site,
+        budget,
+        price,
+        method,
+        resume,
+        shard: None,
+    })
+}
+
+/// `roadsight city plan` on this machine (`roadsight.city.plan(engine="local")`): city.json's
+/// keys.
+#[pyfunction]
+#[pyo3(signature = (osm, out, *, bbox = None, polygon = None, sensors_per_site = 2, budget = None, budget_price = None, price = None, method = "greedy", radius = 30.0, site_radius = 60.0, spacing = 0.2, voxel = 0.4, model = "pandar40p", resume = false, progress = None, max_memory_mb = 4096))]
+#[allow(clippy::too_many_arguments)]
+fn city_plan<'py>(
+    py: Python<'py>,
+    osm: PathBuf,
+    out: PathBuf,
+    bbox: Option<&Bound<'py, PyAny>>,
+    polygon: Option<PathBuf>,
+    sensors_per_site: usize,
+    budget: Option<usize>,
+    budget_price: Option<f64>,
+    price: Option<f64>,
+    method: &str,
+    radius: f64,
+    site_radius: f64,
+    spacing: f64,
+    voxel: f64,
+    model: &str,
+    resume: bool,
+    progress: Option<Py<PyAny>>,
+    max_memory_mb: u64,
+) -> PyResult<Bound<'py, PyAny>> {
+    let opts = city_opts(
+        osm,
+        bbox,
+        polygon,
+        sensors_per_site,
+        budget,
+        budget_price,
+        price,
+        method,
+        radius,
+        site_radius,
+        spacing,
+        voxel,
+        model,
+        resume,
+    )?;
+    let output = run_job(py, progress, true, max_memory_mb << 20, move |ctx| {
+        jobs::city::plan(&opts, &out, ctx)
+    })?;
+    output_dict(py, &output)
+}
+
+/// The first step of a distributed plan: the junctions, written with the settings to
+/// `out/city-plan.json`; returns the ids of the sites still to run (all, or with `resume` those
+/// without a `site.json`).
+#[pyfunction]
+#[pyo3(signature = (osm, out, *, bbox = None, polygon = None, sensors_per_site = 2, budget = None, budget_price = None, price = None, method = "greedy", radius = 30.0, site_radius = 60.0, spacing = 0.2, voxel = 0.4, model = "pandar40p", resume = false))]
+#[allow(clippy::too_many_arguments)]
+fn city_prepare(
+    py: Python<'_>,
+    osm: PathBuf,
+    out: PathBuf,
+    bbox: Option<&Bound<'_, PyAny>>,
+    polygon: Option<PathBuf>,
+    sensors_per_site: usize,
+    budget: Option<usize>,
+    budget_price: Option<f64>,
+    price: Option<f64>,
+    method: &str,
+    radius: f64,
+    site_radius: f64,
+    spacing: f64,
+    voxel: f64,
+    model: &str,
+    resume: bool,
+) -> PyResult<Vec<String>> {
+    let opts = city_opts(
+        osm,
+        bbox,
+        polygon,
+        sensors_per_site,
+        budget,
+        budget_price,
+        price,
+        method,
+        radius,
+        site_radius,
+        spacing,
+        voxel,
+        model,
+        resume,
+    )?;
+    py.detach(move || -> roadsight::Result<Vec<String>> {
+        let plan = jobs::city::prepare(&opts, &out, &Ctx::new(&jobs::Silent))?;
+        let mut todo = Vec::new();
+        for j in &plan.junctions {
+            if !(resume && jobs::city::read_site(&out, &j.id)?.is_some()) {
+                todo.push(j.id.clone());
+            }
+        }
+        Ok(todo)
+    })
+    .py()
+}
+
+/// One site of the plan in `out` (what a Ray task runs): built from the extract, placed, its
+/// `site.json` written last; returns `site.json`'s keys.
+#[pyfunction]
+#[pyo3(signature = (out, junction, *, max_memory_mb = 4096))]
+fn city_site<'py>(
+    py: Python<'py>,
+    out: PathBuf,
+    junction: String,
+    max_memory_mb: u64,
+) -> PyResult<Bound<'py, PyAny>> {
+    let site = py
+        .detach(move || -> roadsight::Result<jobs::city::SiteRun> {
+            let plan = jobs::city::read_plan(&out)?;
+            let mut ctx = Ctx::new(&jobs::Silent);
+            ctx.limit_bytes = max_memory_mb << 20;
+            jobs::city::run_site(&plan, &out, &junction, None, &ctx)
+        })
+        .py()?;
+    from_json(py, &to_json_file(&site).py()?)
+}
+
+/// `roadsight city merge`: the budget shared among the finished sites of `out`; city.json's
+/// keys.
+#[pyfunction]
+#[pyo3(signature = (out, budget = None))]
+fn city_merge<'py>(
+    py: Python<'py>,
+    out: PathBuf,
+    budget: Option<usize>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let output = run_job(py, None, true, DEFAULT_MEMORY_MB << 20, move |ctx| {
+        jobs::city::merge(&out, budget, ctx)
+    })?;
+    output_dict(py, &output)
+}
+
+/// The junctions of an area: its traffic signals clustered within `radius` metres.
+#[pyfunction]
+#[pyo3(signature = (osm, *, bbox = None, polygon = None, radius = 30.0))]
+fn city_junctions<'py>(
+    py: Python<'py>,
+    osm: PathBuf,
+    bbox: Option<&Bound<'py, PyAny>>,
+    polygon: Option<PathBuf>,
+    radius: f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    let opts = city_opts(
+        osm,
+        bbox,
+        polygon,
+        1,
+        None,
+        None,
+        None,
+        "greedy",
+        radius,
+        60.0,
+        0.2,
+        0.4,
+        "pandar40p",
+        false,
+    )?;
+    let js = py
+        .detach(
+            move || -> roadsight::Result<Vec<roadsight::city::Junction>> {
+                let o = roadsight::site::osm::read_osm(&opts.osm)?;
+                roadsight::city::junctions(&o, &opts.area, opts.radius_m)
+            },
+        )
+        .py()?;
+    from_json(py, &to_json_file(&js).py()?)
+}
+
 /// A built-in sensor preset by name.
 #[pyfunction]
 fn sensor(name: &str) -> PyResult<PySensor> {
@@ -1168,6 +1418,11 @@ fn _roadsight(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sensor, m)?)?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
     m.add_function(wrap_pyfunction!(covered_mask, m)?)?;
+    m.add_function(wrap_pyfunction!(city_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(city_prepare, m)?)?;
+    m.add_function(wrap_pyfunction!(city_site, m)?)?;
+    m.add_function(wrap_pyfunction!(city_merge, m)?)?;
+    m.add_function(wrap_pyfunction!(city_junctions, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }
