@@ -193,48 +193,19 @@ def presets() -> List[str]:
 def covered_mask(space: Space, sensors: Optional[Sequence[_PlacedLike]] = None) -> npt.NDArray[np.bool_]:
     """``space.covered_mask(sensors)``."""
 
-_BBoxLike = Union[str, Sequence[float]]
-
 def city_plan(
     osm: _PathLike,
     out: _PathLike,
+    settings: Optional[Dict[str, Any]] = None,
     *,
-    bbox: Optional[_BBoxLike] = None,
-    polygon: Optional[_PathLike] = None,
-    sensors_per_site: int = 2,
-    budget: Optional[int] = None,
-    budget_price: Optional[float] = None,
-    price: Optional[float] = None,
-    method: str = "greedy",
-    radius: float = 30.0,
-    site_radius: float = 60.0,
-    spacing: float = 0.2,
-    voxel: float = 0.4,
-    model: str = "pandar40p",
-    resume: bool = False,
     progress: Optional[_ProgressCallback] = None,
     max_memory_mb: int = 4096,
 ) -> Dict[str, Any]:
-    """``roadsight city plan`` on this machine: ``city.json``'s keys."""
+    """``roadsight city plan`` on this machine: ``city.json``'s keys. ``settings`` are the
+    keyword arguments of ``roadsight.city.plan`` (bbox or polygon, sensors_per_site, budget,
+    budget_price, price, method, radius, site_radius, spacing, voxel, model, resume)."""
 
-def city_prepare(
-    osm: _PathLike,
-    out: _PathLike,
-    *,
-    bbox: Optional[_BBoxLike] = None,
-    polygon: Optional[_PathLike] = None,
-    sensors_per_site: int = 2,
-    budget: Optional[int] = None,
-    budget_price: Optional[float] = None,
-    price: Optional[float] = None,
-    method: str = "greedy",
-    radius: float = 30.0,
-    site_radius: float = 60.0,
-    spacing: float = 0.2,
-    voxel: float = 0.4,
-    model: str = "pandar40p",
-    resume: bool = False,
-) -> List[str]:
+def city_prepare(osm: _PathLike, out: _PathLike, settings: Optional[Dict[str, Any]] = None) -> List[str]:
     """The plan's junctions written to ``out/city-plan.json``; the ids still to run."""
 
 def city_site(out: _PathLike, junction: str, *, max_memory_mb: int = 4096) -> Dict[str, Any]:
@@ -243,7 +214,5 @@ def city_site(out: _PathLike, junction: str, *, max_memory_mb: int = 4096) -> Di
 def city_merge(out: _PathLike, budget: Optional[int] = None) -> Dict[str, Any]:
     """``roadsight city merge``: ``city.json``'s keys."""
 
-def city_junctions(
-    osm: _PathLike, *, bbox: Optional[_BBoxLike] = None, polygon: Optional[_PathLike] = None, radius: float = 30.0
-) -> List[Dict[str, Any]]:
-    """The area's junctions."""
+def city_junctions(osm: _PathLike, settings: Optional[Dict[str, Any]] = None) -> List[Dict[str, Any]]:
+    """The area's junctions (``settings``: bbox or polygon, radius)."""

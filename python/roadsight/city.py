@@ -26,7 +26,7 @@ __all__ = ["junctions", "merge", "plan", "site"]
 def junctions(osm: _Path, *, bbox: Optional[_BBox] = None, polygon: Optional[_Path] = None, radius: float = 30.0) -> List[Dict[str, Any]]:
     """The junctions of the area: its ``highway=traffic_signals`` nodes clustered within
     ``radius`` metres (id, lat, lon, signals)."""
-    return _roadsight.city_junctions(osm, bbox=bbox, polygon=polygon, radius=radius)
+    return _roadsight.city_junctions(osm, dict(bbox=bbox, polygon=polygon, radius=radius))
 
 
 def site(out: _Path, junction: str) -> Dict[str, Any]:
@@ -91,11 +91,11 @@ def plan(
         resume=resume,
     )
     if engine == "local":
-        return _roadsight.city_plan(osm, out, progress=progress, **settings)
+        return _roadsight.city_plan(osm, out, settings, progress=progress)
     if engine != "ray":
         raise BadInput(f'engine: "{engine}" is not known; use "local" or "ray"')
     ray = _ray()
-    todo = _roadsight.city_prepare(osm, out, **settings)
+    todo = _roadsight.city_prepare(osm, out, settings)
     if not ray.is_initialized():
         ray.init()
     task = ray.remote(_site_task)

@@ -1132,25 +1132,57 @@ impl PyScenario {
     }
 }
 
-/// The city plan's settings from the Python call's arguments.
-#[allow(clippy::too_many_arguments)]
-fn city_opts(
+/// The settings of `roadsight.city.plan` (the keys of its keyword arguments; `roadsight.city`
+/// builds the dict) as the city job's options.
+fn city_opts<'py>(
+    py: Python<'py>,
     osm: PathBuf,
-    bbox: Option<&Bound<'_, PyAny>>,
-    polygon: Option<PathBuf>,
-    sensors_per_site: usize,
-    budget: Option<usize>,
-    budget_price: Option<f64>,
-    price: Option<f64>,
-    method: &str,
-    radius: f64,
-    site_radius: f64,
-    spacing: f64,
-    voxel: f64,
-    model: &str,
-    resume: bool,
+    settings: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<jobs::city::CityOpts> {
-    let area = match (bbox, polygon) {
+    const KEYS: &[&str] = &[
+        "bbox",
+        "polygon",
+        "sensors_per_site",
+        "budget",
+        "budget_price",
+        "price",
+        "method",
+        "radius",
+        "site_radius",
+        "spacing",
+        "voxel",
+        "model",
+        "resume",
+    ];
+    let empty = PyDict::new(py);
+    let d = settings.unwrap_or(&empty);
+    for k in d.keys() {
+        let k: String = k.extract()?;
+        if !KEYS.contains(&k.as_str()) {
+            return Err(bad(format!(
+                "{k}: not a setting of a city plan; they are {}",
+                KEYS.join(", ")
+            )));
+        }
+    }
+    fn get<'py, T: FromPyObjectOwned<'py>>(
+        d: &Bound<'py, PyDict>,
+        key: &str,
+        what: &str,
+    ) -> PyResult<Option<T>> {
+        match d.get_item(key)? {
+            None => Ok(None),
+            Some(v) if v.is_none() => Ok(None),
+            Some(v) => v
+                .extract::<T>()
+                .map(Some)
+                .map_err(|_| bad(format!("{key}: give {what}"))),
+        }
+    }
+    let area = match (
+        d.get_item("bbox")?.filter(|v| !v.is_none()),
+        get::<PathBuf>(d, "polygon", "a GeoJSON file")?,
+    ) {
         (Some(_), Some(_)) => return Err(bad("give bbox or polygon, not both")),
         (Some(b), None) => {
             let text = match b.extract::<String>() {
@@ -1174,37 +1206,36 @@ fn city_opts(
             ));
         }
     };
-    let budget = match (budget, budget_price) {
-        (Some(_), Some(_)) => return Err(bad("give budget (sensors) or budget_price, not both")),
-        (Some(b), None) => Some(b),
-        (None, Some(money)) => match price {
-            Some(p) if p > 0.0 && money >= 0.0 => Some((money / p + 1e-9).floor() as usize),
-            _ => return Err(bad("budget_price needs a positive price per sensor")),
-        },
-        (None, None) => None,
-    };
-    let method = match method {
-        "greedy" => MethodName::Greedy,
-        "exact" => MethodName::Exact,
-        other => {
+    let price = get::<f64>(d, "price", "a price per sensor")?;
+    let budget = roadsight::city::budget_of(
+        get(d, "budget", "a whole number of sensors")?,
+        get(d, "budget_price", "an amount of money")?,
+        price,
+    )
+    .py()?;
+    let method = match get::<String>(d, "method", "\"greedy\" or \"exact\"")?.as_deref() {
+        None | Some("greedy") => MethodName::Greedy,
+        Some("exact") => MethodName::Exact,
+        Some(other) => {
             return Err(bad(format!(
                 "method: \"{other}\" is not known for a city plan; use \"greedy\" or \"exact\""
             )));
         }
     };
+    let metres = "a number of metres";
     Ok(jobs::city::CityOpts {
         osm,
         area,
-        radius_m: radius,
-        site_radius_m: site_radius,
-        spacing_m: spacing,
-        voxel_m: voxel,
-        model: model.to_string(),
-        sensors_per_site,
+        radius_m: get(d, "radius", metres)?.unwrap_or(30.0),
+        site_radius_m: get(d, "site_radius", metres)?.unwrap_or(60.0),
+        spacing_m: get(d, "spacing", metres)?.unwrap_or(0.2),
+        voxel_m: get(d, "voxel", metres)?.unwrap_or(0.4),
+        model: get(d, "model", "a preset's name")?.unwrap_or_else(|| "pandar40p".into()),
+        sensors_per_site: get(d, "sensors_per_site", "a whole number")?.unwrap_or(2),
         budget,
         price,
         method,
-        resume,
+        resume: get(d, "resume", "True or False")?.unwrap_or(false),
         shard: None,
     })
 }
@@ -1212,44 +1243,16 @@ fn city_opts(
 /// `roadsight city plan` on this machine (`roadsight.city.plan(engine="local")`): city.json's
 /// keys.
 #[pyfunction]
-#[pyo3(signature = (osm, out, *, bbox = None, polygon = None, sensors_per_site = 2, budget = None, budget_price = None, price = None, method = "greedy", radius = 30.0, site_radius = 60.0, spacing = 0.2, voxel = 0.4, model = "pandar40p", resume = false, progress = None, max_memory_mb = 4096))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (osm, out, settings = None, *, progress = None, max_memory_mb = 4096))]
 fn city_plan<'py>(
     py: Python<'py>,
     osm: PathBuf,
     out: PathBuf,
-    bbox: Option<&Bound<'py, PyAny>>,
-    polygon: Option<PathBuf>,
-    sensors_per_site: usize,
-    budget: Option<usize>,
-    budget_price: Option<f64>,
-    price: Option<f64>,
-    method: &str,
-    radius: f64,
-    site_radius: f64,
-    spacing: f64,
-    voxel: f64,
-    model: &str,
-    resume: bool,
+    settings: Option<&Bound<'py, PyDict>>,
     progress: Option<Py<PyAny>>,
     max_memory_mb: u64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let opts = city_opts(
-        osm,
-        bbox,
-        polygon,
-        sensors_per_site,
-        budget,
-        budget_price,
-        price,
-        method,
-        radius,
-        site_radius,
-        spacing,
-        voxel,
-        model,
-        resume,
-    )?;
+    let opts = city_opts(py, osm, settings)?;
     let output = run_job(py, progress, true, max_memory_mb << 20, move |ctx| {
         jobs::city::plan(&opts, &out, ctx)
     })?;
@@ -1260,47 +1263,19 @@ fn city_plan<'py>(
 /// `out/city-plan.json`; returns the ids of the sites still to run (all, or with `resume` those
 /// without a `site.json`).
 #[pyfunction]
-#[pyo3(signature = (osm, out, *, bbox = None, polygon = None, sensors_per_site = 2, budget = None, budget_price = None, price = None, method = "greedy", radius = 30.0, site_radius = 60.0, spacing = 0.2, voxel = 0.4, model = "pandar40p", resume = false))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (osm, out, settings = None))]
 fn city_prepare(
     py: Python<'_>,
     osm: PathBuf,
     out: PathBuf,
-    bbox: Option<&Bound<'_, PyAny>>,
-    polygon: Option<PathBuf>,
-    sensors_per_site: usize,
-    budget: Option<usize>,
-    budget_price: Option<f64>,
-    price: Option<f64>,
-    method: &str,
-    radius: f64,
-    site_radius: f64,
-    spacing: f64,
-    voxel: f64,
-    model: &str,
-    resume: bool,
+    settings: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Vec<String>> {
-    let opts = city_opts(
-        osm,
-        bbox,
-        polygon,
-        sensors_per_site,
-        budget,
-        budget_price,
-        price,
-        method,
-        radius,
-        site_radius,
-        spacing,
-        voxel,
-        model,
-        resume,
-    )?;
+    let opts = city_opts(py, osm, settings)?;
     py.detach(move || -> roadsight::Result<Vec<String>> {
         let plan = jobs::city::prepare(&opts, &out, &Ctx::new(&jobs::Silent))?;
         let mut todo = Vec::new();
         for j in &plan.junctions {
-            if !(resume && jobs::city::read_site(&out, &j.id)?.is_some()) {
+            if !(opts.resume && jobs::city::read_site(&out, &j.id)?.is_some()) {
                 todo.push(j.id.clone());
             }
         }
@@ -1345,32 +1320,15 @@ fn city_merge<'py>(
     output_dict(py, &output)
 }
 
-/// The junctions of an area: its traffic signals clustered within `radius` metres.
+/// The junctions of an area (`settings`: `bbox` or `polygon`, and `radius`).
 #[pyfunction]
-#[pyo3(signature = (osm, *, bbox = None, polygon = None, radius = 30.0))]
+#[pyo3(signature = (osm, settings = None))]
 fn city_junctions<'py>(
     py: Python<'py>,
     osm: PathBuf,
-    bbox: Option<&Bound<'py, PyAny>>,
-    polygon: Option<PathBuf>,
-    radius: f64,
+    settings: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let opts = city_opts(
-        osm,
-        bbox,
-        polygon,
-        1,
-        None,
-        None,
-        None,
-        "greedy",
-        radius,
-        60.0,
-        0.2,
-        0.4,
-        "pandar40p",
-        false,
-    )?;
+    let opts = city_opts(py, osm, settings)?;
     let js = py
         .detach(
             move || -> roadsight::Result<Vec<roadsight::city::Junction>> {

@@ -368,19 +368,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                     return Err(BadInput("give the area: --bbox or --polygon".into()).into());
                 }
             };
-            let budget = match (budget, budget_price, price) {
-                (Some(b), _, _) => Some(b),
-                (None, Some(money), Some(p)) if p > 0.0 && money >= 0.0 => {
-                    Some((money / p + 1e-9).floor() as usize)
-                }
-                (None, Some(_), _) => {
-                    return Err(BadInput(
-                        "--budget-price needs a positive --price and a budget of 0 or more".into(),
-                    )
-                    .into());
-                }
-                (None, None, _) => None,
-            };
+            let budget = roadsight::city::budget_of(budget, budget_price, price)?;
             let shard = match shard {
                 None => None,
                 Some(s) => {

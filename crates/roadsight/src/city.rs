@@ -41,29 +41,13 @@ impl Area {
     /// # Errors
     /// [`Error::Input`] naming `--bbox` for anything else.
     pub fn parse_bbox(s: &str) -> Result<Area> {
-        let v: Vec<f64> = s
-            .split(',')
-            .map(|p| p.trim().parse::<f64>())
-            .collect::<std::result::Result<_, _>>()
-            .map_err(|_| {
-                Error::Input(format!(
-                    "--bbox {s}: give MINLON,MINLAT,MAXLON,MAXLAT in degrees, e.g. 24.935,60.166,24.950,60.176"
-                ))
-            })?;
-        let [a, b, c, d] = v[..] else {
+        let [a, b, c, d] =
+            crate::jobs::site::parse_box(s, "MINLON,MINLAT,MAXLON,MAXLAT in degrees")?;
+        let on_earth = [a, c].iter().all(|x| (-180.0..=180.0).contains(x))
+            && [b, d].iter().all(|y| (-90.0..=90.0).contains(y));
+        if !on_earth {
             return Err(Error::Input(format!(
-                "--bbox {s}: give four numbers MINLON,MINLAT,MAXLON,MAXLAT, not {}",
-                v.len()
-            )));
-        };
-        let ordered = a < c && b < d;
-        let on_earth = (-180.0..=180.0).contains(&a)
-            && (-180.0..=180.0).contains(&c)
-            && (-90.0..=90.0).contains(&b)
-            && (-90.0..=90.0).contains(&d);
-        if !(ordered && on_earth) {
-            return Err(Error::Input(format!(
-                "--bbox {s}: the minimum longitude and latitude come first and must be below the maximum ones (degrees)"
+                "--bbox takes MINLON,MINLAT,MAXLON,MAXLAT in degrees (longitudes within 180, latitudes within 90), got `{s}`"
             )));
         }
         Ok(Area::BBox([a, b, c, d]))
@@ -328,6 +312,30 @@ pub fn allocate(sites: &[SiteGains], budget: Option<usize>) -> Vec<usize> {
         }
     }
     counts
+}
+
+/// The budget in sensors: `sensors` as given, or as many as `money` buys at `price` each.
+///
+/// # Errors
+/// [`Error::Input`] for both at once, or money without a positive price.
+pub fn budget_of(
+    sensors: Option<usize>,
+    money: Option<f64>,
+    price: Option<f64>,
+) -> Result<Option<usize>> {
+    match (sensors, money, price) {
+        (Some(_), Some(_), _) => Err(Error::Input(
+            "give the budget in sensors (--budget) or in money (--budget-price), not both".into(),
+        )),
+        (Some(b), None, _) => Ok(Some(b)),
+        (None, Some(m), Some(p)) if p > 0.0 && p.is_finite() && m >= 0.0 && m.is_finite() => {
+            Ok(Some((m / p + 1e-9).floor() as usize))
+        }
+        (None, Some(_), _) => Err(Error::Input(
+            "--budget-price needs a positive --price per sensor and a budget of 0 or more".into(),
+        )),
+        (None, None, _) => Ok(None),
+    }
 }
 
 /// The city's total: the sum of each site's first `counts` gains.

@@ -50,12 +50,6 @@ pub fn from_osm(
     out: &Path,
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
-    crate::sensor::preset(model)?;
-    if !(voxel_m.is_finite() && voxel_m > 0.0) {
-        return Err(Error::Input(
-            "--voxel must be a positive number of metres".into(),
-        ));
-    }
     let osm = site::osm::read_osm(file)?;
     from_osm_parsed(
         &osm, file, origin, radius_m, spacing_m, voxel_m, model, count, out, ctx,
@@ -412,19 +406,25 @@ pub fn from_mesh(
 
 /// Parses `MINX,MINY,MAXX,MAXY`.
 pub fn parse_bbox(s: &str) -> Result<([f64; 2], [f64; 2])> {
+    let [a, b, c, d] = parse_box(s, "MINX,MINY,MAXX,MAXY in the model's CRS")?;
+    Ok(([a, b], [c, d]))
+}
+
+/// `--bbox` as four finite numbers, the minima first and below the maxima; `form` says what
+/// they are in the messages.
+///
+/// # Errors
+/// [`Error::Input`] naming `--bbox`, `form` and what was given.
+pub fn parse_box(s: &str, form: &str) -> Result<[f64; 4]> {
     let v: Vec<f64> = s
         .split(',')
         .map(|p| p.trim().parse::<f64>())
         .collect::<std::result::Result<_, _>>()
-        .map_err(|_| {
-            Error::Input(format!(
-                "--bbox takes MINX,MINY,MAXX,MAXY in the model's CRS, got `{s}`"
-            ))
-        })?;
+        .map_err(|_| Error::Input(format!("--bbox takes {form}, got `{s}`")))?;
     match v[..] {
-        [a, b, c, d] if a < c && b < d && v.iter().all(|x| x.is_finite()) => Ok(([a, b], [c, d])),
+        [a, b, c, d] if a < c && b < d && v.iter().all(|x| x.is_finite()) => Ok([a, b, c, d]),
         _ => Err(Error::Input(format!(
-            "--bbox takes MINX,MINY,MAXX,MAXY with MINX < MAXX and MINY < MAXY, got `{s}`"
+            "--bbox takes {form}, the minima first and below the maxima, got `{s}`"
         ))),
     }
 }
