@@ -1213,14 +1213,16 @@ fn city_opts<'py>(
         price,
     )
     .py()?;
-    let method = match get::<String>(d, "method", "\"greedy\" or \"exact\"")?.as_deref() {
-        None | Some("greedy") => MethodName::Greedy,
-        Some("exact") => MethodName::Exact,
-        Some(other) => {
-            return Err(bad(format!(
-                "method: \"{other}\" is not known for a city plan; use \"greedy\" or \"exact\""
-            )));
-        }
+    let method = match get::<String>(d, "method", "a method's name")?.as_deref() {
+        None => MethodName::Greedy,
+        Some(m) => match parse_method(m)? {
+            MethodName::Auto | MethodName::Es => {
+                return Err(bad(format!(
+                    "method: \"{m}\" does not place a city's sites; use \"greedy\", \"exact\", \"ga\" or \"cmaes\""
+                )));
+            }
+            known => known,
+        },
     };
     let metres = "a number of metres";
     Ok(jobs::city::CityOpts {

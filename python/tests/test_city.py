@@ -43,6 +43,8 @@ def test_the_local_engine_equals_the_command_line(tmp_path, cli):
     with pytest.raises(roadsight.BadInput, match="--resume"):
         roadsight.city.plan(OSM, tmp_path / "py", **SMALL)
     assert roadsight.city.plan(OSM, tmp_path / "py", resume=True, **SMALL) == want
+    with pytest.raises(roadsight.BadInput, match="does not place a city"):
+        roadsight.city.plan(OSM, tmp_path / "y", method="es", **SMALL)
     with pytest.raises(roadsight.BadInput, match="engine"):
         roadsight.city.plan(OSM, tmp_path / "x", engine="spark", **SMALL)
 

@@ -403,7 +403,7 @@ pub enum CityAction {
         /// The price of one sensor (the city's cost; --budget-price).
         #[arg(long)]
         price: Option<f64>,
-        /// How each site is placed on its poles.
+        /// How each site is placed: on its poles (greedy, exact), or over its square (ga, cmaes).
         #[arg(long, value_enum, default_value_t = CityMethod::Greedy)]
         method: CityMethod,
         /// Signals closer than this are one junction, metres.
@@ -447,6 +447,11 @@ pub enum CityMethod {
     Greedy,
     /// The MILP, warm-started from greedy.
     Exact,
+    /// Kim et al.'s GA over the site's square, one sensor after another (20 x 15, no 2-opt;
+    /// no bound).
+    Ga,
+    /// CMA-ES over the site's square, one sensor after another (300 poses a sensor; no bound).
+    Cmaes,
 }
 
 /// The synthetic sites.

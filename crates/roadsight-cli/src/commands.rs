@@ -396,6 +396,8 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 method: match method {
                     CityMethod::Greedy => MethodName::Greedy,
                     CityMethod::Exact => MethodName::Exact,
+                    CityMethod::Ga => MethodName::Ga,
+                    CityMethod::Cmaes => MethodName::Cmaes,
                 },
                 resume,
                 shard,

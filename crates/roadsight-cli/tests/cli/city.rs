@@ -226,6 +226,7 @@ fn bad_city_input_is_refused() {
             "--sensors-per-site",
         ),
         (&["--bbox", BBOX, "--radius", "0"][..], "--radius"),
+        (&["--bbox", BBOX, "--method", "es"][..], "--method"),
         (
             &["--bbox", BBOX, "--budget-price", "100", "--price", "0"][..],
             "--price",
@@ -251,4 +252,43 @@ fn bad_city_input_is_refused() {
     plan(&out, &["--budget-price", "25000", "--price", "10000"])
         .success()
         .stdout(predicates::str::contains("2 sensors of a budget of 2"));
+}
+
+#[test]
+fn ga_and_cmaes_sites_search_their_square() {
+    let dir = tempfile::tempdir().unwrap();
+    for method in ["ga", "cmaes"] {
+        let out = dir.path().join(method);
+        plan(
+            &out,
+            &[
+                "--method",
+                method,
+                "--sensors-per-site",
+                "1",
+                "--budget",
+                "3",
+            ],
+        )
+        .success()
+        .stdout(predicates::str::contains("no bound"));
+        let run: serde_json::Value = serde_json::from_str(&read(&out.join("city.json"))).unwrap();
+        assert_eq!(run["sensors"], 3);
+        assert!(run["bound"].is_null() && run["gap"].is_null());
+        let site = out.join("sites/j25413711");
+        let sc = read(&site.join("scenario.toml"));
+        assert!(
+            sc.contains(&format!("method = \"{method}\"")) && sc.contains("search = "),
+            "{sc}"
+        );
+        assert!(!sc.contains("candidates = \"poles.csv\""));
+        let s: serde_json::Value = serde_json::from_str(&read(&site.join("site.json"))).unwrap();
+        assert_eq!(s["answered_by"], method);
+        // The sensor stands in the site's square, 3 to 8 m up.
+        let p = &s["sensors"][0]["pose"];
+        assert!(
+            p["x"].as_f64().unwrap().abs() <= 27.0
+                && (3.0..=8.0).contains(&p["z"].as_f64().unwrap())
+        );
+    }
 }

@@ -126,13 +126,14 @@ pub struct SiteRun {
     pub sensors: Vec<CitySensor>,
     /// LO of the first 1, 2, ... sensors.
     pub lo_by_count: Vec<usize>,
-    /// No `k` candidates reach more LO than entry `k - 1`.
+    /// No `k` candidates reach more LO than entry `k - 1` (greedy and exact; empty for GA and
+    /// CMA-ES sites, which have no bound).
     pub bounds: Vec<f64>,
     /// Voxels of the site's space.
     pub voxels: usize,
-    /// Mount candidates (poses) the placement chose from.
+    /// Mount candidates the placement chose from (greedy, exact), or poses walked (GA, CMA-ES).
     pub candidates: usize,
-    /// What answered: `greedy` or `exact`.
+    /// What answered: `greedy`, `exact`, `ga` or `cmaes`.
     pub answered_by: String,
     /// Seconds the site took.
     pub elapsed_s: f64,
@@ -153,8 +154,8 @@ pub struct CityRow {
     pub sensors: usize,
     /// LO of those sensors.
     pub lo: usize,
-    /// No as many sensors there reach more than this.
-    pub bound: f64,
+    /// No as many sensors there reach more than this (none for GA and CMA-ES sites).
+    pub bound: Option<f64>,
     /// The LO each added sensor gains, in order, `;`-separated.
     pub gains: String,
 }
@@ -174,10 +175,11 @@ pub struct CityRun {
     pub cost: Option<f64>,
     /// The LO of all sites together (each site's sensors count in its own space).
     pub total_lo: usize,
-    /// No split of the budget among the sites reaches more (the sum of per-site bounds).
-    pub bound: f64,
+    /// No split of the budget among the sites reaches more (the sum of per-site bounds; none
+    /// when a site has no bound: GA, CMA-ES).
+    pub bound: Option<f64>,
     /// `(bound - total) / bound`.
-    pub gap: f64,
+    pub gap: Option<f64>,
     /// One row per site, as in `city.csv`.
     pub sites: Vec<CityRow>,
 }
@@ -192,9 +194,12 @@ pub fn prepare(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<CityPlan> {
     if opts.sensors_per_site == 0 {
         return Err(Error::Input("--sensors-per-site must be at least 1".into()));
     }
-    if !matches!(opts.method, MethodName::Greedy | MethodName::Exact) {
+    if !matches!(
+        opts.method,
+        MethodName::Greedy | MethodName::Exact | MethodName::Ga | MethodName::Cmaes
+    ) {
         return Err(Error::Input(
-            "--method: a city plan places on the junctions' poles with greedy or exact (ga and cmaes search a site's space, not its poles)".into(),
+            "--method: a city plan places each site with greedy, exact (on its poles), ga or cmaes (over its space)".into(),
         ));
     }
     if let Some((i, n)) = opts.shard
@@ -227,11 +232,7 @@ pub fn prepare(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<CityPlan> {
         sensors_per_site: opts.sensors_per_site,
         budget: opts.budget,
         price: opts.price,
-        method: super::placement::method_name(match opts.method {
-            MethodName::Exact => crate::placement::Method::Exact,
-            _ => crate::placement::Method::Greedy,
-        })
-        .to_string(),
+        method: method_name(opts.method),
         junctions,
     };
     let path = out.join(PLAN_FILE);
@@ -255,6 +256,47 @@ pub fn prepare(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<CityPlan> {
         crate::fsutil::write_file(&path, to_json_file(&plan)?.as_bytes())?;
     }
     Ok(plan)
+}
+
+/// The scenario files' name of `m`.
+fn method_name(m: MethodName) -> String {
+    toml::Value::try_from(m)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
+/// The searches of GA and CMA-ES sites: their sensors over the site's square, 3 to 8 m up,
+/// tilted up to 10 degrees, one after another, at a budget a city can afford (the GA 20 x 15
+/// without 2-opt, CMA-ES 300 poses a sensor; edit `sites/ID/scenario.toml` and rerun a site
+/// for more).
+fn searched(plan: &CityPlan) -> String {
+    let r = 0.9 * plan.site_radius_m;
+    let mut t = format!(
+        "# {n} x {model} searched over the site by {method} (roadsight city plan --method {method}),\n\
+         # one after another, 3 to 8 m up.\n",
+        n = plan.sensors_per_site,
+        model = plan.model,
+        method = plan.method
+    );
+    for k in 1..=plan.sensors_per_site {
+        let _ = write!(
+            t,
+            "[[sensors]]\nname = \"{} #{k}\"\nmodel = \"{}\"\n\
+             search = {{ x = [{:.1}, {r:.1}], y = [{:.1}, {r:.1}], z = [3.0, 8.0], roll_deg = [-10.0, 10.0], pitch_deg = [-10.0, 10.0] }}\n\n",
+            plan.method.to_uppercase(),
+            plan.model,
+            -r,
+            -r,
+        );
+    }
+    t += &format!("[optimize]\nmethod = \"{}\"\nseed = 1\n", plan.method);
+    t += if plan.method == "ga" {
+        "population = 20\ngenerations = 15\ntwo_opt = \"off\"\n"
+    } else {
+        "evaluations = 300\n"
+    };
+    t
 }
 
 /// The first field two plans differ in, for the message.
@@ -367,14 +409,37 @@ pub fn run_site(
         &sctx,
     )
     .map_err(|e| e.context(format!("junction {id}")))?;
-    // Over the candidates only (no refinement), so that every value has its bound.
-    let mut no_refine = toml::Table::new();
-    no_refine.insert("refine".into(), toml::Value::Boolean(false));
-    let sc = Scenario::from_file(dir.join("scenario.toml"))?.with_optimize(&no_refine)?;
-    let method = if plan.method == "exact" {
-        MethodName::Exact
+    let scenario = dir.join("scenario.toml");
+    let searching = matches!(plan.method.as_str(), "ga" | "cmaes");
+    let sc = if searching {
+        // The site's scenario with its sensors searched over the site instead of its poles.
+        let text = std::fs::read_to_string(&scenario).map_err(|e| Error::io(&scenario, e))?;
+        // The sensors and [optimize] come last, below their comment lines.
+        let mut cut = text.find("\n[[sensors]]").map_or(text.len(), |i| i + 1);
+        while let Some(end) = text[..cut].strip_suffix('\n') {
+            let start = end.rfind('\n').map_or(0, |i| i + 1);
+            if !end[start..].starts_with('#') {
+                break;
+            }
+            cut = start;
+        }
+        let head = text[..cut].trim_end();
+        crate::fsutil::write_file(
+            &scenario,
+            format!("{head}\n\n{}", searched(plan)).as_bytes(),
+        )?;
+        Scenario::from_file(&scenario)?
     } else {
-        MethodName::Greedy
+        // Over the candidates only (no refinement), so that every value has its bound.
+        let mut no_refine = toml::Table::new();
+        no_refine.insert("refine".into(), toml::Value::Boolean(false));
+        Scenario::from_file(&scenario)?.with_optimize(&no_refine)?
+    };
+    let method = match plan.method.as_str() {
+        "exact" => MethodName::Exact,
+        "ga" => MethodName::Ga,
+        "cmaes" => MethodName::Cmaes,
+        _ => MethodName::Greedy,
     };
     let opts = OptimizeOpts {
         method: Some(method),
@@ -382,19 +447,42 @@ pub fn run_site(
     };
     let output = super::optimize::run(&sc, &dir.join("results"), &opts, &sctx)
         .map_err(|e| e.context(format!("junction {id}")))?;
-    let Some(Outcome::LoPlacement(run)) = output.result() else {
-        return Err(Error::Input(format!(
-            "junction {id}: its placement did not run to its end"
-        )));
+    // The sensors placed, how many candidates, what answered and the bounds of each count.
+    let (placed, candidates, answered_by, mut bounds, all) = match output.result() {
+        Some(Outcome::LoPlacement(run)) => (
+            run.sensors
+                .iter()
+                .map(|s| (s.label.clone(), s.model.clone(), s.pose))
+                .collect::<Vec<_>>(),
+            run.candidates,
+            run.answered_by.clone(),
+            run.upper_bounds_by_count.clone(),
+            run.upper_bound,
+        ),
+        Some(Outcome::Ga(run)) => (
+            run.sensors
+                .iter()
+                .filter(|s| !s.fixed)
+                .map(|s| (s.label.clone(), s.model.clone(), s.pose))
+                .collect(),
+            run.evaluations,
+            run.method.clone(),
+            Vec::new(),
+            None,
+        ),
+        _ => {
+            return Err(Error::Input(format!(
+                "junction {id}: its placement did not run to its end"
+            )));
+        }
     };
     // The chosen sensors in greedy order: each the one adding the most to those before it.
     let scoring = super::evaluate::Scoring::load(&sc, ctx.limit_bytes)?;
     let eval = scoring.evaluator(Metric::Lo);
     let beams = Beams::new(&crate::sensor::preset(&plan.model)?);
-    let sets: Vec<BitGrid> = run
-        .sensors
+    let sets: Vec<BitGrid> = placed
         .par_iter()
-        .map(|s| eval.cover(&beams, &s.pose))
+        .map(|(_, _, pose)| eval.cover(&beams, pose))
         .collect();
     let mut union = BitGrid::new(scoring.space.voxel_count());
     let mut left: Vec<usize> = (0..sets.len()).collect();
@@ -410,21 +498,21 @@ pub fn run_site(
             .unwrap_or((0, 0));
         let i = left.remove(at);
         union.union_with(&sets[i]);
-        let s = &run.sensors[i];
+        let (label, model, pose) = &placed[i];
         sensors.push(CitySensor {
-            label: s.label.clone(),
-            model: s.model.clone(),
-            pose: s.pose,
-            lon_lat: origin.to_wgs84(s.pose.x, s.pose.y),
+            label: label.clone(),
+            model: model.clone(),
+            pose: *pose,
+            lon_lat: origin.to_wgs84(pose.x, pose.y),
             gain,
         });
         lo_by_count.push(union.count_ones());
     }
-    let mut bounds = run.upper_bounds_by_count.clone();
     // The bounds of counts the greedy gave none for (a budget, several entries): the bound of
-    // all the site's sensors holds for fewer too.
-    let all = run.upper_bound.unwrap_or(f64::INFINITY);
-    bounds.resize(sensors.len(), all);
+    // all the site's sensors holds for fewer too. A GA or CMA-ES site has none.
+    if let Some(all) = all {
+        bounds.resize(sensors.len(), all);
+    }
     for (b, v) in bounds.iter_mut().zip(&lo_by_count) {
         *b = b.max(*v as f64);
     }
@@ -434,8 +522,8 @@ pub fn run_site(
         lo_by_count,
         bounds,
         voxels: scoring.space.voxel_count(),
-        candidates: run.candidates,
-        answered_by: run.answered_by.clone(),
+        candidates,
+        answered_by,
         elapsed_s: started.elapsed().as_secs_f64(),
     };
     crate::fsutil::write_file(&dir.join("site.json"), to_json_file(&site)?.as_bytes())?;
@@ -553,7 +641,8 @@ pub fn merge(out: &Path, budget: Option<usize>, ctx: &Ctx<'_>) -> Result<Output>
         .collect();
     let counts = city::allocate(&gains, budget);
     let total = city::total(&gains, &counts) as usize;
-    let bound = city::bound(&gains, budget).max(total as f64);
+    let bounded = sites.iter().all(|s| s.bounds.len() == s.sensors.len());
+    let bound = bounded.then(|| city::bound(&gains, budget).max(total as f64));
     let rows: Vec<CityRow> = sites
         .iter()
         .zip(&counts)
@@ -564,7 +653,11 @@ pub fn merge(out: &Path, budget: Option<usize>, ctx: &Ctx<'_>) -> Result<Output>
             signals: s.junction.signals.len(),
             sensors: k,
             lo: if k == 0 { 0 } else { s.lo_by_count[k - 1] },
-            bound: if k == 0 { 0.0 } else { s.bounds[k - 1] },
+            bound: if k == 0 {
+                Some(0.0)
+            } else {
+                s.bounds.get(k - 1).copied()
+            },
             gains: s.sensors[..k]
                 .iter()
                 .map(|x| x.gain.to_string())
@@ -581,7 +674,7 @@ pub fn merge(out: &Path, budget: Option<usize>, ctx: &Ctx<'_>) -> Result<Output>
         cost: plan.price.map(|p| p * placed as f64),
         total_lo: total,
         bound,
-        gap: crate::placement::greedy::relative_gap(total as f64, bound),
+        gap: bound.map(|b| crate::placement::greedy::relative_gap(total as f64, b)),
         sites: rows.clone(),
     };
     write_csv(&out.join("city.csv"), &rows)?;
@@ -607,8 +700,16 @@ pub fn merge(out: &Path, budget: Option<usize>, ctx: &Ctx<'_>) -> Result<Output>
         done: true,
         keep: false,
     });
+    let proof = match (bound, run.gap) {
+        (Some(b), Some(g)) => format!(
+            "bound {} (gap {:.2} %)",
+            thousands(b.round() as usize),
+            100.0 * g
+        ),
+        _ => "no bound (GA and CMA-ES sites have none)".into(),
+    };
     let summary = format!(
-        "{} junctions, {} sensors{}: LO {} in all, bound {} (gap {:.2} %)\n\
+        "{} junctions, {} sensors{}: LO {} in all, {proof}\n\
          wrote city.csv, city.geojson, city.json and city.html in {} (open city.html; each marker links to its site's report)\n",
         sites.len(),
         placed,
@@ -616,8 +717,6 @@ pub fn merge(out: &Path, budget: Option<usize>, ctx: &Ctx<'_>) -> Result<Output>
             .map(|b| format!(" of a budget of {b}"))
             .unwrap_or_default(),
         thousands(total),
-        thousands(bound.round() as usize),
-        100.0 * run.gap,
         out.display()
     );
     done(&summary, Outcome::City(Box::new(run)))
@@ -813,7 +912,9 @@ fn html(
             r.signals,
             r.sensors,
             thousands(r.lo),
-            thousands(r.bound.round() as usize),
+            r.bound
+                .map(|b| thousands(b.round() as usize))
+                .unwrap_or_else(|| "-".into()),
             escape(&r.gains),
             id = escape(&r.junction),
         );
@@ -835,13 +936,19 @@ fn html(
          td,th{{border:1px solid #ccc;padding:2px 8px;text-align:right}}td:first-child{{text-align:left}}\
          .legend span{{display:inline-block;width:160px;height:12px;vertical-align:middle;border:1px solid #888}}</style></head>\
          <body><h1>City plan: {n} junctions, {k} sensors</h1>\
-         <p>LO {total} in all; bound {bound} (gap {gap:.2} %){budget}. Roads: OpenStreetMap, (c) OpenStreetMap contributors, ODbL 1.0.</p>\
+         <p>LO {total} in all; {proof}{budget}. Roads: OpenStreetMap, (c) OpenStreetMap contributors, ODbL 1.0.</p>\
          {svg}{legend}{table}</body></html>\n",
         n = sites.len(),
         k = run.sensors,
         total = thousands(run.total_lo),
-        bound = thousands(run.bound.round() as usize),
-        gap = 100.0 * run.gap,
+        proof = match (run.bound, run.gap) {
+            (Some(b), Some(g)) => format!(
+                "bound {} (gap {:.2} %)",
+                thousands(b.round() as usize),
+                100.0 * g
+            ),
+            _ => "no bound (GA and CMA-ES sites have none)".into(),
+        },
         budget = run
             .budget
             .map(|b| format!("; a budget of {b} sensors"))
