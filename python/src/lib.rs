@@ -10,7 +10,6 @@ use std::time::Duration;
 
 use numpy::ndarray::Array3;
 use numpy::{PyArray1, PyArray3, PyArrayMethods, PyReadonlyArray2};
-use pyo3::exceptions::PyKeyboardInterrupt;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 
@@ -93,14 +92,6 @@ fn parse_method(name: &str) -> PyResult<MethodName> {
         name,
         "\"ga\", \"cmaes\", \"es\", \"greedy\", \"exact\" or \"auto\"",
     )
-}
-
-/// The library's name of `m`, as in scenario files.
-fn method_name(m: MethodName) -> String {
-    toml::Value::try_from(m)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_string))
-        .unwrap_or_default()
 }
 
 /// Three numbers (a corner of the space).
@@ -838,7 +829,6 @@ fn run_job(
         }
         // A job that does not stop on cancel (greedy, exact) ran to its end: Ctrl-C still
         // interrupts the caller.
-        (_, Some(e)) if e.is_instance_of::<PyKeyboardInterrupt>(py) => Err(e),
         (_, Some(e)) => Err(e),
         _ => Ok(output),
     }
@@ -951,8 +941,8 @@ impl PyScenario {
 
     /// The method `optimize` runs unless told.
     #[getter]
-    fn method(&self) -> String {
-        method_name(self.sc.plan.method)
+    fn method(&self) -> &'static str {
+        self.sc.plan.method.name()
     }
 
     /// The `[[sensors]]` entries: label, model, pose (or None) and count.
@@ -1127,7 +1117,7 @@ impl PyScenario {
             "Scenario({:?}, {} sensors, method {})",
             self.sc.path.display().to_string(),
             self.sc.sensors.len(),
-            method_name(self.sc.plan.method)
+            self.sc.plan.method.name()
         )
     }
 }
@@ -1317,7 +1307,7 @@ fn city_merge<'py>(
     budget: Option<usize>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let output = run_job(py, None, true, DEFAULT_MEMORY_MB << 20, move |ctx| {
-        jobs::city::merge(&out, budget, ctx)
+        jobs::city::merge(&out, budget, None, ctx)
     })?;
     output_dict(py, &output)
 }

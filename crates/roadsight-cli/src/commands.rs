@@ -406,7 +406,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
         }
         Command::City {
             action: CityAction::Merge { dir, budget },
-        } => jobs::city::merge(&dir, budget, ctx)?,
+        } => jobs::city::merge(&dir, budget, None, ctx)?,
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => jobs::evaluate::generate(seed, &out, ctx)?,

@@ -28,7 +28,9 @@ pub enum ObjectiveKind {
 }
 
 /// How a scenario is optimised: its `[optimize] method`, or `--method`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum MethodName {
     /// Kim et al.'s genetic algorithm, one searched sensor after another (LO).
@@ -43,6 +45,20 @@ pub enum MethodName {
     Exact,
     /// `exact` when the model is small, else `greedy`.
     Auto,
+}
+
+impl MethodName {
+    /// The name in scenario files and on the command line (`ga`, `cmaes`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            MethodName::Ga => "ga",
+            MethodName::Cmaes => "cmaes",
+            MethodName::Es => "es",
+            MethodName::Greedy => "greedy",
+            MethodName::Exact => "exact",
+            MethodName::Auto => "auto",
+        }
+    }
 }
 
 /// The scenario's `[objective]` and `[optimize]`, typed.

@@ -15,6 +15,7 @@
 //! [`plan`] runs the three on this machine, the sites in parallel over the cores within the
 //! memory limit.
 
+use std::borrow::Cow;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -32,6 +33,7 @@ use crate::grid::BitGrid;
 use crate::objective::{Beams, Metric};
 use crate::scenario::{MethodName, Scenario};
 use crate::sensor::Pose;
+use crate::site::osm::Osm;
 use crate::{Error, Result};
 
 /// The plan's file in its folder.
@@ -60,7 +62,8 @@ pub struct CityOpts {
     pub budget: Option<usize>,
     /// The price of one sensor, for a budget in money and the city's cost.
     pub price: Option<f64>,
-    /// `greedy` or `exact`.
+    /// How each site is placed: `Greedy`, `Exact` (on its poles), `Ga` or `Cmaes` (over its
+    /// square).
     pub method: MethodName,
     /// Take the sites an earlier run finished.
     pub resume: bool,
@@ -94,8 +97,8 @@ pub struct CityPlan {
     pub budget: Option<usize>,
     /// The price of one sensor, if given.
     pub price: Option<f64>,
-    /// `greedy` or `exact`.
-    pub method: String,
+    /// How each site is placed: `greedy`, `exact`, `ga` or `cmaes`.
+    pub method: MethodName,
     /// The junctions, by id.
     pub junctions: Vec<Junction>,
 }
@@ -191,6 +194,28 @@ pub struct CityRun {
 /// Bad input (the extract, the area, a setting), an area without signals, or a plan in `DIR`
 /// made with other settings.
 pub fn prepare(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<CityPlan> {
+    check(opts)?;
+    prepare_parsed(opts, out, &read_extract(&opts.osm, ctx)?)
+}
+
+/// The extract at `path`, its reading shown as a stage.
+fn read_extract(path: &Path, ctx: &Ctx<'_>) -> Result<Osm> {
+    let stage = Stage::new(ctx.observer, "reading the extract", None);
+    let osm = crate::site::osm::read_osm(path)?;
+    stage.done(1);
+    Ok(osm)
+}
+
+/// `given`, or the extract read from `path` when the caller has none.
+fn extract<'a>(given: Option<&'a Osm>, path: &Path) -> Result<Cow<'a, Osm>> {
+    Ok(match given {
+        Some(o) => Cow::Borrowed(o),
+        None => Cow::Owned(crate::site::osm::read_osm(path)?),
+    })
+}
+
+/// The settings a plan refuses before reading its extract.
+fn check(opts: &CityOpts) -> Result<()> {
     if opts.sensors_per_site == 0 {
         return Err(Error::Input("--sensors-per-site must be at least 1".into()));
     }
@@ -210,10 +235,12 @@ pub fn prepare(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<CityPlan> {
         )));
     }
     crate::sensor::preset(&opts.model)?;
-    let stage = Stage::new(ctx.observer, "reading the extract", None);
-    let osm = crate::site::osm::read_osm(&opts.osm)?;
-    stage.done(1);
-    let junctions = city::junctions(&osm, &opts.area, opts.radius_m)?;
+    Ok(())
+}
+
+/// [`prepare`] with the extract `osm` read already.
+fn prepare_parsed(opts: &CityOpts, out: &Path, osm: &Osm) -> Result<CityPlan> {
+    let junctions = city::junctions(osm, &opts.area, opts.radius_m)?;
     if junctions.is_empty() {
         return Err(Error::Input(format!(
             "{}: no node tagged highway=traffic_signals inside the area; widen --bbox or --polygon",
@@ -232,7 +259,7 @@ pub fn prepare(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<CityPlan> {
         sensors_per_site: opts.sensors_per_site,
         budget: opts.budget,
         price: opts.price,
-        method: method_name(opts.method),
+        method: opts.method,
         junctions,
     };
     let path = out.join(PLAN_FILE);
@@ -258,14 +285,6 @@ pub fn prepare(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<CityPlan> {
     Ok(plan)
 }
 
-/// The scenario files' name of `m`.
-fn method_name(m: MethodName) -> String {
-    toml::Value::try_from(m)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_string))
-        .unwrap_or_default()
-}
-
 /// The searches of GA and CMA-ES sites: their sensors over the site's square, 3 to 8 m up,
 /// tilted up to 10 degrees, one after another, at a budget a city can afford (the GA 20 x 15
 /// without 2-opt, CMA-ES 300 poses a sensor; edit `sites/ID/scenario.toml` and rerun a site
@@ -277,21 +296,24 @@ fn searched(plan: &CityPlan) -> String {
          # one after another, 3 to 8 m up.\n",
         n = plan.sensors_per_site,
         model = plan.model,
-        method = plan.method
+        method = plan.method.name()
     );
     for k in 1..=plan.sensors_per_site {
         let _ = write!(
             t,
             "[[sensors]]\nname = \"{} #{k}\"\nmodel = \"{}\"\n\
              search = {{ x = [{:.1}, {r:.1}], y = [{:.1}, {r:.1}], z = [3.0, 8.0], roll_deg = [-10.0, 10.0], pitch_deg = [-10.0, 10.0] }}\n\n",
-            plan.method.to_uppercase(),
+            plan.method.name().to_uppercase(),
             plan.model,
             -r,
             -r,
         );
     }
-    t += &format!("[optimize]\nmethod = \"{}\"\nseed = 1\n", plan.method);
-    t += if plan.method == "ga" {
+    t += &format!(
+        "[optimize]\nmethod = \"{}\"\nseed = 1\n",
+        plan.method.name()
+    );
+    t += if plan.method == MethodName::Ga {
         "population = 20\ngenerations = 15\ntwo_opt = \"off\"\n"
     } else {
         "evaluations = 300\n"
@@ -364,7 +386,7 @@ pub fn run_site(
     plan: &CityPlan,
     out: &Path,
     id: &str,
-    osm: Option<&crate::site::osm::Osm>,
+    osm: Option<&Osm>,
     ctx: &Ctx<'_>,
 ) -> Result<SiteRun> {
     let started = std::time::Instant::now();
@@ -378,14 +400,8 @@ pub fn run_site(
     if dir.exists() {
         std::fs::remove_dir_all(&dir).map_err(|e| Error::write(&dir, e))?;
     }
-    let read;
-    let osm = match osm {
-        Some(o) => o,
-        None => {
-            read = crate::site::osm::read_osm(&plan.osm)?;
-            &read
-        }
-    };
+    let osm = extract(osm, &plan.osm)?;
+    let osm = osm.as_ref();
     let quiet = Quiet(ctx.observer);
     let sctx = Ctx {
         observer: &quiet,
@@ -410,7 +426,7 @@ pub fn run_site(
     )
     .map_err(|e| e.context(format!("junction {id}")))?;
     let scenario = dir.join("scenario.toml");
-    let searching = matches!(plan.method.as_str(), "ga" | "cmaes");
+    let searching = matches!(plan.method, MethodName::Ga | MethodName::Cmaes);
     let sc = if searching {
         // The site's scenario with its sensors searched over the site instead of its poles.
         let text = std::fs::read_to_string(&scenario).map_err(|e| Error::io(&scenario, e))?;
@@ -435,14 +451,8 @@ pub fn run_site(
         no_refine.insert("refine".into(), toml::Value::Boolean(false));
         Scenario::from_file(&scenario)?.with_optimize(&no_refine)?
     };
-    let method = match plan.method.as_str() {
-        "exact" => MethodName::Exact,
-        "ga" => MethodName::Ga,
-        "cmaes" => MethodName::Cmaes,
-        _ => MethodName::Greedy,
-    };
     let opts = OptimizeOpts {
-        method: Some(method),
+        method: Some(plan.method),
         ..OptimizeOpts::default()
     };
     let output = super::optimize::run(&sc, &dir.join("results"), &opts, &sctx)
@@ -531,7 +541,8 @@ pub fn run_site(
 }
 
 /// Runs the plan's sites in `out` that `shard` selects (all without one), in parallel within
-/// the memory limit, skipping finished ones when `resume`; returns how many ran.
+/// the memory limit, skipping finished ones when `resume`; returns how many ran. `osm` is the
+/// extract, when the caller has read it already.
 ///
 /// # Errors
 /// As [`run_site`]; the first failing site stops the others after their site.
@@ -540,6 +551,7 @@ pub fn run_sites(
     out: &Path,
     shard: Option<(usize, usize)>,
     resume: bool,
+    osm: Option<&Osm>,
     ctx: &Ctx<'_>,
 ) -> Result<usize> {
     let mine: Vec<&Junction> = plan
@@ -558,7 +570,8 @@ pub fn run_sites(
     if todo.is_empty() {
         return Ok(0);
     }
-    let osm = crate::site::osm::read_osm(&plan.osm)?;
+    let osm = extract(osm, &plan.osm)?;
+    let osm = osm.as_ref();
     // Sites in flight at once: as many as the memory limit holds (each its space, the
     // workers' scratch and a set per sensor), at most one per core.
     let side = (2.0 * plan.site_radius_m / plan.voxel_m).ceil() as u64;
@@ -574,7 +587,7 @@ pub fn run_sites(
             limit_bytes: ctx.limit_bytes / at_once as u64,
             ..*ctx
         };
-        let s = run_site(plan, out, &j.id, Some(&osm), &site_ctx)?;
+        let s = run_site(plan, out, &j.id, Some(osm), &site_ctx)?;
         stage.inc(&format!(
             "{}: LO {} with {} sensors",
             j.id,
@@ -604,8 +617,13 @@ pub fn run_sites(
 ///
 /// # Errors
 /// A site of the plan not finished (naming it and how to run it), or a file that cannot be
-/// written.
-pub fn merge(out: &Path, budget: Option<usize>, ctx: &Ctx<'_>) -> Result<Output> {
+/// written. `osm` is the extract (for the map's roads), when the caller has read it already.
+pub fn merge(
+    out: &Path,
+    budget: Option<usize>,
+    osm: Option<&Osm>,
+    ctx: &Ctx<'_>,
+) -> Result<Output> {
     let plan = read_plan(out)?;
     let budget = budget.or(plan.budget);
     let mut sites = Vec::new();
@@ -683,10 +701,11 @@ pub fn merge(out: &Path, budget: Option<usize>, ctx: &Ctx<'_>) -> Result<Output>
         geojson(&sites, &counts).as_bytes(),
     )?;
     crate::fsutil::write_file(&out.join("city.json"), to_json_file(&run)?.as_bytes())?;
-    let osm = crate::site::osm::read_osm(&plan.osm)?;
+    let osm = extract(osm, &plan.osm)?;
+    let osm = osm.as_ref();
     crate::fsutil::write_file(
         &out.join("city.html"),
-        html(&plan, &osm, &sites, &counts, &run).as_bytes(),
+        html(&plan, osm, &sites, &counts, &run).as_bytes(),
     )?;
     ctx.observer.progress(&Progress {
         stage: "merge",
@@ -722,13 +741,16 @@ pub fn merge(out: &Path, budget: Option<usize>, ctx: &Ctx<'_>) -> Result<Output>
     done(&summary, Outcome::City(Box::new(run)))
 }
 
-/// `roadsight city plan`: [`prepare`], [`run_sites`] and, without a shard, [`merge`].
+/// `roadsight city plan`: [`prepare`], [`run_sites`] and, without a shard, [`merge`], the
+/// extract read once for the three.
 ///
 /// # Errors
 /// As the three.
 pub fn plan(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<Output> {
-    let plan = prepare(opts, out, ctx)?;
-    let ran = run_sites(&plan, out, opts.shard, opts.resume, ctx)?;
+    check(opts)?;
+    let osm = read_extract(&opts.osm, ctx)?;
+    let plan = prepare_parsed(opts, out, &osm)?;
+    let ran = run_sites(&plan, out, opts.shard, opts.resume, Some(&osm), ctx)?;
     if let Some((i, n)) = opts.shard {
         return done(
             &format!(
@@ -741,7 +763,7 @@ pub fn plan(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<Output> {
             }),
         );
     }
-    merge(out, opts.budget, ctx)
+    merge(out, opts.budget, Some(&osm), ctx)
 }
 
 /// The city's sensors as GeoJSON points (WGS84), each with its site, model, pose and gain.
@@ -802,13 +824,7 @@ fn escape(s: &str) -> String {
 /// `city.html`: an SVG map of the area (the extract's roads as the base layer, so nothing is
 /// fetched when it is viewed), a marker per site coloured by its LO and linked to its report,
 /// and the table of `city.csv`.
-fn html(
-    plan: &CityPlan,
-    osm: &crate::site::osm::Osm,
-    sites: &[SiteRun],
-    counts: &[usize],
-    run: &CityRun,
-) -> String {
+fn html(plan: &CityPlan, osm: &Osm, sites: &[SiteRun], counts: &[usize], run: &CityRun) -> String {
     let [a, b, c, d] = plan.area_bounds;
     // The area and a site's half side around it, on the local east-north plane.
     let margin = plan.site_radius_m / 111_320.0;

@@ -85,14 +85,14 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
     let opt = Scenario::from_file(hel_dir.join("kim.toml"))?;
     let (space, load_ms) = load(&opt, limit)?;
     let f = fixed_sensors(&opt, &space)?;
-    if f.beams.is_empty() {
+    if f.is_empty() {
         return Err(Error::Input(
             "the Helsinki Kim scenario must hold the fixed reference sensor".into(),
         ));
     }
     let eval = Evaluator::new(&space, opt.traversal, opt.metric);
     let vls = Beams::new(&sensor::preset("vls128")?);
-    let reference = f.poses[0];
+    let reference = f[0].pose;
     let cases: Vec<(String, Vec<(&Beams, Pose)>)> = vec![
         (
             "1 x VLS-128 at the reference pose".into(),
@@ -100,7 +100,7 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
         ),
         (
             "1 x Pandar40P (reference)".into(),
-            vec![(&f.beams[0], reference)],
+            vec![(&f[0].beams, reference)],
         ),
     ];
     let mut results: Vec<_> = cases.iter().map(|(_, s)| eval.evaluate(s)).collect();
@@ -225,7 +225,7 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
     }
     s += &t.render();
     s += "\nposes (x, y, z m; roll, pitch, yaw deg):\n";
-    let fixed_poses = f.labels.iter().zip(&f.poses).take(1);
+    let fixed_poses = f.iter().map(|s| (&s.label, &s.pose)).take(1);
     let ga_poses = placed.iter().skip(1).map(|p| (&p.label, &p.pose));
     for (label, p) in fixed_poses.chain(ga_poses) {
         s += &format!(

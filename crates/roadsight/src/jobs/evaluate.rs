@@ -174,29 +174,14 @@ pub fn sensors() -> Result<Output> {
     )
 }
 
-/// The scenario's fixed sensors, prepared for walking.
-pub(crate) struct Fixed {
-    pub(crate) labels: Vec<String>,
-    pub(crate) models: Vec<String>,
-    pub(crate) beams: Vec<Beams>,
-    pub(crate) poses: Vec<Pose>,
-}
-
-pub(crate) fn fixed_sensors(sc: &Scenario, space: &OccupancySpace) -> Result<Fixed> {
-    let fixed = sc.fixed_sensors(space)?;
-    let mut f = Fixed {
-        labels: Vec::new(),
-        models: Vec::new(),
-        beams: Vec::new(),
-        poses: Vec::new(),
-    };
-    for (_, s, p) in fixed {
-        f.labels.push(s.label.clone());
-        f.models.push(s.model.name.clone());
-        f.beams.push(Beams::new(&s.model));
-        f.poses.push(p);
-    }
-    Ok(f)
+/// The scenario's fixed sensors (those with a `pose`), prepared for walking and checked to
+/// stand inside `space`.
+pub(crate) fn fixed_sensors(sc: &Scenario, space: &OccupancySpace) -> Result<Vec<Placed>> {
+    Ok(sc
+        .fixed_sensors(space)?
+        .into_iter()
+        .map(|(_, s, p)| Placed::new(s.label.clone(), &s.model, p))
+        .collect())
 }
 
 /// `n` voxels as a percentage of the space.
@@ -375,14 +360,10 @@ impl Scoring {
     /// # Errors
     /// A sensor outside the space, naming its entry.
     pub fn fixed(&self) -> Result<Vec<Placed>> {
-        let Some(sc) = &self.scenario else {
-            return Ok(Vec::new());
-        };
-        Ok(sc
-            .fixed_sensors(&self.space)?
-            .into_iter()
-            .map(|(_, s, p)| Placed::new(s.label.clone(), &s.model, p))
-            .collect())
+        match &self.scenario {
+            Some(sc) => fixed_sensors(sc, &self.space),
+            None => Ok(Vec::new()),
+        }
     }
 
     /// `sensors` scored alone and together (the static part of the metric, and the road users

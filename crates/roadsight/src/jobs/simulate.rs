@@ -539,7 +539,7 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
         .then(|| MapPoints::new(&space, &cloud.points));
     drop(cloud);
     let f = super::evaluate::fixed_sensors(sc, &space)?;
-    if f.poses.is_empty() {
+    if f.is_empty() {
         return Err(Error::Input(format!(
             "{}: simulate scans the sensors with a `pose`, and this scenario has none: place them first (roadsight optimize) and copy the poses in",
             sc.path.display()
@@ -578,12 +578,11 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
     super::create_dir(out)?;
     // OpenCOOD names its agents by number, roadside units below 0.
     let folders: Vec<String> = f
-        .labels
         .iter()
         .enumerate()
-        .map(|(k, l)| match opts.layout {
+        .map(|(k, s)| match opts.layout {
             Layout::Opencood => format!("-{}", k + 1),
-            _ => crate::results::frame_name(l),
+            _ => crate::results::frame_name(&s.label),
         })
         .collect();
     for (k, name) in folders.iter().enumerate() {
@@ -604,12 +603,10 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
         }
     }
     let mut bufs: Vec<SeenBuffers> = f
-        .beams
         .par_iter()
-        .zip(&f.poses)
-        .map(|(b, p)| seen::prepared(&space, sc.traversal, b, p))
+        .map(|s| seen::prepared(&space, sc.traversal, &s.beams, &s.pose))
         .collect();
-    let mut scans: Vec<Scan> = f.poses.iter().map(|_| Scan::default()).collect();
+    let mut scans: Vec<Scan> = f.iter().map(|_| Scan::default()).collect();
     let manifest = out.join("manifest.json");
     let mut run = SimulateRun {
         complete: false,
@@ -617,12 +614,14 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
         noise_seed: opts.noise_seed,
         map_points: opts.map_points,
         frames: Vec::new(),
-        sensors: (0..f.poses.len())
-            .map(|k| SimSensor {
-                label: f.labels[k].clone(),
-                folder: folders[k].clone(),
-                model: f.models[k].clone(),
-                pose: f.poses[k],
+        sensors: f
+            .iter()
+            .zip(&folders)
+            .map(|(s, folder)| SimSensor {
+                label: s.label.clone(),
+                folder: folder.clone(),
+                model: s.model.clone(),
+                pose: s.pose,
                 points: 0,
                 boxes: 0,
             })
@@ -665,27 +664,26 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
         }
         bufs.par_iter_mut()
             .zip(scans.par_iter_mut())
-            .zip(f.beams.par_iter().zip(&f.poses).zip(&folders))
-            .zip(totals.par_iter_mut().zip(&f.labels))
+            .zip(f.par_iter().zip(&folders))
+            .zip(totals.par_iter_mut())
             .zip(models.par_iter().enumerate())
-            .try_for_each(
-                |((((buf, scan), ((beams, pose), folder)), (total, label)), (k, model))| {
-                    let mut noise = opts.noise_seed.map(|s| Noise::new(model, s, fr.frame, k));
-                    scan_frame(
-                        &fr.boxes,
-                        beams,
-                        pose,
-                        buf,
-                        scan,
-                        noise.as_mut(),
-                        map.as_ref(),
-                    );
-                    total.0 += scan.xyz.len();
-                    total.1 += scan.per_box.iter().filter(|b| b.0 > 0).count();
-                    let dir = out.join(folder);
-                    write_scan(&dir, label, opts.layout, fr.frame, &fr.boxes, scan, pose)
-                },
-            )?;
+            .try_for_each(|((((buf, scan), (s, folder)), total), (k, model))| {
+                let (beams, pose, label) = (&s.beams, &s.pose, &s.label);
+                let mut noise = opts.noise_seed.map(|s| Noise::new(model, s, fr.frame, k));
+                scan_frame(
+                    &fr.boxes,
+                    beams,
+                    pose,
+                    buf,
+                    scan,
+                    noise.as_mut(),
+                    map.as_ref(),
+                );
+                total.0 += scan.xyz.len();
+                total.1 += scan.per_box.iter().filter(|b| b.0 > 0).count();
+                let dir = out.join(folder);
+                write_scan(&dir, label, opts.layout, fr.frame, &fr.boxes, scan, pose)
+            })?;
         // The manifest after every frame: what an interrupted run keeps.
         run.frames.push(fr.frame);
         run.road_users += fr.boxes.len();
