@@ -17,7 +17,7 @@ x, y, z.
 """
 
 from ._errors import BadInput, Error, Interrupted
-from ._roadsight import Scenario, Sensor, Space, __version__, covered_mask, presets, sensor
+from ._roadsight import METHODS, Scenario, Sensor, Space, __version__, covered_mask, presets, sensor
 from . import city
 
 __all__ = [
@@ -25,6 +25,7 @@ __all__ = [
     "city",
     "Error",
     "Interrupted",
+    "METHODS",
     "Scenario",
     "Sensor",
     "Space",

@@ -17,7 +17,11 @@ _PoseLike = Union[Sequence[float], npt.NDArray[np.floating[Any]], Dict[str, floa
 _PlacedLike = Union[Tuple["Sensor", _PoseLike], Tuple["Sensor", _PoseLike, str]]
 _Metric = Literal["lo", "surface", "traffic_entropy", "road_users_seen"]
 _Traversal = Literal["exact", "bresenham"]
-_Method = Literal["ga", "cmaes", "es", "greedy", "exact", "auto"]
+# A method's name: one of METHODS (the pose solvers of the library's registry, "ga", "cmaes",
+# ..., then "es", "greedy", "exact", "auto").
+_Method = str
+
+METHODS: List[str]
 #: Called as a run goes with the step (generation, epoch, run), the best value so far and the
 #: poses walked so far; returning ``False`` stops the run.
 _ProgressCallback = Callable[[int, Optional[float], Optional[int]], Optional[bool]]

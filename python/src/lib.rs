@@ -87,11 +87,12 @@ fn parse_traversal(name: &str) -> PyResult<Traversal> {
 }
 
 fn parse_method(name: &str) -> PyResult<MethodName> {
-    named(
-        "method",
-        name,
-        "\"ga\", \"cmaes\", \"es\", \"greedy\", \"exact\" or \"auto\"",
-    )
+    MethodName::parse(name).ok_or_else(|| {
+        bad(format!(
+            "method: \"{name}\" is not known; use one of {}",
+            MethodName::quoted()
+        ))
+    })
 }
 
 /// Three numbers (a corner of the space).
@@ -1095,7 +1096,7 @@ impl PyScenario {
         resume: bool,
         progress: Option<Py<PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let opts = jobs::placement::CompareOpts {
+        let opts = jobs::compare::CompareOpts {
             resume,
             population,
             generations,
@@ -1107,7 +1108,7 @@ impl PyScenario {
         let sc = Arc::clone(&self.sc);
         let limit = self.limit;
         let output = run_job(py, progress, true, limit, move |ctx| {
-            jobs::placement::compare(&sc, &out, &opts, ctx)
+            jobs::compare::compare(&sc, &out, &opts, ctx)
         })?;
         output_dict(py, &output)
     }
@@ -1204,11 +1205,12 @@ fn city_opts<'py>(
     )
     .py()?;
     let method = match get::<String>(d, "method", "a method's name")?.as_deref() {
-        None => MethodName::Greedy,
+        None => MethodName::GREEDY,
         Some(m) => match parse_method(m)? {
-            MethodName::Auto | MethodName::Es => {
+            MethodName::AUTO | MethodName::ES => {
                 return Err(bad(format!(
-                    "method: \"{m}\" does not place a city's sites; use \"greedy\", \"exact\", \"ga\" or \"cmaes\""
+                    "method: \"{m}\" does not place a city's sites; use \"greedy\", \"exact\" or a pose solver ({})",
+                    roadsight::optimize::registry::names().join(", ")
                 )));
             }
             known => known,
@@ -1374,5 +1376,8 @@ fn _roadsight(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(city_merge, m)?)?;
     m.add_function(wrap_pyfunction!(city_junctions, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // Every method's name, from the library's registry (`optimize(method=...)`).
+    let methods: Vec<&str> = MethodName::all().iter().map(|m| m.name()).collect();
+    m.add("METHODS", methods)?;
     Ok(())
 }

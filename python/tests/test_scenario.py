@@ -180,3 +180,4 @@ def test_errors(tmp_path, small):
     with pytest.raises(roadsight.Error) as e:
         roadsight.Scenario.from_file(small).optimize(blocker / "out", report=False)
     assert type(e.value) is roadsight.Error and "cannot write" in str(e.value)
+

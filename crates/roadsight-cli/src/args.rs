@@ -2,7 +2,11 @@
 
 use std::path::PathBuf;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
+use roadsight::jobs::simulate::Layout;
+use roadsight::objective::Metric;
+use roadsight::raycast::Traversal;
+use roadsight::scenario::MethodName;
 
 /// Where to mount roadside sensors: lidar occupancy (Kim et al. 2023) over voxel maps.
 #[derive(Debug, Parser)]
@@ -54,10 +58,10 @@ pub enum Command {
         model: Option<String>,
         /// Override the scenario's traversal.
         #[arg(long, value_enum)]
-        traversal: Option<TraversalArg>,
-        /// Override the scenario's metric.
+        traversal: Option<Traversal>,
+        /// Override the scenario's metric (the traffic metrics need the scenario's `[traffic]`).
         #[arg(long, value_enum)]
-        metric: Option<MetricArg>,
+        metric: Option<Metric>,
         /// Also write result.json and the report (report.html, maps, coverage clouds,
         /// sensors.geojson/.csv, ROS 2 transforms) of the scenario's sensors into this folder.
         #[arg(long)]
@@ -96,13 +100,13 @@ pub enum Command {
         /// checkpoint to resume (for time-boxed runs).
         #[arg(long, value_name = "N")]
         stop_after: Option<usize>,
-        /// The method (overrides `[optimize] method`): `ga` (Kim et al.), `cmaes` (CMA-ES with
-        /// restarts; `[optimize] joint = true` then moves all searched lidars together), `es`
-        /// (AutoSCOOP),
-        /// `greedy` (lazy greedy and swaps over candidates, with a bound), `exact` (the MILP,
-        /// warm-started from greedy) or `auto` (exact when the model is small).
+        /// The method (overrides `[optimize] method`): a pose solver for LO (`ga`, Kim et al.;
+        /// `cmaes`, whose `[optimize] joint = true` then moves all searched lidars together;
+        /// and the others of the list below), `es` (AutoSCOOP), `greedy` (lazy greedy and swaps
+        /// over candidates, with a bound), `exact` (the MILP, warm-started from greedy) or
+        /// `auto` (exact when the model is small).
         #[arg(long, value_enum)]
-        method: Option<MethodArg>,
+        method: Option<MethodName>,
         /// The MILP solver for `exact` and `auto`: `microlp` or `highs` (overrides
         /// `[optimize] solver`).
         #[arg(long)]
@@ -241,7 +245,7 @@ pub enum Command {
         every: usize,
         /// The layout.
         #[arg(long, value_enum, default_value = "kitti")]
-        format: SimFormat,
+        format: Layout,
         /// Add each sensor model's range noise (`range_noise_m`) and dropout (`dropout`).
         #[arg(long)]
         noise: bool,
@@ -369,6 +373,7 @@ pub struct ScenarioOpts {
 
 /// `roadsight city`'s subcommands.
 #[derive(Debug, Subcommand)]
+#[allow(clippy::large_enum_variant)] // parsed once from the command line, never stored in bulk
 pub enum CityAction {
     /// Every junction of the area's `highway=traffic_signals` nodes (clustered within
     /// --radius) as a site built by `site from-osm`, its sensors placed on its poles, then the
@@ -403,9 +408,10 @@ pub enum CityAction {
         /// The price of one sensor (the city's cost; --budget-price).
         #[arg(long)]
         price: Option<f64>,
-        /// How each site is placed: on its poles (greedy, exact), or over its square (ga, cmaes).
-        #[arg(long, value_enum, default_value_t = CityMethod::Greedy)]
-        method: CityMethod,
+        /// How each site is placed: on its poles (greedy, exact), or over its square by a pose
+        /// solver (ga, cmaes, ...).
+        #[arg(long, value_enum, default_value = "greedy")]
+        method: MethodName,
         /// Signals closer than this are one junction, metres.
         #[arg(long, default_value_t = 30.0)]
         radius: f64,
@@ -440,20 +446,6 @@ pub enum CityAction {
     },
 }
 
-/// How a city plan places each site.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum CityMethod {
-    /// Lazy greedy with its bound.
-    Greedy,
-    /// The MILP, warm-started from greedy.
-    Exact,
-    /// Kim et al.'s GA over the site's square, one sensor after another (20 x 15, no 2-opt;
-    /// no bound).
-    Ga,
-    /// CMA-ES over the site's square, one sensor after another (300 poses a sensor; no bound).
-    Cmaes,
-}
-
 /// The synthetic sites.
 #[derive(Debug, Subcommand)]
 pub enum GenerateSite {
@@ -466,52 +458,6 @@ pub enum GenerateSite {
         #[arg(long)]
         out: PathBuf,
     },
-}
-
-/// `--traversal`.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum TraversalArg {
-    /// Every voxel the beam passes through (Amanatides & Woo).
-    Exact,
-    /// The paper's 3D Bresenham line.
-    Bresenham,
-}
-
-/// `--metric`.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum MetricArg {
-    /// Voxels traversed up to and including the first hit.
-    Lo,
-    /// First-hit voxels only.
-    Surface,
-}
-
-/// `--method`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum MethodArg {
-    /// Kim et al.'s genetic algorithm, one searched sensor after another.
-    Ga,
-    /// CMA-ES with IPOP restarts, one searched sensor after another (then jointly).
-    Cmaes,
-    /// AutoSCOOP's evolution strategy, one sensor at a time until the goal.
-    Es,
-    /// Lazy greedy and swap search over candidates, with an optimality bound.
-    Greedy,
-    /// The MILP over candidates, warm-started from greedy.
-    Exact,
-    /// `exact` when the model is small, else `greedy`.
-    Auto,
-}
-
-/// `simulate --format`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum SimFormat {
-    /// velodyne/*.bin, label_2/*.txt, calib/*.txt, labels/*.label per sensor.
-    Kitti,
-    /// NNNNNN.pcd per sensor, binary, fields x y z intensity label.
-    Pcd,
-    /// OpenCOOD/OPV2V: DIR/-1, DIR/-2, ... (roadside units) with NNNNNN.pcd and NNNNNN.yaml.
-    Opencood,
 }
 
 /// `A..B`: frames from A to before B.

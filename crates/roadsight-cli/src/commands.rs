@@ -5,15 +5,10 @@ use std::io::Write;
 
 use anyhow::Result;
 use roadsight::jobs::optimize::{OptimizeOpts, Resume};
-use roadsight::jobs::{self, Ctx, Output, placement, site};
-use roadsight::objective::Metric;
-use roadsight::raycast::Traversal;
+use roadsight::jobs::{self, Ctx, Output, compare, site};
 use roadsight::scenario::{MethodName, Scenario};
 
-use crate::args::{
-    CityAction, CityMethod, Cli, Command, GenerateSite, MethodArg, MetricArg, SimFormat,
-    SiteSource, TraversalArg,
-};
+use crate::args::{CityAction, Cli, Command, GenerateSite, SiteSource};
 use crate::observe::Bars;
 
 /// Bad input found by the binary itself (exit code 2).
@@ -109,16 +104,10 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
         } => {
             let mut sc = Scenario::from_file(&scenario)?;
             if let Some(t) = traversal {
-                sc.traversal = match t {
-                    TraversalArg::Exact => Traversal::Exact,
-                    TraversalArg::Bresenham => Traversal::Bresenham,
-                };
+                sc.traversal = t;
             }
             if let Some(m) = metric {
-                sc.metric = match m {
-                    MetricArg::Lo => Metric::Lo,
-                    MetricArg::Surface => Metric::Surface,
-                };
+                sc.set_metric(m)?;
             }
             match (poses, out) {
                 (None, out) => jobs::evaluate::evaluate(&sc, out.as_deref(), ctx)?,
@@ -171,14 +160,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             ctx.reports = !no_report;
             let sc = Scenario::from_file(&scenario)?;
             let opts = OptimizeOpts {
-                method: method.map(|m| match m {
-                    MethodArg::Ga => MethodName::Ga,
-                    MethodArg::Cmaes => MethodName::Cmaes,
-                    MethodArg::Es => MethodName::Es,
-                    MethodArg::Greedy => MethodName::Greedy,
-                    MethodArg::Exact => MethodName::Exact,
-                    MethodArg::Auto => MethodName::Auto,
-                }),
+                method,
                 seed,
                 population,
                 generations,
@@ -192,7 +174,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             };
             // Ctrl-C stops the runs that checkpoint after their generation; it ends the others.
             let m = opts.method.unwrap_or(sc.plan.method);
-            if matches!(m, MethodName::Ga | MethodName::Cmaes | MethodName::Es) {
+            if m.is_pose_search() || m == MethodName::ES {
                 bars.catch_interrupts();
             }
             jobs::optimize::run(&sc, &out, &opts, ctx)?
@@ -223,7 +205,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             out,
         } => {
             let sc = Scenario::from_file(&scenario)?;
-            let opts = placement::CompareOpts {
+            let opts = compare::CompareOpts {
                 resume,
                 population,
                 generations,
@@ -232,7 +214,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 methods,
                 budget,
             };
-            placement::compare(&sc, &out, &opts, ctx)?
+            compare::compare(&sc, &out, &opts, ctx)?
         }
         Command::Site {
             source:
@@ -328,11 +310,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 &jobs::simulate::SimulateOpts {
                     frames,
                     every,
-                    layout: match format {
-                        SimFormat::Kitti => jobs::simulate::Layout::Kitti,
-                        SimFormat::Pcd => jobs::simulate::Layout::Pcd,
-                        SimFormat::Opencood => jobs::simulate::Layout::Opencood,
-                    },
+                    layout: format,
                     noise_seed: noise.then_some(seed),
                     map_points,
                     resume,
@@ -393,12 +371,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 sensors_per_site,
                 budget,
                 price,
-                method: match method {
-                    CityMethod::Greedy => MethodName::Greedy,
-                    CityMethod::Exact => MethodName::Exact,
-                    CityMethod::Ga => MethodName::Ga,
-                    CityMethod::Cmaes => MethodName::Cmaes,
-                },
+                method,
                 resume,
                 shard,
             };

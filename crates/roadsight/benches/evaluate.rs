@@ -228,7 +228,7 @@ fn simulate_frame(c: &mut Criterion) {
     group.bench_function("three-pandar40p/one-frame-50-users/kitti", |b| {
         b.iter(|| {
             poses.par_iter().enumerate().for_each(|(k, pose)| {
-                let mut bufs = seen::prepared(&space, Traversal::Exact, &beams, pose);
+                let mut bufs = seen::prepared(&space, Traversal::Exact, Kernel::Auto, &beams, pose);
                 let mut scan = Scan::default();
                 scan_frame(boxes, &beams, pose, &mut bufs, &mut scan, None, None);
                 roadsight::fsutil::write_file(

@@ -5,7 +5,6 @@ use roadsight::jobs::optimize::{Resume, optimize, params};
 use roadsight::jobs::outputs::to_json_file;
 use roadsight::jobs::{Ctx, Output, Silent};
 use roadsight::optimize::ga::TwoOpt;
-use roadsight::optimize::sequential::Searcher;
 use roadsight::scenario::Scenario;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -25,9 +24,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ..Ctx::new(&Silent)
     };
     // The typed result is what result.json holds.
-    if let Output::Done { summary, result } =
-        optimize(&sc, &out, &Searcher::Ga(p), &Resume::default(), &ctx)?
-    {
+    if let Output::Done { summary, result } = optimize(&sc, &out, &p, &Resume::default(), &ctx)? {
         eprint!("{summary}");
         print!("{}", to_json_file(&result)?);
     }

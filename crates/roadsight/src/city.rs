@@ -41,16 +41,8 @@ impl Area {
     /// # Errors
     /// [`Error::Input`] naming `--bbox` for anything else.
     pub fn parse_bbox(s: &str) -> Result<Area> {
-        let [a, b, c, d] =
-            crate::jobs::site::parse_box(s, "MINLON,MINLAT,MAXLON,MAXLAT in degrees")?;
-        let on_earth = [a, c].iter().all(|x| (-180.0..=180.0).contains(x))
-            && [b, d].iter().all(|y| (-90.0..=90.0).contains(y));
-        if !on_earth {
-            return Err(Error::Input(format!(
-                "--bbox takes MINLON,MINLAT,MAXLON,MAXLAT in degrees (longitudes within 180, latitudes within 90), got `{s}`"
-            )));
-        }
-        Ok(Area::BBox([a, b, c, d]))
+        let b = crate::geo::LonLatBox::parse(s)?;
+        Ok(Area::BBox([b.min_lon, b.min_lat, b.max_lon, b.max_lat]))
     }
 
     /// Reads a GeoJSON file: a Polygon or MultiPolygon geometry, a Feature of one, or a

@@ -103,6 +103,62 @@ impl Origin {
     }
 }
 
+/// `--bbox` as four finite numbers, the minima first and below the maxima (GDAL's and PDAL's
+/// `MINX,MINY,MAXX,MAXY` order); `form` says what they are in the messages.
+///
+/// # Errors
+/// [`Error::Input`] naming `--bbox`, `form` and what was given.
+pub fn parse_corners(s: &str, form: &str) -> Result<[f64; 4]> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| Error::Input(format!("--bbox takes {form}, got `{s}`")))?;
+    match v[..] {
+        [a, b, c, d] if a < c && b < d && v.iter().all(|x| x.is_finite()) => Ok([a, b, c, d]),
+        _ => Err(Error::Input(format!(
+            "--bbox takes {form}, the minima first and below the maxima, got `{s}`"
+        ))),
+    }
+}
+
+/// A box of WGS84 longitudes and latitudes in degrees, the minima below the maxima.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LonLatBox {
+    /// West edge, degrees east.
+    pub min_lon: f64,
+    /// South edge, degrees north.
+    pub min_lat: f64,
+    /// East edge, degrees east.
+    pub max_lon: f64,
+    /// North edge, degrees north.
+    pub max_lat: f64,
+}
+
+impl LonLatBox {
+    /// Parses `MINLON,MINLAT,MAXLON,MAXLAT` in degrees.
+    ///
+    /// # Errors
+    /// [`Error::Input`] naming `--bbox` for anything else, or for a box off the Earth
+    /// (longitudes beyond 180, latitudes beyond 90).
+    pub fn parse(s: &str) -> Result<LonLatBox> {
+        let [a, b, c, d] = parse_corners(s, "MINLON,MINLAT,MAXLON,MAXLAT in degrees")?;
+        let on_earth = [a, c].iter().all(|x| (-180.0..=180.0).contains(x))
+            && [b, d].iter().all(|y| (-90.0..=90.0).contains(y));
+        if !on_earth {
+            return Err(Error::Input(format!(
+                "--bbox takes MINLON,MINLAT,MAXLON,MAXLAT in degrees (longitudes within 180, latitudes within 90), got `{s}`"
+            )));
+        }
+        Ok(LonLatBox {
+            min_lon: a,
+            min_lat: b,
+            max_lon: c,
+            max_lat: d,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -53,6 +53,7 @@ pub mod raycast;
 pub mod results;
 pub mod scenario;
 pub mod sensor;
+pub mod simulate;
 pub mod site;
 pub mod synth;
 pub mod traffic;

@@ -14,6 +14,8 @@ use std::path::Path;
 use crate::optimize::es::EsParams;
 use crate::optimize::ga::GaParams;
 use crate::optimize::pose_cmaes::PoseCmaes;
+use crate::optimize::registry;
+use crate::optimize::solver::Overrides;
 use crate::placement::params::PlacementParams;
 use crate::{Error, Result};
 
@@ -27,37 +29,138 @@ pub enum ObjectiveKind {
     GroundCoverage,
 }
 
-/// How a scenario is optimised: its `[optimize] method`, or `--method`.
-#[derive(
-    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
-)]
-#[serde(rename_all = "lowercase")]
-pub enum MethodName {
-    /// Kim et al.'s genetic algorithm, one searched sensor after another (LO).
-    Ga,
-    /// CMA-ES, one searched sensor after another, then optionally all together (LO).
-    Cmaes,
-    /// AutoSCOOP's evolution strategy, one sensor at a time until the goal (ground coverage).
-    Es,
-    /// Lazy greedy and swap search over candidates, with an optimality bound.
-    Greedy,
-    /// The MILP over candidates, warm-started from greedy.
-    Exact,
-    /// `exact` when the model is small, else `greedy`.
-    Auto,
-}
+/// How a scenario is optimised: its `[optimize] method`, or `--method`: one of the pose
+/// solvers of the registry ([`registry::SOLVERS`]: `ga`, `cmaes`, ..., one searched sensor
+/// after another, for LO) or one of `es`, `greedy`, `exact`, `auto`. Written as its name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct MethodName(&'static str);
+
+/// The methods that are not pose solvers, with what they are.
+const OTHER_METHODS: &[(&str, &str)] = &[
+    (
+        "es",
+        "AutoSCOOP's evolution strategy, one sensor at a time until the goal (ground coverage)",
+    ),
+    (
+        "greedy",
+        "lazy greedy and swap search over candidates, with an optimality bound",
+    ),
+    (
+        "exact",
+        "the MILP over candidates, warm-started from greedy",
+    ),
+    ("auto", "`exact` when the model is small, else `greedy`"),
+];
 
 impl MethodName {
+    /// Kim et al.'s genetic algorithm (LO; the default there).
+    pub const GA: MethodName = MethodName("ga");
+    /// CMA-ES, one searched sensor after another, then optionally all together (LO).
+    pub const CMAES: MethodName = MethodName("cmaes");
+    /// AutoSCOOP's evolution strategy (ground coverage; the default there).
+    pub const ES: MethodName = MethodName("es");
+    /// Lazy greedy and swap search over candidates.
+    pub const GREEDY: MethodName = MethodName("greedy");
+    /// The MILP over candidates.
+    pub const EXACT: MethodName = MethodName("exact");
+    /// `exact` when the model is small, else `greedy`.
+    pub const AUTO: MethodName = MethodName("auto");
+
     /// The name in scenario files and on the command line (`ga`, `cmaes`, ...).
     pub fn name(self) -> &'static str {
-        match self {
-            MethodName::Ga => "ga",
-            MethodName::Cmaes => "cmaes",
-            MethodName::Es => "es",
-            MethodName::Greedy => "greedy",
-            MethodName::Exact => "exact",
-            MethodName::Auto => "auto",
+        self.0
+    }
+
+    /// Every method: the pose solvers in registry order, then `es`, `greedy`, `exact`, `auto`.
+    pub fn all() -> &'static [MethodName] {
+        static ALL: std::sync::OnceLock<Vec<MethodName>> = std::sync::OnceLock::new();
+        ALL.get_or_init(|| {
+            registry::SOLVERS
+                .iter()
+                .map(|e| MethodName(e.name))
+                .chain(OTHER_METHODS.iter().map(|(n, _)| MethodName(n)))
+                .collect()
+        })
+    }
+
+    /// The method called `name`.
+    pub fn parse(name: &str) -> Option<MethodName> {
+        MethodName::all().iter().copied().find(|m| m.0 == name)
+    }
+
+    /// What it is, in a line.
+    pub fn about(self) -> &'static str {
+        match registry::find(self.0) {
+            Some(e) => e.about,
+            None => OTHER_METHODS
+                .iter()
+                .find(|(n, _)| *n == self.0)
+                .map_or("", |(_, a)| a),
         }
+    }
+
+    /// Whether it is a pose solver (places searched sensors one after another, for LO).
+    pub fn is_pose_search(self) -> bool {
+        registry::find(self.0).is_some()
+    }
+
+    /// The names of every method, quoted and joined, for messages.
+    pub fn quoted() -> String {
+        let names: Vec<String> = MethodName::all()
+            .iter()
+            .map(|m| format!("\"{}\"", m.0))
+            .collect();
+        names.join(", ")
+    }
+}
+
+impl std::fmt::Display for MethodName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.0)
+    }
+}
+
+impl serde::Serialize for MethodName {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_str(self.0)
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for MethodName {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        MethodName::parse(&name).ok_or_else(|| {
+            serde::de::Error::custom(format!(
+                "unknown method `{name}`; use one of {}",
+                MethodName::quoted()
+            ))
+        })
+    }
+}
+
+impl schemars::JsonSchema for MethodName {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "MethodName".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let names: Vec<&str> = MethodName::all().iter().map(|m| m.0).collect();
+        schemars::json_schema!({
+            "description": "A method's name: a pose solver of the registry, or es, greedy, exact, auto.",
+            "type": "string",
+            "enum": names,
+        })
+    }
+}
+
+#[cfg(feature = "cli")]
+impl clap::ValueEnum for MethodName {
+    fn value_variants<'a>() -> &'a [Self] {
+        MethodName::all()
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(self.0).help(self.about()))
     }
 }
 
@@ -79,6 +182,24 @@ pub struct Plan {
     pub es: EsParams,
     /// Greedy, exact and auto over candidates.
     pub placement: PlacementParams,
+    /// `[optimize]` as written (its keys checked), from which the registry's solvers are
+    /// built ([`registry::Entry::make`]).
+    #[serde(skip)]
+    pub optimize: Option<toml::Table>,
+}
+
+/// Every key of `[optimize]`: [`OPTIMIZE_KEYS`] and those of the registry's solvers.
+pub fn optimize_keys() -> &'static [&'static str] {
+    static KEYS: std::sync::OnceLock<Vec<&'static str>> = std::sync::OnceLock::new();
+    KEYS.get_or_init(|| {
+        let mut keys = OPTIMIZE_KEYS.to_vec();
+        for k in registry::SOLVERS.iter().flat_map(|e| e.keys) {
+            if !keys.contains(k) {
+                keys.push(k);
+            }
+        }
+        keys
+    })
 }
 
 /// The keys of `[objective]`.
@@ -192,7 +313,7 @@ impl Plan {
     ) -> Result<Plan> {
         for (name, table, known) in [
             ("objective", objective, OBJECTIVE_KEYS),
-            ("optimize", optimize, OPTIMIZE_KEYS),
+            ("optimize", optimize, optimize_keys()),
         ] {
             for key in table.into_iter().flat_map(|t| t.keys()) {
                 if !known.contains(&key.as_str()) {
@@ -227,18 +348,20 @@ impl Plan {
         };
         let method = match optimize.and_then(|t| t.get("method")) {
             None => match kind {
-                ObjectiveKind::Lo => MethodName::Ga,
-                ObjectiveKind::GroundCoverage => MethodName::Es,
+                ObjectiveKind::Lo => MethodName::GA,
+                ObjectiveKind::GroundCoverage => MethodName::ES,
             },
-            Some(v) => v.clone().try_into::<MethodName>().map_err(|_| {
+            Some(v) => v.as_str().and_then(MethodName::parse).ok_or_else(|| {
                 Error::field(
                     "optimize.method",
-                    format!(
-                        "{v} is not known; use one of \"ga\", \"cmaes\", \"es\", \"greedy\", \"exact\", \"auto\""
-                    ),
+                    format!("{v} is not known; use one of {}", MethodName::quoted()),
                 )
             })?,
         };
+        // Every solver's keys are checked now, not when it runs.
+        for e in registry::SOLVERS {
+            (e.make)(optimize, &Overrides::default())?;
+        }
         let cell_m = match objective.and_then(|o| o.get("cell_m")) {
             None => 1.0,
             Some(v) => v
@@ -257,6 +380,7 @@ impl Plan {
             cmaes: PoseCmaes::from_table(optimize)?,
             es: EsParams::from_tables(objective, optimize)?,
             placement: PlacementParams::from_table(optimize)?,
+            optimize: optimize.cloned(),
         })
     }
 }
@@ -266,12 +390,13 @@ impl Default for Plan {
     fn default() -> Self {
         Plan {
             kind: ObjectiveKind::Lo,
-            method: MethodName::Ga,
+            method: MethodName::GA,
             cell_m: 1.0,
             ga: GaParams::default(),
             cmaes: PoseCmaes::default(),
             es: EsParams::default(),
             placement: PlacementParams::default(),
+            optimize: None,
         }
     }
 }
@@ -380,7 +505,7 @@ mod tests {
              [optimize]\nmu = 10\nlambda = 5\ncandidate_step = { x = 3.0 }\nseed = 4\n",
         )?;
         assert_eq!(p.kind, ObjectiveKind::GroundCoverage);
-        assert_eq!(p.method, MethodName::Es);
+        assert_eq!(p.method, MethodName::ES);
         assert_eq!(p.cell_m, 2.0);
         assert_eq!(
             (p.es.mu, p.es.lambda, p.es.goal, p.es.seed),

@@ -23,6 +23,8 @@ use serde::Deserialize;
 use crate::grid::{self, OccupancySpace, SpaceSpec};
 use crate::map::{self, PointCloud};
 use crate::objective::Metric;
+use crate::optimize::search::SearchSpace;
+use crate::optimize::sequential::{Sensors, Slot};
 pub use crate::plan::{MethodName, ObjectiveKind, Plan};
 use crate::raycast::Traversal;
 use crate::sensor::{self, Pose, SensorModel};
@@ -151,8 +153,9 @@ pub struct ScenarioSensor {
     pub model: SensorModel,
     /// The fixed pose, when the entry has one.
     pub pose: Option<Pose>,
-    /// The search space for an optimizer, when the entry has one (kept as written).
-    pub search: Option<toml::Table>,
+    /// The search space for an optimizer, when the entry has one (validated when the scenario
+    /// is read; masks and mount areas resolved against its folder).
+    pub search: Option<SearchSpace>,
     /// A list of candidate poses for the placement methods (`candidates = "poles.csv"`:
     /// `x,y,z,roll_deg,pitch_deg,yaw_deg` per line, or GeoJSON points), resolved against the
     /// scenario's folder.
@@ -224,15 +227,15 @@ impl Scenario {
     /// As [`Scenario::from_file`]; an unknown key names `optimize.KEY` and the nearest known key.
     pub fn with_optimize(&self, overrides: &toml::Table) -> Result<Scenario> {
         for key in overrides.keys() {
-            if !crate::plan::OPTIMIZE_KEYS.contains(&key.as_str()) {
-                let near = crate::plan::nearest(key, crate::plan::OPTIMIZE_KEYS)
+            if !crate::plan::optimize_keys().contains(&key.as_str()) {
+                let near = crate::plan::nearest(key, crate::plan::optimize_keys())
                     .map(|k| format!("did you mean `{k}`? "))
                     .unwrap_or_default();
                 return Err(Error::field(
                     format!("optimize.{key}"),
                     format!(
                         "no method reads it; {near}the keys are {}",
-                        crate::plan::OPTIMIZE_KEYS.join(", ")
+                        crate::plan::optimize_keys().join(", ")
                     ),
                 ));
             }
@@ -313,15 +316,17 @@ impl Scenario {
                     ));
                 }
             };
-            // Every search space is checked when the scenario is read, whichever command runs.
-            if let Some(t) = &s.search {
-                crate::optimize::search::SearchSpace::from_table_in(
+            // Every search space is checked when the scenario is read, whichever command runs,
+            // and kept: nothing parses it again.
+            let search = match &s.search {
+                Some(t) => Some(SearchSpace::from_table_in(
                     t,
                     &format!("{field}.search"),
                     dir,
                     origin.as_ref(),
-                )?;
-            }
+                )?),
+                None => None,
+            };
             if s.pose.is_none() && s.search.is_none() && s.candidates.is_none() && !ground_coverage
             {
                 return Err(Error::field(
@@ -362,7 +367,7 @@ impl Scenario {
                     .unwrap_or_else(|| format!("{} #{}", model.name, i + 1)),
                 model,
                 pose,
-                search: s.search,
+                search,
                 candidates: s.candidates.map(|c| dir.join(c)),
                 count,
                 price: s.price,
@@ -501,6 +506,71 @@ impl Scenario {
             }
         }
         Ok(out)
+    }
+
+    /// Sets the metric (`--metric`, Python's `metric=`), refusing a traffic metric when the
+    /// scenario has no `[traffic]`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming `--metric` and what to add.
+    pub fn set_metric(&mut self, metric: Metric) -> Result<()> {
+        if metric.needs_traffic() && self.traffic.is_none() {
+            return Err(Error::field(
+                "--metric",
+                format!(
+                    "`{}` scores road users, and scenario {} has no `[traffic]` table: add one with `path = \"traffic.csv\"` or `fcd = \"fcd.xml\"` (`roadsight traffic DIR` makes them with SUMO)",
+                    metric.name(),
+                    self.path.display()
+                ),
+            ));
+        }
+        self.metric = metric;
+        Ok(())
+    }
+
+    /// The sensors of a sequential placement: the fixed ones (each pose checked inside
+    /// `space`) and the searched ones, each `search` table parsed into its space.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] for a fixed pose outside the space or a malformed `search`
+    /// table, naming the scenario file.
+    pub fn sequential_sensors(&self, space: &OccupancySpace) -> Result<Sensors<'_>> {
+        let fixed = self
+            .fixed_sensors(space)?
+            .into_iter()
+            .map(|(index, s, pose)| Slot {
+                index,
+                label: &s.label,
+                model: &s.model,
+                at: pose,
+            })
+            .collect();
+        let dir = self.path.parent().unwrap_or(Path::new("."));
+        let searched = self
+            .sensors
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.pose.is_none())
+            .map(|(index, s)| {
+                let at = match &s.search {
+                    Some(space) => space.clone(),
+                    // An entry with `candidates` only: the default search space.
+                    None => SearchSpace::from_table_in(
+                        &toml::Table::new(),
+                        &format!("sensors[{index}].search"),
+                        dir,
+                        self.origin.as_ref(),
+                    )?,
+                };
+                Ok(Slot {
+                    index,
+                    label: &s.label,
+                    model: &s.model,
+                    at,
+                })
+            })
+            .collect::<Result<_>>()?;
+        Ok(Sensors { fixed, searched })
     }
 }
 

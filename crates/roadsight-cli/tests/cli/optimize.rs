@@ -627,7 +627,7 @@ fn cmaes_places_then_moves_all_together_and_resumes_from_either_stage() {
         let stage = if stop == "10" {
             "\"joint\":"
         } else {
-            "\"cmaes\":"
+            "\"current\":{\"method\":\"cmaes\""
         };
         assert!(
             cp.contains(stage),

@@ -497,3 +497,32 @@ fn an_interrupted_simulation_resumes_to_the_same_files() {
         );
     }
 }
+
+#[test]
+fn the_kernel_of_roadsight_kernel_walks_the_simulated_scans() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut points = Vec::new();
+    for kernel in ["plain", "auto"] {
+        let out = dir.path().join(kernel);
+        roadsight()
+            .env("ROADSIGHT_KERNEL", kernel)
+            .args(["simulate", "--frames", "10..11", "--out"])
+            .arg(&out)
+            .arg(traffic_example())
+            .assert()
+            .success();
+        let m = manifest_without_timing(&out);
+        let used = m["kernel"].as_str().unwrap().to_string();
+        if kernel == "plain" {
+            assert_eq!(used, "plain", "{m}");
+        } else {
+            assert!(
+                ["avx512", "avx2", "portable"].contains(&used.as_str()),
+                "{m}"
+            );
+        }
+        points.push(std::fs::read(out.join("reference/velodyne/000010.bin")).unwrap());
+    }
+    // Every kernel walks the same beams to the same points.
+    assert_eq!(points[0], points[1]);
+}

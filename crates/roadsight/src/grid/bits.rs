@@ -1,5 +1,7 @@
 //! A dense bit set over voxel indices: 1 bit per voxel.
 
+use roaring::RoaringBitmap;
+
 /// A dense bit set of fixed length, stored in 64-bit words.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct BitGrid {
@@ -144,6 +146,36 @@ impl BitGrid {
     /// The size of the storage in bytes.
     pub fn bytes(&self) -> usize {
         self.words.len() * 8
+    }
+}
+
+/// The set bits of `grid` that are not in `except`, as a compressed bitmap.
+pub fn roaring_of(grid: &BitGrid, except: Option<&BitGrid>) -> RoaringBitmap {
+    let words = grid.words();
+    let mut out = RoaringBitmap::new();
+    let iter = words.iter().enumerate().flat_map(|(i, &w)| {
+        let w = except.map_or(w, |x| w & !x.words()[i]);
+        let base = (i * 64) as u32;
+        BitIter(w).map(move |b| base + b)
+    });
+    // The iterator is ascending, so appending cannot fail.
+    let _ = out.append(iter);
+    out.optimize();
+    out
+}
+
+/// The positions of the set bits of a word, lowest first.
+struct BitIter(u64);
+
+impl Iterator for BitIter {
+    type Item = u32;
+    fn next(&mut self) -> Option<u32> {
+        if self.0 == 0 {
+            return None;
+        }
+        let b = self.0.trailing_zeros();
+        self.0 &= self.0 - 1;
+        Some(b)
     }
 }
 

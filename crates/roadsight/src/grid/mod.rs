@@ -11,8 +11,10 @@ use crate::map::PointCloud;
 use crate::{Error, Result};
 
 mod bits;
+mod tiles;
 
-pub use bits::BitGrid;
+pub use bits::{BitGrid, roaring_of};
+pub use tiles::{TILE, TileTops};
 
 /// The largest number of voxels a space may have (the linear index is a `u32`).
 pub const MAX_VOXELS: u64 = u32::MAX as u64;
@@ -175,7 +177,7 @@ pub struct OccupancySpace {
     points_inside: usize,
     points_outside: usize,
     /// The tiles' tops for [`crate::raycast::horizon`], computed on first use.
-    tiles: std::sync::OnceLock<crate::raycast::horizon::TileTops>,
+    tiles: std::sync::OnceLock<TileTops>,
 }
 
 impl OccupancySpace {
@@ -278,9 +280,8 @@ impl OccupancySpace {
     }
 
     /// The highest weighted layer of every tile of columns (computed once, on first use).
-    pub fn tile_tops(&self) -> &crate::raycast::horizon::TileTops {
-        self.tiles
-            .get_or_init(|| crate::raycast::horizon::TileTops::new(self))
+    pub fn tile_tops(&self) -> &TileTops {
+        self.tiles.get_or_init(|| TileTops::new(self))
     }
 
     /// Whether voxel index `i` is weighted.

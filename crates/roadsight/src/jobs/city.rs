@@ -142,50 +142,7 @@ pub struct SiteRun {
     pub elapsed_s: f64,
 }
 
-/// One row of `city.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct CityRow {
-    /// The junction's id (the site's folder under `sites/`).
-    pub junction: String,
-    /// Its centre's latitude.
-    pub lat: f64,
-    /// Its centre's longitude.
-    pub lon: f64,
-    /// Its traffic signals.
-    pub signals: usize,
-    /// Sensors the city gives it.
-    pub sensors: usize,
-    /// LO of those sensors.
-    pub lo: usize,
-    /// No as many sensors there reach more than this (none for GA and CMA-ES sites).
-    pub bound: Option<f64>,
-    /// The LO each added sensor gains, in order, `;`-separated.
-    pub gains: String,
-}
-
-/// `roadsight city plan` and `city merge`'s result (`DIR/city.json`).
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct CityRun {
-    /// The roadsight that wrote it.
-    pub version: String,
-    /// Junctions of the area.
-    pub junctions: usize,
-    /// Sensors in all, if limited.
-    pub budget: Option<usize>,
-    /// Sensors the city places.
-    pub sensors: usize,
-    /// Their cost, with a price.
-    pub cost: Option<f64>,
-    /// The LO of all sites together (each site's sensors count in its own space).
-    pub total_lo: usize,
-    /// No split of the budget among the sites reaches more (the sum of per-site bounds; none
-    /// when a site has no bound: GA, CMA-ES).
-    pub bound: Option<f64>,
-    /// `(bound - total) / bound`.
-    pub gap: Option<f64>,
-    /// One row per site, as in `city.csv`.
-    pub sites: Vec<CityRow>,
-}
+pub use super::outputs::{CityRow, CityRun};
 
 /// The plan's settings and junctions, written to `DIR/city-plan.json` (an existing plan there
 /// must have the same settings).
@@ -219,13 +176,13 @@ fn check(opts: &CityOpts) -> Result<()> {
     if opts.sensors_per_site == 0 {
         return Err(Error::Input("--sensors-per-site must be at least 1".into()));
     }
-    if !matches!(
-        opts.method,
-        MethodName::Greedy | MethodName::Exact | MethodName::Ga | MethodName::Cmaes
-    ) {
-        return Err(Error::Input(
-            "--method: a city plan places each site with greedy, exact (on its poles), ga or cmaes (over its space)".into(),
-        ));
+    if !(opts.method.is_pose_search()
+        || matches!(opts.method, MethodName::GREEDY | MethodName::EXACT))
+    {
+        return Err(Error::Input(format!(
+            "--method: a city plan places each site with greedy, exact (on its poles), or one of {} (over its space)",
+            crate::optimize::registry::names().join(", ")
+        )));
     }
     if let Some((i, n)) = opts.shard
         && (n == 0 || i >= n)
@@ -313,7 +270,7 @@ fn searched(plan: &CityPlan) -> String {
         "[optimize]\nmethod = \"{}\"\nseed = 1\n",
         plan.method.name()
     );
-    t += if plan.method == MethodName::Ga {
+    t += if plan.method == MethodName::GA {
         "population = 20\ngenerations = 15\ntwo_opt = \"off\"\n"
     } else {
         "evaluations = 300\n"
@@ -426,7 +383,7 @@ pub fn run_site(
     )
     .map_err(|e| e.context(format!("junction {id}")))?;
     let scenario = dir.join("scenario.toml");
-    let searching = matches!(plan.method, MethodName::Ga | MethodName::Cmaes);
+    let searching = plan.method.is_pose_search();
     let sc = if searching {
         // The site's scenario with its sensors searched over the site instead of its poles.
         let text = std::fs::read_to_string(&scenario).map_err(|e| Error::io(&scenario, e))?;

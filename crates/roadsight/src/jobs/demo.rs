@@ -111,7 +111,12 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
     // At the demo's small budget the paper's exhaustive 2-opt would walk most of the poses
     // (about 10,700 against 600); the demo samples it, as it says.
     params.two_opt = crate::optimize::ga::TwoOpt::Sampled;
-    let placed = crate::optimize::sequential::place(&opt, eval, &params, |_, _, _| {})?;
+    let placed = crate::optimize::sequential::place(
+        &opt.sequential_sensors(eval.space)?,
+        eval,
+        &params,
+        |_, _, _| {},
+    )?;
     let ga_beams: Vec<Beams> = placed
         .iter()
         .map(|p| Beams::new(&opt.sensors[p.index].model))

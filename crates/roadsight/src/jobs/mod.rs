@@ -11,7 +11,7 @@
 //!
 //! The jobs: [`evaluate::evaluate`] and [`evaluate::evaluate_poses`] (score the scenario's
 //! sensors or a list of poses), [`optimize::optimize`] (Kim et al.'s GA), [`optimize::optimize_es`]
-//! (AutoSCOOP), [`placement::optimize`] (greedy, exact, auto), [`placement::compare`],
+//! (AutoSCOOP), [`placement::optimize`] (greedy, exact, auto), [`compare::compare`],
 //! [`optimize::sweep`], [`site::from_osm`], [`site::from_cityjson`], [`site::from_mesh`],
 //! [`evaluate::inspect`], [`evaluate::sensors`], [`evaluate::generate`] and [`demo::demo`].
 
@@ -21,6 +21,7 @@ use std::time::Instant;
 pub use outputs::{Outcome, SoFar};
 
 pub mod city;
+pub mod compare;
 pub mod demo;
 pub mod evaluate;
 pub mod journal;
@@ -28,6 +29,7 @@ pub mod optimize;
 pub mod outputs;
 pub mod placement;
 pub mod report;
+pub mod schema;
 pub mod simulate;
 pub mod site;
 pub mod text;

@@ -9,8 +9,10 @@ use crate::objective::{Beams, Evaluation, Evaluator};
 use crate::optimize::cmaes::CmaesState;
 use crate::optimize::ga::{GaParams, Generation};
 use crate::optimize::pose_cmaes::{self, JointOutcome, JointSensor, PoseCmaes};
+use crate::optimize::registry;
 use crate::optimize::search::COMPONENTS;
-use crate::optimize::sequential::{self, Checkpoint, Placed, Placement, Searcher};
+use crate::optimize::sequential::{self, Checkpoint, Placed, Placement};
+use crate::optimize::solver::{Overrides, PoseSolver};
 use crate::scenario::{MethodName, ObjectiveKind, Scenario};
 use crate::{Error, Result};
 use rayon::prelude::*;
@@ -19,8 +21,7 @@ use serde_json::json;
 use super::evaluate::{load, percent};
 use super::outputs::{
     EsHistoryRow, EsRun, EsSensorOut, GaRun, GaSensor, GaSensorRun, HistoryRow, Outcome,
-    SearchParameters, SearchSection, SoFar, SoFarSensor, SweepRow, round_to, to_json_file,
-    write_csv,
+    SearchSection, SoFar, SoFarSensor, SweepRow, round_to, to_json_file, write_csv,
 };
 use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
@@ -58,17 +59,15 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
         Some(m) => m,
         None => sc.plan.method,
     };
-    let long = matches!(method, MethodName::Ga | MethodName::Cmaes | MethodName::Es);
+    let pose_search = registry::find(method.name());
+    let long = pose_search.is_some() || method == MethodName::ES;
     if (opts.resume.resume || opts.resume.stop_after.is_some()) && !long {
-        return Err(Error::Input(
-            "--resume and --stop-after apply to the searches that run for long, ga, cmaes and es; greedy, exact and auto run to their end (exact: within --time-limit)"
-                .into(),
-        ));
+        return Err(Error::Input(format!(
+            "--resume and --stop-after apply to the searches that run for long, {} and es; greedy, exact and auto run to their end (exact: within --time-limit)",
+            registry::names().join(", ")
+        )));
     }
-    if matches!(
-        (method, ground),
-        (MethodName::Ga | MethodName::Cmaes, true) | (MethodName::Es, false)
-    ) {
+    if (pose_search.is_some() && ground) || (method == MethodName::ES && !ground) {
         return Err(wrong_method(sc));
     }
     // Resumed, the flags not given again are the checkpoint's; those given must match it.
@@ -90,30 +89,36 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
             ctx,
         )
     };
-    match (method, ground) {
-        (MethodName::Ga, false) => {
-            let p = params(sc, opts.seed, opts.population, opts.generations)?;
-            optimize(sc, out, &Searcher::Ga(p), &opts.resume, ctx)
+    if let Some(entry) = pose_search {
+        let solver = (entry.make)(sc.plan.optimize.as_ref(), &opts.overrides())?;
+        return optimize(sc, out, solver.as_ref(), &opts.resume, ctx);
+    }
+    match method {
+        MethodName::ES => optimize_es(sc, out, opts.seed, &opts.resume, ctx),
+        MethodName::GREEDY => placement(crate::placement::Method::Greedy),
+        MethodName::EXACT => placement(crate::placement::Method::Exact),
+        _ => placement(crate::placement::Method::Auto),
+    }
+}
+
+impl OptimizeOpts {
+    /// The flags a pose solver takes.
+    pub fn overrides(&self) -> Overrides {
+        Overrides {
+            seed: self.seed,
+            population: self.population,
+            generations: self.generations,
+            evaluations: self.evaluations,
         }
-        (MethodName::Cmaes, false) => {
-            let p = cmaes_params(sc, opts)?;
-            optimize(sc, out, &Searcher::Cmaes(p), &opts.resume, ctx)
-        }
-        (MethodName::Es, true) => optimize_es(sc, out, opts.seed, &opts.resume, ctx),
-        (MethodName::Ga | MethodName::Cmaes, true) | (MethodName::Es, false) => {
-            Err(wrong_method(sc))
-        }
-        (MethodName::Greedy, _) => placement(crate::placement::Method::Greedy),
-        (MethodName::Exact, _) => placement(crate::placement::Method::Exact),
-        (MethodName::Auto, _) => placement(crate::placement::Method::Auto),
     }
 }
 
 /// The error of a method that does not fit the scenario's objective.
 fn wrong_method(sc: &Scenario) -> Error {
     Error::Input(format!(
-        "{}: methods ga and cmaes place lidars for LO (objective kind \"lo\"), method es sensors for ground_coverage; use greedy, exact or auto for either",
-        sc.path.display()
+        "{}: methods {} place lidars for LO (objective kind \"lo\"), method es sensors for ground_coverage; use greedy, exact or auto for either",
+        sc.path.display(),
+        registry::names().join(", ")
     ))
 }
 
@@ -125,63 +130,37 @@ fn wrong_method(sc: &Scenario) -> Error {
 fn from_checkpoint(opts: &OptimizeOpts, method: MethodName, out: &Path) -> Result<OptimizeOpts> {
     let (_, _, head) = checkpoint_head(out)?;
     let saved = match method {
-        MethodName::Es => head.parameters.get("es").cloned().unwrap_or_default(),
+        MethodName::ES => head.parameters.get("es").cloned().unwrap_or_default(),
         _ => head.parameters,
     };
+    let by = match registry::find(method.name()) {
+        Some(e) => (e.make)(None, &Overrides::default())?.label(),
+        None => "ES",
+    };
+    // Each flag the checkpoint's parameters have (the GA has no `evaluations`, CMA-ES no
+    // `generations`).
     let pick = |flag: &str, given: Option<u64>| -> Result<Option<u64>> {
         let kept = saved.get(flag).and_then(serde_json::Value::as_u64);
         match (given, kept) {
             (Some(g), Some(k)) if g != k => Err(Error::Input(format!(
-                "--{flag} {g}, but the run in {} was started with other {} parameters ({flag} {k}): leave --{flag} out to resume it, or run without --resume to start afresh",
+                "--{flag} {g}, but the run in {} was started with other {by} parameters ({flag} {k}): leave --{flag} out to resume it, or run without --resume to start afresh",
                 out.display(),
-                match method {
-                    MethodName::Es => "ES",
-                    MethodName::Cmaes => "CMA-ES",
-                    _ => "GA",
-                },
             ))),
             (Some(g), _) => Ok(Some(g)),
             (None, k) => Ok(k),
         }
     };
+    let size = |flag: &str, given: Option<usize>| -> Result<Option<usize>> {
+        Ok(pick(flag, given.map(|n| n as u64))?.map(|n| n as usize))
+    };
     let mut o = opts.clone();
     o.seed = pick("seed", opts.seed)?;
-    if matches!(method, MethodName::Ga | MethodName::Cmaes) {
-        o.population = pick("population", opts.population.map(|n| n as u64))?.map(|n| n as usize);
-    }
-    if method == MethodName::Ga {
-        o.generations =
-            pick("generations", opts.generations.map(|n| n as u64))?.map(|n| n as usize);
-    }
-    if method == MethodName::Cmaes {
-        o.evaluations =
-            pick("evaluations", opts.evaluations.map(|n| n as u64))?.map(|n| n as usize);
+    if method != MethodName::ES {
+        o.population = size("population", opts.population)?;
+        o.generations = size("generations", opts.generations)?;
+        o.evaluations = size("evaluations", opts.evaluations)?;
     }
     Ok(o)
-}
-
-/// CMA-ES's parameters from the scenario's `[optimize]`, with the command line's overrides.
-///
-/// # Errors
-/// [`Error::Input`] for a population under 2 or a budget of 0.
-pub fn cmaes_params(sc: &Scenario, opts: &OptimizeOpts) -> Result<PoseCmaes> {
-    let mut p = sc.plan.cmaes.clone();
-    if let Some(s) = opts.seed {
-        p.seed = s;
-    }
-    if let Some(n) = opts.population {
-        if n < 2 {
-            return Err(Error::Input("--population must be at least 2".into()));
-        }
-        p.population = Some(n);
-    }
-    if let Some(n) = opts.evaluations {
-        if n == 0 {
-            return Err(Error::Input("--evaluations must be at least 1".into()));
-        }
-        p.evaluations = n;
-    }
-    Ok(p)
 }
 
 /// The GA's parameters from the scenario's `[optimize]`, with the command line's overrides.
@@ -191,20 +170,12 @@ pub fn params(
     population: Option<usize>,
     generations: Option<usize>,
 ) -> Result<GaParams> {
-    let mut p = sc.plan.ga.clone();
-    if let Some(s) = seed {
-        p.seed = s;
-    }
-    if let Some(n) = population {
-        if n < 2 {
-            return Err(Error::Input("--population must be at least 2".into()));
-        }
-        p.population = n;
-    }
-    if let Some(g) = generations {
-        p.generations = g;
-    }
-    Ok(p)
+    sc.plan.ga.clone().with(&Overrides {
+        seed,
+        population,
+        generations,
+        evaluations: None,
+    })
 }
 
 /// The checkpoint's file name in the output folder.
@@ -322,7 +293,7 @@ pub struct Resume {
 fn place(
     sc: &Scenario,
     eval: Evaluator<'_>,
-    searcher: &Searcher,
+    searcher: &dyn PoseSolver,
     ctx: &Ctx<'_>,
     out: &Path,
     checkpoint: Option<Checkpoint>,
@@ -336,23 +307,10 @@ fn place(
         .collect();
     let mut stages: Vec<Option<Stage<'_>>> = labels.iter().map(|_| None).collect();
     let method = searcher.name();
-    let steps = match searcher {
-        Searcher::Ga(p) => p.generations,
-        Searcher::Cmaes(p) => p.evaluations,
-    };
-    let mut saver = Saver::new(
-        out,
-        method,
-        sc,
-        search_parameters(searcher)?,
-        resume,
-        ctx.observer,
-    );
+    let steps = searcher.budget();
+    let mut saver = Saver::new(out, method, sc, searcher.params(), resume, ctx.observer);
     // The GA's steps are its generations, CMA-ES's the poses it scored.
-    let at = |g: &Generation| match searcher {
-        Searcher::Ga(_) => g.generation,
-        Searcher::Cmaes(_) => g.evaluations,
-    };
+    let at = |g: &Generation| searcher.step_of(g);
     let step = |stage: &mut Stage<'_>, g: &Generation, started: &Instant| {
         let secs = started.elapsed().as_secs_f64().max(1e-9);
         stage.step(
@@ -367,8 +325,9 @@ fn place(
         );
     };
     let joint_state = checkpoint.as_ref().and_then(|c| c.joint.clone());
+    let sensors = sc.sequential_sensors(eval.space)?;
     let outcome = sequential::place_resumable(
-        sc,
+        &sensors,
         eval,
         searcher,
         checkpoint,
@@ -391,14 +350,10 @@ fn place(
         }
     };
     // The joint stage, after the sequential one.
-    let Searcher::Cmaes(p) = searcher else {
+    let Some(p) = searcher.joint() else {
         saver.finish()?;
         return Ok(Ok((placed, None)));
     };
-    if !p.joint {
-        saver.finish()?;
-        return Ok(Ok((placed, None)));
-    }
     let done: Vec<crate::optimize::ga::GaResult> =
         placed.iter().filter_map(|s| s.ga.clone()).collect();
     // The joint stage's steps are its candidates: each walks every searched lidar.
@@ -415,7 +370,6 @@ fn place(
             saver.save(&Checkpoint {
                 done: done.clone(),
                 current: None,
-                cmaes: None,
                 joint: Some(st.clone()),
             })
         },
@@ -495,14 +449,6 @@ pub(crate) fn joint_stage(
 
 /// A finished placement: every sensor, and the joint stage when it ran.
 type Finished = (Vec<Placed>, Option<pose_cmaes::Joint>);
-
-/// The parameters a checkpoint of `searcher` is made with.
-fn search_parameters(searcher: &Searcher) -> Result<serde_json::Value> {
-    Ok(match searcher {
-        Searcher::Ga(p) => serde_json::to_value(p)?,
-        Searcher::Cmaes(p) => serde_json::to_value(p)?,
-    })
-}
 
 /// The best answer so far of a stopped placement.
 fn so_far_of(method: &str, so_far: &[Placed], lo: usize) -> SoFar {
@@ -615,7 +561,7 @@ fn read_checkpoint<C: serde::de::DeserializeOwned>(
 pub fn optimize(
     sc: &Scenario,
     out: &Path,
-    searcher: &Searcher,
+    searcher: &dyn PoseSolver,
     resume: &Resume,
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
@@ -623,7 +569,7 @@ pub fn optimize(
     let limit = ctx.limit_bytes;
     let (method, by) = (searcher.name(), searcher.label());
     let checkpoint = if resume.resume {
-        Some(read_checkpoint(method, search_parameters(searcher)?, out)?)
+        Some(read_checkpoint(method, searcher.params(), out)?)
     } else {
         None
     };
@@ -637,7 +583,7 @@ pub fn optimize(
     };
     // The `lo` fields keep the static LO (or surface) whatever the metric.
     let lo_eval = Evaluator::new(&space, sc.traversal, sc.metric.static_part());
-    let r = sequential::evaluate(lo_eval, sc, &placed);
+    let r = sequential::evaluate(lo_eval, &sc.sequential_sensors(&space)?, &placed);
     let beams: Vec<Beams> = placed
         .iter()
         .map(|s| Beams::new(&sc.sensors[s.index].model))
@@ -663,10 +609,7 @@ pub fn optimize(
         map: sc.map_path.clone(),
         method: method.into(),
         seed: searcher.seed(),
-        parameters: match searcher {
-            Searcher::Ga(p) => SearchParameters::Ga(p.clone()),
-            Searcher::Cmaes(p) => SearchParameters::Cmaes(p.clone()),
-        },
+        parameters: searcher.params(),
         grid: space.dims(),
         voxel_m: space.voxel_m(),
         traversal: sc.traversal.name().into(),
@@ -741,10 +684,7 @@ pub fn optimize(
         &placed,
         &r,
         &beams,
-        match searcher {
-            Searcher::Ga(_) => format!("optimize {} (Kim et al.'s GA)", sc.path.display()),
-            Searcher::Cmaes(_) => format!("optimize {} (CMA-ES)", sc.path.display()),
-        },
+        format!("optimize {} ({})", sc.path.display(), searcher.title()),
         vec![
             format!(
                 "{name} {} of {} voxels ({:.2} %), {} sensors",
@@ -753,34 +693,18 @@ pub fn optimize(
                 percent(r.total, &space),
                 placed.len()
             ),
-            match searcher {
-                Searcher::Ga(p) => format!(
-                    "GA: population {}, {} generations, crossover {}, mutation {}, seed {}; {} poses walked in {:.1} s",
-                    p.population,
-                    p.generations,
-                    p.crossover,
-                    p.mutation,
-                    p.seed,
-                    thousands(evaluations),
-                    elapsed_s
-                ),
-                Searcher::Cmaes(p) => format!(
-                    "CMA-ES: population {}, sigma0 {}, restarts {}, {} evaluations a sensor{}, seed {}; {} poses scored in {:.1} s",
-                    p.population
-                        .map_or("4 + 3 ln n".to_string(), |n| n.to_string()),
-                    p.sigma0,
-                    p.restarts.name(),
-                    thousands(p.evaluations),
-                    joint.as_ref().map_or(String::new(), |j| format!(
-                        ", then joint: LO {} from the sequential {}",
-                        thousands(j.lo),
-                        thousands(j.sequential_lo)
-                    )),
-                    p.seed,
-                    thousands(evaluations),
-                    elapsed_s
-                ),
-            },
+            format!(
+                "{}{}; {} poses {} in {:.1} s",
+                searcher.describe(),
+                joint.as_ref().map_or(String::new(), |j| format!(
+                    ", then joint: LO {} from the sequential {}",
+                    thousands(j.lo),
+                    thousands(j.sequential_lo)
+                )),
+                thousands(evaluations),
+                searcher.counted(),
+                elapsed_s
+            ),
             format!(
                 "map {}, voxel {} m, walk {}",
                 sc.map_path.display(),
@@ -922,8 +846,9 @@ pub fn sweep(
                 seed: s,
                 ..base.clone()
             };
-            let placed = sequential::place(sc, eval, &p, |_, _, _| {})?;
-            let r = sequential::evaluate(eval, sc, &placed);
+            let sensors = sc.sequential_sensors(eval.space)?;
+            let placed = sequential::place(&sensors, eval, &p, |_, _, _| {})?;
+            let r = sequential::evaluate(eval, &sensors, &placed);
             stage.inc("runs");
             Ok((c, m, s, placed, r))
         })

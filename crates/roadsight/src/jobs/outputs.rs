@@ -4,14 +4,17 @@
 //! command line writes (keys sorted, as `serde_json` writes a map), and its JSON Schema, made from
 //! these types, is committed under `schema/` (a test fails when the two differ).
 
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use schemars::JsonSchema;
 use serde::Serialize;
 
+use super::text::thousands;
 use crate::optimize::es::EsParams;
-use crate::optimize::ga::GaParams;
-use crate::optimize::pose_cmaes::{Joint, PoseCmaes};
+
+use crate::optimize::pose_cmaes::Joint;
 use crate::placement::params::PlacementParams;
 use crate::placement::robust::Robustness;
 use crate::sensor::Pose;
@@ -82,12 +85,13 @@ pub struct GaRun {
     pub scenario: PathBuf,
     /// The map file.
     pub map: PathBuf,
-    /// `"ga"` or `"cmaes"`.
+    /// The pose solver's name (`"ga"`, `"cmaes"`, ...: its registry name).
     pub method: String,
     /// The search's seed.
     pub seed: u64,
-    /// The GA's or CMA-ES's parameters.
-    pub parameters: SearchParameters,
+    /// The solver's parameters, as its `[optimize]` keys name them (`method` tells whose:
+    /// the GA's `population`, `generations`, ...; CMA-ES's `evaluations`, `sigma0`, ...).
+    pub parameters: serde_json::Value,
     /// Voxels along x, y, z.
     pub grid: [usize; 3],
     /// The voxel edge, metres.
@@ -118,7 +122,7 @@ pub struct GaRun {
     /// The road users and what the placement sees of them, when the scenario has `[traffic]`
     /// (its `metric` may be `road_users_seen` or `traffic_entropy`; `lo` stays the static LO).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub traffic: Option<super::traffic::TrafficResult>,
+    pub traffic: Option<TrafficResult>,
     /// Seconds the run took.
     pub elapsed_s: f64,
 }
@@ -176,16 +180,6 @@ pub struct SearchSection {
     pub bits: u32,
     /// The step between neighbouring values, metres or degrees (0 for CMA-ES: continuous).
     pub resolution: f64,
-}
-
-/// The parameters of the search behind a [`GaRun`].
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-#[serde(untagged)]
-pub enum SearchParameters {
-    /// Kim et al.'s GA.
-    Ga(GaParams),
-    /// CMA-ES.
-    Cmaes(PoseCmaes),
 }
 
 /// `result.json` of `roadsight optimize` with AutoSCOOP's evolution strategy.
@@ -338,7 +332,7 @@ pub struct LoPlacementRun {
     /// With `metric = "road_users_seen"` or `"traffic_entropy"` the values above (`lo`,
     /// `discrete_lo`, the bounds) are in the metric's units: pairs seen, or millibits.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub traffic: Option<super::traffic::TrafficResult>,
+    pub traffic: Option<TrafficResult>,
 }
 
 /// A sensor of [`LoPlacementRun`].
@@ -495,7 +489,7 @@ pub struct EvaluateRun {
     pub sensors: Vec<EvaluatedSensor>,
     /// The road users and what the sensors see of them, when the scenario has `[traffic]`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub traffic: Option<super::traffic::TrafficResult>,
+    pub traffic: Option<TrafficResult>,
     /// Milliseconds to read and voxelise the map.
     pub load_ms: f64,
     /// Milliseconds to walk the sensors.
@@ -531,7 +525,7 @@ pub struct EvaluateFile {
     pub sensors: Vec<EvaluateFileSensor>,
     /// The road users and what the sensors see of them, when the scenario has `[traffic]`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub traffic: Option<super::traffic::TrafficResult>,
+    pub traffic: Option<TrafficResult>,
 }
 
 /// One sensor of [`EvaluateFile`].
@@ -920,7 +914,7 @@ pub enum Outcome {
     /// `site ...`, `generate`.
     Written(Written),
     /// `city plan`, `city merge`.
-    City(Box<super::city::CityRun>),
+    City(Box<CityRun>),
 }
 
 /// Writes `rows` as a CSV file at `path` (a header of the field names, then a line per row);
@@ -957,68 +951,139 @@ pub fn to_json_file<T: Serialize>(value: &T) -> crate::Result<String> {
     ))
 }
 
-/// The JSON Schemas of the result files, by file name under `schema/`.
-pub fn schemas() -> Vec<(&'static str, schemars::Schema)> {
-    vec![
-        ("ga-result.schema.json", schemars::schema_for!(GaRun)),
-        ("es-result.schema.json", schemars::schema_for!(EsRun)),
-        (
-            "placement-lo-result.schema.json",
-            schemars::schema_for!(LoPlacementRun),
-        ),
-        (
-            "placement-ground-result.schema.json",
-            schemars::schema_for!(GroundCoverRun),
-        ),
-        ("evaluate.schema.json", schemars::schema_for!(EvaluateRun)),
-        (
-            "evaluate-result.schema.json",
-            schemars::schema_for!(EvaluateFile),
-        ),
-        (
-            "evaluate-poses.schema.json",
-            schemars::schema_for!(PosesRun),
-        ),
-        ("inspect.schema.json", schemars::schema_for!(MapSummary)),
-        (
-            "sensors.schema.json",
-            schemars::schema_for!(Vec<PresetSummary>),
-        ),
-        ("demo.schema.json", schemars::schema_for!(DemoRun)),
-        (
-            "simulate-manifest.schema.json",
-            schemars::schema_for!(super::simulate::SimulateRun),
-        ),
-        (
-            "compare-ground.csv.schema.json",
-            schemars::schema_for!(CompareCoverRow),
-        ),
-        (
-            "compare-lo.csv.schema.json",
-            schemars::schema_for!(CompareLoRow),
-        ),
-        ("sweep.csv.schema.json", schemars::schema_for!(SweepRow)),
-        (
-            "city.schema.json",
-            schemars::schema_for!(super::city::CityRun),
-        ),
-        (
-            "city-plan.schema.json",
-            schemars::schema_for!(super::city::CityPlan),
-        ),
-        (
-            "city-site.schema.json",
-            schemars::schema_for!(super::city::SiteRun),
-        ),
-        (
-            "city.csv.schema.json",
-            schemars::schema_for!(super::city::CityRow),
-        ),
-        ("history.csv.schema.json", schemars::schema_for!(HistoryRow)),
-        (
-            "es-history.csv.schema.json",
-            schemars::schema_for!(EsHistoryRow),
-        ),
-        ("stopped.schema.json", schemars::schema_for!(SoFar)),
-    ]
+/// What a placement sees of the road users (`road_users_seen`'s elements).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct RoadUsers {
+    /// The (frame, road user) pairs inside the space.
+    pub pairs: usize,
+    /// Those seen: at least `min_points` beams of all sensors together end on the box.
+    pub seen: usize,
+    /// `seen / pairs` (0 without pairs).
+    pub seen_fraction: f64,
+    /// Pairs and seen pairs by class.
+    pub by_class: BTreeMap<String, ClassSeen>,
+    /// Seen pairs that beams of two or more sensors reach (each puts a point on the box).
+    pub seen_by_two_or_more: usize,
+    /// Pairs each sensor sees on its own, in sensor order.
+    pub seen_alone: Vec<usize>,
+}
+
+/// One class of [`RoadUsers::by_class`].
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct ClassSeen {
+    /// Its pairs.
+    pub pairs: usize,
+    /// Those seen.
+    pub seen: usize,
+}
+
+/// The `traffic` block of a result: the road users and what the placement makes of them.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct TrafficResult {
+    /// The file the boxes came from.
+    pub source: std::path::PathBuf,
+    /// Frames read.
+    pub frames: usize,
+    /// Boxes wholly outside the space, left out, by class.
+    pub outside_space: BTreeMap<String, usize>,
+    /// `traffic_entropy` of the placement: the entropy (bits) of the voxels its beams traverse
+    /// up to their first static hit.
+    pub traffic_entropy_bits: f64,
+    /// The entropy of every voxel a road user ever occupies: what a placement could reach.
+    pub traffic_entropy_total_bits: f64,
+    /// What the placement sees, frame by frame.
+    pub road_users: RoadUsers,
+    /// Seen and missed pairs per frame, for the report (frame number, pairs, seen).
+    #[serde(skip)]
+    pub per_frame: Vec<(u64, usize, usize)>,
+    /// Whether each (frame, road user) pair is seen, in the scene's order (for the report).
+    #[serde(skip)]
+    pub pair_seen: Vec<bool>,
+}
+
+impl TrafficResult {
+    /// Lines for a terminal.
+    pub fn lines(&self) -> String {
+        let r = &self.road_users;
+        let mut s = format!(
+            "road users: {} of {} (frame, road user) pairs seen ({:.1} %), {} by two or more sensors; {} frames\n",
+            thousands(r.seen),
+            thousands(r.pairs),
+            100.0 * r.seen_fraction,
+            thousands(r.seen_by_two_or_more),
+            self.frames,
+        );
+        for (c, v) in &r.by_class {
+            let _ = writeln!(
+                s,
+                "  {c:<10} {} of {} seen",
+                thousands(v.seen),
+                thousands(v.pairs)
+            );
+        }
+        let _ = writeln!(
+            s,
+            "traffic entropy: {:.1} of {:.1} bits",
+            self.traffic_entropy_bits, self.traffic_entropy_total_bits
+        );
+        let out: usize = self.outside_space.values().sum();
+        if out > 0 {
+            let _ = writeln!(
+                s,
+                "note: {} boxes lay wholly outside the space and were left out ({})",
+                thousands(out),
+                self.outside_space
+                    .iter()
+                    .map(|(c, n)| format!("{n} {c}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+        }
+        s
+    }
+}
+
+/// One row of `city.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct CityRow {
+    /// The junction's id (the site's folder under `sites/`).
+    pub junction: String,
+    /// Its centre's latitude.
+    pub lat: f64,
+    /// Its centre's longitude.
+    pub lon: f64,
+    /// Its traffic signals.
+    pub signals: usize,
+    /// Sensors the city gives it.
+    pub sensors: usize,
+    /// LO of those sensors.
+    pub lo: usize,
+    /// No as many sensors there reach more than this (none for GA and CMA-ES sites).
+    pub bound: Option<f64>,
+    /// The LO each added sensor gains, in order, `;`-separated.
+    pub gains: String,
+}
+
+/// `roadsight city plan` and `city merge`'s result (`DIR/city.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct CityRun {
+    /// The roadsight that wrote it.
+    pub version: String,
+    /// Junctions of the area.
+    pub junctions: usize,
+    /// Sensors in all, if limited.
+    pub budget: Option<usize>,
+    /// Sensors the city places.
+    pub sensors: usize,
+    /// Their cost, with a price.
+    pub cost: Option<f64>,
+    /// The LO of all sites together (each site's sensors count in its own space).
+    pub total_lo: usize,
+    /// No split of the budget among the sites reaches more (the sum of per-site bounds; none
+    /// when a site has no bound: GA, CMA-ES).
+    pub bound: Option<f64>,
+    /// `(bound - total) / bound`.
+    pub gap: Option<f64>,
+    /// One row per site, as in `city.csv`.
+    pub sites: Vec<CityRow>,
 }

@@ -550,9 +550,15 @@ fn traffic_section(
         let mut points: Vec<([f64; 3], [u8; 3])> = Vec::new();
         for (k, (o, beams)) in sensors.iter().enumerate() {
             let pose = &o.pose;
-            let mut bufs = crate::traffic::seen::prepared(space, sc.traversal, beams, pose);
-            let mut scan = super::simulate::Scan::default();
-            super::simulate::scan_frame(boxes, beams, pose, &mut bufs, &mut scan, None, None);
+            let mut bufs = crate::traffic::seen::prepared(
+                space,
+                sc.traversal,
+                crate::raycast::Kernel::from_env(),
+                beams,
+                pose,
+            );
+            let mut scan = crate::simulate::Scan::default();
+            crate::simulate::scan_frame(boxes, beams, pose, &mut bufs, &mut scan, None, None);
             let r = pose.world_from_sensor();
             let colour = SENSOR_COLOURS[k % SENSOR_COLOURS.len()];
             let step = (scan.xyz.len() * sensors.len())

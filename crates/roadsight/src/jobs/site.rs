@@ -406,27 +406,8 @@ pub fn from_mesh(
 
 /// Parses `MINX,MINY,MAXX,MAXY`.
 pub fn parse_bbox(s: &str) -> Result<([f64; 2], [f64; 2])> {
-    let [a, b, c, d] = parse_box(s, "MINX,MINY,MAXX,MAXY in the model's CRS")?;
+    let [a, b, c, d] = crate::geo::parse_corners(s, "MINX,MINY,MAXX,MAXY in the model's CRS")?;
     Ok(([a, b], [c, d]))
-}
-
-/// `--bbox` as four finite numbers, the minima first and below the maxima; `form` says what
-/// they are in the messages.
-///
-/// # Errors
-/// [`Error::Input`] naming `--bbox`, `form` and what was given.
-pub fn parse_box(s: &str, form: &str) -> Result<[f64; 4]> {
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|p| p.trim().parse::<f64>())
-        .collect::<std::result::Result<_, _>>()
-        .map_err(|_| Error::Input(format!("--bbox takes {form}, got `{s}`")))?;
-    match v[..] {
-        [a, b, c, d] if a < c && b < d && v.iter().all(|x| x.is_finite()) => Ok([a, b, c, d]),
-        _ => Err(Error::Input(format!(
-            "--bbox takes {form}, the minima first and below the maxima, got `{s}`"
-        ))),
-    }
 }
 
 /// `roadsight site from-cityjson`.

@@ -3,12 +3,8 @@
 //! which makes the traffic of a site with SUMO.
 
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
-
-use schemars::JsonSchema;
-use serde::Serialize;
 
 use super::text::thousands;
 use super::{Ctx, Outcome, Output, done};
@@ -35,97 +31,7 @@ pub fn load(sc: &Scenario, space: &OccupancySpace) -> Result<Option<TrafficModel
     Ok(Some(TrafficModel::new(space, t, spec)))
 }
 
-/// What a placement sees of the road users (`road_users_seen`'s elements).
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct RoadUsers {
-    /// The (frame, road user) pairs inside the space.
-    pub pairs: usize,
-    /// Those seen: at least `min_points` beams of all sensors together end on the box.
-    pub seen: usize,
-    /// `seen / pairs` (0 without pairs).
-    pub seen_fraction: f64,
-    /// Pairs and seen pairs by class.
-    pub by_class: BTreeMap<String, ClassSeen>,
-    /// Seen pairs that beams of two or more sensors reach (each puts a point on the box).
-    pub seen_by_two_or_more: usize,
-    /// Pairs each sensor sees on its own, in sensor order.
-    pub seen_alone: Vec<usize>,
-}
-
-/// One class of [`RoadUsers::by_class`].
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct ClassSeen {
-    /// Its pairs.
-    pub pairs: usize,
-    /// Those seen.
-    pub seen: usize,
-}
-
-/// The `traffic` block of a result: the road users and what the placement makes of them.
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct TrafficResult {
-    /// The file the boxes came from.
-    pub source: std::path::PathBuf,
-    /// Frames read.
-    pub frames: usize,
-    /// Boxes wholly outside the space, left out, by class.
-    pub outside_space: BTreeMap<String, usize>,
-    /// `traffic_entropy` of the placement: the entropy (bits) of the voxels its beams traverse
-    /// up to their first static hit.
-    pub traffic_entropy_bits: f64,
-    /// The entropy of every voxel a road user ever occupies: what a placement could reach.
-    pub traffic_entropy_total_bits: f64,
-    /// What the placement sees, frame by frame.
-    pub road_users: RoadUsers,
-    /// Seen and missed pairs per frame, for the report (frame number, pairs, seen).
-    #[serde(skip)]
-    pub per_frame: Vec<(u64, usize, usize)>,
-    /// Whether each (frame, road user) pair is seen, in the scene's order (for the report).
-    #[serde(skip)]
-    pub pair_seen: Vec<bool>,
-}
-
-impl TrafficResult {
-    /// Lines for a terminal.
-    pub fn lines(&self) -> String {
-        let r = &self.road_users;
-        let mut s = format!(
-            "road users: {} of {} (frame, road user) pairs seen ({:.1} %), {} by two or more sensors; {} frames\n",
-            thousands(r.seen),
-            thousands(r.pairs),
-            100.0 * r.seen_fraction,
-            thousands(r.seen_by_two_or_more),
-            self.frames,
-        );
-        for (c, v) in &r.by_class {
-            let _ = writeln!(
-                s,
-                "  {c:<10} {} of {} seen",
-                thousands(v.seen),
-                thousands(v.pairs)
-            );
-        }
-        let _ = writeln!(
-            s,
-            "traffic entropy: {:.1} of {:.1} bits",
-            self.traffic_entropy_bits, self.traffic_entropy_total_bits
-        );
-        let out: usize = self.outside_space.values().sum();
-        if out > 0 {
-            let _ = writeln!(
-                s,
-                "note: {} boxes lay wholly outside the space and were left out ({})",
-                thousands(out),
-                self.outside_space
-                    .iter()
-                    .map(|(c, n)| format!("{n} {c}"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            );
-        }
-        s
-    }
-}
+pub use super::outputs::{ClassSeen, RoadUsers, TrafficResult};
 
 /// What `sensors` see of `model`'s road users, and their traffic entropy, their beams walked by
 /// `traversal`; `sc` (the scenario, if any) names the traffic file.

@@ -12,9 +12,10 @@
 //! Metres in the site frame; densities in hits per square metre.
 
 use crate::grid::OccupancySpace;
-use crate::objective::{Beams, Kernel};
+use crate::raycast::Kernel;
 use crate::raycast::Ray;
 use crate::raycast::packet::{self, LANES, Packet};
+use crate::sensor::Beams;
 use crate::sensor::{Pose, rotate};
 use crate::{Error, Result};
 

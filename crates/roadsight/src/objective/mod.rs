@@ -12,17 +12,22 @@ pub mod coverage;
 
 use rayon::prelude::*;
 
+use crate::grid::TileTops;
 use crate::grid::{BitGrid, OccupancySpace};
-use crate::raycast::fan::{self, Fan, FanBuffers};
-use crate::raycast::horizon::{Horizon, TileTops};
+pub use crate::raycast::Kernel;
+use crate::raycast::fan::{self, FanBuffers};
+use crate::raycast::horizon::Horizon;
 use crate::raycast::packet::{self, LANES, Packet};
 use crate::raycast::{self, Ray, Traversal};
-use crate::sensor::{Pose, SensorKind, SensorModel, rotate};
+pub use crate::sensor::Beams;
+use crate::sensor::{Pose, rotate};
 use crate::traffic::TrafficModel;
 use crate::traffic::seen::{self, Scene, SeenBuffers};
 
 /// Which voxels a beam contributes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
+#[cfg_attr(feature = "cli", value(rename_all = "snake_case"))]
 #[serde(rename_all = "snake_case")]
 pub enum Metric {
     /// Every voxel traversed up to and including the first hit (the paper's LO).
@@ -67,83 +72,6 @@ impl Metric {
     /// Whether the beams' traversed voxels (LO's set) are walked, rather than their hits only.
     pub fn walks_paths(self) -> bool {
         self != Metric::Surface
-    }
-}
-
-/// A sensor model prepared for walking: its unit beam directions in the sensor frame and its
-/// ranges.
-#[derive(Debug, Clone)]
-pub struct Beams {
-    /// The model's name.
-    pub name: String,
-    /// Unit directions in the sensor frame, channel-major.
-    pub dirs: Vec<[f64; 3]>,
-    /// Maximum range in metres.
-    pub range_m: f64,
-    /// Minimum range in metres.
-    pub min_range_m: f64,
-    /// The channels and azimuths of a spinning lidar, for the fan walk.
-    pub fan: Option<Fan>,
-}
-
-impl Beams {
-    /// Prepares `model`'s beams.
-    pub fn new(model: &SensorModel) -> Beams {
-        let fan = match (&model.kind, model.azimuths_deg()) {
-            (SensorKind::SpinningLidar { elevations_deg, .. }, Some(az)) => Some(Fan {
-                elevations_rad: elevations_deg.iter().map(|e| e.to_radians()).collect(),
-                azimuths_rad: az.iter().map(|a| a.to_radians()).collect(),
-            }),
-            _ => None,
-        };
-        Beams {
-            name: model.name.clone(),
-            dirs: model.beam_directions(),
-            range_m: model.range_m,
-            min_range_m: model.min_range_m,
-            fan,
-        }
-    }
-}
-
-/// Which implementation walks the beams. Every kernel gives identical results; they differ in
-/// speed only.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Kernel {
-    /// The fastest kernel for the traversal and this CPU: for `exact`, the fan walk for level
-    /// spinning lidars and packets of 8 beams (AVX-512, or AVX2) for the rest where the CPU
-    /// has them, each beam only as far as it can still meet a weighted voxel
-    /// ([`crate::raycast::horizon`]), else the plain walk.
-    #[default]
-    Auto,
-    /// The plain voxel-by-voxel walks of [`raycast::exact`] and [`raycast::bresenham`], one
-    /// beam at a time (the scalar fallback and the oracle).
-    Plain,
-}
-
-impl Kernel {
-    /// The kernel the environment asks for: `ROADSIGHT_KERNEL=plain` forces the plain scalar
-    /// walk (CI runs the tests so too); anything else, or nothing, is [`Kernel::Auto`].
-    pub fn from_env() -> Kernel {
-        match std::env::var("ROADSIGHT_KERNEL").as_deref() {
-            Ok("plain") => Kernel::Plain,
-            _ => Kernel::Auto,
-        }
-    }
-
-    /// What actually runs `traversal` on this CPU: `plain`; `avx512` (the fan walk for level
-    /// spinning lidars, 8-beam AVX-512 packets for the rest); `avx2` (the fan walk's layer
-    /// walk for level spinning lidars, packets of two 4-beam AVX2 halves for the rest); or
-    /// `portable` (the layer walk for level spinning lidars, the plain walk for the rest).
-    pub fn resolved(self, traversal: Traversal) -> &'static str {
-        match (self, traversal) {
-            (_, Traversal::Bresenham) | (Kernel::Plain, _) => "plain",
-            _ => match packet::Isa::best() {
-                packet::Isa::Avx512 => "avx512",
-                packet::Isa::Avx2 => "avx2",
-                packet::Isa::Scalar => "portable",
-            },
-        }
     }
 }
 
@@ -623,7 +551,7 @@ impl<'a> Evaluator<'a> {
         }
         scratch.set.clear();
         self.cover_into(beams, pose, &mut scratch.bufs, &mut scratch.set);
-        let mut out = crate::placement::sets::roaring_of(&scratch.set, Some(&fixed.voxels));
+        let mut out = crate::grid::roaring_of(&scratch.set, Some(&fixed.voxels));
         if let (Metric::TrafficEntropy, Some(t)) = (self.metric, self.traffic) {
             let weighted: roaring::RoaringBitmap = t.weights.voxels.iter().copied().collect();
             out &= weighted;

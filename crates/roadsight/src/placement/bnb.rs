@@ -14,7 +14,7 @@ use std::time::Instant;
 use rayon::prelude::*;
 use roaring::RoaringBitmap;
 
-use super::greedy::Constraints;
+use super::sets::Constraints;
 
 /// What the search found.
 #[derive(Debug, Clone, PartialEq)]

@@ -26,8 +26,7 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 
-use super::greedy::{Constraints, cost_of};
-use super::sets::CoverageSets;
+use super::sets::{Constraints, CoverageSets, cost_of};
 
 /// What the search found.
 #[derive(Debug, Clone, PartialEq)]

@@ -22,7 +22,7 @@ use good_lp::{
     SolverModel, Variable, WithInitialSolution, WithTimeLimit, variable,
 };
 
-use super::greedy::Constraints;
+use super::sets::Constraints;
 use super::sets::CoverageSets;
 use crate::{Error, Result};
 
@@ -422,7 +422,7 @@ pub fn max_coverage(
         }
     }
     Ok(Exact {
-        cost: super::greedy::cost_of(cons, &chosen),
+        cost: super::sets::cost_of(cons, &chosen),
         chosen,
         value,
         bound: best_bound.max(value as f64),
@@ -456,7 +456,7 @@ pub fn min_cost(
     }
     let started = Instant::now();
     let sense = Sense::MinCost { goal };
-    let cost = |c: &[usize]| super::greedy::cost_of(cons, c);
+    let cost = |c: &[usize]| super::sets::cost_of(cons, c);
     let (mut chosen, optimal, proved) =
         match run(sets, cons, sense, solver, true, time_limit_s, warm) {
             Ok(o) => (chosen_of(&o.values), o.optimal, o.bound),
@@ -508,7 +508,7 @@ fn feasible(cons: &Constraints, chosen: &[usize]) -> bool {
         .all(|(n, cap)| n <= cap)
         && cons
             .budget
-            .is_none_or(|b| super::greedy::cost_of(cons, chosen) <= b + 1e-9 * b.abs().max(1.0))
+            .is_none_or(|b| super::sets::cost_of(cons, chosen) <= b + 1e-9 * b.abs().max(1.0))
 }
 
 /// The LP relaxation's covered weight at fractional `x`: each element counts

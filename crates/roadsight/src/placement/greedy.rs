@@ -18,118 +18,8 @@ use std::collections::BinaryHeap;
 use rayon::prelude::*;
 
 use super::sets::CoverageSets;
+pub use super::sets::{Constraints, cost_of};
 use crate::{Error, Result};
-
-/// What a selection may hold.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Constraints {
-    /// The group (sensor model entry) of each candidate.
-    pub group: Vec<usize>,
-    /// At most this many candidates of each group.
-    pub max_per_group: Vec<usize>,
-    /// The price of each candidate.
-    pub cost: Vec<f64>,
-    /// At most this much in all, if set.
-    pub budget: Option<f64>,
-}
-
-impl Constraints {
-    /// Choose at most `k` of `n` candidates of one group, each of cost 1.
-    pub fn cardinality(n: usize, k: usize) -> Constraints {
-        Constraints {
-            group: vec![0; n],
-            max_per_group: vec![k],
-            cost: vec![1.0; n],
-            budget: None,
-        }
-    }
-
-    /// Checks that the constraints describe `n` candidates.
-    ///
-    /// # Errors
-    /// [`Error::InvalidField`] for lengths that differ, a group without a cap, or a negative or
-    /// non-finite cost or budget.
-    pub fn validate(&self, n: usize) -> Result<()> {
-        if self.group.len() != n || self.cost.len() != n {
-            return Err(Error::field(
-                "candidates",
-                format!(
-                    "{n} candidates but {} groups and {} costs",
-                    self.group.len(),
-                    self.cost.len()
-                ),
-            ));
-        }
-        if self.group.iter().any(|&g| g >= self.max_per_group.len()) {
-            return Err(Error::field(
-                "candidates",
-                "a candidate's group has no count",
-            ));
-        }
-        if self.cost.iter().any(|c| !(c.is_finite() && *c >= 0.0)) {
-            return Err(Error::field(
-                "sensors.price",
-                "prices must be finite and not negative",
-            ));
-        }
-        if let Some(b) = self.budget
-            && !(b.is_finite() && b >= 0.0)
-        {
-            return Err(Error::field(
-                "optimize.budget",
-                "must be a finite, non-negative number",
-            ));
-        }
-        Ok(())
-    }
-
-    /// Whether `c` may join a selection with `counts` per group that spent `spent`.
-    fn fits(&self, counts: &[usize], spent: f64, c: usize) -> bool {
-        counts[self.group[c]] < self.max_per_group[self.group[c]]
-            && self
-                .budget
-                .is_none_or(|b| spent + self.cost[c] <= b + 1e-9 * b.abs().max(1.0))
-    }
-
-    /// The largest sum of `gains` a feasible selection could collect (see the module docs).
-    pub fn gain_bound(&self, gains: &[u64]) -> f64 {
-        let mut per_group: Vec<Vec<u64>> = vec![Vec::new(); self.max_per_group.len()];
-        for (c, &g) in gains.iter().enumerate() {
-            per_group[self.group[c]].push(g);
-        }
-        let mut by_groups = 0.0;
-        for (g, mut v) in per_group.into_iter().enumerate() {
-            v.sort_unstable_by(|a, b| b.cmp(a));
-            by_groups += v.iter().take(self.max_per_group[g]).sum::<u64>() as f64;
-        }
-        let Some(budget) = self.budget else {
-            return by_groups;
-        };
-        let mut items: Vec<(f64, f64)> = gains
-            .iter()
-            .zip(&self.cost)
-            .filter(|(g, _)| **g > 0)
-            .map(|(&g, &c)| (g as f64, c))
-            .collect();
-        // Free candidates first, then by gain per cost.
-        items.sort_by(|a, b| {
-            let ra = if a.1 > 0.0 { a.0 / a.1 } else { f64::INFINITY };
-            let rb = if b.1 > 0.0 { b.0 / b.1 } else { f64::INFINITY };
-            rb.total_cmp(&ra)
-        });
-        let (mut left, mut knapsack) = (budget, 0.0);
-        for (g, c) in items {
-            if c <= left {
-                knapsack += g;
-                left -= c;
-            } else {
-                knapsack += g * left / c;
-                break;
-            }
-        }
-        by_groups.min(knapsack)
-    }
-}
 
 /// A selection and how good it is.
 #[derive(Debug, Clone, PartialEq)]
@@ -680,9 +570,4 @@ pub fn cover_dual_bound(
         return 0.0;
     }
     super::cover_bnb::dual_bound(sets, cons, goal, upper, iterations)
-}
-
-/// The cost of a selection.
-pub fn cost_of(cons: &Constraints, chosen: &[usize]) -> f64 {
-    chosen.iter().map(|&c| cons.cost[c]).sum()
 }

@@ -34,14 +34,7 @@ const TRANSPOSE_HEIGHT: usize = 32;
 /// (BENCHMARKS.md).
 pub const MAX_SIMD_CHANNELS: usize = 64;
 
-/// The beams of a spinning lidar as channels and azimuths.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Fan {
-    /// Channel elevations in radians.
-    pub elevations_rad: Vec<f64>,
-    /// Azimuths in radians, in the sensor frame.
-    pub azimuths_rad: Vec<f64>,
-}
+pub use crate::sensor::Fan;
 
 /// Reused buffers of the fan walk.
 #[derive(Debug, Clone, Default)]

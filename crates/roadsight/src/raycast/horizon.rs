@@ -17,10 +17,7 @@
 //! rounding could matter, so the bound only errs towards walking more). A beam is walked up to
 //! that distance, or not at all when no tile qualifies.
 
-use crate::grid::OccupancySpace;
-
-/// Columns per tile edge.
-pub const TILE: usize = 4;
+use crate::grid::{TILE, TileTops};
 
 /// Direction bins around the circle (of the "diamond angle", a monotone stand-in for the angle
 /// that needs no trigonometry).
@@ -28,35 +25,6 @@ pub const ANGLE_BINS: usize = 360;
 
 /// Slope bins over `[-1, 1)` (steeper beams share the end bins).
 pub const SLOPE_BINS: usize = 128;
-
-/// The highest weighted layer of each tile of a space (`-1` where the tile has none).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct TileTops {
-    /// Tiles along x and y.
-    pub dims: [usize; 2],
-    /// `tops[ty * dims[0] + tx]`.
-    pub tops: Vec<i32>,
-}
-
-impl TileTops {
-    /// The tiles of `space`.
-    pub fn new(space: &OccupancySpace) -> TileTops {
-        let dims = TileTops::dims_of(space);
-        let mut tops = vec![-1i32; dims[0] * dims[1]];
-        for i in space.weights().ones() {
-            let [x, y, k] = space.voxel(i);
-            let t = &mut tops[(y / TILE) * dims[0] + x / TILE];
-            *t = (*t).max(k as i32);
-        }
-        TileTops { dims, tops }
-    }
-
-    /// The tiles along x and y of `space`, without reading its voxels.
-    pub fn dims_of(space: &OccupancySpace) -> [usize; 2] {
-        let [w, d, _] = space.dims();
-        [w.div_ceil(TILE), d.div_ceil(TILE)]
-    }
-}
 
 /// The table of one sensor position; reused from pose to pose.
 #[derive(Debug, Clone, Default)]
@@ -216,7 +184,7 @@ mod tests {
     use rand::{RngExt, SeedableRng};
 
     use super::*;
-    use crate::grid::SpaceSpec;
+    use crate::grid::{OccupancySpace, SpaceSpec};
     use crate::raycast::{Ray, exact};
 
     /// A beam cut at the limit walks to the same hit (or the same miss) as the whole beam, and

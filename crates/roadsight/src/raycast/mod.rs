@@ -22,6 +22,8 @@ use crate::grid::OccupancySpace;
 
 /// Which voxels a beam traverses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
+#[cfg_attr(feature = "cli", value(rename_all = "snake_case"))]
 #[serde(rename_all = "snake_case")]
 pub enum Traversal {
     /// Every voxel the segment passes through (Amanatides & Woo).
@@ -98,6 +100,51 @@ pub(crate) fn clamped_voxel(p: [f64; 3], dims: [usize; 3]) -> [usize; 3] {
         };
     }
     v
+}
+
+/// Which implementation walks the beams. Every kernel gives identical results; they differ in
+/// speed only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Kernel {
+    /// The fastest kernel for the traversal and this CPU: for `exact`, the fan walk for level
+    /// spinning lidars and packets of 8 beams (AVX-512, or AVX2) for the rest where the CPU
+    /// has them, each beam only as far as it can still meet a weighted voxel
+    /// ([`crate::raycast::horizon`]), else the plain walk.
+    #[default]
+    Auto,
+    /// The plain voxel-by-voxel walks of [`exact`] and [`bresenham`], one
+    /// beam at a time (the scalar fallback and the oracle).
+    Plain,
+}
+
+impl Kernel {
+    /// The kernel the environment asks for: `ROADSIGHT_KERNEL=plain` forces the plain scalar
+    /// walk (CI runs the tests so too); anything else, or nothing, is [`Kernel::Auto`].
+    ///
+    /// Read once per process, so that every part (the Evaluator, ground coverage, simulated
+    /// scans, the report) walks with the same kernel.
+    pub fn from_env() -> Kernel {
+        static KERNEL: std::sync::OnceLock<Kernel> = std::sync::OnceLock::new();
+        *KERNEL.get_or_init(|| match std::env::var("ROADSIGHT_KERNEL").as_deref() {
+            Ok("plain") => Kernel::Plain,
+            _ => Kernel::Auto,
+        })
+    }
+
+    /// What actually runs `traversal` on this CPU: `plain`; `avx512` (the fan walk for level
+    /// spinning lidars, 8-beam AVX-512 packets for the rest); `avx2` (the fan walk's layer
+    /// walk for level spinning lidars, packets of two 4-beam AVX2 halves for the rest); or
+    /// `portable` (the layer walk for level spinning lidars, the plain walk for the rest).
+    pub fn resolved(self, traversal: Traversal) -> &'static str {
+        match (self, traversal) {
+            (_, Traversal::Bresenham) | (Kernel::Plain, _) => "plain",
+            _ => match packet::Isa::best() {
+                packet::Isa::Avx512 => "avx512",
+                packet::Isa::Avx2 => "avx2",
+                packet::Isa::Scalar => "portable",
+            },
+        }
+    }
 }
 
 /// Whether the SIMD kernels may run: `ROADSIGHT_NO_SIMD` is not set. Read once per process, so

@@ -23,9 +23,11 @@ use serde::Deserialize;
 
 use crate::{Error, Result};
 
+mod beams;
 mod pose;
 mod presets;
 
+pub use beams::{Beams, Fan};
 pub use pose::Pose;
 pub(crate) use pose::rotate;
 pub use presets::{PRESET_NAMES, preset, presets};

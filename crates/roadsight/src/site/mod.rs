@@ -29,7 +29,6 @@
 //! voxel a surface crosses holds a point.
 
 pub mod cityjson;
-pub mod gltf;
 pub mod mesh;
 pub mod osm;
 pub mod preview;

@@ -13,10 +13,9 @@
 
 use super::{Class, Traffic};
 use crate::grid::OccupancySpace;
-use crate::objective::{Beams, Kernel};
 use crate::raycast::packet::{self, LANES, Packet};
-use crate::raycast::{self, Ray, Traversal};
-use crate::sensor::{Pose, rotate};
+use crate::raycast::{self, Kernel, Ray, Traversal};
+use crate::sensor::{Beams, Pose, rotate};
 
 /// The road users of a scenario prepared for scoring: every (frame, road user) pair numbered in
 /// frame order, with the points it needs to be seen.
@@ -188,15 +187,18 @@ pub fn prepare(
     bufs.touched.clear();
 }
 
-/// New buffers [`prepare`]d for one sensor at `pose` (the fastest kernel of `traversal`).
+/// New buffers [`prepare`]d for one sensor at `pose`, walked by `kernel` (the caller's, as
+/// [`Kernel::from_env`] resolves it: `ROADSIGHT_KERNEL=plain` reaches simulated scans and the
+/// report's traffic view too).
 pub fn prepared(
     space: &OccupancySpace,
     traversal: Traversal,
+    kernel: Kernel,
     beams: &Beams,
     pose: &Pose,
 ) -> SeenBuffers {
     let mut bufs = SeenBuffers::default();
-    prepare(space, traversal, Kernel::Auto, beams, pose, &mut bufs);
+    prepare(space, traversal, kernel, beams, pose, &mut bufs);
     bufs
 }
 

@@ -4,7 +4,6 @@
 use roadsight::jobs::optimize::{Resume, optimize, params};
 use roadsight::jobs::{Ctx, Outcome, Output, Silent};
 use roadsight::optimize::ga::TwoOpt;
-use roadsight::optimize::sequential::Searcher;
 use roadsight::scenario::Scenario;
 
 fn scenario() -> Scenario {
@@ -31,7 +30,7 @@ fn a_stopped_ga_hands_back_its_best_answer_so_far_and_a_finished_one_its_result(
     };
     let Output::Stopped {
         so_far, cancelled, ..
-    } = optimize(&sc, dir.path(), &Searcher::Ga(p.clone()), &stop, &ctx).unwrap()
+    } = optimize(&sc, dir.path(), &p, &stop, &ctx).unwrap()
     else {
         panic!("stop_after 2 ran to the end");
     };
@@ -46,7 +45,7 @@ fn a_stopped_ga_hands_back_its_best_answer_so_far_and_a_finished_one_its_result(
         resume: true,
         stop_after: None,
     };
-    let out = optimize(&sc, dir.path(), &Searcher::Ga(p.clone()), &go_on, &ctx).unwrap();
+    let out = optimize(&sc, dir.path(), &p, &go_on, &ctx).unwrap();
     let Some(Outcome::Ga(run)) = out.result() else {
         panic!("{out:?}");
     };

@@ -8,6 +8,7 @@ mod fuzz_corpus;
 mod ga;
 mod jobs;
 mod known_answers;
+mod layers;
 mod oracle;
 mod placement;
 mod properties;

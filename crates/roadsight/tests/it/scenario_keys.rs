@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use roadsight::plan::{OBJECTIVE_KEYS, OPTIMIZE_KEYS};
+use roadsight::plan::{OBJECTIVE_KEYS, optimize_keys};
 use roadsight::scenario::Scenario;
 
 const BASE: &str = r#"
@@ -110,7 +110,7 @@ fn tables() -> Vec<(&'static str, Vec<&'static str>)> {
         ("target_areas", vec!["polygon", "geojson"]),
         ("sensor_areas", vec!["polygon", "geojson"]),
         ("objective", OBJECTIVE_KEYS.to_vec()),
-        ("optimize", OPTIMIZE_KEYS.to_vec()),
+        ("optimize", optimize_keys().to_vec()),
     ]
 }
 

@@ -8,7 +8,7 @@ use std::path::Path;
 fn the_committed_schemas_are_the_result_types() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../schema");
     let update = std::env::var_os("ROADSIGHT_UPDATE_SCHEMA").is_some();
-    for (name, schema) in roadsight::jobs::outputs::schemas() {
+    for (name, schema) in roadsight::jobs::schema::schemas() {
         let made = format!("{}\n", serde_json::to_string_pretty(&schema).unwrap());
         let path = dir.join(name);
         if update {

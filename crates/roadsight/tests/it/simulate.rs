@@ -6,7 +6,7 @@ use std::path::Path;
 use roadsight::jobs::simulate::{Layout, Noise, Scan, SimulateOpts, scan_frame, simulate};
 use roadsight::jobs::{Ctx, Silent};
 use roadsight::objective::{Beams, Evaluator, Metric};
-use roadsight::raycast::Traversal;
+use roadsight::raycast::{Kernel, Traversal};
 use roadsight::scenario::Scenario;
 use roadsight::sensor::preset;
 use roadsight::traffic::seen::{self, SeenBuffers};
@@ -151,7 +151,7 @@ fn a_car_hidden_by_a_truck_has_no_points() -> roadsight::Result<()> {
     let beams = Beams::new(&preset("pandar40p")?);
     let traffic = super::traffic::hidden_car();
     let pose = super::traffic::REFERENCE;
-    let mut bufs = seen::prepared(&space, Traversal::Exact, &beams, &pose);
+    let mut bufs = seen::prepared(&space, Traversal::Exact, Kernel::Auto, &beams, &pose);
     let mut scan = Scan::default();
     let car = |scan: &Scan| scan.label.iter().filter(|&&l| l == 1).count();
     scan_frame(
@@ -195,7 +195,7 @@ fn noise_and_dropout_are_seeded_and_of_the_models_size() -> roadsight::Result<()
     let beams = Beams::new(&model);
     let pose = super::traffic::REFERENCE;
     let boxes = &super::traffic::hidden_car().frames[1].boxes;
-    let mut bufs = seen::prepared(&space, Traversal::Exact, &beams, &pose);
+    let mut bufs = seen::prepared(&space, Traversal::Exact, Kernel::Auto, &beams, &pose);
     let scan = |noise: Option<Noise>, bufs: &mut SeenBuffers| {
         let mut s = Scan::default();
         let mut noise = noise;

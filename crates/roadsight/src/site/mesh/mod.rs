@@ -3,6 +3,8 @@
 //! (so a mesh and its sampled cloud give the same weighted voxels), and the interior of a
 //! closed mesh filled by ray parity along each voxel column.
 
+pub mod gltf;
+
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -20,7 +22,7 @@ pub struct Mesh {
 
 /// Reads a mesh by its extension: `.obj`, `.ply` (faces), `.gltf` or `.glb`. OBJ and PLY are
 /// taken in the site's metres with z up, as written; glTF is y-up and turned z-up (see
-/// [`super::gltf`]).
+/// [`gltf`]).
 ///
 /// # Errors
 /// [`Error::Parse`] for another extension, and as each reader.
@@ -33,7 +35,7 @@ pub fn read_mesh(path: &Path) -> Result<Mesh> {
     match ext.as_str() {
         "obj" => read_obj(path),
         "ply" => read_ply(path),
-        "gltf" | "glb" => super::gltf::read_gltf(path),
+        "gltf" | "glb" => gltf::read_gltf(path),
         _ => Err(Error::parse(
             path,
             None,

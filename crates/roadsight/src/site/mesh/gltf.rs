@@ -10,7 +10,7 @@ use std::path::Path;
 
 use base64::Engine as _;
 
-use super::mesh::Mesh;
+use super::Mesh;
 use crate::{Error, Result};
 
 type Mat4 = [[f64; 4]; 4];

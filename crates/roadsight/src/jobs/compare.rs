@@ -1,0 +1,993 @@
+//! `roadsight compare`: every method on one scenario over seeds, in one table (LO: the GA,
+//! CMA-ES, greedy, exact and auto; ground coverage: AutoSCOOP's ES, greedy and exact cover),
+//! journalled so that an interrupted compare resumes.
+
+use std::path::Path;
+use std::time::Instant;
+
+use crate::grid::OccupancySpace;
+use crate::objective::{Beams, Evaluator, Metric};
+use crate::optimize::es::EsParams;
+use crate::placement::Method;
+use crate::placement::params::PlacementParams;
+use crate::scenario::Scenario;
+use crate::sensor::Pose;
+use crate::{Error, Result};
+use serde_json::json;
+
+use super::evaluate::{load, percent};
+use super::journal::Journal;
+use super::outputs::{CompareCoverRow, CompareLoRow, CompareRun, Outcome, round_to, write_csv};
+use super::text::{Table, thousands};
+use super::{Ctx, Output, Stage, done};
+
+use super::placement::*;
+
+/// `roadsight compare` for a ground-coverage scenario: AutoSCOOP's evolution strategy, greedy
+/// cover and the exact minimum cover over seeds, in one table. `--population` and
+/// `--generations` set the ES's mu and its epochs per sensor.
+fn compare_ground(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    out: &Path,
+    opts: &CompareOpts,
+    (run_es, methods): (bool, Vec<Method>),
+    mut journal: Journal,
+    ctx: &Ctx<'_>,
+) -> Result<Output> {
+    let limit = ctx.limit_bytes;
+    let CompareOpts {
+        population,
+        generations,
+        seeds,
+        ga_seeds,
+        ..
+    } = *opts;
+    let mut es = sc.plan.es.clone();
+    if let Some(mu) = population {
+        if mu == 0 {
+            return Err(Error::Input("--population must be at least 1".into()));
+        }
+        es.mu = mu;
+        es.lambda = es.lambda.min(mu);
+    }
+    if let Some(e) = generations {
+        if e == 0 {
+            return Err(Error::Input("--generations must be at least 1".into()));
+        }
+        es.max_epochs = e;
+    }
+    let model = sc
+        .sensors
+        .iter()
+        .find(|s| s.pose.is_none())
+        .map(|s| s.model.clone())
+        .ok_or_else(|| {
+            Error::Input("give the model to add as [[sensors]] model = \"...\"".into())
+        })?;
+    let cell_m = sc.plan.cell_m;
+    // Per seed: sensors, coverage, masts, poses cast, seconds, (lower bound, proven minimal).
+    type Run = (usize, f64, usize, usize, f64, Option<(f64, bool)>);
+    let mut rows: Vec<(String, Vec<Run>)> = Vec::new();
+    let pb = Stage::new(
+        ctx.observer,
+        "compare",
+        Some(if run_es { ga_seeds } else { 0 } + methods.len() as u64 * seeds),
+    );
+    let mut es_runs = Vec::new();
+    for s in (1..=ga_seeds).filter(|_| run_es) {
+        let name = format!("es seed {s}");
+        if let Some(run) = journal.get::<Run>(&name) {
+            es_runs.push(run);
+            pb.inc("");
+            continue;
+        }
+        let started = Instant::now();
+        let p = EsParams {
+            seed: s,
+            ..es.clone()
+        };
+        let r = super::optimize::run_autoscoop(sc, space, &p, cell_m, &model, |_, _| {})?;
+        let cast: usize = r.sensors.iter().map(|x| p.walked(x.epochs)).sum();
+        let run: Run = (
+            r.sensors.len(),
+            r.coverage,
+            r.masts.len(),
+            cast,
+            started.elapsed().as_secs_f64(),
+            None,
+        );
+        journal.put(&name, &run)?;
+        es_runs.push(run);
+        pb.inc("");
+    }
+    if run_es {
+        rows.push((format!("ES mu={} lambda={}", es.mu, es.lambda), es_runs));
+    }
+    let base = PlacementParams {
+        memory_limit_bytes: limit,
+        ..sc.plan.placement.clone()
+    };
+    let params = |s: u64| PlacementParams {
+        seed: s,
+        ..base.clone()
+    };
+    // The fewest sensors (then the most coverage) of a run, its method and seed, and its plan
+    // unless an earlier, interrupted comparison recorded it (it is then run again for the
+    // report: seeded, the same).
+    let mut best: Option<(Run, Method, u64, Option<GroundPlan>)> = None;
+    for &method in &methods {
+        let mut runs = Vec::new();
+        for s in 1..=seeds {
+            let name = format!("{} seed {s}", method_name(method));
+            let (run, plan) = match journal.get::<Run>(&name) {
+                Some(run) => (run, None),
+                None => {
+                    let g = ground_plan(sc, space, method, &params(s), &super::Silent)?;
+                    let run: Run = (
+                        g.chosen.len(),
+                        g.plan.value as f64 / g.target.max(1) as f64,
+                        g.masts.len(),
+                        g.candidates,
+                        g.seconds,
+                        Some((g.plan.bound, g.plan.optimal)),
+                    );
+                    journal.put(&name, &run)?;
+                    (run, Some(g))
+                }
+            };
+            let better = best
+                .as_ref()
+                .is_none_or(|b| run.0 < b.0.0 || (run.0 == b.0.0 && run.1 > b.0.1));
+            if better {
+                best = Some((run, method, s, plan));
+            }
+            runs.push(run);
+            pb.inc("");
+        }
+        rows.push((method_name(method).to_string(), runs));
+    }
+    pb.finish();
+    // A comparison resumed after it finished has its report already: not run again.
+    let reported = journal.report_is_current(&out.join("report.html"));
+    let best = match best {
+        Some((_, _, _, None)) if reported => None,
+        Some((_, method, s, None)) => Some((
+            ground_plan(sc, space, method, &params(s), &super::Silent)?,
+            method_name(method),
+            s,
+        )),
+        Some((_, method, s, Some(g))) => Some((g, method_name(method), s)),
+        None => None,
+    };
+    let heads = [
+        "method",
+        "runs",
+        "fewest sensors",
+        "mean sensors",
+        "most sensors",
+        "lowest coverage %",
+        "mean masts",
+        "poses cast",
+        "time s",
+        "proven minimal",
+    ];
+    let mut t = Table::new(&heads);
+    let mut md = format!(
+        "| {} |\n|{}\n",
+        heads.join(" | "),
+        " --- |".repeat(heads.len())
+    );
+    let mut csv: Vec<CompareCoverRow> = Vec::new();
+    for (name, runs) in &rows {
+        let n = runs.len() as f64;
+        let fewest = runs.iter().map(|r| r.0).min().unwrap_or(0);
+        let most = runs.iter().map(|r| r.0).max().unwrap_or(0);
+        let mean = runs.iter().map(|r| r.0 as f64).sum::<f64>() / n;
+        let low = runs.iter().map(|r| r.1).fold(f64::INFINITY, f64::min);
+        let masts = runs.iter().map(|r| r.2 as f64).sum::<f64>() / n;
+        let cast = runs.iter().map(|r| r.3 as f64).sum::<f64>() / n;
+        let secs = runs.iter().map(|r| r.4).sum::<f64>() / n;
+        let proven = runs.iter().filter(|r| r.5.is_some_and(|b| b.1)).count();
+        let cells = vec![
+            name.clone(),
+            runs.len().to_string(),
+            fewest.to_string(),
+            format!("{mean:.1}"),
+            most.to_string(),
+            format!("{:.2}", 100.0 * low),
+            format!("{masts:.1}"),
+            thousands(cast.round() as usize),
+            format!("{secs:.1}"),
+            if runs.iter().any(|r| r.5.is_some()) {
+                format!("{proven} of {}", runs.len())
+            } else {
+                "-".into()
+            },
+        ];
+        md += &format!("| {} |\n", cells.join(" | "));
+        t.row(cells);
+        csv.extend(runs.iter().enumerate().map(|(k, r)| CompareCoverRow {
+            method: name.clone(),
+            seed: k as u64 + 1,
+            sensors: r.0,
+            coverage: round_to(r.1, 6),
+            masts: r.2,
+            poses_cast: r.3,
+            seconds: round_to(r.4, 3),
+            lower_bound: r.5.map(|b| b.0),
+            proven_minimal: r.5.map(|b| b.1),
+        }));
+    }
+    let note = format!(
+        "ES: mu {}, lambda {}, at most {} epochs per sensor, goal {:.0} %, seeds 1..={ga_seeds}; greedy and exact: the [optimize] lattice over the sensor areas shifted by each seed, every candidate cast once, within [optimize] time_limit_s. Proven minimal: runs whose count equals the lower bound over their own candidates (see compare.csv for the bounds).\n",
+        es.mu,
+        es.lambda,
+        es.max_epochs,
+        100.0 * es.goal
+    );
+    write_csv(&out.join("compare.csv"), &csv)?;
+    crate::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
+    let mut said = String::new();
+    if let Some((g, how, seed)) = &best {
+        let beams: Vec<Beams> = g
+            .models
+            .iter()
+            .map(|m| super::report::beams_of(sc, m))
+            .collect::<Result<_>>()?;
+        let mut rep = ground_report(
+            sc,
+            &g.chosen,
+            &g.models,
+            &g.per,
+            &g.mast_of,
+            g.cell_m,
+            &beams,
+            format!("compare {}", sc.path.display()),
+            vec![format!(
+                "the fewest sensors of greedy and exact below: {how}, seed {seed}, {} sensors on {} masts",
+                g.chosen.len(),
+                g.masts.len()
+            )],
+        );
+        rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
+        said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
+        journal.reported(&out.join("report.html"))?;
+    } else if reported {
+        said = finished_report(out);
+    }
+    let summary = format!(
+        "{}\n{note}wrote {} and {}\n{said}",
+        t.render(),
+        out.join("compare.md").display(),
+        out.join("compare.csv").display()
+    );
+    done(&summary, Outcome::Compare(CompareRun::Cover(csv)))
+}
+
+/// What `roadsight compare` runs.
+pub struct CompareOpts {
+    /// Overrides the GA's population (the ES's mu).
+    pub population: Option<usize>,
+    /// Overrides the GA's generations (the ES's epochs per sensor).
+    pub generations: Option<usize>,
+    /// Seeds of greedy and exact.
+    pub seeds: u64,
+    /// Seeds per GA setting, or of the ES.
+    pub ga_seeds: u64,
+    /// The methods to run (`--methods`); none named: all.
+    pub methods: Vec<String>,
+    /// Poses greedy and exact may walk per run, instead of the GA's mean (`--budget`).
+    pub budget: Option<usize>,
+    /// Take the runs an interrupted comparison recorded in the output folder.
+    pub resume: bool,
+}
+
+impl CompareOpts {
+    /// The journal of this comparison's finished runs (see [`Journal`]): what the flags that
+    /// change a run's result are, checked when it resumes.
+    fn journal(&self, sc: &Scenario, out: &Path, ctx: &Ctx<'_>) -> Result<Journal> {
+        let flags = json!({
+            "population": self.population,
+            "generations": self.generations,
+            "seeds": self.seeds,
+            "ga_seeds": self.ga_seeds,
+            "methods": self.methods,
+            "budget": self.budget,
+        });
+        let journal = Journal::open(out, &sc.path, flags, self.resume)?;
+        if self.resume {
+            ctx.observer.note(&format!(
+                "roadsight: resuming the comparison in {}: {} runs already done",
+                out.display(),
+                journal.len()
+            ));
+        }
+        Ok(journal)
+    }
+
+    /// Whether the search method (`ga` or `es`, named `search`) runs, and which of greedy and
+    /// exact do, in that order.
+    fn pick(&self, search: &str) -> Result<(bool, Vec<Method>)> {
+        if self.methods.is_empty() {
+            return Ok((true, vec![Method::Greedy, Method::Exact]));
+        }
+        let lo = search == "ga";
+        let names = if lo {
+            format!(
+                "{}, joint, greedy or exact",
+                crate::optimize::registry::names().join(", ")
+            )
+        } else {
+            "es, greedy or exact".to_string()
+        };
+        let mut run_search = false;
+        let mut picked = Vec::new();
+        for m in &self.methods {
+            match m.trim() {
+                s if s == search => run_search = true,
+                "greedy" => picked.push(Method::Greedy),
+                "exact" => picked.push(Method::Exact),
+                "cmaes" | "joint" if lo => {}
+                n if lo && crate::optimize::registry::find(n).is_some() => {}
+                other => {
+                    return Err(Error::Input(format!(
+                        "--methods: `{other}` is not a method of this comparison; use {names}, separated by commas"
+                    )));
+                }
+            }
+        }
+        let other_solvers = crate::optimize::registry::SOLVERS
+            .iter()
+            .any(|e| !matches!(e.name, "ga" | "cmaes") && self.runs(e.name));
+        if !run_search
+            && picked.is_empty()
+            && self.pose_searches() == (false, false)
+            && !(lo && other_solvers)
+        {
+            return Err(Error::Input(format!(
+                "--methods: name at least one of {names}"
+            )));
+        }
+        let methods = [Method::Greedy, Method::Exact]
+            .into_iter()
+            .filter(|m| picked.contains(m))
+            .collect();
+        Ok((run_search, methods))
+    }
+}
+
+impl CompareOpts {
+    /// Whether CMA-ES (sequential) and CMA-ES with the joint stage run: both when `--methods`
+    /// names none.
+    fn pose_searches(&self) -> (bool, bool) {
+        if self.methods.is_empty() {
+            return (true, true);
+        }
+        (self.runs("cmaes"), self.runs("joint"))
+    }
+
+    /// Whether the method `name` runs: every method when `--methods` names none.
+    fn runs(&self, name: &str) -> bool {
+        self.methods.is_empty() || self.methods.iter().any(|m| m.trim() == name)
+    }
+}
+
+/// How the lattice of greedy and exact was sized, for the compare note: per seed, its size as
+/// the scenario gives it (`None`: above max_candidates) and as run.
+fn lattice_note(sizes: &[(Option<usize>, usize)]) -> String {
+    let range = |v: &[usize]| {
+        let (lo, hi) = (
+            v.iter().copied().min().unwrap_or(0),
+            v.iter().copied().max().unwrap_or(0),
+        );
+        if lo == hi {
+            thousands(lo)
+        } else {
+            format!("{} to {}", thousands(lo), thousands(hi))
+        }
+    };
+    let run: Vec<usize> = sizes.iter().map(|s| s.1).collect();
+    if sizes.iter().all(|s| s.0 == Some(s.1)) {
+        return format!(", {} candidates", range(&run));
+    }
+    let given: Vec<usize> = sizes.iter().filter_map(|s| s.0).collect();
+    let from = if given.len() == sizes.len() {
+        range(&given)
+    } else {
+        "above max_candidates".into()
+    };
+    format!(
+        ", coarsened from {from} to {} candidates to fit the budget",
+        range(&run)
+    )
+}
+
+/// What a comparison resumed after it finished says of its report, which it keeps.
+fn finished_report(out: &Path) -> String {
+    format!(
+        "{} is the finished comparison's\n",
+        out.join("report.html").display()
+    )
+}
+
+/// The traffic-optimal and the LO-optimal placement side by side, as Markdown: each scored by
+/// the static LO and by the road users it sees, and its sensors' poses.
+fn side_by_side(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    model: &crate::traffic::TrafficModel,
+    placements: [(&LoPlacement, Metric); 2],
+    how: &str,
+    seed: u64,
+) -> Result<String> {
+    let lo_eval = Evaluator::new(space, sc.traversal, Metric::Lo);
+    let mut md = format!(
+        "\n## Traffic-optimal and LO-optimal\n\n{how}, seed {seed}, run for each metric; both placements scored both ways.\n\n\
+         | optimized for | LO | road users seen | seen % | traffic entropy bits | sensors (x, y, z, roll, pitch, yaw) |\n\
+         | --- | ---: | ---: | ---: | ---: | --- |\n"
+    );
+    let mut seen = [0usize; 2];
+    for (k, (r, metric)) in placements.iter().enumerate() {
+        let beams = lo_beams(sc, r)?;
+        let pairs: Vec<(&Beams, Pose)> = beams
+            .iter()
+            .zip(&r.sensors)
+            .map(|(b, s)| (b, s.2))
+            .collect();
+        let lo = lo_eval.evaluate(&pairs).total;
+        let t = super::traffic::summarize(sc.traversal, Some(sc), space, model, &pairs);
+        seen[k] = t.road_users.seen;
+        let poses: Vec<String> = r
+            .sensors
+            .iter()
+            .map(|(l, _, q, _)| {
+                format!(
+                    "{l}: {:.1}, {:.1}, {:.1}, {:.1}, {:.1}, {:.1}",
+                    q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg
+                )
+            })
+            .collect();
+        md += &format!(
+            "| {} | {lo} | {} of {} | {:.1} | {:.1} | {} |\n",
+            metric.name(),
+            t.road_users.seen,
+            t.road_users.pairs,
+            100.0 * t.road_users.seen_fraction,
+            t.traffic_entropy_bits,
+            poses.join("; "),
+        );
+    }
+    let more = seen[0] as f64 - seen[1] as f64;
+    md += &format!(
+        "\nThe traffic-optimal placement sees {} (frame, road user) pairs {} than the LO-optimal one ({:+.1} %).\n",
+        more.abs(),
+        if more >= 0.0 { "more" } else { "fewer" },
+        100.0 * more / (seen[1].max(1) as f64),
+    );
+    Ok(md)
+}
+
+/// One row of the `compare` table: a method (and setting) over several seeds.
+struct Row {
+    method: String,
+    values: Vec<f64>,
+    walked: Vec<usize>,
+    seconds: Vec<f64>,
+    /// The gaps the method proved to its bound over its own candidates.
+    gaps: Vec<f64>,
+}
+
+/// `roadsight compare`: the paper GA over its 16 settings, greedy and exact, over seeds, in one
+/// table with the best bound. The GA's budget per searched sensor is population x generations;
+/// greedy and exact get the same number of walked poses in all (their lattice, then refinement
+/// with what is left).
+///
+/// # Errors
+/// Bad input (the flags, the scenario, a journal of another comparison), or a file that cannot
+/// be written.
+pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> Result<Output> {
+    let limit = ctx.limit_bytes;
+    use crate::optimize::sequential;
+    use rayon::prelude::*;
+    let CompareOpts {
+        population,
+        generations,
+        seeds,
+        ga_seeds,
+        ..
+    } = *opts;
+    if seeds == 0 || ga_seeds == 0 {
+        return Err(Error::Input(
+            "--seeds and --ga-seeds must be at least 1".into(),
+        ));
+    }
+    // The flags, and the journal to resume, are checked before the map is read.
+    let picked = opts.pick(if is_ground(sc) { "es" } else { "ga" })?;
+    let journal = opts.journal(sc, out, ctx)?;
+    let (space, _) = load(sc, limit)?;
+    if is_ground(sc) {
+        super::create_dir(out)?;
+        return compare_ground(sc, &space, out, opts, picked, journal, ctx);
+    }
+    let (run_ga, methods) = picked;
+    let ga = &super::optimize::params(sc, None, population, generations)?;
+    let users = super::traffic::load(sc, &space)?;
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric).with_traffic(users.as_ref());
+    super::create_dir(out)?;
+    let searched = sc.sensors.iter().filter(|s| s.search.is_some()).count();
+    if searched == 0
+        || sc
+            .sensors
+            .iter()
+            .any(|s| s.candidates.is_some() || s.count.is_some_and(|c| c > 1))
+    {
+        return Err(Error::Input(format!(
+            "{}: compare needs sensors with a `search` space each (the GA places one per entry), without `candidates` or `count`",
+            sc.path.display()
+        )));
+    }
+    let settings: Vec<(f64, f64)> = [0.4, 0.3, 0.2, 0.1]
+        .iter()
+        .flat_map(|&c| [0.2, 0.1, 0.05, 0.02].map(|m| (c, m)))
+        .collect();
+    let runs: Vec<(usize, u64)> = (0..settings.len())
+        .filter(|_| run_ga)
+        .flat_map(|i| (1..=ga_seeds).map(move |s| (i, s)))
+        .collect();
+    let pb = Stage::new(ctx.observer, "compare", Some(runs.len() as u64));
+    let journal = std::sync::Mutex::new(journal);
+    let lock = || {
+        journal
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    };
+    let ga_runs: Vec<(usize, f64, usize, f64)> = runs
+        .par_iter()
+        .map(|&(i, s)| {
+            let name = format!("ga {i} seed {s}");
+            if let Some(r) = lock().get(&name) {
+                pb.inc("");
+                return Ok(r);
+            }
+            let started = Instant::now();
+            let p = crate::optimize::ga::GaParams {
+                crossover: settings[i].0,
+                mutation: settings[i].1,
+                seed: s,
+                ..ga.clone()
+            };
+            let sensors = sc.sequential_sensors(eval.space)?;
+            let placed = sequential::place(&sensors, eval, &p, |_, _, _| {})?;
+            let r = sequential::evaluate(eval, &sensors, &placed);
+            let walked: usize = placed
+                .iter()
+                .filter_map(|x| x.ga.as_ref())
+                .map(|g| g.evaluations)
+                .sum();
+            let run = (i, r.total as f64, walked, started.elapsed().as_secs_f64());
+            lock().put(&name, &run)?;
+            pb.inc("");
+            Ok(run)
+        })
+        .collect::<Result<_>>()?;
+    let mut journal = journal
+        .into_inner()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    pb.finish();
+    let mut rows: Vec<Row> = settings
+        .iter()
+        .enumerate()
+        .filter(|_| run_ga)
+        .map(|(i, (c, m))| {
+            let mine: Vec<&(usize, f64, usize, f64)> =
+                ga_runs.iter().filter(|r| r.0 == i).collect();
+            Row {
+                method: format!("GA c={c} m={m}"),
+                values: mine.iter().map(|r| r.1).collect(),
+                walked: mine.iter().map(|r| r.2).collect(),
+                seconds: mine.iter().map(|r| r.3).collect(),
+                gaps: Vec::new(),
+            }
+        })
+        .collect();
+    // Equal budgets: the placement methods may walk as many poses as a GA run did on average
+    // (without GA runs, the GA's nominal budget).
+    let (budget, whose) = match opts.budget {
+        Some(b) => (b, "a budget of"),
+        None if ga_runs.is_empty() => (
+            ga.population * ga.generations * searched,
+            "the GA's nominal budget of",
+        ),
+        None => (
+            ga_runs.iter().map(|r| r.2).sum::<usize>() / ga_runs.len(),
+            "the GA's mean of",
+        ),
+    };
+    let (first, cmaes) = solver_rows(sc, eval, opts, budget, searched, &mut journal)?;
+    rows.extend(cmaes);
+    rows.splice(0..0, first);
+    let base = PlacementParams {
+        memory_limit_bytes: limit,
+        ..sc.plan.placement.clone()
+    };
+    // The parameters of seed `s`, and its lattice's size as the scenario gives it and as run.
+    let sized = |s: u64| -> Result<(PlacementParams, Option<usize>, usize)> {
+        let mut p = base.clone();
+        p.seed = s;
+        let size = |p: &PlacementParams| lo_candidates(sc, &space, p).map(|c| c.of.len());
+        let wider = |p: &PlacementParams| {
+            let mut q = p.clone();
+            q.candidate_step = q.candidate_step.map(|d| d * 1.25);
+            q
+        };
+        // Equal budgets: a lattice above the budget (or above max_candidates) is coarsened
+        // until it fits, its steps widened by a quarter at a time; what it leaves of the budget
+        // goes to refinement.
+        let before = size(&p);
+        let mut probe = match &before {
+            Ok(n) => *n,
+            Err(_) => {
+                let mut q = wider(&p);
+                let mut found = None;
+                for _ in 0..40 {
+                    if let Ok(n) = size(&q) {
+                        found = Some(n);
+                        break;
+                    }
+                    q = wider(&q);
+                }
+                match found {
+                    Some(n) => {
+                        p = q;
+                        n
+                    }
+                    None => {
+                        return Err(before
+                            .err()
+                            .unwrap_or_else(|| Error::Input("no lattice".into())));
+                    }
+                }
+            }
+        };
+        for _ in 0..40 {
+            if probe <= budget {
+                break;
+            }
+            let q = wider(&p);
+            match size(&q) {
+                Ok(n) => {
+                    p = q;
+                    probe = n;
+                }
+                // A coarser lattice that leaves a group no pose: keep the last that built.
+                Err(_) => break,
+            }
+        }
+        p.refine_evaluations = budget.saturating_sub(probe);
+        p.refine = p.refine_evaluations > 0;
+        // The refinement climbs from the discrete answer, then races up to 63 more.
+        p.refine_starts = 64;
+        Ok((p, before.ok(), probe))
+    };
+    // Each seed's lattice sized once: the runs, the best's report and the note use it.
+    let by_seed: Vec<(PlacementParams, Option<usize>, usize)> =
+        (1..=seeds).map(sized).collect::<Result<_>>()?;
+    let params = |s: u64| -> Result<PlacementParams> { Ok(by_seed[(s - 1) as usize].0.clone()) };
+    // The best run: its LO, method and seed, and its placement unless it was recorded by an
+    // earlier, interrupted comparison (it is then run again for the report: seeded, the same).
+    let mut best: Option<(usize, Method, u64, Option<LoPlacement>)> = None;
+    for &method in &methods {
+        let mut row = Row {
+            method: method_name(method).into(),
+            values: Vec::new(),
+            walked: Vec::new(),
+            seconds: Vec::new(),
+            gaps: Vec::new(),
+        };
+        for s in 1..=seeds {
+            let name = format!("{} seed {s}", method_name(method));
+            let (run, placed) = match journal.get::<(usize, usize, f64, f64)>(&name) {
+                Some(run) => (run, None),
+                None => {
+                    let r = place_lo(sc, &space, method, &params(s)?, &super::Silent)?;
+                    let run = (r.lo, r.walked[0] + r.walked[1], r.seconds, r.plan.gap);
+                    journal.put(&name, &run)?;
+                    (run, Some(r))
+                }
+            };
+            row.values.push(run.0 as f64);
+            row.walked.push(run.1);
+            row.seconds.push(run.2);
+            row.gaps.push(run.3);
+            if best.as_ref().is_none_or(|b| run.0 > b.0) {
+                best = Some((run.0, method, s, placed));
+            }
+        }
+        rows.push(row);
+    }
+    // A comparison resumed after it finished has its report already: not run again.
+    let reported = journal.report_is_current(&out.join("report.html"));
+    let best = match best {
+        Some((_, _, _, None)) if reported => None,
+        Some((_, method, s, None)) => Some((
+            place_lo(sc, &space, method, &params(s)?, &super::Silent)?,
+            method_name(method),
+            s,
+        )),
+        Some((_, method, s, Some(r))) => Some((r, method_name(method), s)),
+        None => None,
+    };
+    let lattice_sizes: Vec<(Option<usize>, usize)> = by_seed.iter().map(|r| (r.1, r.2)).collect();
+    let overall = rows
+        .iter()
+        .flat_map(|r| r.values.iter().copied())
+        .fold(0.0f64, f64::max);
+    let mut t = Table::new(&[
+        "method",
+        "runs",
+        "best",
+        "mean",
+        "spread %",
+        "below best %",
+        "walked",
+        "time s",
+        "gap %",
+    ]);
+    let mut md = String::from(
+        "| method | runs | best | mean | spread % | below the best % | poses walked | time s | proven gap % |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
+    );
+    let mut csv: Vec<CompareLoRow> = Vec::new();
+    for r in &rows {
+        let n = r.values.len() as f64;
+        let best = r.values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let worst = r.values.iter().copied().fold(f64::INFINITY, f64::min);
+        let mean = r.values.iter().sum::<f64>() / n;
+        let spread = 100.0 * (best - worst) / best.max(1.0);
+        let walked = r.walked.iter().sum::<usize>() as f64 / n;
+        let secs = r.seconds.iter().sum::<f64>() / n;
+        let below = 100.0 * (overall - best) / overall.max(1.0);
+        let gap = if r.gaps.is_empty() {
+            "-".to_string()
+        } else {
+            format!("{:.2}", 100.0 * r.gaps.iter().copied().fold(0.0, f64::max))
+        };
+        t.row(vec![
+            r.method.clone(),
+            r.values.len().to_string(),
+            thousands(best as usize),
+            thousands(mean.round() as usize),
+            format!("{spread:.2}"),
+            format!("{below:.2}"),
+            thousands(walked.round() as usize),
+            format!("{secs:.1}"),
+            gap.clone(),
+        ]);
+        md += &format!(
+            "| {} | {} | {} | {:.0} | {spread:.2} | {below:.2} | {:.0} | {secs:.1} | {gap} |\n",
+            r.method,
+            r.values.len(),
+            best,
+            mean,
+            walked
+        );
+        csv.extend(r.values.iter().enumerate().map(|(k, &value)| CompareLoRow {
+            method: r.method.clone(),
+            seed: k as u64 + 1,
+            value: value.round() as u64,
+            walked: r.walked[k],
+            seconds: round_to(r.seconds[k], 3),
+        }));
+    }
+    let note = format!(
+        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}){}, then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        if run_ga { "" } else { " (not run)" },
+        ga.population,
+        ga.generations,
+        searched,
+        if run_ga {
+            format!(", seeds 1..={ga_seeds}")
+        } else {
+            String::new()
+        },
+        lattice_note(&lattice_sizes),
+        whose,
+        thousands(budget),
+    );
+    // With `[traffic]`, the best placement beside the best method's placement for the other
+    // kind of metric (static LO against road users), both scored both ways.
+    let side = match (&best, users.as_ref()) {
+        (Some((r, how, seed)), Some(model)) => {
+            let method = if *how == method_name(Method::Exact) {
+                Method::Exact
+            } else {
+                Method::Greedy
+            };
+            let mut other = sc.clone();
+            other.metric = if sc.metric.needs_traffic() {
+                Metric::Lo
+            } else {
+                Metric::RoadUsersSeen
+            };
+            let o = place_lo(&other, &space, method, &params(*seed)?, &super::Silent)?;
+            let (traffic_r, lo_r) = if sc.metric.needs_traffic() {
+                ((r, sc.metric), (&o, other.metric))
+            } else {
+                ((&o, other.metric), (r, sc.metric))
+            };
+            side_by_side(sc, &space, model, [traffic_r, lo_r], how, *seed)?
+        }
+        _ => String::new(),
+    };
+    let note = format!("{note}{side}");
+    write_csv(&out.join("compare.csv"), &csv)?;
+    crate::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
+    let mut said = String::new();
+    if let Some((r, how, seed)) = &best {
+        let beams = lo_beams(sc, r)?;
+        let mut rep = lo_report(
+            sc,
+            r,
+            &beams,
+            format!("compare {}", sc.path.display()),
+            vec![format!(
+                "the best placement of greedy and exact below: {how}, seed {seed}, LO {} ({:.2} %)",
+                thousands(r.lo),
+                percent(r.lo, &space)
+            )],
+            "LO",
+        );
+        rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
+        said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+        journal.reported(&out.join("report.html"))?;
+    } else if reported {
+        said = finished_report(out);
+    }
+    let summary = format!(
+        "{}\n{note}wrote {} and {}\n{said}",
+        t.render(),
+        out.join("compare.md").display(),
+        out.join("compare.csv").display()
+    );
+    done(&summary, Outcome::Compare(CompareRun::Lo(csv)))
+}
+
+/// One sequential placement of compare's scenario by `solver`, run to its end: the sensors
+/// placed, their LO together and the poses its runs evaluated.
+fn pose_run(
+    sc: &Scenario,
+    eval: Evaluator<'_>,
+    solver: &dyn crate::optimize::solver::PoseSolver,
+) -> Result<(Vec<crate::optimize::sequential::Placed>, usize, usize)> {
+    use crate::optimize::sequential;
+    let sensors = sc.sequential_sensors(eval.space)?;
+    let placed =
+        match sequential::place_resumable(&sensors, eval, solver, None, |_, _, _| {}, |_| true)? {
+            sequential::Placement::Done(placed) => placed,
+            sequential::Placement::Stopped { .. } => {
+                return Err(Error::Input(format!(
+                    "a {} run of compare stopped",
+                    solver.label()
+                )));
+            }
+        };
+    let walked = placed
+        .iter()
+        .filter_map(|x| x.ga.as_ref())
+        .map(|g| g.evaluations)
+        .sum();
+    let lo = sequential::evaluate(eval, &sensors, &placed).total;
+    Ok((placed, lo, walked))
+}
+
+/// Compare's rows of the pose solvers at the equal `budget` (the poses walked in all,
+/// `searched` sensors sharing it): the registry's others (the floors, shown
+/// first) and CMA-ES, with and without its joint stage (half the budget each), over
+/// `opts.seeds`; finished runs come from and go to the `journal`.
+fn solver_rows(
+    sc: &Scenario,
+    eval: Evaluator<'_>,
+    opts: &CompareOpts,
+    budget: usize,
+    searched: usize,
+    journal: &mut Journal,
+) -> Result<(Vec<Row>, Vec<Row>)> {
+    let seeds = opts.seeds;
+    let mut rows = Vec::new();
+    // CMA-ES at the same budget: per searched sensor its share; with the joint stage, half of
+    // it sequentially and the other half for all together.
+    let (run_cmaes, run_joint) = opts.pose_searches();
+    for (joint, run) in [(false, run_cmaes), (true, run_joint)] {
+        if !run {
+            continue;
+        }
+        let name = if joint { "cmaes + joint" } else { "cmaes" };
+        let mut row = Row {
+            method: name.into(),
+            values: Vec::new(),
+            walked: Vec::new(),
+            seconds: Vec::new(),
+            gaps: Vec::new(),
+        };
+        for s in 1..=seeds {
+            let key = format!("{name} seed {s}");
+            let run = match journal.get::<(f64, usize, f64)>(&key) {
+                Some(run) => run,
+                None => {
+                    let started = Instant::now();
+                    let share = if joint { budget / 2 } else { budget };
+                    let p = crate::optimize::pose_cmaes::PoseCmaes {
+                        evaluations: (share / searched.max(1)).max(1),
+                        joint,
+                        joint_evaluations: Some((budget - share).max(1)),
+                        seed: s,
+                        ..sc.plan.cmaes.clone()
+                    };
+                    let (placed, lo, mut walked) = pose_run(sc, eval, &p)?;
+                    let lo = if joint {
+                        let j = super::optimize::joint_stage(
+                            sc,
+                            eval,
+                            &placed,
+                            &p,
+                            None,
+                            |_, _| {},
+                            |_| true,
+                        )
+                        .map_err(|_| Error::Input("a CMA-ES run of compare stopped".into()))?;
+                        walked += j.evaluations;
+                        j.lo
+                    } else {
+                        lo
+                    };
+                    let run = (lo as f64, walked, started.elapsed().as_secs_f64());
+                    journal.put(&key, &run)?;
+                    run
+                }
+            };
+            row.values.push(run.0);
+            row.walked.push(run.1);
+            row.seconds.push(run.2);
+        }
+        rows.push(row);
+    }
+    // The registry's other pose solvers at the same budget, each
+    // searched sensor its share: their rows come first.
+    let mut others = Vec::new();
+    for entry in crate::optimize::registry::SOLVERS
+        .iter()
+        .filter(|e| !matches!(e.name, "ga" | "cmaes") && opts.runs(e.name))
+    {
+        let mut row = Row {
+            method: entry.name.into(),
+            values: Vec::new(),
+            walked: Vec::new(),
+            seconds: Vec::new(),
+            gaps: Vec::new(),
+        };
+        for s in 1..=seeds {
+            let key = format!("{} seed {s}", entry.name);
+            let run = match journal.get::<(f64, usize, f64)>(&key) {
+                Some(run) => run,
+                None => {
+                    let started = Instant::now();
+                    let o = crate::optimize::solver::Overrides {
+                        seed: Some(s),
+                        evaluations: Some((budget / searched.max(1)).max(1)),
+                        ..Default::default()
+                    };
+                    let solver = (entry.make)(sc.plan.optimize.as_ref(), &o)?;
+                    let (_, lo, walked) = pose_run(sc, eval, solver.as_ref())?;
+                    let run = (lo as f64, walked, started.elapsed().as_secs_f64());
+                    journal.put(&key, &run)?;
+                    run
+                }
+            };
+            row.values.push(run.0);
+            row.walked.push(run.1);
+            row.seconds.push(run.2);
+        }
+        others.push(row);
+    }
+    Ok((others, rows))
+}
