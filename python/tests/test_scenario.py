@@ -181,3 +181,17 @@ def test_errors(tmp_path, small):
         roadsight.Scenario.from_file(small).optimize(blocker / "out", report=False)
     assert type(e.value) is roadsight.Error and "cannot write" in str(e.value)
 
+
+def test_random_search_from_python_equals_the_command_line(small, cli, tmp_path):
+    assert "random" in roadsight.METHODS and roadsight.METHODS[0] == "ga"
+    subprocess.run(
+        [cli, "optimize", str(small), "--method", "random", "--evaluations", "70", "--out", str(tmp_path / "cli"), "--quiet"],
+        check=True,
+        capture_output=True,
+    )
+    want = json.loads((tmp_path / "cli" / "result.json").read_text())
+    got = roadsight.Scenario.from_file(small).optimize(tmp_path / "py", method="random", evaluations=70)
+    assert got["method"] == "random" and got["evaluations"] == 70
+    assert without_timings(got) == without_timings(want)
+    with pytest.raises(roadsight.BadInput, match='"random"'):
+        roadsight.Scenario.from_file(small).optimize(tmp_path / "bad", method="randon")

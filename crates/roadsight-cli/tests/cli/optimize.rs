@@ -762,3 +762,74 @@ fn autoscoop_with_cmaes_as_its_inner_search_covers_the_target() {
         .success();
     assert_eq!(result_without_timing(&part), r);
 }
+
+#[test]
+fn random_search_runs_from_the_command_line_and_resumes_exactly() {
+    let dir = ga_site();
+    let s = dir.path().join("scenario.toml");
+    let whole = dir.path().join("whole");
+    roadsight()
+        .args([
+            "optimize",
+            "--quiet",
+            "--method",
+            "random",
+            "--evaluations",
+            "150",
+        ])
+        .arg("--out")
+        .arg(&whole)
+        .arg(&s)
+        .assert()
+        .success()
+        .stdout(contains("  random  "));
+    let report = std::fs::read_to_string(whole.join("report.html")).unwrap();
+    assert!(report.contains("random: 150 poses drawn a sensor, seed 5"));
+    let r = result_without_timing(&whole);
+    assert_eq!(r["method"], "random");
+    assert_eq!(r["parameters"]["evaluations"], 150);
+    assert_eq!(r["evaluations"], 150);
+    assert!(r["lo"].as_u64().unwrap() > 0);
+    // Stopped after its first step of 64 poses, resumed on one thread: the same answer.
+    let part = dir.path().join("part");
+    roadsight()
+        .args([
+            "optimize",
+            "--quiet",
+            "--method",
+            "random",
+            "--evaluations",
+            "150",
+        ])
+        .args(["--stop-after", "1", "--out"])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .success()
+        .stderr(contains("--resume"));
+    let cp = std::fs::read_to_string(part.join("checkpoint.json")).unwrap();
+    assert!(cp.contains("\"current\":{\"method\":\"random\""), "{cp}");
+    // Resumed as another method, it is refused by name.
+    roadsight()
+        .args(["optimize", "--quiet", "--method", "cmaes", "--resume"])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .code(2)
+        .stderr(contains("not of `cmaes`"));
+    roadsight()
+        .args([
+            "--threads",
+            "1",
+            "optimize",
+            "--quiet",
+            "--method",
+            "random",
+            "--resume",
+        ])
+        .arg(&part)
+        .arg(&s)
+        .assert()
+        .success();
+    assert_eq!(result_without_timing(&part), r);
+}

@@ -348,3 +348,32 @@ fn compare_puts_cmaes_and_its_joint_stage_beside_the_ga_at_its_budget() {
         "{csv}"
     );
 }
+
+#[test]
+fn compare_shows_random_search_first_at_the_budget() {
+    let (dir, s) = compare_site();
+    let out = dir.path().join("cmp");
+    roadsight()
+        .args(["compare", "--quiet", "--ga-seeds", "1", "--seeds", "2"])
+        .args(["--methods", "random,greedy", "--budget", "60"])
+        .arg("--out")
+        .arg(&out)
+        .arg(&s)
+        .assert()
+        .success()
+        .stdout(contains("random"));
+    let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows[0][0], "random", "{csv}");
+    let mine: Vec<&Vec<&str>> = rows.iter().filter(|r| r[0] == "random").collect();
+    assert_eq!(mine.len(), 2, "{csv}");
+    for r in mine {
+        let walked: usize = r[3].parse().unwrap();
+        assert_eq!(walked, 60, "{csv}");
+    }
+    assert!(rows.iter().any(|r| r[0] == "greedy"), "{csv}");
+}

@@ -4,6 +4,7 @@
 
 use super::ga::GaParams;
 use super::pose_cmaes::PoseCmaes;
+use super::random::RandomSearch;
 use super::solver::{Overrides, PoseSolver};
 use crate::Result;
 
@@ -36,6 +37,12 @@ pub const SOLVERS: &[Entry] = &[
         about: "CMA-ES, one searched sensor after another, then optionally all together (LO)",
         keys: &[],
         make: |t, o| Ok(Box::new(PoseCmaes::from_table(t)?.with(o)?)),
+    },
+    Entry {
+        name: "random",
+        about: "uniform random search at the same budget as CMA-ES, the floor (LO)",
+        keys: &[],
+        make: |t, o| Ok(Box::new(RandomSearch::from_table(t)?.with(o)?)),
     },
 ];
 

@@ -12,6 +12,7 @@ mod layers;
 mod oracle;
 mod placement;
 mod properties;
+mod random;
 mod readers;
 mod scenario_keys;
 mod schema;
