@@ -202,7 +202,7 @@ fn compare_runs_the_methods_named_with_their_own_seeds() {
     let mut j: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&journal).unwrap()).unwrap();
     assert_eq!(j["runs"].as_object().unwrap().len(), 18, "{j}");
-    j["runs"]["exact seed 1"][0] = 1.into();
+    j["runs"]["exact seed 1"]["lo"] = 1.into();
     std::fs::write(&journal, j.to_string()).unwrap();
     let resume = |seeds: &str| {
         let mut cmd = roadsight();

@@ -415,41 +415,20 @@ pub fn run_site(
     let output = super::optimize::run(&sc, &dir.join("results"), &opts, &sctx)
         .map_err(|e| e.context(format!("junction {id}")))?;
     // The sensors placed, how many candidates, what answered and the bounds of each count.
-    let (placed, candidates, answered_by, mut bounds, all) = match output.result() {
-        Some(Outcome::LoPlacement(run)) => (
-            run.sensors
-                .iter()
-                .map(|s| (s.label.clone(), s.model.clone(), s.pose))
-                .collect::<Vec<_>>(),
-            run.candidates,
-            run.answered_by.clone(),
-            run.upper_bounds_by_count.clone(),
-            run.upper_bound,
-        ),
-        Some(Outcome::Ga(run)) => (
-            run.sensors
-                .iter()
-                .filter(|s| !s.fixed)
-                .map(|s| (s.label.clone(), s.model.clone(), s.pose))
-                .collect(),
-            run.evaluations,
-            run.method.clone(),
-            Vec::new(),
-            None,
-        ),
-        _ => {
-            return Err(Error::Input(format!(
-                "junction {id}: its placement did not run to its end"
-            )));
-        }
-    };
+    let SiteAnswer {
+        placed,
+        candidates,
+        answered_by,
+        mut bounds,
+        all,
+    } = SiteAnswer::of(id, &output)?;
     // The chosen sensors in greedy order: each the one adding the most to those before it.
     let scoring = super::evaluate::Scoring::load(&sc, ctx.limit_bytes)?;
     let eval = scoring.evaluator(Metric::Lo);
     let beams = Beams::new(&crate::sensor::preset(&plan.model)?);
     let sets: Vec<BitGrid> = placed
         .par_iter()
-        .map(|(_, _, pose)| eval.cover(&beams, pose))
+        .map(|p| eval.cover(&beams, &p.pose))
         .collect();
     let mut union = BitGrid::new(scoring.space.voxel_count());
     let mut left: Vec<usize> = (0..sets.len()).collect();
@@ -465,12 +444,12 @@ pub fn run_site(
             .unwrap_or((0, 0));
         let i = left.remove(at);
         union.union_with(&sets[i]);
-        let (label, model, pose) = &placed[i];
+        let p = &placed[i];
         sensors.push(CitySensor {
-            label: label.clone(),
-            model: model.clone(),
-            pose: *pose,
-            lon_lat: origin.to_wgs84(pose.x, pose.y),
+            label: p.label.clone(),
+            model: p.model.clone(),
+            pose: p.pose,
+            lon_lat: origin.to_wgs84(p.pose.x, p.pose.y),
             gain,
         });
         lo_by_count.push(union.count_ones());
@@ -495,6 +474,63 @@ pub fn run_site(
     };
     crate::fsutil::write_file(&dir.join("site.json"), to_json_file(&site)?.as_bytes())?;
     Ok(site)
+}
+
+/// What a site's placement answered: the sensors it placed, the candidates (or poses) it
+/// scored, the method that answered, and its upper bounds (by count, and of them all).
+struct SiteAnswer {
+    placed: Vec<SitePlaced>,
+    candidates: usize,
+    answered_by: String,
+    bounds: Vec<f64>,
+    all: Option<f64>,
+}
+
+/// One sensor a site's placement placed.
+struct SitePlaced {
+    label: String,
+    model: String,
+    pose: crate::sensor::Pose,
+}
+
+impl SiteAnswer {
+    /// The answer of junction `id`'s `output`: a placement over candidates (with bounds) or a
+    /// pose search's (its searched sensors, no bounds).
+    fn of(id: &str, output: &Output) -> Result<SiteAnswer> {
+        let placed = |label: &str, model: &str, pose| SitePlaced {
+            label: label.to_string(),
+            model: model.to_string(),
+            pose,
+        };
+        match output.result() {
+            Some(Outcome::LoPlacement(run)) => Ok(SiteAnswer {
+                placed: run
+                    .sensors
+                    .iter()
+                    .map(|s| placed(&s.label, &s.model, s.pose))
+                    .collect(),
+                candidates: run.candidates,
+                answered_by: run.answered_by.clone(),
+                bounds: run.upper_bounds_by_count.clone(),
+                all: run.upper_bound,
+            }),
+            Some(Outcome::Ga(run)) => Ok(SiteAnswer {
+                placed: run
+                    .sensors
+                    .iter()
+                    .filter(|s| !s.fixed)
+                    .map(|s| placed(&s.label, &s.model, s.pose))
+                    .collect(),
+                candidates: run.evaluations,
+                answered_by: run.method.clone(),
+                bounds: Vec::new(),
+                all: None,
+            }),
+            _ => Err(Error::Input(format!(
+                "junction {id}: its placement did not run to its end"
+            ))),
+        }
+    }
 }
 
 /// Runs the plan's sites in `out` that `shard` selects (all without one), in parallel within

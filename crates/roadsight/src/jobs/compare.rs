@@ -66,9 +66,7 @@ fn compare_ground(
             Error::Input("give the model to add as [[sensors]] model = \"...\"".into())
         })?;
     let cell_m = sc.plan.cell_m;
-    // Per seed: sensors, coverage, masts, poses cast, seconds, (lower bound, proven minimal).
-    type Run = (usize, f64, usize, usize, f64, Option<(f64, bool)>);
-    let mut rows: Vec<(String, Vec<Run>)> = Vec::new();
+    let mut rows: Vec<(String, Vec<CoverRun>)> = Vec::new();
     let pb = Stage::new(
         ctx.observer,
         "compare",
@@ -77,7 +75,7 @@ fn compare_ground(
     let mut es_runs = Vec::new();
     for s in (1..=ga_seeds).filter(|_| run_es) {
         let name = format!("es seed {s}");
-        if let Some(run) = journal.get::<Run>(&name) {
+        if let Some(run) = journal.get::<CoverRun>(&name) {
             es_runs.push(run);
             pb.inc("");
             continue;
@@ -89,14 +87,14 @@ fn compare_ground(
         };
         let r = super::optimize::run_autoscoop(sc, space, &p, cell_m, &model, |_, _| {})?;
         let cast: usize = r.sensors.iter().map(|x| p.walked(x.epochs)).sum();
-        let run: Run = (
-            r.sensors.len(),
-            r.coverage,
-            r.masts.len(),
+        let run = CoverRun {
+            sensors: r.sensors.len(),
+            coverage: r.coverage,
+            masts: r.masts.len(),
             cast,
-            started.elapsed().as_secs_f64(),
-            None,
-        );
+            seconds: started.elapsed().as_secs_f64(),
+            bound: None,
+        };
         journal.put(&name, &run)?;
         es_runs.push(run);
         pb.inc("");
@@ -115,30 +113,34 @@ fn compare_ground(
     // The fewest sensors (then the most coverage) of a run, its method and seed, and its plan
     // unless an earlier, interrupted comparison recorded it (it is then run again for the
     // report: seeded, the same).
-    let mut best: Option<(Run, Method, u64, Option<GroundPlan>)> = None;
+    let mut best: Option<(CoverRun, Method, u64, Option<GroundPlan>)> = None;
     for &method in &methods {
         let mut runs = Vec::new();
         for s in 1..=seeds {
             let name = format!("{} seed {s}", method_name(method));
-            let (run, plan) = match journal.get::<Run>(&name) {
+            let (run, plan) = match journal.get::<CoverRun>(&name) {
                 Some(run) => (run, None),
                 None => {
                     let g = ground_plan(sc, space, method, &params(s), &super::Silent)?;
-                    let run: Run = (
-                        g.chosen.len(),
-                        g.plan.value as f64 / g.target.max(1) as f64,
-                        g.masts.len(),
-                        g.candidates,
-                        g.seconds,
-                        Some((g.plan.bound, g.plan.optimal)),
-                    );
+                    let run = CoverRun {
+                        sensors: g.chosen.len(),
+                        coverage: g.plan.value as f64 / g.target.max(1) as f64,
+                        masts: g.masts.len(),
+                        cast: g.candidates,
+                        seconds: g.seconds,
+                        bound: Some(CoverBound {
+                            lower: g.plan.bound,
+                            proven: g.plan.optimal,
+                        }),
+                    };
                     journal.put(&name, &run)?;
                     (run, Some(g))
                 }
             };
-            let better = best
-                .as_ref()
-                .is_none_or(|b| run.0 < b.0.0 || (run.0 == b.0.0 && run.1 > b.0.1));
+            let better = best.as_ref().is_none_or(|b| {
+                run.sensors < b.0.sensors
+                    || (run.sensors == b.0.sensors && run.coverage > b.0.coverage)
+            });
             if better {
                 best = Some((run, method, s, plan));
             }
@@ -181,14 +183,20 @@ fn compare_ground(
     let mut csv: Vec<CompareCoverRow> = Vec::new();
     for (name, runs) in &rows {
         let n = runs.len() as f64;
-        let fewest = runs.iter().map(|r| r.0).min().unwrap_or(0);
-        let most = runs.iter().map(|r| r.0).max().unwrap_or(0);
-        let mean = runs.iter().map(|r| r.0 as f64).sum::<f64>() / n;
-        let low = runs.iter().map(|r| r.1).fold(f64::INFINITY, f64::min);
-        let masts = runs.iter().map(|r| r.2 as f64).sum::<f64>() / n;
-        let cast = runs.iter().map(|r| r.3 as f64).sum::<f64>() / n;
-        let secs = runs.iter().map(|r| r.4).sum::<f64>() / n;
-        let proven = runs.iter().filter(|r| r.5.is_some_and(|b| b.1)).count();
+        let fewest = runs.iter().map(|r| r.sensors).min().unwrap_or(0);
+        let most = runs.iter().map(|r| r.sensors).max().unwrap_or(0);
+        let mean = runs.iter().map(|r| r.sensors as f64).sum::<f64>() / n;
+        let low = runs
+            .iter()
+            .map(|r| r.coverage)
+            .fold(f64::INFINITY, f64::min);
+        let masts = runs.iter().map(|r| r.masts as f64).sum::<f64>() / n;
+        let cast = runs.iter().map(|r| r.cast as f64).sum::<f64>() / n;
+        let secs = runs.iter().map(|r| r.seconds).sum::<f64>() / n;
+        let proven = runs
+            .iter()
+            .filter(|r| r.bound.is_some_and(|b| b.proven))
+            .count();
         let cells = vec![
             name.clone(),
             runs.len().to_string(),
@@ -199,7 +207,7 @@ fn compare_ground(
             format!("{masts:.1}"),
             thousands(cast.round() as usize),
             format!("{secs:.1}"),
-            if runs.iter().any(|r| r.5.is_some()) {
+            if runs.iter().any(|r| r.bound.is_some()) {
                 format!("{proven} of {}", runs.len())
             } else {
                 "-".into()
@@ -210,13 +218,13 @@ fn compare_ground(
         csv.extend(runs.iter().enumerate().map(|(k, r)| CompareCoverRow {
             method: name.clone(),
             seed: k as u64 + 1,
-            sensors: r.0,
-            coverage: round_to(r.1, 6),
-            masts: r.2,
-            poses_cast: r.3,
-            seconds: round_to(r.4, 3),
-            lower_bound: r.5.map(|b| b.0),
-            proven_minimal: r.5.map(|b| b.1),
+            sensors: r.sensors,
+            coverage: round_to(r.coverage, 6),
+            masts: r.masts,
+            poses_cast: r.cast,
+            seconds: round_to(r.seconds, 3),
+            lower_bound: r.bound.map(|b| b.lower),
+            proven_minimal: r.bound.map(|b| b.proven),
         }));
     }
     let note = format!(
@@ -478,6 +486,62 @@ struct Row {
     gaps: Vec<f64>,
 }
 
+impl Row {
+    /// Adds a seed's run.
+    fn push(&mut self, run: &LoRun) {
+        self.values.push(run.lo);
+        self.walked.push(run.walked);
+        self.seconds.push(run.seconds);
+        if let Some(g) = run.gap {
+            self.gaps.push(g);
+        }
+    }
+}
+
+/// One finished LO run of a comparison, as its journal keeps it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+struct LoRun {
+    /// The GA setting it ran (of the 16), for a GA run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    setting: Option<usize>,
+    /// The LO of all sensors together.
+    lo: f64,
+    /// Poses walked.
+    walked: usize,
+    /// Its wall time, seconds.
+    seconds: f64,
+    /// The gap it proved to its bound over its own candidates (greedy, exact).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    gap: Option<f64>,
+}
+
+/// One finished ground-cover run of a comparison, as its journal keeps it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+struct CoverRun {
+    /// Sensors placed.
+    sensors: usize,
+    /// The target's share covered.
+    coverage: f64,
+    /// Masts they stand on.
+    masts: usize,
+    /// Poses cast.
+    cast: usize,
+    /// Its wall time, seconds.
+    seconds: f64,
+    /// The lower bound over its own candidates (greedy, exact).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    bound: Option<CoverBound>,
+}
+
+/// A cover's lower bound, and whether its count meets it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+struct CoverBound {
+    /// The lower bound on the sensors.
+    lower: f64,
+    /// Whether the count equals it (proven minimal).
+    proven: bool,
+}
+
 /// `roadsight compare`: the paper GA over its 16 settings, greedy and exact, over seeds, in one
 /// table with the best bound. The GA's budget per searched sensor is population x generations;
 /// greedy and exact get the same number of walked poses in all (their lattice, then refinement
@@ -488,8 +552,6 @@ struct Row {
 /// be written.
 pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> Result<Output> {
     let limit = ctx.limit_bytes;
-    use crate::optimize::sequential;
-    use rayon::prelude::*;
     let CompareOpts {
         population,
         generations,
@@ -527,70 +589,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
             sc.path.display()
         )));
     }
-    let settings: Vec<(f64, f64)> = [0.4, 0.3, 0.2, 0.1]
-        .iter()
-        .flat_map(|&c| [0.2, 0.1, 0.05, 0.02].map(|m| (c, m)))
-        .collect();
-    let runs: Vec<(usize, u64)> = (0..settings.len())
-        .filter(|_| run_ga)
-        .flat_map(|i| (1..=ga_seeds).map(move |s| (i, s)))
-        .collect();
-    let pb = Stage::new(ctx.observer, "compare", Some(runs.len() as u64));
-    let journal = std::sync::Mutex::new(journal);
-    let lock = || {
-        journal
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner)
-    };
-    let ga_runs: Vec<(usize, f64, usize, f64)> = runs
-        .par_iter()
-        .map(|&(i, s)| {
-            let name = format!("ga {i} seed {s}");
-            if let Some(r) = lock().get(&name) {
-                pb.inc("");
-                return Ok(r);
-            }
-            let started = Instant::now();
-            let p = crate::optimize::ga::GaParams {
-                crossover: settings[i].0,
-                mutation: settings[i].1,
-                seed: s,
-                ..ga.clone()
-            };
-            let sensors = sc.sequential_sensors(eval.space)?;
-            let placed = sequential::place(&sensors, eval, &p, |_, _, _| {})?;
-            let r = sequential::evaluate(eval, &sensors, &placed);
-            let walked: usize = placed
-                .iter()
-                .filter_map(|x| x.ga.as_ref())
-                .map(|g| g.evaluations)
-                .sum();
-            let run = (i, r.total as f64, walked, started.elapsed().as_secs_f64());
-            lock().put(&name, &run)?;
-            pb.inc("");
-            Ok(run)
-        })
-        .collect::<Result<_>>()?;
-    let mut journal = journal
-        .into_inner()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
-    pb.finish();
-    let mut rows: Vec<Row> = settings
-        .iter()
-        .enumerate()
-        .filter(|_| run_ga)
-        .map(|(i, (c, m))| {
-            let mine: Vec<&(usize, f64, usize, f64)> =
-                ga_runs.iter().filter(|r| r.0 == i).collect();
-            Row {
-                method: format!("GA c={c} m={m}"),
-                values: mine.iter().map(|r| r.1).collect(),
-                walked: mine.iter().map(|r| r.2).collect(),
-                seconds: mine.iter().map(|r| r.3).collect(),
-                gaps: Vec::new(),
-            }
-        })
-        .collect();
+    let (ga_runs, mut rows, mut journal) = ga_rows(sc, eval, ga, run_ga, ga_seeds, journal, ctx)?;
     // Equal budgets: the placement methods may walk as many poses as a GA run did on average
     // (without GA runs, the GA's nominal budget).
     let (budget, whose) = match opts.budget {
@@ -600,7 +599,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
             "the GA's nominal budget of",
         ),
         None => (
-            ga_runs.iter().map(|r| r.2).sum::<usize>() / ga_runs.len(),
+            ga_runs.iter().map(|r| r.walked).sum::<usize>() / ga_runs.len(),
             "the GA's mean of",
         ),
     };
@@ -676,7 +675,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     let params = |s: u64| -> Result<PlacementParams> { Ok(by_seed[(s - 1) as usize].0.clone()) };
     // The best run: its LO, method and seed, and its placement unless it was recorded by an
     // earlier, interrupted comparison (it is then run again for the report: seeded, the same).
-    let mut best: Option<(usize, Method, u64, Option<LoPlacement>)> = None;
+    let mut best: Option<(f64, Method, u64, Option<LoPlacement>)> = None;
     for &method in &methods {
         let mut row = Row {
             method: method_name(method).into(),
@@ -687,21 +686,24 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         };
         for s in 1..=seeds {
             let name = format!("{} seed {s}", method_name(method));
-            let (run, placed) = match journal.get::<(usize, usize, f64, f64)>(&name) {
+            let (run, placed) = match journal.get::<LoRun>(&name) {
                 Some(run) => (run, None),
                 None => {
                     let r = place_lo(sc, &space, method, &params(s)?, &super::Silent)?;
-                    let run = (r.lo, r.walked[0] + r.walked[1], r.seconds, r.plan.gap);
+                    let run = LoRun {
+                        setting: None,
+                        lo: r.lo as f64,
+                        walked: r.walked[0] + r.walked[1],
+                        seconds: r.seconds,
+                        gap: Some(r.plan.gap),
+                    };
                     journal.put(&name, &run)?;
                     (run, Some(r))
                 }
             };
-            row.values.push(run.0 as f64);
-            row.walked.push(run.1);
-            row.seconds.push(run.2);
-            row.gaps.push(run.3);
-            if best.as_ref().is_none_or(|b| run.0 > b.0) {
-                best = Some((run.0, method, s, placed));
+            row.push(&run);
+            if best.as_ref().is_none_or(|b| run.lo > b.0) {
+                best = Some((run.lo, method, s, placed));
             }
         }
         rows.push(row);
@@ -911,7 +913,7 @@ fn solver_rows(
         };
         for s in 1..=seeds {
             let key = format!("{name} seed {s}");
-            let run = match journal.get::<(f64, usize, f64)>(&key) {
+            let run = match journal.get::<LoRun>(&key) {
                 Some(run) => run,
                 None => {
                     let started = Instant::now();
@@ -940,14 +942,18 @@ fn solver_rows(
                     } else {
                         lo
                     };
-                    let run = (lo as f64, walked, started.elapsed().as_secs_f64());
+                    let run = LoRun {
+                        setting: None,
+                        lo: lo as f64,
+                        walked,
+                        seconds: started.elapsed().as_secs_f64(),
+                        gap: None,
+                    };
                     journal.put(&key, &run)?;
                     run
                 }
             };
-            row.values.push(run.0);
-            row.walked.push(run.1);
-            row.seconds.push(run.2);
+            row.push(&run);
         }
         rows.push(row);
     }
@@ -967,7 +973,7 @@ fn solver_rows(
         };
         for s in 1..=seeds {
             let key = format!("{} seed {s}", entry.name);
-            let run = match journal.get::<(f64, usize, f64)>(&key) {
+            let run = match journal.get::<LoRun>(&key) {
                 Some(run) => run,
                 None => {
                     let started = Instant::now();
@@ -978,16 +984,106 @@ fn solver_rows(
                     };
                     let solver = (entry.make)(sc.plan.optimize.as_ref(), &o)?;
                     let (_, lo, walked) = pose_run(sc, eval, solver.as_ref())?;
-                    let run = (lo as f64, walked, started.elapsed().as_secs_f64());
+                    let run = LoRun {
+                        setting: None,
+                        lo: lo as f64,
+                        walked,
+                        seconds: started.elapsed().as_secs_f64(),
+                        gap: None,
+                    };
                     journal.put(&key, &run)?;
                     run
                 }
             };
-            row.values.push(run.0);
-            row.walked.push(run.1);
-            row.seconds.push(run.2);
+            row.push(&run);
         }
         others.push(row);
     }
     Ok((others, rows))
+}
+
+/// Kim et al.'s 16 GA settings (crossover 0.4 to 0.1 by mutation 0.2 to 0.02), `ga_seeds`
+/// runs each at `ga`'s population and generations, in parallel, finished runs from and to the
+/// `journal`: every run, and a row per setting (none unless `run_ga`).
+fn ga_rows(
+    sc: &Scenario,
+    eval: Evaluator<'_>,
+    ga: &crate::optimize::ga::GaParams,
+    run_ga: bool,
+    ga_seeds: u64,
+    journal: Journal,
+    ctx: &Ctx<'_>,
+) -> Result<(Vec<LoRun>, Vec<Row>, Journal)> {
+    use crate::optimize::sequential;
+    use rayon::prelude::*;
+    let settings: Vec<(f64, f64)> = [0.4, 0.3, 0.2, 0.1]
+        .iter()
+        .flat_map(|&c| [0.2, 0.1, 0.05, 0.02].map(|m| (c, m)))
+        .collect();
+    let runs: Vec<(usize, u64)> = (0..settings.len())
+        .filter(|_| run_ga)
+        .flat_map(|i| (1..=ga_seeds).map(move |s| (i, s)))
+        .collect();
+    let pb = Stage::new(ctx.observer, "compare", Some(runs.len() as u64));
+    let journal = std::sync::Mutex::new(journal);
+    let lock = || {
+        journal
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    };
+    let ga_runs: Vec<LoRun> = runs
+        .par_iter()
+        .map(|&(i, s)| {
+            let name = format!("ga {i} seed {s}");
+            if let Some(r) = lock().get(&name) {
+                pb.inc("");
+                return Ok(r);
+            }
+            let started = Instant::now();
+            let p = crate::optimize::ga::GaParams {
+                crossover: settings[i].0,
+                mutation: settings[i].1,
+                seed: s,
+                ..ga.clone()
+            };
+            let sensors = sc.sequential_sensors(eval.space)?;
+            let placed = sequential::place(&sensors, eval, &p, |_, _, _| {})?;
+            let r = sequential::evaluate(eval, &sensors, &placed);
+            let walked: usize = placed
+                .iter()
+                .filter_map(|x| x.ga.as_ref())
+                .map(|g| g.evaluations)
+                .sum();
+            let run = LoRun {
+                setting: Some(i),
+                lo: r.total as f64,
+                walked,
+                seconds: started.elapsed().as_secs_f64(),
+                gap: None,
+            };
+            lock().put(&name, &run)?;
+            pb.inc("");
+            Ok(run)
+        })
+        .collect::<Result<_>>()?;
+    let journal = journal
+        .into_inner()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    pb.finish();
+    let rows: Vec<Row> = settings
+        .iter()
+        .enumerate()
+        .filter(|_| run_ga)
+        .map(|(i, (c, m))| {
+            let mine: Vec<&LoRun> = ga_runs.iter().filter(|r| r.setting == Some(i)).collect();
+            Row {
+                method: format!("GA c={c} m={m}"),
+                values: mine.iter().map(|r| r.lo).collect(),
+                walked: mine.iter().map(|r| r.walked).collect(),
+                seconds: mine.iter().map(|r| r.seconds).collect(),
+                gaps: Vec::new(),
+            }
+        })
+        .collect();
+    Ok((ga_runs, rows, journal))
 }

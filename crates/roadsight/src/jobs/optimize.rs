@@ -798,6 +798,22 @@ pub fn ga_report<'a>(
     }
 }
 
+/// One run of a sweep: its setting and seed, what it placed and their LO together.
+struct SweepRun {
+    crossover: f64,
+    mutation: f64,
+    seed: u64,
+    placed: Vec<Placed>,
+    evaluation: Evaluation,
+}
+
+impl SweepRun {
+    /// The LO of its sensors together.
+    fn lo(&self) -> usize {
+        self.evaluation.total
+    }
+}
+
 /// `roadsight sweep`: the GA over every crossover x mutation x seed (Kim et al.'s Tables 3 and
 /// 4); writes `sweep.csv`, `sweep.md` and the best run's report into `out`.
 ///
@@ -837,7 +853,7 @@ pub fn sweep(
         })
         .collect();
     let stage = Stage::new(ctx.observer, "sweep", Some(runs.len() as u64));
-    let results: Vec<(f64, f64, u64, Vec<Placed>, Evaluation)> = runs
+    let results: Vec<SweepRun> = runs
         .par_iter()
         .map(|&(c, m, s)| {
             let p = GaParams {
@@ -850,28 +866,93 @@ pub fn sweep(
             let placed = sequential::place(&sensors, eval, &p, |_, _, _| {})?;
             let r = sequential::evaluate(eval, &sensors, &placed);
             stage.inc("runs");
-            Ok((c, m, s, placed, r))
+            Ok(SweepRun {
+                crossover: c,
+                mutation: m,
+                seed: s,
+                placed,
+                evaluation: r,
+            })
         })
         .collect::<Result<_>>()?;
     stage.finish();
     super::create_dir(out)?;
     let rows: Vec<SweepRow> = results
         .iter()
-        .map(|(c, m, s, placed, r)| SweepRow {
-            crossover: *c,
-            mutation: *m,
-            seed: *s,
-            lo: r.total,
-            lo_percent: round_to(percent(r.total, &space), 4),
-            evaluations: placed
+        .map(|r| SweepRow {
+            crossover: r.crossover,
+            mutation: r.mutation,
+            seed: r.seed,
+            lo: r.lo(),
+            lo_percent: round_to(percent(r.lo(), &space), 4),
+            evaluations: r
+                .placed
                 .iter()
                 .filter_map(|p| p.ga.as_ref())
                 .map(|g| g.evaluations)
                 .sum(),
-            placed_poses: placed_poses(placed, ";"),
+            placed_poses: placed_poses(&r.placed, ";"),
         })
         .collect();
     write_csv(&out.join("sweep.csv"), &rows)?;
+    let (md, table) = sweep_tables(sc, &space, base, crossover, mutation, seeds, &results);
+    crate::fsutil::write_file(&out.join("sweep.md"), md.as_bytes())?;
+    let best = results
+        .iter()
+        .max_by(|a, b| a.lo().cmp(&b.lo()).then(b.seed.cmp(&a.seed)))
+        .ok_or_else(|| Error::Input("the sweep ran nothing".into()))?;
+    let beams: Vec<Beams> = best
+        .placed
+        .iter()
+        .map(|s| Beams::new(&sc.sensors[s.index].model))
+        .collect();
+    let mut rep = ga_report(
+        sc,
+        &best.placed,
+        &best.evaluation,
+        &beams,
+        format!("sweep {}", sc.path.display()),
+        vec![
+            format!(
+                "{} GA runs: {} settings x {seeds} seeds",
+                results.len(),
+                results.len() / seeds.max(1) as usize
+            ),
+            format!(
+                "the best run below: crossover {}, mutation {}, seed {}: LO {} ({:.2} %)",
+                best.crossover,
+                best.mutation,
+                best.seed,
+                thousands(best.lo()),
+                percent(best.lo(), &space)
+            ),
+        ],
+        "LO",
+    );
+    rep.extra_html = super::report::markdown_tables(&md);
+    let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+    let summary = format!(
+        "{}\n{} runs in {:.1} s; wrote {} and {}\n{said}",
+        table.render(),
+        results.len(),
+        started.elapsed().as_secs_f64(),
+        out.join("sweep.csv").display(),
+        out.join("sweep.md").display()
+    );
+    done(&summary, Outcome::Sweep(rows))
+}
+
+/// A sweep's `sweep.md` (the paper's Table 3: per setting the mean and max LO over the seeds
+/// and the best placement; Table 4: max LO by crossover and mutation) and its summary table.
+fn sweep_tables(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    base: &GaParams,
+    crossover: &[f64],
+    mutation: &[f64],
+    seeds: u64,
+    results: &[SweepRun],
+) -> (String, Table) {
     // The paper's Table 3 layout: one row per setting, mean and max LO over the seeds and the
     // best placement; then Table 4: max LO by crossover (rows) and mutation (columns).
     let mut md = format!(
@@ -889,26 +970,28 @@ pub fn sweep(
     let mut grid = vec![vec![0usize; mutation.len()]; crossover.len()];
     for (ci, &c) in crossover.iter().enumerate() {
         for (mi, &m) in mutation.iter().enumerate() {
-            let set: Vec<&(f64, f64, u64, Vec<Placed>, Evaluation)> =
-                results.iter().filter(|r| r.0 == c && r.1 == m).collect();
-            let mean = set.iter().map(|r| r.4.total as f64).sum::<f64>() / set.len() as f64;
-            let Some(best) = set.iter().max_by_key(|r| r.4.total) else {
+            let set: Vec<&SweepRun> = results
+                .iter()
+                .filter(|r| r.crossover == c && r.mutation == m)
+                .collect();
+            let mean = set.iter().map(|r| r.lo() as f64).sum::<f64>() / set.len() as f64;
+            let Some(best) = set.iter().max_by_key(|r| r.lo()) else {
                 continue;
             };
-            grid[ci][mi] = best.4.total;
+            grid[ci][mi] = best.lo();
 
             md += &format!(
                 "| {c} | {m} | {mean:.0} | {} | {:.3} | {} |\n",
-                best.4.total,
-                percent(best.4.total, &space),
-                placed_poses(&best.3, " ")
+                best.lo(),
+                percent(best.lo(), space),
+                placed_poses(&best.placed, " ")
             );
             table.row(vec![
                 c.to_string(),
                 m.to_string(),
                 thousands(mean as usize),
-                thousands(best.4.total),
-                format!("{:.3}", percent(best.4.total, &space)),
+                thousands(best.lo()),
+                format!("{:.3}", percent(best.lo(), space)),
             ]);
         }
     }
@@ -928,50 +1011,7 @@ pub fn sweep(
         }
         md += "\n";
     }
-    crate::fsutil::write_file(&out.join("sweep.md"), md.as_bytes())?;
-    let best = results
-        .iter()
-        .max_by(|a, b| a.4.total.cmp(&b.4.total).then(b.2.cmp(&a.2)))
-        .ok_or_else(|| Error::Input("the sweep ran nothing".into()))?;
-    let beams: Vec<Beams> = best
-        .3
-        .iter()
-        .map(|s| Beams::new(&sc.sensors[s.index].model))
-        .collect();
-    let mut rep = ga_report(
-        sc,
-        &best.3,
-        &best.4,
-        &beams,
-        format!("sweep {}", sc.path.display()),
-        vec![
-            format!(
-                "{} GA runs: {} settings x {seeds} seeds",
-                results.len(),
-                results.len() / seeds.max(1) as usize
-            ),
-            format!(
-                "the best run below: crossover {}, mutation {}, seed {}: LO {} ({:.2} %)",
-                best.0,
-                best.1,
-                best.2,
-                thousands(best.4.total),
-                percent(best.4.total, &space)
-            ),
-        ],
-        "LO",
-    );
-    rep.extra_html = super::report::markdown_tables(&md);
-    let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
-    let summary = format!(
-        "{}\n{} runs in {:.1} s; wrote {} and {}\n{said}",
-        table.render(),
-        results.len(),
-        started.elapsed().as_secs_f64(),
-        out.join("sweep.csv").display(),
-        out.join("sweep.md").display()
-    );
-    done(&summary, Outcome::Sweep(rows))
+    (md, table)
 }
 
 /// AutoSCOOP over a scenario's target and sensor areas with `model`.
