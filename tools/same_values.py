@@ -11,6 +11,10 @@ Timings left out: keys `elapsed_s`, `elapsed_ms`, `load_ms`, `seconds`, `version
 result type renamed (CHANGELOG.md lists them): the old value must be found under the new key.
 Prints each difference (file, key path, old, new) and exits 1 when there is one, 0 when every
 value is the same. Runs from the repository's root (the examples are read from there).
+`--compare-only` compares what an earlier run left in `--work` (each binary's files and its
+`--json` output, kept as `printed-NAME.json`) without running anything. The journal of
+`compare` is compared without its `report` key, a fingerprint of report.html, whose tables
+show timings.
 """
 import argparse
 import csv
@@ -52,6 +56,12 @@ COMMANDS = [
     ("from-cityjson", ["site", "from-cityjson", "examples/cityjson/block.city.json",
                        "--out", "OUT/block"]),
     ("osm-optimize", ["optimize", "OUT/site/scenario.toml", "--out", "OUT/site/results"]),
+    ("compare", ["compare", "examples/intersection/optimize.toml", "--out", "OUT/compare",
+                 "--seeds", "2", "--methods", "greedy,exact,random,cmaes,joint",
+                 "--budget", "300"]),
+    ("compare-ground", ["compare", "examples/intersection/autoscoop.toml", "--out",
+                        "OUT/compare-ground", "--seeds", "1", "--ga-seeds", "1",
+                        "--generations", "3"]),
 ]
 
 
@@ -67,6 +77,8 @@ def run_all(binary, out):
             sys.exit(f"{name}: {' '.join(argv)} exited {p.returncode}:\n{p.stderr[-2000:]}")
         if "--json" in args:
             printed[name] = json.loads(p.stdout)
+            with open(os.path.join(out, f"printed-{name}.json"), "w", encoding="utf-8") as f:
+                f.write(p.stdout)
         print(f"  {name}: ok", file=sys.stderr)
     return printed
 
@@ -156,15 +168,19 @@ def main():
     ap.add_argument("new")
     ap.add_argument("--work", default="target/same-values")
     ap.add_argument("--renamed", help="JSON file of renamed keys {old.path: new.path}")
+    ap.add_argument("--compare-only", action="store_true",
+                    help="compare what an earlier run left in --work, without running")
     ap.add_argument("--allow-new-keys", action="store_true",
                     help="keys only the new binary writes are not differences")
     a = ap.parse_args()
     renamed = json.load(open(a.renamed)) if a.renamed else {}
-    print(f"old: {a.old}", file=sys.stderr)
-    old_printed = run_all(os.path.abspath(a.old), os.path.join(a.work, "old"))
-    print(f"new: {a.new}", file=sys.stderr)
-    new_printed = run_all(os.path.abspath(a.new), os.path.join(a.work, "new"))
-    pairs = [(f"{k} --json", old_printed[k], new_printed[k]) for k in old_printed]
+    if not a.compare_only:
+        print(f"old: {a.old}", file=sys.stderr)
+        run_all(os.path.abspath(a.old), os.path.join(a.work, "old"))
+        print(f"new: {a.new}", file=sys.stderr)
+        run_all(os.path.abspath(a.new), os.path.join(a.work, "new"))
+    # What `--json` printed is kept as printed-NAME.json in each run's folder.
+    pairs = []
     of, nf = files(os.path.join(a.work, "old")), files(os.path.join(a.work, "new"))
     for rel in sorted(set(of) | set(nf)):
         if rel not in of or rel not in nf:
@@ -172,7 +188,13 @@ def main():
             if rel in of:
                 pairs.append((rel, load(of[rel]), None))
             continue
-        pairs.append((rel, load(of[rel]), load(nf[rel])))
+        x, y = load(of[rel]), load(nf[rel])
+        if rel.endswith("compare-runs.json"):
+            # The journal's `report` is a fingerprint of report.html, whose tables show the
+            # runs' times.
+            x.pop("report", None)
+            y.pop("report", None)
+        pairs.append((rel, x, y))
     differences = 0
     checked = 0
     for name, x, y in pairs:

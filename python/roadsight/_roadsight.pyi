@@ -136,14 +136,15 @@ class Scenario:
         center: Union[str, Tuple[float, float]],
         out: _PathLike,
         *,
-        radius: float = 80.0,
-        spacing: float = 0.2,
-        voxel: float = 0.4,
-        model: str = "pandar40p",
-        count: int = 2,
+        radius: Optional[float] = None,
+        spacing: Optional[float] = None,
+        voxel: Optional[float] = None,
+        model: Optional[str] = None,
+        count: Optional[int] = None,
     ) -> Scenario:
         """``roadsight site from-osm``: the site around ``center`` ("LAT,LON" or (lat, lon))
-        written into ``out``; its scenario."""
+        written into ``out``; its scenario. What is not given takes the library's defaults,
+        as the command line does: radius 80 m, spacing 0.2 m, voxel 0.4 m, 2 x pandar40p."""
     @property
     def path(self) -> pathlib.Path: ...
     @property

@@ -894,18 +894,18 @@ impl PyScenario {
     /// `roadsight site from-osm`: a site around `center` (`"LAT,LON"` or a (lat, lon) pair)
     /// from an OpenStreetMap extract, written into `out`; returns its scenario.
     #[staticmethod]
-    #[pyo3(signature = (file, center, out, *, radius = 80.0, spacing = 0.2, voxel = 0.4, model = "pandar40p", count = 2))]
+    #[pyo3(signature = (file, center, out, *, radius = None, spacing = None, voxel = None, model = None, count = None))]
     #[allow(clippy::too_many_arguments)]
     fn site_from_osm(
         py: Python<'_>,
         file: PathBuf,
         center: &Bound<'_, PyAny>,
         out: PathBuf,
-        radius: f64,
-        spacing: f64,
-        voxel: f64,
-        model: &str,
-        count: usize,
+        radius: Option<f64>,
+        spacing: Option<f64>,
+        voxel: Option<f64>,
+        model: Option<String>,
+        count: Option<usize>,
     ) -> PyResult<PyScenario> {
         let center = match center.extract::<String>() {
             Ok(s) => s,
@@ -916,14 +916,16 @@ impl PyScenario {
                 format!("{lat},{lon}")
             }
         };
-        if count == 0 {
-            return Err(bad("count must be at least 1"));
-        }
-        let origin = jobs::site::parse_center(&center).py()?;
+        // The library's defaults for what is not given.
+        let mut opts = jobs::site::OsmSite::new(jobs::site::parse_center(&center).py()?);
+        opts.site.radius_m = radius.unwrap_or(opts.site.radius_m);
+        opts.site.spacing_m = spacing.unwrap_or(opts.site.spacing_m);
+        opts.voxel_m = voxel.unwrap_or(opts.voxel_m);
+        opts.model = model.unwrap_or(opts.model);
+        opts.count = count.unwrap_or(opts.count);
         let o = out.clone();
-        let m = model.to_string();
         run_job(py, None, true, DEFAULT_MEMORY_MB << 20, move |ctx| {
-            jobs::site::from_osm(&file, origin, radius, spacing, voxel, &m, count, &o, ctx)
+            jobs::site::from_osm(&file, &opts, &o, ctx)
         })?;
         PyScenario::from_file(out.join("scenario.toml"), DEFAULT_MEMORY_MB)
     }

@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
 use roadsight::jobs::simulate::Layout;
+use roadsight::jobs::site::OsmSite;
 use roadsight::objective::Metric;
 use roadsight::raycast::Traversal;
 use roadsight::scenario::MethodName;
@@ -291,19 +292,19 @@ pub enum SiteSource {
         #[arg(long, value_name = "LAT,LON")]
         center: String,
         /// Half the side of the square cut around the centre, metres.
-        #[arg(long, default_value_t = 80.0)]
+        #[arg(long, default_value_t = OsmSite::RADIUS_M)]
         radius: f64,
         /// Point spacing on every surface, metres.
-        #[arg(long, default_value_t = 0.2)]
+        #[arg(long, default_value_t = OsmSite::SPACING_M)]
         spacing: f64,
         /// The scenario's voxel edge, metres.
-        #[arg(long, default_value_t = 0.4)]
+        #[arg(long, default_value_t = OsmSite::VOXEL_M)]
         voxel: f64,
         /// The sensor model the scenario places on the poles.
-        #[arg(long, default_value = "pandar40p")]
+        #[arg(long, default_value = OsmSite::MODEL)]
         model: String,
         /// How many of it.
-        #[arg(long, default_value_t = 2)]
+        #[arg(long, default_value_t = OsmSite::COUNT)]
         count: usize,
         /// The output folder.
         #[arg(long)]

@@ -229,13 +229,17 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                     out,
                 },
         } => {
-            if count == 0 {
-                return Err(BadInput("--count must be at least 1".into()).into());
-            }
-            let origin = site::parse_center(&center)?;
-            site::from_osm(
-                &file, origin, radius, spacing, voxel, &model, count, &out, ctx,
-            )?
+            let opts = site::OsmSite {
+                site: roadsight::site::SiteOptions {
+                    origin: site::parse_center(&center)?,
+                    radius_m: radius,
+                    spacing_m: spacing,
+                },
+                voxel_m: voxel,
+                model,
+                count,
+            };
+            site::from_osm(&file, &opts, &out, ctx)?
         }
         Command::Site {
             source:

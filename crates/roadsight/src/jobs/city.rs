@@ -369,19 +369,18 @@ pub fn run_site(
         lon: j.lon,
         height_m: 0.0,
     };
-    super::site::from_osm_parsed(
-        osm,
-        &plan.osm,
-        origin,
-        plan.site_radius_m,
-        plan.spacing_m,
-        plan.voxel_m,
-        &plan.model,
-        plan.sensors_per_site,
-        &dir,
-        &sctx,
-    )
-    .map_err(|e| e.context(format!("junction {id}")))?;
+    let how = super::site::OsmSite {
+        site: crate::site::SiteOptions {
+            origin,
+            radius_m: plan.site_radius_m,
+            spacing_m: plan.spacing_m,
+        },
+        voxel_m: plan.voxel_m,
+        model: plan.model.clone(),
+        count: plan.sensors_per_site,
+    };
+    super::site::from_osm_parsed(osm, &plan.osm, &how, &dir, &sctx)
+        .map_err(|e| e.context(format!("junction {id}")))?;
     let scenario = dir.join("scenario.toml");
     let searching = plan.method.is_pose_search();
     let sc = if searching {

@@ -9,7 +9,7 @@ use crate::grid::OccupancySpace;
 use crate::objective::{Beams, Evaluator, Metric};
 use crate::optimize::es::EsParams;
 use crate::placement::Method;
-use crate::placement::params::PlacementParams;
+use crate::placement::params::{Fitted, PlacementParams};
 use crate::scenario::Scenario;
 use crate::sensor::Pose;
 use crate::{Error, Result};
@@ -35,28 +35,8 @@ fn compare_ground(
     mut journal: Journal,
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
-    let limit = ctx.limit_bytes;
-    let CompareOpts {
-        population,
-        generations,
-        seeds,
-        ga_seeds,
-        ..
-    } = *opts;
-    let mut es = sc.plan.es.clone();
-    if let Some(mu) = population {
-        if mu == 0 {
-            return Err(Error::Input("--population must be at least 1".into()));
-        }
-        es.mu = mu;
-        es.lambda = es.lambda.min(mu);
-    }
-    if let Some(e) = generations {
-        if e == 0 {
-            return Err(Error::Input("--generations must be at least 1".into()));
-        }
-        es.max_epochs = e;
-    }
+    let (seeds, ga_seeds) = (opts.seeds, opts.ga_seeds);
+    let es = opts.es(sc)?;
     let model = sc
         .sensors
         .iter()
@@ -65,103 +45,127 @@ fn compare_ground(
         .ok_or_else(|| {
             Error::Input("give the model to add as [[sensors]] model = \"...\"".into())
         })?;
-    let cell_m = sc.plan.cell_m;
     let mut rows: Vec<(String, Vec<CoverRun>)> = Vec::new();
     let pb = Stage::new(
         ctx.observer,
         "compare",
         Some(if run_es { ga_seeds } else { 0 } + methods.len() as u64 * seeds),
     );
-    let mut es_runs = Vec::new();
-    for s in (1..=ga_seeds).filter(|_| run_es) {
-        let name = format!("es seed {s}");
-        if let Some(run) = journal.get::<CoverRun>(&name) {
-            es_runs.push(run);
-            pb.inc("");
-            continue;
-        }
-        let started = Instant::now();
-        let p = EsParams {
-            seed: s,
-            ..es.clone()
-        };
-        let r = super::optimize::run_autoscoop(sc, space, &p, cell_m, &model, |_, _| {})?;
-        let cast: usize = r.sensors.iter().map(|x| p.walked(x.epochs)).sum();
-        let run = CoverRun {
-            sensors: r.sensors.len(),
-            coverage: r.coverage,
-            masts: r.masts.len(),
-            cast,
-            seconds: started.elapsed().as_secs_f64(),
-            bound: None,
-        };
-        journal.put(&name, &run)?;
-        es_runs.push(run);
-        pb.inc("");
-    }
     if run_es {
-        rows.push((format!("ES mu={} lambda={}", es.mu, es.lambda), es_runs));
+        let runs = seeded(&mut journal, "es", ga_seeds, Some(&pb), |s| {
+            let started = Instant::now();
+            let p = EsParams {
+                seed: s,
+                ..es.clone()
+            };
+            let r =
+                super::optimize::run_autoscoop(sc, space, &p, sc.plan.cell_m, &model, |_, _| {})?;
+            let run = CoverRun {
+                sensors: r.sensors.len(),
+                coverage: r.coverage,
+                masts: r.masts.len(),
+                cast: r.sensors.iter().map(|x| p.walked(x.epochs)).sum(),
+                seconds: started.elapsed().as_secs_f64(),
+                bound: None,
+            };
+            Ok((run, ()))
+        })?;
+        let runs = runs.into_iter().map(|(_, r, _)| r).collect();
+        rows.push((format!("ES mu={} lambda={}", es.mu, es.lambda), runs));
     }
-    let base = PlacementParams {
-        memory_limit_bytes: limit,
-        ..sc.plan.placement.clone()
-    };
     let params = |s: u64| PlacementParams {
         seed: s,
-        ..base.clone()
+        memory_limit_bytes: ctx.limit_bytes,
+        ..sc.plan.placement.clone()
     };
-    // The fewest sensors (then the most coverage) of a run, its method and seed, and its plan
-    // unless an earlier, interrupted comparison recorded it (it is then run again for the
-    // report: seeded, the same).
-    let mut best: Option<(CoverRun, Method, u64, Option<GroundPlan>)> = None;
+    // The fewest sensors (then the most coverage) of a run.
+    let mut best: Option<Best<CoverRun, GroundPlan>> = None;
     for &method in &methods {
-        let mut runs = Vec::new();
-        for s in 1..=seeds {
-            let name = format!("{} seed {s}", method_name(method));
-            let (run, plan) = match journal.get::<CoverRun>(&name) {
-                Some(run) => (run, None),
-                None => {
-                    let g = ground_plan(sc, space, method, &params(s), &super::Silent)?;
-                    let run = CoverRun {
-                        sensors: g.chosen.len(),
-                        coverage: g.plan.value as f64 / g.target.max(1) as f64,
-                        masts: g.masts.len(),
-                        cast: g.candidates,
-                        seconds: g.seconds,
-                        bound: Some(CoverBound {
-                            lower: g.plan.bound,
-                            proven: g.plan.optimal,
-                        }),
-                    };
-                    journal.put(&name, &run)?;
-                    (run, Some(g))
-                }
+        let runs = seeded(&mut journal, method_name(method), seeds, Some(&pb), |s| {
+            let g = ground_plan(sc, space, method, &params(s), &super::Silent)?;
+            let run = CoverRun {
+                sensors: g.chosen.len(),
+                coverage: g.plan.value as f64 / g.target.max(1) as f64,
+                masts: g.masts.len(),
+                cast: g.candidates,
+                seconds: g.seconds,
+                bound: Some(CoverBound {
+                    lower: g.plan.bound,
+                    proven: g.plan.optimal,
+                }),
             };
+            Ok((run, g))
+        })?;
+        let mut kept = Vec::new();
+        for (seed, run, placed) in runs {
             let better = best.as_ref().is_none_or(|b| {
-                run.sensors < b.0.sensors
-                    || (run.sensors == b.0.sensors && run.coverage > b.0.coverage)
+                run.sensors < b.run.sensors
+                    || (run.sensors == b.run.sensors && run.coverage > b.run.coverage)
             });
             if better {
-                best = Some((run, method, s, plan));
+                best = Some(Best {
+                    run,
+                    method,
+                    seed,
+                    placed,
+                });
             }
-            runs.push(run);
-            pb.inc("");
+            kept.push(run);
         }
-        rows.push((method_name(method).to_string(), runs));
+        rows.push((method_name(method).to_string(), kept));
     }
     pb.finish();
     // A comparison resumed after it finished has its report already: not run again.
     let reported = journal.report_is_current(&out.join("report.html"));
-    let best = match best {
-        Some((_, _, _, None)) if reported => None,
-        Some((_, method, s, None)) => Some((
-            ground_plan(sc, space, method, &params(s), &super::Silent)?,
-            method_name(method),
-            s,
-        )),
-        Some((_, method, s, Some(g))) => Some((g, method_name(method), s)),
-        None => None,
+    let best = best_placement(best, reported, |method, s| {
+        ground_plan(sc, space, method, &params(s), &super::Silent)
+    })?;
+    let (t, md, csv) = cover_tables(&rows);
+    let note = format!(
+        "ES: mu {}, lambda {}, at most {} epochs per sensor, goal {:.0} %, seeds 1..={ga_seeds}; greedy and exact: the [optimize] lattice over the sensor areas shifted by each seed, every candidate cast once, within [optimize] time_limit_s. Proven minimal: runs whose count equals the lower bound over their own candidates (see compare.csv for the bounds).\n",
+        es.mu,
+        es.lambda,
+        es.max_epochs,
+        100.0 * es.goal
+    );
+    let beams: Vec<Beams> = match &best {
+        Some((g, _, _)) => g
+            .models
+            .iter()
+            .map(|m| super::report::beams_of(sc, m))
+            .collect::<Result<_>>()?,
+        None => Vec::new(),
     };
+    let rep = best.as_ref().map(|(g, how, seed)| {
+        ground_report(
+            sc,
+            &g.chosen,
+            &g.models,
+            &g.per,
+            &g.mast_of,
+            g.cell_m,
+            &beams,
+            format!("compare {}", sc.path.display()),
+            vec![format!(
+                "the fewest sensors of greedy and exact below: {how}, seed {seed}, {} sensors on {} masts",
+                g.chosen.len(),
+                g.masts.len()
+            )],
+        )
+    });
+    let written = Written {
+        sc,
+        space,
+        out,
+        ctx,
+        reported,
+    };
+    let summary = written.finish(&mut journal, &t, &md, &note, &csv, rep)?;
+    done(&summary, Outcome::Compare(CompareRun::Cover(csv)))
+}
+
+/// Compare's table of ground-cover runs: the rows on screen, as Markdown, and as CSV rows.
+fn cover_tables(rows: &[(String, Vec<CoverRun>)]) -> (Table, String, Vec<CompareCoverRow>) {
     let heads = [
         "method",
         "runs",
@@ -181,7 +185,7 @@ fn compare_ground(
         " --- |".repeat(heads.len())
     );
     let mut csv: Vec<CompareCoverRow> = Vec::new();
-    for (name, runs) in &rows {
+    for (name, runs) in rows {
         let n = runs.len() as f64;
         let fewest = runs.iter().map(|r| r.sensors).min().unwrap_or(0);
         let most = runs.iter().map(|r| r.sensors).max().unwrap_or(0);
@@ -227,50 +231,110 @@ fn compare_ground(
             proven_minimal: r.bound.map(|b| b.proven),
         }));
     }
-    let note = format!(
-        "ES: mu {}, lambda {}, at most {} epochs per sensor, goal {:.0} %, seeds 1..={ga_seeds}; greedy and exact: the [optimize] lattice over the sensor areas shifted by each seed, every candidate cast once, within [optimize] time_limit_s. Proven minimal: runs whose count equals the lower bound over their own candidates (see compare.csv for the bounds).\n",
-        es.mu,
-        es.lambda,
-        es.max_epochs,
-        100.0 * es.goal
-    );
-    write_csv(&out.join("compare.csv"), &csv)?;
-    crate::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
-    let mut said = String::new();
-    if let Some((g, how, seed)) = &best {
-        let beams: Vec<Beams> = g
-            .models
-            .iter()
-            .map(|m| super::report::beams_of(sc, m))
-            .collect::<Result<_>>()?;
-        let mut rep = ground_report(
-            sc,
-            &g.chosen,
-            &g.models,
-            &g.per,
-            &g.mast_of,
-            g.cell_m,
-            &beams,
-            format!("compare {}", sc.path.display()),
-            vec![format!(
-                "the fewest sensors of greedy and exact below: {how}, seed {seed}, {} sensors on {} masts",
-                g.chosen.len(),
-                g.masts.len()
-            )],
-        );
-        rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
-        said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
-        journal.reported(&out.join("report.html"))?;
-    } else if reported {
-        said = finished_report(out);
+    (t, md, csv)
+}
+
+/// The best run of a comparison so far: its record, method and seed, and what it placed unless
+/// an earlier, interrupted comparison recorded it.
+struct Best<R, P> {
+    run: R,
+    method: Method,
+    seed: u64,
+    placed: Option<P>,
+}
+
+/// The best run's placement for the report, with its method's name and seed: run again when
+/// the journal held the run (seeded: the same placement), none when the report of a finished
+/// comparison is current.
+fn best_placement<R, P>(
+    best: Option<Best<R, P>>,
+    reported: bool,
+    rerun: impl FnOnce(Method, u64) -> Result<P>,
+) -> Result<Option<(P, &'static str, u64)>> {
+    Ok(match best {
+        None => None,
+        Some(Best { placed: None, .. }) if reported => None,
+        Some(Best {
+            method,
+            seed,
+            placed: Some(p),
+            ..
+        }) => Some((p, method_name(method), seed)),
+        Some(Best { method, seed, .. }) => Some((rerun(method, seed)?, method_name(method), seed)),
+    })
+}
+
+/// The runs of `name` over seeds 1..=`seeds`, in order: each from the journal when it holds
+/// `"{name} seed {s}"` (then with nothing placed), else run by `run` and recorded.
+fn seeded<R, P>(
+    journal: &mut Journal,
+    name: &str,
+    seeds: u64,
+    pb: Option<&Stage<'_>>,
+    mut run: impl FnMut(u64) -> Result<(R, P)>,
+) -> Result<Vec<(u64, R, Option<P>)>>
+where
+    R: serde::Serialize + serde::de::DeserializeOwned,
+{
+    let mut runs = Vec::new();
+    for s in 1..=seeds {
+        let key = format!("{name} seed {s}");
+        let (r, placed) = match journal.get::<R>(&key) {
+            Some(r) => (r, None),
+            None => {
+                let (r, placed) = run(s)?;
+                journal.put(&key, &r)?;
+                (r, Some(placed))
+            }
+        };
+        if let Some(pb) = pb {
+            pb.inc("");
+        }
+        runs.push((s, r, placed));
     }
-    let summary = format!(
-        "{}\n{note}wrote {} and {}\n{said}",
-        t.render(),
-        out.join("compare.md").display(),
-        out.join("compare.csv").display()
-    );
-    done(&summary, Outcome::Compare(CompareRun::Cover(csv)))
+    Ok(runs)
+}
+
+/// Where a comparison writes, and whether its report is already current.
+struct Written<'a> {
+    sc: &'a Scenario,
+    space: &'a OccupancySpace,
+    out: &'a Path,
+    ctx: &'a Ctx<'a>,
+    reported: bool,
+}
+
+impl Written<'_> {
+    /// Writes compare.csv, compare.md (the table `md` and the `note`) and the best run's report
+    /// `rep` with the tables in it (a finished comparison keeps its own), and returns the
+    /// summary to print.
+    fn finish<C: serde::Serialize>(
+        &self,
+        journal: &mut Journal,
+        t: &Table,
+        md: &str,
+        note: &str,
+        csv: &[C],
+        rep: Option<super::report::Report<'_>>,
+    ) -> Result<String> {
+        let out = self.out;
+        write_csv(&out.join("compare.csv"), csv)?;
+        crate::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
+        let mut said = String::new();
+        if let Some(mut rep) = rep {
+            rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
+            said = super::report::write_and_say(self.ctx, out, self.sc, self.space, &rep)?;
+            journal.reported(&out.join("report.html"))?;
+        } else if self.reported {
+            said = finished_report(out);
+        }
+        Ok(format!(
+            "{}\n{note}wrote {} and {}\n{said}",
+            t.render(),
+            out.join("compare.md").display(),
+            out.join("compare.csv").display()
+        ))
+    }
 }
 
 /// What `roadsight compare` runs.
@@ -366,6 +430,26 @@ impl CompareOpts {
 }
 
 impl CompareOpts {
+    /// The ES of a ground comparison: the scenario's, `--population` its mu (lambda at most
+    /// mu) and `--generations` its epochs per sensor.
+    fn es(&self, sc: &Scenario) -> Result<EsParams> {
+        let mut es = sc.plan.es.clone();
+        if let Some(mu) = self.population {
+            if mu == 0 {
+                return Err(Error::Input("--population must be at least 1".into()));
+            }
+            es.mu = mu;
+            es.lambda = es.lambda.min(mu);
+        }
+        if let Some(e) = self.generations {
+            if e == 0 {
+                return Err(Error::Input("--generations must be at least 1".into()));
+            }
+            es.max_epochs = e;
+        }
+        Ok(es)
+    }
+
     /// Whether CMA-ES (sequential) and CMA-ES with the joint stage run: both when `--methods`
     /// names none.
     fn pose_searches(&self) -> (bool, bool) {
@@ -383,7 +467,7 @@ impl CompareOpts {
 
 /// How the lattice of greedy and exact was sized, for the compare note: per seed, its size as
 /// the scenario gives it (`None`: above max_candidates) and as run.
-fn lattice_note(sizes: &[(Option<usize>, usize)]) -> String {
+fn lattice_note(sizes: &[Fitted]) -> String {
     let range = |v: &[usize]| {
         let (lo, hi) = (
             v.iter().copied().min().unwrap_or(0),
@@ -395,11 +479,11 @@ fn lattice_note(sizes: &[(Option<usize>, usize)]) -> String {
             format!("{} to {}", thousands(lo), thousands(hi))
         }
     };
-    let run: Vec<usize> = sizes.iter().map(|s| s.1).collect();
-    if sizes.iter().all(|s| s.0 == Some(s.1)) {
+    let run: Vec<usize> = sizes.iter().map(|s| s.run).collect();
+    if sizes.iter().all(|s| s.given == Some(s.run)) {
         return format!(", {} candidates", range(&run));
     }
-    let given: Vec<usize> = sizes.iter().filter_map(|s| s.0).collect();
+    let given: Vec<usize> = sizes.iter().filter_map(|s| s.given).collect();
     let from = if given.len() == sizes.len() {
         range(&given)
     } else {
@@ -441,7 +525,7 @@ fn side_by_side(
         let pairs: Vec<(&Beams, Pose)> = beams
             .iter()
             .zip(&r.sensors)
-            .map(|(b, s)| (b, s.2))
+            .map(|(b, s)| (b, s.pose))
             .collect();
         let lo = lo_eval.evaluate(&pairs).total;
         let t = super::traffic::summarize(sc.traversal, Some(sc), space, model, &pairs);
@@ -449,7 +533,8 @@ fn side_by_side(
         let poses: Vec<String> = r
             .sensors
             .iter()
-            .map(|(l, _, q, _)| {
+            .map(|s| {
+                let (l, q) = (&s.label, &s.pose);
                 format!(
                     "{l}: {:.1}, {:.1}, {:.1}, {:.1}, {:.1}, {:.1}",
                     q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg
@@ -487,6 +572,17 @@ struct Row {
 }
 
 impl Row {
+    /// A row of `method` with no runs yet.
+    fn new(method: &str) -> Row {
+        Row {
+            method: method.into(),
+            values: Vec::new(),
+            walked: Vec::new(),
+            seconds: Vec::new(),
+            gaps: Vec::new(),
+        }
+    }
+
     /// Adds a seed's run.
     fn push(&mut self, run: &LoRun) {
         self.values.push(run.lo);
@@ -552,13 +648,7 @@ struct CoverBound {
 /// be written.
 pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> Result<Output> {
     let limit = ctx.limit_bytes;
-    let CompareOpts {
-        population,
-        generations,
-        seeds,
-        ga_seeds,
-        ..
-    } = *opts;
+    let (seeds, ga_seeds) = (opts.seeds, opts.ga_seeds);
     if seeds == 0 || ga_seeds == 0 {
         return Err(Error::Input(
             "--seeds and --ga-seeds must be at least 1".into(),
@@ -573,22 +663,11 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         return compare_ground(sc, &space, out, opts, picked, journal, ctx);
     }
     let (run_ga, methods) = picked;
-    let ga = &super::optimize::params(sc, None, population, generations)?;
+    let ga = &super::optimize::params(sc, None, opts.population, opts.generations)?;
     let users = super::traffic::load(sc, &space)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric).with_traffic(users.as_ref());
     super::create_dir(out)?;
-    let searched = sc.sensors.iter().filter(|s| s.search.is_some()).count();
-    if searched == 0
-        || sc
-            .sensors
-            .iter()
-            .any(|s| s.candidates.is_some() || s.count.is_some_and(|c| c > 1))
-    {
-        return Err(Error::Input(format!(
-            "{}: compare needs sensors with a `search` space each (the GA places one per entry), without `candidates` or `count`",
-            sc.path.display()
-        )));
-    }
+    let searched = searched_sensors(sc)?;
     let (ga_runs, mut rows, mut journal) = ga_rows(sc, eval, ga, run_ga, ga_seeds, journal, ctx)?;
     // Equal budgets: the placement methods may walk as many poses as a GA run did on average
     // (without GA runs, the GA's nominal budget).
@@ -606,121 +685,157 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     let (first, cmaes) = solver_rows(sc, eval, opts, budget, searched, &mut journal)?;
     rows.extend(cmaes);
     rows.splice(0..0, first);
-    let base = PlacementParams {
-        memory_limit_bytes: limit,
-        ..sc.plan.placement.clone()
-    };
-    // The parameters of seed `s`, and its lattice's size as the scenario gives it and as run.
-    let sized = |s: u64| -> Result<(PlacementParams, Option<usize>, usize)> {
-        let mut p = base.clone();
-        p.seed = s;
-        let size = |p: &PlacementParams| lo_candidates(sc, &space, p).map(|c| c.of.len());
-        let wider = |p: &PlacementParams| {
-            let mut q = p.clone();
-            q.candidate_step = q.candidate_step.map(|d| d * 1.25);
-            q
-        };
-        // Equal budgets: a lattice above the budget (or above max_candidates) is coarsened
-        // until it fits, its steps widened by a quarter at a time; what it leaves of the budget
-        // goes to refinement.
-        let before = size(&p);
-        let mut probe = match &before {
-            Ok(n) => *n,
-            Err(_) => {
-                let mut q = wider(&p);
-                let mut found = None;
-                for _ in 0..40 {
-                    if let Ok(n) = size(&q) {
-                        found = Some(n);
-                        break;
-                    }
-                    q = wider(&q);
-                }
-                match found {
-                    Some(n) => {
-                        p = q;
-                        n
-                    }
-                    None => {
-                        return Err(before
-                            .err()
-                            .unwrap_or_else(|| Error::Input("no lattice".into())));
-                    }
-                }
-            }
-        };
-        for _ in 0..40 {
-            if probe <= budget {
-                break;
-            }
-            let q = wider(&p);
-            match size(&q) {
-                Ok(n) => {
-                    p = q;
-                    probe = n;
-                }
-                // A coarser lattice that leaves a group no pose: keep the last that built.
-                Err(_) => break,
-            }
-        }
-        p.refine_evaluations = budget.saturating_sub(probe);
-        p.refine = p.refine_evaluations > 0;
-        // The refinement climbs from the discrete answer, then races up to 63 more.
-        p.refine_starts = 64;
-        Ok((p, before.ok(), probe))
-    };
-    // Each seed's lattice sized once: the runs, the best's report and the note use it.
-    let by_seed: Vec<(PlacementParams, Option<usize>, usize)> =
-        (1..=seeds).map(sized).collect::<Result<_>>()?;
-    let params = |s: u64| -> Result<PlacementParams> { Ok(by_seed[(s - 1) as usize].0.clone()) };
-    // The best run: its LO, method and seed, and its placement unless it was recorded by an
-    // earlier, interrupted comparison (it is then run again for the report: seeded, the same).
-    let mut best: Option<(f64, Method, u64, Option<LoPlacement>)> = None;
-    for &method in &methods {
-        let mut row = Row {
-            method: method_name(method).into(),
-            values: Vec::new(),
-            walked: Vec::new(),
-            seconds: Vec::new(),
-            gaps: Vec::new(),
-        };
-        for s in 1..=seeds {
-            let name = format!("{} seed {s}", method_name(method));
-            let (run, placed) = match journal.get::<LoRun>(&name) {
-                Some(run) => (run, None),
-                None => {
-                    let r = place_lo(sc, &space, method, &params(s)?, &super::Silent)?;
-                    let run = LoRun {
-                        setting: None,
-                        lo: r.lo as f64,
-                        walked: r.walked[0] + r.walked[1],
-                        seconds: r.seconds,
-                        gap: Some(r.plan.gap),
-                    };
-                    journal.put(&name, &run)?;
-                    (run, Some(r))
-                }
+    // Each seed's lattice fitted to the budget once: the runs, the best's report and the note
+    // use it.
+    let by_seed: Vec<Fitted> = (1..=seeds)
+        .map(|s| {
+            let p = PlacementParams {
+                memory_limit_bytes: limit,
+                seed: s,
+                ..sc.plan.placement.clone()
             };
+            p.fit_budget(budget, |p| lo_candidates(sc, &space, p).map(|c| c.of.len()))
+        })
+        .collect::<Result<_>>()?;
+    let params = |s: u64| &by_seed[(s - 1) as usize].params;
+    let mut best: Option<Best<LoRun, LoPlacement>> = None;
+    for &method in &methods {
+        let runs = seeded(&mut journal, method_name(method), seeds, None, |s| {
+            let r = place_lo(sc, &space, method, params(s), &super::Silent)?;
+            let run = LoRun {
+                setting: None,
+                lo: r.lo as f64,
+                walked: r.walked[0] + r.walked[1],
+                seconds: r.seconds,
+                gap: Some(r.plan.gap),
+            };
+            Ok((run, r))
+        })?;
+        let mut row = Row::new(method_name(method));
+        for (seed, run, placed) in runs {
             row.push(&run);
-            if best.as_ref().is_none_or(|b| run.lo > b.0) {
-                best = Some((run.lo, method, s, placed));
+            if best.as_ref().is_none_or(|b| run.lo > b.run.lo) {
+                best = Some(Best {
+                    run,
+                    method,
+                    seed,
+                    placed,
+                });
             }
         }
         rows.push(row);
     }
     // A comparison resumed after it finished has its report already: not run again.
     let reported = journal.report_is_current(&out.join("report.html"));
-    let best = match best {
-        Some((_, _, _, None)) if reported => None,
-        Some((_, method, s, None)) => Some((
-            place_lo(sc, &space, method, &params(s)?, &super::Silent)?,
-            method_name(method),
-            s,
-        )),
-        Some((_, method, s, Some(r))) => Some((r, method_name(method), s)),
-        None => None,
+    let best = best_placement(best, reported, |method, s| {
+        place_lo(sc, &space, method, params(s), &super::Silent)
+    })?;
+    let (t, md, csv) = lo_tables(&rows);
+    let note = format!(
+        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}){}, then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        if run_ga { "" } else { " (not run)" },
+        ga.population,
+        ga.generations,
+        searched,
+        if run_ga {
+            format!(", seeds 1..={ga_seeds}")
+        } else {
+            String::new()
+        },
+        lattice_note(&by_seed),
+        whose,
+        thousands(budget),
+    );
+    // With `[traffic]`, the best placement beside the best method's placement for the other
+    // kind of metric (static LO against road users), both scored both ways.
+    let side = match (&best, users.as_ref()) {
+        (Some((r, how, seed)), Some(model)) => {
+            other_metric(sc, &space, model, r, how, *seed, params(*seed))?
+        }
+        _ => String::new(),
     };
-    let lattice_sizes: Vec<(Option<usize>, usize)> = by_seed.iter().map(|r| (r.1, r.2)).collect();
+    let note = format!("{note}{side}");
+    let beams = match &best {
+        Some((r, _, _)) => lo_beams(sc, r)?,
+        None => Vec::new(),
+    };
+    let rep = best.as_ref().map(|(r, how, seed)| {
+        lo_report(
+            sc,
+            r,
+            &beams,
+            format!("compare {}", sc.path.display()),
+            vec![format!(
+                "the best placement of greedy and exact below: {how}, seed {seed}, LO {} ({:.2} %)",
+                thousands(r.lo),
+                percent(r.lo, &space)
+            )],
+            "LO",
+        )
+    });
+    let written = Written {
+        sc,
+        space: &space,
+        out,
+        ctx,
+        reported,
+    };
+    let summary = written.finish(&mut journal, &t, &md, &note, &csv, rep)?;
+    done(&summary, Outcome::Compare(CompareRun::Lo(csv)))
+}
+
+/// The number of searched sensors of an LO comparison, refused when none is searched or one
+/// has `candidates` or a `count` (the GA places one per entry).
+fn searched_sensors(sc: &Scenario) -> Result<usize> {
+    let searched = sc.sensors.iter().filter(|s| s.search.is_some()).count();
+    if searched == 0
+        || sc
+            .sensors
+            .iter()
+            .any(|s| s.candidates.is_some() || s.count.is_some_and(|c| c > 1))
+    {
+        return Err(Error::Input(format!(
+            "{}: compare needs sensors with a `search` space each (the GA places one per entry), without `candidates` or `count`",
+            sc.path.display()
+        )));
+    }
+    Ok(searched)
+}
+
+/// The best placement `r` (by `how`, greedy or exact, at `seed`) beside the same method's
+/// placement for the other kind of metric (static LO against road users), both scored both
+/// ways, as Markdown.
+fn other_metric(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    model: &crate::traffic::TrafficModel,
+    r: &LoPlacement,
+    how: &str,
+    seed: u64,
+    params: &PlacementParams,
+) -> Result<String> {
+    let method = if how == method_name(Method::Exact) {
+        Method::Exact
+    } else {
+        Method::Greedy
+    };
+    let mut other = sc.clone();
+    other.metric = if sc.metric.needs_traffic() {
+        Metric::Lo
+    } else {
+        Metric::RoadUsersSeen
+    };
+    let o = place_lo(&other, space, method, params, &super::Silent)?;
+    let (traffic_r, lo_r) = if sc.metric.needs_traffic() {
+        ((r, sc.metric), (&o, other.metric))
+    } else {
+        ((&o, other.metric), (r, sc.metric))
+    };
+    side_by_side(sc, space, model, [traffic_r, lo_r], how, seed)
+}
+
+/// Compare's table of LO runs: the rows on screen, as Markdown, and as CSV rows.
+fn lo_tables(rows: &[Row]) -> (Table, String, Vec<CompareLoRow>) {
     let overall = rows
         .iter()
         .flat_map(|r| r.values.iter().copied())
@@ -740,7 +855,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         "| method | runs | best | mean | spread % | below the best % | poses walked | time s | proven gap % |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
     );
     let mut csv: Vec<CompareLoRow> = Vec::new();
-    for r in &rows {
+    for r in rows {
         let n = r.values.len() as f64;
         let best = r.values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let worst = r.values.iter().copied().fold(f64::INFINITY, f64::min);
@@ -781,85 +896,15 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
             seconds: round_to(r.seconds[k], 3),
         }));
     }
-    let note = format!(
-        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}){}, then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
-        if run_ga { "" } else { " (not run)" },
-        ga.population,
-        ga.generations,
-        searched,
-        if run_ga {
-            format!(", seeds 1..={ga_seeds}")
-        } else {
-            String::new()
-        },
-        lattice_note(&lattice_sizes),
-        whose,
-        thousands(budget),
-    );
-    // With `[traffic]`, the best placement beside the best method's placement for the other
-    // kind of metric (static LO against road users), both scored both ways.
-    let side = match (&best, users.as_ref()) {
-        (Some((r, how, seed)), Some(model)) => {
-            let method = if *how == method_name(Method::Exact) {
-                Method::Exact
-            } else {
-                Method::Greedy
-            };
-            let mut other = sc.clone();
-            other.metric = if sc.metric.needs_traffic() {
-                Metric::Lo
-            } else {
-                Metric::RoadUsersSeen
-            };
-            let o = place_lo(&other, &space, method, &params(*seed)?, &super::Silent)?;
-            let (traffic_r, lo_r) = if sc.metric.needs_traffic() {
-                ((r, sc.metric), (&o, other.metric))
-            } else {
-                ((&o, other.metric), (r, sc.metric))
-            };
-            side_by_side(sc, &space, model, [traffic_r, lo_r], how, *seed)?
-        }
-        _ => String::new(),
-    };
-    let note = format!("{note}{side}");
-    write_csv(&out.join("compare.csv"), &csv)?;
-    crate::fsutil::write_file(&out.join("compare.md"), format!("{md}\n{note}").as_bytes())?;
-    let mut said = String::new();
-    if let Some((r, how, seed)) = &best {
-        let beams = lo_beams(sc, r)?;
-        let mut rep = lo_report(
-            sc,
-            r,
-            &beams,
-            format!("compare {}", sc.path.display()),
-            vec![format!(
-                "the best placement of greedy and exact below: {how}, seed {seed}, LO {} ({:.2} %)",
-                thousands(r.lo),
-                percent(r.lo, &space)
-            )],
-            "LO",
-        );
-        rep.extra_html = super::report::markdown_tables(&format!("{md}\n{note}"));
-        said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
-        journal.reported(&out.join("report.html"))?;
-    } else if reported {
-        said = finished_report(out);
-    }
-    let summary = format!(
-        "{}\n{note}wrote {} and {}\n{said}",
-        t.render(),
-        out.join("compare.md").display(),
-        out.join("compare.csv").display()
-    );
-    done(&summary, Outcome::Compare(CompareRun::Lo(csv)))
+    (t, md, csv)
 }
-
 /// One sequential placement of compare's scenario by `solver`, run to its end: the sensors
-/// placed, their LO together and the poses its runs evaluated.
+/// placed, the poses its runs evaluated, and with `score` their LO together.
 fn pose_run(
     sc: &Scenario,
     eval: Evaluator<'_>,
     solver: &dyn crate::optimize::solver::PoseSolver,
+    score: bool,
 ) -> Result<(Vec<crate::optimize::sequential::Placed>, usize, usize)> {
     use crate::optimize::sequential;
     let sensors = sc.sequential_sensors(eval.space)?;
@@ -878,8 +923,12 @@ fn pose_run(
         .filter_map(|x| x.ga.as_ref())
         .map(|g| g.evaluations)
         .sum();
-    let lo = sequential::evaluate(eval, &sensors, &placed).total;
-    Ok((placed, lo, walked))
+    let lo = if score {
+        sequential::evaluate(eval, &sensors, &placed).total
+    } else {
+        0
+    };
+    Ok((placed, walked, lo))
 }
 
 /// Compare's rows of the pose solvers at the equal `budget` (the poses walked in all,
@@ -895,6 +944,20 @@ fn solver_rows(
     journal: &mut Journal,
 ) -> Result<(Vec<Row>, Vec<Row>)> {
     let seeds = opts.seeds;
+    let row = |name: &str, runs: Vec<(u64, LoRun, Option<()>)>| {
+        let mut row = Row::new(name);
+        for (_, run, _) in &runs {
+            row.push(run);
+        }
+        row
+    };
+    let timed = |started: Instant, lo: usize, walked: usize| LoRun {
+        setting: None,
+        lo: lo as f64,
+        walked,
+        seconds: started.elapsed().as_secs_f64(),
+        gap: None,
+    };
     let mut rows = Vec::new();
     // CMA-ES at the same budget: per searched sensor its share; with the joint stage, half of
     // it sequentially and the other half for all together.
@@ -904,100 +967,45 @@ fn solver_rows(
             continue;
         }
         let name = if joint { "cmaes + joint" } else { "cmaes" };
-        let mut row = Row {
-            method: name.into(),
-            values: Vec::new(),
-            walked: Vec::new(),
-            seconds: Vec::new(),
-            gaps: Vec::new(),
-        };
-        for s in 1..=seeds {
-            let key = format!("{name} seed {s}");
-            let run = match journal.get::<LoRun>(&key) {
-                Some(run) => run,
-                None => {
-                    let started = Instant::now();
-                    let share = if joint { budget / 2 } else { budget };
-                    let p = crate::optimize::pose_cmaes::PoseCmaes {
-                        evaluations: (share / searched.max(1)).max(1),
-                        joint,
-                        joint_evaluations: Some((budget - share).max(1)),
-                        seed: s,
-                        ..sc.plan.cmaes.clone()
-                    };
-                    let (placed, lo, mut walked) = pose_run(sc, eval, &p)?;
-                    let lo = if joint {
-                        let j = super::optimize::joint_stage(
-                            sc,
-                            eval,
-                            &placed,
-                            &p,
-                            None,
-                            |_, _| {},
-                            |_| true,
-                        )
-                        .map_err(|_| Error::Input("a CMA-ES run of compare stopped".into()))?;
-                        walked += j.evaluations;
-                        j.lo
-                    } else {
-                        lo
-                    };
-                    let run = LoRun {
-                        setting: None,
-                        lo: lo as f64,
-                        walked,
-                        seconds: started.elapsed().as_secs_f64(),
-                        gap: None,
-                    };
-                    journal.put(&key, &run)?;
-                    run
-                }
+        let runs = seeded(journal, name, seeds, None, |s| {
+            let started = Instant::now();
+            let share = if joint { budget / 2 } else { budget };
+            let p = crate::optimize::pose_cmaes::PoseCmaes {
+                evaluations: (share / searched.max(1)).max(1),
+                joint,
+                joint_evaluations: Some((budget - share).max(1)),
+                seed: s,
+                ..sc.plan.cmaes.clone()
             };
-            row.push(&run);
-        }
-        rows.push(row);
+            let (placed, walked, lo) = pose_run(sc, eval, &p, !joint)?;
+            if !joint {
+                return Ok((timed(started, lo, walked), ()));
+            }
+            let j = super::optimize::joint_stage(sc, eval, &placed, &p, None, |_, _| {}, |_| true)
+                .map_err(|_| Error::Input("a CMA-ES run of compare stopped".into()))?;
+            Ok((timed(started, j.lo, walked + j.evaluations), ()))
+        })?;
+        rows.push(row(name, runs));
     }
-    // The registry's other pose solvers at the same budget, each
-    // searched sensor its share: their rows come first.
+    // The registry's other pose solvers at the same budget, each searched sensor its share:
+    // their rows come first.
     let mut others = Vec::new();
     for entry in crate::optimize::registry::SOLVERS
         .iter()
         .filter(|e| !matches!(e.name, "ga" | "cmaes") && opts.runs(e.name))
     {
-        let mut row = Row {
-            method: entry.name.into(),
-            values: Vec::new(),
-            walked: Vec::new(),
-            seconds: Vec::new(),
-            gaps: Vec::new(),
-        };
-        for s in 1..=seeds {
-            let key = format!("{} seed {s}", entry.name);
-            let run = match journal.get::<LoRun>(&key) {
-                Some(run) => run,
-                None => {
-                    let started = Instant::now();
-                    let o = crate::optimize::solver::Overrides {
-                        seed: Some(s),
-                        evaluations: Some((budget / searched.max(1)).max(1)),
-                        ..Default::default()
-                    };
-                    let solver = (entry.make)(sc.plan.optimize.as_ref(), &o)?;
-                    let (_, lo, walked) = pose_run(sc, eval, solver.as_ref())?;
-                    let run = LoRun {
-                        setting: None,
-                        lo: lo as f64,
-                        walked,
-                        seconds: started.elapsed().as_secs_f64(),
-                        gap: None,
-                    };
-                    journal.put(&key, &run)?;
-                    run
-                }
+        let runs = seeded(journal, entry.name, seeds, None, |s| {
+            let started = Instant::now();
+            let o = crate::optimize::solver::Overrides {
+                seed: Some(s),
+                evaluations: Some((budget / searched.max(1)).max(1)),
+                ..Default::default()
             };
-            row.push(&run);
-        }
-        others.push(row);
+            let solver = (entry.make)(sc.plan.optimize.as_ref(), &o)?;
+            let (_, walked, lo) = pose_run(sc, eval, solver.as_ref(), true)?;
+            Ok((timed(started, lo, walked), ()))
+        })?;
+        others.push(row(entry.name, runs));
     }
     Ok((others, rows))
 }

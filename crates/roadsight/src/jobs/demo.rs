@@ -93,17 +93,6 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
     let eval = Evaluator::new(&space, opt.traversal, opt.metric);
     let vls = Beams::new(&sensor::preset("vls128")?);
     let reference = f[0].pose;
-    let cases: Vec<(String, Vec<(&Beams, Pose)>)> = vec![
-        (
-            "1 x VLS-128 at the reference pose".into(),
-            vec![(&vls, reference)],
-        ),
-        (
-            "1 x Pandar40P (reference)".into(),
-            vec![(&f[0].beams, reference)],
-        ),
-    ];
-    let mut results: Vec<_> = cases.iter().map(|(_, s)| eval.evaluate(s)).collect();
     // The GA places the added lidars (Kim et al.'s Table 3).
     let mut params =
         super::optimize::params(&opt, None, Some(DEMO_POPULATION), Some(DEMO_GENERATIONS))?;
@@ -121,9 +110,18 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
         .iter()
         .map(|p| Beams::new(&opt.sensors[p.index].model))
         .collect();
-    let mut ga_cases: Vec<(String, Vec<(&Beams, Pose)>)> = Vec::new();
+    let mut cases: Vec<(String, Vec<(&Beams, Pose)>)> = vec![
+        (
+            "1 x VLS-128 at the reference pose".into(),
+            vec![(&vls, reference)],
+        ),
+        (
+            "1 x Pandar40P (reference)".into(),
+            vec![(&f[0].beams, reference)],
+        ),
+    ];
     for n in 2..=placed.len() {
-        ga_cases.push((
+        cases.push((
             format!("{n} x Pandar40P (reference + {} by the GA)", n - 1),
             ga_beams
                 .iter()
@@ -133,13 +131,16 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
                 .collect(),
         ));
     }
-    let ga_evaluations: usize = placed
-        .iter()
-        .filter_map(|p| p.ga.as_ref())
-        .map(|g| g.evaluations)
-        .sum();
-    results.extend(ga_cases.iter().map(|(_, s)| eval.evaluate(s)));
-    let cases: Vec<(String, Vec<(&Beams, Pose)>)> = cases.into_iter().chain(ga_cases).collect();
+    let kim = Kim {
+        results: cases.iter().map(|(_, s)| eval.evaluate(s)).collect(),
+        cases,
+        evaluations: placed
+            .iter()
+            .filter_map(|p| p.ga.as_ref())
+            .map(|g| g.evaluations)
+            .sum(),
+        seed: params.seed,
+    };
     let autoscoop = demo_autoscoop(&hel_dir, &space)?;
     let (hel_sc, hel) = demo_helsinki(&hel_dir, &space)?;
     let said = match out {
@@ -149,35 +150,17 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
         None => String::new(),
     };
     let elapsed_s = started.elapsed().as_secs_f64();
-    let result = Outcome::Demo(Box::new(DemoRun {
+    let result = DemoRun {
         space: space_info(&opt, &space),
         site: "helsinki".into(),
-        cases: cases
-            .iter()
-            .zip(&results)
-            .map(|((name, s), r)| DemoCase {
-                case: name.clone(),
-                lo: r.total,
-                lo_percent: percent(r.total, &space),
-                beams: s.iter().map(|(b, _)| b.dirs.len()).sum(),
-                sensors: s
-                    .iter()
-                    .zip(&r.gain)
-                    .map(|((b, p), &gain)| DemoSensor {
-                        model: b.name.clone(),
-                        pose: *p,
-                        gain,
-                    })
-                    .collect(),
-            })
-            .collect(),
+        cases: kim.demo_cases(&space),
         load_ms,
         elapsed_s,
         ga: DemoGa {
             population: DEMO_POPULATION,
             generations: DEMO_GENERATIONS,
-            seed: params.seed,
-            evaluations: ga_evaluations,
+            seed: kim.seed,
+            evaluations: kim.evaluations,
         },
         autoscoop: DemoAutoscoop {
             coverage: autoscoop.coverage,
@@ -196,54 +179,120 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
             sensors: hel
                 .sensors
                 .iter()
-                .map(|(label, model, pose, _)| LabelledPose {
-                    label: label.clone(),
-                    model: model.clone(),
-                    pose: *pose,
+                .map(|s| LabelledPose {
+                    label: s.label.clone(),
+                    model: s.model.clone(),
+                    pose: s.pose,
                 })
                 .collect(),
         },
-    }));
-    let [w, d, h] = space.dims();
-    let mut s = format!(
-        "roadsight demo: the comparison of Kim et al. 2023 (one VLS-128 or several Pandar40P?)\n\
-         on the real sample site shipped with roadsight: the signal-controlled intersection of\n\
-         Kaivokatu, central Helsinki, built from OpenStreetMap (\u{a9} OpenStreetMap contributors, ODbL)\n\n\
-         space  {w} x {d} x {h} voxels of {} m ({} m x {} m x {} m), {} weighted\n\
-         walk   {}, metric {} (voxels traversed up to and including the first hit)\n\n",
-        space.voxel_m(),
-        w as f64 * space.voxel_m(),
-        d as f64 * space.voxel_m(),
-        h as f64 * space.voxel_m(),
-        thousands(space.weighted_count()),
-        opt.traversal.name(),
-        opt.metric.name(),
-    );
-    let mut t = Table::new(&["case", "beams", "LO", "%LO"]);
-    for ((name, set), r) in cases.iter().zip(&results) {
-        t.row(vec![
-            name.clone(),
-            thousands(set.iter().map(|(b, _)| b.dirs.len()).sum()),
-            thousands(r.total),
-            format!("{:.2}", percent(r.total, &space)),
-        ]);
+    };
+    let poses = f
+        .iter()
+        .map(|s| (&s.label, &s.pose))
+        .take(1)
+        .chain(placed.iter().skip(1).map(|p| (&p.label, &p.pose)));
+    let mut s = kim.text(&opt, &space, poses);
+    s += &autoscoop_text(&autoscoop);
+    s += &poles_text(&hel, hel_sc);
+    s += &said;
+    if out.is_none() {
+        s += "\nsee it: `roadsight demo --out DIR` also writes each part's report.html (3D view, maps),\n\
+              coverage clouds for CloudCompare, sensors.geojson for QGIS and ROS 2 static transforms\n";
     }
-    s += &t.render();
-    s += "\nposes (x, y, z m; roll, pitch, yaw deg):\n";
-    let fixed_poses = f.iter().map(|s| (&s.label, &s.pose)).take(1);
-    let ga_poses = placed.iter().skip(1).map(|p| (&p.label, &p.pose));
-    for (label, p) in fixed_poses.chain(ga_poses) {
-        s += &format!(
-            "  {:<22} {:>7.2} {:>7.2} {:>5.2}   {:>5.1} {:>5.1} {:>6.1}\n",
-            label, p.x, p.y, p.z, p.roll_deg, p.pitch_deg, p.yaw_deg
+    s += &format!(
+        "\ndone in {:.1} s (map read and voxelised in {load_ms:.0} ms)\n",
+        started.elapsed().as_secs_f64()
+    );
+    done(&s, Outcome::Demo(Box::new(result)))
+}
+
+/// The demo's part of Kim et al.: each case (its sensors), its evaluation, and the GA's poses
+/// walked and seed.
+struct Kim<'a> {
+    cases: Vec<(String, Vec<(&'a Beams, Pose)>)>,
+    results: Vec<crate::objective::Evaluation>,
+    evaluations: usize,
+    seed: u64,
+}
+
+impl Kim<'_> {
+    /// The cases as the demo's JSON has them.
+    fn demo_cases(&self, space: &OccupancySpace) -> Vec<DemoCase> {
+        self.cases
+            .iter()
+            .zip(&self.results)
+            .map(|((name, s), r)| DemoCase {
+                case: name.clone(),
+                lo: r.total,
+                lo_percent: percent(r.total, space),
+                beams: s.iter().map(|(b, _)| b.dirs.len()).sum(),
+                sensors: s
+                    .iter()
+                    .zip(&r.gain)
+                    .map(|((b, p), &gain)| DemoSensor {
+                        model: b.name.clone(),
+                        pose: *p,
+                        gain,
+                    })
+                    .collect(),
+            })
+            .collect()
+    }
+
+    /// The demo's text of Kim et al.'s comparison: the space, the cases' LO and the lidars'
+    /// `poses`.
+    fn text<'p>(
+        &self,
+        opt: &Scenario,
+        space: &OccupancySpace,
+        poses: impl Iterator<Item = (&'p String, &'p Pose)>,
+    ) -> String {
+        let [w, d, h] = space.dims();
+        let mut s = format!(
+            "roadsight demo: the comparison of Kim et al. 2023 (one VLS-128 or several Pandar40P?)\n\
+             on the real sample site shipped with roadsight: the signal-controlled intersection of\n\
+             Kaivokatu, central Helsinki, built from OpenStreetMap (\u{a9} OpenStreetMap contributors, ODbL)\n\n\
+             space  {w} x {d} x {h} voxels of {} m ({} m x {} m x {} m), {} weighted\n\
+             walk   {}, metric {} (voxels traversed up to and including the first hit)\n\n",
+            space.voxel_m(),
+            w as f64 * space.voxel_m(),
+            d as f64 * space.voxel_m(),
+            h as f64 * space.voxel_m(),
+            thousands(space.weighted_count()),
+            opt.traversal.name(),
+            opt.metric.name(),
         );
+        let mut t = Table::new(&["case", "beams", "LO", "%LO"]);
+        for ((name, set), r) in self.cases.iter().zip(&self.results) {
+            t.row(vec![
+                name.clone(),
+                thousands(set.iter().map(|(b, _)| b.dirs.len()).sum()),
+                thousands(r.total),
+                format!("{:.2}", percent(r.total, space)),
+            ]);
+        }
+        s += &t.render();
+        s += "\nposes (x, y, z m; roll, pitch, yaw deg):\n";
+        for (label, p) in poses {
+            s += &format!(
+                "  {:<22} {:>7.2} {:>7.2} {:>5.2}   {:>5.1} {:>5.1} {:>6.1}\n",
+                label, p.x, p.y, p.z, p.roll_deg, p.pitch_deg, p.yaw_deg
+            );
+        }
+        s += &format!(
+            "\nthe GA ran with population {DEMO_POPULATION} and {DEMO_GENERATIONS} generations per added lidar \
+             and 20 sampled 2-opt pairs a generation ({} poses walked; the paper's budget is \
+             100 x 300 with 2-opt to a local optimum: `roadsight optimize examples/helsinki/kim.toml --out DIR`)\n",
+            self.evaluations
+        );
+        s
     }
-    s += &format!(
-        "\nthe GA ran with population {DEMO_POPULATION} and {DEMO_GENERATIONS} generations per added lidar \
-         and 20 sampled 2-opt pairs a generation ({ga_evaluations} poses walked; the paper's budget is \
-         100 x 300 with 2-opt to a local optimum: `roadsight optimize examples/helsinki/kim.toml --out DIR`)\n"
-    );
-    s += &format!(
+}
+
+/// The demo's text of AutoSCOOP's run.
+fn autoscoop_text(autoscoop: &crate::optimize::es::EsResult) -> String {
+    let mut s = format!(
         "\nAutoSCOOP (Hermann et al.): autoscoop-camera on the poles within 35 m of the centre, added\n\
          by the evolution strategy (mu {}, lambda {}, at most {} epochs per sensor) until {:.0} % of\n\
          the carriageways within 30 m is covered:\n\n",
@@ -252,8 +301,7 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
         DEMO_ES[2],
         100.0 * DEMO_GOAL
     );
-    let t = super::optimize::table_iii(&autoscoop.sensors);
-    s += &t.render();
+    s += &super::optimize::table_iii(&autoscoop.sensors).render();
     s += &format!(
         "\n{:.2} % of {} target cells covered by {} cameras on {} masts (cluster ratio {:.2}), overlap factor {:.2}\n\
          (the full run: `roadsight optimize examples/helsinki/autoscoop.toml --out DIR`)\n",
@@ -264,15 +312,20 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
         autoscoop.cluster_ratio,
         autoscoop.overlap_factor
     );
-    s += &format!(
+    s
+}
+
+/// The demo's text of the placement with proof on the Helsinki poles (`voxels` in its space).
+fn poles_text(hel: &super::placement::LoPlacement, voxels: usize) -> String {
+    let mut s = format!(
         "\nPlacements with proof on the Helsinki site: its {} poles (signals, lamps) the candidates;\n\
          the best 2 x Pandar40P by branch and bound, turned on their poles:\n\n",
         hel.sizes[0]
     );
     let mut t = Table::new(&["sensor", "x", "y", "z", "roll", "pitch", "yaw", "LO alone"]);
-    for (i, (label, _, p, _)) in hel.sensors.iter().enumerate() {
-        let mut row = vec![label.clone()];
-        row.extend(pose_cells(p));
+    for (i, sensor) in hel.sensors.iter().enumerate() {
+        let mut row = vec![sensor.label.clone()];
+        row.extend(pose_cells(&sensor.pose));
         row.push(thousands(hel.alone[i]));
         t.row(row);
     }
@@ -288,19 +341,10 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
             format!("gap {:.2} %", 100.0 * hel.plan.gap)
         },
         thousands(hel.lo),
-        100.0 * hel.lo as f64 / hel_sc.max(1) as f64,
-        thousands(hel_sc),
+        100.0 * hel.lo as f64 / voxels.max(1) as f64,
+        thousands(voxels),
     );
-    s += &said;
-    if out.is_none() {
-        s += "\nsee it: `roadsight demo --out DIR` also writes each part's report.html (3D view, maps),\n\
-              coverage clouds for CloudCompare, sensors.geojson for QGIS and ROS 2 static transforms\n";
-    }
-    s += &format!(
-        "\ndone in {:.1} s (map read and voxelised in {load_ms:.0} ms)\n",
-        started.elapsed().as_secs_f64()
-    );
-    done(&s, result)
+    s
 }
 
 /// The demo's reports: `out/kim`, `out/autoscoop`, `out/poles`.

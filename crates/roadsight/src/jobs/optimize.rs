@@ -634,51 +634,11 @@ pub fn optimize(
         elapsed_s,
     };
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
-    let history: Vec<HistoryRow> = placed
-        .iter()
-        .filter_map(|s| s.ga.as_ref().map(|ga| (s, ga)))
-        .flat_map(|(s, ga)| {
-            ga.history.iter().map(|g| HistoryRow {
-                sensor: s.index,
-                label: s.label.clone(),
-                generation: g.generation,
-                best_lo: g.best_lo,
-                mean_lo: round_to(g.mean_lo, 1),
-                evaluations: g.evaluations,
-            })
-        })
-        .collect();
-    write_csv(&out.join("history.csv"), &history)?;
+    write_csv(&out.join("history.csv"), &history_rows(&placed))?;
     // The run is complete: its checkpoint has served.
     let _ = std::fs::remove_file(out.join(CHECKPOINT));
     let name = metric_title(sc.metric);
-    let mut t = Table::new(&[
-        "sensor",
-        "model",
-        "placed",
-        "x",
-        "y",
-        "z",
-        "roll",
-        "pitch",
-        "yaw",
-        name,
-        "gain",
-        "evaluations",
-    ]);
-    for (i, s) in placed.iter().enumerate() {
-        let placed_by = if s.ga.is_some() { by } else { "fixed" };
-        let mut row = vec![s.label.clone(), s.model.clone(), placed_by.into()];
-        row.extend(pose_cells(&s.pose));
-        row.extend([
-            thousands(r.alone[i]),
-            thousands(r.gain[i]),
-            s.ga.as_ref()
-                .map(|g| thousands(g.evaluations))
-                .unwrap_or_default(),
-        ]);
-        t.row(row);
-    }
+    let t = placed_table(&placed, &r, by, name);
     let rep = ga_report(
         sc,
         &placed,
@@ -738,6 +698,57 @@ pub fn optimize(
         out.join("history.csv").display(),
     );
     done(&summary, Outcome::Ga(Box::new(result)))
+}
+
+/// The searched sensors' convergence, a row per generation (or CMA-ES generation).
+fn history_rows(placed: &[Placed]) -> Vec<HistoryRow> {
+    placed
+        .iter()
+        .filter_map(|s| s.ga.as_ref().map(|ga| (s, ga)))
+        .flat_map(|(s, ga)| {
+            ga.history.iter().map(|g| HistoryRow {
+                sensor: s.index,
+                label: s.label.clone(),
+                generation: g.generation,
+                best_lo: g.best_lo,
+                mean_lo: round_to(g.mean_lo, 1),
+                evaluations: g.evaluations,
+            })
+        })
+        .collect()
+}
+
+/// The table of a sequential placement: each sensor, how it was placed (`by` the solver's
+/// label, or fixed), its pose, its value (`name`) alone, its gain and its poses walked.
+fn placed_table(placed: &[Placed], r: &Evaluation, by: &str, name: &str) -> Table {
+    let mut t = Table::new(&[
+        "sensor",
+        "model",
+        "placed",
+        "x",
+        "y",
+        "z",
+        "roll",
+        "pitch",
+        "yaw",
+        name,
+        "gain",
+        "evaluations",
+    ]);
+    for (i, s) in placed.iter().enumerate() {
+        let placed_by = if s.ga.is_some() { by } else { "fixed" };
+        let mut row = vec![s.label.clone(), s.model.clone(), placed_by.into()];
+        row.extend(pose_cells(&s.pose));
+        row.extend([
+            thousands(r.alone[i]),
+            thousands(r.gain[i]),
+            s.ga.as_ref()
+                .map(|g| thousands(g.evaluations))
+                .unwrap_or_default(),
+        ]);
+        t.row(row);
+    }
+    t
 }
 
 /// The GA-placed poses of a run as `(x, y, z, roll, pitch, yaw)` groups joined by `sep`.
@@ -1100,35 +1111,20 @@ pub fn optimize_es(
     resume: &Resume,
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
-    let limit = ctx.limit_bytes;
     let started = Instant::now();
     let mut p = sc.plan.es.clone();
     if let Some(s) = seed {
         p.seed = s;
     }
     let cell_m = sc.plan.cell_m;
-    let model = sc
-        .sensors
-        .iter()
-        .find(|s| s.pose.is_none())
-        .or(sc.sensors.first())
-        .map(|s| s.model.clone())
-        .ok_or_else(|| {
-            Error::Input("give the model to add as [[sensors]] model = \"autoscoop-camera\"".into())
-        })?;
-    if sc.target_areas.is_empty() || sc.sensor_areas.is_empty() {
-        return Err(Error::Input(format!(
-            "{}: a ground_coverage objective needs [[target_areas]] and [[sensor_areas]] polygons",
-            sc.path.display()
-        )));
-    }
+    let model = es_model(sc)?;
     let parameters = json!({ "es": &p, "cell_m": cell_m, "model": &model.name });
     let checkpoint = if resume.resume {
         Some(read_checkpoint("es", parameters.clone(), out)?)
     } else {
         None
     };
-    let (space, _) = load(sc, limit)?;
+    let (space, _) = load(sc, ctx.limit_bytes)?;
     super::create_dir(out)?;
     // What the sensor areas can reach at all: the union of the [optimize] lattice's candidates.
     let reach = super::placement::ground_reach(sc, &space, ctx.observer)?;
@@ -1140,65 +1136,10 @@ pub fn optimize_es(
             100.0 * reach.fraction()
         ));
     }
-    let stage = Stage::new(ctx.observer, "es", None);
-    let goal = p.goal;
-    let mut saver = Saver::new(out, "es", sc, parameters, resume, ctx.observer);
-    let mut placed_so_far: Vec<crate::optimize::es::EsSensor> = Vec::new();
-    let outcome = run_autoscoop_resumable(
-        sc,
-        &space,
-        &p,
-        cell_m,
-        &model,
-        checkpoint,
-        |n, c| {
-            stage.step(
-                n as u64,
-                Some(c),
-                None,
-                &format!(
-                    "{n} sensors, {:.1} % of the target covered (goal {:.0} %)",
-                    100.0 * c,
-                    100.0 * goal
-                ),
-            );
-        },
-        |c| {
-            stage.step(
-                c.placed().len() as u64,
-                None,
-                None,
-                &format!(
-                    "{} sensors placed, epoch {} of the next",
-                    c.placed().len(),
-                    c.epochs() + 1
-                ),
-            );
-            if placed_so_far.len() != c.placed().len() {
-                placed_so_far = c.placed().to_vec();
-            }
-            saver.save(c)
-        },
-    )?;
-    stage.done(0);
-    saver.finish()?;
-    let Some(r) = outcome else {
-        let so_far = SoFar {
-            method: "es".into(),
-            value: placed_so_far.last().map_or(0.0, |s| s.coverage_after),
-            sensors: placed_so_far
-                .iter()
-                .enumerate()
-                .map(|(i, s)| SoFarSensor {
-                    label: format!("sensor {}", i + 1),
-                    model: model.name.clone(),
-                    pose: s.pose,
-                    fixed: false,
-                    in_progress: false,
-                })
-                .collect(),
-        };
-        return Ok(stopped(sc, out, ctx.observer, so_far));
+    let saver = Saver::new(out, "es", sc, parameters, resume, ctx.observer);
+    let r = match es_saved(sc, &space, &p, &model, checkpoint, saver, ctx)? {
+        Ok(r) => r,
+        Err(so_far) => return Ok(stopped(sc, out, ctx.observer, so_far)),
     };
     let elapsed_s = started.elapsed().as_secs_f64();
     let result = EsRun {
@@ -1259,10 +1200,133 @@ pub fn optimize_es(
     write_csv(&out.join("history.csv"), &history)?;
     // The run is complete: its checkpoint has served.
     let _ = std::fs::remove_file(out.join(CHECKPOINT));
-    let t = table_iii(&r.sensors);
     let beams = Beams::new(&model);
-    let cell_area = cell_m * cell_m;
-    let rep = super::report::Report {
+    let rep = es_report(sc, &r, &model, &p, &beams, elapsed_s);
+    let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
+    let summary = format!(
+        "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
+         overlap factor {:.2} (of the covered area {:.2}), relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\n{}wrote {} and history.csv\n{said}",
+        table_iii(&r.sensors).render(),
+        r.sensors.len(),
+        model.name,
+        100.0 * r.coverage,
+        r.target_cells,
+        100.0 * p.goal,
+        r.masts.len(),
+        r.cluster_ratio,
+        r.overlap_factor,
+        r.overlap_of_covered,
+        r.relative_coverage,
+        r.epochs_per_sensor,
+        elapsed_s,
+        es_short_of_goal(&result, &r, &p),
+        out.join("result.json").display()
+    );
+    done(&summary, Outcome::Es(Box::new(result)))
+}
+
+/// The model the ES adds (the first sensor without a pose, else the first), refused without
+/// target and sensor areas.
+fn es_model(sc: &Scenario) -> Result<crate::sensor::SensorModel> {
+    let model = sc
+        .sensors
+        .iter()
+        .find(|s| s.pose.is_none())
+        .or(sc.sensors.first())
+        .map(|s| s.model.clone())
+        .ok_or_else(|| {
+            Error::Input("give the model to add as [[sensors]] model = \"autoscoop-camera\"".into())
+        })?;
+    if sc.target_areas.is_empty() || sc.sensor_areas.is_empty() {
+        return Err(Error::Input(format!(
+            "{}: a ground_coverage objective needs [[target_areas]] and [[sensor_areas]] polygons",
+            sc.path.display()
+        )));
+    }
+    Ok(model)
+}
+
+/// The ES run to its end, from `checkpoint` when given, its progress reported and a checkpoint
+/// saved before every epoch; `Err`: stopped (`stop_after`, Ctrl-C), with the sensors placed so
+/// far.
+fn es_saved(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    p: &crate::optimize::es::EsParams,
+    model: &crate::sensor::SensorModel,
+    checkpoint: Option<crate::optimize::es::EsCheckpoint>,
+    mut saver: Saver<'_>,
+    ctx: &Ctx<'_>,
+) -> Result<std::result::Result<crate::optimize::es::EsResult, SoFar>> {
+    let stage = Stage::new(ctx.observer, "es", None);
+    let goal = p.goal;
+    let mut placed_so_far: Vec<crate::optimize::es::EsSensor> = Vec::new();
+    let outcome = run_autoscoop_resumable(
+        sc,
+        space,
+        p,
+        sc.plan.cell_m,
+        model,
+        checkpoint,
+        |n, c| {
+            stage.step(
+                n as u64,
+                Some(c),
+                None,
+                &format!(
+                    "{n} sensors, {:.1} % of the target covered (goal {:.0} %)",
+                    100.0 * c,
+                    100.0 * goal
+                ),
+            );
+        },
+        |c| {
+            stage.step(
+                c.placed().len() as u64,
+                None,
+                None,
+                &format!(
+                    "{} sensors placed, epoch {} of the next",
+                    c.placed().len(),
+                    c.epochs() + 1
+                ),
+            );
+            if placed_so_far.len() != c.placed().len() {
+                placed_so_far = c.placed().to_vec();
+            }
+            saver.save(c)
+        },
+    )?;
+    stage.done(0);
+    saver.finish()?;
+    Ok(outcome.ok_or_else(|| SoFar {
+        method: "es".into(),
+        value: placed_so_far.last().map_or(0.0, |s| s.coverage_after),
+        sensors: placed_so_far
+            .iter()
+            .enumerate()
+            .map(|(i, s)| SoFarSensor {
+                label: format!("sensor {}", i + 1),
+                model: model.name.clone(),
+                pose: s.pose,
+                fixed: false,
+                in_progress: false,
+            })
+            .collect(),
+    }))
+}
+
+/// The report of an ES run: its sensors with what each added, and the coverage curve.
+fn es_report<'a>(
+    sc: &Scenario,
+    r: &crate::optimize::es::EsResult,
+    model: &crate::sensor::SensorModel,
+    p: &crate::optimize::es::EsParams,
+    beams: &'a Beams,
+    elapsed_s: f64,
+) -> super::report::Report<'a> {
+    let cell_area = sc.plan.cell_m * sc.plan.cell_m;
+    super::report::Report {
         title: format!(
             "optimize {} (AutoSCOOP's evolution strategy)",
             sc.path.display()
@@ -1303,7 +1367,7 @@ pub fn optimize_es(
                         added,
                         Some(s.mast),
                     ),
-                    &beams,
+                    beams,
                 )
             })
             .collect(),
@@ -1321,9 +1385,16 @@ pub fn optimize_es(
         value_name: "covered m2",
         axes: ["sensors added", "target covered, %"],
         extra_html: String::new(),
-    };
-    let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
-    let short = if r.coverage >= p.goal {
+    }
+}
+
+/// What an ES run that fell short of its goal says of it (nothing when it reached the goal).
+fn es_short_of_goal(
+    result: &EsRun,
+    r: &crate::optimize::es::EsResult,
+    p: &crate::optimize::es::EsParams,
+) -> String {
+    if r.coverage >= p.goal {
         String::new()
     } else if result.goal_reachable {
         format!(
@@ -1341,7 +1412,7 @@ pub fn optimize_es(
             "the goal {:.1} % is unreachable: the sensor areas reach at most {:.2} % of the target (the union of {} candidate poses); the run reached {:.2} %{}\n",
             100.0 * p.goal,
             100.0 * result.reachable_coverage,
-            thousands(reach.candidates),
+            thousands(result.reachable_candidates),
             100.0 * r.coverage,
             if r.stalled {
                 " and stopped when the best new sensor added no target cell"
@@ -1349,24 +1420,5 @@ pub fn optimize_es(
                 ""
             }
         )
-    };
-    let summary = format!(
-        "{}\n{} x {}: {:.2} % of {} target cells covered (goal {:.0} %), {} masts (cluster ratio {:.2}), \
-         overlap factor {:.2} (of the covered area {:.2}), relative sensor coverage {:.2}, {:.1} epochs per sensor, {:.1} s\n{short}wrote {} and history.csv\n{said}",
-        t.render(),
-        r.sensors.len(),
-        model.name,
-        100.0 * r.coverage,
-        r.target_cells,
-        100.0 * p.goal,
-        r.masts.len(),
-        r.cluster_ratio,
-        r.overlap_factor,
-        r.overlap_of_covered,
-        r.relative_coverage,
-        r.epochs_per_sensor,
-        elapsed_s,
-        out.join("result.json").display()
-    );
-    done(&summary, Outcome::Es(Box::new(result)))
+    }
 }

@@ -182,10 +182,23 @@ fn allowed(group: &Group, start: &Pose, q: &Pose, space: &OccupancySpace) -> boo
     }
 }
 
+/// One sensor of an LO placement.
+#[derive(Debug, Clone)]
+pub struct LoSensor {
+    /// Its label.
+    pub label: String,
+    /// Its model's name.
+    pub model: String,
+    /// Where it stands.
+    pub pose: Pose,
+    /// How it was placed: "fixed", or the method that chose it.
+    pub placed: &'static str,
+}
+
 /// An LO placement and everything reported about it.
 pub struct LoPlacement {
-    /// Fixed sensors first, then the chosen ones: (label, model, pose, how placed).
-    pub sensors: Vec<(String, String, Pose, &'static str)>,
+    /// Fixed sensors first, then the chosen ones.
+    pub sensors: Vec<LoSensor>,
     /// The plan over the candidates.
     pub plan: Plan,
     /// LO of the fixed sensors alone.
@@ -227,7 +240,7 @@ pub fn lo_report<'a>(
             sc,
             r.sensors
                 .iter()
-                .map(|(l, m, q, _)| (l.as_str(), m.as_str(), *q)),
+                .map(|s| (s.label.as_str(), s.model.as_str(), s.pose)),
             &r.alone,
             &r.gain,
             beams,
@@ -243,7 +256,7 @@ pub fn lo_report<'a>(
 pub fn lo_beams(sc: &Scenario, r: &LoPlacement) -> Result<Vec<Beams>> {
     r.sensors
         .iter()
-        .map(|(_, model, _, _)| super::report::beams_of(sc, model))
+        .map(|s| super::report::beams_of(sc, &s.model))
         .collect()
 }
 
@@ -278,21 +291,8 @@ pub fn place_lo(
         .map(|(g, q)| (&cands.groups[*g].beams, *q))
         .collect();
     // Entries with the same model and search space share their candidates: walk each once.
-    let mut first: std::collections::HashMap<(String, [u64; 6]), usize> = Default::default();
-    let mut unique: Vec<(&Beams, Pose)> = Vec::new();
-    let slot: Vec<usize> = pairs
-        .iter()
-        .map(|(b, q)| {
-            let key = (
-                b.name.clone(),
-                [q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg].map(f64::to_bits),
-            );
-            *first.entry(key).or_insert_with(|| {
-                unique.push((*b, *q));
-                unique.len() - 1
-            })
-        })
-        .collect();
+    let (unique, slot) = placement::distinct_poses(&pairs, |b| b.name.as_str());
+    let unique: Vec<(&Beams, Pose)> = unique.into_iter().map(|i| pairs[i]).collect();
     let sample: Vec<(&Beams, Pose)> = placement::sample_indices(unique.len(), 8)
         .into_iter()
         .map(|i| unique[i])
@@ -326,56 +326,19 @@ pub fn place_lo(
             placement::min_cost(&sets, &cons, need, method, p.solver, p.time_limit_s)?
         }
     };
-    // Refine the discrete answer, then race the next best selections in what is left.
-    let mut chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
-    let mut poses: Vec<Pose> = chosen.iter().map(|(_, q)| *q).collect();
-    let mut refine_walked = 0;
-    let mut race = None;
-    if p.refine && !chosen.is_empty() && p.refine_evaluations > 0 {
-        let starts: Vec<Vec<(usize, Pose)>> = plan
-            .starts
-            .iter()
-            .take(p.refine_starts.max(1))
-            .map(|set| set.iter().map(|&c| cands.of[c]).collect())
-            .collect();
-        let start_poses: Vec<Vec<Pose>> = starts
-            .iter()
-            .map(|s| s.iter().map(|(_, q)| *q).collect())
-            .collect();
-        let raced = refine_race(
-            &start_poses,
-            &vec![true; chosen.len()],
-            &RefineParams {
-                steps: p.candidate_step.map(|s| s * p.refine_first_step),
-                halvings: p.refine_halvings,
-                max_evaluations: p.refine_evaluations,
-                seed: p.seed,
-            },
-            &RoaringBitmap::new(),
-            |k, i, q| allowed(&cands.groups[starts[k][i].0], &start_poses[k][i], q, space),
-            |k, i, q| {
-                eval.items(
-                    &fixed_union,
-                    &cands.groups[starts[k][i].0].beams,
-                    q,
-                    &mut Scratch::new(space),
-                )
-            },
-        );
-        if let Some(r) = raced {
-            refine_walked = r.evaluations;
-            race = Some((r.start, r.survivors));
-            chosen = starts[r.start].clone();
-            poses = r.best.poses;
-        }
-    }
-    let mut sensors: Vec<(String, String, Pose, &'static str)> = fixed
+    let refined = refine_lo(space, eval, &fixed_union, &cands, &plan, p);
+    let mut sensors: Vec<LoSensor> = fixed
         .iter()
-        .map(|(_, s, q)| (s.label.clone(), s.model.name.clone(), *q, "fixed"))
+        .map(|(_, s, q)| LoSensor {
+            label: s.label.clone(),
+            model: s.model.name.clone(),
+            pose: *q,
+            placed: "fixed",
+        })
         .collect();
     let mut all: Vec<(&Beams, Pose)> = fixed_pairs.clone();
     let mut per_group = vec![0usize; cands.groups.len()];
-    for ((g, _), q) in chosen.iter().zip(&poses) {
+    for ((g, _), q) in refined.chosen.iter().zip(&refined.poses) {
         per_group[*g] += 1;
         let grp = &cands.groups[*g];
         let label = if grp.count > 1 {
@@ -383,7 +346,12 @@ pub fn place_lo(
         } else {
             grp.label.clone()
         };
-        sensors.push((label, grp.model.clone(), *q, plan.method));
+        sensors.push(LoSensor {
+            label,
+            model: grp.model.clone(),
+            pose: *q,
+            placed: plan.method,
+        });
         all.push((&grp.beams, *q));
     }
     let r = eval.evaluate(&all);
@@ -403,11 +371,80 @@ pub fn place_lo(
         gain: r.gain,
         robust: robustness(&sets_of),
         sizes: [sets.candidates(), sets.elements(), sets.nonzeros()],
-        walked: [unique.len(), refine_walked],
-        race,
+        walked: [unique.len(), refined.walked],
+        race: refined.race,
         plan,
         seconds: started.elapsed().as_secs_f64(),
     })
+}
+
+/// A discrete answer after refinement: the selection it climbed from, the poses it reached,
+/// the poses walked and the race (which start won, and how many starts climbed at each step).
+struct Refined {
+    chosen: Vec<(usize, Pose)>,
+    poses: Vec<Pose>,
+    walked: usize,
+    race: Option<(usize, Vec<usize>)>,
+}
+
+/// Refines the discrete answer `plan` over `cands` when `p` asks for it: a climb from it and
+/// up to `refine_starts - 1` of the next best selections, raced by successive halving within
+/// `refine_evaluations` walked poses.
+fn refine_lo(
+    space: &OccupancySpace,
+    eval: Evaluator<'_>,
+    fixed_union: &crate::objective::Fixed,
+    cands: &Candidates,
+    plan: &Plan,
+    p: &PlacementParams,
+) -> Refined {
+    let chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
+    let mut refined = Refined {
+        poses: chosen.iter().map(|(_, q)| *q).collect(),
+        chosen,
+        walked: 0,
+        race: None,
+    };
+    if !(p.refine && !refined.chosen.is_empty() && p.refine_evaluations > 0) {
+        return refined;
+    }
+    let starts: Vec<Vec<(usize, Pose)>> = plan
+        .starts
+        .iter()
+        .take(p.refine_starts.max(1))
+        .map(|set| set.iter().map(|&c| cands.of[c]).collect())
+        .collect();
+    let start_poses: Vec<Vec<Pose>> = starts
+        .iter()
+        .map(|s| s.iter().map(|(_, q)| *q).collect())
+        .collect();
+    let raced = refine_race(
+        &start_poses,
+        &vec![true; refined.chosen.len()],
+        &RefineParams {
+            steps: p.candidate_step.map(|s| s * p.refine_first_step),
+            halvings: p.refine_halvings,
+            max_evaluations: p.refine_evaluations,
+            seed: p.seed,
+        },
+        &RoaringBitmap::new(),
+        |k, i, q| allowed(&cands.groups[starts[k][i].0], &start_poses[k][i], q, space),
+        |k, i, q| {
+            eval.items(
+                fixed_union,
+                &cands.groups[starts[k][i].0].beams,
+                q,
+                &mut Scratch::new(space),
+            )
+        },
+    );
+    if let Some(r) = raced {
+        refined.walked = r.evaluations;
+        refined.race = Some((r.start, r.survivors));
+        refined.chosen = starts[r.start].clone();
+        refined.poses = r.best.poses;
+    }
+    refined
 }
 
 /// The robustness of placed lidars (`(entry index, label, pose)`), as JSON.
@@ -483,69 +520,7 @@ pub fn optimize(
         return optimize_ground(sc, &space, out, method, &p, ctx);
     }
     let r = place_lo(sc, &space, method, &p, ctx.observer)?;
-    let labels: Vec<String> = r.sensors.iter().map(|s| s.0.clone()).collect();
-    let discrete = r.fixed_lo + r.plan.value;
-    let goal = p.goal_lo.is_some();
-    let result = LoPlacementRun {
-        version: env!("CARGO_PKG_VERSION").into(),
-        scenario: sc.path.clone(),
-        map: sc.map_path.clone(),
-        method: method_name(method).into(),
-        answered_by: r.plan.method.into(),
-        solver: r.plan.solver.map(Into::into),
-        parameters: p.clone(),
-        grid: space.dims(),
-        voxel_m: space.voxel_m(),
-        traversal: sc.traversal.name().into(),
-        metric: sc.metric.name().into(),
-        candidates: r.sizes[0],
-        elements: r.sizes[1],
-        nonzeros: r.sizes[2],
-        sensors: r
-            .sensors
-            .iter()
-            .enumerate()
-            .map(|(i, (label, model, pose, how))| LoPlacedSensor {
-                label: label.clone(),
-                model: model.clone(),
-                placed: (*how).into(),
-                pose: *pose,
-                alone: r.alone[i],
-                gain: r.gain[i],
-            })
-            .collect(),
-        lo: r.lo,
-        lo_percent: percent(r.lo, &space),
-        discrete_lo: discrete,
-        gap: r.plan.gap,
-        optimal: r.plan.optimal,
-        cost: r.plan.cost,
-        robustness: RobustnessOut::new(&r.robust, &labels),
-        poses_walked: r.walked[0] + r.walked[1],
-        refine_poses: r.walked[1],
-        refine_from_start: r.race.as_ref().map(|r| r.0),
-        refine_survivors: r.race.as_ref().map(|r| r.1.clone()),
-        elapsed_s: r.seconds,
-        cost_lower_bound: goal.then_some(r.plan.bound),
-        nearest_miss: goal.then(|| {
-            r.plan.nearest_miss.as_ref().map(|m| LoNearestMiss {
-                count: m.chosen.len(),
-                cost: m.cost,
-                discrete_lo: r.fixed_lo + m.value,
-            })
-        }),
-        upper_bound: (!goal).then_some(r.fixed_lo as f64 + r.plan.bound),
-        upper_bounds_by_count: if goal {
-            Vec::new()
-        } else {
-            r.plan
-                .prefix_bounds
-                .iter()
-                .map(|b| r.fixed_lo as f64 + b)
-                .collect()
-        },
-        traffic: r.traffic.clone(),
-    };
+    let result = lo_placement_run(sc, &space, method, &p, &r);
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
     let name = value_title(sc.metric);
     let mut t = Table::new(&[
@@ -561,45 +536,13 @@ pub fn optimize(
         name,
         "gain (lost if it fails)",
     ]);
-    for (i, (label, model, q, how)) in r.sensors.iter().enumerate() {
-        let mut row = vec![label.clone(), model.clone(), (*how).into()];
-        row.extend(pose_cells(q));
+    for (i, s) in r.sensors.iter().enumerate() {
+        let mut row = vec![s.label.clone(), s.model.clone(), s.placed.into()];
+        row.extend(pose_cells(&s.pose));
         row.extend([thousands(r.alone[i]), thousands(r.gain[i])]);
         t.row(row);
     }
-    let bound_line = if p.goal_lo.is_some() {
-        format!(
-            "cost {:.2}; no cover of the candidates costs less than {:.2} (gap {:.2} %{}){}",
-            r.plan.cost,
-            r.plan.bound,
-            100.0 * r.plan.gap,
-            if r.plan.optimal {
-                ", proven optimal"
-            } else {
-                ""
-            },
-            r.plan.nearest_miss.as_ref().map_or(String::new(), |m| format!(
-                "; the nearest cheaper selection found ({} sensors, cost {:.2}) reaches {name} {} before refinement, short of the goal",
-                m.chosen.len(),
-                m.cost,
-                thousands((r.fixed_lo + m.value) as usize)
-            ))
-        )
-    } else {
-        format!(
-            "over the {} candidates: {name} {} chosen, at most {} possible (gap {:.2} %{}); refined to {}",
-            thousands(r.sizes[0]),
-            thousands(discrete as usize),
-            thousands((r.fixed_lo as f64 + r.plan.bound).floor() as usize),
-            100.0 * r.plan.gap,
-            if r.plan.optimal {
-                ", proven optimal"
-            } else {
-                ""
-            },
-            thousands(r.lo),
-        )
-    };
+    let bound_line = lo_bound_line(&r, &p, name);
     let beams = lo_beams(sc, &r)?;
     let rep = lo_report(
         sc,
@@ -649,6 +592,112 @@ pub fn optimize(
         out.join("result.json").display(),
     );
     done(&summary, Outcome::LoPlacement(Box::new(result)))
+}
+
+/// The `result.json` of an LO placement `r` by `method` with the settings `p`.
+fn lo_placement_run(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    method: Method,
+    p: &PlacementParams,
+    r: &LoPlacement,
+) -> LoPlacementRun {
+    let labels: Vec<String> = r.sensors.iter().map(|s| s.label.clone()).collect();
+    let goal = p.goal_lo.is_some();
+    LoPlacementRun {
+        version: env!("CARGO_PKG_VERSION").into(),
+        scenario: sc.path.clone(),
+        map: sc.map_path.clone(),
+        method: method_name(method).into(),
+        answered_by: r.plan.method.into(),
+        solver: r.plan.solver.map(Into::into),
+        parameters: p.clone(),
+        grid: space.dims(),
+        voxel_m: space.voxel_m(),
+        traversal: sc.traversal.name().into(),
+        metric: sc.metric.name().into(),
+        candidates: r.sizes[0],
+        elements: r.sizes[1],
+        nonzeros: r.sizes[2],
+        sensors: r
+            .sensors
+            .iter()
+            .enumerate()
+            .map(|(i, s)| LoPlacedSensor {
+                label: s.label.clone(),
+                model: s.model.clone(),
+                placed: s.placed.into(),
+                pose: s.pose,
+                alone: r.alone[i],
+                gain: r.gain[i],
+            })
+            .collect(),
+        lo: r.lo,
+        lo_percent: percent(r.lo, space),
+        discrete_lo: r.fixed_lo + r.plan.value,
+        gap: r.plan.gap,
+        optimal: r.plan.optimal,
+        cost: r.plan.cost,
+        robustness: RobustnessOut::new(&r.robust, &labels),
+        poses_walked: r.walked[0] + r.walked[1],
+        refine_poses: r.walked[1],
+        refine_from_start: r.race.as_ref().map(|r| r.0),
+        refine_survivors: r.race.as_ref().map(|r| r.1.clone()),
+        elapsed_s: r.seconds,
+        cost_lower_bound: goal.then_some(r.plan.bound),
+        nearest_miss: goal.then(|| {
+            r.plan.nearest_miss.as_ref().map(|m| LoNearestMiss {
+                count: m.chosen.len(),
+                cost: m.cost,
+                discrete_lo: r.fixed_lo + m.value,
+            })
+        }),
+        upper_bound: (!goal).then_some(r.fixed_lo as f64 + r.plan.bound),
+        upper_bounds_by_count: if goal {
+            Vec::new()
+        } else {
+            r.plan
+                .prefix_bounds
+                .iter()
+                .map(|b| r.fixed_lo as f64 + b)
+                .collect()
+        },
+        traffic: r.traffic.clone(),
+    }
+}
+
+/// What an LO placement proved: the cost against its lower bound (with a goal), or the value
+/// chosen against the bound over the candidates and what refinement reached; `name` is the
+/// metric's.
+fn lo_bound_line(r: &LoPlacement, p: &PlacementParams, name: &str) -> String {
+    let proven = if r.plan.optimal {
+        ", proven optimal"
+    } else {
+        ""
+    };
+    if p.goal_lo.is_some() {
+        format!(
+            "cost {:.2}; no cover of the candidates costs less than {:.2} (gap {:.2} %{proven}){}",
+            r.plan.cost,
+            r.plan.bound,
+            100.0 * r.plan.gap,
+            r.plan.nearest_miss.as_ref().map_or(String::new(), |m| format!(
+                "; the nearest cheaper selection found ({} sensors, cost {:.2}) reaches {name} {} before refinement, short of the goal",
+                m.chosen.len(),
+                m.cost,
+                thousands((r.fixed_lo + m.value) as usize)
+            ))
+        )
+    } else {
+        format!(
+            "over the {} candidates: {name} {} chosen, at most {} possible (gap {:.2} %{proven}); refined to {}",
+            thousands(r.sizes[0]),
+            thousands((r.fixed_lo + r.plan.value) as usize),
+            thousands((r.fixed_lo as f64 + r.plan.bound).floor() as usize),
+            100.0 * r.plan.gap,
+            thousands(r.lo),
+        )
+    }
 }
 
 /// The method's name in files.
@@ -907,6 +956,28 @@ pub(super) fn ground_report<'a>(
     }
 }
 
+/// The table of a ground cover's sensors: pose, target cells covered and mast.
+fn ground_table(sensors: &[GroundSensor]) -> Table {
+    let mut t = Table::new(&[
+        "sensor", "model", "x", "y", "z", "pitch", "yaw", "cells", "mast",
+    ]);
+    for s in sensors {
+        let q = &s.pose;
+        t.row(vec![
+            s.label.clone(),
+            s.model.clone(),
+            format!("{:.2}", q.x),
+            format!("{:.2}", q.y),
+            format!("{:.2}", q.z),
+            format!("{:.1}", q.pitch_deg),
+            format!("{:.1}", q.yaw_deg),
+            s.covered_cells.to_string(),
+            (s.mast + 1).to_string(),
+        ]);
+    }
+    t
+}
+
 /// The AutoSCOOP question on a candidate set: the fewest (cheapest) sensors that cover the
 /// goal, then clustered onto masts.
 fn optimize_ground(
@@ -991,22 +1062,7 @@ fn optimize_ground(
             100.0 * m.value as f64 / target as f64
         )
     });
-    let mut t = Table::new(&[
-        "sensor", "model", "x", "y", "z", "pitch", "yaw", "cells", "mast",
-    ]);
-    for (i, (g, q)) in chosen.iter().enumerate() {
-        t.row(vec![
-            labels[i].clone(),
-            models[*g].clone(),
-            format!("{:.2}", q.x),
-            format!("{:.2}", q.y),
-            format!("{:.2}", q.z),
-            format!("{:.1}", q.pitch_deg),
-            format!("{:.1}", q.yaw_deg),
-            per[i].len().to_string(),
-            (mast_of[i] + 1).to_string(),
-        ]);
-    }
+    let t = ground_table(&result.sensors);
     let beams: Vec<Beams> = models
         .iter()
         .map(|m| super::report::beams_of(sc, m))

@@ -245,6 +245,87 @@ fn resumed(path: &Path, fresh: SimulateRun) -> Result<SimulateRun> {
     })
 }
 
+impl SimulateOpts {
+    /// The frames of `all` that `--frames` and `--every` select, refused when none is.
+    fn selected<'a>(&self, all: &'a [Frame]) -> Result<Vec<&'a Frame>> {
+        let frames: Vec<&Frame> = all
+            .iter()
+            .filter(|fr| {
+                self.frames
+                    .is_none_or(|(a, b)| fr.frame >= a && fr.frame < b)
+            })
+            .step_by(self.every)
+            .collect();
+        if frames.is_empty() {
+            let (a, b) = self.frames.unwrap_or((0, 0));
+            return Err(Error::Input(format!(
+                "--frames {a}..{b} selects no frame: the traffic has frames {} to {}",
+                all.first().map_or(0, |f| f.frame),
+                all.last().map_or(0, |f| f.frame)
+            )));
+        }
+        Ok(frames)
+    }
+}
+
+/// Each sensor's folder under `out` in `layout` (OpenCOOD names its agents by number, roadside
+/// units below 0; the others by label), made with the layout's subfolders; two sensors that
+/// would share one are refused.
+fn sensor_folders(
+    sc: &Scenario,
+    f: &[super::evaluate::Placed],
+    layout: Layout,
+    out: &Path,
+) -> Result<Vec<String>> {
+    let folders: Vec<String> = f
+        .iter()
+        .enumerate()
+        .map(|(k, s)| match layout {
+            Layout::Opencood => format!("-{}", k + 1),
+            _ => crate::results::frame_name(&s.label),
+        })
+        .collect();
+    for (k, name) in folders.iter().enumerate() {
+        if folders[..k].contains(name) {
+            return Err(Error::Input(format!(
+                "{}: two sensors would write to the folder {name}: give them distinct names",
+                sc.path.display()
+            )));
+        }
+    }
+    let subs: &[&str] = match layout {
+        Layout::Pcd | Layout::Opencood => &[""],
+        Layout::Kitti => &["velodyne", "labels", "label_2", "calib"],
+    };
+    for folder in &folders {
+        for sub in subs {
+            super::create_dir(&out.join(folder).join(sub))?;
+        }
+    }
+    Ok(folders)
+}
+
+impl SimulateRun {
+    /// What an interrupted run has done: its sensors and the frames written.
+    fn so_far(&self) -> super::outputs::SoFar {
+        super::outputs::SoFar {
+            method: "simulate".into(),
+            sensors: self
+                .sensors
+                .iter()
+                .map(|s| super::outputs::SoFarSensor {
+                    label: s.label.clone(),
+                    model: s.model.clone(),
+                    pose: s.pose,
+                    fixed: true,
+                    in_progress: false,
+                })
+                .collect(),
+            value: self.frames.len() as f64,
+        }
+    }
+}
+
 /// `roadsight simulate`: scans of the scenario's fixed sensors, frame by frame, written in
 /// `opts.layout` under `out`, with `manifest.json`.
 ///
@@ -284,49 +365,9 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
     let all: &[Frame] = model
         .as_ref()
         .map_or(&empty[..], |m| &m.scene.traffic.frames[..]);
-    let frames: Vec<&Frame> = all
-        .iter()
-        .filter(|fr| {
-            opts.frames
-                .is_none_or(|(a, b)| fr.frame >= a && fr.frame < b)
-        })
-        .step_by(opts.every)
-        .collect();
-    if frames.is_empty() {
-        let (a, b) = opts.frames.unwrap_or((0, 0));
-        return Err(Error::Input(format!(
-            "--frames {a}..{b} selects no frame: the traffic has frames {} to {}",
-            all.first().map_or(0, |f| f.frame),
-            all.last().map_or(0, |f| f.frame)
-        )));
-    }
+    let frames = opts.selected(all)?;
     super::create_dir(out)?;
-    // OpenCOOD names its agents by number, roadside units below 0.
-    let folders: Vec<String> = f
-        .iter()
-        .enumerate()
-        .map(|(k, s)| match opts.layout {
-            Layout::Opencood => format!("-{}", k + 1),
-            _ => crate::results::frame_name(&s.label),
-        })
-        .collect();
-    for (k, name) in folders.iter().enumerate() {
-        if folders[..k].contains(name) {
-            return Err(Error::Input(format!(
-                "{}: two sensors would write to the folder {name}: give them distinct names",
-                sc.path.display()
-            )));
-        }
-    }
-    let subs: &[&str] = match opts.layout {
-        Layout::Pcd | Layout::Opencood => &[""],
-        Layout::Kitti => &["velodyne", "labels", "label_2", "calib"],
-    };
-    for folder in &folders {
-        for sub in subs {
-            super::create_dir(&out.join(folder).join(sub))?;
-        }
-    }
+    let folders = sensor_folders(sc, &f, opts.layout, out)?;
     let kernel = Kernel::from_env();
     let mut bufs: Vec<SeenBuffers> = f
         .par_iter()
@@ -372,21 +413,7 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
                 checkpoint: manifest.clone(),
                 resume: opts.resume_command(&sc.path, out),
                 cancelled: true,
-                so_far: super::outputs::SoFar {
-                    method: "simulate".into(),
-                    sensors: run
-                        .sensors
-                        .iter()
-                        .map(|s| super::outputs::SoFarSensor {
-                            label: s.label.clone(),
-                            model: s.model.clone(),
-                            pose: s.pose,
-                            fixed: true,
-                            in_progress: false,
-                        })
-                        .collect(),
-                    value: run.frames.len() as f64,
-                },
+                so_far: run.so_far(),
             });
         }
         bufs.par_iter_mut()

@@ -37,23 +37,72 @@ pub fn parse_center(s: &str) -> Result<Origin> {
 /// How far beyond the site `site.osm` reaches, metres on every side.
 pub const CUT_MARGIN_M: f64 = 150.0;
 
+/// `roadsight site from-osm`'s settings: the cut and its points, and the scenario's voxel and
+/// sensors.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OsmSite {
+    /// The centre, half side of the crop square and point spacing.
+    pub site: SiteOptions,
+    /// The scenario's voxel edge, metres.
+    pub voxel_m: f64,
+    /// The sensor model the scenario places on the poles.
+    pub model: String,
+    /// How many of it.
+    pub count: usize,
+}
+
+impl OsmSite {
+    /// Half the side of the square cut around the centre by default, metres.
+    pub const RADIUS_M: f64 = 80.0;
+    /// The point spacing on every surface by default, metres.
+    pub const SPACING_M: f64 = 0.2;
+    /// The scenario's voxel edge by default, metres.
+    pub const VOXEL_M: f64 = 0.4;
+    /// The sensor model by default.
+    pub const MODEL: &'static str = "pandar40p";
+    /// The number of sensors by default.
+    pub const COUNT: usize = 2;
+
+    /// The defaults around `origin`.
+    pub fn new(origin: Origin) -> OsmSite {
+        OsmSite {
+            site: SiteOptions {
+                origin,
+                radius_m: Self::RADIUS_M,
+                spacing_m: Self::SPACING_M,
+            },
+            voxel_m: Self::VOXEL_M,
+            model: Self::MODEL.into(),
+            count: Self::COUNT,
+        }
+    }
+
+    /// Checks the voxel, the count and the model (the cut is checked when it is built).
+    ///
+    /// # Errors
+    /// [`Error::Input`] naming the flag, or an unknown model.
+    pub fn validate(&self) -> Result<()> {
+        crate::sensor::preset(&self.model)?;
+        if !(self.voxel_m.is_finite() && self.voxel_m > 0.0) {
+            return Err(Error::Input(
+                "--voxel must be a positive number of metres".into(),
+            ));
+        }
+        if self.count == 0 {
+            return Err(Error::Input("--count must be at least 1".into()));
+        }
+        Ok(())
+    }
+}
+
 /// Writes the site's files into `out`.
-#[allow(clippy::too_many_arguments)]
-pub fn from_osm(
-    file: &Path,
-    origin: Origin,
-    radius_m: f64,
-    spacing_m: f64,
-    voxel_m: f64,
-    model: &str,
-    count: usize,
-    out: &Path,
-    ctx: &Ctx<'_>,
-) -> Result<Output> {
+///
+/// # Errors
+/// Bad input (the extract, the settings), or a file that cannot be written.
+pub fn from_osm(file: &Path, opts: &OsmSite, out: &Path, ctx: &Ctx<'_>) -> Result<Output> {
+    opts.validate()?;
     let osm = site::osm::read_osm(file)?;
-    from_osm_parsed(
-        &osm, file, origin, radius_m, spacing_m, voxel_m, model, count, out, ctx,
-    )
+    from_osm_parsed(&osm, file, opts, out, ctx)
 }
 
 /// [`from_osm`] on an extract already read (`file` names it in the scenario's header): the city
@@ -61,32 +110,20 @@ pub fn from_osm(
 ///
 /// # Errors
 /// As [`from_osm`].
-#[allow(clippy::too_many_arguments)]
 pub fn from_osm_parsed(
     osm: &site::osm::Osm,
     file: &Path,
-    origin: Origin,
-    radius_m: f64,
-    spacing_m: f64,
-    voxel_m: f64,
-    model: &str,
-    count: usize,
+    opts: &OsmSite,
     out: &Path,
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
-    crate::sensor::preset(model)?;
-    if !(voxel_m.is_finite() && voxel_m > 0.0) {
-        return Err(Error::Input(
-            "--voxel must be a positive number of metres".into(),
-        ));
-    }
+    opts.validate()?;
+    let SiteOptions {
+        origin, radius_m, ..
+    } = opts.site;
+    let (voxel_m, model, count) = (opts.voxel_m, opts.model.as_str(), opts.count);
     let started = std::time::Instant::now();
-    let opts = SiteOptions {
-        origin,
-        radius_m,
-        spacing_m,
-    };
-    let s = site::from_osm(osm, &opts)?;
+    let s = site::from_osm(osm, &opts.site)?;
     super::create_dir(out)?;
     crate::map::write_map(out.join("site.laz"), &s.points, Some(&s.classes))?;
     let ll = |p: &[f64; 2]| origin.to_wgs84(p[0], p[1]);

@@ -3,7 +3,7 @@
 //! which makes the traffic of a site with SUMO.
 
 use std::collections::BTreeMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use super::text::thousands;
@@ -208,35 +208,7 @@ pub fn with_traffic_block(text: &str, block: &str) -> String {
 /// fails (naming its log); bad input in the site's files.
 pub fn make_traffic(dir: &Path, opts: &TrafficOpts, ctx: &Ctx<'_>) -> Result<Output> {
     let started = Instant::now();
-    for (v, name) in [
-        (opts.duration_s, "--duration"),
-        (opts.rate_hz, "--rate"),
-        (opts.step_s, "--step"),
-    ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(Error::field(
-                name,
-                format!("must be a positive number, got {v}"),
-            ));
-        }
-    }
-    for (v, name) in [
-        (opts.vehicles_per_hour, "--vehicles-per-hour"),
-        (opts.bicycles_per_hour, "--bicycles-per-hour"),
-        (opts.pedestrians_per_hour, "--pedestrians-per-hour"),
-    ] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(Error::field(
-                name,
-                format!("must be a number of at least 0, got {v}"),
-            ));
-        }
-    }
-    if opts.vehicles_per_hour + opts.bicycles_per_hour + opts.pedestrians_per_hour == 0.0 {
-        return Err(Error::Input(
-            "every rate is 0: give --vehicles-per-hour, --bicycles-per-hour or --pedestrians-per-hour above 0".into(),
-        ));
-    }
+    opts.validate()?;
     let osm = dir.join("site.osm");
     let scenario_path = dir.join("scenario.toml");
     if !osm.is_file() {
@@ -256,116 +228,22 @@ pub fn make_traffic(dir: &Path, opts: &TrafficOpts, ctx: &Ctx<'_>) -> Result<Out
     let tools = sumo::Sumo::find()?;
     let work = dir.join("sumo");
     super::create_dir(&work)?;
-    let log = work.join("sumo.log");
-    let _ = std::fs::remove_file(&log);
-    let p = |p: &Path| p.display().to_string();
-    let net = work.join("net.net.xml");
-    let stage = |what: &str| {
-        ctx.observer.note(&format!("roadsight: {what}"));
+    let run = SumoRun {
+        tools: &tools,
+        log: work.join("sumo.log"),
+        net: work.join("net.net.xml"),
+        work,
+        ctx,
     };
-    stage("netconvert: the network from site.osm");
-    sumo::run(
-        &tools.netconvert,
-        &[
-            "--osm-files".into(),
-            p(&osm),
-            "-o".into(),
-            p(&net),
-            "--geometry.remove".into(),
-            "--ramps.guess".into(),
-            "--junctions.join".into(),
-            "--tls.guess-signals".into(),
-            "--tls.discard-simple".into(),
-            "--tls.join".into(),
-            "--output.street-names".into(),
-            "--no-warnings".into(),
-        ],
-        &log,
-        "netconvert",
-    )?;
-    let mut routes = Vec::new();
-    let kinds: [(&str, f64, &[&str]); 3] = [
-        (
-            "cars",
-            opts.vehicles_per_hour,
-            &["--vehicle-class", "passenger", "--prefix", "car"],
-        ),
-        (
-            "bicycles",
-            opts.bicycles_per_hour,
-            &["--vehicle-class", "bicycle", "--prefix", "bike"],
-        ),
-        (
-            "pedestrians",
-            opts.pedestrians_per_hour,
-            &["--pedestrians", "--prefix", "ped"],
-        ),
-    ];
-    for (k, (name, per_hour, extra)) in kinds.iter().enumerate() {
-        if *per_hour <= 0.0 {
-            continue;
-        }
-        stage(&format!("randomTrips.py: {name}"));
-        let file = work.join(format!("{name}.rou.xml"));
-        let mut args = vec![
-            p(&tools.random_trips),
-            "-n".into(),
-            p(&net),
-            "-o".into(),
-            p(&file),
-            // --validate routes the trips through duarouter, whose routes go here and not
-            // to ./routes.rou.xml.
-            "-r".into(),
-            p(&work.join(format!("{name}.routes.xml"))),
-            "-b".into(),
-            "0".into(),
-            "-e".into(),
-            format!("{}", opts.duration_s),
-            "-p".into(),
-            format!("{:.6}", 3600.0 / per_hour),
-            "--seed".into(),
-            format!("{}", opts.seed.wrapping_mul(3).wrapping_add(k as u64)),
-            "--validate".into(),
-        ];
-        args.extend(extra.iter().map(|s| s.to_string()));
-        sumo::run(
-            &tools.python,
-            &args,
-            &log,
-            &format!("randomTrips.py ({name})"),
-        )?;
-        routes.push(file);
-    }
-    stage(&format!("sumo: {} s of traffic", opts.duration_s));
+    let _ = std::fs::remove_file(&run.log);
+    run.netconvert(&osm)?;
+    let routes = run.random_trips(opts)?;
     let fcd_path = dir.join("fcd.xml");
-    let fcd_tmp = work.join("fcd.xml.part");
-    sumo::run(
-        &tools.sumo,
-        &[
-            "-n".into(),
-            p(&net),
-            "-r".into(),
-            routes.iter().map(|r| p(r)).collect::<Vec<_>>().join(","),
-            "--fcd-output".into(),
-            p(&fcd_tmp),
-            "--step-length".into(),
-            format!("{}", opts.step_s),
-            "--end".into(),
-            format!("{}", opts.duration_s),
-            "--seed".into(),
-            format!("{}", opts.seed),
-            "--no-step-log".into(),
-            "--no-warnings".into(),
-            "--ignore-route-errors".into(),
-        ],
-        &log,
-        "sumo",
-    )?;
-    std::fs::rename(&fcd_tmp, &fcd_path).map_err(|e| Error::write(&fcd_path, e))?;
-    stage("converting fcd.xml to traffic.csv");
+    run.sumo(opts, &routes, &fcd_path)?;
+    run.stage("converting fcd.xml to traffic.csv");
     let source = fcd::FcdSource {
         path: fcd_path.clone(),
-        coordinates: fcd::Coordinates::Net(net.clone()),
+        coordinates: fcd::Coordinates::Net(run.net.clone()),
         vtypes: routes.clone(),
     };
     let read = fcd::read_fcd_at(&source, sc.origin.as_ref(), Some(opts.rate_hz))?;
@@ -405,8 +283,182 @@ pub fn make_traffic(dir: &Path, opts: &TrafficOpts, ctx: &Ctx<'_>) -> Result<Out
                 dir.join("fcd.xml"),
                 dir.join("traffic.csv"),
                 scenario_path.clone(),
-                net,
+                run.net,
             ],
         }),
     )
+}
+
+impl TrafficOpts {
+    /// Checks the settings: positive durations, rates and step, rates per hour of at least 0
+    /// and one above 0.
+    ///
+    /// # Errors
+    /// [`Error::InvalidField`] naming the flag, or [`Error::Input`] when every rate is 0.
+    pub fn validate(&self) -> Result<()> {
+        for (v, name) in [
+            (self.duration_s, "--duration"),
+            (self.rate_hz, "--rate"),
+            (self.step_s, "--step"),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::field(
+                    name,
+                    format!("must be a positive number, got {v}"),
+                ));
+            }
+        }
+        for (v, name) in [
+            (self.vehicles_per_hour, "--vehicles-per-hour"),
+            (self.bicycles_per_hour, "--bicycles-per-hour"),
+            (self.pedestrians_per_hour, "--pedestrians-per-hour"),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(Error::field(
+                    name,
+                    format!("must be a number of at least 0, got {v}"),
+                ));
+            }
+        }
+        if self.vehicles_per_hour + self.bicycles_per_hour + self.pedestrians_per_hour == 0.0 {
+            return Err(Error::Input(
+                "every rate is 0: give --vehicles-per-hour, --bicycles-per-hour or --pedestrians-per-hour above 0".into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// SUMO's programs run for one site: where they work, log and write the network.
+struct SumoRun<'a> {
+    tools: &'a sumo::Sumo,
+    work: PathBuf,
+    log: PathBuf,
+    net: PathBuf,
+    ctx: &'a Ctx<'a>,
+}
+
+impl SumoRun<'_> {
+    /// Says which step runs.
+    fn stage(&self, what: &str) {
+        self.ctx.observer.note(&format!("roadsight: {what}"));
+    }
+
+    /// netconvert: the network from the site's OpenStreetMap cut `osm`.
+    fn netconvert(&self, osm: &Path) -> Result<()> {
+        self.stage("netconvert: the network from site.osm");
+        sumo::run(
+            &self.tools.netconvert,
+            &[
+                "--osm-files".into(),
+                show(osm),
+                "-o".into(),
+                show(&self.net),
+                "--geometry.remove".into(),
+                "--ramps.guess".into(),
+                "--junctions.join".into(),
+                "--tls.guess-signals".into(),
+                "--tls.discard-simple".into(),
+                "--tls.join".into(),
+                "--output.street-names".into(),
+                "--no-warnings".into(),
+            ],
+            &self.log,
+            "netconvert",
+        )
+    }
+
+    /// randomTrips.py: the trips of each kind of road user with a rate above 0, each seeded
+    /// from the run's seed; their route files.
+    fn random_trips(&self, opts: &TrafficOpts) -> Result<Vec<PathBuf>> {
+        let mut routes = Vec::new();
+        let kinds: [(&str, f64, &[&str]); 3] = [
+            (
+                "cars",
+                opts.vehicles_per_hour,
+                &["--vehicle-class", "passenger", "--prefix", "car"],
+            ),
+            (
+                "bicycles",
+                opts.bicycles_per_hour,
+                &["--vehicle-class", "bicycle", "--prefix", "bike"],
+            ),
+            (
+                "pedestrians",
+                opts.pedestrians_per_hour,
+                &["--pedestrians", "--prefix", "ped"],
+            ),
+        ];
+        for (k, (name, per_hour, extra)) in kinds.iter().enumerate() {
+            if *per_hour <= 0.0 {
+                continue;
+            }
+            self.stage(&format!("randomTrips.py: {name}"));
+            let file = self.work.join(format!("{name}.rou.xml"));
+            let mut args = vec![
+                show(&self.tools.random_trips),
+                "-n".into(),
+                show(&self.net),
+                "-o".into(),
+                show(&file),
+                // --validate routes the trips through duarouter, whose routes go here and not
+                // to ./routes.rou.xml.
+                "-r".into(),
+                show(&self.work.join(format!("{name}.routes.xml"))),
+                "-b".into(),
+                "0".into(),
+                "-e".into(),
+                format!("{}", opts.duration_s),
+                "-p".into(),
+                format!("{:.6}", 3600.0 / per_hour),
+                "--seed".into(),
+                format!("{}", opts.seed.wrapping_mul(3).wrapping_add(k as u64)),
+                "--validate".into(),
+            ];
+            args.extend(extra.iter().map(|s| s.to_string()));
+            sumo::run(
+                &self.tools.python,
+                &args,
+                &self.log,
+                &format!("randomTrips.py ({name})"),
+            )?;
+            routes.push(file);
+        }
+        Ok(routes)
+    }
+
+    /// sumo: the traffic of `routes`, its floating car data written to `fcd` (whole or not at
+    /// all).
+    fn sumo(&self, opts: &TrafficOpts, routes: &[PathBuf], fcd: &Path) -> Result<()> {
+        self.stage(&format!("sumo: {} s of traffic", opts.duration_s));
+        let part = self.work.join("fcd.xml.part");
+        sumo::run(
+            &self.tools.sumo,
+            &[
+                "-n".into(),
+                show(&self.net),
+                "-r".into(),
+                routes.iter().map(|r| show(r)).collect::<Vec<_>>().join(","),
+                "--fcd-output".into(),
+                show(&part),
+                "--step-length".into(),
+                format!("{}", opts.step_s),
+                "--end".into(),
+                format!("{}", opts.duration_s),
+                "--seed".into(),
+                format!("{}", opts.seed),
+                "--no-step-log".into(),
+                "--no-warnings".into(),
+                "--ignore-route-errors".into(),
+            ],
+            &self.log,
+            "sumo",
+        )?;
+        std::fs::rename(&part, fcd).map_err(|e| Error::write(fcd, e))
+    }
+}
+
+/// A path as a program's argument.
+fn show(p: &Path) -> String {
+    p.display().to_string()
 }

@@ -338,25 +338,6 @@ impl EsParams {
         }
         set!(o, "objective", "goal", goal, 0.0, 1.0);
         set!(o, "objective", "chi_per_m2", chi_per_m2, 1e-9, 1e9);
-        let word = |t: Option<&toml::Table>, table: &str, k: &str, allowed: &[&str]| {
-            let Some(v) = t.and_then(|t| t.get(k)) else {
-                return Ok(None);
-            };
-            match v.as_str() {
-                Some(w) if allowed.contains(&w) => Ok(Some(w.to_string())),
-                _ => Err(Error::field(
-                    format!("{table}.{k}"),
-                    format!(
-                        "must be one of {}",
-                        allowed
-                            .iter()
-                            .map(|a| format!("\"{a}\""))
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    ),
-                )),
-            }
-        };
         if let Some(w) = word(o, "objective", "fitness", &["paper", "threshold"])? {
             p.fitness = if w == "paper" {
                 EsFitness::Paper
@@ -464,6 +445,27 @@ impl EsParams {
         } else {
             self.mu + (epochs - 1) * per_epoch
         }
+    }
+}
+
+/// The word `k` of `table` (`t`), one of `allowed`; `None` when the table leaves it out.
+fn word(t: Option<&toml::Table>, table: &str, k: &str, allowed: &[&str]) -> Result<Option<String>> {
+    let Some(v) = t.and_then(|t| t.get(k)) else {
+        return Ok(None);
+    };
+    match v.as_str() {
+        Some(w) if allowed.contains(&w) => Ok(Some(w.to_string())),
+        _ => Err(Error::field(
+            format!("{table}.{k}"),
+            format!(
+                "must be one of {}",
+                allowed
+                    .iter()
+                    .map(|a| format!("\"{a}\""))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        )),
     }
 }
 
@@ -914,30 +916,7 @@ impl Problem<'_> {
         }
         let chi = self.chi_per_m2.unwrap_or(p.chi_per_m2);
         let cells = self.grid.target.len();
-        let (mut rng, mut covered, mut placed, mut current) = match resume {
-            None => (
-                Pcg64::seed_from_u64(p.seed),
-                vec![false; cells],
-                Vec::new(),
-                None,
-            ),
-            Some(c) => {
-                if c.cells != cells || c.covered.iter().any(|&i| i as usize >= cells) {
-                    return Err(Error::field(
-                        "checkpoint",
-                        format!(
-                            "made for a target grid of {} cells, not this one of {cells}; resume with the same scenario",
-                            c.cells
-                        ),
-                    ));
-                }
-                let mut covered = vec![false; cells];
-                for &i in &c.covered {
-                    covered[i as usize] = true;
-                }
-                (c.rng, covered, c.placed, Some((c.pop, c.best, c.epochs)))
-            }
-        };
+        let (mut rng, mut covered, mut placed, mut current) = start(p, resume, cells)?;
         let fraction = |covered: &[bool]| {
             covered
                 .iter()
@@ -1017,43 +996,11 @@ impl Problem<'_> {
                     }
                     // The survivors: the mu best of the offspring (the whole population when it
                     // holds no more than mu).
-                    let survivors = &order[..order.len().min(p.mu)];
-                    let converged = match p.convergence {
-                        Convergence::Absolute => {
-                            scored[top].0 - scored[order[order.len() - 1]].0 < p.epsilon
-                        }
-                        Convergence::Relative => {
-                            let worst = scored[survivors[survivors.len() - 1]].0;
-                            let f = scored[top].0;
-                            f.abs() > 0.0 && (f - worst) / f.abs() < p.epsilon
-                        }
-                    };
-                    if converged || epochs >= p.max_epochs {
+                    let fitness: Vec<f64> = order.iter().map(|&i| scored[i].0).collect();
+                    if converged(p, &fitness) || epochs >= p.max_epochs {
                         break;
                     }
-                    let sigma = p.sigma_decay.powi(epochs as i32);
-                    pop = match p.selection {
-                        EsSelection::Truncation => {
-                            let parents: Vec<Individual> =
-                                order[..p.lambda].iter().map(|&i| pop[i]).collect();
-                            (0..p.mu)
-                                .map(|_| {
-                                    let parent = parents[rng.random_range(0..parents.len())];
-                                    self.mutate(&parent, &mut rng, p, sigma)
-                                })
-                                .collect()
-                        }
-                        EsSelection::Paper => {
-                            let parents: Vec<Individual> =
-                                survivors.iter().map(|&i| pop[i]).collect();
-                            let again = p.lambda.min(parents.len());
-                            parents
-                                .iter()
-                                .chain(&parents[..again])
-                                .map(|parent| self.mutate(parent, &mut rng, p, sigma))
-                                .collect()
-                        }
-                    };
+                    pop = self.offspring(p, &pop, &order, epochs, &mut rng);
                     scored = self.evaluate(&pop, &covered, &placed, p);
                 }
                 (best, epochs)
@@ -1094,13 +1041,20 @@ impl Problem<'_> {
                 self.relative_coverage(&hits, &placed[last].pose, chi)?;
             progress(placed.len(), fraction(&covered));
         }
+        self.finish(p, placed, fraction(&covered)).map(Some)
+    }
+
+    /// The run's result from the sensors it `placed` and the target's share `covered`: the
+    /// sensors clustered onto masts, and the paper's criteria.
+    fn finish(&self, p: &EsParams, mut placed: Vec<EsSensor>, covered: f64) -> Result<EsResult> {
+        let n_target = self.grid.target_cells();
         let positions: Vec<[f64; 2]> = placed.iter().map(|s| [s.pose.x, s.pose.y]).collect();
         let (masts, of) = cluster(&positions, p.mast_radius_m);
         for (s, m) in placed.iter_mut().zip(of) {
             s.mast = m;
         }
         let cell_m2 = self.grid.cell_m * self.grid.cell_m;
-        let union_m2 = fraction(&covered) * n_target as f64 * cell_m2;
+        let union_m2 = covered * n_target as f64 * cell_m2;
         let sum_m2: f64 = placed.iter().map(|s| s.covered_m2).sum();
         let n = placed.len().max(1) as f64;
         let reference_m2 = self.flat_reference_fov_m2(p)?;
@@ -1109,8 +1063,8 @@ impl Problem<'_> {
             .map(|s| ring_area(&s.fov_outline))
             .sum::<f64>()
             / n;
-        Ok(Some(EsResult {
-            coverage: fraction(&covered),
+        Ok(EsResult {
+            coverage: covered,
             cluster_ratio: masts.len() as f64 / n,
             overlap_factor: overlap_factor(sum_m2, n_target as f64 * cell_m2),
             overlap_of_covered: overlap_factor(sum_m2, union_m2),
@@ -1122,11 +1076,101 @@ impl Problem<'_> {
             },
             relative_coverage_per_pose: placed.iter().map(|s| s.relative_coverage).sum::<f64>() / n,
             target_cells: n_target,
-            stalled: fraction(&covered) < p.goal && placed.len() < p.max_sensors,
+            stalled: covered < p.goal && placed.len() < p.max_sensors,
             masts,
             sensors: placed,
-        }))
+        })
     }
+
+    /// The next epoch's population from `pop` ranked best first (`order`): with truncation,
+    /// mu children of parents drawn among the lambda best; as the paper has it, the mu
+    /// survivors and the lambda best of them again, each mutated once; the step shrinks by
+    /// `sigma_decay` an epoch.
+    fn offspring(
+        &self,
+        p: &EsParams,
+        pop: &[Individual],
+        order: &[usize],
+        epochs: usize,
+        rng: &mut Pcg64,
+    ) -> Vec<Individual> {
+        let sigma = p.sigma_decay.powi(epochs as i32);
+        match p.selection {
+            EsSelection::Truncation => {
+                let parents: Vec<Individual> = order[..p.lambda].iter().map(|&i| pop[i]).collect();
+                (0..p.mu)
+                    .map(|_| {
+                        let parent = parents[rng.random_range(0..parents.len())];
+                        self.mutate(&parent, rng, p, sigma)
+                    })
+                    .collect()
+            }
+            EsSelection::Paper => {
+                // The survivors: the mu best of the offspring (the whole population when it
+                // holds no more than mu).
+                let survivors = &order[..order.len().min(p.mu)];
+                let parents: Vec<Individual> = survivors.iter().map(|&i| pop[i]).collect();
+                let again = p.lambda.min(parents.len());
+                parents
+                    .iter()
+                    .chain(&parents[..again])
+                    .map(|parent| self.mutate(parent, rng, p, sigma))
+                    .collect()
+            }
+        }
+    }
+}
+
+/// Whether an epoch's `fitness` (best first) has converged: by the paper's absolute rule, the
+/// best and the worst of the offspring within epsilon; by the relative rule, the best and the
+/// worst of the mu survivors within epsilon of the best.
+fn converged(p: &EsParams, fitness: &[f64]) -> bool {
+    let top = fitness[0];
+    match p.convergence {
+        Convergence::Absolute => top - fitness[fitness.len() - 1] < p.epsilon,
+        Convergence::Relative => {
+            let worst = fitness[fitness.len().min(p.mu) - 1];
+            top.abs() > 0.0 && (top - worst) / top.abs() < p.epsilon
+        }
+    }
+}
+
+/// Where a run starts: from the seed with nothing placed, or from checkpoint `resume` (refused
+/// when it belongs to a target grid of another size than `cells`): the generator, the cells
+/// covered, the sensors placed, and the population of the sensor in progress.
+#[allow(clippy::type_complexity)]
+fn start(
+    p: &EsParams,
+    resume: Option<EsCheckpoint>,
+    cells: usize,
+) -> Result<(
+    Pcg64,
+    Vec<bool>,
+    Vec<EsSensor>,
+    Option<(Vec<Individual>, Option<(f64, Individual)>, usize)>,
+)> {
+    let Some(c) = resume else {
+        return Ok((
+            Pcg64::seed_from_u64(p.seed),
+            vec![false; cells],
+            Vec::new(),
+            None,
+        ));
+    };
+    if c.cells != cells || c.covered.iter().any(|&i| i as usize >= cells) {
+        return Err(Error::field(
+            "checkpoint",
+            format!(
+                "made for a target grid of {} cells, not this one of {cells}; resume with the same scenario",
+                c.cells
+            ),
+        ));
+    }
+    let mut covered = vec![false; cells];
+    for &i in &c.covered {
+        covered[i as usize] = true;
+    }
+    Ok((c.rng, covered, c.placed, Some((c.pop, c.best, c.epochs))))
 }
 
 /// Where an AutoSCOOP run stands before an epoch: enough to continue it exactly

@@ -220,44 +220,7 @@ impl SearchSpace {
                 "searches nothing: give bounds such as x = [lo, hi]",
             ));
         }
-        let mut mount_areas = Vec::new();
-        if let Some(v) = table.get("mount_areas") {
-            let f = format!("{field}.mount_areas");
-            let polys = v
-                .as_array()
-                .ok_or_else(|| Error::field(&f, "must be a list of polygons"))?;
-            for (i, p) in polys.iter().enumerate() {
-                let corners: Option<Vec<[f64; 2]>> = p.as_array().and_then(|cs| {
-                    cs.iter()
-                        .map(|c| {
-                            let a = c.as_array()?;
-                            (a.len() == 2).then_some(())?;
-                            Some([number(&a[0])?, number(&a[1])?])
-                        })
-                        .collect()
-                });
-                match corners {
-                    Some(c)
-                        if c.len() >= 3
-                            && c.iter().all(|p| p[0].is_finite() && p[1].is_finite()) =>
-                    {
-                        mount_areas.push(c)
-                    }
-                    _ => {
-                        return Err(Error::field(
-                            format!("{f}[{i}]"),
-                            "a polygon is a list of at least three [x, y] corners",
-                        ));
-                    }
-                }
-            }
-        }
-        if let Some(v) = table.get("mount_areas_file") {
-            let name = v.as_str().ok_or_else(|| {
-                Error::field(format!("{field}.mount_areas_file"), "must be a file name")
-            })?;
-            mount_areas.extend(read_geojson_polygons(&dir.join(name), origin)?);
-        }
+        let mount_areas = mount_areas(table, field, dir, origin)?;
         Ok(SearchSpace {
             sections,
             fixed,
@@ -302,6 +265,54 @@ impl SearchSpace {
     pub fn feasible(&self, pose: &Pose) -> bool {
         self.mount_areas.is_empty() || self.mount_areas.iter().any(|p| inside(p, [pose.x, pose.y]))
     }
+}
+
+/// The mount areas of a search table: its `mount_areas` polygons and those of its
+/// `mount_areas_file` (GeoJSON, read against the scenario's folder `dir` and `origin`).
+fn mount_areas(
+    table: &toml::Table,
+    field: &str,
+    dir: &Path,
+    origin: Option<&Origin>,
+) -> Result<Vec<Vec<[f64; 2]>>> {
+    let mut mount_areas = Vec::new();
+    if let Some(v) = table.get("mount_areas") {
+        let f = format!("{field}.mount_areas");
+        let polys = v
+            .as_array()
+            .ok_or_else(|| Error::field(&f, "must be a list of polygons"))?;
+        for (i, p) in polys.iter().enumerate() {
+            let corners: Option<Vec<[f64; 2]>> = p.as_array().and_then(|cs| {
+                cs.iter()
+                    .map(|c| {
+                        let a = c.as_array()?;
+                        (a.len() == 2).then_some(())?;
+                        Some([number(&a[0])?, number(&a[1])?])
+                    })
+                    .collect()
+            });
+            match corners {
+                Some(c)
+                    if c.len() >= 3 && c.iter().all(|p| p[0].is_finite() && p[1].is_finite()) =>
+                {
+                    mount_areas.push(c)
+                }
+                _ => {
+                    return Err(Error::field(
+                        format!("{f}[{i}]"),
+                        "a polygon is a list of at least three [x, y] corners",
+                    ));
+                }
+            }
+        }
+    }
+    if let Some(v) = table.get("mount_areas_file") {
+        let name = v.as_str().ok_or_else(|| {
+            Error::field(format!("{field}.mount_areas_file"), "must be a file name")
+        })?;
+        mount_areas.extend(read_geojson_polygons(&dir.join(name), origin)?);
+    }
+    Ok(mount_areas)
 }
 
 /// The outer rings of the Polygon and MultiPolygon geometries of a GeoJSON file, in site x, y.

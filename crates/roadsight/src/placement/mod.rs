@@ -83,6 +83,32 @@ pub fn mean_set_bytes(sets: &[RoaringBitmap]) -> f64 {
     sets.iter().map(|s| s.serialized_size() as f64).sum::<f64>() / sets.len() as f64
 }
 
+/// The distinct `(model, pose)` pairs of `pairs`, the model named by `name`: the index of each
+/// one's first occurrence, and for every pair the position of its own in that list. Entries
+/// with the same model and search space share their candidates, which are then walked once.
+pub fn distinct_poses<B>(
+    pairs: &[(B, Pose)],
+    name: impl Fn(&B) -> &str,
+) -> (Vec<usize>, Vec<usize>) {
+    let mut first: std::collections::HashMap<(String, [u64; 6]), usize> = Default::default();
+    let mut unique = Vec::new();
+    let slot = pairs
+        .iter()
+        .enumerate()
+        .map(|(i, (b, q))| {
+            let key = (
+                name(b).to_string(),
+                [q.x, q.y, q.z, q.roll_deg, q.pitch_deg, q.yaw_deg].map(f64::to_bits),
+            );
+            *first.entry(key).or_insert_with(|| {
+                unique.push(i);
+                unique.len() - 1
+            })
+        })
+        .collect();
+    (unique, slot)
+}
+
 /// Up to `n` indices spread evenly over `0 .. len`, for [`check_sets_memory`].
 pub fn sample_indices(len: usize, n: usize) -> Vec<usize> {
     let n = n.min(len);

@@ -178,6 +178,86 @@ impl PlacementParams {
     }
 }
 
+/// A lattice fitted to a budget of walked poses (see [`PlacementParams::fit_budget`]).
+#[derive(Debug, Clone)]
+pub struct Fitted {
+    /// The settings to run: the lattice's steps widened to fit, the rest of the budget given
+    /// to refinement.
+    pub params: PlacementParams,
+    /// The lattice's size as the settings gave it (`None`: it did not build, e.g. above
+    /// `max_candidates`).
+    pub given: Option<usize>,
+    /// Its size as run.
+    pub run: usize,
+}
+
+impl PlacementParams {
+    /// Fits the lattice to `budget` walked poses, as `compare` gives greedy and exact the GA's
+    /// budget: a lattice above it (or one that does not build, above `max_candidates`) is
+    /// coarsened, its steps widened by a quarter at a time (at most 40 times), and what it
+    /// leaves of the budget goes to refinement, which climbs from the discrete answer and races
+    /// up to 63 more starts. `size` builds the lattice of a setting and counts its candidates.
+    ///
+    /// # Errors
+    /// `size`'s error when no widening builds a lattice.
+    pub fn fit_budget(
+        self,
+        budget: usize,
+        size: impl Fn(&PlacementParams) -> Result<usize>,
+    ) -> Result<Fitted> {
+        let wider = |p: &PlacementParams| {
+            let mut q = p.clone();
+            q.candidate_step = q.candidate_step.map(|d| d * 1.25);
+            q
+        };
+        let mut p = self;
+        let given = size(&p);
+        let mut run = match &given {
+            Ok(n) => *n,
+            Err(_) => {
+                let mut q = wider(&p);
+                let mut found = None;
+                for _ in 0..40 {
+                    if let Ok(n) = size(&q) {
+                        found = Some(n);
+                        break;
+                    }
+                    q = wider(&q);
+                }
+                let Some(n) = found else {
+                    return Err(given
+                        .err()
+                        .unwrap_or_else(|| Error::Input("no lattice".into())));
+                };
+                p = q;
+                n
+            }
+        };
+        for _ in 0..40 {
+            if run <= budget {
+                break;
+            }
+            let q = wider(&p);
+            match size(&q) {
+                Ok(n) => {
+                    p = q;
+                    run = n;
+                }
+                // A coarser lattice that leaves a group no pose: keep the last that built.
+                Err(_) => break,
+            }
+        }
+        p.refine_evaluations = budget.saturating_sub(run);
+        p.refine = p.refine_evaluations > 0;
+        p.refine_starts = 64;
+        Ok(Fitted {
+            params: p,
+            given: given.ok(),
+            run,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

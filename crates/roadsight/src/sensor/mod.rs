@@ -150,6 +150,243 @@ struct Uniform {
     channels: usize,
 }
 
+/// The checks of a model file's values, each error naming the file and the field.
+struct Fields<'a> {
+    origin: &'a Path,
+    kind: &'a str,
+}
+
+impl Fields<'_> {
+    /// An error of field `f`.
+    fn bad(&self, f: &str, why: impl Into<String>) -> Error {
+        Error::field(format!("{}: {f}", self.origin.display()), why.into())
+    }
+
+    /// A value the kind needs.
+    fn need(&self, v: Option<f64>, f: &str) -> Result<f64> {
+        v.ok_or_else(|| self.bad(f, format!("required for kind `{}`", self.kind)))
+    }
+
+    /// A positive, finite value.
+    fn positive(&self, v: f64, f: &str) -> Result<f64> {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.bad(f, format!("must be a positive number, got {v}")))
+        }
+    }
+
+    /// A field of view in (0, `max`] degrees.
+    fn fov(&self, v: f64, f: &str, max: f64) -> Result<f64> {
+        if v.is_finite() && v > 0.0 && v <= max {
+            Ok(v)
+        } else {
+            Err(self.bad(f, format!("must be in (0, {max}] degrees, got {v}")))
+        }
+    }
+}
+
+impl RawSensor {
+    /// A spinning lidar: its channels' elevations (a list, or spread evenly), its horizontal
+    /// step and field of view, at most [`MAX_BEAMS`] beams.
+    fn spinning_lidar(&self, c: &Fields<'_>) -> Result<SensorKind> {
+        let elevations_deg = match (&self.elevations_deg, &self.uniform_elevations_deg) {
+            (Some(e), None) => e.clone(),
+            (None, Some(u)) => {
+                if u.channels == 0
+                    || u.channels > 4096
+                    || u.min.is_nan()
+                    || u.max.is_nan()
+                    || u.min > u.max
+                {
+                    return Err(c.bad(
+                        "uniform_elevations_deg",
+                        "needs 1 to 4096 channels and min <= max",
+                    ));
+                }
+                let n = u.channels;
+                (0..n)
+                    .map(|i| {
+                        if n == 1 {
+                            u.max
+                        } else {
+                            u.max - (u.max - u.min) * i as f64 / (n - 1) as f64
+                        }
+                    })
+                    .collect()
+            }
+            _ => {
+                return Err(c.bad(
+                    "elevations_deg",
+                    "kind `spinning_lidar` needs exactly one of `elevations_deg` (a list) \
+                     or `uniform_elevations_deg = { min, max, channels }`",
+                ));
+            }
+        };
+        if elevations_deg.is_empty() {
+            return Err(c.bad("elevations_deg", "needs at least one channel"));
+        }
+        if let Some(e) = elevations_deg
+            .iter()
+            .find(|e| !(e.is_finite() && e.abs() <= 90.0))
+        {
+            return Err(c.bad(
+                "elevations_deg",
+                format!("elevations must be within -90..90 degrees, got {e}"),
+            ));
+        }
+        let step = c.positive(
+            c.need(self.horizontal_resolution_deg, "horizontal_resolution_deg")?,
+            "horizontal_resolution_deg",
+        )?;
+        let hfov = c.fov(
+            self.horizontal_fov_deg.unwrap_or(360.0),
+            "horizontal_fov_deg",
+            360.0,
+        )?;
+        if step > hfov {
+            return Err(c.bad(
+                "horizontal_resolution_deg",
+                format!("must not exceed horizontal_fov_deg ({hfov})"),
+            ));
+        }
+        let beams = elevations_deg.len() as f64 * (hfov / step).round();
+        if beams > MAX_BEAMS as f64 {
+            return Err(c.bad(
+                "horizontal_resolution_deg",
+                format!(
+                    "{step} deg over {hfov} deg fires {beams:.0} beams per pose, more than the {MAX_BEAMS} roadsight walks; real lidars step 0.01 deg or more"
+                ),
+            ));
+        }
+        Ok(SensorKind::SpinningLidar {
+            elevations_deg,
+            horizontal_resolution_deg: step,
+            horizontal_fov_deg: hfov,
+        })
+    }
+
+    /// A camera: its two fields of view and its sampled rays.
+    fn camera(&self, c: &Fields<'_>) -> Result<SensorKind> {
+        let sample_rays = self.sample_rays.unwrap_or(0);
+        if sample_rays == 0 || sample_rays > MAX_BEAMS {
+            return Err(c.bad(
+                "sample_rays",
+                "required for kind `camera`: a positive number of rays (at most 1e8)",
+            ));
+        }
+        Ok(SensorKind::Camera {
+            horizontal_fov_deg: c.fov(
+                c.need(self.horizontal_fov_deg, "horizontal_fov_deg")?,
+                "horizontal_fov_deg",
+                179.0,
+            )?,
+            vertical_fov_deg: c.fov(
+                c.need(self.vertical_fov_deg, "vertical_fov_deg")?,
+                "vertical_fov_deg",
+                179.0,
+            )?,
+            sample_rays,
+        })
+    }
+
+    /// A radar: its azimuth and elevation fields of view and its angular resolution.
+    fn radar(&self, c: &Fields<'_>) -> Result<SensorKind> {
+        let res = c.positive(
+            c.need(self.angular_resolution_deg, "angular_resolution_deg")?,
+            "angular_resolution_deg",
+        )?;
+        let az = c.fov(
+            c.need(self.azimuth_fov_deg, "azimuth_fov_deg")?,
+            "azimuth_fov_deg",
+            360.0,
+        )?;
+        let el = c.fov(
+            c.need(self.elevation_fov_deg, "elevation_fov_deg")?,
+            "elevation_fov_deg",
+            179.0,
+        )?;
+        if (az / res) * (el / res) > 1e8 {
+            return Err(c.bad(
+                "angular_resolution_deg",
+                "gives more than 1e8 rays; use a coarser one",
+            ));
+        }
+        Ok(SensorKind::Radar {
+            azimuth_fov_deg: az,
+            elevation_fov_deg: el,
+            angular_resolution_deg: res,
+        })
+    }
+
+    /// A solid-state lidar: its fields of view and its grid of rows by columns.
+    fn solid_state_lidar(&self, c: &Fields<'_>) -> Result<SensorKind> {
+        let rows = self.rows.unwrap_or(0);
+        let columns = self.columns.unwrap_or(0);
+        if rows == 0 || columns == 0 || rows.saturating_mul(columns) > 100_000_000 {
+            return Err(c.bad(
+                "rows",
+                "kind `solid_state_lidar` needs `rows` and `columns`, positive, at most 1e8 beams",
+            ));
+        }
+        Ok(SensorKind::SolidStateLidar {
+            horizontal_fov_deg: c.fov(
+                c.need(self.horizontal_fov_deg, "horizontal_fov_deg")?,
+                "horizontal_fov_deg",
+                179.0,
+            )?,
+            vertical_fov_deg: c.fov(
+                c.need(self.vertical_fov_deg, "vertical_fov_deg")?,
+                "vertical_fov_deg",
+                179.0,
+            )?,
+            rows,
+            columns,
+        })
+    }
+
+    /// Checks the mounting limits and the detection threshold; the range noise and the
+    /// dropout, 0 when not given.
+    fn mounting_and_noise(&self, c: &Fields<'_>) -> Result<(f64, f64)> {
+        if let Some([lo, hi]) = self.pitch_range_deg
+            && !(lo.is_finite() && hi.is_finite() && lo <= hi && lo >= -90.0 && hi <= 90.0)
+        {
+            return Err(c.bad(
+                "pitch_range_deg",
+                "must be [lo, hi] degrees within -90..90 with lo <= hi",
+            ));
+        }
+        if let Some(h) = self.mount_height_m
+            && !(h.is_finite() && h >= 0.0)
+        {
+            return Err(c.bad("mount_height_m", "must be a height of at least 0 m"));
+        }
+        if let Some(d) = self.detection_threshold_per_m2
+            && !(d.is_finite() && d > 0.0)
+        {
+            return Err(c.bad(
+                "detection_threshold_per_m2",
+                "must be a positive density (hits per square metre)",
+            ));
+        }
+        let range_noise_m = self.range_noise_m.unwrap_or(0.0);
+        if !(range_noise_m.is_finite() && range_noise_m >= 0.0) {
+            return Err(c.bad(
+                "range_noise_m",
+                format!("must be a standard deviation of at least 0 metres, got {range_noise_m}"),
+            ));
+        }
+        let dropout = self.dropout.unwrap_or(0.0);
+        if !(0.0..=1.0).contains(&dropout) {
+            return Err(c.bad(
+                "dropout",
+                format!("must be a chance from 0 to 1, got {dropout}"),
+            ));
+        }
+        Ok((range_noise_m, dropout))
+    }
+}
+
 impl SensorModel {
     /// The horizontal field of view in degrees (360 for a full revolution).
     pub fn horizontal_fov_deg(&self) -> f64 {
@@ -185,238 +422,33 @@ impl SensorModel {
             .map(|l| l.trim())
             .collect::<Vec<_>>()
             .join("\n");
-        let field = |f: &str| format!("{}: {f}", origin.display());
-        let need = |v: Option<f64>, f: &str| {
-            v.ok_or_else(|| Error::field(field(f), format!("required for kind `{}`", raw.kind)))
+        let c = Fields {
+            origin,
+            kind: &raw.kind,
         };
-        let positive = |v: f64, f: &str| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(Error::field(
-                    field(f),
-                    format!("must be a positive number, got {v}"),
-                ))
-            }
-        };
-        let range_m = positive(raw.range_m, "range_m")?;
+        let range_m = c.positive(raw.range_m, "range_m")?;
         let min_range_m = raw.min_range_m.unwrap_or(DEFAULT_MIN_RANGE_M);
         if !(min_range_m.is_finite() && min_range_m >= 0.0 && min_range_m < range_m) {
-            return Err(Error::field(
-                field("min_range_m"),
+            return Err(c.bad(
+                "min_range_m",
                 format!("must be at least 0 and below range_m ({range_m}), got {min_range_m}"),
             ));
         }
-        let fov = |v: f64, f: &str, max: f64| {
-            if v.is_finite() && v > 0.0 && v <= max {
-                Ok(v)
-            } else {
-                Err(Error::field(
-                    field(f),
-                    format!("must be in (0, {max}] degrees, got {v}"),
-                ))
-            }
-        };
         let kind = match raw.kind.as_str() {
-            "spinning_lidar" => {
-                let elevations_deg = match (raw.elevations_deg, raw.uniform_elevations_deg) {
-                    (Some(e), None) => e,
-                    (None, Some(u)) => {
-                        if u.channels == 0
-                            || u.channels > 4096
-                            || u.min.is_nan()
-                            || u.max.is_nan()
-                            || u.min > u.max
-                        {
-                            return Err(Error::field(
-                                field("uniform_elevations_deg"),
-                                "needs 1 to 4096 channels and min <= max",
-                            ));
-                        }
-                        let n = u.channels;
-                        (0..n)
-                            .map(|i| {
-                                if n == 1 {
-                                    u.max
-                                } else {
-                                    u.max - (u.max - u.min) * i as f64 / (n - 1) as f64
-                                }
-                            })
-                            .collect()
-                    }
-                    _ => {
-                        return Err(Error::field(
-                            field("elevations_deg"),
-                            "kind `spinning_lidar` needs exactly one of `elevations_deg` (a list) \
-                             or `uniform_elevations_deg = { min, max, channels }`",
-                        ));
-                    }
-                };
-                if elevations_deg.is_empty() {
-                    return Err(Error::field(
-                        field("elevations_deg"),
-                        "needs at least one channel",
-                    ));
-                }
-                if let Some(e) = elevations_deg
-                    .iter()
-                    .find(|e| !(e.is_finite() && e.abs() <= 90.0))
-                {
-                    return Err(Error::field(
-                        field("elevations_deg"),
-                        format!("elevations must be within -90..90 degrees, got {e}"),
-                    ));
-                }
-                let step = positive(
-                    need(raw.horizontal_resolution_deg, "horizontal_resolution_deg")?,
-                    "horizontal_resolution_deg",
-                )?;
-                let hfov = fov(
-                    raw.horizontal_fov_deg.unwrap_or(360.0),
-                    "horizontal_fov_deg",
-                    360.0,
-                )?;
-                if step > hfov {
-                    return Err(Error::field(
-                        field("horizontal_resolution_deg"),
-                        format!("must not exceed horizontal_fov_deg ({hfov})"),
-                    ));
-                }
-                let beams = elevations_deg.len() as f64 * (hfov / step).round();
-                if beams > MAX_BEAMS as f64 {
-                    return Err(Error::field(
-                        field("horizontal_resolution_deg"),
-                        format!(
-                            "{step} deg over {hfov} deg fires {beams:.0} beams per pose, more than the {MAX_BEAMS} roadsight walks; real lidars step 0.01 deg or more"
-                        ),
-                    ));
-                }
-                SensorKind::SpinningLidar {
-                    elevations_deg,
-                    horizontal_resolution_deg: step,
-                    horizontal_fov_deg: hfov,
-                }
-            }
-            "camera" => {
-                let sample_rays = raw.sample_rays.unwrap_or(0);
-                if sample_rays == 0 || sample_rays > MAX_BEAMS {
-                    return Err(Error::field(
-                        field("sample_rays"),
-                        "required for kind `camera`: a positive number of rays (at most 1e8)",
-                    ));
-                }
-                SensorKind::Camera {
-                    horizontal_fov_deg: fov(
-                        need(raw.horizontal_fov_deg, "horizontal_fov_deg")?,
-                        "horizontal_fov_deg",
-                        179.0,
-                    )?,
-                    vertical_fov_deg: fov(
-                        need(raw.vertical_fov_deg, "vertical_fov_deg")?,
-                        "vertical_fov_deg",
-                        179.0,
-                    )?,
-                    sample_rays,
-                }
-            }
-            "radar" => {
-                let res = positive(
-                    need(raw.angular_resolution_deg, "angular_resolution_deg")?,
-                    "angular_resolution_deg",
-                )?;
-                let az = fov(
-                    need(raw.azimuth_fov_deg, "azimuth_fov_deg")?,
-                    "azimuth_fov_deg",
-                    360.0,
-                )?;
-                let el = fov(
-                    need(raw.elevation_fov_deg, "elevation_fov_deg")?,
-                    "elevation_fov_deg",
-                    179.0,
-                )?;
-                if (az / res) * (el / res) > 1e8 {
-                    return Err(Error::field(
-                        field("angular_resolution_deg"),
-                        "gives more than 1e8 rays; use a coarser one",
-                    ));
-                }
-                SensorKind::Radar {
-                    azimuth_fov_deg: az,
-                    elevation_fov_deg: el,
-                    angular_resolution_deg: res,
-                }
-            }
-            "solid_state_lidar" => {
-                let rows = raw.rows.unwrap_or(0);
-                let columns = raw.columns.unwrap_or(0);
-                if rows == 0 || columns == 0 || rows.saturating_mul(columns) > 100_000_000 {
-                    return Err(Error::field(
-                        field("rows"),
-                        "kind `solid_state_lidar` needs `rows` and `columns`, positive, at most 1e8 beams",
-                    ));
-                }
-                SensorKind::SolidStateLidar {
-                    horizontal_fov_deg: fov(
-                        need(raw.horizontal_fov_deg, "horizontal_fov_deg")?,
-                        "horizontal_fov_deg",
-                        179.0,
-                    )?,
-                    vertical_fov_deg: fov(
-                        need(raw.vertical_fov_deg, "vertical_fov_deg")?,
-                        "vertical_fov_deg",
-                        179.0,
-                    )?,
-                    rows,
-                    columns,
-                }
-            }
+            "spinning_lidar" => raw.spinning_lidar(&c)?,
+            "camera" => raw.camera(&c)?,
+            "radar" => raw.radar(&c)?,
+            "solid_state_lidar" => raw.solid_state_lidar(&c)?,
             other => {
-                return Err(Error::field(
-                    field("kind"),
+                return Err(c.bad(
+                    "kind",
                     format!(
                         "unknown sensor kind `{other}`; use `spinning_lidar`, `solid_state_lidar`, `camera` or `radar`"
                     ),
                 ));
             }
         };
-        if let Some([lo, hi]) = raw.pitch_range_deg
-            && !(lo.is_finite() && hi.is_finite() && lo <= hi && lo >= -90.0 && hi <= 90.0)
-        {
-            return Err(Error::field(
-                field("pitch_range_deg"),
-                "must be [lo, hi] degrees within -90..90 with lo <= hi",
-            ));
-        }
-        if let Some(h) = raw.mount_height_m
-            && !(h.is_finite() && h >= 0.0)
-        {
-            return Err(Error::field(
-                field("mount_height_m"),
-                "must be a height of at least 0 m",
-            ));
-        }
-        if let Some(c) = raw.detection_threshold_per_m2
-            && !(c.is_finite() && c > 0.0)
-        {
-            return Err(Error::field(
-                field("detection_threshold_per_m2"),
-                "must be a positive density (hits per square metre)",
-            ));
-        }
-        let range_noise_m = raw.range_noise_m.unwrap_or(0.0);
-        if !(range_noise_m.is_finite() && range_noise_m >= 0.0) {
-            return Err(Error::field(
-                field("range_noise_m"),
-                format!("must be a standard deviation of at least 0 metres, got {range_noise_m}"),
-            ));
-        }
-        let dropout = raw.dropout.unwrap_or(0.0);
-        if !(0.0..=1.0).contains(&dropout) {
-            return Err(Error::field(
-                field("dropout"),
-                format!("must be a chance from 0 to 1, got {dropout}"),
-            ));
-        }
+        let (range_noise_m, dropout) = raw.mounting_and_noise(&c)?;
         Ok(SensorModel {
             name: raw.name,
             vendor: raw.vendor,

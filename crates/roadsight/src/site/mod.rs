@@ -300,30 +300,9 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
         half: opts.radius_m,
         spacing: opts.spacing_m,
     };
-    let o = &opts.origin;
-    let xy = |p: [f64; 2]| o.to_site(p[0], p[1]);
-    let near = |r: &[[f64; 2]], margin: f64| {
-        r.iter()
-            .any(|p| p[0].abs() <= opts.radius_m + margin && p[1].abs() <= opts.radius_m + margin)
-    };
-    // Whether the bounding box of `r` meets the crop widened by `margin` (a way may cross the
-    // crop with every node outside it).
-    let meets = |r: &[[f64; 2]], margin: f64| {
-        let reach = opts.radius_m + margin;
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for p in r {
-            for a in 0..2 {
-                lo[a] = lo[a].min(p[a]);
-                hi[a] = hi[a].max(p[a]);
-            }
-        }
-        (0..2).all(|a| lo[a] <= reach && hi[a] >= -reach)
-    };
-    // A road polygon cut to the crop, kept when something of it is inside.
-    let half = opts.radius_m;
-    let clipped = |poly: &[[f64; 2]]| {
-        let c = clip_to_square(poly, half);
-        (c.len() >= 3 && area(&c) > 1e-6).then_some(c)
+    let crop = Crop {
+        origin: opts.origin,
+        half: opts.radius_m,
     };
     // Ground.
     let n = (2.0 * opts.radius_m / opts.spacing_m).floor() as usize;
@@ -335,9 +314,77 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
         }
     }
     for w in &osm.ways {
-        let ring: Vec<[f64; 2]> = osm.way_coords(w).into_iter().map(xy).collect();
-        if ring.len() < 2 || !meets(&ring, 100.0) {
-            continue;
+        b.way(osm, w, &crop);
+    }
+    b.lanelets(osm, &crop);
+    b.multipolygons(osm, &crop);
+    let mut ids: Vec<&i64> = osm.node_tags.keys().collect();
+    ids.sort_unstable();
+    for id in ids {
+        if let Some(&ll) = osm.nodes.get(id) {
+            b.node(*id, &osm.node_tags[id], crop.xy(ll), &crop);
+        }
+    }
+    if b.site.buildings.is_empty() && b.site.mounts.is_empty() && b.site.roads.is_empty() {
+        let o = &opts.origin;
+        return Err(Error::field(
+            "--center",
+            format!(
+                "no building, road or street furniture within {} m of {:.6}, {:.6}; check the \
+                 centre (LAT,LON) lies inside the OSM extract",
+                opts.radius_m, o.lat, o.lon
+            ),
+        ));
+    }
+    Ok(b.site)
+}
+
+/// The crop square of a site: its centre and half side.
+struct Crop {
+    origin: Origin,
+    half: f64,
+}
+
+impl Crop {
+    /// A (lon, lat) in the site frame.
+    fn xy(&self, p: [f64; 2]) -> [f64; 2] {
+        self.origin.to_site(p[0], p[1])
+    }
+
+    /// Whether a point of `r` lies in the crop widened by `margin`.
+    fn near(&self, r: &[[f64; 2]], margin: f64) -> bool {
+        r.iter()
+            .any(|p| p[0].abs() <= self.half + margin && p[1].abs() <= self.half + margin)
+    }
+
+    /// Whether the bounding box of `r` meets the crop widened by `margin` (a way may cross the
+    /// crop with every node outside it).
+    fn meets(&self, r: &[[f64; 2]], margin: f64) -> bool {
+        let reach = self.half + margin;
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in r {
+            for a in 0..2 {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+        }
+        (0..2).all(|a| lo[a] <= reach && hi[a] >= -reach)
+    }
+
+    /// A road polygon cut to the crop, kept when something of it is inside.
+    fn clipped(&self, poly: &[[f64; 2]]) -> Option<Vec<[f64; 2]>> {
+        let c = clip_to_square(poly, self.half);
+        (c.len() >= 3 && area(&c) > 1e-6).then_some(c)
+    }
+}
+
+impl Builder {
+    /// One way: a Lanelet2 light, sign, wall, fence or guard rail; a building; a road area;
+    /// or a road of so many lanes, buffered.
+    fn way(&mut self, osm: &Osm, w: &osm::Way, crop: &Crop) {
+        let ring: Vec<[f64; 2]> = osm.way_coords(w).into_iter().map(|p| crop.xy(p)).collect();
+        if ring.len() < 2 || !crop.meets(&ring, 100.0) {
+            return;
         }
         let closed = ring.len() >= 4 && w.refs.first() == w.refs.last();
         let lanelet2 = w.tags.get("type").map(String::as_str);
@@ -348,9 +395,9 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
                 ring.iter().map(|p| p[0]).sum::<f64>() / n,
                 ring.iter().map(|p| p[1]).sum::<f64>() / n,
             ];
-            if c[0].abs() <= opts.radius_m && c[1].abs() <= opts.radius_m {
+            if c[0].abs() <= crop.half && c[1].abs() <= crop.half {
                 let h = if kind == "traffic_light" { 6.0 } else { 3.0 };
-                b.pole(c, h, kind, w.id);
+                self.pole(c, h, kind, w.id);
             }
         } else if let Some(kind @ ("wall" | "fence" | "guard_rail")) = lanelet2 {
             let h = w
@@ -362,93 +409,99 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
                     "fence" => 1.5,
                     _ => 0.8,
                 });
-            b.wall(&ring, h, 6);
+            self.wall(&ring, h, 6);
         } else if closed && w.tags.contains_key("building") {
             let h = building_height(&w.tags);
-            b.prism(&ring, h, 6);
-            if near(&ring, 0.0) {
-                b.site.buildings.push((area(&ring), h));
+            self.prism(&ring, h, 6);
+            if crop.near(&ring, 0.0) {
+                self.site.buildings.push((area(&ring), h));
             }
         } else if closed && w.tags.contains_key("area:highway") {
-            if let Some(c) = clipped(&ring) {
-                b.site.roads.push(c);
+            if let Some(c) = crop.clipped(&ring) {
+                self.site.roads.push(c);
             }
         } else if let Some(l) = lanes(&w.tags) {
             for s in ring.windows(2) {
                 if let Some(poly) = buffer(s[0], s[1], l * LANE_WIDTH_M / 2.0)
-                    && let Some(c) = clipped(&poly)
+                    && let Some(c) = crop.clipped(&poly)
                 {
-                    b.site.roads.push(c);
+                    self.site.roads.push(c);
                 }
             }
         }
     }
-    // Lanelet2 lanelets for vehicles: the area between their bounds is road to cover.
-    let ways: std::collections::HashMap<i64, &osm::Way> = if osm.lanelets.is_empty() {
-        Default::default()
-    } else {
-        osm.ways.iter().map(|w| (w.id, w)).collect()
-    };
-    for l in &osm.lanelets {
-        let sub = l.tags.get("subtype").map_or("road", String::as_str);
-        if !matches!(
-            sub,
-            "road" | "highway" | "play_street" | "emergency_lane" | "bus_lane"
-        ) {
-            continue;
-        }
-        let (Some(left), Some(right)) = (ways.get(&l.left), ways.get(&l.right)) else {
-            continue;
+
+    /// Lanelet2 lanelets for vehicles: the area between their bounds is road to cover.
+    fn lanelets(&mut self, osm: &Osm, crop: &Crop) {
+        let ways: std::collections::HashMap<i64, &osm::Way> = if osm.lanelets.is_empty() {
+            Default::default()
+        } else {
+            osm.ways.iter().map(|w| (w.id, w)).collect()
         };
-        let mut poly: Vec<[f64; 2]> = osm.way_coords(left).into_iter().map(xy).collect();
-        let mut other: Vec<[f64; 2]> = osm.way_coords(right).into_iter().map(xy).collect();
-        // Bounds are stored in either direction: join them into a ring without a twist.
-        if let (Some(a), Some(b), Some(c), Some(d)) =
-            (poly.first(), poly.last(), other.first(), other.last())
-        {
-            let dist = |p: &[f64; 2], q: &[f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
-            if dist(a, c) + dist(b, d) <= dist(a, d) + dist(b, c) {
-                other.reverse();
-            }
-        }
-        poly.extend(other);
-        if poly.len() >= 3
-            && area(&poly) > 0.5
-            && let Some(c) = clipped(&poly)
-        {
-            b.site.roads.push(c);
-        }
-    }
-    for m in &osm.multipolygons {
-        let Some(tags) = Some(&m.tags).filter(|t| t.contains_key("building")) else {
-            continue;
-        };
-        for refs in osm.outer_rings(m) {
-            let ring: Vec<[f64; 2]> = refs
-                .iter()
-                .filter_map(|r| osm.nodes.get(r).copied())
-                .map(xy)
-                .collect();
-            if ring.len() < 4 || !near(&ring, 100.0) {
+        for l in &osm.lanelets {
+            let sub = l.tags.get("subtype").map_or("road", String::as_str);
+            if !matches!(
+                sub,
+                "road" | "highway" | "play_street" | "emergency_lane" | "bus_lane"
+            ) {
                 continue;
             }
-            let h = building_height(tags);
-            b.prism(&ring, h, 6);
-            if near(&ring, 0.0) {
-                b.site.buildings.push((area(&ring), h));
+            let (Some(left), Some(right)) = (ways.get(&l.left), ways.get(&l.right)) else {
+                continue;
+            };
+            let side = |w: &osm::Way| -> Vec<[f64; 2]> {
+                osm.way_coords(w).into_iter().map(|p| crop.xy(p)).collect()
+            };
+            let mut poly = side(left);
+            let mut other = side(right);
+            // Bounds are stored in either direction: join them into a ring without a twist.
+            if let (Some(a), Some(b), Some(c), Some(d)) =
+                (poly.first(), poly.last(), other.first(), other.last())
+            {
+                let dist = |p: &[f64; 2], q: &[f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
+                if dist(a, c) + dist(b, d) <= dist(a, d) + dist(b, c) {
+                    other.reverse();
+                }
+            }
+            poly.extend(other);
+            if poly.len() >= 3
+                && area(&poly) > 0.5
+                && let Some(c) = crop.clipped(&poly)
+            {
+                self.site.roads.push(c);
             }
         }
     }
-    let mut ids: Vec<&i64> = osm.node_tags.keys().collect();
-    ids.sort_unstable();
-    for id in ids {
-        let t = &osm.node_tags[id];
-        let Some(&ll) = osm.nodes.get(id) else {
-            continue;
-        };
-        let p = xy(ll);
-        if !(p[0].abs() <= opts.radius_m && p[1].abs() <= opts.radius_m) {
-            continue;
+
+    /// Buildings mapped as multipolygons: each outer ring extruded.
+    fn multipolygons(&mut self, osm: &Osm, crop: &Crop) {
+        for m in &osm.multipolygons {
+            let Some(tags) = Some(&m.tags).filter(|t| t.contains_key("building")) else {
+                continue;
+            };
+            for refs in osm.outer_rings(m) {
+                let ring: Vec<[f64; 2]> = refs
+                    .iter()
+                    .filter_map(|r| osm.nodes.get(r).copied())
+                    .map(|p| crop.xy(p))
+                    .collect();
+                if ring.len() < 4 || !crop.near(&ring, 100.0) {
+                    continue;
+                }
+                let h = building_height(tags);
+                self.prism(&ring, h, 6);
+                if crop.near(&ring, 0.0) {
+                    self.site.buildings.push((area(&ring), h));
+                }
+            }
+        }
+    }
+
+    /// A tagged node at site `p` inside the crop: a pole (signals, lamp, pole, mast) or a tree
+    /// (trunk and crown).
+    fn node(&mut self, id: i64, t: &Tags, p: [f64; 2], crop: &Crop) {
+        if !(p[0].abs() <= crop.half && p[1].abs() <= crop.half) {
+            return;
         }
         let pole = match (
             t.get("highway").map(String::as_str),
@@ -465,7 +518,7 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
             _ => None,
         };
         if let Some((kind, h)) = pole {
-            b.pole(p, h, kind, *id);
+            self.pole(p, h, kind, id);
         } else if t.get("natural").is_some_and(|v| v == "tree") {
             let r = t
                 .get("diameter_crown")
@@ -475,22 +528,11 @@ pub fn from_osm(osm: &Osm, opts: &SiteOptions) -> Result<Site> {
                 .get("height")
                 .and_then(|v| metres(v))
                 .map_or(6.0, |h| (h - r).max(r));
-            b.line([p[0], p[1], 0.0], [p[0], p[1], (centre - r).max(0.0)], 5);
-            b.sphere([p[0], p[1], centre], r, 5);
-            b.site.trees += 1;
+            self.line([p[0], p[1], 0.0], [p[0], p[1], (centre - r).max(0.0)], 5);
+            self.sphere([p[0], p[1], centre], r, 5);
+            self.site.trees += 1;
         }
     }
-    if b.site.buildings.is_empty() && b.site.mounts.is_empty() && b.site.roads.is_empty() {
-        return Err(Error::field(
-            "--center",
-            format!(
-                "no building, road or street furniture within {} m of {:.6}, {:.6}; check the \
-                 centre (LAT,LON) lies inside the OSM extract",
-                opts.radius_m, o.lat, o.lon
-            ),
-        ));
-    }
-    Ok(b.site)
 }
 
 #[cfg(test)]
