@@ -168,6 +168,8 @@ def main():
     ap.add_argument("new")
     ap.add_argument("--work", default="target/same-values")
     ap.add_argument("--renamed", help="JSON file of renamed keys {old.path: new.path}")
+    ap.add_argument("--keep-old", action="store_true",
+                    help="take OLD's outputs that an earlier run left in --work; run NEW only")
     ap.add_argument("--compare-only", action="store_true",
                     help="compare what an earlier run left in --work, without running")
     ap.add_argument("--allow-new-keys", action="store_true",
@@ -175,8 +177,9 @@ def main():
     a = ap.parse_args()
     renamed = json.load(open(a.renamed)) if a.renamed else {}
     if not a.compare_only:
-        print(f"old: {a.old}", file=sys.stderr)
-        run_all(os.path.abspath(a.old), os.path.join(a.work, "old"))
+        if not a.keep_old:
+            print(f"old: {a.old}", file=sys.stderr)
+            run_all(os.path.abspath(a.old), os.path.join(a.work, "old"))
         print(f"new: {a.new}", file=sys.stderr)
         run_all(os.path.abspath(a.new), os.path.join(a.work, "new"))
     # What `--json` printed is kept as printed-NAME.json in each run's folder.

@@ -502,19 +502,27 @@ fn an_interrupted_simulation_resumes_to_the_same_files() {
 fn the_kernel_of_roadsight_kernel_walks_the_simulated_scans() {
     let dir = tempfile::tempdir().unwrap();
     let mut points = Vec::new();
-    for kernel in ["plain", "auto"] {
+    for kernel in ["plain", "portable", "auto", "fast"] {
         let out = dir.path().join(kernel);
-        roadsight()
+        let run = roadsight()
             .env("ROADSIGHT_KERNEL", kernel)
             .args(["simulate", "--frames", "10..11", "--out"])
             .arg(&out)
             .arg(traffic_example())
             .assert()
             .success();
+        // An unknown kernel is said, and the run walks with auto.
+        if kernel == "fast" {
+            assert!(
+                String::from_utf8_lossy(&run.get_output().stderr)
+                    .contains("ROADSIGHT_KERNEL=fast is not a kernel"),
+                "{run:?}"
+            );
+        }
         let m = manifest_without_timing(&out);
         let used = m["kernel"].as_str().unwrap().to_string();
-        if kernel == "plain" {
-            assert_eq!(used, "plain", "{m}");
+        if kernel == "plain" || kernel == "portable" {
+            assert_eq!(used, kernel, "{m}");
         } else {
             assert!(
                 ["avx512", "avx2", "portable"].contains(&used.as_str()),
@@ -524,5 +532,5 @@ fn the_kernel_of_roadsight_kernel_walks_the_simulated_scans() {
         points.push(std::fs::read(out.join("reference/velodyne/000010.bin")).unwrap());
     }
     // Every kernel walks the same beams to the same points.
-    assert_eq!(points[0], points[1]);
+    assert!(points.windows(2).all(|w| w[0] == w[1]));
 }

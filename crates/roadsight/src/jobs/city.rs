@@ -513,7 +513,7 @@ impl SiteAnswer {
                 bounds: run.upper_bounds_by_count.clone(),
                 all: run.upper_bound,
             }),
-            Some(Outcome::Ga(run)) => Ok(SiteAnswer {
+            Some(Outcome::Pose(run)) => Ok(SiteAnswer {
                 placed: run
                     .sensors
                     .iter()
@@ -521,7 +521,7 @@ impl SiteAnswer {
                     .map(|s| placed(&s.label, &s.model, s.pose))
                     .collect(),
                 candidates: run.evaluations,
-                answered_by: run.method.clone(),
+                answered_by: run.header.method.clone(),
                 bounds: Vec::new(),
                 all: None,
             }),

@@ -215,11 +215,13 @@ fn describe(
     let (points_inside, points_outside) = space.point_counts();
     SpaceInfo {
         scenario: scenario.to_path_buf(),
-        map: map.to_path_buf(),
-        traversal: traversal.name().to_string(),
-        metric: metric.name().to_string(),
-        grid: space.dims(),
-        voxel_m: space.voxel_m(),
+        space: super::outputs::SpaceHeader {
+            map: map.to_path_buf(),
+            grid: space.dims(),
+            voxel_m: space.voxel_m(),
+            traversal: traversal.name().to_string(),
+            metric: metric.name().to_string(),
+        },
         space_min: space.spec().min,
         space_max: space.grid_max(),
         voxels: space.voxel_count(),

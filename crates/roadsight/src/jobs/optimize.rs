@@ -20,8 +20,9 @@ use serde_json::json;
 
 use super::evaluate::{load, percent};
 use super::outputs::{
-    EsHistoryRow, EsRun, EsSensorOut, GaRun, GaSensor, GaSensorRun, HistoryRow, Outcome,
-    SearchSection, SoFar, SoFarSensor, SweepRow, round_to, to_json_file, write_csv,
+    EsHistoryRow, EsRun, EsSensorOut, HistoryRow, Outcome, PoseRun, PoseSensor, PoseSensorRun,
+    ResultHeader, SearchSection, SoFar, SoFarSensor, SpaceHeader, SweepRow, round_to, to_json_file,
+    write_csv,
 };
 use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
@@ -468,8 +469,14 @@ fn so_far_of(method: &str, so_far: &[Placed], lo: usize) -> SoFar {
     }
 }
 
-fn sensor_out(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> GaSensor {
-    GaSensor {
+fn sensor_out(
+    p: &Placed,
+    r: &Evaluation,
+    i: usize,
+    space: &OccupancySpace,
+    continuous: bool,
+) -> PoseSensor {
+    PoseSensor {
         label: p.label.clone(),
         model: p.model.clone(),
         fixed: p.ga.is_none(),
@@ -478,9 +485,9 @@ fn sensor_out(p: &Placed, r: &Evaluation, i: usize, space: &OccupancySpace) -> G
         lo_percent: percent(r.alone[i], space),
         gain: r.gain[i],
         ga: p.ga.as_ref().zip(p.search.as_ref()).map(|(ga, search)| {
-            // CMA-ES (which reports its runs) searches continuously and has no generation 0.
-            let continuous = !ga.runs.is_empty();
-            GaSensorRun {
+            // A continuous search (CMA-ES, random search) has no chromosome and no generation
+            // 0 of an initial population.
+            PoseSensorRun {
                 evaluations: ga.evaluations,
                 memo_hits: ga.memo_hits,
                 generations_run: ga.history.len() - usize::from(!continuous).min(ga.history.len()),
@@ -603,22 +610,16 @@ pub fn optimize(
         .map(|g| g.evaluations)
         .sum::<usize>()
         + joint.as_ref().map_or(0, |j| j.evaluations);
-    let result = GaRun {
-        version: env!("CARGO_PKG_VERSION").into(),
-        scenario: sc.path.clone(),
-        map: sc.map_path.clone(),
-        method: method.into(),
+    let result = PoseRun {
+        header: ResultHeader::new(sc, method),
+        space: SpaceHeader::of(sc, &space),
         seed: searcher.seed(),
         parameters: searcher.params(),
-        grid: space.dims(),
-        voxel_m: space.voxel_m(),
-        traversal: sc.traversal.name().into(),
-        metric: sc.metric.name().into(),
         weighted_voxels: space.weighted_count(),
         sensors: placed
             .iter()
             .enumerate()
-            .map(|(i, s)| sensor_out(s, &r, i, &space))
+            .map(|(i, s)| sensor_out(s, &r, i, &space, searcher.continuous()))
             .collect(),
         lo: r.total,
         lo_percent: percent(r.total, &space),
@@ -697,7 +698,7 @@ pub fn optimize(
         out.join("result.json").display(),
         out.join("history.csv").display(),
     );
-    done(&summary, Outcome::Ga(Box::new(result)))
+    done(&summary, Outcome::Pose(Box::new(result)))
 }
 
 /// The searched sensors' convergence, a row per generation (or CMA-ES generation).
@@ -721,20 +722,7 @@ fn history_rows(placed: &[Placed]) -> Vec<HistoryRow> {
 /// The table of a sequential placement: each sensor, how it was placed (`by` the solver's
 /// label, or fixed), its pose, its value (`name`) alone, its gain and its poses walked.
 fn placed_table(placed: &[Placed], r: &Evaluation, by: &str, name: &str) -> Table {
-    let mut t = Table::new(&[
-        "sensor",
-        "model",
-        "placed",
-        "x",
-        "y",
-        "z",
-        "roll",
-        "pitch",
-        "yaw",
-        name,
-        "gain",
-        "evaluations",
-    ]);
+    let mut t = super::text::placed_sensors_table(&[name, "gain", "evaluations"]);
     for (i, s) in placed.iter().enumerate() {
         let placed_by = if s.ga.is_some() { by } else { "fixed" };
         let mut row = vec![s.label.clone(), s.model.clone(), placed_by.into()];
@@ -1143,9 +1131,7 @@ pub fn optimize_es(
     };
     let elapsed_s = started.elapsed().as_secs_f64();
     let result = EsRun {
-        version: env!("CARGO_PKG_VERSION").into(),
-        scenario: sc.path.clone(),
-        method: "es".into(),
+        header: ResultHeader::new(sc, "es"),
         model: model.name.clone(),
         parameters: p.clone(),
         cell_m,

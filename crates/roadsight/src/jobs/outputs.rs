@@ -1,5 +1,5 @@
 //! The typed contents of the result files the jobs write: what `result.json` holds for Kim et
-//! al.'s GA ([`GaRun`]), AutoSCOOP ([`EsRun`]) and the candidate methods ([`LoPlacementRun`],
+//! al.'s GA ([`PoseRun`]), AutoSCOOP ([`EsRun`]) and the candidate methods ([`LoPlacementRun`],
 //! [`GroundCoverRun`]). Each serialises to exactly the JSON the
 //! command line writes (keys sorted, as `serde_json` writes a map), and its JSON Schema, made from
 //! these types, is committed under `schema/` (a test fails when the two differ).
@@ -76,34 +76,80 @@ impl RobustnessOut {
     }
 }
 
-/// `result.json` of `roadsight optimize` with Kim et al.'s GA.
+/// The first keys of every optimisation's `result.json`: which roadsight wrote it, from which
+/// scenario, with which method.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct GaRun {
+pub struct ResultHeader {
     /// The roadsight that wrote it.
     pub version: String,
     /// The scenario file.
     pub scenario: PathBuf,
+    /// The method that ran.
+    pub method: String,
+}
+
+impl ResultHeader {
+    /// This roadsight's header for a run of `method` on `sc`.
+    pub fn new(sc: &crate::scenario::Scenario, method: &str) -> ResultHeader {
+        ResultHeader {
+            version: env!("CARGO_PKG_VERSION").into(),
+            scenario: sc.path.clone(),
+            method: method.into(),
+        }
+    }
+}
+
+/// The map, the occupancy space's grid and the walk a result was scored with.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct SpaceHeader {
     /// The map file.
     pub map: PathBuf,
-    /// The pose solver's name (`"ga"`, `"cmaes"`, ...: its registry name).
-    pub method: String,
-    /// The search's seed.
-    pub seed: u64,
-    /// The solver's parameters, as its `[optimize]` keys name them (`method` tells whose:
-    /// the GA's `population`, `generations`, ...; CMA-ES's `evaluations`, `sigma0`, ...).
-    pub parameters: serde_json::Value,
     /// Voxels along x, y, z.
     pub grid: [usize; 3],
     /// The voxel edge, metres.
     pub voxel_m: f64,
     /// `"exact"` or `"bresenham"`.
     pub traversal: String,
-    /// `"lo"` or `"surface"`.
+    /// The metric: `"lo"`, `"surface"`, `"road_users_seen"` or `"traffic_entropy"`.
     pub metric: String,
+}
+
+impl SpaceHeader {
+    /// The header of `sc` scored on `space`.
+    pub fn of(sc: &crate::scenario::Scenario, space: &crate::grid::OccupancySpace) -> SpaceHeader {
+        SpaceHeader {
+            map: sc.map_path.clone(),
+            grid: space.dims(),
+            voxel_m: space.voxel_m(),
+            traversal: sc.traversal.name().into(),
+            metric: sc.metric.name().into(),
+        }
+    }
+}
+
+/// `result.json` of `roadsight optimize` with a pose solver of the registry
+/// (`optimize::registry::SOLVERS`): Kim et al.'s GA, CMA-ES or random search, one searched
+/// sensor after another (and CMA-ES's joint stage).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct PoseRun {
+    /// Who wrote it, from which scenario; `method` is the pose solver's name (`"ga"`,
+    /// `"cmaes"`, ...: its registry name).
+    #[serde(flatten)]
+    pub header: ResultHeader,
+    /// The space and the walk.
+    #[serde(flatten)]
+    pub space: SpaceHeader,
+    /// The search's seed.
+    pub seed: u64,
+    /// The solver's parameters, as its `[optimize]` keys name them (`method` tells whose:
+    /// the GA's `population`, `generations`, ...; CMA-ES's `evaluations`, `sigma0`, ...): one
+    /// of the registry's parameter types.
+    #[schemars(schema_with = "crate::optimize::registry::params_schema")]
+    pub parameters: serde_json::Value,
     /// Voxels holding a map point.
     pub weighted_voxels: usize,
     /// Every sensor, fixed and placed, in the scenario's order.
-    pub sensors: Vec<GaSensor>,
+    pub sensors: Vec<PoseSensor>,
     /// LO (or surface) of all together.
     pub lo: usize,
     /// `lo` as a percentage of the space's voxels.
@@ -127,9 +173,9 @@ pub struct GaRun {
     pub elapsed_s: f64,
 }
 
-/// One sensor of [`GaRun`].
+/// One sensor of [`PoseRun`].
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct GaSensor {
+pub struct PoseSensor {
     /// Its label.
     pub label: String,
     /// Its model.
@@ -146,12 +192,12 @@ pub struct GaSensor {
     pub gain: usize,
     /// The GA run that placed it (absent for a fixed sensor).
     #[serde(flatten)]
-    pub ga: Option<GaSensorRun>,
+    pub ga: Option<PoseSensorRun>,
 }
 
-/// The GA run behind a placed [`GaSensor`].
+/// The search behind a placed [`PoseSensor`].
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct GaSensorRun {
+pub struct PoseSensorRun {
     /// Poses it walked.
     pub evaluations: usize,
     /// Chromosomes scored from the memo instead.
@@ -160,7 +206,8 @@ pub struct GaSensorRun {
     pub generations_run: usize,
     /// LO with the sensors placed before it.
     pub lo_with_previous: usize,
-    /// Its chromosome's sections.
+    /// Its search space's sections (the GA's chromosome; continuous for CMA-ES and random
+    /// search: no bits).
     pub search: Vec<SearchSection>,
     /// How each CMA-ES run ended (its restarts), when CMA-ES placed it.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -176,21 +223,19 @@ pub struct SearchSection {
     pub component: String,
     /// Its bounds.
     pub range: [f64; 2],
-    /// Its bits (the GA's; CMA-ES searches it continuously, 0).
+    /// Its bits (the GA's; 0 for the continuous searches, CMA-ES and random search).
     pub bits: u32,
-    /// The step between neighbouring values, metres or degrees (0 for CMA-ES: continuous).
+    /// The step between neighbouring values, metres or degrees (0 for the continuous
+    /// searches).
     pub resolution: f64,
 }
 
 /// `result.json` of `roadsight optimize` with AutoSCOOP's evolution strategy.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 pub struct EsRun {
-    /// The roadsight that wrote it.
-    pub version: String,
-    /// The scenario file.
-    pub scenario: PathBuf,
-    /// `"es"`.
-    pub method: String,
+    /// Who wrote it, from which scenario; `method` is `"es"`.
+    #[serde(flatten)]
+    pub header: ResultHeader,
     /// The model added.
     pub model: String,
     /// The ES's parameters.
@@ -261,28 +306,18 @@ pub struct EsSensorOut {
 /// `result.json` of `roadsight optimize --method greedy|exact|auto` on an LO scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 pub struct LoPlacementRun {
-    /// The roadsight that wrote it.
-    pub version: String,
-    /// The scenario file.
-    pub scenario: PathBuf,
-    /// The map file.
-    pub map: PathBuf,
-    /// `"greedy"`, `"exact"` or `"auto"`.
-    pub method: String,
+    /// Who wrote it, from which scenario; `method` is `"greedy"`, `"exact"` or `"auto"`.
+    #[serde(flatten)]
+    pub header: ResultHeader,
+    /// The space and the walk.
+    #[serde(flatten)]
+    pub space: SpaceHeader,
     /// What produced the answer: `"greedy"` or `"exact"`.
     pub answered_by: String,
     /// The MILP solver, when one ran.
     pub solver: Option<String>,
     /// The candidate methods' parameters.
     pub parameters: PlacementParams,
-    /// Voxels along x, y, z.
-    pub grid: [usize; 3],
-    /// The voxel edge, metres.
-    pub voxel_m: f64,
-    /// `"exact"` or `"bresenham"`.
-    pub traversal: String,
-    /// `"lo"` or `"surface"`.
-    pub metric: String,
     /// Candidate poses.
     pub candidates: usize,
     /// Merged elements of their coverage sets.
@@ -367,12 +402,9 @@ pub struct LoNearestMiss {
 /// scenario: the cheapest cover of the goal.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 pub struct GroundCoverRun {
-    /// The roadsight that wrote it.
-    pub version: String,
-    /// The scenario file.
-    pub scenario: PathBuf,
-    /// `"greedy"`, `"exact"` or `"auto"`.
-    pub method: String,
+    /// Who wrote it, from which scenario; `method` is `"greedy"`, `"exact"` or `"auto"`.
+    #[serde(flatten)]
+    pub header: ResultHeader,
     /// What produced the answer: `"greedy"` or `"exact"`.
     pub answered_by: String,
     /// The MILP solver, when one ran.
@@ -449,16 +481,9 @@ pub struct GroundNearestMiss {
 pub struct SpaceInfo {
     /// The scenario file.
     pub scenario: PathBuf,
-    /// The map file.
-    pub map: PathBuf,
-    /// `"exact"` or `"bresenham"`.
-    pub traversal: String,
-    /// `"lo"` or `"surface"`.
-    pub metric: String,
-    /// Voxels along x, y, z.
-    pub grid: [usize; 3],
-    /// The voxel edge, metres.
-    pub voxel_m: f64,
+    /// The map, the space's grid and the walk.
+    #[serde(flatten)]
+    pub space: SpaceHeader,
     /// The space's lowest corner (site frame, metres).
     pub space_min: [f64; 3],
     /// Its highest corner.
@@ -889,8 +914,8 @@ pub struct Written {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Outcome {
-    /// `optimize` with the GA.
-    Ga(Box<GaRun>),
+    /// `optimize` with a pose solver (the GA, CMA-ES, random search).
+    Pose(Box<PoseRun>),
     /// `optimize` with the ES.
     Es(Box<EsRun>),
     /// `optimize --method greedy|exact|auto` on LO.

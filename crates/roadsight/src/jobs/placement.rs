@@ -23,7 +23,7 @@ use roaring::RoaringBitmap;
 use super::evaluate::{load, percent};
 use super::outputs::{
     GroundCoverRun, GroundNearestMiss, GroundSensor, LoNearestMiss, LoPlacedSensor, LoPlacementRun,
-    Outcome, RobustnessOut, to_json_file,
+    Outcome, ResultHeader, RobustnessOut, SpaceHeader, to_json_file,
 };
 use super::text::{Table, pose_cells, thousands, value_title};
 use super::{Ctx, Output, Stage, done};
@@ -523,19 +523,7 @@ pub fn optimize(
     let result = lo_placement_run(sc, &space, method, &p, &r);
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
     let name = value_title(sc.metric);
-    let mut t = Table::new(&[
-        "sensor",
-        "model",
-        "placed",
-        "x",
-        "y",
-        "z",
-        "roll",
-        "pitch",
-        "yaw",
-        name,
-        "gain (lost if it fails)",
-    ]);
+    let mut t = super::text::placed_sensors_table(&[name, "gain (lost if it fails)"]);
     for (i, s) in r.sensors.iter().enumerate() {
         let mut row = vec![s.label.clone(), s.model.clone(), s.placed.into()];
         row.extend(pose_cells(&s.pose));
@@ -605,17 +593,11 @@ fn lo_placement_run(
     let labels: Vec<String> = r.sensors.iter().map(|s| s.label.clone()).collect();
     let goal = p.goal_lo.is_some();
     LoPlacementRun {
-        version: env!("CARGO_PKG_VERSION").into(),
-        scenario: sc.path.clone(),
-        map: sc.map_path.clone(),
-        method: method_name(method).into(),
+        header: ResultHeader::new(sc, method_name(method)),
+        space: SpaceHeader::of(sc, space),
         answered_by: r.plan.method.into(),
         solver: r.plan.solver.map(Into::into),
         parameters: p.clone(),
-        grid: space.dims(),
-        voxel_m: space.voxel_m(),
-        traversal: sc.traversal.name().into(),
-        metric: sc.metric.name().into(),
         candidates: r.sizes[0],
         elements: r.sizes[1],
         nonzeros: r.sizes[2],
@@ -1012,9 +994,7 @@ fn optimize_ground(
     let overlap_of_covered =
         crate::optimize::es::overlap_factor(covered_sum as f64, plan.value as f64);
     let result = GroundCoverRun {
-        version: env!("CARGO_PKG_VERSION").into(),
-        scenario: sc.path.clone(),
-        method: method_name(method).into(),
+        header: ResultHeader::new(sc, method_name(method)),
         answered_by: plan.method.into(),
         solver: plan.solver.map(Into::into),
         parameters: p.clone(),

@@ -6,7 +6,7 @@ use super::outputs::*;
 /// The JSON Schemas of the result files, by file name under `schema/`.
 pub fn schemas() -> Vec<(&'static str, schemars::Schema)> {
     vec![
-        ("ga-result.schema.json", schemars::schema_for!(GaRun)),
+        ("pose-result.schema.json", schemars::schema_for!(PoseRun)),
         ("es-result.schema.json", schemars::schema_for!(EsRun)),
         (
             "placement-lo-result.schema.json",

@@ -85,6 +85,16 @@ pub fn pose_cells(p: &crate::sensor::Pose) -> [String; 6] {
     ]
 }
 
+/// The table of placed sensors: sensor, model, how placed, the pose (as [`pose_cells`]), then
+/// `more` columns (the value alone, the gain, ...).
+pub fn placed_sensors_table(more: &[&str]) -> Table {
+    let mut heads = vec![
+        "sensor", "model", "placed", "x", "y", "z", "roll", "pitch", "yaw",
+    ];
+    heads.extend_from_slice(more);
+    Table::new(&heads)
+}
+
 /// What a metric counts, as a column title: `LO` or `surface`.
 pub fn metric_title(metric: crate::objective::Metric) -> &'static str {
     // The traffic metrics keep the static LO in the `lo` fields.

@@ -144,8 +144,8 @@ pub fn ground_hits(
     pose: &Pose,
     grid: &GroundGrid,
 ) -> GroundHits {
-    // `ROADSIGHT_KERNEL=plain` walks one ray at a time, as everywhere else.
-    ground_hits_with(space, beams, pose, grid, Kernel::from_env() == Kernel::Auto)
+    // `ROADSIGHT_KERNEL=plain` or `portable` walks without SIMD, as everywhere else.
+    ground_hits_with(space, beams, pose, grid, Kernel::from_env().simd())
 }
 
 /// As [`ground_hits`], in SIMD packets when `simd` is set (and the CPU has them), else one ray

@@ -285,7 +285,7 @@ impl<'a> Evaluator<'a> {
             t_min_hit: beams.min_range_m * inv,
         };
         let kernel = self.kernel_name();
-        if self.kernel == Kernel::Auto
+        if self.kernel != Kernel::Plain
             && self.traversal == Traversal::Exact
             && pose.roll_deg == 0.0
             && pose.pitch_deg == 0.0
@@ -294,6 +294,7 @@ impl<'a> Evaluator<'a> {
         {
             let record = self.metric.walks_paths();
             fan::cover(
+                self.kernel.simd(),
                 self.space,
                 f,
                 origin,

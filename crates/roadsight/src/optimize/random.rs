@@ -88,6 +88,9 @@ impl PoseSolver for RandomSearch {
     fn title(&self) -> &'static str {
         "uniform random search"
     }
+    fn continuous(&self) -> bool {
+        true
+    }
     fn describe(&self) -> String {
         format!(
             "random: {} poses drawn a sensor, seed {}",

@@ -22,6 +22,8 @@ pub struct Entry {
     pub keys: &'static [&'static str],
     /// Builds it from `[optimize]` and the command line.
     pub make: Make,
+    /// The schema of its parameters as results record them ([`PoseSolver::params`]).
+    pub params: fn(&mut schemars::SchemaGenerator) -> schemars::Schema,
 }
 
 /// Every pose solver, by name.
@@ -31,24 +33,40 @@ pub const SOLVERS: &[Entry] = &[
         about: "Kim et al.'s genetic algorithm, one searched sensor after another (LO)",
         keys: &[],
         make: |t, o| Ok(Box::new(GaParams::from_table(t)?.with(o)?)),
+        params: |g| g.subschema_for::<GaParams>(),
     },
     Entry {
         name: "cmaes",
         about: "CMA-ES, one searched sensor after another, then optionally all together (LO)",
         keys: &[],
         make: |t, o| Ok(Box::new(PoseCmaes::from_table(t)?.with(o)?)),
+        params: |g| g.subschema_for::<PoseCmaes>(),
     },
     Entry {
         name: "random",
         about: "uniform random search at the same budget as CMA-ES, the floor (LO)",
         keys: &[],
         make: |t, o| Ok(Box::new(RandomSearch::from_table(t)?.with(o)?)),
+        params: |g| g.subschema_for::<RandomSearch>(),
     },
 ];
 
 /// The registry's entry for `name`.
 pub fn find(name: &str) -> Option<&'static Entry> {
     SOLVERS.iter().find(|e| e.name == name)
+}
+
+/// The schema of a pose solver's `parameters` in a result: one of the registry's parameter
+/// types (the result's `method` names which).
+pub fn params_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    let each: Vec<serde_json::Value> = SOLVERS
+        .iter()
+        .map(|e| serde_json::Value::from((e.params)(g)))
+        .collect();
+    schemars::json_schema!({
+        "description": "The solver's parameters: those of the method the result names.",
+        "anyOf": each,
+    })
 }
 
 /// The names of every pose solver, in registry order.

@@ -102,6 +102,11 @@ pub trait PoseSolver: Send + Sync {
     fn joint(&self) -> Option<&PoseCmaes> {
         None
     }
+    /// Whether it searches the space continuously (CMA-ES, random search), not on the GA's
+    /// chromosome of so many bits a component; results then give no bits or resolution.
+    fn continuous(&self) -> bool {
+        false
+    }
     /// Places the sensor of `problem`, with `seed`, from `start` (a state it handed back) or
     /// afresh. A run resumed from a state gives exactly the result of one that never stopped.
     ///
@@ -277,6 +282,9 @@ impl PoseSolver for PoseCmaes {
     }
     fn joint(&self) -> Option<&PoseCmaes> {
         self.joint.then_some(self)
+    }
+    fn continuous(&self) -> bool {
+        true
     }
     fn solve(
         &self,

@@ -128,10 +128,12 @@ pub fn applies(space: &OccupancySpace, origin: [f64; 3]) -> bool {
 /// Adds what a level lidar at grid-unit `origin`, turned by `yaw_rad`, contributes to `out`:
 /// for `lo` (`record_paths`) the voxels traversed up to and including each hit, else the hits.
 ///
-/// `t_max` and `t_min_hit` are the range and the minimum range in voxel units. The caller
+/// `t_max` and `t_min_hit` are the range and the minimum range in voxel units; `simd` lets it
+/// take the AVX-512 kernel where the CPU has it ([`crate::raycast::Kernel::simd`]). The caller
 /// checks [`applies`].
 #[allow(clippy::too_many_arguments)]
 pub fn cover(
+    simd: bool,
     space: &OccupancySpace,
     fan: &Fan,
     origin: [f64; 3],
@@ -142,7 +144,7 @@ pub fn cover(
     bufs: &mut FanBuffers,
     out: &mut BitGrid,
 ) {
-    let kernel = if simd_available() && fan.elevations_rad.len() <= MAX_SIMD_CHANNELS {
+    let kernel = if simd && simd_available() && fan.elevations_rad.len() <= MAX_SIMD_CHANNELS {
         FanKernel::Avx512
     } else {
         FanKernel::Layers
@@ -171,8 +173,8 @@ pub enum FanKernel {
 }
 
 impl FanKernel {
-    /// Whether this CPU runs `self` (the layer walk runs everywhere). Ignores
-    /// `ROADSIGHT_NO_SIMD`, so tests can check every kernel the CPU has.
+    /// Whether this CPU runs `self` (the layer walk runs everywhere), whatever the kernel asked
+    /// for, so tests can check every kernel the CPU has.
     pub fn supported(self) -> bool {
         match self {
             #[cfg(target_arch = "x86_64")]
@@ -244,7 +246,7 @@ pub fn cover_with(
 pub fn simd_available() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        super::simd_allowed() && FanKernel::Avx512.supported()
+        FanKernel::Avx512.supported()
     }
     #[cfg(not(target_arch = "x86_64"))]
     {

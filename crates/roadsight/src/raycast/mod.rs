@@ -112,23 +112,49 @@ pub enum Kernel {
     /// ([`crate::raycast::horizon`]), else the plain walk.
     #[default]
     Auto,
+    /// The fast walks of [`Kernel::Auto`] without SIMD: the fan's layer walk for level
+    /// spinning lidars, the plain walk for the rest (the portable fallback of the AVX-512 and
+    /// AVX2 kernels, as on a CPU without them).
+    Portable,
     /// The plain voxel-by-voxel walks of [`exact`] and [`bresenham`], one
     /// beam at a time (the scalar fallback and the oracle).
     Plain,
 }
 
 impl Kernel {
-    /// The kernel the environment asks for: `ROADSIGHT_KERNEL=plain` forces the plain scalar
-    /// walk (CI runs the tests so too); anything else, or nothing, is [`Kernel::Auto`].
+    /// The kernel the environment asks for, from the one variable `ROADSIGHT_KERNEL`:
+    /// `plain` forces the plain scalar walk, `portable` the fast walks without SIMD (CI runs
+    /// the tests both ways too); `auto`, nothing or anything else is [`Kernel::Auto`] (an
+    /// unknown value is said once on standard error).
     ///
     /// Read once per process, so that every part (the Evaluator, ground coverage, simulated
     /// scans, the report) walks with the same kernel.
     pub fn from_env() -> Kernel {
         static KERNEL: std::sync::OnceLock<Kernel> = std::sync::OnceLock::new();
-        *KERNEL.get_or_init(|| match std::env::var("ROADSIGHT_KERNEL").as_deref() {
-            Ok("plain") => Kernel::Plain,
-            _ => Kernel::Auto,
+        *KERNEL.get_or_init(|| {
+            let v = std::env::var("ROADSIGHT_KERNEL").unwrap_or_default();
+            Kernel::parse(&v).unwrap_or_else(|| {
+                eprintln!(
+                    "roadsight: ROADSIGHT_KERNEL={v} is not a kernel (auto, portable or plain); walking with auto"
+                );
+                Kernel::Auto
+            })
         })
+    }
+
+    /// The kernel named `name` (`auto`, `portable`, `plain`; empty: `auto`).
+    pub fn parse(name: &str) -> Option<Kernel> {
+        match name {
+            "" | "auto" => Some(Kernel::Auto),
+            "portable" => Some(Kernel::Portable),
+            "plain" => Some(Kernel::Plain),
+            _ => None,
+        }
+    }
+
+    /// Whether the kernel may use the CPU's SIMD instructions.
+    pub fn simd(self) -> bool {
+        self == Kernel::Auto
     }
 
     /// What actually runs `traversal` on this CPU: `plain`; `avx512` (the fan walk for level
@@ -138,20 +164,14 @@ impl Kernel {
     pub fn resolved(self, traversal: Traversal) -> &'static str {
         match (self, traversal) {
             (_, Traversal::Bresenham) | (Kernel::Plain, _) => "plain",
-            _ => match packet::Isa::best() {
+            (Kernel::Portable, _) => "portable",
+            (Kernel::Auto, _) => match packet::Isa::best() {
                 packet::Isa::Avx512 => "avx512",
                 packet::Isa::Avx2 => "avx2",
                 packet::Isa::Scalar => "portable",
             },
         }
     }
-}
-
-/// Whether the SIMD kernels may run: `ROADSIGHT_NO_SIMD` is not set. Read once per process, so
-/// the kernels do not look the variable up per packet.
-pub(crate) fn simd_allowed() -> bool {
-    static ALLOWED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *ALLOWED.get_or_init(|| std::env::var_os("ROADSIGHT_NO_SIMD").is_none())
 }
 
 /// Walks `ray` with `traversal`; see [`exact::walk`] and [`bresenham::walk`].

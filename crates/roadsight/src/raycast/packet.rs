@@ -36,6 +36,8 @@ pub struct Packet {
     pub max_steps: usize,
     /// A path of the plain walk, for the lanes it walks.
     plain: Vec<u32>,
+    /// Whether a SIMD kernel walked the packet (its paths are then marked with SIMD too).
+    simd: bool,
 }
 
 impl Packet {
@@ -61,7 +63,7 @@ impl Packet {
         });
         let steps = lens.iter().copied().max().unwrap_or(0);
         #[cfg(target_arch = "x86_64")]
-        if super::simd_allowed() && Isa::Avx2.supported() && steps * LANES <= self.paths.len() {
+        if self.simd && Isa::Avx2.supported() && steps * LANES <= self.paths.len() {
             let lens = lens.map(|n| n as i32);
             // SAFETY: the CPU supports AVX2 (checked above), and `steps` rows are inside
             // `paths` (checked above too: the fields are public).
@@ -104,8 +106,8 @@ pub enum Isa {
 }
 
 impl Isa {
-    /// Whether this CPU runs `self` (the scalar walk runs everywhere). Ignores
-    /// `ROADSIGHT_NO_SIMD`, so tests can check every kernel the CPU has.
+    /// Whether this CPU runs `self` (the scalar walk runs everywhere), whatever the kernel asked
+    /// for, so tests can check every kernel the CPU has.
     pub fn supported(self) -> bool {
         #[cfg(target_arch = "x86_64")]
         {
@@ -124,13 +126,11 @@ impl Isa {
         }
     }
 
-    /// The fastest kernel on this CPU, unless `ROADSIGHT_NO_SIMD` is set.
+    /// The fastest kernel on this CPU.
     pub fn best() -> Isa {
         static BEST: std::sync::OnceLock<Isa> = std::sync::OnceLock::new();
         *BEST.get_or_init(|| {
-            if !super::simd_allowed() {
-                Isa::Scalar
-            } else if Isa::Avx512.supported() {
+            if Isa::Avx512.supported() {
                 Isa::Avx512
             } else if Isa::Avx2.supported() {
                 Isa::Avx2
@@ -141,8 +141,7 @@ impl Isa {
     }
 }
 
-/// Whether this CPU runs a SIMD packet kernel (AVX-512 or AVX2; and `ROADSIGHT_NO_SIMD` is not
-/// set).
+/// Whether this CPU runs a SIMD packet kernel (AVX-512 or AVX2).
 pub fn available() -> bool {
     Isa::best() != Isa::Scalar
 }
@@ -167,6 +166,7 @@ pub fn walk_with(
 ) {
     debug_assert!(rays.len() <= LANES);
     packet.prepare(space);
+    packet.simd = isa != Isa::Scalar && isa.supported();
     #[cfg(target_arch = "x86_64")]
     match isa {
         Isa::Avx512 if isa.supported() => {

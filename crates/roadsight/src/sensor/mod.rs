@@ -275,19 +275,29 @@ impl RawSensor {
                 "required for kind `camera`: a positive number of rays (at most 1e8)",
             ));
         }
+        let [horizontal_fov_deg, vertical_fov_deg] = self.image_fovs(c)?;
         Ok(SensorKind::Camera {
-            horizontal_fov_deg: c.fov(
+            horizontal_fov_deg,
+            vertical_fov_deg,
+            sample_rays,
+        })
+    }
+
+    /// The horizontal and vertical fields of view of an image-like sensor (a camera, a
+    /// solid-state lidar), each in (0, 179] degrees.
+    fn image_fovs(&self, c: &Fields<'_>) -> Result<[f64; 2]> {
+        Ok([
+            c.fov(
                 c.need(self.horizontal_fov_deg, "horizontal_fov_deg")?,
                 "horizontal_fov_deg",
                 179.0,
             )?,
-            vertical_fov_deg: c.fov(
+            c.fov(
                 c.need(self.vertical_fov_deg, "vertical_fov_deg")?,
                 "vertical_fov_deg",
                 179.0,
             )?,
-            sample_rays,
-        })
+        ])
     }
 
     /// A radar: its azimuth and elevation fields of view and its angular resolution.
@@ -329,17 +339,10 @@ impl RawSensor {
                 "kind `solid_state_lidar` needs `rows` and `columns`, positive, at most 1e8 beams",
             ));
         }
+        let [horizontal_fov_deg, vertical_fov_deg] = self.image_fovs(c)?;
         Ok(SensorKind::SolidStateLidar {
-            horizontal_fov_deg: c.fov(
-                c.need(self.horizontal_fov_deg, "horizontal_fov_deg")?,
-                "horizontal_fov_deg",
-                179.0,
-            )?,
-            vertical_fov_deg: c.fov(
-                c.need(self.vertical_fov_deg, "vertical_fov_deg")?,
-                "vertical_fov_deg",
-                179.0,
-            )?,
+            horizontal_fov_deg,
+            vertical_fov_deg,
             rows,
             columns,
         })

@@ -120,7 +120,7 @@ fn static_reach(
         t_max: beams.range_m * inv,
         t_min_hit: beams.min_range_m * inv,
     };
-    let simd = kernel == Kernel::Auto && traversal == Traversal::Exact;
+    let simd = kernel.simd() && traversal == Traversal::Exact;
     if traversal == Traversal::Exact {
         for start in (0..bufs.dirs.len()).step_by(LANES) {
             let end = (start + LANES).min(bufs.dirs.len());

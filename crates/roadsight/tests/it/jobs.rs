@@ -46,7 +46,7 @@ fn a_stopped_ga_hands_back_its_best_answer_so_far_and_a_finished_one_its_result(
         stop_after: None,
     };
     let out = optimize(&sc, dir.path(), &p, &go_on, &ctx).unwrap();
-    let Some(Outcome::Ga(run)) = out.result() else {
+    let Some(Outcome::Pose(run)) = out.result() else {
         panic!("{out:?}");
     };
     let file: serde_json::Value =

@@ -222,7 +222,7 @@ fn axis_aligned_beams_agree_between_traversals() {
     }
 }
 
-/// Every packet kernel this CPU runs, whatever `ROADSIGHT_NO_SIMD` says; says which (see
+/// Every packet kernel this CPU runs, whatever `ROADSIGHT_KERNEL` says; says which (see
 /// [`crate::report_kernels`]).
 fn kernels(test: &str) -> Vec<roadsight::raycast::packet::Isa> {
     use roadsight::raycast::packet::Isa;

@@ -30,7 +30,7 @@ fn the_committed_schemas_are_the_result_types() {
 fn a_result_names_every_key_its_schema_requires() {
     // The schema's required keys of a GA result are the keys the type writes.
     let schema =
-        serde_json::to_value(schemars::schema_for!(roadsight::jobs::outputs::GaRun)).unwrap();
+        serde_json::to_value(schemars::schema_for!(roadsight::jobs::outputs::PoseRun)).unwrap();
     let required: Vec<&str> = schema["required"]
         .as_array()
         .unwrap()
