@@ -79,3 +79,19 @@ fn a_csv_file_has_the_columns_of_its_committed_schema() {
     columns.sort_unstable();
     assert_eq!(header, columns);
 }
+
+#[test]
+fn schema_holds_no_file_of_a_type_that_is_gone() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../schema");
+    let made: Vec<&str> = roadsight::jobs::schema::schemas()
+        .iter()
+        .map(|(name, _)| *name)
+        .collect();
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
+        assert!(
+            made.contains(&name.as_str()),
+            "schema/{name} is the schema of no result type any more: remove it"
+        );
+    }
+}
