@@ -472,9 +472,10 @@ impl PySpace {
             let s = py.detach(|| Scoring::load(&sc, limit)).py()?;
             return Ok(PySpace { s: Arc::new(s) });
         }
-        let traversal = parse_traversal(traversal.unwrap_or("exact"))?;
-        let metric = parse_metric(metric.unwrap_or("lo"))?;
-        let voxel_m = voxel_m.unwrap_or(0.4);
+        // The library's defaults, as a scenario without them has them.
+        let traversal = traversal.map_or(Ok(Traversal::default()), parse_traversal)?;
+        let metric = metric.map_or(Ok(Metric::default()), parse_metric)?;
+        let voxel_m = voxel_m.unwrap_or(roadsight::scenario::DEFAULT_VOXEL_M);
         let bounds = match (min, max) {
             (Some(a), Some(b)) => Some((three("min", a)?, three("max", b)?)),
             (None, None) => None,
@@ -486,14 +487,14 @@ impl PySpace {
         };
         let s = py
             .detach(|| -> roadsight::Result<Scoring> {
-                let cloud = roadsight::map::read_map(&path)?;
-                let spec = match bounds {
-                    Some((min, max)) => SpaceSpec { min, max, voxel_m },
-                    None => SpaceSpec::around(cloud.bounds(), voxel_m),
-                };
-                spec.validate()?;
-                grid::check_memory(&spec, jobs::evaluate::threads(), 2, limit)?;
-                let space = OccupancySpace::from_cloud(spec, &cloud)?;
+                let (_, space) = roadsight::scenario::space_of_map(
+                    &path,
+                    bounds,
+                    voxel_m,
+                    jobs::evaluate::threads(),
+                    2,
+                    limit,
+                )?;
                 Scoring::of_space(space, traversal, metric, path.clone())
             })
             .py()?;

@@ -238,6 +238,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 voxel_m: voxel,
                 model,
                 count,
+                sensors_toml: None,
             };
             site::from_osm(&file, &opts, &out, ctx)?
         }

@@ -470,19 +470,14 @@ impl Scenario {
         memory_limit_bytes: u64,
     ) -> Result<(PointCloud, OccupancySpace)> {
         let sets = self.sensors.len() + 1;
-        if let Some((min, max)) = self.bounds {
-            let spec = SpaceSpec {
-                min,
-                max,
-                voxel_m: self.voxel_m,
-            };
-            grid::check_memory(&spec, threads, sets, memory_limit_bytes)?;
-        }
-        let cloud = map::read_map(&self.map_path)?;
-        let spec = self.space_spec(&cloud);
-        grid::check_memory(&spec, threads, sets, memory_limit_bytes)?;
-        let space = OccupancySpace::from_cloud(spec, &cloud)?;
-        Ok((cloud, space))
+        space_of_map(
+            &self.map_path,
+            self.bounds,
+            self.voxel_m,
+            threads,
+            sets,
+            memory_limit_bytes,
+        )
     }
 
     /// The fixed sensors (those with a `pose`), checked to stand inside `space`.
@@ -698,6 +693,36 @@ pub fn read_poses_csv_lines(path: impl AsRef<Path>) -> Result<Vec<(usize, Pose)>
         ));
     }
     Ok(poses)
+}
+
+/// Reads the map at `path` and builds its occupancy space of `voxel_m` voxels between `bounds`
+/// (the map's own bounds when `None`), refusing one that would exceed `memory_limit_bytes` for
+/// `threads` workers holding `sets` coverage sets (before the map is read, when the corners are
+/// known): what a scenario's `[map]` and `[space]` do, for a map without a scenario too.
+///
+/// # Errors
+/// Those of [`map::read_map`], [`grid::check_memory`] (which checks the spec) and
+/// [`OccupancySpace::from_cloud`].
+pub fn space_of_map(
+    path: &Path,
+    bounds: Option<([f64; 3], [f64; 3])>,
+    voxel_m: f64,
+    threads: usize,
+    sets: usize,
+    memory_limit_bytes: u64,
+) -> Result<(PointCloud, OccupancySpace)> {
+    if let Some((min, max)) = bounds {
+        let spec = SpaceSpec { min, max, voxel_m };
+        grid::check_memory(&spec, threads, sets, memory_limit_bytes)?;
+    }
+    let cloud = map::read_map(path)?;
+    let spec = match bounds {
+        Some((min, max)) => SpaceSpec { min, max, voxel_m },
+        None => SpaceSpec::around(cloud.bounds(), voxel_m),
+    };
+    grid::check_memory(&spec, threads, sets, memory_limit_bytes)?;
+    let space = OccupancySpace::from_cloud(spec, &cloud)?;
+    Ok((cloud, space))
 }
 
 #[cfg(test)]

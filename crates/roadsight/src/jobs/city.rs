@@ -378,28 +378,13 @@ pub fn run_site(
         voxel_m: plan.voxel_m,
         model: plan.model.clone(),
         count: plan.sensors_per_site,
+        // A pose search searches the site, not its poles.
+        sensors_toml: plan.method.is_pose_search().then(|| searched(plan)),
     };
     super::site::from_osm_parsed(osm, &plan.osm, &how, &dir, &sctx)
         .map_err(|e| e.context(format!("junction {id}")))?;
     let scenario = dir.join("scenario.toml");
-    let searching = plan.method.is_pose_search();
-    let sc = if searching {
-        // The site's scenario with its sensors searched over the site instead of its poles.
-        let text = std::fs::read_to_string(&scenario).map_err(|e| Error::io(&scenario, e))?;
-        // The sensors and [optimize] come last, below their comment lines.
-        let mut cut = text.find("\n[[sensors]]").map_or(text.len(), |i| i + 1);
-        while let Some(end) = text[..cut].strip_suffix('\n') {
-            let start = end.rfind('\n').map_or(0, |i| i + 1);
-            if !end[start..].starts_with('#') {
-                break;
-            }
-            cut = start;
-        }
-        let head = text[..cut].trim_end();
-        crate::fsutil::write_file(
-            &scenario,
-            format!("{head}\n\n{}", searched(plan)).as_bytes(),
-        )?;
+    let sc = if plan.method.is_pose_search() {
         Scenario::from_file(&scenario)?
     } else {
         // Over the candidates only (no refinement), so that every value has its bound.
@@ -429,30 +414,21 @@ pub fn run_site(
         .par_iter()
         .map(|p| eval.cover(&beams, &p.pose))
         .collect();
-    let mut union = BitGrid::new(scoring.space.voxel_count());
-    let mut left: Vec<usize> = (0..sets.len()).collect();
-    let mut sensors = Vec::new();
-    let mut lo_by_count = Vec::new();
-    while !left.is_empty() {
-        let before = union.count_ones();
-        let (at, gain) = left
-            .iter()
-            .enumerate()
-            .map(|(at, &i)| (at, union.count_union(&sets[i]) - before))
-            .max_by(|a, b| a.1.cmp(&b.1).then_with(|| b.0.cmp(&a.0)))
-            .unwrap_or((0, 0));
-        let i = left.remove(at);
-        union.union_with(&sets[i]);
-        let p = &placed[i];
-        sensors.push(CitySensor {
-            label: p.label.clone(),
-            model: p.model.clone(),
-            pose: p.pose,
-            lon_lat: origin.to_wgs84(p.pose.x, p.pose.y),
-            gain,
-        });
-        lo_by_count.push(union.count_ones());
-    }
+    let order = crate::placement::greedy_order(&sets, scoring.space.voxel_count());
+    let lo_by_count: Vec<usize> = order.iter().map(|o| o.total).collect();
+    let sensors: Vec<CitySensor> = order
+        .iter()
+        .map(|o| {
+            let p = &placed[o.index];
+            CitySensor {
+                label: p.label.clone(),
+                model: p.model.clone(),
+                pose: p.pose,
+                lon_lat: origin.to_wgs84(p.pose.x, p.pose.y),
+                gain: o.gain,
+            }
+        })
+        .collect();
     // The bounds of counts the greedy gave none for (a budget, several entries): the bound of
     // all the site's sensors holds for fewer too. A GA or CMA-ES site has none.
     if let Some(all) = all {

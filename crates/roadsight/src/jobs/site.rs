@@ -49,6 +49,9 @@ pub struct OsmSite {
     pub model: String,
     /// How many of it.
     pub count: usize,
+    /// The scenario's `[[sensors]]` and `[optimize]` tables, as TOML, instead of those it
+    /// writes for the site's poles (or, without poles, a lattice): the city's searched sites.
+    pub sensors_toml: Option<String>,
 }
 
 impl OsmSite {
@@ -74,6 +77,7 @@ impl OsmSite {
             voxel_m: Self::VOXEL_M,
             model: Self::MODEL.into(),
             count: Self::COUNT,
+            sensors_toml: None,
         }
     }
 
@@ -158,7 +162,9 @@ pub fn from_osm_parsed(
     // the site widened by CUT_MARGIN_M, so that traffic enters it from the streets around.
     site::osm::write_cut_xml(osm, &origin, radius_m + CUT_MARGIN_M, &out.join("site.osm"))?;
     let top = s.points.iter().map(|p| p[2]).fold(0.0f64, f64::max);
-    let sensors_toml = if s.mounts.is_empty() {
+    let sensors_toml = if let Some(given) = &opts.sensors_toml {
+        given.clone()
+    } else if s.mounts.is_empty() {
         ctx.observer.note(&format!(
             "roadsight: note: the extract maps no traffic signal, street lamp, pole or mast within {radius_m} m; the scenario places the sensors on a lattice over the site instead (edit its search space, or add poles to poles.csv)"
         ));

@@ -109,6 +109,43 @@ pub fn distinct_poses<B>(
     (unique, slot)
 }
 
+/// One step of [`greedy_order`]: the set taken, what it adds to those before it, and their
+/// union's size with it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Step {
+    /// The set's index.
+    pub index: usize,
+    /// What it adds.
+    pub gain: usize,
+    /// The union's size after it.
+    pub total: usize,
+}
+
+/// `sets` (over `bits` elements) in greedy order: each the one adding the most to the union of
+/// those before it (the first of equals), with its gain and the union's size.
+pub fn greedy_order(sets: &[crate::grid::BitGrid], bits: usize) -> Vec<Step> {
+    let mut union = crate::grid::BitGrid::new(bits);
+    let mut left: Vec<usize> = (0..sets.len()).collect();
+    let mut order = Vec::with_capacity(sets.len());
+    while !left.is_empty() {
+        let before = union.count_ones();
+        let (at, gain) = left
+            .iter()
+            .enumerate()
+            .map(|(at, &i)| (at, union.count_union(&sets[i]) - before))
+            .max_by(|a, b| a.1.cmp(&b.1).then_with(|| b.0.cmp(&a.0)))
+            .unwrap_or((0, 0));
+        let index = left.remove(at);
+        union.union_with(&sets[index]);
+        order.push(Step {
+            index,
+            gain,
+            total: union.count_ones(),
+        });
+    }
+    order
+}
+
 /// Up to `n` indices spread evenly over `0 .. len`, for [`check_sets_memory`].
 pub fn sample_indices(len: usize, n: usize) -> Vec<usize> {
     let n = n.min(len);
