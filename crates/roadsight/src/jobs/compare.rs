@@ -981,8 +981,17 @@ fn solver_rows(
             if !joint {
                 return Ok((timed(started, lo, walked), ()));
             }
-            let j = super::optimize::joint_stage(sc, eval, &placed, &p, None, |_, _| {}, |_| true)
-                .map_err(|_| Error::Input("a CMA-ES run of compare stopped".into()))?;
+            let sensors = sc.sequential_sensors(eval.space)?;
+            let j = crate::optimize::sequential::joint(
+                &sensors,
+                eval,
+                &placed,
+                &p,
+                None,
+                |_, _| {},
+                |_| true,
+            )?
+            .map_err(|_| Error::Input("a CMA-ES run of compare stopped".into()))?;
             Ok((timed(started, j.lo, walked + j.evaluations), ()))
         })?;
         rows.push(row(name, runs));

@@ -6,9 +6,8 @@ use std::time::Instant;
 
 use crate::grid::OccupancySpace;
 use crate::objective::{Beams, Evaluation, Evaluator};
-use crate::optimize::cmaes::CmaesState;
 use crate::optimize::ga::{GaParams, Generation};
-use crate::optimize::pose_cmaes::{self, JointOutcome, JointSensor, PoseCmaes};
+use crate::optimize::pose_cmaes;
 use crate::optimize::registry;
 use crate::optimize::search::COMPONENTS;
 use crate::optimize::sequential::{self, Checkpoint, Placed, Placement};
@@ -360,8 +359,8 @@ fn place(
     // The joint stage's steps are its candidates: each walks every searched lidar.
     let budget = p.joint_evaluations.unwrap_or(p.evaluations * done.len()) / done.len().max(1);
     let mut stage = Stage::new(ctx.observer, "joint", Some(budget as u64)).kept();
-    let outcome = joint_stage(
-        sc,
+    let outcome = sequential::joint(
+        &sensors,
         eval,
         &placed,
         p,
@@ -374,7 +373,7 @@ fn place(
                 joint: Some(st.clone()),
             })
         },
-    );
+    )?;
     saver.finish()?;
     match outcome {
         Ok(j) => {
@@ -396,54 +395,6 @@ fn place(
             }
             let lo = (-st.best_f).max(0.0) as usize;
             Ok(Err(so_far_of(method, &so_far, lo)))
-        }
-    }
-}
-
-/// The joint stage after a sequential placement `placed` (see [`pose_cmaes`]): its result, or,
-/// stopped, its state and best poses so far.
-pub(crate) fn joint_stage(
-    sc: &Scenario,
-    eval: Evaluator<'_>,
-    placed: &[Placed],
-    p: &PoseCmaes,
-    start: Option<CmaesState>,
-    progress: impl FnMut(&Generation, &Instant),
-    checkpoint: impl FnMut(&CmaesState) -> bool,
-) -> std::result::Result<pose_cmaes::Joint, (Box<CmaesState>, Vec<crate::sensor::Pose>)> {
-    let fixed_set: Vec<(Beams, crate::sensor::Pose)> = placed
-        .iter()
-        .filter(|s| s.search.is_none())
-        .map(|s| (Beams::new(&sc.sensors[s.index].model), s.pose))
-        .collect();
-    let fixed_refs: Vec<(&Beams, crate::sensor::Pose)> =
-        fixed_set.iter().map(|(b, q)| (b, *q)).collect();
-    let fixed = eval.union_of(&fixed_refs);
-    let searched: Vec<(
-        Beams,
-        crate::optimize::search::SearchSpace,
-        crate::sensor::Pose,
-    )> = placed
-        .iter()
-        .filter_map(|s| {
-            s.search
-                .clone()
-                .map(|space| (Beams::new(&sc.sensors[s.index].model), space, s.pose))
-        })
-        .collect();
-    let sensors: Vec<JointSensor<'_>> = searched
-        .iter()
-        .map(|(beams, space, pose)| JointSensor {
-            beams,
-            space,
-            pose: *pose,
-        })
-        .collect();
-    match pose_cmaes::place_joint(eval, &fixed, &sensors, p, start, progress, checkpoint) {
-        JointOutcome::Done(j) => Ok(j),
-        JointOutcome::Stopped(st) => {
-            let poses = pose_cmaes::joint_poses(&sensors, &st.best_x);
-            Err((st, poses))
         }
     }
 }

@@ -9,6 +9,9 @@ use std::time::Instant;
 use crate::objective::{Beams, Evaluator};
 use crate::optimize::cmaes::CmaesState;
 use crate::optimize::ga::{GaParams, GaResult, Generation, Problem};
+use crate::optimize::pose_cmaes::{
+    Joint, JointOutcome, JointSensor, PoseCmaes, joint_poses, place_joint,
+};
 use crate::optimize::search::SearchSpace;
 use crate::optimize::solver::{PoseSolver, Solved, SolverState, State};
 use crate::sensor::{Pose, SensorModel};
@@ -269,4 +272,58 @@ pub fn evaluate(
         .collect();
     let set: Vec<(&Beams, Pose)> = beams.iter().zip(placed).map(|(b, p)| (b, p.pose)).collect();
     evaluator.evaluate(&set)
+}
+
+/// The joint stage after a sequential placement `placed` of `sensors` (see
+/// [`crate::optimize::pose_cmaes`]): CMA-ES `p` moves every searched sensor together from its
+/// sequential pose, beside the fixed ones, from `start` when it resumes. Its result, or,
+/// stopped (`checkpoint` returned false), its state and its best poses so far.
+///
+/// # Errors
+/// [`Error::Input`] when `placed` names an entry that `sensors` does not hold.
+#[allow(clippy::type_complexity)]
+pub fn joint(
+    sensors: &Sensors<'_>,
+    eval: Evaluator<'_>,
+    placed: &[Placed],
+    p: &PoseCmaes,
+    start: Option<CmaesState>,
+    progress: impl FnMut(&Generation, &Instant),
+    checkpoint: impl FnMut(&CmaesState) -> bool,
+) -> Result<std::result::Result<Joint, (Box<CmaesState>, Vec<Pose>)>> {
+    let beams = |s: &Placed| -> Result<Beams> {
+        sensors
+            .model(s.index)
+            .map(Beams::new)
+            .ok_or_else(|| Error::Input(format!("the joint stage: no sensor entry {}", s.index)))
+    };
+    let fixed_set: Vec<(Beams, Pose)> = placed
+        .iter()
+        .filter(|s| s.search.is_none())
+        .map(|s| Ok((beams(s)?, s.pose)))
+        .collect::<Result<_>>()?;
+    let fixed_refs: Vec<(&Beams, Pose)> = fixed_set.iter().map(|(b, q)| (b, *q)).collect();
+    let fixed = eval.union_of(&fixed_refs);
+    let searched: Vec<(Beams, &SearchSpace, Pose)> = placed
+        .iter()
+        .filter_map(|s| s.search.as_ref().map(|space| (s, space)))
+        .map(|(s, space)| Ok((beams(s)?, space, s.pose)))
+        .collect::<Result<_>>()?;
+    let joint_sensors: Vec<JointSensor<'_>> = searched
+        .iter()
+        .map(|(beams, space, pose)| JointSensor {
+            beams,
+            space,
+            pose: *pose,
+        })
+        .collect();
+    Ok(
+        match place_joint(eval, &fixed, &joint_sensors, p, start, progress, checkpoint) {
+            JointOutcome::Done(j) => Ok(j),
+            JointOutcome::Stopped(st) => {
+                let poses = joint_poses(&joint_sensors, &st.best_x);
+                Err((st, poses))
+            }
+        },
+    )
 }
