@@ -438,14 +438,7 @@ impl Scenario {
     /// The space's spec for a map: the scenario's corners, or the map's bounds widened to
     /// whole voxels.
     pub fn space_spec(&self, cloud: &PointCloud) -> SpaceSpec {
-        match self.bounds {
-            Some((min, max)) => SpaceSpec {
-                min,
-                max,
-                voxel_m: self.voxel_m,
-            },
-            None => SpaceSpec::around(cloud.bounds(), self.voxel_m),
-        }
+        spec_of(self.bounds, self.voxel_m, cloud)
     }
 
     /// Reads the map and builds the occupancy space, refusing one that would exceed
@@ -695,6 +688,14 @@ pub fn read_poses_csv_lines(path: impl AsRef<Path>) -> Result<Vec<(usize, Pose)>
     Ok(poses)
 }
 
+/// The spec of a space between `bounds`, or around `cloud` widened to whole voxels.
+fn spec_of(bounds: Option<([f64; 3], [f64; 3])>, voxel_m: f64, cloud: &PointCloud) -> SpaceSpec {
+    match bounds {
+        Some((min, max)) => SpaceSpec { min, max, voxel_m },
+        None => SpaceSpec::around(cloud.bounds(), voxel_m),
+    }
+}
+
 /// Reads the map at `path` and builds its occupancy space of `voxel_m` voxels between `bounds`
 /// (the map's own bounds when `None`), refusing one that would exceed `memory_limit_bytes` for
 /// `threads` workers holding `sets` coverage sets (before the map is read, when the corners are
@@ -716,10 +717,7 @@ pub fn space_of_map(
         grid::check_memory(&spec, threads, sets, memory_limit_bytes)?;
     }
     let cloud = map::read_map(path)?;
-    let spec = match bounds {
-        Some((min, max)) => SpaceSpec { min, max, voxel_m },
-        None => SpaceSpec::around(cloud.bounds(), voxel_m),
-    };
+    let spec = spec_of(bounds, voxel_m, &cloud);
     grid::check_memory(&spec, threads, sets, memory_limit_bytes)?;
     let space = OccupancySpace::from_cloud(spec, &cloud)?;
     Ok((cloud, space))

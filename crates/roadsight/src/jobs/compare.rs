@@ -147,7 +147,8 @@ fn compare_ground(
             &beams,
             format!("compare {}", sc.path.display()),
             vec![format!(
-                "the fewest sensors of greedy and exact below: {how}, seed {seed}, {} sensors on {} masts",
+                "the fewest sensors of greedy and exact below: {}, seed {seed}, {} sensors on {} masts",
+                method_name(*how),
                 g.chosen.len(),
                 g.masts.len()
             )],
@@ -243,14 +244,14 @@ struct Best<R, P> {
     placed: Option<P>,
 }
 
-/// The best run's placement for the report, with its method's name and seed: run again when
-/// the journal held the run (seeded: the same placement), none when the report of a finished
+/// The best run's placement for the report, with its method and seed: run again when the
+/// journal held the run (seeded: the same placement), none when the report of a finished
 /// comparison is current.
 fn best_placement<R, P>(
     best: Option<Best<R, P>>,
     reported: bool,
     rerun: impl FnOnce(Method, u64) -> Result<P>,
-) -> Result<Option<(P, &'static str, u64)>> {
+) -> Result<Option<(P, Method, u64)>> {
     Ok(match best {
         None => None,
         Some(Best { placed: None, .. }) if reported => None,
@@ -259,8 +260,8 @@ fn best_placement<R, P>(
             seed,
             placed: Some(p),
             ..
-        }) => Some((p, method_name(method), seed)),
-        Some(Best { method, seed, .. }) => Some((rerun(method, seed)?, method_name(method), seed)),
+        }) => Some((p, method, seed)),
+        Some(Best { method, seed, .. }) => Some((rerun(method, seed)?, method, seed)),
     })
 }
 
@@ -750,7 +751,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     // kind of metric (static LO against road users), both scored both ways.
     let side = match (&best, users.as_ref()) {
         (Some((r, how, seed)), Some(model)) => {
-            other_metric(sc, &space, model, r, how, *seed, params(*seed))?
+            other_metric(sc, &space, model, r, *how, *seed, params(*seed))?
         }
         _ => String::new(),
     };
@@ -766,7 +767,8 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
             &beams,
             format!("compare {}", sc.path.display()),
             vec![format!(
-                "the best placement of greedy and exact below: {how}, seed {seed}, LO {} ({:.2} %)",
+                "the best placement of greedy and exact below: {}, seed {seed}, LO {} ({:.2} %)",
+                method_name(*how),
                 thousands(r.lo),
                 percent(r.lo, &space)
             )],
@@ -802,7 +804,7 @@ fn searched_sensors(sc: &Scenario) -> Result<usize> {
     Ok(searched)
 }
 
-/// The best placement `r` (by `how`, greedy or exact, at `seed`) beside the same method's
+/// The best placement `r` (by `method`, greedy or exact, at `seed`) beside the same method's
 /// placement for the other kind of metric (static LO against road users), both scored both
 /// ways, as Markdown.
 fn other_metric(
@@ -810,15 +812,10 @@ fn other_metric(
     space: &OccupancySpace,
     model: &crate::traffic::TrafficModel,
     r: &LoPlacement,
-    how: &str,
+    method: Method,
     seed: u64,
     params: &PlacementParams,
 ) -> Result<String> {
-    let method = if how == method_name(Method::Exact) {
-        Method::Exact
-    } else {
-        Method::Greedy
-    };
     let mut other = sc.clone();
     other.metric = if sc.metric.needs_traffic() {
         Metric::Lo
@@ -831,7 +828,14 @@ fn other_metric(
     } else {
         ((&o, other.metric), (r, sc.metric))
     };
-    side_by_side(sc, space, model, [traffic_r, lo_r], how, seed)
+    side_by_side(
+        sc,
+        space,
+        model,
+        [traffic_r, lo_r],
+        method_name(method),
+        seed,
+    )
 }
 
 /// Compare's table of LO runs: the rows on screen, as Markdown, and as CSV rows.
@@ -901,15 +905,14 @@ fn lo_tables(rows: &[Row]) -> (Table, String, Vec<CompareLoRow>) {
 /// One sequential placement of compare's scenario by `solver`, run to its end: the sensors
 /// placed, the poses its runs evaluated, and with `score` their LO together.
 fn pose_run(
-    sc: &Scenario,
+    sensors: &crate::optimize::sequential::Sensors<'_>,
     eval: Evaluator<'_>,
     solver: &dyn crate::optimize::solver::PoseSolver,
     score: bool,
 ) -> Result<(Vec<crate::optimize::sequential::Placed>, usize, usize)> {
     use crate::optimize::sequential;
-    let sensors = sc.sequential_sensors(eval.space)?;
     let placed =
-        match sequential::place_resumable(&sensors, eval, solver, None, |_, _, _| {}, |_| true)? {
+        match sequential::place_resumable(sensors, eval, solver, None, |_, _, _| {}, |_| true)? {
             sequential::Placement::Done(placed) => placed,
             sequential::Placement::Stopped { .. } => {
                 return Err(Error::Input(format!(
@@ -924,7 +927,7 @@ fn pose_run(
         .map(|g| g.evaluations)
         .sum();
     let lo = if score {
-        sequential::evaluate(eval, &sensors, &placed).total
+        sequential::evaluate(eval, sensors, &placed).total
     } else {
         0
     };
@@ -944,6 +947,7 @@ fn solver_rows(
     journal: &mut Journal,
 ) -> Result<(Vec<Row>, Vec<Row>)> {
     let seeds = opts.seeds;
+    let sensors = sc.sequential_sensors(eval.space)?;
     let row = |name: &str, runs: Vec<(u64, LoRun, Option<()>)>| {
         let mut row = Row::new(name);
         for (_, run, _) in &runs {
@@ -977,11 +981,10 @@ fn solver_rows(
                 seed: s,
                 ..sc.plan.cmaes.clone()
             };
-            let (placed, walked, lo) = pose_run(sc, eval, &p, !joint)?;
+            let (placed, walked, lo) = pose_run(&sensors, eval, &p, !joint)?;
             if !joint {
                 return Ok((timed(started, lo, walked), ()));
             }
-            let sensors = sc.sequential_sensors(eval.space)?;
             let j = crate::optimize::sequential::joint(
                 &sensors,
                 eval,
@@ -1011,7 +1014,7 @@ fn solver_rows(
                 ..Default::default()
             };
             let solver = (entry.make)(sc.plan.optimize.as_ref(), &o)?;
-            let (_, walked, lo) = pose_run(sc, eval, solver.as_ref(), true)?;
+            let (_, walked, lo) = pose_run(&sensors, eval, solver.as_ref(), true)?;
             Ok((timed(started, lo, walked), ()))
         })?;
         others.push(row(entry.name, runs));
