@@ -55,6 +55,7 @@ fn one_pose(c: &mut Criterion) {
         for (metric, traversal, kernel, kname) in [
             (Metric::Lo, Traversal::Exact, Kernel::Plain, "plain"),
             (Metric::Lo, Traversal::Exact, Kernel::Auto, "fast"),
+            (Metric::Lo, Traversal::Exact, Kernel::Portable, "portable"),
             (Metric::Surface, Traversal::Exact, Kernel::Plain, "plain"),
             (Metric::Surface, Traversal::Exact, Kernel::Auto, "fast"),
             (Metric::Lo, Traversal::Bresenham, Kernel::Plain, "plain"),

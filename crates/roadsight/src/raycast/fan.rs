@@ -394,38 +394,44 @@ pub fn cover_layers(
                 set_range(&mut bufs.mark_t, h, k as usize, a as usize, b as usize);
             }
         }
-        if marked == 0 {
-            continue;
-        }
-        // Back to columns: 64 columns at a time (a bit transpose up to 32 layers, else every
-        // marked cell), then one OR per column.
-        bufs.marks.clear();
-        bufs.marks.resize(marked.div_ceil(64) * 64, 0);
-        for j in 0..marked.div_ceil(64) {
-            if h <= TRANSPOSE_HEIGHT {
-                let mut a = [0u64; 32];
-                a[..h].copy_from_slice(&bufs.mark_t[j * h..j * h + h]);
-                transpose_halves(&mut a);
-                for (c, &w) in a.iter().enumerate() {
-                    bufs.marks[j * 64 + c] = w & 0xFFFF_FFFF;
-                    bufs.marks[j * 64 + 32 + c] = w >> 32;
-                }
-                continue;
-            }
-            for k in 0..h {
-                let mut bits = bufs.mark_t[j * h + k];
-                while bits != 0 {
-                    bufs.marks[j * 64 + bits.trailing_zeros() as usize] |= 1 << k;
-                    bits &= bits - 1;
-                }
-            }
-        }
-        bufs.marks.truncate(marked);
-        for (m, &mark) in bufs.marks.iter().enumerate() {
-            out.or_bits(bufs.bases[m] as usize, mark);
+        if marked > 0 {
+            write_marks(bufs, h, marked, out);
         }
     }
     bufs.channels = channels;
+}
+
+/// The layer walk's marks of one azimuth back to columns: the transposed marks of the first
+/// `marked` columns (a word of 64 columns per layer) as one word of layers per column, OR-ed
+/// into `out` at the columns' bases.
+fn write_marks(bufs: &mut FanBuffers, h: usize, marked: usize, out: &mut BitGrid) {
+    // Back to columns: 64 columns at a time (a bit transpose up to 32 layers, else every
+    // marked cell), then one OR per column.
+    bufs.marks.clear();
+    bufs.marks.resize(marked.div_ceil(64) * 64, 0);
+    for j in 0..marked.div_ceil(64) {
+        if h <= TRANSPOSE_HEIGHT {
+            let mut a = [0u64; 32];
+            a[..h].copy_from_slice(&bufs.mark_t[j * h..j * h + h]);
+            transpose_halves(&mut a);
+            for (c, &w) in a.iter().enumerate() {
+                bufs.marks[j * 64 + c] = w & 0xFFFF_FFFF;
+                bufs.marks[j * 64 + 32 + c] = w >> 32;
+            }
+            continue;
+        }
+        for k in 0..h {
+            let mut bits = bufs.mark_t[j * h + k];
+            while bits != 0 {
+                bufs.marks[j * 64 + bits.trailing_zeros() as usize] |= 1 << k;
+                bits &= bits - 1;
+            }
+        }
+    }
+    bufs.marks.truncate(marked);
+    for (m, &mark) in bufs.marks.iter().enumerate() {
+        out.or_bits(bufs.bases[m] as usize, mark);
+    }
 }
 
 /// The `h` bits of the column starting at bit `base` of `words`, without a branch on whether
@@ -586,44 +592,26 @@ mod avx512 {
         let (ox, oy, oz) = (origin[0], origin[1], origin[2]);
         let k0 = layer(oz, h_max) as i64;
         let v0 = [ox as usize, oy as usize];
-        let channels = fan.elevations_rad.len();
-        let groups = channels.div_ceil(8);
+        let Lanes {
+            groups,
+            tan,
+            s_end,
+            s_min,
+            s_min_max,
+            start_alive,
+        } = Lanes::new(fan, t_max, t_min_hit, oz, h);
         let lanes = groups * 8;
-        // Per channel, padded: tan e, where it ends, its minimum range.
-        let mut tan = vec![0.0f64; lanes];
-        let mut s_end = vec![-1.0f64; lanes];
-        let mut s_min = vec![0.0f64; lanes];
-        for (c, &e) in fan.elevations_rad.iter().enumerate() {
-            let ch = super::Channel::new(e, t_max, t_min_hit, oz, h);
-            (tan[c], s_end[c], s_min[c]) = (ch.tan, ch.s_end, ch.s_min);
-        }
-        let s_min_max = s_min.iter().copied().fold(0.0, f64::max);
-        let start_alive: Vec<u8> = (0..groups)
-            .map(|g| (0..8).fold(0u8, |m, l| m | (u8::from(s_end[g * 8 + l] > 0.0) << l)))
-            .collect();
         let mut alive = vec![0u8; groups];
         let mut ka = vec![_mm512_setzero_si512(); groups];
         let mut hit_col = vec![_mm512_setzero_si512(); groups];
         let mut hit_k = vec![_mm512_setzero_si512(); groups];
         let one = _mm512_set1_epi64(1);
-        let two = _mm512_set1_epi64(2);
         let c63 = _mm512_set1_epi64(63);
         let zero_d = _mm512_setzero_pd();
         let vhmax = _mm512_set1_pd(h_max);
         let voz = _mm512_set1_pd(oz);
         // SAFETY: every load below reads 8 elements of a vector of length `lanes`.
         let ld = |v: &[f64], g: usize| unsafe { _mm512_loadu_pd(v.as_ptr().add(g * 8)) };
-        let run = |a: __m512i, b: __m512i| {
-            let lo = _mm512_min_epi64(a, b);
-            let hi = _mm512_max_epi64(a, b);
-            let upto = _mm512_sub_epi64(_mm512_sllv_epi64(two, hi), one);
-            let below = _mm512_sub_epi64(_mm512_sllv_epi64(one, lo), one);
-            _mm512_andnot_si512(below, upto)
-        };
-        let layer_v = |s: __m512d, t: __m512d| {
-            let z = _mm512_add_pd(_mm512_mul_pd(s, t), voz);
-            _mm512_cvttpd_epi64(_mm512_min_pd(_mm512_max_pd(z, zero_d), vhmax))
-        };
         // The columns a vertical plane crosses in a W x D grid: at most W + D - 1.
         let most = (dims[0] + dims[1]) * lanes;
         if bufs.runs_all.len() < most {
@@ -670,7 +658,7 @@ mod avx512 {
                     let t = ld(&tan, g);
                     let end = ld(&s_end, g);
                     let sb = _mm512_min_pd(vs_out, end);
-                    let kb = layer_v(sb, t);
+                    let kb = layer_v(sb, t, voz, vhmax);
                     let range = run(ka[g], kb);
                     let mut cand = _mm512_and_si512(col, range);
                     if near {
@@ -681,7 +669,7 @@ mod avx512 {
                         let inside = _mm512_cmp_pd_mask::<_CMP_LT_OQ>(_mm512_set1_pd(s_in), smin);
                         if inside != 0 {
                             let all_near = _mm512_cmp_pd_mask::<_CMP_LE_OQ>(sb, smin);
-                            let km = layer_v(smin, t);
+                            let km = layer_v(smin, t, voz, vhmax);
                             let passed = run(ka[g], km);
                             let trimmed = _mm512_andnot_si512(passed, cand);
                             cand = _mm512_mask_mov_epi64(cand, inside, trimmed);
@@ -727,45 +715,122 @@ mod avx512 {
                 s_in = s_out;
                 m += 1;
             }
-            if last_hit < 0 {
-                continue;
+            if last_hit >= 0 {
+                // SAFETY: the CPU supports what `cover` requires.
+                unsafe { emit(bufs, &hit_col, &hit_k, last_hit as usize, record_paths, out) };
             }
-            if !record_paths {
-                for g in 0..groups {
-                    let mut cols = [0i64; 8];
-                    let mut ks = [0i64; 8];
-                    // SAFETY: 8-element arrays.
-                    unsafe {
-                        _mm512_storeu_si512(cols.as_mut_ptr() as *mut _, hit_col[g]);
-                        _mm512_storeu_si512(ks.as_mut_ptr() as *mut _, hit_k[g]);
-                    }
-                    for l in 0..8 {
-                        if cols[l] >= 0 {
-                            out.set(bufs.bases[cols[l] as usize] as usize + ks[l] as usize);
-                        }
+        }
+    }
+
+    /// Per lane, the layer at horizontal distance `s` of a channel of slope `t` from height
+    /// `oz`, clamped to the grid's layers `0..=h_max`.
+    #[inline]
+    #[target_feature(enable = "avx512f,avx512cd,avx512dq")]
+    fn layer_v(s: __m512d, t: __m512d, oz: __m512d, h_max: __m512d) -> __m512i {
+        let z = _mm512_add_pd(_mm512_mul_pd(s, t), oz);
+        _mm512_cvttpd_epi64(_mm512_min_pd(_mm512_max_pd(z, _mm512_setzero_pd()), h_max))
+    }
+
+    /// Per lane, the bits of the layers from `a` to `b` (either way round), both included.
+    #[inline]
+    #[target_feature(enable = "avx512f,avx512cd,avx512dq")]
+    fn run(a: __m512i, b: __m512i) -> __m512i {
+        let one = _mm512_set1_epi64(1);
+        let lo = _mm512_min_epi64(a, b);
+        let hi = _mm512_max_epi64(a, b);
+        let upto = _mm512_sub_epi64(_mm512_sllv_epi64(_mm512_set1_epi64(2), hi), one);
+        let below = _mm512_sub_epi64(_mm512_sllv_epi64(one, lo), one);
+        _mm512_andnot_si512(below, upto)
+    }
+
+    /// One azimuth's channels, in vectors of 8 lanes (the last padded with channels that never
+    /// start): tan e, where each ends, its minimum range; the greatest minimum range; and which
+    /// lanes start alive, a byte a vector.
+    struct Lanes {
+        groups: usize,
+        tan: Vec<f64>,
+        s_end: Vec<f64>,
+        s_min: Vec<f64>,
+        s_min_max: f64,
+        start_alive: Vec<u8>,
+    }
+
+    impl Lanes {
+        fn new(fan: &Fan, t_max: f64, t_min_hit: f64, oz: f64, h: usize) -> Lanes {
+            let groups = fan.elevations_rad.len().div_ceil(8);
+            let lanes = groups * 8;
+            let mut tan = vec![0.0f64; lanes];
+            let mut s_end = vec![-1.0f64; lanes];
+            let mut s_min = vec![0.0f64; lanes];
+            for (c, &e) in fan.elevations_rad.iter().enumerate() {
+                let ch = super::Channel::new(e, t_max, t_min_hit, oz, h);
+                (tan[c], s_end[c], s_min[c]) = (ch.tan, ch.s_end, ch.s_min);
+            }
+            let s_min_max = s_min.iter().copied().fold(0.0, f64::max);
+            let start_alive = (0..groups)
+                .map(|g| (0..8).fold(0u8, |m, l| m | (u8::from(s_end[g * 8 + l] > 0.0) << l)))
+                .collect();
+            Lanes {
+                groups,
+                tan,
+                s_end,
+                s_min,
+                s_min_max,
+                start_alive,
+            }
+        }
+    }
+
+    /// One azimuth's result into `out`: each channel's hit (its column `hit_col`, layer
+    /// `hit_k`; -1 for none), or with `record_paths` every cell its run passed in columns
+    /// `0..=last_hit` up to its hit (the runs `cover` stored in `bufs.runs_all`).
+    ///
+    /// # Safety
+    /// The CPU must support AVX-512F, CD and DQ.
+    #[target_feature(enable = "avx512f,avx512cd,avx512dq")]
+    unsafe fn emit(
+        bufs: &FanBuffers,
+        hit_col: &[__m512i],
+        hit_k: &[__m512i],
+        last_hit: usize,
+        record_paths: bool,
+        out: &mut BitGrid,
+    ) {
+        let groups = hit_col.len();
+        let lanes = groups * 8;
+        if !record_paths {
+            for g in 0..groups {
+                let mut cols = [0i64; 8];
+                let mut ks = [0i64; 8];
+                // SAFETY: 8-element arrays.
+                unsafe {
+                    _mm512_storeu_si512(cols.as_mut_ptr() as *mut _, hit_col[g]);
+                    _mm512_storeu_si512(ks.as_mut_ptr() as *mut _, hit_k[g]);
+                }
+                for l in 0..8 {
+                    if cols[l] >= 0 {
+                        out.set(bufs.bases[cols[l] as usize] as usize + ks[l] as usize);
                     }
                 }
-                continue;
             }
-            for m in 0..=last_hit as usize {
-                let vm = _mm512_set1_epi64(m as i64);
-                let mut acc = _mm512_setzero_si512();
-                for g in 0..groups {
-                    let sel = _mm512_cmp_epi64_mask::<_MM_CMPINT_NLT>(hit_col[g], vm);
-                    if sel != 0 {
-                        // SAFETY: in bounds (m < W + D). Every selected lane hit at column m or
-                        // later, so it was live at m and its group wrote column m this azimuth;
-                        // the rest of the group's runs are masked out below.
-                        let r = unsafe {
-                            _mm512_loadu_si512(
-                                bufs.runs_all.as_ptr().add(m * lanes + g * 8) as *const _
-                            )
-                        };
-                        acc = _mm512_or_si512(acc, _mm512_maskz_mov_epi64(sel, r));
-                    }
+            return;
+        }
+        for m in 0..=last_hit {
+            let vm = _mm512_set1_epi64(m as i64);
+            let mut acc = _mm512_setzero_si512();
+            for g in 0..groups {
+                let sel = _mm512_cmp_epi64_mask::<_MM_CMPINT_NLT>(hit_col[g], vm);
+                if sel != 0 {
+                    // SAFETY: in bounds (m < W + D). Every selected lane hit at column m or
+                    // later, so it was live at m and its group wrote column m this azimuth;
+                    // the rest of the group's runs are masked out below.
+                    let r = unsafe {
+                        _mm512_loadu_si512(bufs.runs_all.as_ptr().add(m * lanes + g * 8) as *const _)
+                    };
+                    acc = _mm512_or_si512(acc, _mm512_maskz_mov_epi64(sel, r));
                 }
-                out.or_bits(bufs.bases[m] as usize, _mm512_reduce_or_epi64(acc) as u64);
             }
+            out.or_bits(bufs.bases[m] as usize, _mm512_reduce_or_epi64(acc) as u64);
         }
     }
 }

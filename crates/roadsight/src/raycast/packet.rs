@@ -850,22 +850,9 @@ mod avx2 {
         packet: &mut Packet,
     ) -> u8 {
         debug_assert!(rays.len() <= LANES && space.voxel_count() < 1 << 31);
-        let (lo, hi) = rays.split_at(rays.len().min(HALF));
-        let (s0, s1) = (
-            start(space, lo),
-            if hi.is_empty() {
-                None
-            } else {
-                start(space, hi)
-            },
-        );
-        if s0.is_none() && s1.is_none() {
+        let Some([s0, s1]) = halves(space, rays) else {
             return 0;
-        }
-        let (s0, s1) = (
-            s0.unwrap_or_else(|| inactive()),
-            s1.unwrap_or_else(|| inactive()),
-        );
+        };
         let words = space.weights().words();
         let words_ptr = words.as_ptr() as *const i32;
         let paths_ptr = packet.paths.as_mut_ptr();
@@ -879,19 +866,9 @@ mod avx2 {
         let (exit_lo, exit_hi) = (_mm256_mul_ps(exit, down), _mm256_mul_ps(exit, up));
         let t_min = _mm256_set1_ps(rays[0].t_min_hit as f32);
         let (t_min_lo, t_min_hi) = (_mm256_mul_ps(t_min, down), _mm256_mul_ps(t_min, up));
-        let inf = _mm256_set1_ps(f32::INFINITY);
-        let axis = |a: usize| {
-            let t_next = narrow_pd(s0.t_next[a], s1.t_next[a]);
-            // A flat axis (never crossed) keeps an infinite time: fma(n, 0, inf).
-            let delta = narrow_pd(s0.t_delta[a], s1.t_delta[a]);
-            let delta = _mm256_andnot_ps(_mm256_cmp_ps::<_CMP_EQ_OQ>(delta, inf), delta);
-            let left = narrow_i(s0.left[a], s1.left[a]);
-            let stride = narrow_i(s0.stride[a], s1.stride[a]);
-            (t_next, delta, left, stride)
-        };
-        let (t0x, dx, l0x, sx) = axis(0);
-        let (t0y, dy, l0y, sy) = axis(1);
-        let (t0z, dz, l0z, sz) = axis(2);
+        let (t0x, dx, l0x, sx) = axis(&s0, &s1, 0);
+        let (t0y, dy, l0y, sy) = axis(&s0, &s1, 1);
+        let (t0z, dz, l0z, sz) = axis(&s0, &s1, 2);
         let mut alive = narrow_i(s0.active, s1.active);
         // The lanes whose voxel is in the grid, for the gather's indices: `alive` but for the
         // lanes stopped as undecided, which depends on the gather itself. Masking the indices
@@ -1008,21 +985,63 @@ mod avx2 {
                     step!(false, 'walk);
                 }
             }
-            let mut out_len = [0i32; LANES];
-            _mm256_storeu_si256(out_len.as_mut_ptr() as *mut _, len);
-            let hit_bits = _mm256_movemask_ps(_mm256_castsi256_ps(hits)) as u8;
-            let unsure_bits = _mm256_movemask_ps(_mm256_castsi256_ps(unsure)) as u8;
-            for l in 0..rays.len() {
-                packet.lens[l] = out_len[l] as usize;
-                // A hit is the last voxel of its lane's path (read back rather than kept in a
-                // register a step: the loop has more live vectors than AVX2 has registers).
-                if hit_bits & (1 << l) != 0
-                    && let Some(last) = packet.lens[l].checked_sub(1)
-                {
-                    packet.hits[l] = Some(packet.paths[last * LANES + l]);
-                }
-            }
-            unsure_bits
+            finish(packet, rays.len(), len, hits, unsure)
         }
+    }
+
+    /// Axis `a` of both halves' starts, narrowed to 8 lanes: the time of the next crossing, the
+    /// time between crossings, the crossings left, the index's stride.
+    #[target_feature(enable = "avx2,fma")]
+    fn axis(s0: &Start, s1: &Start, a: usize) -> (__m256, __m256, __m256i, __m256i) {
+        let t_next = narrow_pd(s0.t_next[a], s1.t_next[a]);
+        // A flat axis (never crossed) keeps an infinite time: fma(n, 0, inf).
+        let delta = narrow_pd(s0.t_delta[a], s1.t_delta[a]);
+        let inf = _mm256_set1_ps(f32::INFINITY);
+        let delta = _mm256_andnot_ps(_mm256_cmp_ps::<_CMP_EQ_OQ>(delta, inf), delta);
+        let left = narrow_i(s0.left[a], s1.left[a]);
+        let stride = narrow_i(s0.stride[a], s1.stride[a]);
+        (t_next, delta, left, stride)
+    }
+
+    /// The starts of a packet's two halves of 4 lanes (each `f64` walk is 4 lanes wide), a half
+    /// without rays inactive; `None` when no ray enters the grid.
+    #[target_feature(enable = "avx2,fma")]
+    fn halves(space: &OccupancySpace, rays: &[Ray]) -> Option<[Start; 2]> {
+        let (lo, hi) = rays.split_at(rays.len().min(HALF));
+        let s0 = start(space, lo);
+        let s1 = if hi.is_empty() {
+            None
+        } else {
+            start(space, hi)
+        };
+        if s0.is_none() && s1.is_none() {
+            return None;
+        }
+        Some([
+            s0.unwrap_or_else(|| inactive()),
+            s1.unwrap_or_else(|| inactive()),
+        ])
+    }
+
+    /// The single-precision walk's lanes into `packet`: each of the first `n` lanes' path
+    /// length (`len`) and hit (the last voxel of its path where `hits` is set); returns the
+    /// undecided lanes' bits (`unsure`).
+    #[target_feature(enable = "avx2,fma")]
+    fn finish(packet: &mut Packet, n: usize, len: __m256i, hits: __m256i, unsure: __m256i) -> u8 {
+        let mut out_len = [0i32; LANES];
+        // SAFETY: LANES (8) 32-bit lanes into an array of 8.
+        unsafe { _mm256_storeu_si256(out_len.as_mut_ptr() as *mut _, len) };
+        let hit_bits = _mm256_movemask_ps(_mm256_castsi256_ps(hits)) as u8;
+        for l in 0..n {
+            packet.lens[l] = out_len[l] as usize;
+            // A hit is the last voxel of its lane's path (read back rather than kept in a
+            // register a step: the loop has more live vectors than AVX2 has registers).
+            if hit_bits & (1 << l) != 0
+                && let Some(last) = packet.lens[l].checked_sub(1)
+            {
+                packet.hits[l] = Some(packet.paths[last * LANES + l]);
+            }
+        }
+        _mm256_movemask_ps(_mm256_castsi256_ps(unsure)) as u8
     }
 }
