@@ -1002,7 +1002,8 @@ impl PyScenario {
     /// `roadsight optimize`: the scenario's method (or `method`) on its objective, the result
     /// files written into `out` (a temporary folder when None); returns `result.json`'s keys.
     /// `params` override keys of the scenario's `[optimize]` table (`population`,
-    /// `generations`, `mutation`, `evaluations`, `mu`, `budget`, ...).
+    /// `generations`, `mutation`, `evaluations`, `mu`, `budget`, `solver`, ...), checked as the
+    /// file's keys are: a misspelt one names the nearest, a wrong type the key.
     /// `progress(step, best, evaluations)` is called as the run goes; returning False stops
     /// it. Ctrl-C stops a GA, CMA-ES or ES run after its generation and raises
     /// `roadsight.Interrupted` with the best so far; `resume=True` continues it.
@@ -1020,53 +1021,19 @@ impl PyScenario {
         report: bool,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let mut opts = OptimizeOpts {
+        let opts = OptimizeOpts {
             method: method.map(parse_method).transpose()?,
             seed,
             resume: Resume { resume, stop_after },
             ..OptimizeOpts::default()
         };
+        // Every other keyword is a key of `[optimize]`, checked as the file's are.
         let mut overrides = toml::Table::new();
         if let Some(p) = params {
             for (k, v) in p.iter() {
                 let key: String = k.extract()?;
-                // The command line's flags, as it passes them.
-                match key.as_str() {
-                    "population" => {
-                        opts.population = Some(
-                            v.extract()
-                                .map_err(|_| bad("population: give a whole number"))?,
-                        )
-                    }
-                    "generations" => {
-                        opts.generations = Some(
-                            v.extract()
-                                .map_err(|_| bad("generations: give a whole number"))?,
-                        )
-                    }
-                    "evaluations" => {
-                        opts.evaluations = Some(
-                            v.extract()
-                                .map_err(|_| bad("evaluations: give a whole number"))?,
-                        )
-                    }
-                    "solver" => {
-                        opts.solver = Some(
-                            v.extract()
-                                .map_err(|_| bad("solver: give \"microlp\" or \"highs\""))?,
-                        )
-                    }
-                    "time_limit_s" => {
-                        opts.time_limit_s = Some(
-                            v.extract()
-                                .map_err(|_| bad("time_limit_s: give a number of seconds"))?,
-                        )
-                    }
-                    _ => {
-                        let value = toml_value(&key, &v)?;
-                        overrides.insert(key, value);
-                    }
-                }
+                let value = toml_value(&key, &v)?;
+                overrides.insert(key, value);
             }
         }
         let sc = if overrides.is_empty() {

@@ -5,6 +5,8 @@
 //! saturating at 255. Colours by that count `k`: grey for a weighted voxel no sensor reaches,
 //! then yellow (1), green (2), blue (3) and purple (4 or more) — [`k_colour`].
 
+pub mod features;
+
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -560,35 +562,37 @@ pub fn sensors_geojson(
     sensors: &[SensorOut],
     origin: Option<&Origin>,
     crs: Option<&str>,
-) -> serde_json::Value {
+) -> features::Collection<features::SensorFeature> {
+    use features::SensorFeature;
     let ll = |x: f64, y: f64| -> [f64; 2] {
         match origin {
-            Some(o) => {
-                let [lon, lat] = o.to_wgs84(x, y);
-                [lon, lat]
-            }
+            Some(o) => o.to_wgs84(x, y),
             None => [x, y],
         }
     };
-    let mut features = Vec::new();
+    let crs = origin
+        .is_none()
+        .then(|| crs.unwrap_or("site frame (metres); the scenario states no [site] origin"));
+    let mut c = features::Collection::new(crs);
     for o in sensors {
         let p = &o.pose;
-        features.push(serde_json::json!({
-            "type": "Feature",
-            "properties": {
-                "kind": "sensor", "label": o.label, "model": o.model,
-                "x": p.x, "y": p.y, "z": p.z, "roll_deg": p.roll_deg, "pitch_deg": p.pitch_deg, "yaw_deg": p.yaw_deg,
-                "alone": o.alone, "gain": o.gain, "mast": o.mast.map(|m| m + 1),
-            },
-            "geometry": {"type": "Point", "coordinates": ll(p.x, p.y)},
-        }));
+        let sensor = SensorFeature::sensor(
+            &o.label,
+            &o.model,
+            p,
+            o.alone,
+            o.gain,
+            o.mast.map(|m| m + 1),
+        );
+        c.point(ll(p.x, p.y), &sensor);
         let full = o.hfov_deg >= 359.9;
         let n = 48;
         let mut ring = Vec::new();
         if !full {
             ring.push(ll(p.x, p.y));
         }
-        for k in 0..=n {
+        // A disc: n points, closed by the polygon; a sector: its arc between the centre.
+        for k in 0..=n - usize::from(full) {
             let a = if full {
                 std::f64::consts::TAU * k as f64 / n as f64
             } else {
@@ -596,36 +600,33 @@ pub fn sensors_geojson(
             };
             ring.push(ll(p.x + o.range_m * a.cos(), p.y + o.range_m * a.sin()));
         }
-        if !full {
-            ring.push(ll(p.x, p.y));
-        }
-        features.push(serde_json::json!({
-            "type": "Feature",
-            "properties": {"kind": "field_of_view", "label": o.label, "range_m": o.range_m, "hfov_deg": o.hfov_deg},
-            "geometry": {"type": "Polygon", "coordinates": [ring]},
-        }));
+        let fov = SensorFeature::FieldOfView {
+            label: o.label.clone(),
+            range_m: o.range_m,
+            hfov_deg: o.hfov_deg,
+        };
+        c.polygon(ring, &fov);
     }
-    let mut masts: Vec<(usize, [f64; 2], usize)> = Vec::new();
+    // Each mast at its first sensor, with how many it holds.
+    let mut masts: Vec<(usize, [f64; 2])> = Vec::new();
     for o in sensors {
-        if let Some(m) = o.mast {
-            match masts.iter_mut().find(|x| x.0 == m) {
-                Some(x) => x.2 += 1,
-                None => masts.push((m, [o.pose.x, o.pose.y], 1)),
-            }
+        if let Some(m) = o.mast
+            && !masts.iter().any(|x| x.0 == m)
+        {
+            masts.push((m, [o.pose.x, o.pose.y]));
         }
     }
-    for (m, p, n) in masts {
-        features.push(serde_json::json!({
-            "type": "Feature",
-            "properties": {"kind": "mast", "mast": m + 1, "sensors": n},
-            "geometry": {"type": "Point", "coordinates": ll(p[0], p[1])},
-        }));
+    for (m, p) in masts {
+        let on = sensors.iter().filter(|o| o.mast == Some(m)).count();
+        c.point(
+            ll(p[0], p[1]),
+            &SensorFeature::Mast {
+                mast: m + 1,
+                sensors: on,
+            },
+        );
     }
-    let mut v = serde_json::json!({"type": "FeatureCollection", "features": features});
-    if origin.is_none() {
-        v["crs"] = serde_json::json!({"type": "name", "properties": {"name": crs.unwrap_or("site frame (metres); the scenario states no [site] origin")}});
-    }
-    v
+    c
 }
 
 #[cfg(test)]

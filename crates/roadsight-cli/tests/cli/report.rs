@@ -66,6 +66,33 @@ fn optimize_writes_what_gis_cloudcompare_and_ros_open() {
         .filter(|f| f["properties"]["kind"] == "sensor")
         .collect();
     assert_eq!(points.len(), 2);
+    // Every feature's properties are those its kind has in the committed schema.
+    let schema: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../schema/sensors.geojson.schema.json"),
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let kinds = schema["$defs"]["SensorFeature"]["oneOf"]
+        .as_array()
+        .unwrap();
+    for f in features {
+        let props = f["properties"].as_object().unwrap();
+        let kind = kinds
+            .iter()
+            .find(|k| k["properties"]["kind"]["const"] == f["properties"]["kind"])
+            .unwrap_or_else(|| panic!("no kind in the schema for {f}"));
+        let mut want: Vec<&String> = kind["properties"].as_object().unwrap().keys().collect();
+        let mut got: Vec<&String> = props.keys().collect();
+        want.sort();
+        got.sort();
+        assert_eq!(got, want, "{f}");
+        let ring = &f["geometry"]["coordinates"][0];
+        if f["geometry"]["type"] == "Polygon" {
+            assert_eq!(ring[0], ring[ring.as_array().unwrap().len() - 1], "{f}");
+        }
+    }
     for p in &points {
         let c = p["geometry"]["coordinates"].as_array().unwrap();
         let (lon, lat) = (c[0].as_f64().unwrap(), c[1].as_f64().unwrap());

@@ -736,30 +736,26 @@ pub fn plan(opts: &CityOpts, out: &Path, ctx: &Ctx<'_>) -> Result<Output> {
 
 /// The city's sensors as GeoJSON points (WGS84), each with its site, model, pose and gain.
 fn geojson(sites: &[SiteRun], counts: &[usize]) -> String {
-    let features: Vec<serde_json::Value> = sites
-        .iter()
-        .zip(counts)
-        .flat_map(|(s, &k)| {
-            s.sensors[..k].iter().enumerate().map(move |(r, x)| {
-                serde_json::json!({
-                    "type": "Feature",
-                    "geometry": {"type": "Point", "coordinates": [x.lon_lat[0], x.lon_lat[1]]},
-                    "properties": {
-                        "site": s.junction.id,
-                        "rank": r + 1,
-                        "model": x.model,
-                        "x": x.pose.x, "y": x.pose.y, "z": x.pose.z,
-                        "roll_deg": x.pose.roll_deg, "pitch_deg": x.pose.pitch_deg, "yaw_deg": x.pose.yaw_deg,
-                        "gain": x.gain,
-                    }
-                })
-            })
-        })
-        .collect();
-    format!(
-        "{}\n",
-        serde_json::json!({"type": "FeatureCollection", "features": features})
-    )
+    let mut c = crate::results::features::Collection::new(None);
+    for (s, &k) in sites.iter().zip(counts) {
+        for (r, x) in s.sensors[..k].iter().enumerate() {
+            let p = &x.pose;
+            let sensor = crate::results::features::CitySensor {
+                site: s.junction.id.clone(),
+                rank: r + 1,
+                model: x.model.clone(),
+                x: p.x,
+                y: p.y,
+                z: p.z,
+                roll_deg: p.roll_deg,
+                pitch_deg: p.pitch_deg,
+                yaw_deg: p.yaw_deg,
+                gain: x.gain,
+            };
+            c.point(x.lon_lat, &sensor);
+        }
+    }
+    c.to_text()
 }
 
 /// A colour of the viridis ramp for `t` in [0, 1].

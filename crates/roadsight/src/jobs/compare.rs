@@ -13,7 +13,6 @@ use crate::placement::params::{Fitted, PlacementParams};
 use crate::scenario::Scenario;
 use crate::sensor::Pose;
 use crate::{Error, Result};
-use serde_json::json;
 
 use super::evaluate::{load, percent};
 use super::journal::Journal;
@@ -356,18 +355,30 @@ pub struct CompareOpts {
     pub resume: bool,
 }
 
+/// The flags of a comparison that change its runs' results, as its journal records them.
+#[derive(serde::Serialize)]
+struct JournalFlags {
+    population: Option<usize>,
+    generations: Option<usize>,
+    seeds: u64,
+    ga_seeds: u64,
+    methods: Vec<String>,
+    budget: Option<usize>,
+}
+
 impl CompareOpts {
     /// The journal of this comparison's finished runs (see [`Journal`]): what the flags that
     /// change a run's result are, checked when it resumes.
     fn journal(&self, sc: &Scenario, out: &Path, ctx: &Ctx<'_>) -> Result<Journal> {
-        let flags = json!({
-            "population": self.population,
-            "generations": self.generations,
-            "seeds": self.seeds,
-            "ga_seeds": self.ga_seeds,
-            "methods": self.methods,
-            "budget": self.budget,
-        });
+        let flags = JournalFlags {
+            population: self.population,
+            generations: self.generations,
+            seeds: self.seeds,
+            ga_seeds: self.ga_seeds,
+            methods: self.methods.clone(),
+            budget: self.budget,
+        };
+        let flags = serde_json::to_value(&flags).unwrap_or_default();
         let journal = Journal::open(out, &sc.path, flags, self.resume)?;
         if self.resume {
             ctx.observer.note(&format!(

@@ -21,11 +21,32 @@ pub const JOURNAL: &str = "compare-runs.json";
 struct File {
     /// What the runs were made with: the roadsight version, the scenario file's hash and the
     /// flags; a resumed comparison must match it.
-    parameters: serde_json::Value,
+    parameters: Parameters,
     runs: BTreeMap<String, serde_json::Value>,
     /// The report written from these runs: the runs' hash and the report file's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     report: Option<String>,
+}
+
+/// What a journal's runs were made with.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Parameters {
+    /// The roadsight version.
+    version: String,
+    /// The FNV-1a hash of the scenario file, 16 hex digits.
+    scenario: String,
+    /// The comparison's flags that change a run's result.
+    flags: serde_json::Value,
+}
+
+impl std::fmt::Display for Parameters {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "roadsight {}, scenario hash {}, flags {}",
+            self.version, self.scenario, self.flags
+        )
+    }
 }
 
 /// Finished runs by name.
@@ -56,11 +77,11 @@ impl Journal {
     ) -> Result<Journal> {
         let path = out.join(JOURNAL);
         let text = std::fs::read(scenario).unwrap_or_default();
-        let parameters = serde_json::json!({
-            "version": env!("CARGO_PKG_VERSION"),
-            "scenario": format!("{:016x}", fnv1a(&text)),
-            "flags": flags,
-        });
+        let parameters = Parameters {
+            version: env!("CARGO_PKG_VERSION").into(),
+            scenario: format!("{:016x}", fnv1a(&text)),
+            flags,
+        };
         if !resume {
             return Ok(Journal {
                 path,

@@ -15,7 +15,6 @@ use crate::optimize::solver::{Overrides, PoseSolver};
 use crate::scenario::{MethodName, ObjectiveKind, Scenario};
 use crate::{Error, Result};
 use rayon::prelude::*;
-use serde_json::json;
 
 use super::evaluate::{load, percent};
 use super::outputs::{
@@ -1057,7 +1056,12 @@ pub fn optimize_es(
     }
     let cell_m = sc.plan.cell_m;
     let model = es_model(sc)?;
-    let parameters = json!({ "es": &p, "cell_m": cell_m, "model": &model.name });
+    let parameters = EsCheckpointParams {
+        es: p.clone(),
+        cell_m,
+        model: model.name.clone(),
+    };
+    let parameters = serde_json::to_value(&parameters).unwrap_or_default();
     let checkpoint = if resume.resume {
         Some(read_checkpoint("es", parameters.clone(), out)?)
     } else {
@@ -1164,6 +1168,15 @@ pub fn optimize_es(
 
 /// The model the ES adds (the first sensor without a pose, else the first), refused without
 /// target and sensor areas.
+/// What an ES checkpoint was made with: the ES's parameters, the target grid's cell and the
+/// sensor model; a resumed run must match them.
+#[derive(serde::Serialize)]
+struct EsCheckpointParams {
+    es: crate::optimize::es::EsParams,
+    cell_m: f64,
+    model: String,
+}
+
 fn es_model(sc: &Scenario) -> Result<crate::sensor::SensorModel> {
     let model = sc
         .sensors

@@ -68,9 +68,9 @@ impl RobustnessOut {
                     loss,
                 })
                 .collect(),
-            worst_failure: r.worst_failure.map(|(i, loss)| SensorLoss {
-                sensor: label(i),
-                loss,
+            worst_failure: r.worst_failure.map(|f| SensorLoss {
+                sensor: label(f.sensor),
+                loss: f.loss,
             }),
         }
     }
@@ -1018,12 +1018,23 @@ pub struct TrafficResult {
     pub traffic_entropy_total_bits: f64,
     /// What the placement sees, frame by frame.
     pub road_users: RoadUsers,
-    /// Seen and missed pairs per frame, for the report (frame number, pairs, seen).
+    /// Seen and missed pairs per frame, for the report.
     #[serde(skip)]
-    pub per_frame: Vec<(u64, usize, usize)>,
+    pub per_frame: Vec<FrameSeen>,
     /// Whether each (frame, road user) pair is seen, in the scene's order (for the report).
     #[serde(skip)]
     pub pair_seen: Vec<bool>,
+}
+
+/// One frame of [`TrafficResult::per_frame`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FrameSeen {
+    /// The frame's number.
+    pub frame: u64,
+    /// Its (frame, road user) pairs.
+    pub pairs: usize,
+    /// Those seen.
+    pub seen: usize,
 }
 
 impl TrafficResult {

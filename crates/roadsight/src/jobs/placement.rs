@@ -217,7 +217,7 @@ pub struct LoPlacement {
     pub walked: [usize; 2],
     /// The refinement's race: which start won (0: the discrete answer), and how many starts
     /// climbed at each step size.
-    pub race: Option<(usize, Vec<usize>)>,
+    pub race: Option<Race>,
     /// The road users and what the placement sees of them, when the scenario has `[traffic]`.
     pub traffic: Option<super::traffic::TrafficResult>,
     /// Wall time.
@@ -384,7 +384,16 @@ struct Refined {
     chosen: Vec<(usize, Pose)>,
     poses: Vec<Pose>,
     walked: usize,
-    race: Option<(usize, Vec<usize>)>,
+    race: Option<Race>,
+}
+
+/// The refinement's race (see [`LoPlacement::race`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Race {
+    /// Which start won (0: the discrete answer).
+    pub start: usize,
+    /// How many starts climbed at each step size.
+    pub survivors: Vec<usize>,
 }
 
 /// Refines the discrete answer `plan` over `cands` when `p` asks for it: a climb from it and
@@ -440,7 +449,10 @@ fn refine_lo(
     );
     if let Some(r) = raced {
         refined.walked = r.evaluations;
-        refined.race = Some((r.start, r.survivors));
+        refined.race = Some(Race {
+            start: r.start,
+            survivors: r.survivors,
+        });
         refined.chosen = starts[r.start].clone();
         refined.poses = r.best.poses;
     }
@@ -623,8 +635,8 @@ fn lo_placement_run(
         robustness: RobustnessOut::new(&r.robust, &labels),
         poses_walked: r.walked[0] + r.walked[1],
         refine_poses: r.walked[1],
-        refine_from_start: r.race.as_ref().map(|r| r.0),
-        refine_survivors: r.race.as_ref().map(|r| r.1.clone()),
+        refine_from_start: r.race.as_ref().map(|r| r.start),
+        refine_survivors: r.race.as_ref().map(|r| r.survivors.clone()),
         elapsed_s: r.seconds,
         cost_lower_bound: goal.then_some(r.plan.bound),
         nearest_miss: goal.then(|| {

@@ -14,7 +14,6 @@ use crate::results::{self, SensorOut};
 use crate::scenario::Scenario;
 use crate::{Error, Result};
 use base64::Engine as _;
-use serde_json::json;
 
 use super::text::thousands;
 
@@ -292,11 +291,7 @@ fn convergence_svg(series: &[(String, Vec<(f64, f64)>)], axes: [&str; 2]) -> Str
 
 /// The 3D view's data: the weighted voxels (coloured by how many sensors see them, grey for
 /// none), every `n`-th past [`VIEW_POINTS`], relative to the site's centre; and the sensors.
-fn view_data(
-    space: &OccupancySpace,
-    counts: &[u8],
-    sensors: &[(SensorOut, &Beams)],
-) -> serde_json::Value {
+fn view_data(space: &OccupancySpace, counts: &[u8], sensors: &[(SensorOut, &Beams)]) -> ViewData {
     let weighted = space.weighted_count();
     let step = weighted.div_ceil(VIEW_POINTS).max(1);
     let voxels = (0..space.voxel_count())
@@ -313,7 +308,7 @@ fn view_json(
     space: &OccupancySpace,
     points: impl Iterator<Item = ([f64; 3], [u8; 3])>,
     sensors: &[(SensorOut, &Beams)],
-) -> serde_json::Value {
+) -> ViewData {
     let spec = space.spec();
     let v = spec.voxel_m;
     let [w, d, _] = space.dims();
@@ -334,19 +329,79 @@ fn view_json(
     }
     let b64 = |b: &[u8]| base64::engine::general_purpose::STANDARD.encode(b);
     let span = (w.max(d) as f64 * v).max(10.0);
-    json!({
-        "positions": b64(&pos),
-        "colours": b64(&col),
-        "voxel": v,
-        "centre": [0.0, 0.0, if zlo.is_finite() { 0.5 * (zlo + zhi) } else { 0.0 }],
-        "span": span,
-        "sensors": sensors.iter().map(|(s, _)| json!({
-            "label": s.label,
-            "x": s.pose.x - centre[0], "y": s.pose.y - centre[1], "z": s.pose.z,
-            "ground": space.ground_z(s.pose.x, s.pose.y),
-            "yaw": s.pose.yaw_deg, "hfov": s.hfov_deg, "range": s.range_m.min(span),
-        })).collect::<Vec<_>>(),
-    })
+    let zc = if zlo.is_finite() {
+        0.5 * (zlo + zhi)
+    } else {
+        0.0
+    };
+    ViewData {
+        positions: b64(&pos),
+        colours: b64(&col),
+        voxel: v,
+        centre: [0.0, 0.0, zc],
+        span,
+        sensors: sensors
+            .iter()
+            .map(|(s, _)| ViewSensor {
+                label: s.label.clone(),
+                x: s.pose.x - centre[0],
+                y: s.pose.y - centre[1],
+                z: s.pose.z,
+                ground: space.ground_z(s.pose.x, s.pose.y),
+                yaw: s.pose.yaw_deg,
+                hfov: s.hfov_deg,
+                range: s.range_m.min(span),
+            })
+            .collect(),
+    }
+}
+
+/// What the report's 3D viewer (its script) reads: the points, relative to the site's centre,
+/// and the sensors.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ViewData {
+    /// The points' x, y, z as little-endian `f32`, base64.
+    pub positions: String,
+    /// Their colours, RGB bytes, base64.
+    pub colours: String,
+    /// The voxel edge, m (the points' size).
+    pub voxel: f64,
+    /// Where the camera looks: the points' middle height over the site's centre.
+    pub centre: [f64; 3],
+    /// The site's larger side, m (at least 10).
+    pub span: f64,
+    /// The sensors.
+    pub sensors: Vec<ViewSensor>,
+}
+
+impl ViewData {
+    /// As JSON for a `<script>` element (`</` escaped).
+    pub fn to_script(&self) -> String {
+        serde_json::to_string(self)
+            .unwrap_or_default()
+            .replace("</", "<\\/")
+    }
+}
+
+/// A sensor in [`ViewData`].
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ViewSensor {
+    /// Its label.
+    pub label: String,
+    /// Its position relative to the site's centre, m.
+    pub x: f64,
+    /// y, m.
+    pub y: f64,
+    /// Its height, m.
+    pub z: f64,
+    /// The ground's height below it, m (its mast's foot).
+    pub ground: f64,
+    /// Its yaw, degrees.
+    pub yaw: f64,
+    /// Its horizontal field of view, degrees.
+    pub hfov: f64,
+    /// Its range, m, at most the span.
+    pub range: f64,
 }
 
 /// The colours of the sensors' simulated points in the frame view (none green or red, the
@@ -400,10 +455,10 @@ fn traffic_map(
 }
 
 /// Per frame, the road users seen (green) and missed (red) as stacked bars.
-fn per_frame_svg(per_frame: &[(u64, usize, usize)]) -> String {
+fn per_frame_svg(per_frame: &[super::outputs::FrameSeen]) -> String {
     let (w, left, right, top, plot_h) = (760.0, 60.0, 20.0, 14.0, 200.0);
     let bottom = top + plot_h;
-    let most = per_frame.iter().map(|f| f.1).max().unwrap_or(0).max(1) as f64;
+    let most = per_frame.iter().map(|f| f.pairs).max().unwrap_or(0).max(1) as f64;
     let step = nice_step(0.0, most, 4.0);
     let hi = (most / step).ceil() * step;
     let n = per_frame.len().max(1) as f64;
@@ -425,7 +480,8 @@ fn per_frame_svg(per_frame: &[(u64, usize, usize)]) -> String {
         );
         t += step;
     }
-    for (k, &(_, all, seen)) in per_frame.iter().enumerate() {
+    for (k, f) in per_frame.iter().enumerate() {
+        let (all, seen) = (f.pairs, f.seen);
         let x = left + bar * k as f64;
         let _ = write!(
             s,
@@ -438,8 +494,8 @@ fn per_frame_svg(per_frame: &[(u64, usize, usize)]) -> String {
             y(seen as f64) - y(all as f64),
         );
     }
-    let first = per_frame.first().map_or(0, |f| f.0);
-    let last = per_frame.last().map_or(0, |f| f.0);
+    let first = per_frame.first().map_or(0, |f| f.frame);
+    let last = per_frame.last().map_or(0, |f| f.frame);
     let _ = write!(
         s,
         "<line x1=\"{left}\" x2=\"{right_x}\" y1=\"{bottom}\" y2=\"{bottom}\" stroke=\"#444\"/>\
@@ -488,7 +544,7 @@ fn traffic_section(
     let scene = &model.scene;
     // The frame that lost the most road users (the first of equals).
     let worst = (0..t.per_frame.len()).fold(None::<usize>, |best, f| {
-        let missed = |f: usize| t.per_frame[f].1 - t.per_frame[f].2;
+        let missed = |f: usize| t.per_frame[f].pairs - t.per_frame[f].seen;
         match best {
             Some(b) if missed(b) >= missed(f) => Some(b),
             _ => Some(f),
@@ -526,7 +582,11 @@ fn traffic_section(
     );
     let mut frame_data = String::new();
     if let Some(f) = worst {
-        let (frame, all, seen) = t.per_frame[f];
+        let super::outputs::FrameSeen {
+            frame,
+            pairs: all,
+            seen,
+        } = t.per_frame[f];
         let _ = write!(
             html,
             "<p>Frame {frame} lost the most: {} of its {all} road users missed.</p>\
@@ -589,9 +649,7 @@ fn traffic_section(
                     .map(|&v| (space.centre(space.voxel(v as usize)), c)),
             );
         }
-        frame_data = view_json(space, points.into_iter(), sensors)
-            .to_string()
-            .replace("</", "<\\/");
+        frame_data = view_json(space, points.into_iter(), sensors).to_script();
     }
     Ok(Some((html, png, frame_data)))
 }
@@ -719,7 +777,7 @@ pub fn write(
     results::write_coverage_pcd(&out.join("coverage.pcd"), space, &counts)?;
     let outs: Vec<SensorOut> = rep.sensors.iter().map(|(s, _)| s.clone()).collect();
     let geo = results::sensors_geojson(&outs, sc.origin.as_ref(), None);
-    file("sensors.geojson", format!("{geo}\n").as_bytes())?;
+    file("sensors.geojson", geo.to_text().as_bytes())?;
     file("sensors.csv", results::sensors_csv(&outs).as_bytes())?;
     file(
         "static_transforms.launch.py",
@@ -749,9 +807,7 @@ pub fn write(
         );
     }
     let b64 = |b: &[u8]| base64::engine::general_purpose::STANDARD.encode(b);
-    let data = view_data(space, &counts, &rep.sensors)
-        .to_string()
-        .replace("</", "<\\/");
+    let data = view_data(space, &counts, &rep.sensors).to_script();
     let traffic = traffic_section(out, sc, space, &rep.sensors)?;
     let (traffic_html, frame_view) = match &traffic {
         Some((html, png, data)) => {

@@ -2,6 +2,7 @@
 //! (`tests/it/schema.rs` fails when `schema/` differs from them).
 
 use super::outputs::*;
+use crate::results::features::{self, Collection};
 
 /// The JSON Schemas of the result files, by file name under `schema/`.
 pub fn schemas() -> Vec<(&'static str, schemars::Schema)> {
@@ -63,5 +64,21 @@ pub fn schemas() -> Vec<(&'static str, schemars::Schema)> {
             schemars::schema_for!(EsHistoryRow),
         ),
         ("stopped.schema.json", schemars::schema_for!(SoFar)),
+        (
+            "sensors.geojson.schema.json",
+            schemars::schema_for!(Collection<features::SensorFeature>),
+        ),
+        (
+            "roads.geojson.schema.json",
+            schemars::schema_for!(Collection<features::Road>),
+        ),
+        (
+            "poles.geojson.schema.json",
+            schemars::schema_for!(Collection<features::Pole>),
+        ),
+        (
+            "city.geojson.schema.json",
+            schemars::schema_for!(Collection<features::CitySensor>),
+        ),
     ]
 }

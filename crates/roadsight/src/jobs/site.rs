@@ -5,9 +5,9 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::geo::Origin;
+use crate::results::features::{self, Collection};
 use crate::site::{self, SiteOptions};
 use crate::{Error, Result};
-use serde_json::json;
 
 use super::outputs::{Outcome, Written};
 use super::text::{counted, thousands};
@@ -131,24 +131,21 @@ pub fn from_osm_parsed(
     super::create_dir(out)?;
     crate::map::write_map(out.join("site.laz"), &s.points, Some(&s.classes))?;
     let ll = |p: &[f64; 2]| origin.to_wgs84(p[0], p[1]);
-    let roads = json!({
-        "type": "FeatureCollection",
-        "features": s.roads.iter().map(|r| {
-            let mut ring: Vec<[f64; 2]> = r.iter().map(ll).collect();
-            if let Some(first) = ring.first().copied() { ring.push(first); }
-            json!({"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [ring]}})
-        }).collect::<Vec<_>>(),
-    });
-    crate::fsutil::write_file(&out.join("roads.geojson"), format!("{roads}\n").as_bytes())?;
-    let poles = json!({
-        "type": "FeatureCollection",
-        "features": s.mounts.iter().map(|m| json!({
-            "type": "Feature",
-            "properties": {"kind": m.kind, "osm_id": m.osm_id, "z": m.position[2]},
-            "geometry": {"type": "Point", "coordinates": ll(&[m.position[0], m.position[1]])},
-        })).collect::<Vec<_>>(),
-    });
-    crate::fsutil::write_file(&out.join("poles.geojson"), format!("{poles}\n").as_bytes())?;
+    let mut roads = Collection::new(None);
+    for r in &s.roads {
+        roads.polygon(r.iter().map(ll).collect(), &features::Road {});
+    }
+    crate::fsutil::write_file(&out.join("roads.geojson"), roads.to_text().as_bytes())?;
+    let mut poles = Collection::new(None);
+    for m in &s.mounts {
+        let pole = features::Pole {
+            kind: m.kind.clone(),
+            osm_id: m.osm_id,
+            z: m.position[2],
+        };
+        poles.point(ll(&[m.position[0], m.position[1]]), &pole);
+    }
+    crate::fsutil::write_file(&out.join("poles.geojson"), poles.to_text().as_bytes())?;
     let mut csv = String::from("x,y,z,roll_deg,pitch_deg,yaw_deg\n");
     for m in &s.mounts {
         let _ = writeln!(
@@ -314,19 +311,13 @@ fn write_local(s: &site::Site, how: &LocalSite<'_>, out: &Path) -> Result<(Strin
         .ok_or_else(|| Error::Input("the site has no point".into()))?;
     super::create_dir(out)?;
     crate::map::write_map(out.join("site.laz"), &s.points, Some(&s.classes))?;
-    let crs = json!({"type": "name", "properties": {"name": how.crs.unwrap_or("local site frame (metres)")}});
     let mut targets = String::new();
     if !s.roads.is_empty() {
-        let roads = json!({
-            "type": "FeatureCollection",
-            "crs": crs,
-            "features": s.roads.iter().map(|r| {
-                let mut ring = r.clone();
-                if let Some(first) = ring.first().copied() { ring.push(first); }
-                json!({"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [ring]}})
-            }).collect::<Vec<_>>(),
-        });
-        crate::fsutil::write_file(&out.join("roads.geojson"), format!("{roads}\n").as_bytes())?;
+        let mut roads = Collection::new(Some(how.crs.unwrap_or("local site frame (metres)")));
+        for r in &s.roads {
+            roads.polygon(r.clone(), &features::Road {});
+        }
+        crate::fsutil::write_file(&out.join("roads.geojson"), roads.to_text().as_bytes())?;
         targets = "# The road surfaces of the model, for coverage objectives.\n[[target_areas]]\ngeojson = \"roads.geojson\"\n\n".into();
     }
     let ground = s

@@ -82,7 +82,11 @@ pub fn summarize(
         .enumerate()
         .map(|(f, fr)| {
             let (a, b) = (scene.first_pair[f], scene.first_pair[f + 1]);
-            (fr.frame, b - a, (a..b).filter(|&i| is_seen(i)).count())
+            super::outputs::FrameSeen {
+                frame: fr.frame,
+                pairs: b - a,
+                seen: (a..b).filter(|&i| is_seen(i)).count(),
+            }
         })
         .collect();
     let pairs = scene.pairs();

@@ -31,7 +31,16 @@ pub struct BnbResult {
     pub nodes: u64,
     /// The best selections found, best first (at most the `keep` asked for; the first is
     /// `chosen`): starting points for refinement.
-    pub top: Vec<(u64, Vec<usize>)>,
+    pub top: Vec<Selection>,
+}
+
+/// A selection and its value (one of [`BnbResult::top`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Selection {
+    /// What it covers.
+    pub value: u64,
+    /// The sets chosen, ascending.
+    pub chosen: Vec<usize>,
 }
 
 struct Search<'a> {
@@ -44,7 +53,7 @@ struct Search<'a> {
     /// The largest bound of a subtree left unexplored at the deadline.
     open_bound: f64,
     /// The best selections seen, best first, at most `keep`.
-    top: Vec<(u64, Vec<usize>)>,
+    top: Vec<Selection>,
     keep: usize,
 }
 
@@ -54,7 +63,7 @@ impl Search<'_> {
     fn cut(&self) -> f64 {
         match self.top.last() {
             _ if self.keep <= 1 => self.best_value as f64,
-            Some(worst) if self.top.len() >= self.keep => worst.0 as f64,
+            Some(worst) if self.top.len() >= self.keep => worst.value as f64,
             _ => f64::NEG_INFINITY,
         }
     }
@@ -65,16 +74,16 @@ impl Search<'_> {
         }
         let mut sel = chosen.to_vec();
         sel.sort_unstable();
-        if self.top.iter().any(|t| t.1 == sel) {
+        if self.top.iter().any(|t| t.chosen == sel) {
             return;
         }
         let at = self
             .top
             .iter()
-            .position(|t| t.0 < value)
+            .position(|t| t.value < value)
             .unwrap_or(self.top.len());
         if at < self.keep {
-            self.top.insert(at, (value, sel));
+            self.top.insert(at, Selection { value, chosen: sel });
             self.top.truncate(self.keep);
         }
     }
@@ -228,7 +237,10 @@ pub fn max_coverage_top(
     chosen.sort_unstable();
     let mut top = s.top;
     if top.is_empty() {
-        top.push((s.best_value, chosen.clone()));
+        top.push(Selection {
+            value: s.best_value,
+            chosen: chosen.clone(),
+        });
     }
     BnbResult {
         chosen,

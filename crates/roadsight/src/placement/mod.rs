@@ -353,7 +353,7 @@ pub fn max_coverage_starts(
         if let Some(items) = items {
             let left = (time_limit_s - started.elapsed().as_secs_f64()).max(0.0);
             let b = bnb::max_coverage_top(items, cons, &sel.chosen, left, starts.max(1));
-            plan.starts = b.top.iter().map(|t| t.1.clone()).collect();
+            plan.starts = b.top.iter().map(|t| t.chosen.clone()).collect();
             plan.value = sets.value(&b.chosen);
             plan.cost = greedy::cost_of(cons, &b.chosen);
             plan.chosen = b.chosen;

@@ -10,8 +10,17 @@ pub struct Robustness {
     pub k_coverage: Vec<u64>,
     /// For each sensor, the items only it sees: what is lost when it fails.
     pub failure_loss: Vec<u64>,
-    /// The sensor whose failure loses the most, and that loss.
-    pub worst_failure: Option<(usize, u64)>,
+    /// The sensor whose failure loses the most (none without sensors).
+    pub worst_failure: Option<Failure>,
+}
+
+/// One sensor's failure: which, and the items only it sees.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct Failure {
+    /// The sensor's index in the sets.
+    pub sensor: usize,
+    /// The items lost.
+    pub loss: u64,
 }
 
 /// The robustness of sensors whose item sets are `sets` (one per sensor, fixed ones included).
@@ -45,7 +54,8 @@ pub fn robustness(sets: &[RoaringBitmap]) -> Robustness {
         .iter()
         .copied()
         .enumerate()
-        .max_by(|a, b| a.1.cmp(&b.1).then_with(|| b.0.cmp(&a.0)));
+        .max_by(|a, b| a.1.cmp(&b.1).then_with(|| b.0.cmp(&a.0)))
+        .map(|(sensor, loss)| Failure { sensor, loss });
     Robustness {
         k_coverage,
         failure_loss,
@@ -67,6 +77,6 @@ mod tests {
         let r = robustness(&sets);
         assert_eq!(r.k_coverage, vec![5, 2, 1]);
         assert_eq!(r.failure_loss, vec![1, 1, 1]);
-        assert_eq!(r.worst_failure, Some((0, 1)));
+        assert_eq!(r.worst_failure, Some(Failure { sensor: 0, loss: 1 }));
     }
 }
