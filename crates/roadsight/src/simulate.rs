@@ -13,6 +13,8 @@
 //! score and ignores for ground truth). The points equal `road_users_seen`'s count for that
 //! box, frame and sensor.
 
+use std::path::Path;
+
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
 
@@ -20,6 +22,68 @@ use crate::objective::Beams;
 use crate::sensor::Pose;
 use crate::traffic::seen::{self, SeenBuffers};
 use crate::traffic::{Class, RoadBox};
+
+/// The files `simulate` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
+#[cfg_attr(feature = "cli", value(rename_all = "snake_case"))]
+pub enum Layout {
+    /// KITTI's `velodyne/*.bin`, `label_2/*.txt`, `calib/*.txt`, and `labels/*.label`.
+    Kitti,
+    /// One binary PCD a frame and sensor, with a `label` field.
+    Pcd,
+    /// OpenCOOD / OPV2V: a folder per sensor (`-1`, `-2`, ...: roadside units), `NNNNNN.pcd` and
+    /// `NNNNNN.yaml` (`lidar_pose`, `vehicles`).
+    Opencood,
+}
+
+impl Layout {
+    /// Its name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Layout::Kitti => "kitti",
+            Layout::Pcd => "pcd",
+            Layout::Opencood => "opencood",
+        }
+    }
+
+    /// Writes one sensor's scan of frame `n` in this layout under `dir` (each file atomically).
+    ///
+    /// # Errors
+    /// [`crate::Error::Io`] naming a file that cannot be written.
+    pub fn write_scan(
+        self,
+        dir: &Path,
+        label: &str,
+        n: u64,
+        boxes: &[RoadBox],
+        scan: &Scan,
+        pose: &Pose,
+    ) -> crate::Result<()> {
+        let name = format!("{n:06}");
+        let put = |sub: &str, ext: &str, bytes: &[u8]| {
+            crate::fsutil::write_file(&dir.join(sub).join(format!("{name}.{ext}")), bytes)
+        };
+        match self {
+            Layout::Pcd => put("", "pcd", &pcd_bytes(scan, false)),
+            Layout::Opencood => {
+                put("", "pcd", &pcd_bytes(scan, true))?;
+                put(
+                    "",
+                    "yaml",
+                    opencood_yaml(label, boxes, scan, pose).as_bytes(),
+                )
+            }
+            Layout::Kitti => {
+                put("velodyne", "bin", &kitti_bin(scan))?;
+                let labels: Vec<u8> = scan.label.iter().flat_map(|l| l.to_le_bytes()).collect();
+                put("labels", "label", &labels)?;
+                put("label_2", "txt", kitti_labels(boxes, scan, pose).as_bytes())?;
+                put("calib", "txt", KITTI_CALIB.as_bytes())
+            }
+        }
+    }
+}
 
 /// The map's points by voxel, for [`crate::jobs::simulate::SimulateOpts::map_points`].
 pub struct MapPoints {

@@ -5,13 +5,11 @@ use std::time::Instant;
 
 use crate::grid::{BitGrid, OccupancySpace};
 use crate::objective::coverage::GroundGrid;
-use crate::objective::{Beams, Evaluator, Scratch};
+use crate::objective::{Beams, Evaluator};
 use crate::optimize::es::{EsParams, cluster};
-use crate::optimize::search::SearchSpace;
 use crate::placement::candidates::{self, area_lattice, lattice, offsets};
-use crate::placement::greedy::Constraints;
+use crate::placement::lo::{Candidates, Group, Walk};
 use crate::placement::params::PlacementParams;
-use crate::placement::refine::{RefineParams, refine_race};
 use crate::placement::robust::{Robustness, robustness};
 use crate::placement::sets::{CoverageSets, roaring_of};
 use crate::placement::{self, Method, Plan};
@@ -27,22 +25,6 @@ use super::outputs::{
 };
 use super::text::{Table, pose_cells, thousands, value_title};
 use super::{Ctx, Output, Stage, done};
-
-/// One `[[sensors]]` entry the methods choose from.
-pub(super) struct Group {
-    label: String,
-    model: String,
-    beams: Beams,
-    search: Option<SearchSpace>,
-    count: usize,
-    price: f64,
-}
-
-/// The candidates of a scenario: their groups and poses.
-pub(super) struct Candidates {
-    pub(super) groups: Vec<Group>,
-    pub(super) of: Vec<(usize, Pose)>,
-}
 
 /// The poses in a candidates file, each with where it is (`line N`, `point N`): CSV rows, or
 /// GeoJSON points (at the point's z, else the model's mount height above the local ground).
@@ -154,34 +136,6 @@ pub(super) fn lo_candidates(
     Ok(Candidates { groups, of })
 }
 
-fn constraints(c: &Candidates, p: &PlacementParams) -> Constraints {
-    Constraints {
-        group: c.of.iter().map(|(g, _)| *g).collect(),
-        max_per_group: c.groups.iter().map(|g| g.count).collect(),
-        cost: c.of.iter().map(|(g, _)| c.groups[*g].price).collect(),
-        budget: p.budget,
-    }
-}
-
-/// Whether a refined pose stays where the group allows: inside its search bounds and mount
-/// areas (components not searched unchanged), or, for a pole list, on its pole.
-fn allowed(group: &Group, start: &Pose, q: &Pose, space: &OccupancySpace) -> bool {
-    let v = |p: &Pose| [p.x, p.y, p.z, p.roll_deg, p.pitch_deg, p.yaw_deg];
-    let (a, b) = (v(start), v(q));
-    if !space.contains(q.position()) {
-        return false;
-    }
-    match &group.search {
-        None => (0..3).all(|c| a[c] == b[c]),
-        Some(s) => {
-            (0..6).all(|c| match s.sections.iter().find(|x| x.component == c) {
-                Some(sec) => b[c] >= sec.lo && b[c] <= sec.hi,
-                None => b[c] == a[c],
-            }) && s.feasible(q)
-        }
-    }
-}
-
 /// One sensor of an LO placement.
 #[derive(Debug, Clone)]
 pub struct LoSensor {
@@ -217,7 +171,7 @@ pub struct LoPlacement {
     pub walked: [usize; 2],
     /// The refinement's race: which start won (0: the discrete answer), and how many starts
     /// climbed at each step size.
-    pub race: Option<Race>,
+    pub race: Option<placement::lo::Race>,
     /// The road users and what the placement sees of them, when the scenario has `[traffic]`.
     pub traffic: Option<super::traffic::TrafficResult>,
     /// Wall time.
@@ -285,48 +239,31 @@ pub fn place_lo(
     let fixed_union = eval.union_of(&fixed_pairs);
     let fixed_lo = fixed_union.value as u64;
     let cands = lo_candidates(sc, space, p)?;
-    let pairs: Vec<(&Beams, Pose)> = cands
-        .of
-        .iter()
-        .map(|(g, q)| (&cands.groups[*g].beams, *q))
-        .collect();
-    // Entries with the same model and search space share their candidates: walk each once.
-    let (unique, slot) = placement::distinct_poses(&pairs, |b| b.name.as_str());
-    let unique: Vec<(&Beams, Pose)> = unique.into_iter().map(|i| pairs[i]).collect();
-    let sample: Vec<(&Beams, Pose)> = placement::sample_indices(unique.len(), 8)
-        .into_iter()
-        .map(|i| unique[i])
-        .collect();
-    placement::check_sets_memory(
-        placement::mean_set_bytes(&placement::lo_items(&eval, &fixed_union, &sample, |_| {})),
-        unique.len(),
-        p.memory_limit_bytes,
+    let pb = std::sync::OnceLock::new();
+    let solved = placement::lo::solve(
+        &eval,
+        &fixed_union,
+        fixed_lo,
+        &cands,
+        method,
+        p,
+        &|w| match w {
+            Walk::Start(n) => {
+                let _ = pb.set(Stage::new(observer, "walking", Some(n as u64)));
+            }
+            Walk::Step(d) => {
+                if let Some(pb) = pb.get() {
+                    pb.step(d as u64, None, None, "candidates");
+                }
+            }
+            Walk::Done(n) => {
+                if let Some(pb) = pb.get() {
+                    pb.done(n as u64);
+                }
+            }
+        },
     )?;
-    let pb = Stage::new(observer, "walking", Some(unique.len() as u64));
-    let walked = placement::lo_items(&eval, &fixed_union, &unique, |d| {
-        pb.step(d as u64, None, None, "candidates")
-    });
-    pb.done(unique.len() as u64);
-    let items: Vec<RoaringBitmap> = slot.iter().map(|&u| walked[u].clone()).collect();
-    drop(walked);
-    let sets = CoverageSets::from_weighted_items(&items, |v| eval.item_weight(v));
-    let cons = constraints(&cands, p);
-    let plan = match p.goal_lo {
-        None => placement::max_coverage_starts(
-            &sets,
-            Some(&items),
-            &cons,
-            method,
-            p.solver,
-            p.time_limit_s,
-            p.refine_starts,
-        )?,
-        Some(goal) => {
-            let need = goal.saturating_sub(fixed_lo);
-            placement::min_cost(&sets, &cons, need, method, p.solver, p.time_limit_s)?
-        }
-    };
-    let refined = refine_lo(space, eval, &fixed_union, &cands, &plan, p);
+    let (plan, refined) = (&solved.plan, &solved.refined);
     let mut sensors: Vec<LoSensor> = fixed
         .iter()
         .map(|(_, s, q)| LoSensor {
@@ -370,93 +307,12 @@ pub fn place_lo(
         alone: r.alone,
         gain: r.gain,
         robust: robustness(&sets_of),
-        sizes: [sets.candidates(), sets.elements(), sets.nonzeros()],
-        walked: [unique.len(), refined.walked],
-        race: refined.race,
-        plan,
+        walked: [solved.unique, refined.walked],
+        race: solved.refined.race.clone(),
+        sizes: solved.sizes,
+        plan: solved.plan.clone(),
         seconds: started.elapsed().as_secs_f64(),
     })
-}
-
-/// A discrete answer after refinement: the selection it climbed from, the poses it reached,
-/// the poses walked and the race (which start won, and how many starts climbed at each step).
-struct Refined {
-    chosen: Vec<(usize, Pose)>,
-    poses: Vec<Pose>,
-    walked: usize,
-    race: Option<Race>,
-}
-
-/// The refinement's race (see [`LoPlacement::race`]).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Race {
-    /// Which start won (0: the discrete answer).
-    pub start: usize,
-    /// How many starts climbed at each step size.
-    pub survivors: Vec<usize>,
-}
-
-/// Refines the discrete answer `plan` over `cands` when `p` asks for it: a climb from it and
-/// up to `refine_starts - 1` of the next best selections, raced by successive halving within
-/// `refine_evaluations` walked poses.
-fn refine_lo(
-    space: &OccupancySpace,
-    eval: Evaluator<'_>,
-    fixed_union: &crate::objective::Fixed,
-    cands: &Candidates,
-    plan: &Plan,
-    p: &PlacementParams,
-) -> Refined {
-    let chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
-    let mut refined = Refined {
-        poses: chosen.iter().map(|(_, q)| *q).collect(),
-        chosen,
-        walked: 0,
-        race: None,
-    };
-    if !(p.refine && !refined.chosen.is_empty() && p.refine_evaluations > 0) {
-        return refined;
-    }
-    let starts: Vec<Vec<(usize, Pose)>> = plan
-        .starts
-        .iter()
-        .take(p.refine_starts.max(1))
-        .map(|set| set.iter().map(|&c| cands.of[c]).collect())
-        .collect();
-    let start_poses: Vec<Vec<Pose>> = starts
-        .iter()
-        .map(|s| s.iter().map(|(_, q)| *q).collect())
-        .collect();
-    let raced = refine_race(
-        &start_poses,
-        &vec![true; refined.chosen.len()],
-        &RefineParams {
-            steps: p.candidate_step.map(|s| s * p.refine_first_step),
-            halvings: p.refine_halvings,
-            max_evaluations: p.refine_evaluations,
-            seed: p.seed,
-        },
-        &RoaringBitmap::new(),
-        |k, i, q| allowed(&cands.groups[starts[k][i].0], &start_poses[k][i], q, space),
-        |k, i, q| {
-            eval.items(
-                fixed_union,
-                &cands.groups[starts[k][i].0].beams,
-                q,
-                &mut Scratch::new(space),
-            )
-        },
-    );
-    if let Some(r) = raced {
-        refined.walked = r.evaluations;
-        refined.race = Some(Race {
-            start: r.start,
-            survivors: r.survivors,
-        });
-        refined.chosen = starts[r.start].clone();
-        refined.poses = r.best.poses;
-    }
-    refined
 }
 
 /// The robustness of placed lidars (`(entry index, label, pose)`), as JSON.
@@ -867,13 +723,7 @@ pub(super) fn ground_plan(
     } = ground_cast(sc, space, p, observer)?;
     let sets = CoverageSets::from_items(&items);
     let cands = Candidates { groups, of };
-    let cons = constraints(
-        &cands,
-        &PlacementParams {
-            budget: None,
-            ..p.clone()
-        },
-    );
+    let cons = cands.constraints(None);
     let target = grid.target_cells();
     let goal = (es.goal * target as f64).ceil() as u64;
     if sets.total() < goal {

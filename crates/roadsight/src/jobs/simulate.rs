@@ -37,7 +37,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 pub use crate::simulate::{
-    KITTI_CALIB, MapPoints, Noise, Scan, kitti_bin, kitti_labels, opencood_yaml, pcd_bytes,
+    KITTI_CALIB, Layout, MapPoints, Noise, Scan, kitti_bin, kitti_labels, opencood_yaml, pcd_bytes,
     scan_frame,
 };
 
@@ -47,34 +47,9 @@ use super::{Ctx, Output, Stage};
 use crate::raycast::Kernel;
 use crate::scenario::Scenario;
 use crate::sensor::Pose;
+use crate::traffic::Frame;
 use crate::traffic::seen::{self, SeenBuffers};
-use crate::traffic::{Frame, RoadBox};
 use crate::{Error, Result};
-
-/// The files `simulate` writes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
-#[cfg_attr(feature = "cli", value(rename_all = "snake_case"))]
-pub enum Layout {
-    /// KITTI's `velodyne/*.bin`, `label_2/*.txt`, `calib/*.txt`, and `labels/*.label`.
-    Kitti,
-    /// One binary PCD a frame and sensor, with a `label` field.
-    Pcd,
-    /// OpenCOOD / OPV2V: a folder per sensor (`-1`, `-2`, ...: roadside units), `NNNNNN.pcd` and
-    /// `NNNNNN.yaml` (`lidar_pose`, `vehicles`).
-    Opencood,
-}
-
-impl Layout {
-    /// Its name on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Layout::Kitti => "kitti",
-            Layout::Pcd => "pcd",
-            Layout::Opencood => "opencood",
-        }
-    }
-}
 
 /// What `simulate` scans.
 #[derive(Debug, Clone)]
@@ -165,40 +140,6 @@ pub struct SimulateRun {
     pub road_users: usize,
     /// Wall time, seconds.
     pub elapsed_s: f64,
-}
-
-/// Writes one sensor's scan of frame `n` in `layout` under `dir`.
-fn write_scan(
-    dir: &Path,
-    label: &str,
-    layout: Layout,
-    n: u64,
-    boxes: &[RoadBox],
-    scan: &Scan,
-    pose: &Pose,
-) -> Result<()> {
-    let name = format!("{n:06}");
-    let put = |sub: &str, ext: &str, bytes: &[u8]| {
-        crate::fsutil::write_file(&dir.join(sub).join(format!("{name}.{ext}")), bytes)
-    };
-    match layout {
-        Layout::Pcd => put("", "pcd", &pcd_bytes(scan, false)),
-        Layout::Opencood => {
-            put("", "pcd", &pcd_bytes(scan, true))?;
-            put(
-                "",
-                "yaml",
-                opencood_yaml(label, boxes, scan, pose).as_bytes(),
-            )
-        }
-        Layout::Kitti => {
-            put("velodyne", "bin", &kitti_bin(scan))?;
-            let labels: Vec<u8> = scan.label.iter().flat_map(|l| l.to_le_bytes()).collect();
-            put("labels", "label", &labels)?;
-            put("label_2", "txt", kitti_labels(boxes, scan, pose).as_bytes())?;
-            put("calib", "txt", KITTI_CALIB.as_bytes())
-        }
-    }
 }
 
 /// Writes `manifest.json`.
@@ -436,7 +377,8 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
                 total.0 += scan.xyz.len();
                 total.1 += scan.per_box.iter().filter(|b| b.0 > 0).count();
                 let dir = out.join(folder);
-                write_scan(&dir, label, opts.layout, fr.frame, &fr.boxes, scan, pose)
+                opts.layout
+                    .write_scan(&dir, label, fr.frame, &fr.boxes, scan, pose)
             })?;
         // The manifest after every frame: what an interrupted run keeps.
         run.frames.push(fr.frame);

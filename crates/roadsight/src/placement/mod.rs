@@ -23,6 +23,7 @@ pub mod candidates;
 pub mod cover_bnb;
 pub mod exact;
 pub mod greedy;
+pub mod lo;
 pub mod params;
 pub mod refine;
 pub mod robust;
