@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Do two roadsight binaries give the same values? Runs the README's commands, the demo and the
 shipped examples with each (small budgets, fixed seeds), then compares every JSON and CSV file
-they write and every `--json` they print, leaving out timings.
+they write (GeoJSON too) and every `--json` they print, leaving out timings.
 
 usage: tools/same_values.py OLD_ROADSIGHT NEW_ROADSIGHT [--work DIR] [--renamed FILE]
 
@@ -87,7 +87,7 @@ def files(root):
     out = {}
     for d, _, names in os.walk(root):
         for n in names:
-            if n.endswith((".json", ".csv")) and not n.startswith("checkpoint"):
+            if n.endswith((".json", ".geojson", ".csv")) and not n.startswith("checkpoint"):
                 p = os.path.join(d, n)
                 out[os.path.relpath(p, root)] = p
     return out
@@ -95,7 +95,7 @@ def files(root):
 
 def load(path):
     text = open(path, encoding="utf-8").read()
-    if path.endswith(".json"):
+    if path.endswith((".json", ".geojson")):
         return json.loads(text)
     return list(csv.DictReader(io.StringIO(text)))
 

@@ -178,7 +178,7 @@ class Scenario:
         self,
         out: _PathLike,
         *,
-        seeds: int = 3,
+        seeds: Optional[int] = None,
         ga_seeds: Optional[int] = None,
         methods: Optional[Sequence[str]] = None,
         budget: Optional[int] = None,
@@ -187,7 +187,8 @@ class Scenario:
         resume: bool = False,
         progress: Optional[_ProgressCallback] = None,
     ) -> List[Dict[str, Any]]:
-        """``roadsight compare``: the rows of ``compare.csv``."""
+        """``roadsight compare``: the rows of ``compare.csv``. ``seeds`` defaults to the
+        command line's (3), ``ga_seeds`` to ``seeds``."""
 
 def sensor(name: str) -> Sensor:
     """A built-in sensor preset by name."""

@@ -1051,13 +1051,13 @@ impl PyScenario {
 
     /// `roadsight compare`: the methods side by side on the scenario, written into `out`;
     /// returns the rows of `compare.csv` (as `compare --json`).
-    #[pyo3(signature = (out, *, seeds = 3, ga_seeds = None, methods = None, budget = None, population = None, generations = None, resume = false, progress = None))]
+    #[pyo3(signature = (out, *, seeds = None, ga_seeds = None, methods = None, budget = None, population = None, generations = None, resume = false, progress = None))]
     #[allow(clippy::too_many_arguments)]
     fn compare<'py>(
         &self,
         py: Python<'py>,
         out: PathBuf,
-        seeds: u64,
+        seeds: Option<u64>,
         ga_seeds: Option<u64>,
         methods: Option<Vec<String>>,
         budget: Option<usize>,
@@ -1070,8 +1070,8 @@ impl PyScenario {
             resume,
             population,
             generations,
-            seeds,
-            ga_seeds: ga_seeds.unwrap_or(seeds),
+            seeds: seeds.unwrap_or(jobs::compare::CompareOpts::SEEDS),
+            ga_seeds,
             methods: methods.unwrap_or_default(),
             budget,
         };

@@ -153,7 +153,7 @@ pub enum Command {
         /// ground-coverage scenario (AutoSCOOP: the ES against greedy and exact covers).
         scenario: PathBuf,
         /// Seeds per method and setting (1 ..= K).
-        #[arg(long, default_value_t = 3)]
+        #[arg(long, default_value_t = roadsight::jobs::compare::CompareOpts::SEEDS)]
         seeds: u64,
         /// Seeds per GA setting (or for the ES) when they should differ from `--seeds`: the
         /// paper ran each of its 16 settings once, `--ga-seeds 1 --seeds 10` does the same and

@@ -210,7 +210,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 population,
                 generations,
                 seeds,
-                ga_seeds: ga_seeds.unwrap_or(seeds),
+                ga_seeds,
                 methods,
                 budget,
             };

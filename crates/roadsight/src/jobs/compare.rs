@@ -34,7 +34,7 @@ fn compare_ground(
     mut journal: Journal,
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
-    let (seeds, ga_seeds) = (opts.seeds, opts.ga_seeds);
+    let (seeds, ga_seeds) = (opts.seeds, opts.ga_seeds());
     let es = opts.es(sc)?;
     let model = sc
         .sensors
@@ -337,22 +337,62 @@ impl Written<'_> {
     }
 }
 
-/// What `roadsight compare` runs.
+/// What `roadsight compare` runs: the CLI's flags and Python's keywords, with their defaults
+/// (`CompareOpts::default()`), readable from a table of those names (unknown keys refused).
+#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct CompareOpts {
     /// Overrides the GA's population (the ES's mu).
     pub population: Option<usize>,
     /// Overrides the GA's generations (the ES's epochs per sensor).
     pub generations: Option<usize>,
-    /// Seeds of greedy and exact.
+    /// Seeds of greedy and exact ([`CompareOpts::SEEDS`]).
     pub seeds: u64,
-    /// Seeds per GA setting, or of the ES.
-    pub ga_seeds: u64,
+    /// Seeds per GA setting, or of the ES, when they differ from `seeds`.
+    pub ga_seeds: Option<u64>,
     /// The methods to run (`--methods`); none named: all.
     pub methods: Vec<String>,
     /// Poses greedy and exact may walk per run, instead of the GA's mean (`--budget`).
     pub budget: Option<usize>,
     /// Take the runs an interrupted comparison recorded in the output folder.
     pub resume: bool,
+}
+
+impl Default for CompareOpts {
+    fn default() -> CompareOpts {
+        CompareOpts {
+            population: None,
+            generations: None,
+            seeds: CompareOpts::SEEDS,
+            ga_seeds: None,
+            methods: Vec::new(),
+            budget: None,
+            resume: false,
+        }
+    }
+}
+
+impl CompareOpts {
+    /// Seeds per method and setting when none are given.
+    pub const SEEDS: u64 = 3;
+
+    /// The seeds per GA setting, or of the ES: `ga_seeds`, else `seeds`.
+    pub fn ga_seeds(&self) -> u64 {
+        self.ga_seeds.unwrap_or(self.seeds)
+    }
+
+    /// Checks the options.
+    ///
+    /// # Errors
+    /// [`Error::Input`] for no seeds.
+    pub fn validate(&self) -> Result<()> {
+        if self.seeds == 0 || self.ga_seeds() == 0 {
+            return Err(Error::Input(
+                "--seeds and --ga-seeds must be at least 1".into(),
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// The flags of a comparison that change its runs' results, as its journal records them.
@@ -374,7 +414,7 @@ impl CompareOpts {
             population: self.population,
             generations: self.generations,
             seeds: self.seeds,
-            ga_seeds: self.ga_seeds,
+            ga_seeds: self.ga_seeds(),
             methods: self.methods.clone(),
             budget: self.budget,
         };
@@ -660,12 +700,8 @@ struct CoverBound {
 /// be written.
 pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> Result<Output> {
     let limit = ctx.limit_bytes;
-    let (seeds, ga_seeds) = (opts.seeds, opts.ga_seeds);
-    if seeds == 0 || ga_seeds == 0 {
-        return Err(Error::Input(
-            "--seeds and --ga-seeds must be at least 1".into(),
-        ));
-    }
+    opts.validate()?;
+    let (seeds, ga_seeds) = (opts.seeds, opts.ga_seeds());
     // The flags, and the journal to resume, are checked before the map is read.
     let picked = opts.pick(if is_ground(sc) { "es" } else { "ga" })?;
     let journal = opts.journal(sc, out, ctx)?;

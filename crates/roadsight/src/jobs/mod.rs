@@ -223,6 +223,23 @@ impl<'a> Stage<'a> {
 }
 
 /// A finished job: its summary and typed result.
+/// A job's options from a table of their names (a front end's keywords, a city plan's
+/// table), the rest their defaults, then checked by `validate`.
+///
+/// # Errors
+/// [`crate::Error::InvalidField`] naming `what` for an unknown key (with the known ones) or a
+/// value of the wrong type; `validate`'s errors.
+pub fn options<T: serde::de::DeserializeOwned>(
+    what: &str,
+    table: toml::Table,
+    validate: impl FnOnce(&T) -> crate::Result<()>,
+) -> crate::Result<T> {
+    let opts = T::deserialize(toml::Value::Table(table))
+        .map_err(|e| crate::Error::field(what, format!("{}", e.to_string().trim_end())))?;
+    validate(&opts)?;
+    Ok(opts)
+}
+
 pub(crate) fn done(summary: &str, result: Outcome) -> crate::Result<Output> {
     Ok(Output::Done {
         summary: summary.to_string(),

@@ -132,8 +132,10 @@ pub fn metric_value(metric: Metric, v: usize) -> f64 {
     }
 }
 
-/// `roadsight traffic`'s settings.
-#[derive(Debug, Clone, PartialEq)]
+/// `roadsight traffic`'s settings (`TrafficOpts::default()`: the command line's defaults),
+/// readable from a table of these names (unknown keys refused).
+#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct TrafficOpts {
     /// Seconds of traffic to simulate.
     pub duration_s: f64,

@@ -19,7 +19,7 @@ use rayon::prelude::*;
 
 use super::ga::{GaResult, Generation, Problem};
 use super::pose_cmaes::pose_of;
-use super::solver::{Overrides, PoseSolver, Solved, State, at_least, state_of, to_state};
+use super::solver::{Overrides, PoseSolver, Solved, State, state_of, to_state};
 use crate::Result;
 use crate::objective::Scratch;
 
@@ -68,12 +68,8 @@ impl RandomSearch {
     /// # Errors
     /// [`crate::Error::Input`] for a budget of 0.
     pub fn with(mut self, o: &Overrides) -> Result<RandomSearch> {
-        if let Some(s) = o.seed {
-            self.seed = s;
-        }
-        if let Some(n) = o.evaluations {
-            self.evaluations = at_least("evaluations", n, 1)?;
-        }
+        self.seed = o.seed.unwrap_or(self.seed);
+        self.evaluations = o.checked_evaluations()?.unwrap_or(self.evaluations);
         Ok(self)
     }
 }

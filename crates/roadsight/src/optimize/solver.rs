@@ -34,6 +34,28 @@ pub struct Overrides {
     pub evaluations: Option<usize>,
 }
 
+impl Overrides {
+    /// `--population`, refused under 2.
+    ///
+    /// # Errors
+    /// [`Error::Input`] naming the flag.
+    pub fn checked_population(&self) -> Result<Option<usize>> {
+        self.population
+            .map(|n| at_least("population", n, 2))
+            .transpose()
+    }
+
+    /// `--evaluations`, refused at 0.
+    ///
+    /// # Errors
+    /// [`Error::Input`] naming the flag.
+    pub fn checked_evaluations(&self) -> Result<Option<usize>> {
+        self.evaluations
+            .map(|n| at_least("evaluations", n, 1))
+            .transpose()
+    }
+}
+
 /// How a solver's run ended.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Solved {
@@ -148,7 +170,7 @@ pub fn to_state<T: serde::Serialize>(value: &T) -> State {
 }
 
 /// The error of a population under 2 or a budget of 0 given on the command line.
-pub(crate) fn at_least(flag: &str, given: usize, min: usize) -> Result<usize> {
+fn at_least(flag: &str, given: usize, min: usize) -> Result<usize> {
     if given < min {
         return Err(Error::Input(format!("--{flag} must be at least {min}")));
     }
@@ -161,15 +183,9 @@ impl GaParams {
     /// # Errors
     /// [`Error::Input`] for a population under 2.
     pub fn with(mut self, o: &Overrides) -> Result<GaParams> {
-        if let Some(s) = o.seed {
-            self.seed = s;
-        }
-        if let Some(n) = o.population {
-            self.population = at_least("population", n, 2)?;
-        }
-        if let Some(n) = o.generations {
-            self.generations = n;
-        }
+        self.seed = o.seed.unwrap_or(self.seed);
+        self.population = o.checked_population()?.unwrap_or(self.population);
+        self.generations = o.generations.unwrap_or(self.generations);
         Ok(self)
     }
 }
@@ -237,15 +253,9 @@ impl PoseCmaes {
     /// # Errors
     /// [`Error::Input`] for a population under 2 or a budget of 0.
     pub fn with(mut self, o: &Overrides) -> Result<PoseCmaes> {
-        if let Some(s) = o.seed {
-            self.seed = s;
-        }
-        if let Some(n) = o.population {
-            self.population = Some(at_least("population", n, 2)?);
-        }
-        if let Some(n) = o.evaluations {
-            self.evaluations = at_least("evaluations", n, 1)?;
-        }
+        self.seed = o.seed.unwrap_or(self.seed);
+        self.population = o.checked_population()?.or(self.population);
+        self.evaluations = o.checked_evaluations()?.unwrap_or(self.evaluations);
         Ok(self)
     }
 }

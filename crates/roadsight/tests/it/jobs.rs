@@ -54,3 +54,45 @@ fn a_stopped_ga_hands_back_its_best_answer_so_far_and_a_finished_one_its_result(
     assert_eq!(serde_json::to_value(run).unwrap(), file);
     assert!(run.lo as f64 >= so_far.value);
 }
+
+#[test]
+fn job_options_read_from_a_table_refuse_unknown_keys_and_keep_the_defaults() {
+    use roadsight::jobs::compare::CompareOpts;
+    use roadsight::jobs::traffic::TrafficOpts;
+    let mut t = toml::Table::new();
+    t.insert("ga_seeds".into(), toml::Value::Integer(2));
+    let c: CompareOpts = roadsight::jobs::options("compare", t, CompareOpts::validate).unwrap();
+    assert_eq!((c.seeds, c.ga_seeds()), (CompareOpts::SEEDS, 2));
+    assert_eq!(
+        CompareOpts {
+            ga_seeds: None,
+            ..c.clone()
+        },
+        CompareOpts::default()
+    );
+    let mut t = toml::Table::new();
+    t.insert("sedes".into(), toml::Value::Integer(2));
+    let e = roadsight::jobs::options("compare", t, CompareOpts::validate)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("compare") && e.contains("sedes") && e.contains("seeds"),
+        "{e}"
+    );
+    let mut t = toml::Table::new();
+    t.insert("seeds".into(), toml::Value::Integer(0));
+    let e = roadsight::jobs::options("compare", t, CompareOpts::validate)
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("at least 1"), "{e}");
+    let mut t = toml::Table::new();
+    t.insert("duration_s".into(), toml::Value::String("long".into()));
+    let e = roadsight::jobs::options("traffic", t, TrafficOpts::validate)
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("traffic"), "{e}");
+    let t: TrafficOpts =
+        roadsight::jobs::options("traffic", toml::Table::new(), TrafficOpts::validate).unwrap();
+    assert_eq!(t, TrafficOpts::default());
+}
