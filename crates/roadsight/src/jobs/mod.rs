@@ -235,7 +235,7 @@ pub fn options<T: serde::de::DeserializeOwned>(
     validate: impl FnOnce(&T) -> crate::Result<()>,
 ) -> crate::Result<T> {
     let opts = T::deserialize(toml::Value::Table(table))
-        .map_err(|e| crate::Error::field(what, format!("{}", e.to_string().trim_end())))?;
+        .map_err(|e| crate::Error::field(what, e.to_string().trim_end().to_string()))?;
     validate(&opts)?;
     Ok(opts)
 }
