@@ -27,6 +27,8 @@ use crate::traffic::{Class, RoadBox};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[cfg_attr(feature = "cli", value(rename_all = "snake_case"))]
+#[derive(serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Layout {
     /// KITTI's `velodyne/*.bin`, `label_2/*.txt`, `calib/*.txt`, and `labels/*.label`.
     Kitti,

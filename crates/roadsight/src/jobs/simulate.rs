@@ -51,8 +51,10 @@ use crate::traffic::Frame;
 use crate::traffic::seen::{self, SeenBuffers};
 use crate::{Error, Result};
 
-/// What `simulate` scans.
-#[derive(Debug, Clone)]
+/// What `simulate` scans (`SimulateOpts::default()`: every frame, KITTI, no noise), readable
+/// from a table of these names (unknown keys refused).
+#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct SimulateOpts {
     /// The frames, by number: from the first to before the second (Python's and Rust's
     /// ranges); `None`: all.
@@ -72,7 +74,38 @@ pub struct SimulateOpts {
     pub resume: bool,
 }
 
+impl Default for SimulateOpts {
+    fn default() -> SimulateOpts {
+        SimulateOpts {
+            frames: None,
+            every: 1,
+            layout: Layout::Kitti,
+            noise_seed: None,
+            map_points: false,
+            resume: false,
+        }
+    }
+}
+
 impl SimulateOpts {
+    /// Checks the options.
+    ///
+    /// # Errors
+    /// [`Error::Input`] for `every` 0 or an empty frame range.
+    pub fn validate(&self) -> Result<()> {
+        if self.every == 0 {
+            return Err(Error::Input("--every must be at least 1".into()));
+        }
+        if let Some((a, b)) = self.frames
+            && b <= a
+        {
+            return Err(Error::Input(format!(
+                "--frames {a}..{b} is empty: give the first frame, then one past the last (0..10)"
+            )));
+        }
+        Ok(())
+    }
+
     /// The command line that continues a simulation of `scenario` into `out` with these options.
     fn resume_command(&self, scenario: &Path, out: &Path) -> String {
         let mut c = format!(
@@ -275,9 +308,7 @@ impl SimulateRun {
 /// or a file that cannot be written.
 pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -> Result<Output> {
     let started = Instant::now();
-    if opts.every == 0 {
-        return Err(Error::Input("--every must be at least 1".into()));
-    }
+    opts.validate()?;
     let (cloud, space) = sc
         .load_space(rayon::current_num_threads(), ctx.limit_bytes)
         .map_err(|e| e.context(format!("scenario {}", sc.path.display())))?;

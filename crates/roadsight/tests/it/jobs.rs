@@ -95,4 +95,21 @@ fn job_options_read_from_a_table_refuse_unknown_keys_and_keep_the_defaults() {
     let t: TrafficOpts =
         roadsight::jobs::options("traffic", toml::Table::new(), TrafficOpts::validate).unwrap();
     assert_eq!(t, TrafficOpts::default());
+    use roadsight::jobs::simulate::{Layout, SimulateOpts};
+    let t: toml::Table = toml::from_str("layout = \"pcd\"\nframes = [0, 3]").unwrap();
+    let s: SimulateOpts = roadsight::jobs::options("simulate", t, SimulateOpts::validate).unwrap();
+    assert_eq!(
+        (s.layout, s.frames, s.every),
+        (Layout::Pcd, Some((0, 3)), 1)
+    );
+    let t: toml::Table = toml::from_str("layout = \"las\"").unwrap();
+    let e = roadsight::jobs::options("simulate", t, SimulateOpts::validate)
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("kitti"), "{e}");
+    let t: toml::Table = toml::from_str("frames = [3, 3]").unwrap();
+    let e = roadsight::jobs::options("simulate", t, SimulateOpts::validate)
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("empty"), "{e}");
 }
