@@ -739,17 +739,11 @@ fn geojson(sites: &[SiteRun], counts: &[usize]) -> String {
     let mut c = crate::results::features::Collection::new(None);
     for (s, &k) in sites.iter().zip(counts) {
         for (r, x) in s.sensors[..k].iter().enumerate() {
-            let p = &x.pose;
             let sensor = crate::results::features::CitySensor {
                 site: s.junction.id.clone(),
                 rank: r + 1,
                 model: x.model.clone(),
-                x: p.x,
-                y: p.y,
-                z: p.z,
-                roll_deg: p.roll_deg,
-                pitch_deg: p.pitch_deg,
-                yaw_deg: p.yaw_deg,
+                pose: x.pose,
                 gain: x.gain,
             };
             c.point(x.lon_lat, &sensor);

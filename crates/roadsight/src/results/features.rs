@@ -132,18 +132,9 @@ pub enum SensorFeature {
         label: String,
         /// Its model.
         model: String,
-        /// Its pose: x, m.
-        x: f64,
-        /// y, m.
-        y: f64,
-        /// z, m.
-        z: f64,
-        /// Roll, degrees.
-        roll_deg: f64,
-        /// Pitch, degrees.
-        pitch_deg: f64,
-        /// Yaw, degrees.
-        yaw_deg: f64,
+        /// Its pose (x, y, z in metres; roll, pitch, yaw in degrees), in the site frame.
+        #[serde(flatten)]
+        pose: Pose,
         /// What it sees alone.
         alone: f64,
         /// What it adds to the others.
@@ -183,12 +174,7 @@ impl SensorFeature {
         SensorFeature::Sensor {
             label: label.into(),
             model: model.into(),
-            x: p.x,
-            y: p.y,
-            z: p.z,
-            roll_deg: p.roll_deg,
-            pitch_deg: p.pitch_deg,
-            yaw_deg: p.yaw_deg,
+            pose: *p,
             alone,
             gain,
             mast,
@@ -220,18 +206,9 @@ pub struct CitySensor {
     pub rank: usize,
     /// Its model.
     pub model: String,
-    /// Its pose in the site's frame: x, m.
-    pub x: f64,
-    /// y, m.
-    pub y: f64,
-    /// z, m.
-    pub z: f64,
-    /// Roll, degrees.
-    pub roll_deg: f64,
-    /// Pitch, degrees.
-    pub pitch_deg: f64,
-    /// Yaw, degrees.
-    pub yaw_deg: f64,
+    /// Its pose in the site's frame (metres, degrees).
+    #[serde(flatten)]
+    pub pose: Pose,
     /// The LO it adds to those ranked before it.
     pub gain: usize,
 }
