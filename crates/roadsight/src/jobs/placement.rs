@@ -263,7 +263,12 @@ pub fn place_lo(
             }
         },
     )?;
-    let (plan, refined) = (&solved.plan, &solved.refined);
+    let placement::lo::Solved {
+        plan,
+        refined,
+        unique,
+        sizes,
+    } = solved;
     let mut sensors: Vec<LoSensor> = fixed
         .iter()
         .map(|(_, s, q)| LoSensor {
@@ -307,10 +312,10 @@ pub fn place_lo(
         alone: r.alone,
         gain: r.gain,
         robust: robustness(&sets_of),
-        walked: [solved.unique, refined.walked],
-        race: solved.refined.race.clone(),
-        sizes: solved.sizes,
-        plan: solved.plan.clone(),
+        walked: [unique, refined.walked],
+        race: refined.race,
+        sizes,
+        plan,
         seconds: started.elapsed().as_secs_f64(),
     })
 }
