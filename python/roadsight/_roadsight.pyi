@@ -22,6 +22,8 @@ _Traversal = Literal["exact", "bresenham"]
 _Method = str
 
 METHODS: List[str]
+# A city plan's defaults (roadsight.city.DEFAULTS), from the library's CityOpts.
+CITY_DEFAULTS: Dict[str, Any]
 #: Called as a run goes with the step (generation, epoch, run), the best value so far and the
 #: poses walked so far; returning ``False`` stops the run.
 _ProgressCallback = Callable[[int, Optional[float], Optional[int]], Optional[bool]]

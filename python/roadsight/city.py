@@ -17,6 +17,9 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Union
 from . import _roadsight
 from ._errors import BadInput, Error
 
+#: The defaults of :func:`plan`'s settings, read from the library (the command line's too).
+DEFAULTS: Dict[str, Any] = dict(_roadsight.CITY_DEFAULTS)
+
 _Path = Union[str, "PathLike[str]"]
 _BBox = Union[str, Sequence[float]]
 
@@ -57,16 +60,16 @@ def plan(
     *,
     bbox: Optional[_BBox] = None,
     polygon: Optional[_Path] = None,
-    sensors_per_site: int = 2,
+    sensors_per_site: Optional[int] = None,
     budget: Optional[int] = None,
     budget_price: Optional[float] = None,
     price: Optional[float] = None,
-    method: str = "greedy",
-    radius: float = 30.0,
-    site_radius: float = 60.0,
-    spacing: float = 0.2,
-    voxel: float = 0.4,
-    model: str = "pandar40p",
+    method: Optional[str] = None,
+    radius: Optional[float] = None,
+    site_radius: Optional[float] = None,
+    spacing: Optional[float] = None,
+    voxel: Optional[float] = None,
+    model: Optional[str] = None,
     resume: bool = False,
     engine: str = "local",
     progress: Optional[Callable[[int, Optional[float], Optional[int]], Any]] = None,
@@ -74,7 +77,8 @@ def plan(
     """``roadsight city plan``: ``city.json``'s keys. ``engine="local"`` runs the sites in
     parallel over this machine's cores (the command line's job); ``engine="ray"`` runs one Ray
     task per site and merges them the same way. ``progress(sites_done, None, None)`` is called
-    as sites finish."""
+    as sites finish. A setting left out (``None``) takes the command line's default, as
+    ``DEFAULTS`` lists them (``sensors_per_site`` 2, ``method`` "greedy", ``radius`` 30 m, ...)."""
     settings: Dict[str, Any] = dict(
         bbox=bbox,
         polygon=polygon,

@@ -1174,9 +1174,9 @@ fn city_opts<'py>(
         price,
     )
     .py()?;
-    let method = match get::<String>(d, "method", "a method's name")?.as_deref() {
-        None => MethodName::GREEDY,
-        Some(m) => match parse_method(m)? {
+    let mut o = jobs::city::CityOpts::new(osm, area);
+    if let Some(m) = get::<String>(d, "method", "a method's name")? {
+        o.method = match parse_method(&m)? {
             MethodName::AUTO | MethodName::ES => {
                 return Err(bad(format!(
                     "method: \"{m}\" does not place a city's sites; use \"greedy\", \"exact\" or a pose solver ({})",
@@ -1184,24 +1184,30 @@ fn city_opts<'py>(
                 )));
             }
             known => known,
-        },
-    };
+        };
+    }
     let metres = "a number of metres";
-    Ok(jobs::city::CityOpts {
-        osm,
-        area,
-        radius_m: get(d, "radius", metres)?.unwrap_or(30.0),
-        site_radius_m: get(d, "site_radius", metres)?.unwrap_or(60.0),
-        spacing_m: get(d, "spacing", metres)?.unwrap_or(0.2),
-        voxel_m: get(d, "voxel", metres)?.unwrap_or(0.4),
-        model: get(d, "model", "a preset's name")?.unwrap_or_else(|| "pandar40p".into()),
-        sensors_per_site: get(d, "sensors_per_site", "a whole number")?.unwrap_or(2),
-        budget,
-        price,
-        method,
-        resume: get(d, "resume", "True or False")?.unwrap_or(false),
-        shard: None,
-    })
+    // A keyword left out (or None) keeps the library's default (`CityOpts::new`).
+    let set = |to: &mut f64, key: &str| -> PyResult<()> {
+        if let Some(v) = get(d, key, metres)? {
+            *to = v;
+        }
+        Ok(())
+    };
+    set(&mut o.radius_m, "radius")?;
+    set(&mut o.site_radius_m, "site_radius")?;
+    set(&mut o.spacing_m, "spacing")?;
+    set(&mut o.voxel_m, "voxel")?;
+    if let Some(m) = get(d, "model", "a preset's name")? {
+        o.model = m;
+    }
+    if let Some(n) = get(d, "sensors_per_site", "a whole number")? {
+        o.sensors_per_site = n;
+    }
+    o.budget = budget;
+    o.price = price;
+    o.resume = get(d, "resume", "True or False")?.unwrap_or(false);
+    Ok(o)
 }
 
 /// `roadsight city plan` on this machine (`roadsight.city.plan(engine="local")`): city.json's
@@ -1349,5 +1355,16 @@ fn _roadsight(m: &Bound<'_, PyModule>) -> PyResult<()> {
     // Every method's name, from the library's registry (`optimize(method=...)`).
     let methods: Vec<&str> = MethodName::all().iter().map(|m| m.name()).collect();
     m.add("METHODS", methods)?;
+    // A city plan's defaults, from the library's `CityOpts` (`roadsight.city.DEFAULTS`).
+    let city = PyDict::new(m.py());
+    use jobs::city::CityOpts;
+    city.set_item("sensors_per_site", CityOpts::SENSORS_PER_SITE)?;
+    city.set_item("method", CityOpts::METHOD.name())?;
+    city.set_item("radius", CityOpts::RADIUS_M)?;
+    city.set_item("site_radius", CityOpts::SITE_RADIUS_M)?;
+    city.set_item("spacing", CityOpts::SPACING_M)?;
+    city.set_item("voxel", CityOpts::VOXEL_M)?;
+    city.set_item("model", CityOpts::MODEL)?;
+    m.add("CITY_DEFAULTS", city)?;
     Ok(())
 }

@@ -27,6 +27,22 @@ def test_junctions():
         roadsight.city.junctions(OSM)
 
 
+def test_the_defaults_are_the_command_lines(cli):
+    # One source: the library's CityOpts gives both the flags' defaults and DEFAULTS.
+    text = subprocess.run([cli, "city", "plan", "--help"], check=True, capture_output=True, text=True).stdout
+    shown = {}
+    flag = None
+    for line in text.splitlines():
+        line = line.strip()
+        if line.startswith("--"):
+            flag = line.split()[0][2:].replace("-", "_")
+        if flag and "[default: " in line:
+            shown[flag] = line.split("[default: ", 1)[1].split("]", 1)[0]
+    assert set(roadsight.city.DEFAULTS) <= set(shown), shown
+    for key, value in roadsight.city.DEFAULTS.items():
+        assert str(value) == shown[key] or float(value) == float(shown[key]), (key, value, shown[key])
+
+
 def test_the_local_engine_equals_the_command_line(tmp_path, cli):
     subprocess.run(
         [cli, "city", "plan", str(OSM), "--bbox", ",".join(map(str, BBOX)), "--site-radius", "30", "--budget", "5", "--out", str(tmp_path / "cli")],

@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
+use roadsight::jobs::city::CityOpts;
 use roadsight::jobs::simulate::Layout;
 use roadsight::jobs::site::OsmSite;
 use roadsight::objective::Metric;
@@ -398,7 +399,7 @@ pub enum CityAction {
         #[arg(long)]
         out: PathBuf,
         /// Sensors each site may get at most.
-        #[arg(long, default_value_t = 2)]
+        #[arg(long, default_value_t = CityOpts::SENSORS_PER_SITE)]
         sensors_per_site: usize,
         /// Sensors in all, shared by marginal gain (default: every site its --sensors-per-site).
         #[arg(long)]
@@ -411,22 +412,22 @@ pub enum CityAction {
         price: Option<f64>,
         /// How each site is placed: on its poles (greedy, exact), or over its square by a pose
         /// solver (ga, cmaes, ...).
-        #[arg(long, value_enum, default_value = "greedy")]
+        #[arg(long, value_enum, default_value_t = CityOpts::METHOD)]
         method: MethodName,
         /// Signals closer than this are one junction, metres.
-        #[arg(long, default_value_t = 30.0)]
+        #[arg(long, default_value_t = CityOpts::RADIUS_M)]
         radius: f64,
         /// Half the side of each site's square, metres.
-        #[arg(long, default_value_t = 60.0)]
+        #[arg(long, default_value_t = CityOpts::SITE_RADIUS_M)]
         site_radius: f64,
         /// Point spacing of the sites' surfaces, metres.
-        #[arg(long, default_value_t = 0.2)]
+        #[arg(long, default_value_t = CityOpts::SPACING_M)]
         spacing: f64,
         /// The sites' voxel edge, metres.
-        #[arg(long, default_value_t = 0.4)]
+        #[arg(long, default_value_t = CityOpts::VOXEL_M)]
         voxel: f64,
         /// The sensor model placed (a preset).
-        #[arg(long, default_value = "pandar40p")]
+        #[arg(long, default_value = CityOpts::MODEL)]
         model: String,
         /// Keep the sites an earlier run of the same plan finished.
         #[arg(long)]

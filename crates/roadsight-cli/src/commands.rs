@@ -6,7 +6,7 @@ use std::io::Write;
 use anyhow::Result;
 use roadsight::jobs::optimize::{OptimizeOpts, Resume};
 use roadsight::jobs::{self, Ctx, Output, compare, site};
-use roadsight::scenario::{MethodName, Scenario};
+use roadsight::scenario::Scenario;
 
 use crate::args::{CityAction, Cli, Command, GenerateSite, SiteSource};
 use crate::observe::Bars;
@@ -173,8 +173,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 },
             };
             // Ctrl-C stops the runs that checkpoint after their generation; it ends the others.
-            let m = opts.method.unwrap_or(sc.plan.method);
-            if m.is_pose_search() || m == MethodName::ES {
+            if opts.method.unwrap_or(sc.plan.method).kind().checkpoints() {
                 bars.catch_interrupts();
             }
             jobs::optimize::run(&sc, &out, &opts, ctx)?

@@ -35,21 +35,58 @@ pub enum ObjectiveKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct MethodName(&'static str);
 
-/// The methods that are not pose solvers, with what they are.
-const OTHER_METHODS: &[(&str, &str)] = &[
+/// What a method is, for the driver that runs it: [`jobs::optimize`](crate::jobs::optimize)
+/// runs each kind by its driver, and whether it fits an objective or checkpoints is read here.
+#[derive(Debug, Clone, Copy)]
+pub enum MethodKind {
+    /// A pose solver of the registry, run by the sequential driver one searched sensor after
+    /// another (LO).
+    Pose(&'static registry::Entry),
+    /// AutoSCOOP's evolution strategy, one sensor at a time until the goal (ground coverage).
+    Es,
+    /// A selection over candidate poses with its optimality bound (either objective).
+    Candidates(crate::placement::Method),
+}
+
+impl MethodKind {
+    /// Whether it places sensors for the objective `kind`.
+    pub fn fits(self, kind: ObjectiveKind) -> bool {
+        match self {
+            MethodKind::Pose(_) => kind == ObjectiveKind::Lo,
+            MethodKind::Es => kind == ObjectiveKind::GroundCoverage,
+            MethodKind::Candidates(_) => true,
+        }
+    }
+
+    /// Whether it runs for long and checkpoints (`--resume`, `--stop-after`, Ctrl-C); the
+    /// candidate methods run to their end (`exact` within its time limit).
+    pub fn checkpoints(self) -> bool {
+        !matches!(self, MethodKind::Candidates(_))
+    }
+}
+
+/// The methods that are not pose solvers: their name, what they are, and their kind.
+const OTHER_METHODS: &[(&str, &str, MethodKind)] = &[
     (
         "es",
         "AutoSCOOP's evolution strategy, one sensor at a time until the goal (ground coverage)",
+        MethodKind::Es,
     ),
     (
         "greedy",
         "lazy greedy and swap search over candidates, with an optimality bound",
+        MethodKind::Candidates(crate::placement::Method::Greedy),
     ),
     (
         "exact",
         "the MILP over candidates, warm-started from greedy",
+        MethodKind::Candidates(crate::placement::Method::Exact),
     ),
-    ("auto", "`exact` when the model is small, else `greedy`"),
+    (
+        "auto",
+        "`exact` when the model is small, else `greedy`",
+        MethodKind::Candidates(crate::placement::Method::Auto),
+    ),
 ];
 
 impl MethodName {
@@ -78,7 +115,7 @@ impl MethodName {
             registry::SOLVERS
                 .iter()
                 .map(|e| MethodName(e.name))
-                .chain(OTHER_METHODS.iter().map(|(n, _)| MethodName(n)))
+                .chain(OTHER_METHODS.iter().map(|(n, _, _)| MethodName(n)))
                 .collect()
         })
     }
@@ -94,14 +131,27 @@ impl MethodName {
             Some(e) => e.about,
             None => OTHER_METHODS
                 .iter()
-                .find(|(n, _)| *n == self.0)
-                .map_or("", |(_, a)| a),
+                .find(|(n, _, _)| *n == self.0)
+                .map_or("", |(_, a, _)| a),
+        }
+    }
+
+    /// What it is, for the driver that runs it.
+    pub fn kind(self) -> MethodKind {
+        match registry::find(self.0) {
+            Some(e) => MethodKind::Pose(e),
+            None => OTHER_METHODS
+                .iter()
+                .find(|(n, _, _)| *n == self.0)
+                .map(|(_, _, k)| *k)
+                // A `MethodName` is only made from the two lists.
+                .unwrap_or(MethodKind::Candidates(crate::placement::Method::Auto)),
         }
     }
 
     /// Whether it is a pose solver (places searched sensors one after another, for LO).
     pub fn is_pose_search(self) -> bool {
-        registry::find(self.0).is_some()
+        matches!(self.kind(), MethodKind::Pose(_))
     }
 
     /// The names of every method, quoted and joined, for messages.

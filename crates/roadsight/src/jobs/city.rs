@@ -71,6 +71,43 @@ pub struct CityOpts {
     pub shard: Option<(usize, usize)>,
 }
 
+impl CityOpts {
+    /// The default `radius_m`: signals closer than 30 m are one junction.
+    pub const RADIUS_M: f64 = 30.0;
+    /// The default `site_radius_m`: a site is a 120 m square.
+    pub const SITE_RADIUS_M: f64 = 60.0;
+    /// The default `spacing_m` of the sites' surfaces.
+    pub const SPACING_M: f64 = 0.2;
+    /// The default `voxel_m` of the sites' spaces.
+    pub const VOXEL_M: f64 = 0.4;
+    /// The default sensor model.
+    pub const MODEL: &'static str = "pandar40p";
+    /// The default `sensors_per_site`.
+    pub const SENSORS_PER_SITE: usize = 2;
+    /// The default method: greedy on each site's poles.
+    pub const METHOD: MethodName = MethodName::GREEDY;
+
+    /// A plan of `osm` over `area` with the defaults above (no budget, no price, no resume, no
+    /// shard): what the command line and Python start from.
+    pub fn new(osm: PathBuf, area: Area) -> CityOpts {
+        CityOpts {
+            osm,
+            area,
+            radius_m: CityOpts::RADIUS_M,
+            site_radius_m: CityOpts::SITE_RADIUS_M,
+            spacing_m: CityOpts::SPACING_M,
+            voxel_m: CityOpts::VOXEL_M,
+            model: CityOpts::MODEL.into(),
+            sensors_per_site: CityOpts::SENSORS_PER_SITE,
+            budget: None,
+            price: None,
+            method: CityOpts::METHOD,
+            resume: false,
+            shard: None,
+        }
+    }
+}
+
 /// `DIR/city-plan.json`: the settings and the junctions of a plan.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -176,9 +213,12 @@ fn check(opts: &CityOpts) -> Result<()> {
     if opts.sensors_per_site == 0 {
         return Err(Error::Input("--sensors-per-site must be at least 1".into()));
     }
-    if !(opts.method.is_pose_search()
-        || matches!(opts.method, MethodName::GREEDY | MethodName::EXACT))
-    {
+    use crate::placement::Method;
+    use crate::plan::MethodKind;
+    if !matches!(
+        opts.method.kind(),
+        MethodKind::Pose(_) | MethodKind::Candidates(Method::Greedy | Method::Exact)
+    ) {
         return Err(Error::Input(format!(
             "--method: a city plan places each site with greedy, exact (on its poles), or one of {} (over its space)",
             crate::optimize::registry::names().join(", ")

@@ -12,7 +12,8 @@ use crate::optimize::registry;
 use crate::optimize::search::COMPONENTS;
 use crate::optimize::sequential::{self, Checkpoint, Placed, Placement};
 use crate::optimize::solver::{Overrides, PoseSolver};
-use crate::scenario::{MethodName, ObjectiveKind, Scenario};
+use crate::plan::MethodKind;
+use crate::scenario::{MethodName, Scenario};
 use crate::{Error, Result};
 use rayon::prelude::*;
 
@@ -25,8 +26,11 @@ use super::outputs::{
 use super::text::{Table, metric_title, pose_cells, thousands};
 use super::{Ctx, Output, Stage, done};
 
-/// What `optimize` runs with beyond the scenario: the command line's overrides.
-#[derive(Debug, Clone, Default, PartialEq)]
+/// What `optimize` runs with beyond the scenario: the command line's overrides and Python's
+/// keywords, readable from a table of the same names (`resume` and `stop_after` among them;
+/// unknown keys refused) and checked by [`OptimizeOpts::validate`] before every run.
+#[derive(Debug, Clone, Default, PartialEq, serde::Deserialize)]
+#[serde(from = "OptimizeTable")]
 pub struct OptimizeOpts {
     /// The method, instead of the scenario's (`[optimize] method`, else its objective's search).
     pub method: Option<MethodName>,
@@ -53,32 +57,32 @@ pub struct OptimizeOpts {
 /// Bad input (the scenario, a method that does not fit the objective, resuming a method that
 /// does not checkpoint), or a file that cannot be written.
 pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Result<Output> {
-    let ground = sc.plan.kind == ObjectiveKind::GroundCoverage;
-    let method = match opts.method {
-        Some(m) => m,
-        None => sc.plan.method,
-    };
-    let pose_search = registry::find(method.name());
-    let long = pose_search.is_some() || method == MethodName::ES;
-    if (opts.resume.resume || opts.resume.stop_after.is_some()) && !long {
+    opts.validate()?;
+    let kind = opts.method.unwrap_or(sc.plan.method).kind();
+    if (opts.resume.resume || opts.resume.stop_after.is_some()) && !kind.checkpoints() {
         return Err(Error::Input(format!(
             "--resume and --stop-after apply to the searches that run for long, {} and es; greedy, exact and auto run to their end (exact: within --time-limit)",
             registry::names().join(", ")
         )));
     }
-    if (pose_search.is_some() && ground) || (method == MethodName::ES && !ground) {
+    if !kind.fits(sc.plan.kind) {
         return Err(wrong_method(sc));
     }
     // Resumed, the flags not given again are the checkpoint's; those given must match it.
     let resumed;
-    let opts = if opts.resume.resume && long {
-        resumed = from_checkpoint(opts, method, out)?;
+    let opts = if opts.resume.resume {
+        resumed = from_checkpoint(opts, kind, out)?;
         &resumed
     } else {
         opts
     };
-    let placement = |m| {
-        super::placement::optimize(
+    match kind {
+        MethodKind::Pose(entry) => {
+            let solver = (entry.make)(sc.plan.optimize.as_ref(), &opts.overrides())?;
+            optimize(sc, out, solver.as_ref(), &opts.resume, ctx)
+        }
+        MethodKind::Es => optimize_es(sc, out, opts.seed, &opts.resume, ctx),
+        MethodKind::Candidates(m) => super::placement::optimize(
             sc,
             out,
             m,
@@ -86,21 +90,67 @@ pub fn run(sc: &Scenario, out: &Path, opts: &OptimizeOpts, ctx: &Ctx<'_>) -> Res
             opts.solver.as_deref(),
             opts.time_limit_s,
             ctx,
-        )
-    };
-    if let Some(entry) = pose_search {
-        let solver = (entry.make)(sc.plan.optimize.as_ref(), &opts.overrides())?;
-        return optimize(sc, out, solver.as_ref(), &opts.resume, ctx);
+        ),
     }
-    match method {
-        MethodName::ES => optimize_es(sc, out, opts.seed, &opts.resume, ctx),
-        MethodName::GREEDY => placement(crate::placement::Method::Greedy),
-        MethodName::EXACT => placement(crate::placement::Method::Exact),
-        _ => placement(crate::placement::Method::Auto),
+}
+
+/// [`OptimizeOpts`] as a table holds it: [`Resume`]'s two keys beside the others (serde's
+/// `flatten` cannot refuse unknown keys).
+#[derive(Default, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+struct OptimizeTable {
+    method: Option<MethodName>,
+    seed: Option<u64>,
+    population: Option<usize>,
+    generations: Option<usize>,
+    evaluations: Option<usize>,
+    solver: Option<String>,
+    time_limit_s: Option<f64>,
+    resume: bool,
+    stop_after: Option<usize>,
+}
+
+impl From<OptimizeTable> for OptimizeOpts {
+    fn from(t: OptimizeTable) -> OptimizeOpts {
+        OptimizeOpts {
+            method: t.method,
+            seed: t.seed,
+            population: t.population,
+            generations: t.generations,
+            evaluations: t.evaluations,
+            solver: t.solver,
+            time_limit_s: t.time_limit_s,
+            resume: Resume {
+                resume: t.resume,
+                stop_after: t.stop_after,
+            },
+        }
     }
 }
 
 impl OptimizeOpts {
+    /// Checks the options: a population of at least 2, evaluations of at least 1, a known MILP
+    /// solver, a positive time limit.
+    ///
+    /// # Errors
+    /// [`Error::Input`] or [`Error::InvalidField`] naming the flag.
+    pub fn validate(&self) -> Result<()> {
+        let o = self.overrides();
+        o.checked_population()?;
+        o.checked_evaluations()?;
+        if let Some(name) = &self.solver {
+            crate::placement::exact::MilpSolver::from_name(name)?;
+        }
+        if let Some(t) = self.time_limit_s
+            && !(t.is_finite() && t > 0.0)
+        {
+            return Err(Error::Input(
+                "--time-limit takes a positive number of seconds".into(),
+            ));
+        }
+        Ok(())
+    }
+
     /// The flags a pose solver takes.
     pub fn overrides(&self) -> Overrides {
         Overrides {
@@ -126,15 +176,15 @@ fn wrong_method(sc: &Scenario) -> Error {
 ///
 /// # Errors
 /// [`Error::Input`] naming the flag given with another value than the checkpoint's.
-fn from_checkpoint(opts: &OptimizeOpts, method: MethodName, out: &Path) -> Result<OptimizeOpts> {
+fn from_checkpoint(opts: &OptimizeOpts, kind: MethodKind, out: &Path) -> Result<OptimizeOpts> {
     let (_, _, head) = checkpoint_head(out)?;
-    let saved = match method {
-        MethodName::ES => head.parameters.get("es").cloned().unwrap_or_default(),
+    let saved = match kind {
+        MethodKind::Es => head.parameters.get("es").cloned().unwrap_or_default(),
         _ => head.parameters,
     };
-    let by = match registry::find(method.name()) {
-        Some(e) => (e.make)(None, &Overrides::default())?.label(),
-        None => "ES",
+    let by = match kind {
+        MethodKind::Pose(e) => (e.make)(None, &Overrides::default())?.label(),
+        _ => "ES",
     };
     // Each flag the checkpoint's parameters have (the GA has no `evaluations`, CMA-ES no
     // `generations`).
@@ -154,7 +204,7 @@ fn from_checkpoint(opts: &OptimizeOpts, method: MethodName, out: &Path) -> Resul
     };
     let mut o = opts.clone();
     o.seed = pick("seed", opts.seed)?;
-    if method != MethodName::ES {
+    if let MethodKind::Pose(_) = kind {
         o.population = size("population", opts.population)?;
         o.generations = size("generations", opts.generations)?;
         o.evaluations = size("evaluations", opts.evaluations)?;

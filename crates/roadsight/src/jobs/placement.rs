@@ -377,12 +377,8 @@ pub fn optimize(
     if let Some(name) = solver {
         p.solver = crate::placement::exact::MilpSolver::from_name(name)?;
     }
+    // Checked by `OptimizeOpts::validate`.
     if let Some(t) = time_limit_s {
-        if !(t.is_finite() && t > 0.0) {
-            return Err(Error::Input(
-                "--time-limit takes a positive number of seconds".into(),
-            ));
-        }
         p.time_limit_s = t;
     }
     p.memory_limit_bytes = limit;

@@ -12,6 +12,7 @@ use crate::Result;
 pub type Make = fn(Option<&toml::Table>, &Overrides) -> Result<Box<dyn PoseSolver>>;
 
 /// One method of the registry.
+#[derive(Debug)]
 pub struct Entry {
     /// Its name (`method = "NAME"`).
     pub name: &'static str,

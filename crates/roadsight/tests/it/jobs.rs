@@ -112,4 +112,35 @@ fn job_options_read_from_a_table_refuse_unknown_keys_and_keep_the_defaults() {
         .err()
         .unwrap();
     assert!(e.to_string().contains("empty"), "{e}");
+    use roadsight::jobs::optimize::{OptimizeOpts, Resume};
+    let t: toml::Table =
+        toml::from_str("method = \"cmaes\"\nevaluations = 40\nresume = true\nstop_after = 2")
+            .unwrap();
+    let o: OptimizeOpts = roadsight::jobs::options("optimize", t, OptimizeOpts::validate).unwrap();
+    assert_eq!(
+        o,
+        OptimizeOpts {
+            method: roadsight::scenario::MethodName::parse("cmaes"),
+            evaluations: Some(40),
+            resume: Resume {
+                resume: true,
+                stop_after: Some(2),
+            },
+            ..OptimizeOpts::default()
+        }
+    );
+    for (bad, says) in [
+        ("method = \"simplex\"", "unknown method `simplex`"),
+        ("populaton = 10", "population"),
+        ("population = 1", "at least 2"),
+        ("time_limit_s = -1.0", "positive number of seconds"),
+        ("solver = \"cplex\"", "microlp"),
+    ] {
+        let t: toml::Table = toml::from_str(bad).unwrap();
+        let e = roadsight::jobs::options("optimize", t, OptimizeOpts::validate)
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains(says), "{bad}: {e}");
+    }
 }
