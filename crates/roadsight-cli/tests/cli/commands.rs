@@ -171,11 +171,8 @@ fn generate_is_deterministic_and_demo_runs() {
         v["autoscoop"]
     );
     assert_eq!(v["helsinki"]["optimal"], true);
-    roadsight()
-        .arg("demo")
-        .assert()
-        .success()
-        .stdout(contains("VLS-128").and(contains("%LO")));
+    // The demo's table (without --json) is checked by .ci/run's step that runs the README's
+    // main command: one run of the demo here, not two (it is 90 s of CPU).
 }
 
 /// The top-level keys of `v` are properties of the committed schema `name`, and every
