@@ -5,17 +5,29 @@
 //! It minimises `f: R^n -> R`. Each generation samples `lambda` points `x = m + sigma B D z`,
 //! `z ~ N(0, I)`, ranks them, and updates:
 //!
-//! - the mean `m` by the weighted recombination of the `mu = lambda / 2` best, with the
-//!   tutorial's positive weights `ln(mu + 1/2) - ln i`, normalised;
+//! - the mean `m` by the weighted recombination of the `mu = lambda / 2` best;
 //! - the evolution paths `p_sigma` (conjugate, through `C^-1/2`) and `p_c` (with the `h_sigma`
 //!   stall of a long `p_sigma`);
 //! - the covariance `C` by the **rank-one** update (`c_1 p_c p_c^T`) and the **rank-mu**
-//!   update (`c_mu sum w_i y_i y_i^T`);
+//!   update (`c_mu sum w_i y_i y_i^T`) over all `lambda` points: **active CMA** (pycma's
+//!   default `CMA_active`), in which the worse half has negative weights, each scaled by
+//!   `n / |C^-1/2 y_i|^2` (the tutorial's `w°`), so that C shrinks along bad directions;
 //! - the step size `sigma` by cumulative step-size adaptation (CSA),
 //!   `sigma *= exp(c_sigma / d_sigma (|p_sigma| / E|N(0, I)| - 1))`.
 //!
-//! The learning rates are the tutorial's defaults (Table 1). `B` and `D` come from an
-//! eigendecomposition of `C` (cyclic Jacobi, deterministic) every
+//! The weights and rates are pycma 4.x's (`RecombinationWeights`, `CMAOptions`,
+//! `CMAAdaptSigmaCSA`): raw weights `ln((lambda + 1) / 2) - ln i` for `i = 1..lambda`, the
+//! positive ones normalised to sum 1, the negative ones scaled to sum `-(1 + c_1 / c_mu)` and
+//! limited by `(1 - c_1 - c_mu) / (n c_mu)` and `1 + 2 mu_eff^- / (mu_eff + 2)`;
+//! `c_1 = min(1, lambda / 6) 2 / ((n + 1.3)^2 + mu_eff)`,
+//! `c_mu = min(1 - c_1, 2 (1/4 + mu_eff + 1 / mu_eff - 2) / ((n + 2)^2 + mu_eff))`,
+//! `c_c = (4 + mu_eff / n) / (n + 4 + 2 mu_eff / n)`,
+//! `c_sigma = min(1/2, (mu_eff + 2) / (n + mu_eff + 3))`,
+//! `d_sigma = 1 + 2 max(0, k sqrt((mu_eff - 1) / (n + 1)) - 1) + c_sigma` with
+//! `k = max(1, 3 (1 - 2^(-n / 9)))`; the default population `4 + floor(3 ln n)`. pycma's
+//! mirrored sampling applies only below a population of 6 (one dimension) and is left out.
+//! `CmaesParams::active = false` gives the non-active update (negative weights zero).
+//! `B` and `D` come from an eigendecomposition of `C` (cyclic Jacobi, deterministic) every
 //! `lambda / ((c_1 + c_mu) n 10)` evaluations, as `purecma` does.
 //!
 //! **A run ends** at the first of: the target value (`ftarget`); the budget; `tolfun` (the
@@ -90,6 +102,10 @@ pub struct CmaesParams {
     /// Restarts at the best point so far instead (a local search that widens its population).
     #[serde(default)]
     pub restart_at_best: bool,
+    /// Active CMA: the worse half of each generation enters the covariance update with
+    /// negative weights (pycma's `CMA_active`, its default).
+    #[serde(default = "active_by_default")]
+    pub active: bool,
     /// The seed.
     pub seed: u64,
 }
@@ -106,9 +122,14 @@ impl Default for CmaesParams {
             tolx: 1e-11,
             restart_box: [0.0, 1.0],
             restart_at_best: false,
+            active: true,
             seed: 1,
         }
     }
+}
+
+fn active_by_default() -> bool {
+    true
 }
 
 /// The default population for `n` dimensions, `4 + floor(3 ln n)`.
@@ -121,6 +142,10 @@ pub fn default_population(n: usize) -> usize {
 pub struct Run {
     n: usize,
     lambda: usize,
+    /// The parents: the first `mu` ranks, those of positive weight.
+    mu: usize,
+    /// A weight per rank, `lambda` of them: positive (summing to 1) for the parents, zero or
+    /// negative for the rest (zero without active CMA).
     weights: Vec<f64>,
     mueff: f64,
     cc: f64,
@@ -149,24 +174,48 @@ pub struct Run {
 }
 
 impl Run {
-    /// A run from `x0` with step size `sigma0` and population `lambda`.
-    pub fn new(x0: Vec<f64>, sigma0: f64, lambda: usize) -> Run {
+    /// A run from `x0` with step size `sigma0` and population `lambda`, active (negative
+    /// weights for the worse half) or not; the learning rates and weights are pycma's (see the
+    /// module docs).
+    pub fn new(x0: Vec<f64>, sigma0: f64, lambda: usize, active: bool) -> Run {
         let n = x0.len();
         let nf = n as f64;
         let lambda = lambda.max(2);
+        let lf = lambda as f64;
         let mu = lambda / 2;
-        let raw: Vec<f64> = (0..mu)
-            .map(|i| (mu as f64 + 0.5).ln() - ((i + 1) as f64).ln())
+        // The raw weights ln((lambda + 1) / 2) - ln i, i = 1..lambda: positive for the better
+        // half (normalised to sum 1), zero or negative for the rest (normalised alike).
+        let raw: Vec<f64> = (1..=lambda)
+            .map(|i| ((lf + 1.0) / 2.0).ln() - (i as f64).ln())
             .collect();
-        let sum: f64 = raw.iter().sum();
-        let weights: Vec<f64> = raw.iter().map(|w| w / sum).collect();
-        let mueff = 1.0 / weights.iter().map(|w| w * w).sum::<f64>();
+        let spos: f64 = raw[..mu].iter().sum();
+        let mut weights: Vec<f64> = raw.iter().map(|w| w / spos).collect();
+        let mueff = 1.0 / weights[..mu].iter().map(|w| w * w).sum::<f64>();
         let cc = (4.0 + mueff / nf) / (nf + 4.0 + 2.0 * mueff / nf);
-        let cs = (mueff + 2.0) / (nf + mueff + 5.0);
-        let c1 = 2.0 / ((nf + 1.3).powi(2) + mueff);
-        let cmu = (1.0 - c1).min(2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nf + 2.0).powi(2) + mueff));
-        let damps = 1.0 + 2.0 * (((mueff - 1.0) / (nf + 1.0)).sqrt() - 1.0).max(0.0) + cs;
+        let cs = ((mueff + 2.0) / (nf + mueff + 3.0)).min(0.5);
+        let c1 = (lf / 6.0).min(1.0) * 2.0 / ((nf + 1.3).powi(2) + mueff);
+        let cmu =
+            (1.0 - c1).min(2.0 * (0.25 + mueff + 1.0 / mueff - 2.0) / ((nf + 2.0).powi(2) + mueff));
+        let damp_in = (3.0 * (1.0 - 0.5f64.powf(nf / 9.0))).max(1.0);
+        let damps = 1.0 + 2.0 * (damp_in * ((mueff - 1.0) / (nf + 1.0)).sqrt() - 1.0).max(0.0) + cs;
         let chin = nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf));
+        let neg = &mut weights[mu..];
+        let sneg: f64 = neg.iter().sum();
+        if active && sneg < 0.0 && cmu > 0.0 {
+            // pycma's `finalize_negative_weights`: the negative weights sum to -(1 + c1 / cmu)
+            // (no decay of C), limited so that C stays positive definite and by
+            // 1 + 2 mueff- / (mueff + 2).
+            let negs: Vec<f64> = neg.iter().copied().filter(|w| *w < 0.0).collect();
+            let mueff_neg =
+                negs.iter().sum::<f64>().powi(2) / negs.iter().map(|w| w * w).sum::<f64>();
+            let total = (1.0 + c1 / cmu)
+                .min((1.0 - c1 - cmu) / cmu / nf)
+                .min(1.0 + 2.0 * mueff_neg / (mueff + 2.0));
+            let factor = total / sneg.abs();
+            neg.iter_mut().for_each(|w| *w *= factor);
+        } else {
+            neg.iter_mut().for_each(|w| *w = 0.0);
+        }
         let mut eye = vec![0.0; n * n];
         for i in 0..n {
             eye[i * n + i] = 1.0;
@@ -174,6 +223,7 @@ impl Run {
         Run {
             n,
             lambda,
+            mu,
             weights,
             mueff,
             cc,
@@ -227,7 +277,7 @@ impl Run {
         self.bests.push(f[order[0]]);
         let old = self.mean.clone();
         let mut mean = vec![0.0; n];
-        for (w, &k) in self.weights.iter().zip(&order) {
+        for (w, &k) in self.weights[..self.mu].iter().zip(&order) {
             for i in 0..n {
                 mean[i] += w * xs[k][i];
             }
@@ -263,10 +313,27 @@ impl Run {
             .take(self.weights.len())
             .map(|&k| (0..n).map(|i| (xs[k][i] - old[i]) / self.sigma).collect())
             .collect();
+        // A negative weight is scaled by n / |C^-1/2 y|^2 (the tutorial's w°, pycma's sampler),
+        // which bounds what one bad point can take out of C.
+        let scaled: Vec<f64> = self
+            .weights
+            .iter()
+            .zip(&ys)
+            .map(|(&w, y)| {
+                if w >= 0.0 {
+                    return w;
+                }
+                let bt: Vec<f64> = (0..n)
+                    .map(|j| (0..n).map(|i| self.b[i * n + j] * y[i]).sum::<f64>() / self.d[j])
+                    .collect();
+                let norm2: f64 = bt.iter().map(|v| v * v).sum();
+                w * n as f64 / (norm2.sqrt() + 1e-9).powi(2)
+            })
+            .collect();
         for i in 0..n {
             for j in 0..=i {
                 let mut rank_mu = 0.0;
-                for (w, y) in self.weights.iter().zip(&ys) {
+                for (w, y) in scaled.iter().zip(&ys) {
                     rank_mu += w * y[i] * y[j];
                 }
                 let v = keep * self.c[i * n + j]
@@ -487,7 +554,7 @@ pub fn minimize(
     let lambda_def = params.population.unwrap_or_else(|| default_population(n));
     let mut st = start.unwrap_or_else(|| CmaesState {
         rng: Pcg64::seed_from_u64(params.seed),
-        run: Run::new(x0.to_vec(), params.sigma0, lambda_def),
+        run: Run::new(x0.to_vec(), params.sigma0, lambda_def, params.active),
         ended: Vec::new(),
         evaluations: 0,
         regime_evaluations: [0, 0],
@@ -599,12 +666,12 @@ fn restart(st: &mut CmaesState, params: &CmaesParams, n: usize, lambda_def: usiz
         let lambda = ((lambda_def as f64) * ratio.powf(u * u)).floor() as usize;
         let sigma = params.sigma0 * 10f64.powf(-2.0 * u);
         let x0 = draw(&mut st.rng);
-        st.run = Run::new(x0, sigma, lambda.max(lambda_def));
+        st.run = Run::new(x0, sigma, lambda.max(lambda_def), params.active);
         st.small = true;
     } else {
         st.large_lambda *= 2;
         let x0 = draw(&mut st.rng);
-        st.run = Run::new(x0, params.sigma0, st.large_lambda);
+        st.run = Run::new(x0, params.sigma0, st.large_lambda, params.active);
         st.small = false;
     }
 }
@@ -641,6 +708,15 @@ mod tests {
     /// Evaluations to reach 1e-8 from a uniform start in [-4, 4]^n, sigma0 2, over seeds 1-20:
     /// (how many reached it, the median count).
     fn to_target(f: fn(&[f64]) -> f64, n: usize, restarts: Restarts) -> (usize, usize) {
+        to_target_with(f, n, restarts, true)
+    }
+
+    fn to_target_with(
+        f: fn(&[f64]) -> f64,
+        n: usize,
+        restarts: Restarts,
+        active: bool,
+    ) -> (usize, usize) {
         let mut counts = Vec::new();
         for seed in 1..=20 {
             let mut rng = Pcg64::seed_from_u64(1000 + seed);
@@ -652,6 +728,7 @@ mod tests {
                 ftarget: Some(1e-8),
                 restart_box: [-4.0, 4.0],
                 seed,
+                active,
                 ..CmaesParams::default()
             };
             let r = match minimize(
@@ -676,8 +753,8 @@ mod tests {
 
     // pycma 4.6.0 on the same problems, seeds 1-20 (`tools/pycma_reference.py`, output in
     // BENCHMARKS.md): sphere 10-D 20/20, median 1,436 evaluations; Rosenbrock 10-D 18/20, median
-    // 5,486; Rastrigin 5-D with IPOP 20/20, median 18,272 (6,835 to 39,167). pycma adds active
-    // CMA (negative weights), which this implementation, the tutorial's, does not.
+    // 5,486; Rastrigin 5-D with IPOP 20/20, median 18,272 (6,835 to 39,167). With active CMA
+    // and pycma's rates this implementation takes 1,410, 5,350 (17/20) and 21,176 (BENCHMARKS.md).
 
     #[test]
     fn sphere_takes_the_evaluations_pycma_takes() {
@@ -694,9 +771,12 @@ mod tests {
         let (ok, median) = to_target(rosenbrock, 10, Restarts::None);
         assert!(ok >= 17, "{ok} of 20 reached 1e-8 (pycma 18)");
         assert!(
-            (4_663..=6_858).contains(&median),
+            (4_663..=6_309).contains(&median),
             "median {median} (pycma 5,486)"
         );
+        // Active CMA is what brings it there: without the negative weights it takes longer.
+        let (_, passive) = to_target_with(rosenbrock, 10, Restarts::None, false);
+        assert!(passive > median, "{passive} without active CMA, {median} with");
     }
 
     #[test]

@@ -788,6 +788,7 @@ impl Problem<'_> {
             tolx: 1e-6,
             restart_box: [0.0, 1.0],
             restart_at_best: false,
+            active: true,
             seed: p.seed.wrapping_add(placed.len() as u64),
         };
         let r = match cmaes::minimize(&x0, &params, None, f, |_| {}, |_| true) {

@@ -166,6 +166,7 @@ impl PoseCmaes {
             tolx: 1e-6,
             restart_box: [0.0, 1.0],
             restart_at_best: false,
+            active: true,
             seed,
         }
     }
