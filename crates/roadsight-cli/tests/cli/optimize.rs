@@ -716,10 +716,14 @@ fn an_unreachable_goal_is_said_with_the_reachable_maximum() {
 fn autoscoop_with_cmaes_as_its_inner_search_covers_the_target() {
     let dir = small_site();
     let s = es_scenario(dir.path());
-    let text = std::fs::read_to_string(&s).unwrap().replace(
-        "method = \"es\"\n",
-        "method = \"es\"\ninner_search = \"cmaes\"\ninner_evaluations = 80\n",
-    );
+    // A goal one camera does not reach (active CMA-ES puts the first on 91 % of the target).
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace(
+            "method = \"es\"\n",
+            "method = \"es\"\ninner_search = \"cmaes\"\ninner_evaluations = 80\n",
+        )
+        .replace("goal = 0.9\n", "goal = 0.97\n");
     std::fs::write(&s, text).unwrap();
     let out = dir.path().join("o");
     let run = |out: &Path| {
@@ -739,6 +743,11 @@ fn autoscoop_with_cmaes_as_its_inner_search_covers_the_target() {
         assert_eq!(e.as_u64(), Some(10), "{}", r["epochs"]);
     }
     // Seeded: the same run again gives the same result; stopped before a sensor, it resumes.
+    assert!(
+        r["sensors"].as_array().unwrap().len() >= 2,
+        "{} sensors: the resume below needs a run of two",
+        r["sensors"]
+    );
     assert_eq!(run(&dir.path().join("again")), r);
     let part = dir.path().join("part");
     roadsight()
