@@ -776,7 +776,10 @@ mod tests {
         );
         // Active CMA is what brings it there: without the negative weights it takes longer.
         let (_, passive) = to_target_with(rosenbrock, 10, Restarts::None, false);
-        assert!(passive > median, "{passive} without active CMA, {median} with");
+        assert!(
+            passive > median,
+            "{passive} without active CMA, {median} with"
+        );
     }
 
     #[test]

@@ -27,6 +27,7 @@ pub mod lo;
 pub mod params;
 pub mod refine;
 pub mod robust;
+pub mod screen;
 pub mod sets;
 
 use std::sync::atomic::{AtomicUsize, Ordering};

@@ -594,3 +594,75 @@ fn more_starts_than_a_proven_greedy_answer() {
     all.sort_unstable_by(|a, b| b.cmp(a));
     assert_eq!(values, all[..5].to_vec());
 }
+
+/// The coarse screen on the sample site (the points of `examples/intersection/site.laz`): half
+/// the azimuths rank 60 uniform poses beside the reference as the full beams do (BENCHMARKS.md,
+/// "The coarse screen": rho 0.999 over 300 poses), at about half the cost; coarser voxels rank
+/// them less well, but still in the same order by and large.
+#[test]
+fn a_coarse_screen_ranks_the_samples_poses_as_the_full_resolution_does() -> roadsight::Result<()> {
+    use roadsight::objective::{Beams, Evaluator, Metric};
+    use roadsight::placement::screen::{Side, agreement, coarse_model};
+    use roadsight::raycast::Traversal;
+    use roadsight::sensor::{Pose, preset};
+    let site = roadsight::synth::intersection(1);
+    let spec = |voxel_m| roadsight::grid::SpaceSpec {
+        min: [-80.0, -36.0, -1.0],
+        max: [80.0, 36.0, 9.0],
+        voxel_m,
+    };
+    let full_space = roadsight::grid::OccupancySpace::from_points(spec(0.4), &site.points)?;
+    let coarse_space = roadsight::grid::OccupancySpace::from_points(spec(0.8), &site.points)?;
+    let model = preset("pandar40p")?;
+    let [x, y, z] = roadsight::synth::BENCH_SENSOR;
+    let reference = Pose::at(x, y, z);
+    // 60 poses over the sidewalks and the road, 3 to 6 m up, tilted up to 10 degrees.
+    let poses: Vec<Pose> = (0..60)
+        .map(|i| {
+            let t = i as f64;
+            Pose {
+                roll_deg: 10.0 * (t * 0.37).sin(),
+                pitch_deg: 10.0 * (t * 0.53).cos(),
+                ..Pose::at(
+                    -60.0 + 2.0 * t,
+                    12.0 * (t * 0.71).sin(),
+                    3.0 + 3.0 * (t * 0.29).sin().abs(),
+                )
+            }
+        })
+        .collect();
+    let full_beams = Beams::new(&model);
+    let half = Beams::new(&coarse_model(&model, 2));
+    let full_eval = Evaluator::new(&full_space, Traversal::Exact, Metric::Lo);
+    let coarse_eval = Evaluator::new(&coarse_space, Traversal::Exact, Metric::Lo);
+    let full_fixed = full_eval.union_of(&[(&full_beams, reference)]);
+    let coarse_fixed = coarse_eval.union_of(&[(&full_beams, reference)]);
+    let full = Side {
+        eval: &full_eval,
+        fixed: &full_fixed,
+        beams: &full_beams,
+    };
+    let halved = agreement(
+        &full,
+        &Side {
+            eval: &full_eval,
+            fixed: &full_fixed,
+            beams: &half,
+        },
+        &poses,
+    );
+    assert_eq!(halved.poses, 60);
+    assert!(halved.rho.unwrap() > 0.98, "{halved:?}");
+    assert!(halved.top_kept >= 0.99, "{halved:?}");
+    let coarse = agreement(
+        &full,
+        &Side {
+            eval: &coarse_eval,
+            fixed: &coarse_fixed,
+            beams: &full_beams,
+        },
+        &poses,
+    );
+    assert!(coarse.rho.unwrap() > 0.8, "{coarse:?}");
+    Ok(())
+}
