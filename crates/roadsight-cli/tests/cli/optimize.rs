@@ -145,6 +145,38 @@ fn optimize_refuses_bad_settings() {
     assert!(!dir.path().join("o").join("result.json").exists());
 }
 
+#[test]
+fn a_search_that_meets_no_feasible_pose_is_refused_not_placed_outside_its_areas() {
+    // Mount areas no sample of the GA or CMA-ES lands in (random search draws inside the
+    // areas): they end on an infeasible pose, which must not be placed; the run exits 2 naming
+    // the entry, and a fresh run leaves no checkpoint.
+    let dir = ga_site();
+    let s = dir.path().join("scenario.toml");
+    let text = std::fs::read_to_string(&s).unwrap().replace(
+        "pitch_deg = [-10.0, 10.0] }",
+        "pitch_deg = [-10.0, 10.0], mount_areas = [[[10.0, 10.0], [10.01, 10.0], [10.01, 10.01], [10.0, 10.01]]] }",
+    );
+    std::fs::write(&s, text).unwrap();
+    for method in ["ga", "cmaes"] {
+        let out = dir.path().join(method);
+        let o = roadsight()
+            .args(["optimize", "--quiet", "--no-report", "--evaluations", "30"])
+            .args(["--method", method, "--out"])
+            .arg(&out)
+            .arg(&s)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{method}: {stderr}");
+        assert!(
+            stderr.contains("sensors[1].search") && stderr.contains("widen the mount areas"),
+            "{method}: {stderr}"
+        );
+        assert!(!out.join("checkpoint.json").exists(), "{method}");
+        assert!(!out.join("result.json").exists(), "{method}");
+    }
+}
+
 fn result_without_timing(dir: &Path) -> serde_json::Value {
     let mut r = result(dir);
     r["elapsed_s"] = serde_json::Value::Null;

@@ -390,8 +390,12 @@ fn place(
             }
         },
         |c: &Checkpoint| saver.save(c),
-    )?;
-    let placed = match outcome {
+    );
+    // Refused (a search that met no feasible pose): a fresh run leaves no checkpoint behind.
+    if outcome.is_err() && !resume.resume {
+        let _ = std::fs::remove_file(out.join(CHECKPOINT));
+    }
+    let placed = match outcome? {
         Placement::Done(placed) => placed,
         Placement::Stopped { so_far, lo, .. } => {
             saver.finish()?;

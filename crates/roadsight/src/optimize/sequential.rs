@@ -244,6 +244,17 @@ pub fn place_resumable(
                 }
             }
         };
+        // A search that met no feasible pose (every one outside the mount areas or the space)
+        // ends on its least bad infeasible one: refuse it rather than place it there.
+        if !(slot.at.feasible(&result.pose) && evaluator.space.contains(result.pose.position())) {
+            return Err(Error::field(
+                format!("sensors[{}].search", slot.index),
+                format!(
+                    "sensor \"{}\": no pose of its {} evaluations lay inside its mount areas and the space; widen the mount areas (or the search bounds), or raise the budget",
+                    slot.label, result.evaluations
+                ),
+            ));
+        }
         if state.done.len() == k {
             state.done.push(result.clone());
         }
