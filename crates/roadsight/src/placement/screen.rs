@@ -142,22 +142,19 @@ impl Agreement {
 /// Scores `poses` beside the fixed sensors on both sides and compares the rankings of their
 /// totals (the metric of all sensors together).
 pub fn agreement(full: &Side<'_>, coarse: &Side<'_>, poses: &[Pose]) -> Agreement {
-    let t = Instant::now();
-    let a: Vec<f64> = full
-        .eval
-        .score_all(full.fixed, full.beams, poses)
-        .iter()
-        .map(|s| s.total as f64)
-        .collect();
-    let full_s = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    let b: Vec<f64> = coarse
-        .eval
-        .score_all(coarse.fixed, coarse.beams, poses)
-        .iter()
-        .map(|s| s.total as f64)
-        .collect();
-    let coarse_s = t.elapsed().as_secs_f64();
+    // The totals of `poses` on one side, and the seconds they took.
+    let score = |side: &Side<'_>| -> (Vec<f64>, f64) {
+        let t = Instant::now();
+        let v = side
+            .eval
+            .score_all(side.fixed, side.beams, poses)
+            .iter()
+            .map(|s| s.total as f64)
+            .collect();
+        (v, t.elapsed().as_secs_f64())
+    };
+    let (a, full_s) = score(full);
+    let (b, coarse_s) = score(coarse);
     Agreement {
         poses: poses.len(),
         rho: spearman(&a, &b),
