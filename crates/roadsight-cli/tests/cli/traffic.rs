@@ -80,8 +80,10 @@ fn optimizing_for_road_users_sees_more_of_them_than_the_fixed_sensor_alone() {
     let seen = r["seen"].as_u64().unwrap();
     let fixed_alone = r["seen_alone"][0].as_u64().unwrap();
     assert!(seen > fixed_alone, "{r}");
-    // The GA takes the metric too.
+    // The GA takes the metric too (its 2-opt sampled: the exhaustive one climbs to a local
+    // optimum every generation, a minute of walks that this check does not need).
     let ga = dir.path().join("ga");
+    let sampled = edited(dir.path(), |t| t + "two_opt = \"sampled\"\n");
     roadsight()
         .args([
             "optimize",
@@ -96,7 +98,7 @@ fn optimizing_for_road_users_sees_more_of_them_than_the_fixed_sensor_alone() {
             "--out",
         ])
         .arg(&ga)
-        .arg(traffic_example())
+        .arg(&sampled)
         .assert()
         .success();
     let g = result(&ga);
