@@ -142,10 +142,8 @@ pub fn default_population(n: usize) -> usize {
 pub struct Run {
     n: usize,
     lambda: usize,
-    /// The parents: the first `mu` ranks, those of positive weight.
-    mu: usize,
-    /// A weight per rank, `lambda` of them: positive (summing to 1) for the parents, zero or
-    /// negative for the rest (zero without active CMA).
+    /// A weight per rank, `lambda` of them: positive (summing to 1) for the parents, the first
+    /// `lambda / 2`; zero or negative for the rest (zero without active CMA).
     weights: Vec<f64>,
     mueff: f64,
     cc: f64,
@@ -223,7 +221,6 @@ impl Run {
         Run {
             n,
             lambda,
-            mu,
             weights,
             mueff,
             cc,
@@ -277,7 +274,7 @@ impl Run {
         self.bests.push(f[order[0]]);
         let old = self.mean.clone();
         let mut mean = vec![0.0; n];
-        for (w, &k) in self.weights[..self.mu].iter().zip(&order) {
+        for (w, &k) in self.weights[..self.lambda / 2].iter().zip(&order) {
             for i in 0..n {
                 mean[i] += w * xs[k][i];
             }
@@ -287,9 +284,7 @@ impl Run {
             .map(|i| (self.mean[i] - old[i]) / self.sigma)
             .collect();
         // C^-1/2 y_w = B D^-1 B^T y_w.
-        let bty: Vec<f64> = (0..n)
-            .map(|j| (0..n).map(|i| self.b[i * n + j] * yw[i]).sum::<f64>() / self.d[j])
-            .collect();
+        let bty = self.whitened(&yw);
         let cinv_y: Vec<f64> = (0..n)
             .map(|i| (0..n).map(|j| self.b[i * n + j] * bty[j]).sum())
             .collect();
@@ -323,9 +318,7 @@ impl Run {
                 if w >= 0.0 {
                     return w;
                 }
-                let bt: Vec<f64> = (0..n)
-                    .map(|j| (0..n).map(|i| self.b[i * n + j] * y[i]).sum::<f64>() / self.d[j])
-                    .collect();
+                let bt = self.whitened(y);
                 let norm2: f64 = bt.iter().map(|v| v * v).sum();
                 w * n as f64 / (norm2.sqrt() + 1e-9).powi(2)
             })
@@ -351,6 +344,15 @@ impl Run {
             self.d = vals.iter().map(|v| v.max(1e-300).sqrt()).collect();
             self.b = vecs;
         }
+    }
+
+    /// `D^-1 B^T y`: `y` in the eigenbasis of `C`, each coordinate over its standard deviation
+    /// (`B` of it gives `C^-1/2 y`; its length is `y`'s Mahalanobis norm).
+    fn whitened(&self, y: &[f64]) -> Vec<f64> {
+        let n = self.n;
+        (0..n)
+            .map(|j| (0..n).map(|i| self.b[i * n + j] * y[i]).sum::<f64>() / self.d[j])
+            .collect()
     }
 
     /// Why the run should end, if it should (pycma's criteria; see the module docs).
