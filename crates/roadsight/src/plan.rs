@@ -84,7 +84,7 @@ const OTHER_METHODS: &[(&str, &str, MethodKind)] = &[
     ),
     (
         "auto",
-        "`exact` when the model is small, else `greedy`",
+        "the default: LO, a screened lattice, diverse starts raced by local search, with the bound (placement::auto); ground coverage, greedy then exact when its gap is above 1 %",
         MethodKind::Candidates(crate::placement::Method::Auto),
     ),
 ];
@@ -100,7 +100,8 @@ impl MethodName {
     pub const GREEDY: MethodName = MethodName("greedy");
     /// The MILP over candidates.
     pub const EXACT: MethodName = MethodName("exact");
-    /// `exact` when the model is small, else `greedy`.
+    /// The default: for LO a screen, diverse starts and a race ([`crate::placement::auto`]);
+    /// for ground coverage greedy, then exact when its gap is above 1 %.
     pub const AUTO: MethodName = MethodName("auto");
 
     /// The name in scenario files and on the command line (`ga`, `cmaes`, ...).
@@ -314,6 +315,8 @@ pub const OPTIMIZE_KEYS: &[&str] = &[
     "refine_halvings",
     "refine_first_step",
     "refine_starts",
+    "max_poses",
+    "screen_azimuths",
 ];
 
 impl Plan {
@@ -397,10 +400,7 @@ impl Plan {
             },
         };
         let method = match optimize.and_then(|t| t.get("method")) {
-            None => match kind {
-                ObjectiveKind::Lo => MethodName::GA,
-                ObjectiveKind::GroundCoverage => MethodName::ES,
-            },
+            None => MethodName::AUTO,
             Some(v) => v.as_str().and_then(MethodName::parse).ok_or_else(|| {
                 Error::field(
                     "optimize.method",
@@ -436,11 +436,11 @@ impl Plan {
 }
 
 impl Default for Plan {
-    /// A scenario without `[objective]` and `[optimize]`: LO by the GA, every default.
+    /// A scenario without `[objective]` and `[optimize]`: LO by `auto`, every default.
     fn default() -> Self {
         Plan {
             kind: ObjectiveKind::Lo,
-            method: MethodName::GA,
+            method: MethodName::AUTO,
             cell_m: 1.0,
             ga: GaParams::default(),
             cmaes: PoseCmaes::default(),
@@ -555,7 +555,8 @@ mod tests {
              [optimize]\nmu = 10\nlambda = 5\ncandidate_step = { x = 3.0 }\nseed = 4\n",
         )?;
         assert_eq!(p.kind, ObjectiveKind::GroundCoverage);
-        assert_eq!(p.method, MethodName::ES);
+        // No method named: auto, for either objective.
+        assert_eq!(p.method, MethodName::AUTO);
         assert_eq!(p.cell_m, 2.0);
         assert_eq!(
             (p.es.mu, p.es.lambda, p.es.goal, p.es.seed),

@@ -133,6 +133,78 @@ fn coverage_sets_above_the_memory_limit_are_refused_with_what_fits() {
 }
 
 #[test]
+fn auto_is_the_default_and_keeps_to_its_budget_of_poses() {
+    let dir = placement_site("[optimize]\nmax_poses = 300\n");
+    let out = dir.path().join("out");
+    roadsight()
+        .args(["optimize", "--quiet", "--no-report", "--out"])
+        .arg(&out)
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("screened at 1/2 of the azimuths"))
+        .stdout(predicates::str::contains("diverse starts raced"));
+    let r = result(&out);
+    assert_eq!(r["method"], "auto");
+    assert_eq!(r["answered_by"], "auto");
+    let walked = r["poses_walked"].as_u64().unwrap();
+    assert!(walked <= 300, "{walked}");
+    // The screen counted at 0.6 of a full pose, the race in the rest.
+    let candidates = r["candidates"].as_u64().unwrap();
+    assert_eq!(
+        walked - r["refine_poses"].as_u64().unwrap(),
+        (candidates * 3).div_ceil(5)
+    );
+    assert!((candidates * 3).div_ceil(5) <= 150, "{candidates}");
+    assert!(r["basins"]["starts"].as_u64().unwrap() >= 1);
+    assert!(r["upper_bound"].as_f64().is_some());
+}
+
+#[test]
+fn a_budget_too_small_for_autos_screen_names_the_smallest_that_works() {
+    let dir = placement_site("[optimize]\nmethod = \"auto\"\nmax_poses = 5\n");
+    let out = dir.path().join("out");
+    let assert = roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(&out)
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("optimize.max_poses"));
+    let err = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
+    let smallest: usize = err
+        .split("max_poses = ")
+        .nth(1)
+        .and_then(|t| t.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("{err}"));
+    assert!(!out.join("result.json").exists());
+    // The budget named works.
+    let text = std::fs::read_to_string(dir.path().join("scenario.toml"))
+        .unwrap()
+        .replace("max_poses = 5\n", &format!("max_poses = {smallest}\n"));
+    std::fs::write(dir.path().join("scenario.toml"), text).unwrap();
+    roadsight()
+        .args(["optimize", "--quiet", "--no-report", "--out"])
+        .arg(&out)
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .success();
+    // A search space with no candidate inside the space: the same code, what to do.
+    let text = std::fs::read_to_string(dir.path().join("scenario.toml"))
+        .unwrap()
+        .replace("x = [1.0, 19.0]", "x = [30.0, 40.0]");
+    std::fs::write(dir.path().join("scenario.toml"), text).unwrap();
+    roadsight()
+        .args(["optimize", "--quiet", "--out"])
+        .arg(dir.path().join("out2"))
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("sensors[1]"));
+}
+
+#[test]
 fn an_unknown_method_is_refused() {
     let dir = placement_site("[optimize]\nmethod = \"annealing\"\n");
     roadsight()

@@ -430,20 +430,20 @@ impl CompareOpts {
         Ok(journal)
     }
 
-    /// Whether the search method (`ga` or `es`, named `search`) runs, and which of greedy and
-    /// exact do, in that order.
+    /// Whether the search method (`ga` or `es`, named `search`) runs, and which of greedy,
+    /// exact and auto do, in that order.
     fn pick(&self, search: &str) -> Result<(bool, Vec<Method>)> {
         if self.methods.is_empty() {
-            return Ok((true, vec![Method::Greedy, Method::Exact]));
+            return Ok((true, vec![Method::Greedy, Method::Exact, Method::Auto]));
         }
         let lo = search == "ga";
         let names = if lo {
             format!(
-                "{}, joint, greedy or exact",
+                "{}, joint, greedy, exact or auto",
                 crate::optimize::registry::names().join(", ")
             )
         } else {
-            "es, greedy or exact".to_string()
+            "es, greedy, exact or auto".to_string()
         };
         let mut run_search = false;
         let mut picked = Vec::new();
@@ -452,6 +452,7 @@ impl CompareOpts {
                 s if s == search => run_search = true,
                 "greedy" => picked.push(Method::Greedy),
                 "exact" => picked.push(Method::Exact),
+                "auto" => picked.push(Method::Auto),
                 "cmaes" | "joint" if lo => {}
                 n if lo && crate::optimize::registry::find(n).is_some() => {}
                 other => {
@@ -473,7 +474,7 @@ impl CompareOpts {
                 "--methods: name at least one of {names}"
             )));
         }
-        let methods = [Method::Greedy, Method::Exact]
+        let methods = [Method::Greedy, Method::Exact, Method::Auto]
             .into_iter()
             .filter(|m| picked.contains(m))
             .collect();
@@ -745,11 +746,23 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
             p.fit_budget(budget, |p| lo_candidates(sc, &space, p).map(|c| c.of.len()))
         })
         .collect::<Result<_>>()?;
-    let params = |s: u64| &by_seed[(s - 1) as usize].params;
+    // `auto` fits its own lattice to the same budget (its screen's poses cost less).
+    let auto_params: Vec<PlacementParams> = (1..=seeds)
+        .map(|s| PlacementParams {
+            memory_limit_bytes: limit,
+            seed: s,
+            max_poses: Some(budget),
+            ..sc.plan.placement.clone()
+        })
+        .collect();
+    let params = |method: Method, s: u64| match method {
+        Method::Auto => &auto_params[(s - 1) as usize],
+        _ => &by_seed[(s - 1) as usize].params,
+    };
     let mut best: Option<Best<LoRun, LoPlacement>> = None;
     for &method in &methods {
         let runs = seeded(&mut journal, method_name(method), seeds, None, |s| {
-            let r = place_lo(sc, &space, method, params(s), &super::Silent)?;
+            let r = place_lo(sc, &space, method, params(method, s), &super::Silent)?;
             let run = LoRun {
                 setting: None,
                 lo: r.lo as f64,
@@ -776,11 +789,11 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     // A comparison resumed after it finished has its report already: not run again.
     let reported = journal.report_is_current(&out.join("report.html"));
     let best = best_placement(best, reported, |method, s| {
-        place_lo(sc, &space, method, params(s), &super::Silent)
+        place_lo(sc, &space, method, params(method, s), &super::Silent)
     })?;
     let (t, md, csv) = lo_tables(&rows);
     let note = format!(
-        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}){}, then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}){}, then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses; auto: the same budget, its lattice screened at half the azimuths (a screened pose counted at 0.6 of a full one) and fitted to half of it, {} diverse starts raced in the rest. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
         if run_ga { "" } else { " (not run)" },
         ga.population,
         ga.generations,
@@ -793,12 +806,13 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         lattice_note(&by_seed),
         whose,
         thousands(budget),
+        crate::placement::auto::STARTS,
     );
     // With `[traffic]`, the best placement beside the best method's placement for the other
     // kind of metric (static LO against road users), both scored both ways.
     let side = match (&best, users.as_ref()) {
         (Some((r, how, seed)), Some(model)) => {
-            other_metric(sc, &space, model, r, *how, *seed, params(*seed))?
+            other_metric(sc, &space, model, r, *how, *seed, params(*how, *seed))?
         }
         _ => String::new(),
     };

@@ -312,7 +312,7 @@ pub struct LoPlacementRun {
     /// The space and the walk.
     #[serde(flatten)]
     pub space: SpaceHeader,
-    /// What produced the answer: `"greedy"` or `"exact"`.
+    /// What produced the answer: `"greedy"`, `"exact"` or `"auto"`.
     pub answered_by: String,
     /// The MILP solver, when one ran.
     pub solver: Option<String>,
@@ -348,6 +348,14 @@ pub struct LoPlacementRun {
     pub refine_from_start: Option<usize>,
     /// How many starts climbed at each step size.
     pub refine_survivors: Option<Vec<usize>>,
+    /// `auto`: the candidates were walked with every `screen_azimuths`-th azimuth (their sets,
+    /// `discrete_lo`, `gap` and `upper_bound` are at that resolution; `lo` is at full), each
+    /// counted in `poses_walked` at this cost of a full pose.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub screen_cost: Option<f64>,
+    /// `auto`: which diverse start (basin) won the race, and by how much.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub basins: Option<crate::placement::auto::Basins>,
     /// Seconds the run took.
     pub elapsed_s: f64,
     /// With `goal_lo`: no selection reaching it costs less.

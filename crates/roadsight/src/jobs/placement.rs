@@ -122,6 +122,9 @@ pub(super) fn lo_candidates(
             label: s.label.clone(),
             model: s.model.name.clone(),
             beams: Beams::new(&s.model),
+            screen: (p.screen_azimuths > 1).then(|| {
+                Beams::new(&placement::screen::coarse_model(&s.model, p.screen_azimuths))
+            }),
             search,
             count: s.count.unwrap_or(1),
             price: s.price.unwrap_or(1.0),
@@ -167,8 +170,14 @@ pub struct LoPlacement {
     pub robust: Robustness,
     /// Candidates, merged elements, matrix size.
     pub sizes: [usize; 3],
-    /// Poses walked: candidates, then refinement.
+    /// Poses walked: candidates (`auto`: counted at the screen's cost), then refinement.
     pub walked: [usize; 2],
+    /// `auto`: what a screened pose cost against a full one.
+    pub screen_cost: Option<f64>,
+    /// The settings as run (`auto`: its lattice fitted to its budget).
+    pub params: PlacementParams,
+    /// `auto`: which start (basin) won.
+    pub basins: Option<placement::auto::Basins>,
     /// The refinement's race: which start won (0: the discrete answer), and how many starts
     /// climbed at each step size.
     pub race: Option<placement::lo::Race>,
@@ -238,6 +247,14 @@ pub fn place_lo(
         .collect();
     let fixed_union = eval.union_of(&fixed_pairs);
     let fixed_lo = fixed_union.value as u64;
+    let fitted;
+    let screened = method == Method::Auto && p.goal_lo.is_none();
+    let p = if screened {
+        fitted = auto_fit(sc, space, p)?;
+        &fitted
+    } else {
+        p
+    };
     let cands = lo_candidates(sc, space, p)?;
     let pb = std::sync::OnceLock::new();
     let solved = placement::lo::solve(
@@ -312,11 +329,43 @@ pub fn place_lo(
         alone: r.alone,
         gain: r.gain,
         robust: robustness(&sets_of),
-        walked: [unique, refined.walked],
+        walked: [
+            if screened {
+                placement::auto::screen_poses(p, unique)
+            } else {
+                unique
+            },
+            refined.walked,
+        ],
+        screen_cost: screened.then(|| placement::auto::screen_cost(p.screen_azimuths)),
+        params: p.clone(),
+        basins: refined.basins.clone(),
         race: refined.race,
         sizes,
         plan,
         seconds: started.elapsed().as_secs_f64(),
+    })
+}
+
+/// `p` with its lattice fitted to `auto`'s budget ([`placement::auto::fit`]): the scenario's
+/// `max_poses`, else [`placement::auto::POSES_PER_SENSOR`] for each searched lidar.
+///
+/// # Errors
+/// As [`placement::auto::fit`].
+pub(super) fn auto_fit(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    p: &PlacementParams,
+) -> Result<PlacementParams> {
+    let searched: usize = sc
+        .sensors
+        .iter()
+        .filter(|s| s.pose.is_none())
+        .map(|s| s.count.unwrap_or(1))
+        .sum();
+    let budget = placement::auto::budget(p, searched);
+    placement::auto::fit(p.clone(), budget, |q| {
+        lo_candidates(sc, space, q).map(|c| c.of.len())
     })
 }
 
@@ -389,7 +438,7 @@ pub fn optimize(
         return optimize_ground(sc, &space, out, method, &p, ctx);
     }
     let r = place_lo(sc, &space, method, &p, ctx.observer)?;
-    let result = lo_placement_run(sc, &space, method, &p, &r);
+    let result = lo_placement_run(sc, &space, method, &r);
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
     let name = value_title(sc.metric);
     let mut t = super::text::placed_sensors_table(&[name, "gain (lost if it fails)"]);
@@ -399,7 +448,7 @@ pub fn optimize(
         row.extend([thousands(r.alone[i]), thousands(r.gain[i])]);
         t.row(row);
     }
-    let bound_line = lo_bound_line(&r, &p, name);
+    let bound_line = lo_bound_line(&r, name);
     let beams = lo_beams(sc, &r)?;
     let rep = lo_report(
         sc,
@@ -456,9 +505,9 @@ fn lo_placement_run(
     sc: &Scenario,
     space: &OccupancySpace,
     method: Method,
-    p: &PlacementParams,
     r: &LoPlacement,
 ) -> LoPlacementRun {
+    let p = &r.params;
     let labels: Vec<String> = r.sensors.iter().map(|s| s.label.clone()).collect();
     let goal = p.goal_lo.is_some();
     LoPlacementRun {
@@ -494,6 +543,8 @@ fn lo_placement_run(
         refine_poses: r.walked[1],
         refine_from_start: r.race.as_ref().map(|r| r.start),
         refine_survivors: r.race.as_ref().map(|r| r.survivors.clone()),
+        screen_cost: r.screen_cost,
+        basins: r.basins.clone(),
         elapsed_s: r.seconds,
         cost_lower_bound: goal.then_some(r.plan.bound),
         nearest_miss: goal.then(|| {
@@ -520,7 +571,8 @@ fn lo_placement_run(
 /// What an LO placement proved: the cost against its lower bound (with a goal), or the value
 /// chosen against the bound over the candidates and what refinement reached; `name` is the
 /// metric's.
-fn lo_bound_line(r: &LoPlacement, p: &PlacementParams, name: &str) -> String {
+fn lo_bound_line(r: &LoPlacement, name: &str) -> String {
+    let p = &r.params;
     let proven = if r.plan.optimal {
         ", proven optimal"
     } else {
@@ -540,8 +592,37 @@ fn lo_bound_line(r: &LoPlacement, p: &PlacementParams, name: &str) -> String {
             ))
         )
     } else {
+        let screen = match r.screen_cost {
+            Some(c) if p.screen_azimuths > 1 => format!(
+                " screened at 1/{} of the azimuths (a pose at {c:.2} of a full one)",
+                p.screen_azimuths
+            ),
+            _ => String::new(),
+        };
+        let basins = r.basins.as_ref().map_or(String::new(), |b| {
+            format!(
+                "; of {} diverse starts raced, {} won{}",
+                b.starts,
+                if b.won == 0 {
+                    "the screen's best".to_string()
+                } else {
+                    format!("start {} (the screen's best is 0)", b.won)
+                },
+                if b.starts > 1 {
+                    format!(
+                        ", {} ({:.2} %) above the best other basin",
+                        thousands(
+                            (b.margin * b.values[b.won] as f64).round() as usize
+                        ),
+                        100.0 * b.margin
+                    )
+                } else {
+                    String::new()
+                }
+            )
+        });
         format!(
-            "over the {} candidates: {name} {} chosen, at most {} possible (gap {:.2} %{proven}); refined to {}",
+            "over the {} candidates{screen}: {name} {} chosen, at most {} possible (gap {:.2} %{proven}); refined to {}{basins}",
             thousands(r.sizes[0]),
             thousands((r.fixed_lo + r.plan.value) as usize),
             thousands((r.fixed_lo as f64 + r.plan.bound).floor() as usize),
@@ -626,6 +707,7 @@ fn ground_cast(
             label: s.label.clone(),
             model: s.model.name.clone(),
             beams: Beams::new(&s.model),
+            screen: None,
             search: None,
             count: s.count.unwrap_or(es.max_sensors),
             price: s.price.unwrap_or(1.0),

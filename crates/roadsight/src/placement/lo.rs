@@ -25,6 +25,8 @@ pub struct Group {
     pub model: String,
     /// Its model's beams.
     pub beams: Beams,
+    /// Its beams on `auto`'s screen (`None`: the full beams).
+    pub screen: Option<Beams>,
     /// Its search space (none for a list of poles).
     pub search: Option<SearchSpace>,
     /// How many of it may be placed.
@@ -99,6 +101,8 @@ pub struct Solved {
 /// Places `cands` beside the fixed sensors (`fixed_union`, whose LO is `fixed_lo`) by `method`
 /// with `p`: the best within the counts and budget, or with `p.goal_lo` the cheapest that
 /// reaches it; then refined when `p.refine`. `walk` hears how the walk of the candidates goes.
+/// `auto` walks the candidates with the groups' screen beams and races diverse starts
+/// ([`super::auto`]); its lattice is fitted to its budget by the caller ([`super::auto::fit`]).
 ///
 /// # Errors
 /// [`crate::Error::MemoryLimit`] when the candidates' sets would not fit in
@@ -112,10 +116,17 @@ pub fn solve(
     p: &PlacementParams,
     walk: &(dyn Fn(Walk) + Sync),
 ) -> Result<Solved> {
+    let auto = method == Method::Auto && p.goal_lo.is_none();
+    fn walked_beams(g: &Group, auto: bool) -> &Beams {
+        match (&g.screen, auto) {
+            (Some(b), true) => b,
+            _ => &g.beams,
+        }
+    }
     let pairs: Vec<(&Beams, Pose)> = cands
         .of
         .iter()
-        .map(|(g, q)| (&cands.groups[*g].beams, *q))
+        .map(|(g, q)| (walked_beams(&cands.groups[*g], auto), *q))
         .collect();
     // Entries with the same model and search space share their candidates: walk each once.
     let (unique, slot) = super::distinct_poses(&pairs, |b| b.name.as_str());
@@ -137,6 +148,7 @@ pub fn solve(
     let sets = CoverageSets::from_weighted_items(&items, |v| eval.item_weight(v));
     let cons = cands.constraints(p.budget);
     let plan = match p.goal_lo {
+        None if auto => auto_starts(&sets, &items, &cons, cands, p)?,
         None => super::max_coverage_starts(
             &sets,
             Some(&items),
@@ -160,6 +172,50 @@ pub fn solve(
     })
 }
 
+/// `auto`'s discrete answer: branch and bound over the screened sets (the MILP's single answer
+/// is not enough: it remembers no other selections), its [`super::auto::REMEMBERED`] best
+/// selections thinned to diverse starts ([`super::auto::diverse`]) in [`Plan::starts`].
+fn auto_starts(
+    sets: &CoverageSets,
+    items: &[RoaringBitmap],
+    cons: &Constraints,
+    cands: &Candidates,
+    p: &PlacementParams,
+) -> Result<Plan> {
+    let mut plan = super::max_coverage_starts(
+        sets,
+        Some(items),
+        cons,
+        Method::Exact,
+        p.solver,
+        p.time_limit_s,
+        super::auto::REMEMBERED,
+    )?;
+    if plan.starts.len() < 2 {
+        let b = super::bnb::max_coverage_top(
+            items,
+            cons,
+            &plan.chosen,
+            p.time_limit_s,
+            super::auto::REMEMBERED,
+        );
+        plan.starts = b.top.into_iter().map(|t| t.chosen).collect();
+        if plan.starts.first() != Some(&plan.chosen) {
+            plan.starts.retain(|s| *s != plan.chosen);
+            plan.starts.insert(0, plan.chosen.clone());
+        }
+    }
+    let poses: Vec<Vec<Pose>> = plan
+        .starts
+        .iter()
+        .map(|s| s.iter().map(|&c| cands.of[c].1).collect())
+        .collect();
+    let keep = super::auto::diverse(&poses, p.refine_starts, super::auto::min_apart(p));
+    plan.starts = keep.into_iter().map(|k| plan.starts[k].clone()).collect();
+    plan.method = "auto";
+    Ok(plan)
+}
+
 /// A discrete answer after refinement: the selection it climbed from, the poses it reached,
 /// the poses walked and the race (which start won, and how many starts climbed at each step).
 pub struct Refined {
@@ -171,6 +227,8 @@ pub struct Refined {
     pub walked: usize,
     /// The race, when the refinement ran.
     pub race: Option<Race>,
+    /// `auto`: which start (basin) won, by how much.
+    pub basins: Option<super::auto::Basins>,
 }
 
 /// The refinement's race.
@@ -199,6 +257,7 @@ fn refine(
         chosen,
         walked: 0,
         race: None,
+        basins: None,
     };
     if !(p.refine && !refined.chosen.is_empty() && p.refine_evaluations > 0) {
         return refined;
@@ -235,6 +294,8 @@ fn refine(
     );
     if let Some(r) = raced {
         refined.walked = r.evaluations;
+        refined.basins = (p.refine_starts > 1 || starts.len() > 1)
+            .then(|| super::auto::Basins::new(r.values.clone(), r.start));
         refined.race = Some(Race {
             start: r.start,
             survivors: r.survivors,

@@ -18,6 +18,7 @@
 //! Bounds and gaps are over the candidate set: they say how far the answer is from the best
 //! choice among the candidates, not from every pose in the continuum.
 
+pub mod auto;
 pub mod bnb;
 pub mod candidates;
 pub mod cover_bnb;

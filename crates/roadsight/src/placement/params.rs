@@ -15,6 +15,8 @@
 //! refine_first_step = 0.5    # the refinement's first steps, as a fraction of the lattice's
 //! refine_starts = 4          # race the 4 best discrete selections by successive halving
 //! seed = 1                   # shifts the candidate lattice within a step
+//! max_poses = 5561           # auto: the most poses walked in all (default 5,000 per searched lidar)
+//! screen_azimuths = 2        # auto: the screen walks every 2nd azimuth (1: full resolution)
 //! ```
 
 use super::candidates::DEFAULT_STEPS;
@@ -50,6 +52,12 @@ pub struct PlacementParams {
     pub refine_starts: usize,
     /// The seed of the lattice's offsets.
     pub seed: u64,
+    /// `auto`'s budget: the most poses it walks in all, a screened pose counted at its cost
+    /// ([`super::auto::screen_cost`]); `None`: [`super::auto::POSES_PER_SENSOR`] per searched
+    /// lidar.
+    pub max_poses: Option<usize>,
+    /// `auto`'s screen walks every `screen_azimuths`-th azimuth of its lidars (1: all).
+    pub screen_azimuths: usize,
     /// The most memory the candidates' coverage sets may take (the command line's
     /// `--max-memory-mb`); see [`super::check_sets_memory`].
     #[serde(skip)]
@@ -71,6 +79,8 @@ impl Default for PlacementParams {
             refine_first_step: 0.5,
             refine_starts: 4,
             seed: 1,
+            max_poses: None,
+            screen_azimuths: 2,
             memory_limit_bytes: u64::MAX,
         }
     }
@@ -173,6 +183,12 @@ impl PlacementParams {
         }
         if let Some(n) = integer("seed", 0)? {
             p.seed = n as u64;
+        }
+        if let Some(n) = integer("max_poses", 1)? {
+            p.max_poses = Some(n as usize);
+        }
+        if let Some(n) = integer("screen_azimuths", 1)? {
+            p.screen_azimuths = n.min(64) as usize;
         }
         Ok(p)
     }

@@ -68,6 +68,8 @@ pub struct Raced {
     pub evaluations: usize,
     /// How many starts climbed at each step size (the first entry: all that were scored).
     pub survivors: Vec<usize>,
+    /// Each scored start's value when its climb stopped, in the start order.
+    pub values: Vec<u64>,
 }
 
 fn moved(p: &Pose, component: usize, delta: f64) -> Pose {
@@ -424,12 +426,14 @@ fn race(
         );
     }
     let evaluations = climbs.iter().map(|c| c.evaluations).sum();
+    let values = climbs.iter().map(|c| c.value).collect();
     let best = climbs.swap_remove(start).into_refined();
     Raced {
         start,
         best,
         evaluations,
         survivors,
+        values,
     }
 }
 

@@ -666,3 +666,91 @@ fn a_coarse_screen_ranks_the_samples_poses_as_the_full_resolution_does() -> road
     assert!(coarse.rho.unwrap() > 0.8, "{coarse:?}");
     Ok(())
 }
+
+/// A site with two basins built in: a wall 6 m high at x = 14 parts a room of 14 x 20 m from
+/// one of 26 x 20 m, so a lidar sees more the further it stands into the larger room, and a
+/// search that starts in the smaller one climbs to its own best corner and stays.
+fn two_rooms(dir: &std::path::Path, max_poses: usize) -> roadsight::scenario::Scenario {
+    let mut text = String::from("x y z\n");
+    for i in 0..100 {
+        for j in 0..50 {
+            text += &format!("{} {} 0.1\n", i as f64 * 0.4, j as f64 * 0.4);
+        }
+    }
+    for j in 0..100 {
+        for k in 0..30 {
+            text += &format!("14.0 {} {}\n", j as f64 * 0.2, k as f64 * 0.2);
+        }
+    }
+    std::fs::write(dir.join("rooms.xyz"), text).unwrap();
+    std::fs::write(
+        dir.join("rooms.toml"),
+        format!(
+            "[map]\npath = \"rooms.xyz\"\n[space]\nmin = [0.0, 0.0, -1.0]\nmax = [40.0, 20.0, 8.0]\nvoxel_m = 0.4\n\
+             [[sensors]]\nname = \"added\"\nmodel = \"vlp16\"\n\
+             search = {{ x = [1.0, 39.0], y = [1.0, 19.0], z = [2.0, 3.0] }}\n\
+             [optimize]\nmethod = \"auto\"\nmax_poses = {max_poses}\n\
+             candidate_step = {{ x = 4.0, y = 4.0, z = 1.0 }}\n"
+        ),
+    )
+    .unwrap();
+    roadsight::scenario::Scenario::from_file(dir.join("rooms.toml")).unwrap()
+}
+
+#[test]
+fn auto_finds_the_better_basin_of_two_within_its_budget_on_one_and_two_threads() {
+    use roadsight::objective::{Beams, Evaluator};
+    use roadsight::placement::Method;
+    use roadsight::sensor::{Pose, preset};
+    let dir = tempfile::tempdir().unwrap();
+    let sc = two_rooms(dir.path(), 400);
+    let (space, _) = roadsight::jobs::evaluate::load(&sc, u64::MAX).unwrap();
+    // The known optimum: every pose of a 1 m lattice, 2 and 3 m up.
+    let eval = Evaluator::new(&space, sc.traversal, sc.metric);
+    let beams = Beams::new(&preset("vlp16").unwrap());
+    let mut best = (0usize, 0.0f64);
+    for x in 1..=39 {
+        for y in 1..=19 {
+            for z in [2.0, 3.0] {
+                let lo = eval.evaluate(&[(&beams, Pose::at(x as f64, y as f64, z))]).total;
+                if lo > best.0 {
+                    best = (lo, x as f64);
+                }
+            }
+        }
+    }
+    assert!(best.1 > 14.0, "the larger room sees more: {best:?}");
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| {
+                roadsight::jobs::placement::place_lo(
+                    &sc,
+                    &space,
+                    Method::Auto,
+                    &sc.plan.placement,
+                    &roadsight::jobs::Silent,
+                )
+                .unwrap()
+            })
+    };
+    let one = run(1);
+    let two = run(2);
+    assert_eq!(one.lo, two.lo);
+    assert_eq!(one.sensors[0].pose, two.sensors[0].pose);
+    let placed = one.sensors[0].pose;
+    assert!(placed.x > 14.0, "{placed:?}");
+    assert!(
+        one.lo as f64 >= 0.995 * best.0 as f64,
+        "auto {} against the lattice's best {}",
+        one.lo,
+        best.0
+    );
+    // Both rooms were tried, and the budget held: the screen at 0.6 a pose, the race in the rest.
+    let b = one.basins.as_ref().unwrap();
+    assert!(b.starts >= 2, "{b:?}");
+    assert!(one.walked[0] + one.walked[1] <= 400, "{:?}", one.walked);
+    assert_eq!(one.walked[0], (one.sizes[0] * 3).div_ceil(5));
+}
