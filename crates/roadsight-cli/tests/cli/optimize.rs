@@ -416,7 +416,8 @@ fn compare_puts_the_es_beside_greedy_and_exact_covers() {
         .skip(1)
         .map(|l| l.split(',').collect())
         .collect();
-    assert_eq!(rows.len(), 6, "{csv}");
+    // The ES, greedy, exact and auto, two seeds each.
+    assert_eq!(rows.len(), 8, "{csv}");
     for r in &rows {
         let coverage: f64 = r[3].parse().unwrap();
         assert!(coverage >= 0.9, "{csv}");
@@ -430,9 +431,13 @@ fn compare_puts_the_es_beside_greedy_and_exact_covers() {
                 .unwrap()
                 .clone()
         };
-        let (g, e) = (get("greedy"), get("exact"));
+        let (g, e, a) = (get("greedy"), get("exact"), get("auto"));
         let (ng, ne): (usize, usize) = (g[2].parse().unwrap(), e[2].parse().unwrap());
         assert!(ne <= ng, "{csv}");
+        // auto: exact's count, its poses refined (coverage never falls).
+        assert_eq!(a[2], e[2], "{csv}");
+        let cover = |r: &[&str]| -> f64 { r[3].parse().unwrap() };
+        assert!(cover(&a) >= cover(&e), "{csv}");
         let bound: f64 = e[7].parse().unwrap();
         assert!(ne as f64 >= bound - 1e-9, "{csv}");
     }

@@ -12,7 +12,7 @@ fn run(dir: &Path, extra_args: &[&str]) -> PathBuf {
             "[site]\norigin = {{ lat = 60.17, lon = 24.94, height_m = 0.0 }}\n{text}\
              [[sensors]]\nname = \"GA #1\"\nmodel = \"vlp16\"\n\
              search = {{ x = [1.0, 19.0], y = [1.0, 19.0], z = [1.5, 3.0], pitch_deg = [-10.0, 10.0] }}\n\
-             [optimize]\npopulation = 6\ngenerations = 3\nseed = 3\n"
+             [optimize]\nmethod = \"ga\"\npopulation = 6\ngenerations = 3\nseed = 3\n"
         ),
     )
     .unwrap();

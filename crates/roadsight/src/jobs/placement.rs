@@ -663,6 +663,10 @@ struct GroundCast {
     groups: Vec<Group>,
     of: Vec<(usize, Pose)>,
     items: Vec<RoaringBitmap>,
+    /// Per group: its detection threshold (hits per square metre) and mount height.
+    chi_height: Vec<(f64, f64)>,
+    /// Per group: whether its candidates come from a pole list (they stay on their poles).
+    poles: Vec<bool>,
 }
 
 /// Casts every candidate of the scenario's sensor areas (or pole lists) onto the target grid.
@@ -684,9 +688,12 @@ fn ground_cast(
     let mut groups = Vec::new();
     let mut of = Vec::new();
     let mut chis = Vec::new();
+    let mut chi_height = Vec::new();
+    let mut poles = Vec::new();
     for s in sc.sensors.iter().filter(|s| s.pose.is_none()) {
         let g = groups.len();
         let h = s.model.mount_height_m.unwrap_or(es.mount_height_m);
+        poles.push(s.candidates.is_some());
         let poses = match &s.candidates {
             Some(path) => read_list(sc, space, path, Some(h))?
                 .into_iter()
@@ -703,6 +710,7 @@ fn ground_cast(
         };
         of.extend(poses.into_iter().map(|q| (g, q)));
         chis.push(s.model.detection_threshold_per_m2.unwrap_or(es.chi_per_m2));
+        chi_height.push((chis[g], h));
         groups.push(Group {
             label: s.label.clone(),
             model: s.model.name.clone(),
@@ -746,7 +754,83 @@ fn ground_cast(
         groups,
         of,
         items,
+        chi_height,
+        poles,
     })
+}
+
+/// `auto`'s pose refinement of a ground cover: the chosen sensors' x, y (inside a sensor area;
+/// a pole list's stay on their poles), pitch (within the model's range) and yaw climbed
+/// together to cover more of the target ([`placement::refine::refine`], at most
+/// `p.refine_evaluations` poses), z kept at the mount height over the local ground. The count
+/// stays; coverage never falls. Returns the poses and each one's covered target cells.
+/// `cast`'s groups are `groups`.
+fn refine_ground(
+    sc: &Scenario,
+    space: &OccupancySpace,
+    cast: &GroundCast,
+    groups: &[Group],
+    chosen: &[(usize, Pose)],
+    p: &PlacementParams,
+) -> (Vec<Pose>, Vec<RoaringBitmap>) {
+    use crate::objective::coverage::ground_hits;
+    let es = &sc.plan.es;
+    let mounted = |g: usize, q: &Pose| Pose {
+        z: space.ground_z(q.x, q.y) + cast.chi_height[g].1,
+        ..*q
+    };
+    let cover = |i: usize, q: &Pose| -> RoaringBitmap {
+        let g = chosen[i].0;
+        let covered = ground_hits(space, &groups[g].beams, &mounted(g, q), &cast.grid)
+            .covered(&cast.grid, cast.chi_height[g].0);
+        (0..covered.len())
+            .filter(|&c| covered[c] && cast.grid.target[c])
+            .map(|c| c as u32)
+            .collect()
+    };
+    let model_pitch: Vec<[f64; 2]> = sc
+        .sensors
+        .iter()
+        .filter(|s| s.pose.is_none())
+        .map(|s| s.model.pitch_range_deg.unwrap_or(es.pitch_range_deg))
+        .collect();
+    let feasible = |i: usize, q: &Pose| {
+        let (g, start) = chosen[i];
+        let [lo, hi] = model_pitch[g];
+        let spot_ok = if cast.poles[g] {
+            q.x == start.x && q.y == start.y
+        } else {
+            sc.sensor_areas
+                .iter()
+                .any(|a| crate::objective::coverage::inside(a, [q.x, q.y]))
+        };
+        spot_ok && q.pitch_deg >= lo && q.pitch_deg <= hi && space.contains(mounted(g, q).position())
+    };
+    let mut steps = p.candidate_step.map(|s| s * p.refine_first_step);
+    steps[2] = 0.0;
+    steps[3] = 0.0;
+    let poses: Vec<Pose> = chosen.iter().map(|(_, q)| *q).collect();
+    let r = placement::refine::refine(
+        &poses,
+        &vec![true; poses.len()],
+        &placement::refine::RefineParams {
+            steps,
+            halvings: p.refine_halvings,
+            max_evaluations: p.refine_evaluations,
+            seed: p.seed,
+        },
+        &RoaringBitmap::new(),
+        feasible,
+        cover,
+    );
+    let poses: Vec<Pose> = r
+        .poses
+        .iter()
+        .zip(chosen)
+        .map(|(q, (g, _))| mounted(*g, q))
+        .collect();
+    let per = (0..poses.len()).map(|i| cover(i, &poses[i])).collect();
+    (poses, per)
 }
 
 /// What a ground cover can reach from the sensor areas: the union of the cells of every
@@ -798,14 +882,13 @@ pub(super) fn ground_plan(
     let started = Instant::now();
     let es = sc.plan.es.clone();
     let cell_m = sc.plan.cell_m;
-    let GroundCast {
-        grid,
-        groups,
-        of,
-        items,
-    } = ground_cast(sc, space, p, observer)?;
-    let sets = CoverageSets::from_items(&items);
-    let cands = Candidates { groups, of };
+    let mut cast = ground_cast(sc, space, p, observer)?;
+    let sets = CoverageSets::from_items(&cast.items);
+    let cands = Candidates {
+        groups: std::mem::take(&mut cast.groups),
+        of: std::mem::take(&mut cast.of),
+    };
+    let (grid, items) = (&cast.grid, &cast.items);
     let cons = cands.constraints(None);
     let target = grid.target_cells();
     let goal = (es.goal * target as f64).ceil() as u64;
@@ -818,11 +901,25 @@ pub(super) fn ground_plan(
             100.0 * es.goal
         )));
     }
-    let plan = placement::min_cost(&sets, &cons, goal, method, p.solver, p.time_limit_s)?;
-    let chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
+    let mut plan = placement::min_cost(&sets, &cons, goal, method, p.solver, p.time_limit_s)?;
+    let mut chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
+    let mut per: Vec<RoaringBitmap> = plan.chosen.iter().map(|&c| items[c].clone()).collect();
+    // `auto`: the cover's poses refined, then the masts.
+    if method == Method::Auto && p.refine && p.refine_evaluations > 0 && !chosen.is_empty() {
+        let (poses, refined) = refine_ground(sc, space, &cast, &cands.groups, &chosen, p);
+        for ((_, q), r) in chosen.iter_mut().zip(poses) {
+            *q = r;
+        }
+        per = refined;
+        let mut union = RoaringBitmap::new();
+        for c in &per {
+            union |= c;
+        }
+        plan.value = union.len();
+        plan.method = "auto";
+    }
     let points: Vec<[f64; 2]> = chosen.iter().map(|(_, q)| [q.x, q.y]).collect();
     let (masts, mast_of) = cluster(&points, es.mast_radius_m);
-    let per: Vec<RoaringBitmap> = plan.chosen.iter().map(|&c| items[c].clone()).collect();
     Ok(GroundPlan {
         plan,
         chosen,

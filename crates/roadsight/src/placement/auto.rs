@@ -9,7 +9,7 @@
 //!    [`SCREEN_SHARE`] of the budget ([`fit`]).
 //! 2. **Diverse starts**: branch and bound over the screened sets remembers its
 //!    [`REMEMBERED`] best selections (with the bound over the screened lattice); of those,
-//!    [`diverse`] keeps up to [`STARTS`] whose sensors stand at least two lattice steps apart
+//!    [`diverse`] keeps up to [`STARTS`] whose sensors stand at least a lattice step apart
 //!    from every start kept before it, so that different basins are all tried.
 //! 3. **Local search, raced**: every start climbs at full resolution, all its lidars moving
 //!    together ([`super::refine::refine_race`]); the starts race by successive halving and the
@@ -139,10 +139,12 @@ pub fn diverse(selections: &[Vec<Pose>], n: usize, min_apart: f64) -> Vec<usize>
     kept
 }
 
-/// The distance that keeps starts apart: two lattice steps in x or y (the larger), so that two
-/// starts are never neighbours on the lattice.
+/// The distance that keeps starts apart: one lattice step in x or y (the smaller), so that no
+/// two starts share a spot and differ only in height or tilt. Two steps (8 m on the sample)
+/// left one start in the best basin, and the sample's seeds then stopped at either of its two
+/// corners 3 m apart (396,169 to 397,036 over 5 seeds; BENCHMARKS.md).
 pub fn min_apart(p: &PlacementParams) -> f64 {
-    2.0 * p.candidate_step[0].max(p.candidate_step[1])
+    p.candidate_step[0].min(p.candidate_step[1])
 }
 
 /// Which start won the race, and by how much over the best start in another basin.
