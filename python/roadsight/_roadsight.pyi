@@ -172,8 +172,9 @@ class Scenario:
         report: bool = True,
         **params: Any,
     ) -> Dict[str, Any]:
-        """``roadsight optimize``: ``result.json``'s keys. ``params`` override keys of the
-        scenario's ``[optimize]`` table. Ctrl-C raises ``roadsight.Interrupted`` with the best
+        """``roadsight optimize``: ``result.json``'s keys. ``method`` defaults to the scenario's
+        ``[optimize] method``, else ``"auto"`` (``max_poses`` its budget). ``params`` override
+        keys of the scenario's ``[optimize]`` table. Ctrl-C raises ``roadsight.Interrupted`` with the best
         so far (GA, CMA-ES, ES); ``stop_after`` returns ``{"stopped": True, "checkpoint", "resume",
         "so_far"}``."""
     def compare(

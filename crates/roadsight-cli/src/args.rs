@@ -106,7 +106,8 @@ pub enum Command {
         /// `cmaes`, whose `[optimize] joint = true` then moves all searched lidars together;
         /// and the others of the list below), `es` (AutoSCOOP), `greedy` (lazy greedy and swaps
         /// over candidates, with a bound), `exact` (the MILP, warm-started from greedy) or
-        /// `auto` (exact when the model is small).
+        /// `auto`, the default when the scenario names none (a screened lattice, diverse starts
+        /// raced by local search, with the bound; `[optimize] max_poses` its budget).
         #[arg(long, value_enum)]
         method: Option<MethodName>,
         /// The MILP solver for `exact` and `auto`: `microlp` or `highs` (overrides
@@ -162,13 +163,13 @@ pub enum Command {
         #[arg(long)]
         ga_seeds: Option<u64>,
         /// The methods to run, of `ga`, `cmaes`, `joint` (CMA-ES then its joint stage, half
-        /// the budget each), `greedy` and `exact` (default: all), or for a ground-coverage
-        /// scenario `es`, `greedy` and `exact`. Without the GA, the others get its nominal
+        /// the budget each), `greedy`, `exact` and `auto` (default: all), or for a
+        /// ground-coverage scenario `es`, `greedy`, `exact` and `auto`. Without the GA, the others get its nominal
         /// budget (population x generations per searched sensor) instead of the poses it walked.
         #[arg(long, value_delimiter = ',')]
         methods: Vec<String>,
-        /// Poses greedy and exact may walk per run (their lattice, then refinement) instead of
-        /// the GA's mean: to rerun them alone at the budget of an earlier comparison.
+        /// Poses greedy, exact and auto may walk per run (their lattice, then refinement; auto's
+        /// `max_poses`) instead of the GA's mean: to rerun them alone at the budget of an earlier comparison.
         #[arg(long)]
         budget: Option<usize>,
         /// Chromosomes per generation (overrides `[optimize] population`; the ES's mu).

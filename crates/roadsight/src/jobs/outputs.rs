@@ -344,7 +344,8 @@ pub struct LoPlacementRun {
     pub poses_walked: usize,
     /// Poses the refinement walked.
     pub refine_poses: usize,
-    /// The start the refinement's race kept (0: the discrete answer).
+    /// The start the refinement's race kept (0: the discrete answer; `auto`: of its diverse
+    /// starts, before the joint stage).
     pub refine_from_start: Option<usize>,
     /// How many starts climbed at each step size.
     pub refine_survivors: Option<Vec<usize>>,

@@ -10,13 +10,15 @@
 //! 2. **Diverse starts**: branch and bound over the screened sets remembers its
 //!    [`REMEMBERED`] best selections (with the bound over the screened lattice); of those,
 //!    [`diverse`] keeps up to [`STARTS`] whose sensors stand at least a lattice step apart
-//!    from every start kept before it, so that different basins are all tried.
+//!    from every start kept before it ([`min_apart`]), so that different basins are all tried.
 //! 3. **Local search, raced**: every start climbs at full resolution, all its lidars moving
-//!    together ([`super::refine::refine_race`]); the starts race by successive halving and the
-//!    winner spends what is left of the budget on random-direction steps: the joint stage over
-//!    all searched lidars.
-//! 4. **The answer** with the lattice's bound and gap (both at the screen's resolution) and
-//!    which start (basin) won, by how much over the best other basin.
+//!    together ([`super::refine::refine_race`]), the starts raced by successive halving in half
+//!    of what the screen leaves.
+//! 4. **The joint stage**: CMA-ES over all searched lidars together
+//!    ([`crate::optimize::pose_cmaes::place_joint`], first step [`JOINT_SIGMA0`]) from the
+//!    race's winner and from its best finisher in another basin, each in half of the rest.
+//! 5. **The answer** with the lattice's bound and gap (both at the screen's resolution) and
+//!    which start (basin) won the race, by how much over the best other one.
 //!
 //! Every choice is seeded or ordered (ties to the earlier candidate), and neither the screen,
 //! branch and bound's order nor the race depends on the thread count.
@@ -31,6 +33,10 @@ pub const POSES_PER_SENSOR: usize = 5_000;
 
 /// The most of the budget the screen may take; the rest goes to the race.
 pub const SCREEN_SHARE: f64 = 0.5;
+
+/// The joint stage's initial step, a fraction of each search box's side (3.6 m of the sample's
+/// 120 m in x): it polishes a basin rather than leaving it.
+pub const JOINT_SIGMA0: f64 = 0.03;
 
 /// How many diverse starts race.
 pub const STARTS: usize = 8;
@@ -140,9 +146,8 @@ pub fn diverse(selections: &[Vec<Pose>], n: usize, min_apart: f64) -> Vec<usize>
 }
 
 /// The distance that keeps starts apart: one lattice step in x or y (the smaller), so that no
-/// two starts share a spot and differ only in height or tilt. Two steps (8 m on the sample)
-/// left one start in the best basin, and the sample's seeds then stopped at either of its two
-/// corners 3 m apart (396,169 to 397,036 over 5 seeds; BENCHMARKS.md).
+/// two starts share a spot and differ only in height or tilt. The sample's basins lie 3 to
+/// 10 m apart (BENCHMARKS.md, "auto on the sample"): two steps kept one start for two of them.
 pub fn min_apart(p: &PlacementParams) -> f64 {
     p.candidate_step[0].min(p.candidate_step[1])
 }

@@ -14,6 +14,7 @@ use super::{Method, Plan};
 use crate::Result;
 use crate::grid::OccupancySpace;
 use crate::objective::{Beams, Evaluator, Fixed, Scratch};
+use crate::optimize::pose_cmaes::{JointOutcome, JointSensor, PoseCmaes, place_joint};
 use crate::optimize::search::SearchSpace;
 use crate::sensor::Pose;
 
@@ -148,7 +149,7 @@ pub fn solve(
     let sets = CoverageSets::from_weighted_items(&items, |v| eval.item_weight(v));
     let cons = cands.constraints(p.budget);
     let plan = match p.goal_lo {
-        None if auto => auto_starts(&sets, &items, &cons, cands, p)?,
+        None if auto => auto_starts(&sets, &items, &cons, p)?,
         None => super::max_coverage_starts(
             &sets,
             Some(&items),
@@ -163,7 +164,7 @@ pub fn solve(
             super::min_cost(&sets, &cons, need, method, p.solver, p.time_limit_s)?
         }
     };
-    let refined = refine(eval.space, eval, fixed_union, cands, &plan, p);
+    let refined = refine(eval.space, eval, fixed_union, cands, &plan, p, auto);
     Ok(Solved {
         sizes: [sets.candidates(), sets.elements(), sets.nonzeros()],
         unique: unique.len(),
@@ -174,12 +175,11 @@ pub fn solve(
 
 /// `auto`'s discrete answer: branch and bound over the screened sets (the MILP's single answer
 /// is not enough: it remembers no other selections), its [`super::auto::REMEMBERED`] best
-/// selections thinned to diverse starts ([`super::auto::diverse`]) in [`Plan::starts`].
+/// selections in [`Plan::starts`] (the refinement picks its diverse starts from them).
 fn auto_starts(
     sets: &CoverageSets,
     items: &[RoaringBitmap],
     cons: &Constraints,
-    cands: &Candidates,
     p: &PlacementParams,
 ) -> Result<Plan> {
     let mut plan = super::max_coverage_starts(
@@ -205,13 +205,6 @@ fn auto_starts(
             plan.starts.insert(0, plan.chosen.clone());
         }
     }
-    let poses: Vec<Vec<Pose>> = plan
-        .starts
-        .iter()
-        .map(|s| s.iter().map(|&c| cands.of[c].1).collect())
-        .collect();
-    let keep = super::auto::diverse(&poses, p.refine_starts, super::auto::min_apart(p));
-    plan.starts = keep.into_iter().map(|k| plan.starts[k].clone()).collect();
     plan.method = "auto";
     Ok(plan)
 }
@@ -242,7 +235,11 @@ pub struct Race {
 
 /// Refines the discrete answer `plan` over `cands` when `p` asks for it: a climb from it and
 /// up to `refine_starts - 1` of the next best selections, raced by successive halving within
-/// `refine_evaluations` walked poses.
+/// `refine_evaluations` walked poses. For `auto`, in two stages: up to `refine_starts` diverse
+/// selections ([`super::auto::diverse`]) race in half of the budget; then the joint stage,
+/// CMA-ES from the winner with all its lidars together ([`place_joint`], its initial step a
+/// tenth of each box side), in the rest, so that the corner of the basin a coordinate climb
+/// stops short of is still searched.
 fn refine(
     space: &OccupancySpace,
     eval: &Evaluator<'_>,
@@ -250,6 +247,7 @@ fn refine(
     cands: &Candidates,
     plan: &Plan,
     p: &PlacementParams,
+    auto: bool,
 ) -> Refined {
     let chosen: Vec<(usize, Pose)> = plan.chosen.iter().map(|&c| cands.of[c]).collect();
     let mut refined = Refined {
@@ -262,46 +260,130 @@ fn refine(
     if !(p.refine && !refined.chosen.is_empty() && p.refine_evaluations > 0) {
         return refined;
     }
-    let starts: Vec<Vec<(usize, Pose)>> = plan
-        .starts
+    let of = |set: &[usize]| -> Vec<(usize, Pose)> { set.iter().map(|&c| cands.of[c]).collect() };
+    let race = |starts: &[Vec<(usize, Pose)>], budget: usize| {
+        let start_poses: Vec<Vec<Pose>> = starts
+            .iter()
+            .map(|s| s.iter().map(|(_, q)| *q).collect())
+            .collect();
+        refine_race(
+            &start_poses,
+            &vec![true; starts.first().map_or(0, Vec::len)],
+            &RefineParams {
+                steps: p.candidate_step.map(|s| s * p.refine_first_step),
+                halvings: p.refine_halvings,
+                max_evaluations: budget,
+                seed: p.seed,
+            },
+            &RoaringBitmap::new(),
+            |k, i, q| allowed(&cands.groups[starts[k][i].0], &start_poses[k][i], q, space),
+            |k, i, q| {
+                eval.items(
+                    fixed_union,
+                    &cands.groups[starts[k][i].0].beams,
+                    q,
+                    &mut Scratch::new(space),
+                )
+            },
+        )
+    };
+    if !auto {
+        let starts: Vec<Vec<(usize, Pose)>> = plan
+            .starts
+            .iter()
+            .take(p.refine_starts.max(1))
+            .map(|s| of(s))
+            .collect();
+        if let Some(r) = race(&starts, p.refine_evaluations) {
+            refined.walked = r.evaluations;
+            refined.race = Some(Race {
+                start: r.start,
+                survivors: r.survivors,
+            });
+            refined.chosen = starts[r.start].clone();
+            refined.poses = r.best.poses;
+        }
+        return refined;
+    }
+    // auto, stage 1: the basins.
+    let all: Vec<Vec<(usize, Pose)>> = plan.starts.iter().map(|s| of(s)).collect();
+    let poses_of = |s: &[(usize, Pose)]| -> Vec<Pose> { s.iter().map(|(_, q)| *q).collect() };
+    let all_poses: Vec<Vec<Pose>> = all.iter().map(|s| poses_of(s)).collect();
+    let apart = super::auto::min_apart(p);
+    let keep = super::auto::diverse(&all_poses, p.refine_starts.max(1), apart);
+    let basins: Vec<Vec<(usize, Pose)>> = keep.iter().map(|&k| all[k].clone()).collect();
+    let Some(first) = race(&basins, p.refine_evaluations / 2) else {
+        return refined;
+    };
+    let won = keep[first.start];
+    refined.basins = Some(super::auto::Basins::new(first.values.clone(), first.start));
+    refined.race = Some(Race {
+        start: first.start,
+        survivors: first.survivors.clone(),
+    });
+    refined.walked = first.evaluations;
+    refined.chosen = all[won].clone();
+    refined.poses = first.best.poses.clone();
+    // Stage 2, the joint stage: CMA-ES from the race's two best finishers in different basins
+    // (the winner and the best start ending at least the diversity's distance from it), all
+    // their lidars together, each in half of the rest (lists of poles have no search space:
+    // their race's answer stands).
+    let left = p.refine_evaluations.saturating_sub(first.evaluations);
+    let mut order: Vec<usize> = (0..first.values.len()).collect();
+    order.sort_by(|&a, &b| first.values[b].cmp(&first.values[a]).then(a.cmp(&b)));
+    let mut finalists = vec![first.start];
+    if let Some(&o) = order.iter().find(|&&o| {
+        o != first.start
+            && super::auto::apart(&first.finals[o], &first.finals[first.start]) >= apart
+    }) {
+        finalists.push(o);
+    }
+    let k = refined.chosen.len();
+    let share = left.saturating_sub(k) / finalists.len();
+    // The race's answer scored as the joint stage scores (with traffic, by the full rule).
+    let set: Vec<(&Beams, Pose)> = refined
+        .chosen
         .iter()
-        .take(p.refine_starts.max(1))
-        .map(|set| set.iter().map(|&c| cands.of[c]).collect())
+        .zip(&refined.poses)
+        .map(|((g, _), q)| (&cands.groups[*g].beams, *q))
         .collect();
-    let start_poses: Vec<Vec<Pose>> = starts
-        .iter()
-        .map(|s| s.iter().map(|(_, q)| *q).collect())
-        .collect();
-    let raced = refine_race(
-        &start_poses,
-        &vec![true; refined.chosen.len()],
-        &RefineParams {
-            steps: p.candidate_step.map(|s| s * p.refine_first_step),
-            halvings: p.refine_halvings,
-            max_evaluations: p.refine_evaluations,
+    let mut best = eval.score_set_with(fixed_union, &set, &mut Scratch::new(space));
+    refined.walked += k;
+    for &f in &finalists {
+        let sel = &basins[f];
+        let spaces: Option<Vec<&SearchSpace>> = sel
+            .iter()
+            .map(|(g, _)| cands.groups[*g].search.as_ref())
+            .collect();
+        let Some(spaces) = spaces.filter(|_| share > 2 * k) else {
+            continue;
+        };
+        let sensors: Vec<JointSensor<'_>> = sel
+            .iter()
+            .zip(&spaces)
+            .zip(&first.finals[f])
+            .map(|(((g, _), space), pose)| JointSensor {
+                beams: &cands.groups[*g].beams,
+                space,
+                pose: *pose,
+            })
+            .collect();
+        let cm = PoseCmaes {
+            joint_evaluations: Some(share - k),
+            joint_sigma0: super::auto::JOINT_SIGMA0,
             seed: p.seed,
-        },
-        &RoaringBitmap::new(),
-        |k, i, q| allowed(&cands.groups[starts[k][i].0], &start_poses[k][i], q, space),
-        |k, i, q| {
-            eval.items(
-                fixed_union,
-                &cands.groups[starts[k][i].0].beams,
-                q,
-                &mut Scratch::new(space),
-            )
-        },
-    );
-    if let Some(r) = raced {
-        refined.walked = r.evaluations;
-        refined.basins = (p.refine_starts > 1 || starts.len() > 1)
-            .then(|| super::auto::Basins::new(r.values.clone(), r.start));
-        refined.race = Some(Race {
-            start: r.start,
-            survivors: r.survivors,
-        });
-        refined.chosen = starts[r.start].clone();
-        refined.poses = r.best.poses;
+            ..PoseCmaes::default()
+        };
+        if let JointOutcome::Done(j) =
+            place_joint(*eval, fixed_union, &sensors, &cm, None, |_, _| {}, |_| true)
+        {
+            refined.walked += j.evaluations;
+            if j.lo > best {
+                best = j.lo;
+                refined.chosen = sel.clone();
+                refined.poses = j.poses;
+            }
+        }
     }
     refined
 }

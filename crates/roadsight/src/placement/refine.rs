@@ -70,6 +70,8 @@ pub struct Raced {
     pub survivors: Vec<usize>,
     /// Each scored start's value when its climb stopped, in the start order.
     pub values: Vec<u64>,
+    /// Each scored start's poses when its climb stopped, in the start order.
+    pub finals: Vec<Vec<Pose>>,
 }
 
 fn moved(p: &Pose, component: usize, delta: f64) -> Pose {
@@ -427,6 +429,7 @@ fn race(
     }
     let evaluations = climbs.iter().map(|c| c.evaluations).sum();
     let values = climbs.iter().map(|c| c.value).collect();
+    let finals = climbs.iter().map(|c| c.poses.clone()).collect();
     let best = climbs.swap_remove(start).into_refined();
     Raced {
         start,
@@ -434,6 +437,7 @@ fn race(
         evaluations,
         survivors,
         values,
+        finals,
     }
 }
 
