@@ -142,6 +142,7 @@ fn auto_is_the_default_and_keeps_to_its_budget_of_poses() {
         .arg(dir.path().join("scenario.toml"))
         .assert()
         .success()
+        .stdout(predicates::str::contains("method: auto, the default"))
         .stdout(predicates::str::contains("screened at 1/2 of the azimuths"))
         .stdout(predicates::str::contains("diverse starts raced"));
     let r = result(&out);

@@ -434,8 +434,9 @@ pub fn optimize(
     let ground = is_ground(sc);
     let (space, _) = load(sc, limit)?;
     super::create_dir(out)?;
+    let why = method_why(sc, method);
     if ground {
-        return optimize_ground(sc, &space, out, method, &p, ctx);
+        return optimize_ground(sc, &space, out, method, &p, &why, ctx);
     }
     let r = place_lo(sc, &space, method, &p, ctx.observer)?;
     let result = lo_placement_run(sc, &space, method, &r);
@@ -456,6 +457,7 @@ pub fn optimize(
         &beams,
         format!("optimize {} ({})", sc.path.display(), method_name(method)),
         vec![
+            why.clone(),
             format!(
                 "{name} {} of {} voxels ({:.2} %), {} sensors",
                 thousands(r.lo),
@@ -476,7 +478,7 @@ pub fn optimize(
     );
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
     let summary = format!(
-        "{}\nall together: {name} {}{}; seen by 2 or more: {}\n{bound_line}\n{} poses walked in {:.1} s ({} by {}{})\n{}wrote {}\n{said}",
+        "{why}\n{}\nall together: {name} {}{}; seen by 2 or more: {}\n{bound_line}\n{} poses walked in {:.1} s ({} by {}{})\n{}wrote {}\n{said}",
         t.render(),
         thousands(r.lo),
         if sc.metric.needs_traffic() {
@@ -629,6 +631,19 @@ fn lo_bound_line(r: &LoPlacement, name: &str) -> String {
             100.0 * r.plan.gap,
             thousands(r.lo),
         )
+    }
+}
+
+/// Which method ran and why, for the summary and the report.
+fn method_why(sc: &Scenario, method: Method) -> String {
+    let named = sc
+        .plan
+        .optimize
+        .as_ref()
+        .is_some_and(|t| t.contains_key("method"));
+    match method {
+        Method::Auto if !named => "method: auto, the default (the scenario names no [optimize] method; `ga` and `es` are the papers' methods)".into(),
+        m => format!("method: {}, as asked", method_name(m)),
     }
 }
 
@@ -1010,6 +1025,7 @@ fn optimize_ground(
     out: &Path,
     method: Method,
     p: &PlacementParams,
+    why: &str,
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
     let GroundPlan {
@@ -1099,6 +1115,7 @@ fn optimize_ground(
         &beams,
         format!("optimize {} ({})", sc.path.display(), method_name(method)),
         vec![
+            why.to_string(),
             format!(
                 "{} sensors on {} masts cover {:.1} % of the {} target cells (goal {:.0} %), overlap factor {:.2}",
                 chosen.len(),
@@ -1122,7 +1139,7 @@ fn optimize_ground(
     );
     let said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
     let summary = format!(
-        "{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %, overlap factor {:.2}); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\n{}wrote {}\n{said}",
+        "{why}\n{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %, overlap factor {:.2}); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\n{}wrote {}\n{said}",
         t.render(),
         chosen.len(),
         masts.len(),
