@@ -250,7 +250,7 @@ pub fn place_lo(
     let fitted;
     let screened = method == Method::Auto && p.goal_lo.is_none();
     let p = if screened {
-        fitted = auto_fit(sc, space, p)?;
+        fitted = auto_fit(sc, space, p, &eval, &fixed_union)?;
         &fitted
     } else {
         p
@@ -348,7 +348,8 @@ pub fn place_lo(
 }
 
 /// `p` with its lattice fitted to `auto`'s budget ([`placement::auto::fit`]): the scenario's
-/// `max_poses`, else [`placement::auto::POSES_PER_SENSOR`] for each searched lidar.
+/// `max_poses`, else [`placement::auto::POSES_PER_SENSOR`] for each searched lidar; the
+/// screen's cost is of the distinct poses it walks.
 ///
 /// # Errors
 /// As [`placement::auto::fit`].
@@ -356,6 +357,8 @@ pub(super) fn auto_fit(
     sc: &Scenario,
     space: &OccupancySpace,
     p: &PlacementParams,
+    eval: &Evaluator<'_>,
+    fixed: &crate::objective::Fixed,
 ) -> Result<PlacementParams> {
     let searched: usize = sc
         .sensors
@@ -364,9 +367,36 @@ pub(super) fn auto_fit(
         .map(|s| s.count.unwrap_or(1))
         .sum();
     let budget = placement::auto::budget(p, searched);
-    placement::auto::fit(p.clone(), budget, |q| {
-        lo_candidates(sc, space, q).map(|c| c.of.len())
-    })
+    // What the screen walks: each distinct model and pose once (entries of one model and
+    // search space share their lattice).
+    let distinct = |c: &Candidates| -> Vec<(usize, Pose)> {
+        let pairs: Vec<(&str, Pose)> = c
+            .of
+            .iter()
+            .map(|(g, q)| (c.groups[*g].model.as_str(), *q))
+            .collect();
+        let (unique, _) = placement::distinct_poses(&pairs, |m| m);
+        unique.into_iter().map(|i| c.of[i]).collect()
+    };
+    let size = |q: &PlacementParams| lo_candidates(sc, space, q).map(|c| distinct(&c).len());
+    let fitted = placement::auto::fit(p.clone(), budget, usize::MAX, size)?;
+    // The most candidates whose screened sets fit in memory, from 8 of them walked now.
+    let cands = lo_candidates(sc, space, &fitted)?;
+    let unique = distinct(&cands);
+    let sample: Vec<(&Beams, Pose)> = placement::sample_indices(unique.len(), 8)
+        .into_iter()
+        .map(|i| {
+            let (g, q) = unique[i];
+            let grp = &cands.groups[g];
+            (grp.screen.as_ref().unwrap_or(&grp.beams), q)
+        })
+        .collect();
+    let per = 3.0 * placement::mean_set_bytes(&placement::lo_items(eval, fixed, &sample, |_| {})).max(64.0);
+    let cap = (p.memory_limit_bytes as f64 / per).floor() as usize;
+    if unique.len() <= cap {
+        return Ok(fitted);
+    }
+    placement::auto::fit(p.clone(), budget, cap.max(1), size)
 }
 
 /// The robustness of placed lidars (`(entry index, label, pose)`), as JSON.

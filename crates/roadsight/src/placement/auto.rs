@@ -5,8 +5,9 @@
 //!    with every `screen_azimuths`-th azimuth ([`super::screen::coarse_model`]; half of them by
 //!    default, which ranked poses with Spearman's rho 0.995 to 0.999 against full resolution
 //!    on three sites, BENCHMARKS.md "The coarse screen"). A screened pose counts in the budget
-//!    at [`screen_cost`] of a full one. The lattice is coarsened until the screen takes at most
-//!    [`SCREEN_SHARE`] of the budget ([`fit`]).
+//!    at [`screen_cost`] of a full one. The lattice is coarsened until the screen of its
+//!    distinct poses takes at most [`SCREEN_SHARE`] of the budget and their sets fit in memory
+//!    ([`fit`]).
 //! 2. **Diverse starts**: branch and bound over the screened sets remembers its
 //!    [`REMEMBERED`] best selections (with the bound over the screened lattice); of those,
 //!    [`diverse`] keeps up to [`STARTS`] whose sensors stand at least a lattice step apart
@@ -76,8 +77,8 @@ pub fn screen_poses(p: &PlacementParams, n: usize) -> usize {
 
 /// Fits `p`'s lattice to `budget` walked poses: coarsened (as
 /// [`PlacementParams::fit_budget`]) until its screen costs at most [`SCREEN_SHARE`] of it; the
-/// rest is the race's, over up to [`STARTS`] starts. `size` builds the lattice of a setting and
-/// counts its candidates.
+/// rest is the race's, over up to [`STARTS`] starts, and to at most `cap` candidates (what
+/// fits in memory). `size` builds the lattice of a setting and counts its candidates.
 ///
 /// # Errors
 /// [`Error::InvalidField`] on `optimize.max_poses` when even the coarsest lattice (or the list
@@ -85,12 +86,13 @@ pub fn screen_poses(p: &PlacementParams, n: usize) -> usize {
 pub fn fit(
     p: PlacementParams,
     budget: usize,
+    cap: usize,
     size: impl Fn(&PlacementParams) -> Result<usize>,
 ) -> Result<PlacementParams> {
     let a = p.screen_azimuths.max(1);
-    // The screen's share in full poses, and the most candidates it holds.
+    // The screen's share in full poses, and the most candidates it holds (at most `cap`).
     let share = (budget as f64 * SCREEN_SHARE).floor() as usize;
-    let most = if a == 1 { share } else { share * 5 * a / (a + 4) };
+    let most = if a == 1 { share } else { share * 5 * a / (a + 4) }.min(cap);
     let fitted = p.fit_budget(most.max(1), size)?;
     let mut p = fitted.params;
     let screened = screen_poses(&p, fitted.run);
@@ -218,14 +220,19 @@ mod tests {
             let widenings = (q.candidate_step[0] / 4.0).log(1.25).round() as i32;
             Ok((1000.0 / 2f64.powi(widenings)).max(100.0) as usize)
         };
-        let f = fit(p.clone(), 2000, size).unwrap();
+        let f = fit(p.clone(), 2000, usize::MAX, size).unwrap();
         // 1,000 screened at 0.6 is 600 of the 1,000 the screen may take.
         assert_eq!(f.refine_evaluations, 2000 - 600);
         assert_eq!(f.refine_starts, STARTS);
-        let f = fit(p.clone(), 600, size).unwrap();
+        let f = fit(p.clone(), 600, usize::MAX, size).unwrap();
+        assert_eq!(f.refine_evaluations, 300);
+        // Memory for 250 only: the lattice widened once more.
+        let f = fit(p.clone(), 600, 250, size).unwrap();
+        assert_eq!(f.refine_evaluations, 600 - 150);
+        let f = fit(p.clone(), 600, usize::MAX, size).unwrap();
         // 300 for the screen: 500 candidates (300 poses) fit.
         assert_eq!(f.refine_evaluations, 300);
-        let e = fit(p, 100, size).unwrap_err().to_string();
+        let e = fit(p, 100, usize::MAX, size).unwrap_err().to_string();
         assert!(e.contains("optimize.max_poses") && e.contains("max_poses = 120"), "{e}");
     }
 
