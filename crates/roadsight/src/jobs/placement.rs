@@ -348,8 +348,8 @@ pub fn place_lo(
 }
 
 /// `p` with its lattice fitted to `auto`'s budget ([`placement::auto::fit`]): the scenario's
-/// `max_poses`, else [`placement::auto::POSES_PER_SENSOR`] for each searched lidar; the
-/// screen's cost is of the distinct poses it walks.
+/// `max_poses`, else [`placement::auto::POSES_PER_SENSOR`] for each searched lidar, and to
+/// what fits in `p.memory_limit_bytes`.
 ///
 /// # Errors
 /// As [`placement::auto::fit`].
@@ -367,8 +367,7 @@ pub(super) fn auto_fit(
         .map(|s| s.count.unwrap_or(1))
         .sum();
     let budget = placement::auto::budget(p, searched);
-    // What the screen walks: each distinct model and pose once (entries of one model and
-    // search space share their lattice).
+    // What the screen walks: each distinct model and pose once.
     let distinct = |c: &Candidates| -> Vec<(usize, Pose)> {
         let pairs: Vec<(&str, Pose)> = c
             .of
@@ -378,7 +377,11 @@ pub(super) fn auto_fit(
         let (unique, _) = placement::distinct_poses(&pairs, |m| m);
         unique.into_iter().map(|i| c.of[i]).collect()
     };
-    let size = |q: &PlacementParams| lo_candidates(sc, space, q).map(|c| distinct(&c).len());
+    // The screen's share counts every entry's candidates, though entries of one model and
+    // search space walk their shared poses once: on Helsinki's two lidars, counting the
+    // distinct poses instead fitted a lattice of 12,960 candidates, which reached 2,258,652
+    // with 15.7 GB resident against 3,744, 2,266,847 and 4.3 GB (BENCHMARKS.md).
+    let size = |q: &PlacementParams| lo_candidates(sc, space, q).map(|c| c.of.len());
     let fitted = placement::auto::fit(p.clone(), budget, usize::MAX, size)?;
     // The most candidates whose screened sets fit in memory, from 8 of them walked now.
     let cands = lo_candidates(sc, space, &fitted)?;
@@ -393,7 +396,7 @@ pub(super) fn auto_fit(
         .collect();
     let per = 3.0 * placement::mean_set_bytes(&placement::lo_items(eval, fixed, &sample, |_| {})).max(64.0);
     let cap = (p.memory_limit_bytes as f64 / per).floor() as usize;
-    if unique.len() <= cap {
+    if cands.of.len() <= cap {
         return Ok(fitted);
     }
     placement::auto::fit(p.clone(), budget, cap.max(1), size)

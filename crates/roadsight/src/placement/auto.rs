@@ -5,9 +5,8 @@
 //!    with every `screen_azimuths`-th azimuth ([`super::screen::coarse_model`]; half of them by
 //!    default, which ranked poses with Spearman's rho 0.995 to 0.999 against full resolution
 //!    on three sites, BENCHMARKS.md "The coarse screen"). A screened pose counts in the budget
-//!    at [`screen_cost`] of a full one. The lattice is coarsened until the screen of its
-//!    distinct poses takes at most [`SCREEN_SHARE`] of the budget and their sets fit in memory
-//!    ([`fit`]).
+//!    at [`screen_cost`] of a full one. The lattice is coarsened until its candidates take at
+//!    most [`SCREEN_SHARE`] of the budget and their sets fit in memory ([`fit`]).
 //! 2. **Diverse starts**: branch and bound over the screened sets remembers its
 //!    [`REMEMBERED`] best selections (with the bound over the screened lattice); of those,
 //!    [`diverse`] keeps up to [`STARTS`] whose sensors stand at least a lattice step apart
