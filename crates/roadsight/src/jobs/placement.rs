@@ -123,7 +123,10 @@ pub(super) fn lo_candidates(
             model: s.model.name.clone(),
             beams: Beams::new(&s.model),
             screen: (p.screen_azimuths > 1).then(|| {
-                Beams::new(&placement::screen::coarse_model(&s.model, p.screen_azimuths))
+                Beams::new(&placement::screen::coarse_model(
+                    &s.model,
+                    p.screen_azimuths,
+                ))
             }),
             search,
             count: s.count.unwrap_or(1),
@@ -369,11 +372,10 @@ pub(super) fn auto_fit(
     let budget = placement::auto::budget(p, searched);
     // What the screen walks: each distinct model and pose once.
     let distinct = |c: &Candidates| -> Vec<(usize, Pose)> {
-        let pairs: Vec<(&str, Pose)> = c
-            .of
-            .iter()
-            .map(|(g, q)| (c.groups[*g].model.as_str(), *q))
-            .collect();
+        let pairs: Vec<(&str, Pose)> =
+            c.of.iter()
+                .map(|(g, q)| (c.groups[*g].model.as_str(), *q))
+                .collect();
         let (unique, _) = placement::distinct_poses(&pairs, |m| m);
         unique.into_iter().map(|i| c.of[i]).collect()
     };
@@ -394,7 +396,8 @@ pub(super) fn auto_fit(
             (grp.screen.as_ref().unwrap_or(&grp.beams), q)
         })
         .collect();
-    let per = 3.0 * placement::mean_set_bytes(&placement::lo_items(eval, fixed, &sample, |_| {})).max(64.0);
+    let per = 3.0
+        * placement::mean_set_bytes(&placement::lo_items(eval, fixed, &sample, |_| {})).max(64.0);
     let cap = (p.memory_limit_bytes as f64 / per).floor() as usize;
     if cands.of.len() <= cap {
         return Ok(fitted);
@@ -646,9 +649,7 @@ fn lo_bound_line(r: &LoPlacement, name: &str) -> String {
                 if b.starts > 1 {
                     format!(
                         ", {} ({:.2} %) above the best other basin",
-                        thousands(
-                            (b.margin * b.values[b.won] as f64).round() as usize
-                        ),
+                        thousands((b.margin * b.values[b.won] as f64).round() as usize),
                         100.0 * b.margin
                     )
                 } else {
@@ -852,7 +853,10 @@ fn refine_ground(
                 .iter()
                 .any(|a| crate::objective::coverage::inside(a, [q.x, q.y]))
         };
-        spot_ok && q.pitch_deg >= lo && q.pitch_deg <= hi && space.contains(mounted(g, q).position())
+        spot_ok
+            && q.pitch_deg >= lo
+            && q.pitch_deg <= hi
+            && space.contains(mounted(g, q).position())
     };
     let mut steps = p.candidate_step.map(|s| s * p.refine_first_step);
     steps[2] = 0.0;

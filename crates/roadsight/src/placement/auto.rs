@@ -59,8 +59,7 @@ pub fn screen_cost(azimuths: usize) -> f64 {
 
 /// `p.max_poses`, else [`POSES_PER_SENSOR`] for each of `searched` lidars.
 pub fn budget(p: &PlacementParams, searched: usize) -> usize {
-    p.max_poses
-        .unwrap_or(POSES_PER_SENSOR * searched.max(1))
+    p.max_poses.unwrap_or(POSES_PER_SENSOR * searched.max(1))
 }
 
 /// The screen's cost in full poses of `n` candidates walked with `p`'s screen, rounded up:
@@ -91,7 +90,12 @@ pub fn fit(
     let a = p.screen_azimuths.max(1);
     // The screen's share in full poses, and the most candidates it holds (at most `cap`).
     let share = (budget as f64 * SCREEN_SHARE).floor() as usize;
-    let most = if a == 1 { share } else { share * 5 * a / (a + 4) }.min(cap);
+    let most = if a == 1 {
+        share
+    } else {
+        share * 5 * a / (a + 4)
+    }
+    .min(cap);
     let fitted = p.fit_budget(most.max(1), size)?;
     let mut p = fitted.params;
     let screened = screen_poses(&p, fitted.run);
@@ -136,10 +140,7 @@ pub fn diverse(selections: &[Vec<Pose>], n: usize, min_apart: f64) -> Vec<usize>
         if kept.len() >= n {
             break;
         }
-        if kept
-            .iter()
-            .all(|&k| apart(&selections[k], s) >= min_apart)
-        {
+        if kept.iter().all(|&k| apart(&selections[k], s) >= min_apart) {
             kept.push(i);
         }
     }
@@ -201,7 +202,7 @@ mod tests {
         let at = |x: f64, y: f64| Pose::at(x, y, 5.0);
         let sel = vec![
             vec![at(0.0, 0.0), at(40.0, 0.0)],
-            vec![at(1.0, 0.0), at(40.0, 1.0)], // beside the first
+            vec![at(1.0, 0.0), at(40.0, 1.0)],  // beside the first
             vec![at(0.0, 0.0), at(-40.0, 0.0)], // one lidar elsewhere: another basin
             vec![at(-40.5, 0.0), at(0.5, 0.0)], // the third in the other order
             vec![at(20.0, 20.0), at(40.0, 0.0)],
@@ -232,7 +233,10 @@ mod tests {
         // 300 for the screen: 500 candidates (300 poses) fit.
         assert_eq!(f.refine_evaluations, 300);
         let e = fit(p, 100, usize::MAX, size).unwrap_err().to_string();
-        assert!(e.contains("optimize.max_poses") && e.contains("max_poses = 120"), "{e}");
+        assert!(
+            e.contains("optimize.max_poses") && e.contains("max_poses = 120"),
+            "{e}"
+        );
     }
 
     #[test]

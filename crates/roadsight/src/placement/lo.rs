@@ -237,9 +237,10 @@ pub struct Race {
 /// up to `refine_starts - 1` of the next best selections, raced by successive halving within
 /// `refine_evaluations` walked poses. For `auto`, in two stages: up to `refine_starts` diverse
 /// selections ([`super::auto::diverse`]) race in half of the budget; then the joint stage,
-/// CMA-ES from the winner with all its lidars together ([`place_joint`], its initial step a
-/// tenth of each box side), in the rest, so that the corner of the basin a coordinate climb
-/// stops short of is still searched.
+/// CMA-ES with all the lidars together ([`place_joint`], its first step
+/// [`super::auto::JOINT_SIGMA0`]) from the race's winner and from its best finisher in another
+/// basin, each in half of the rest, so that the top of a basin a coordinate climb stops short
+/// of is still reached. Every poses walked counts in `refine_evaluations`.
 fn refine(
     space: &OccupancySpace,
     eval: &Evaluator<'_>,

@@ -712,7 +712,9 @@ fn auto_finds_the_better_basin_of_two_within_its_budget_on_one_and_two_threads()
     for x in 1..=39 {
         for y in 1..=19 {
             for z in [2.0, 3.0] {
-                let lo = eval.evaluate(&[(&beams, Pose::at(x as f64, y as f64, z))]).total;
+                let lo = eval
+                    .evaluate(&[(&beams, Pose::at(x as f64, y as f64, z))])
+                    .total;
                 if lo > best.0 {
                     best = (lo, x as f64);
                 }
