@@ -793,7 +793,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     })?;
     let (t, md, csv) = lo_tables(&rows);
     let note = format!(
-        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}){}, then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses; auto: the same budget, its lattice screened at half the azimuths (a screened pose counted at 0.6 of a full one) and fitted to half of it, {} diverse starts raced in the rest. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}){}, then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses; auto: the same budget, its lattice screened at half the azimuths (a screened pose counted at 0.6 of a full one) and fitted to half of it, {} diverse starts raced in half of the rest, then CMA-ES's joint stage from the two best finishers in the other half. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
         if run_ga { "" } else { " (not run)" },
         ga.population,
         ga.generations,
