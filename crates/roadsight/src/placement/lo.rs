@@ -200,10 +200,7 @@ fn auto_starts(
             super::auto::REMEMBERED,
         );
         plan.starts = b.top.into_iter().map(|t| t.chosen).collect();
-        if plan.starts.first() != Some(&plan.chosen) {
-            plan.starts.retain(|s| *s != plan.chosen);
-            plan.starts.insert(0, plan.chosen.clone());
-        }
+        plan.lead_with_chosen();
     }
     plan.method = "auto";
     Ok(plan)
@@ -308,8 +305,10 @@ fn refine(
     }
     // auto, stage 1: the basins.
     let all: Vec<Vec<(usize, Pose)>> = plan.starts.iter().map(|s| of(s)).collect();
-    let poses_of = |s: &[(usize, Pose)]| -> Vec<Pose> { s.iter().map(|(_, q)| *q).collect() };
-    let all_poses: Vec<Vec<Pose>> = all.iter().map(|s| poses_of(s)).collect();
+    let all_poses: Vec<Vec<Pose>> = all
+        .iter()
+        .map(|s| s.iter().map(|(_, q)| *q).collect())
+        .collect();
     let apart = super::auto::min_apart(p);
     let keep = super::auto::diverse(&all_poses, p.refine_starts.max(1), apart);
     let basins: Vec<Vec<(usize, Pose)>> = keep.iter().map(|&k| all[k].clone()).collect();

@@ -268,6 +268,17 @@ pub struct Plan {
     pub prefix_bounds: Vec<f64>,
 }
 
+impl Plan {
+    /// Puts the answer first in [`Plan::starts`], once.
+    pub fn lead_with_chosen(&mut self) {
+        if self.starts.first() != Some(&self.chosen) {
+            let chosen = self.chosen.clone();
+            self.starts.retain(|s| *s != chosen);
+            self.starts.insert(0, chosen);
+        }
+    }
+}
+
 /// A selection cheaper than a cover's answer, short of its goal.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Miss {
@@ -377,10 +388,7 @@ pub fn max_coverage_starts(
         plan.method = "exact";
         plan.solver = Some(solver.name());
     }
-    if plan.starts.first() != Some(&plan.chosen) {
-        plan.starts.retain(|s| *s != plan.chosen);
-        plan.starts.insert(0, plan.chosen.clone());
-    }
+    plan.lead_with_chosen();
     if let Some(last) = plan.prefix_bounds.last_mut() {
         *last = last.min(plan.bound);
     }
