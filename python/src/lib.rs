@@ -1085,9 +1085,9 @@ impl PyScenario {
 
     fn __repr__(&self) -> String {
         format!(
-            "Scenario({:?}, {} sensors, method {})",
+            "Scenario({:?}, {}, method {})",
             self.sc.path.display().to_string(),
-            self.sc.sensors.len(),
+            roadsight::jobs::text::counted(self.sc.sensors.len(), "sensor", "sensors"),
             self.sc.plan.method.name()
         )
     }

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use roadsight::jobs::city::CityOpts;
 use roadsight::jobs::simulate::Layout;
 use roadsight::jobs::site::OsmSite;
@@ -24,6 +24,33 @@ pub struct Cli {
     /// What to do.
     #[command(subcommand)]
     pub command: Command,
+}
+
+impl Cli {
+    /// The command line, parsed: as [`Parser::parse`], with a value that starts with a minus
+    /// taken as a value wherever one may (see [`minus_values`]), so that `--bbox -8.62,41.12,..`,
+    /// `--center -33.9,18.4` and `--time-limit -1` reach their checks instead of clap's
+    /// "unexpected argument '-8'".
+    pub fn parse_args() -> Cli {
+        let matches = minus_values(Cli::command()).get_matches();
+        Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit())
+    }
+}
+
+/// `cmd` and its subcommands with every option that takes a value accepting a negative number
+/// (`--x -5`, as numpy's and GDAL's tools do); the options whose values are lists (`--bbox`,
+/// `--center`, `--frames`, `--crossover`, `--mutation`) accept any value that starts with a
+/// minus (`allow_hyphen_values` on each, where it is declared). Flags still win over numbers:
+/// `--out -5` is a folder named `-5` only as `--out=-5` or `--out ./-5`.
+pub fn minus_values(cmd: clap::Command) -> clap::Command {
+    cmd.mut_args(|a| {
+        if !a.is_positional() && a.get_action().takes_values() {
+            a.allow_negative_numbers(true)
+        } else {
+            a
+        }
+    })
+    .mut_subcommands(minus_values)
 }
 
 /// The subcommands.
@@ -129,10 +156,10 @@ pub enum Command {
         /// The scenario TOML file.
         scenario: PathBuf,
         /// Crossover probabilities.
-        #[arg(long, value_delimiter = ',', default_values_t = [0.4, 0.3, 0.2, 0.1])]
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_values_t = [0.4, 0.3, 0.2, 0.1])]
         crossover: Vec<f64>,
         /// Mutation probabilities.
-        #[arg(long, value_delimiter = ',', default_values_t = [0.2, 0.1, 0.05, 0.02])]
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_values_t = [0.2, 0.1, 0.05, 0.02])]
         mutation: Vec<f64>,
         /// Seeds per setting (1 ..= K).
         #[arg(long, default_value_t = 1)]
@@ -241,7 +268,7 @@ pub enum Command {
         #[arg(long)]
         out: PathBuf,
         /// The frames by number, from A to before B (e.g. 0..100); default all.
-        #[arg(long, value_name = "A..B", value_parser = parse_frames)]
+        #[arg(long, value_name = "A..B", value_parser = parse_frames, allow_hyphen_values = true)]
         frames: Option<(u64, u64)>,
         /// Every N-th of those frames.
         #[arg(long, default_value_t = 1)]
@@ -291,7 +318,7 @@ pub enum SiteSource {
         /// The OSM file.
         file: PathBuf,
         /// The site's centre, `LAT,LON` in WGS84 degrees.
-        #[arg(long, value_name = "LAT,LON")]
+        #[arg(long, value_name = "LAT,LON", allow_hyphen_values = true)]
         center: String,
         /// Half the side of the square cut around the centre, metres.
         #[arg(long, default_value_t = OsmSite::RADIUS_M)]
@@ -342,7 +369,7 @@ pub enum SiteSource {
         #[arg(long)]
         lod: Option<f64>,
         /// Keep only `MINX,MINY,MAXX,MAXY` (the model's CRS).
-        #[arg(long, value_name = "MINX,MINY,MAXX,MAXY")]
+        #[arg(long, value_name = "MINX,MINY,MAXX,MAXY", allow_hyphen_values = true)]
         bbox: Option<String>,
         /// Point spacing on every surface, metres.
         #[arg(long, default_value_t = 0.2)]
@@ -389,6 +416,7 @@ pub enum CityAction {
         #[arg(
             long,
             value_name = "MINLON,MINLAT,MAXLON,MAXLAT",
+            allow_hyphen_values = true,
             conflicts_with = "polygon",
             required_unless_present = "polygon"
         )]
@@ -478,4 +506,162 @@ fn parse_frames(s: &str) -> Result<(u64, u64), String> {
         return Err(format!("`{s}` selects no frame: B must be above A"));
     }
     Ok((a, b))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(argv: &[&str]) -> Result<Cli, clap::Error> {
+        let m = minus_values(Cli::command()).try_get_matches_from(argv)?;
+        Cli::from_arg_matches(&m)
+    }
+
+    /// Every option of every subcommand that takes a value takes a negative number.
+    #[test]
+    fn every_option_with_a_value_takes_a_negative_number() {
+        fn walk(cmd: &clap::Command, path: &str, checked: &mut usize) {
+            for a in cmd.get_arguments() {
+                if a.is_positional() || !a.get_action().takes_values() {
+                    continue;
+                }
+                assert!(
+                    a.is_allow_negative_numbers_set() || a.is_allow_hyphen_values_set(),
+                    "{path} --{} refuses `-1`",
+                    a.get_long().unwrap_or_default()
+                );
+                *checked += 1;
+            }
+            for sub in cmd.get_subcommands() {
+                walk(sub, &format!("{path} {}", sub.get_name()), checked);
+            }
+        }
+        let mut cmd = minus_values(Cli::command());
+        cmd.build();
+        let mut checked = 0;
+        walk(&cmd, "roadsight", &mut checked);
+        assert!(checked > 40, "only {checked} options seen");
+    }
+
+    #[test]
+    fn western_longitudes_and_southern_latitudes_parse() {
+        let cli = parse(&[
+            "roadsight",
+            "city",
+            "plan",
+            "porto.osm.pbf",
+            "--bbox",
+            "-8.6212,41.1247,-8.5937,41.1561",
+            "--out",
+            "o",
+        ])
+        .unwrap();
+        let Command::City {
+            action: CityAction::Plan { bbox, .. },
+        } = cli.command
+        else {
+            panic!("not city plan")
+        };
+        assert_eq!(bbox.as_deref(), Some("-8.6212,41.1247,-8.5937,41.1561"));
+
+        let cli = parse(&[
+            "roadsight",
+            "site",
+            "from-osm",
+            "cape.osm",
+            "--center",
+            "-33.92,18.42",
+            "--out",
+            "o",
+        ])
+        .unwrap();
+        let Command::Site {
+            source: SiteSource::FromOsm { center, .. },
+        } = cli.command
+        else {
+            panic!("not site from-osm")
+        };
+        assert_eq!(center, "-33.92,18.42");
+
+        let cli = parse(&[
+            "roadsight",
+            "site",
+            "from-cityjson",
+            "m.json",
+            "--bbox",
+            "-120.5,-40,-100,-20",
+            "--out",
+            "o",
+        ])
+        .unwrap();
+        let Command::Site {
+            source: SiteSource::FromCityjson { bbox, .. },
+        } = cli.command
+        else {
+            panic!("not site from-cityjson")
+        };
+        assert_eq!(bbox.as_deref(), Some("-120.5,-40,-100,-20"));
+    }
+
+    #[test]
+    fn a_negative_number_reaches_its_check() {
+        // Values that clap now passes on: the library or the value parser words the refusal.
+        let e = parse(&[
+            "roadsight",
+            "simulate",
+            "s.toml",
+            "--out",
+            "o",
+            "--frames",
+            "-5..10",
+        ])
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("not a frame number"), "{e}");
+        let e = parse(&[
+            "roadsight",
+            "optimize",
+            "s.toml",
+            "--out",
+            "o",
+            "--seed",
+            "-1",
+        ])
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("--seed") && e.contains("-1") && !e.contains("unexpected"),
+            "{e}"
+        );
+        let cli = parse(&[
+            "roadsight",
+            "optimize",
+            "s.toml",
+            "--out",
+            "o",
+            "--time-limit",
+            "-1",
+        ])
+        .unwrap();
+        let Command::Optimize { time_limit, .. } = cli.command else {
+            panic!("not optimize")
+        };
+        assert_eq!(time_limit, Some(-1.0));
+        let cli = parse(&[
+            "roadsight",
+            "sweep",
+            "s.toml",
+            "--out",
+            "o",
+            "--crossover",
+            "-0.1,0.2",
+        ])
+        .unwrap();
+        let Command::Sweep { crossover, .. } = cli.command else {
+            panic!("not sweep")
+        };
+        assert_eq!(crossover, vec![-0.1, 0.2]);
+        // A flag after an option is still a flag.
+        assert!(parse(&["roadsight", "optimize", "s.toml", "--out", "--quiet"]).is_err());
+    }
 }

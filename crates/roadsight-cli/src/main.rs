@@ -7,14 +7,12 @@
 use std::io::Write;
 use std::process::ExitCode;
 
-use clap::Parser;
-
 mod args;
 mod commands;
 mod observe;
 
 fn main() -> ExitCode {
-    let args = args::Cli::parse();
+    let args = args::Cli::parse_args();
     if let Some(n) = args.threads
         && let Err(e) = rayon::ThreadPoolBuilder::new()
             .num_threads(n)

@@ -217,7 +217,22 @@ fn bad_city_input_is_refused() {
         (&["--bbox", "24.94,60.17"][..], "--bbox"),
         (
             &["--bbox", "24.0,59.0,24.001,59.001"][..],
-            "no node tagged highway=traffic_signals",
+            "lies outside the extract",
+        ),
+        // Latitude first: the message gives the box the right way round.
+        (
+            &["--bbox", "60.1665,24.9390,60.1720,24.9500"][..],
+            "would meet it with latitude and longitude swapped",
+        ),
+        // Inside the extract, no signal.
+        (
+            &["--bbox", "24.9360,60.1650,24.93601,60.16501"][..],
+            "no node tagged highway=traffic_signals inside the area; the extract has",
+        ),
+        // Western longitudes parse (and miss this extract).
+        (
+            &["--bbox", "-8.6212,41.1247,-8.5937,41.1561"][..],
+            "lies outside the extract",
         ),
         (&["--bbox", BBOX, "--shard", "3/2"][..], "--shard"),
         (&["--bbox", BBOX, "--shard", "one"][..], "--shard"),

@@ -334,7 +334,7 @@ fn simulate_writes_kitti_and_refuses_what_selects_nothing() {
         .arg(traffic_example())
         .assert()
         .success()
-        .stdout(contains("3 frames of 1 sensors"));
+        .stdout(contains("3 frames of 1 sensor in"));
     for f in [
         "manifest.json",
         "reference/velodyne/000012.bin",

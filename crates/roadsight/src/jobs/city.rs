@@ -235,14 +235,67 @@ fn check(opts: &CityOpts) -> Result<()> {
     Ok(())
 }
 
+/// Why an area holds no junction, of three causes a user can act on: the area misses the
+/// extract (and, when its latitudes and longitudes swapped would meet it, says so), or it
+/// meets the extract and holds no signal (and how many the extract has elsewhere).
+fn no_junctions(osm: &Osm, area: &city::Area, path: &Path) -> Error {
+    let p = path.display();
+    let mut ext = [
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    for &[lon, lat] in osm.nodes.values() {
+        ext = [
+            ext[0].min(lon),
+            ext[1].min(lat),
+            ext[2].max(lon),
+            ext[3].max(lat),
+        ];
+    }
+    if osm.nodes.is_empty() {
+        return Error::Input(format!("{p}: the extract holds no node; check the file"));
+    }
+    let meets = |a: [f64; 4]| a[0] <= ext[2] && a[2] >= ext[0] && a[1] <= ext[3] && a[3] >= ext[1];
+    let b = area.bounds();
+    let spans = format!(
+        "the extract spans longitudes {:.4} to {:.4}, latitudes {:.4} to {:.4}",
+        ext[0], ext[2], ext[1], ext[3]
+    );
+    if !meets(b) {
+        let swapped = [b[1], b[0], b[3], b[2]];
+        if meets(swapped) {
+            return Error::Input(format!(
+                "{p}: the area lies outside the extract, but would meet it with latitude and longitude swapped ({spans}): --bbox takes MINLON,MINLAT,MAXLON,MAXLAT, e.g. --bbox={},{},{},{}",
+                swapped[0], swapped[1], swapped[2], swapped[3]
+            ));
+        }
+        return Error::Input(format!(
+            "{p}: the area (longitudes {} to {}, latitudes {} to {}) lies outside the extract ({spans}); give an area inside it, or an extract that covers the area",
+            b[0], b[2], b[1], b[3]
+        ));
+    }
+    let signals = osm
+        .node_tags
+        .values()
+        .filter(|t| t.get("highway").is_some_and(|h| h == "traffic_signals"))
+        .count();
+    let elsewhere = if signals == 0 {
+        "the extract has none at all: plan an extract that maps its signals".to_string()
+    } else {
+        format!("the extract has {signals} elsewhere: widen --bbox or --polygon")
+    };
+    Error::Input(format!(
+        "{p}: no node tagged highway=traffic_signals inside the area; {elsewhere}"
+    ))
+}
+
 /// [`prepare`] with the extract `osm` read already.
 fn prepare_parsed(opts: &CityOpts, out: &Path, osm: &Osm) -> Result<CityPlan> {
     let junctions = city::junctions(osm, &opts.area, opts.radius_m)?;
     if junctions.is_empty() {
-        return Err(Error::Input(format!(
-            "{}: no node tagged highway=traffic_signals inside the area; widen --bbox or --polygon",
-            opts.osm.display()
-        )));
+        return Err(no_junctions(osm, &opts.area, &opts.osm));
     }
     let plan = CityPlan {
         version: env!("CARGO_PKG_VERSION").into(),
@@ -597,10 +650,10 @@ pub fn run_sites(
         };
         let s = run_site(plan, out, &j.id, Some(osm), &site_ctx)?;
         stage.inc(&format!(
-            "{}: LO {} with {} sensors",
+            "{}: LO {} with {}",
             j.id,
             thousands(s.lo_by_count.last().copied().unwrap_or(0)),
-            s.sensors.len()
+            super::text::counted(s.sensors.len(), "sensor", "sensors")
         ));
         Ok(())
     };
@@ -736,10 +789,10 @@ pub fn merge(
         _ => "no bound (GA and CMA-ES sites have none)".into(),
     };
     let summary = format!(
-        "{} junctions, {} sensors{}: LO {} in all, {proof}\n\
+        "{}, {}{}: LO {} in all, {proof}\n\
          wrote city.csv, city.geojson, city.json and city.html in {} (open city.html; each marker links to its site's report)\n",
-        sites.len(),
-        placed,
+        super::text::counted(sites.len(), "junction", "junctions"),
+        super::text::counted(placed, "sensor", "sensors"),
         budget
             .map(|b| format!(" of a budget of {b}"))
             .unwrap_or_default(),
@@ -949,11 +1002,11 @@ fn html(plan: &CityPlan, osm: &Osm, sites: &[SiteRun], counts: &[usize], run: &C
          <style>body{{font:14px sans-serif;margin:16px;color:#222}}table{{border-collapse:collapse;margin-top:12px}}\
          td,th{{border:1px solid #ccc;padding:2px 8px;text-align:right}}td:first-child{{text-align:left}}\
          .legend span{{display:inline-block;width:160px;height:12px;vertical-align:middle;border:1px solid #888}}</style></head>\
-         <body><h1>City plan: {n} junctions, {k} sensors</h1>\
+         <body><h1>City plan: {n}, {k}</h1>\
          <p>LO {total} in all; {proof}{budget}. Roads: OpenStreetMap, (c) OpenStreetMap contributors, ODbL 1.0.</p>\
          {svg}{legend}{table}</body></html>\n",
-        n = sites.len(),
-        k = run.sensors,
+        n = super::text::counted(sites.len(), "junction", "junctions"),
+        k = super::text::counted(run.sensors, "sensor", "sensors"),
         total = thousands(run.total_lo),
         proof = match (run.bound, run.gap) {
             (Some(b), Some(g)) => format!(

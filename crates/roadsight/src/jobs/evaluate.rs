@@ -483,11 +483,11 @@ pub fn evaluate(sc: &Scenario, out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Outp
         let rep = super::report::Report {
             title: format!("evaluate {}", sc.path.display()),
             summary: vec![format!(
-                "{name} {} of {} voxels ({:.2} %), {} sensors",
+                "{name} {} of {} voxels ({:.2} %), {}",
                 thousands(run.lo),
                 thousands(space.voxel_count()),
                 run.lo_percent,
-                fixed.len()
+                super::text::counted(fixed.len(), "sensor", "sensors")
             )],
             sensors: super::report::scored(
                 sc,

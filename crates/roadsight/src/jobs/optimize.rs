@@ -652,11 +652,11 @@ pub fn optimize(
         format!("optimize {} ({})", sc.path.display(), searcher.title()),
         vec![
             format!(
-                "{name} {} of {} voxels ({:.2} %), {} sensors",
+                "{name} {} of {} voxels ({:.2} %), {}",
                 thousands(r.total),
                 thousands(space.voxel_count()),
                 percent(r.total, &space),
-                placed.len()
+                super::text::counted(placed.len(), "sensor", "sensors")
             ),
             format!(
                 "{}{}; {} poses {} in {:.1} s",
@@ -1278,7 +1278,8 @@ fn es_saved(
                 Some(c),
                 None,
                 &format!(
-                    "{n} sensors, {:.1} % of the target covered (goal {:.0} %)",
+                    "{}, {:.1} % of the target covered (goal {:.0} %)",
+                    super::text::counted(n, "sensor", "sensors"),
                     100.0 * c,
                     100.0 * goal
                 ),
@@ -1290,8 +1291,8 @@ fn es_saved(
                 None,
                 None,
                 &format!(
-                    "{} sensors placed, epoch {} of the next",
-                    c.placed().len(),
+                    "{} placed, epoch {} of the next",
+                    super::text::counted(c.placed().len(), "sensor", "sensors"),
                     c.epochs() + 1
                 ),
             );

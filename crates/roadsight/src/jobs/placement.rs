@@ -495,11 +495,11 @@ pub fn optimize(
         vec![
             why.clone(),
             format!(
-                "{name} {} of {} voxels ({:.2} %), {} sensors",
+                "{name} {} of {} voxels ({:.2} %), {}",
                 thousands(r.lo),
                 thousands(space.voxel_count()),
                 percent(r.lo, &space),
-                r.sensors.len()
+                super::text::counted(r.sensors.len(), "sensor", "sensors")
             ),
             bound_line.clone(),
             format!(
@@ -1154,9 +1154,9 @@ fn optimize_ground(
         vec![
             why.to_string(),
             format!(
-                "{} sensors on {} masts cover {:.1} % of the {} target cells (goal {:.0} %), overlap factor {:.2}",
-                chosen.len(),
-                masts.len(),
+                "{} on {} cover {:.1} % of the {} target cells (goal {:.0} %), overlap factor {:.2}",
+                super::text::counted(chosen.len(), "sensor", "sensors"),
+                super::text::counted(masts.len(), "mast", "masts"),
                 100.0 * coverage,
                 target,
                 100.0 * goal,
@@ -1176,10 +1176,10 @@ fn optimize_ground(
     );
     let said = super::report::write_and_say(ctx, out, sc, space, &rep)?;
     let summary = format!(
-        "{why}\n{}\n{} sensors on {} masts cover {:.1} % of the target (goal {:.0} %, overlap factor {:.2}); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\n{}wrote {}\n{said}",
+        "{why}\n{}\n{} on {} cover {:.1} % of the target (goal {:.0} %, overlap factor {:.2}); no cover of the {} candidates costs less than {:.2} (gap {:.2} %{})\n{}wrote {}\n{said}",
         t.render(),
-        chosen.len(),
-        masts.len(),
+        super::text::counted(chosen.len(), "sensor", "sensors"),
+        super::text::counted(masts.len(), "mast", "masts"),
         100.0 * coverage,
         100.0 * goal,
         overlap,

@@ -428,12 +428,12 @@ pub fn simulate(sc: &Scenario, out: &Path, opts: &SimulateOpts, ctx: &Ctx<'_>) -
     run.elapsed_s = started.elapsed().as_secs_f64();
     write_manifest(&manifest, &run)?;
     let summary = format!(
-        "{} frames of {} sensors in the {} layout: {} points, {} road users in the frames\nwrote {} ({:.1} s)\n",
-        run.frames.len(),
-        run.sensors.len(),
+        "{} of {} in the {} layout: {} points, {} in the frames\nwrote {} ({:.1} s)\n",
+        super::text::counted(run.frames.len(), "frame", "frames"),
+        super::text::counted(run.sensors.len(), "sensor", "sensors"),
         run.layout,
         thousands(run.points),
-        thousands(run.road_users),
+        super::text::counted(run.road_users, "road user", "road users"),
         out.display(),
         run.elapsed_s
     );
