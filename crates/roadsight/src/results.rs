@@ -112,23 +112,46 @@ pub fn write_coverage_ply(path: &Path, space: &OccupancySpace, counts: &[u8]) ->
     crate::fsutil::write_file(path, &bytes)
 }
 
-/// Writes the coverage as a binary PCD: `x y z` (double, so map coordinates such as UTM keep
-/// their millimetres), `rgb` (packed as PCL does) and `count` (uchar). Atomic.
+/// Coordinates a PCD's `F 4` keeps to a millimetre or better: within 8 km of its origin.
+const PCD_F32_M: f64 = 8_192.0;
+
+/// The origin of a coverage PCD's coordinates: none (`[0, 0, 0]`, the site frame itself) when
+/// every coordinate lies within [`PCD_F32_M`] of zero, else the space's lower corner rounded
+/// down to whole metres (as CloudCompare's global shift, which PCL and Open3D do not have).
+pub fn pcd_offset(space: &OccupancySpace) -> [f64; 3] {
+    let spec = space.spec();
+    let near = (0..3).all(|i| spec.min[i].abs() <= PCD_F32_M && spec.max[i].abs() <= PCD_F32_M);
+    if near {
+        [0.0; 3]
+    } else {
+        spec.min.map(f64::floor)
+    }
+}
+
+/// Writes the coverage as a binary PCD that PCL and Open3D (its legacy reader too) read: `x y
+/// z` as `F 4` relative to [`pcd_offset`] (stated in the header's comment: add it to get site
+/// coordinates), `rgb` (packed as PCL does) and `count` (uchar). Atomic.
 ///
 /// # Errors
 /// [`Error::Io`] when the file cannot be written.
 pub fn write_coverage_pcd(path: &Path, space: &OccupancySpace, counts: &[u8]) -> Result<()> {
     let vox = cloud_voxels(space, counts);
+    let o = pcd_offset(space);
     let mut bytes = format!(
         "# .PCD v0.7 - written by roadsight: voxel centres, colour, count = sensors that see the voxel\n\
-         VERSION 0.7\nFIELDS x y z rgb count\nSIZE 8 8 8 4 1\nTYPE F F F U U\nCOUNT 1 1 1 1 1\n\
+         # offset {} {} {}: x y z are site coordinates minus this (add it back)\n\
+         VERSION 0.7\nFIELDS x y z rgb count\nSIZE 4 4 4 4 1\nTYPE F F F U U\nCOUNT 1 1 1 1 1\n\
          WIDTH {n}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {n}\nDATA binary\n",
+        o[0],
+        o[1],
+        o[2],
         n = vox.len()
     )
     .into_bytes();
+    bytes.reserve(vox.len() * 17);
     for (p, k) in &vox {
-        for c in p {
-            bytes.extend_from_slice(&c.to_le_bytes());
+        for (c, o) in p.iter().zip(o) {
+            bytes.extend_from_slice(&((c - o) as f32).to_le_bytes());
         }
         let [r, g, b] = k_colour(*k);
         let rgb = (u32::from(r) << 16) | (u32::from(g) << 8) | u32::from(b);
@@ -556,24 +579,15 @@ pub fn sensors_csv(sensors: &[SensorOut]) -> String {
 
 /// The sensors as GeoJSON: a point per sensor (its properties), its field of view on a
 /// horizontal plane as a polygon (the sector of its horizontal field of view at its range), and
-/// a point per mast. In WGS84 when `origin` geo-references the site, else in site coordinates
-/// with a `crs` member that says so.
+/// a point per mast. In WGS84 (RFC 7946), which `origin` ties the site frame to; every ring
+/// closed.
 pub fn sensors_geojson(
     sensors: &[SensorOut],
-    origin: Option<&Origin>,
-    crs: Option<&str>,
+    origin: &Origin,
 ) -> features::Collection<features::SensorFeature> {
     use features::SensorFeature;
-    let ll = |x: f64, y: f64| -> [f64; 2] {
-        match origin {
-            Some(o) => o.to_wgs84(x, y),
-            None => [x, y],
-        }
-    };
-    let crs = origin
-        .is_none()
-        .then(|| crs.unwrap_or("site frame (metres); the scenario states no [site] origin"));
-    let mut c = features::Collection::new(crs);
+    let ll = |x: f64, y: f64| -> [f64; 2] { origin.to_wgs84(x, y) };
+    let mut c = features::Collection::new(None);
     for o in sensors {
         let p = &o.pose;
         let sensor = SensorFeature::sensor(
@@ -754,6 +768,48 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_pcd_in_utm_keeps_millimetres_relative_to_its_stated_offset() {
+        // A 40 x 40 m space at UTM 35N coordinates (Helsinki): F 4 alone would round to 0.5 m.
+        let spec = SpaceSpec {
+            min: [385_000.3, 6_672_000.7, 10.0],
+            max: [385_040.3, 6_672_040.7, 14.0],
+            voxel_m: 0.4,
+        };
+        let space = OccupancySpace::empty(spec).unwrap();
+        assert_eq!(pcd_offset(&space), [385_000.0, 6_672_000.0, 10.0]);
+        let mut counts = vec![0u8; space.voxel_count()];
+        counts[0] = 1;
+        *counts.last_mut().unwrap() = 2;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("c.pcd");
+        write_coverage_pcd(&path, &space, &counts).unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        let text = String::from_utf8_lossy(&bytes);
+        assert!(text.contains("# offset 385000 6672000 10: x y z are site coordinates minus this"));
+        let cloud = crate::map::read_map(&path).unwrap();
+        assert_eq!(cloud.points.len(), 2);
+        let first = [385_000.5, 6_672_000.9, 10.2];
+        let last = [385_040.1, 6_672_040.5, 13.8];
+        for (p, want) in cloud.points.iter().zip([first, last]) {
+            for i in 0..3 {
+                let site = p[i] + pcd_offset(&space)[i];
+                assert!(
+                    (site - want[i]).abs() < 1e-3,
+                    "{p:?} + offset against {want:?}"
+                );
+            }
+        }
+        // A local frame stays as it is.
+        let local = OccupancySpace::empty(SpaceSpec {
+            min: [-80.0, -36.0, -1.0],
+            max: [80.0, 36.0, 9.0],
+            voxel_m: 0.4,
+        })
+        .unwrap();
+        assert_eq!(pcd_offset(&local), [0.0; 3]);
     }
 
     #[test]

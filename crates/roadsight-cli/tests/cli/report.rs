@@ -53,8 +53,45 @@ fn optimize_writes_what_gis_cloudcompare_and_ros_open() {
     let pcd = roadsight::map::read_map(out.join("coverage.pcd")).unwrap();
     assert_eq!(ply.points.len(), pcd.points.len());
     assert!(ply.points.len() > 1000);
+    // The PCD's F 4 coordinates: the site frame here (offset 0, stated in its header).
+    let head = String::from_utf8_lossy(&std::fs::read(out.join("coverage.pcd")).unwrap()[..400])
+        .to_string();
+    assert!(
+        head.contains("# offset 0 0 0:") && head.contains("SIZE 4 4 4 4 1"),
+        "{head}"
+    );
     for (a, b) in ply.points.iter().zip(&pcd.points) {
-        assert_eq!(a, b);
+        for i in 0..3 {
+            assert!((a[i] - b[i]).abs() < 1e-4, "{a:?} against {b:?}");
+        }
+    }
+    // Open3D's legacy reader (`o3d.io.read_point_cloud`, the one PCL users reach for) reads
+    // the PCD's points and colours, and the PLY's, alike.
+    if let Some(python) = crate::traffic::python_with_open3d() {
+        let check = std::process::Command::new(python)
+            .args([
+                "-c",
+                "import sys, numpy as np, open3d as o3d\n\
+                 a = o3d.io.read_point_cloud(sys.argv[1]); b = o3d.io.read_point_cloud(sys.argv[2])\n\
+                 p, q = np.asarray(a.points), np.asarray(b.points)\n\
+                 assert len(p) == len(q) > 1000, (len(p), len(q))\n\
+                 assert np.abs(p).max() > 1.0, 'all zeros'\n\
+                 assert np.abs(p - q).max() < 1e-4, np.abs(p - q).max()\n\
+                 assert a.has_colors() and np.abs(np.asarray(a.colors) - np.asarray(b.colors)).max() < 1e-6\n\
+                 print(len(p))",
+            ])
+            .arg(out.join("coverage.pcd"))
+            .arg(out.join("coverage.ply"))
+            .output()
+            .unwrap();
+        assert!(
+            check.status.success(),
+            "Open3D: {}{}",
+            String::from_utf8_lossy(&check.stdout),
+            String::from_utf8_lossy(&check.stderr)
+        );
+    } else {
+        eprintln!("note: python3 with open3d is not installed (pip install open3d): skipped");
     }
     // GeoJSON: WGS84 points near the origin, closed field-of-view rings.
     let g: serde_json::Value =
@@ -113,6 +150,22 @@ fn optimize_writes_what_gis_cloudcompare_and_ros_open() {
         g.get("crs").is_none(),
         "WGS84 GeoJSON carries no crs member"
     );
+    // GDAL (QGIS's reader) opens it as WGS84, near the origin, with no warning.
+    if let Some(info) = ogrinfo(&out.join("sensors.geojson")) {
+        assert!(
+            info.contains("EPSG\",4326") && info.contains("Feature Count: 4"),
+            "{info}"
+        );
+        assert!(
+            !info.contains("Warning") && !info.contains("Non closed ring"),
+            "{info}"
+        );
+        let extent = info.lines().find(|l| l.starts_with("Extent:")).unwrap();
+        assert!(
+            extent.contains("(24.9") && extent.contains(", 60.1"),
+            "{extent}"
+        );
+    }
     // The CSV and the transforms.
     let csv = std::fs::read_to_string(out.join("sensors.csv")).unwrap();
     insta::assert_snapshot!("sensors_csv", csv);
@@ -131,6 +184,38 @@ fn optimize_writes_what_gis_cloudcompare_and_ros_open() {
     // The maps are PNGs of the grid's shape.
     let png = std::fs::read(out.join("coverage.png")).unwrap();
     assert_eq!(&png[1..4], b"PNG");
+}
+
+/// `ogrinfo -ro -al -so FILE`'s output (stdout and stderr), or `None` where GDAL is not
+/// installed (a refusal when `ROADSIGHT_REQUIRE_GDAL` is set, as `.ci/run` sets it).
+fn ogrinfo(file: &Path) -> Option<String> {
+    match std::process::Command::new("ogrinfo")
+        .args(["-ro", "-al", "-so"])
+        .arg(file)
+        .output()
+    {
+        Ok(o) => {
+            assert!(
+                o.status.success(),
+                "ogrinfo {}: {}",
+                file.display(),
+                String::from_utf8_lossy(&o.stderr)
+            );
+            Some(format!(
+                "{}{}",
+                String::from_utf8_lossy(&o.stdout),
+                String::from_utf8_lossy(&o.stderr)
+            ))
+        }
+        Err(_) => {
+            assert!(
+                std::env::var_os("ROADSIGHT_REQUIRE_GDAL").is_none(),
+                "ROADSIGHT_REQUIRE_GDAL is set but ogrinfo is not installed (apt install gdal-bin)"
+            );
+            eprintln!("note: ogrinfo is not installed (apt install gdal-bin): skipped");
+            None
+        }
+    }
 }
 
 #[test]
@@ -251,23 +336,26 @@ fn evaluate_out_reports_the_scenarios_sensors() {
         .arg(dir.path().join("scenario.toml"))
         .assert()
         .success()
-        .stdout(predicates::str::contains("report.html"));
+        .stdout(predicates::str::contains("report.html"))
+        // No origin in this scenario: no WGS84 to write GeoJSON in, and how to get one.
+        .stdout(contains(
+            "no sensors.geojson: the scenario states no [site] origin",
+        ))
+        .stdout(contains("[site] origin = { lat = .., lon = .. }"));
     for f in [
         "report.html",
         "coverage.ply",
-        "sensors.geojson",
+        "sensors.csv",
+        "static_transforms.yaml",
         "result.json",
     ] {
         assert!(out.join(f).exists(), "missing {f}");
     }
-    // No origin in this scenario: site coordinates, and a crs member that says so.
-    let g: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("sensors.geojson")).unwrap()).unwrap();
+    assert!(!out.join("sensors.geojson").exists());
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     assert!(
-        g["crs"]["properties"]["name"]
-            .as_str()
-            .unwrap()
-            .contains("site frame")
+        !html.contains("<code>sensors.geojson</code>"),
+        "the report lists a file it did not write"
     );
     roadsight()
         .args(["evaluate", "--poses", "x.csv", "--out"])

@@ -375,7 +375,7 @@ fn simulate_writes_kitti_and_refuses_what_selects_nothing() {
 
 /// `python3` on PATH when it imports Open3D; else `None` (a refusal when
 /// `ROADSIGHT_REQUIRE_OPEN3D` is set, as `.ci/run` sets it).
-fn python_with_open3d() -> Option<&'static str> {
+pub(crate) fn python_with_open3d() -> Option<&'static str> {
     let ok = std::process::Command::new("python3")
         .args(["-c", "import open3d, numpy"])
         .output()

@@ -198,7 +198,7 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
     s += &said;
     if out.is_none() {
         s += "\nsee it: `roadsight demo --out DIR` also writes each part's report.html (3D view, maps),\n\
-              coverage clouds for CloudCompare, sensors.geojson for QGIS and ROS 2 static transforms\n";
+              coverage clouds for CloudCompare, sensors.geojson for QGIS (Helsinki's) and ROS 2 static transforms\n";
     }
     s += &format!(
         "\ndone in {:.1} s (map read and voxelised in {load_ms:.0} ms)\n",

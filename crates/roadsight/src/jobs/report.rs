@@ -728,12 +728,21 @@ pub fn write_and_say(
         return Ok(String::new());
     }
     let files = write(out, sc, space, rep)?;
+    let (geojson, note) = if sc.origin.is_some() {
+        ("sensors.geojson/.csv", "")
+    } else {
+        ("sensors.csv", NO_GEOJSON)
+    };
     Ok(format!(
-        "wrote {} ({} more files: maps, coverage.ply/.pcd, sensors.geojson/.csv, ROS 2 transforms)\n",
+        "wrote {} ({} more files: maps, coverage.ply/.pcd, {geojson}, ROS 2 transforms)\n{note}",
         out.join("report.html").display(),
         files.len() - 1
     ))
 }
+
+/// Why a report without a geo-reference has no `sensors.geojson`, and how to get one: GeoJSON
+/// is WGS84 (RFC 7946), and GDAL and QGIS read any other coordinates as degrees.
+pub const NO_GEOJSON: &str = "note: no sensors.geojson: the scenario states no [site] origin, and GeoJSON is WGS84 (QGIS would read site metres as degrees). Add `[site] origin = { lat = .., lon = .. }` (the WGS84 point of the site frame's (0, 0)) to get it; sensors.csv holds the poses in site metres\n";
 
 /// Writes every file of the report into `out`, walking the sensors as the scenario's
 /// traversal and metric say; returns the files' names.
@@ -776,8 +785,10 @@ pub fn write(
     results::write_coverage_ply(&out.join("coverage.ply"), space, &counts)?;
     results::write_coverage_pcd(&out.join("coverage.pcd"), space, &counts)?;
     let outs: Vec<SensorOut> = rep.sensors.iter().map(|(s, _)| s.clone()).collect();
-    let geo = results::sensors_geojson(&outs, sc.origin.as_ref(), None);
-    file("sensors.geojson", geo.to_text().as_bytes())?;
+    if let Some(origin) = sc.origin.as_ref() {
+        let geo = results::sensors_geojson(&outs, origin);
+        file("sensors.geojson", geo.to_text().as_bytes())?;
+    }
     file("sensors.csv", results::sensors_csv(&outs).as_bytes())?;
     file(
         "static_transforms.launch.py",
@@ -851,7 +862,7 @@ pub fn write(
          sensors do; red markers: sensors, with their range. Drag to turn, wheel to zoom, right-drag to pan.</p>\
          <div id=\"view\"></div>{legend_3d}\n\
          <h2>Files</h2><p><code>coverage.ply</code> and <code>coverage.pcd</code> (CloudCompare: scalar field \
-         <code>count</code>), <code>sensors.geojson</code> (QGIS), <code>sensors.csv</code>, \
+         <code>count</code>; the PCD's float coordinates are relative to the offset in its header), {geojson}<code>sensors.csv</code>, \
          <code>static_transforms.launch.py</code> (<code>ros2 launch</code>) and <code>static_transforms.yaml</code>, \
          <code>result.json</code>.</p>\n\
          <script>{viewer}</script>\n<script>roadsightView(document.getElementById('view'), {data});</script>\n{frame_view}\
@@ -868,6 +879,11 @@ pub fn write(
         sensor_pngs = sensor_pngs.join(", "),
         legend = legend(true),
         legend_3d = legend(false),
+        geojson = if sc.origin.is_some() {
+            "<code>sensors.geojson</code> (QGIS), "
+        } else {
+            ""
+        },
         extent = {
             let [w, d, _] = space.dims();
             format!(
