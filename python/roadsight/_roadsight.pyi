@@ -209,10 +209,13 @@ def city_plan(
     *,
     progress: Optional[_ProgressCallback] = None,
     max_memory_mb: int = 4096,
+    report: bool = True,
+    clouds: bool = False,
 ) -> Dict[str, Any]:
     """``roadsight city plan`` on this machine: ``city.json``'s keys. ``settings`` are the
     keyword arguments of ``roadsight.city.plan`` (bbox or polygon, sensors_per_site, budget,
-    budget_price, price, method, radius, site_radius, spacing, voxel, model, resume)."""
+    budget_price, price, method, radius, site_radius, spacing, voxel, model, resume);
+    ``report=False`` and ``clouds=True`` as ``--no-report`` and ``--clouds``."""
 
 def city_prepare(osm: _PathLike, out: _PathLike, settings: Optional[Dict[str, Any]] = None) -> List[str]:
     """The plan's junctions written to ``out/city-plan.json``; the ids still to run."""
@@ -220,8 +223,11 @@ def city_prepare(osm: _PathLike, out: _PathLike, settings: Optional[Dict[str, An
 def city_site(out: _PathLike, junction: str, *, max_memory_mb: int = 4096) -> Dict[str, Any]:
     """One site of the plan in ``out``: ``site.json``'s keys."""
 
-def city_merge(out: _PathLike, budget: Optional[int] = None) -> Dict[str, Any]:
-    """``roadsight city merge``: ``city.json``'s keys."""
+def city_merge(
+    out: _PathLike, budget: Optional[int] = None, *, report: bool = True, clouds: bool = False
+) -> Dict[str, Any]:
+    """``roadsight city merge``: ``city.json``'s keys; each site's report of the sensors it
+    is given (none with ``report=False``; coverage clouds and 3D view with ``clouds=True``)."""
 
 def city_junctions(osm: _PathLike, settings: Optional[Dict[str, Any]] = None) -> List[Dict[str, Any]]:
     """The area's junctions (``settings``: bbox or polygon, radius)."""

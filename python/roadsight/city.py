@@ -38,10 +38,14 @@ def site(out: _Path, junction: str) -> Dict[str, Any]:
     return _roadsight.city_site(out, junction)
 
 
-def merge(out: _Path, budget: Optional[int] = None) -> Dict[str, Any]:
-    """``roadsight city merge``: the budget shared among the finished sites of ``out``;
-    ``city.json``'s keys."""
-    return _roadsight.city_merge(out, budget)
+def merge(
+    out: _Path, budget: Optional[int] = None, *, report: bool = True, clouds: bool = False
+) -> Dict[str, Any]:
+    """``roadsight city merge``: the budget shared among the finished sites of ``out``, and
+    each site's report of the sensors it is given (``sites/ID/report/``; none with
+    ``report=False``, with coverage clouds and 3D view with ``clouds=True``); ``city.json``'s
+    keys."""
+    return _roadsight.city_merge(out, budget, report=report, clouds=clouds)
 
 
 def _ray():
@@ -71,6 +75,8 @@ def plan(
     voxel: Optional[float] = None,
     model: Optional[str] = None,
     resume: bool = False,
+    report: bool = True,
+    clouds: bool = False,
     engine: str = "local",
     progress: Optional[Callable[[int, Optional[float], Optional[int]], Any]] = None,
 ) -> Dict[str, Any]:
@@ -78,7 +84,10 @@ def plan(
     parallel over this machine's cores (the command line's job); ``engine="ray"`` runs one Ray
     task per site and merges them the same way. ``progress(sites_done, None, None)`` is called
     as sites finish. A setting left out (``None``) takes the command line's default, as
-    ``DEFAULTS`` lists them (``sensors_per_site`` 2, ``method`` "greedy", ``radius`` 30 m, ...)."""
+    ``DEFAULTS`` lists them (``sensors_per_site`` 2, ``method`` "greedy", ``radius`` 30 m, ...).
+    Each site gets a light report of the sensors the city gives it; ``report=False`` writes
+    none and ``clouds=True`` adds its coverage clouds and 3D view (``--no-report``,
+    ``--clouds``)."""
     settings: Dict[str, Any] = dict(
         bbox=bbox,
         polygon=polygon,
@@ -95,7 +104,9 @@ def plan(
         resume=resume,
     )
     if engine == "local":
-        return _roadsight.city_plan(osm, out, settings, progress=progress)
+        return _roadsight.city_plan(
+            osm, out, settings, progress=progress, report=report, clouds=clouds
+        )
     if engine != "ray":
         raise BadInput(f'engine: "{engine}" is not known; use "local" or "ray"')
     ray = _ray()
@@ -111,7 +122,7 @@ def plan(
         done += len(ready)
         if progress is not None:
             progress(done, None, None)
-    return merge(out)
+    return merge(out, report=report, clouds=clouds)
 
 
 def _site_task(out: str, junction: str) -> str:

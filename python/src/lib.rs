@@ -1211,9 +1211,10 @@ fn city_opts<'py>(
 }
 
 /// `roadsight city plan` on this machine (`roadsight.city.plan(engine="local")`): city.json's
-/// keys.
+/// keys. `report` and `clouds` as the command line's `--no-report` and `--clouds`.
 #[pyfunction]
-#[pyo3(signature = (osm, out, settings = None, *, progress = None, max_memory_mb = 4096))]
+#[pyo3(signature = (osm, out, settings = None, *, progress = None, max_memory_mb = 4096, report = true, clouds = false))]
+#[allow(clippy::too_many_arguments)] // the keyword arguments of `roadsight.city.plan`
 fn city_plan<'py>(
     py: Python<'py>,
     osm: PathBuf,
@@ -1221,10 +1222,12 @@ fn city_plan<'py>(
     settings: Option<&Bound<'py, PyDict>>,
     progress: Option<Py<PyAny>>,
     max_memory_mb: u64,
+    report: bool,
+    clouds: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let opts = city_opts(py, osm, settings)?;
-    let output = run_job(py, progress, true, max_memory_mb << 20, move |ctx| {
-        jobs::city::plan(&opts, &out, ctx)
+    let output = run_job(py, progress, report, max_memory_mb << 20, move |ctx| {
+        jobs::city::plan(&opts, &out, &Ctx { clouds, ..*ctx })
     })?;
     output_dict(py, &output)
 }
@@ -1278,14 +1281,16 @@ fn city_site<'py>(
 /// `roadsight city merge`: the budget shared among the finished sites of `out`; city.json's
 /// keys.
 #[pyfunction]
-#[pyo3(signature = (out, budget = None))]
+#[pyo3(signature = (out, budget = None, *, report = true, clouds = false))]
 fn city_merge<'py>(
     py: Python<'py>,
     out: PathBuf,
     budget: Option<usize>,
+    report: bool,
+    clouds: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let output = run_job(py, None, true, DEFAULT_MEMORY_MB << 20, move |ctx| {
-        jobs::city::merge(&out, budget, None, ctx)
+    let output = run_job(py, None, report, DEFAULT_MEMORY_MB << 20, move |ctx| {
+        jobs::city::merge(&out, budget, None, &Ctx { clouds, ..*ctx })
     })?;
     output_dict(py, &output)
 }

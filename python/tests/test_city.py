@@ -95,4 +95,11 @@ def test_ray_gives_the_local_result(tmp_path):
     assert (tmp_path / "ray" / "city.geojson").read_text() == (tmp_path / "local" / "city.geojson").read_text()
     assert done == [1, 2, 3, 4]
     for j in got["sites"]:
-        assert (tmp_path / "ray" / "sites" / j["junction"] / "results" / "report.html").exists()
+        # A light report of the sensors the city gave the site, none for a site given none.
+        report = tmp_path / "ray" / "sites" / j["junction"] / "report"
+        assert (report / "report.html").exists() == (j["sensors"] > 0)
+        assert not (report / "coverage.ply").exists()
+    # No reports when asked for none; the same plan.
+    bare = roadsight.city.plan(OSM, tmp_path / "bare", report=False, **SMALL)
+    assert bare["sites"] == local["sites"]
+    assert not any((tmp_path / "bare" / "sites" / j["junction"] / "report").exists() for j in bare["sites"])

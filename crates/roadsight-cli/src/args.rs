@@ -465,6 +465,9 @@ pub enum CityAction {
         /// `roadsight city merge DIR`.
         #[arg(long, value_name = "I/N")]
         shard: Option<String>,
+        /// What each site's report holds.
+        #[command(flatten)]
+        light: CityReports,
     },
     /// Share the budget among the finished sites of DIR (every shard's) and write the city's
     /// files.
@@ -474,7 +477,32 @@ pub enum CityAction {
         /// Sensors in all, instead of the plan's --budget.
         #[arg(long)]
         budget: Option<usize>,
+        /// What each site's report holds.
+        #[command(flatten)]
+        light: CityReports,
     },
+}
+
+/// The sites' reports of `city plan` and `city merge`: light by default (a city of a thousand
+/// junctions fits on a laptop's disk).
+#[derive(Debug, clap::Args)]
+pub struct CityReports {
+    /// No site reports: each site's result.json, site.json and its map only.
+    #[arg(long, conflicts_with = "clouds")]
+    pub no_report: bool,
+    /// Each site's report with its coverage clouds (coverage.ply, .pcd) and 3D view: about
+    /// 90 MB a site, against 0.3 MB without.
+    #[arg(long)]
+    pub clouds: bool,
+}
+
+impl CityReports {
+    /// Sets the context's reports and clouds: reports unless `--no-report`, clouds only with
+    /// `--clouds`.
+    pub fn apply(&self, ctx: &mut roadsight::jobs::Ctx<'_>) {
+        ctx.reports = !self.no_report;
+        ctx.clouds = self.clouds;
+    }
 }
 
 /// The synthetic sites.

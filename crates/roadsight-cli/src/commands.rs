@@ -341,8 +341,10 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                     model,
                     resume,
                     shard,
+                    light,
                 },
         } => {
+            light.apply(ctx);
             let area = match (bbox, polygon) {
                 (Some(b), _) => roadsight::city::Area::parse_bbox(&b)?,
                 (None, Some(p)) => roadsight::city::Area::from_geojson(&p)?,
@@ -382,8 +384,11 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             jobs::city::plan(&opts, &out, ctx)?
         }
         Command::City {
-            action: CityAction::Merge { dir, budget },
-        } => jobs::city::merge(&dir, budget, None, ctx)?,
+            action: CityAction::Merge { dir, budget, light },
+        } => {
+            light.apply(ctx);
+            jobs::city::merge(&dir, budget, None, ctx)?
+        }
         Command::Generate {
             site: GenerateSite::Intersection { seed, out },
         } => jobs::evaluate::generate(seed, &out, ctx)?,

@@ -36,7 +36,10 @@ fn a_plan_writes_every_output_and_renders() {
         ));
     let csv = read(&out.join("city.csv"));
     let rows: Vec<&str> = csv.lines().collect();
-    assert_eq!(rows[0], "junction,lat,lon,signals,sensors,lo,bound,gains");
+    assert_eq!(
+        rows[0],
+        "junction,lat,lon,signals,sensors,lo,bound,bound_given,gains"
+    );
     assert_eq!(rows.len(), 5, "{csv}");
     let run: serde_json::Value = serde_json::from_str(&read(&out.join("city.json"))).unwrap();
     assert_eq!(run["sensors"], 5);
@@ -57,7 +60,7 @@ fn a_plan_writes_every_output_and_renders() {
         assert!(
             out.join("sites")
                 .join(site)
-                .join("results/report.html")
+                .join("report/report.html")
                 .exists()
         );
         let [lon, lat] = [0, 1].map(|i| f["geometry"]["coordinates"][i].as_f64().unwrap());
@@ -77,6 +80,39 @@ fn a_plan_writes_every_output_and_renders() {
             .collect();
         assert_eq!(gains.len(), 2);
         assert!(gains[0] >= gains[1]);
+        // The csv's bound is the site's (site.json's), whatever the city gave it; the bound at
+        // the count given is beside it.
+        let bounds = site["bounds"].as_array().unwrap();
+        assert_eq!(s["bound"], bounds[1], "{id}");
+        let k = s["sensors"].as_u64().unwrap() as usize;
+        let given = if k == 0 {
+            0.0
+        } else {
+            bounds[k - 1].as_f64().unwrap()
+        };
+        assert_eq!(s["bound_given"].as_f64().unwrap(), given, "{id}");
+        // The site's report shows the sensors the city gave it, and none for none; light: no
+        // coverage clouds, no 3D view.
+        let report = out.join("sites").join(id).join("report");
+        if k == 0 {
+            assert!(
+                !report.exists(),
+                "{id} was given no sensor but has a report"
+            );
+        } else {
+            let r: serde_json::Value =
+                serde_json::from_str(&read(&report.join("result.json"))).unwrap();
+            assert_eq!(r["sensors"].as_array().unwrap().len(), k, "{id}");
+            assert_eq!(r["lo"], s["lo"], "{id}");
+            assert!(!report.join("coverage.ply").exists() && !report.join("coverage.pcd").exists());
+            assert!(!read(&report.join("report.html")).contains("id=\"view\""));
+        }
+        assert!(
+            !out.join("sites")
+                .join(id)
+                .join("results/coverage.ply")
+                .exists()
+        );
         for f in [
             "site.laz",
             "scenario.toml",
@@ -102,7 +138,41 @@ fn a_plan_writes_every_output_and_renders() {
         4,
         "Chromium did not draw the markers"
     );
-    assert!(dom.contains("sites/j25413711/results/report.html"));
+    assert!(dom.contains("sites/j25413711/report/report.html"));
+}
+
+/// `--no-report` writes no site reports; `--clouds` the full ones; a merge with a smaller
+/// budget rewrites them for the sensors it gives.
+#[test]
+fn a_plans_site_reports_are_light_none_or_full_as_asked() {
+    let dir = tempfile::tempdir().unwrap();
+    let none = dir.path().join("none");
+    plan(&none, &["--no-report"]).success();
+    let full = dir.path().join("full");
+    plan(&full, &["--clouds"]).success();
+    assert_eq!(read(&none.join("city.csv")), read(&full.join("city.csv")));
+    for id in std::fs::read_dir(none.join("sites")).unwrap() {
+        let id = id.unwrap().file_name();
+        assert!(!none.join("sites").join(&id).join("report").exists());
+        let report = full.join("sites").join(&id).join("report");
+        assert!(report.join("coverage.ply").exists() && report.join("coverage.pcd").exists());
+        assert!(read(&report.join("report.html")).contains("id=\"view\""));
+    }
+    assert!(!read(&none.join("city.html")).contains("report.html"));
+    roadsight()
+        .args(["city", "merge", "--budget", "1"])
+        .arg(&full)
+        .assert()
+        .success();
+    let with_report: Vec<_> = std::fs::read_dir(full.join("sites"))
+        .unwrap()
+        .filter(|d| d.as_ref().unwrap().path().join("report").exists())
+        .collect();
+    assert_eq!(
+        with_report.len(),
+        1,
+        "a budget of 1 gives one site a sensor"
+    );
 }
 
 #[test]

@@ -453,8 +453,11 @@ pub fn run_site(
     let osm = extract(osm, &plan.osm)?;
     let osm = osm.as_ref();
     let quiet = Quiet(ctx.observer);
+    // The site's placement writes result.json and history.csv; its report, of the sensors
+    // the city gives it, is the merge's (`site_reports`).
     let sctx = Ctx {
         observer: &quiet,
+        reports: false,
         ..*ctx
     };
     let origin = Origin {
@@ -720,6 +723,7 @@ pub fn merge(
         .collect();
     let counts = city::allocate(&gains, budget);
     let total = city::total(&gains, &counts) as usize;
+    site_reports(out, &sites, &counts, ctx)?;
     let bounded = sites.iter().all(|s| s.bounds.len() == s.sensors.len());
     let bound = bounded.then(|| city::bound(&gains, budget).max(total as f64));
     let rows: Vec<CityRow> = sites
@@ -732,7 +736,8 @@ pub fn merge(
             signals: s.junction.signals.len(),
             sensors: k,
             lo: if k == 0 { 0 } else { s.lo_by_count[k - 1] },
-            bound: if k == 0 {
+            bound: s.bounds.last().copied(),
+            bound_given: if k == 0 {
                 Some(0.0)
             } else {
                 s.bounds.get(k - 1).copied()
@@ -766,7 +771,7 @@ pub fn merge(
     let osm = osm.as_ref();
     crate::fsutil::write_file(
         &out.join("city.html"),
-        html(&plan, osm, &sites, &counts, &run).as_bytes(),
+        html(&plan, osm, &sites, &counts, &run, ctx.reports).as_bytes(),
     )?;
     ctx.observer.progress(&Progress {
         stage: "merge",
@@ -800,6 +805,59 @@ pub fn merge(
         out.display()
     );
     done(&summary, Outcome::City(Box::new(run)))
+}
+
+/// The folder of a site's report, under `sites/ID/`.
+pub const REPORT_DIR: &str = "report";
+
+/// Each site's report of the sensors the city gives it, as `roadsight evaluate --out` writes
+/// it (`sites/ID/report/`: report.html, the maps, result.json, the sensors' files; coverage
+/// clouds and 3D view only with `ctx.clouds`), where `ctx.reports`; none for a site given no
+/// sensor. Reports of an earlier merge (another budget) are removed first.
+fn site_reports(out: &Path, sites: &[SiteRun], counts: &[usize], ctx: &Ctx<'_>) -> Result<()> {
+    let stage = Stage::new(
+        ctx.observer,
+        "site reports",
+        Some(if ctx.reports { sites.len() as u64 } else { 0 }),
+    );
+    let quiet = Quiet(ctx.observer);
+    let sctx = Ctx {
+        observer: &quiet,
+        ..*ctx
+    };
+    for (s, &k) in sites.iter().zip(counts) {
+        let dir = out.join("sites").join(&s.junction.id);
+        let rep = dir.join(REPORT_DIR);
+        if rep.exists() {
+            std::fs::remove_dir_all(&rep).map_err(|e| Error::write(&rep, e))?;
+        }
+        if !ctx.reports || k == 0 {
+            continue;
+        }
+        let mut sc = Scenario::from_file(&dir.join("scenario.toml"))?;
+        sc.sensors = s.sensors[..k]
+            .iter()
+            .map(|x| {
+                Ok(crate::scenario::ScenarioSensor {
+                    label: x.label.clone(),
+                    model: crate::sensor::preset(&x.model)?,
+                    pose: Some(x.pose),
+                    search: None,
+                    candidates: None,
+                    count: None,
+                    price: None,
+                })
+            })
+            .collect::<Result<_>>()?;
+        super::evaluate::evaluate(&sc, Some(&rep), &sctx)
+            .map_err(|e| e.context(format!("junction {}'s report", s.junction.id)))?;
+        stage.inc(&format!(
+            "{}: {}",
+            s.junction.id,
+            super::text::counted(k, "sensor", "sensors")
+        ));
+    }
+    Ok(())
 }
 
 /// `roadsight city plan`: [`prepare`], [`run_sites`] and, without a shard, [`merge`], the
@@ -875,7 +933,22 @@ fn escape(s: &str) -> String {
 /// `city.html`: an SVG map of the area (the extract's roads as the base layer, so nothing is
 /// fetched when it is viewed), a marker per site coloured by its LO and linked to its report,
 /// and the table of `city.csv`.
-fn html(plan: &CityPlan, osm: &Osm, sites: &[SiteRun], counts: &[usize], run: &CityRun) -> String {
+fn html(
+    plan: &CityPlan,
+    osm: &Osm,
+    sites: &[SiteRun],
+    counts: &[usize],
+    run: &CityRun,
+    reports: bool,
+) -> String {
+    // A site's report, where it has one (a site given no sensor has none).
+    let link = |id: &str, k: usize, inner: String| {
+        if reports && k > 0 {
+            format!("<a href=\"sites/{id}/{REPORT_DIR}/report.html\">{inner}</a>")
+        } else {
+            inner
+        }
+    };
     let [a, b, c, d] = plan.area_bounds;
     // The area and a site's half side around it, on the local east-north plane.
     let margin = plan.site_radius_m / 111_320.0;
@@ -958,32 +1031,34 @@ fn html(plan: &CityPlan, osm: &Osm, sites: &[SiteRun], counts: &[usize], run: &C
                 "<line x1=\"{x:.1}\" y1=\"{y:.1}\" x2=\"{sx:.1}\" y2=\"{sy:.1}\" stroke=\"#333\" stroke-width=\"0.8\"/><circle cx=\"{sx:.1}\" cy=\"{sy:.1}\" r=\"2.5\" fill=\"#d62728\"/>"
             );
         }
-        let _ = write!(
-            svg,
-            "<a href=\"sites/{id}/results/report.html\"><circle class=\"site\" cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"8\" fill=\"{fill}\" stroke=\"#222\" stroke-width=\"1.2\"><title>{id}: {k} sensors, LO {lo}</title></circle></a>",
-            id = escape(&s.junction.id),
+        let id = escape(&s.junction.id);
+        let marker = format!(
+            "<circle class=\"site\" cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"8\" fill=\"{fill}\" stroke=\"#222\" stroke-width=\"1.2\"><title>{id}: {sensors}, LO {lo}</title></circle>",
             fill = ramp(t),
+            sensors = super::text::counted(k, "sensor", "sensors"),
             lo = thousands(row.lo),
         );
+        svg.push_str(&link(&id, k, marker));
     }
     svg.push_str("</svg>");
     let mut table = String::from(
-        "<table><tr><th>junction</th><th>lat</th><th>lon</th><th>signals</th><th>sensors</th><th>LO</th><th>bound</th><th>gains</th></tr>",
+        "<table><tr><th>junction</th><th>lat</th><th>lon</th><th>signals</th><th>sensors</th><th>LO</th><th>bound (given)</th><th>bound (site)</th><th>gains</th></tr>",
     );
+    let bound = |b: Option<f64>| b.map_or_else(|| "-".into(), |b| thousands(b.round() as usize));
     for r in &run.sites {
+        let id = escape(&r.junction);
         let _ = write!(
             table,
-            "<tr><td><a href=\"sites/{id}/results/report.html\">{id}</a></td><td>{:.6}</td><td>{:.6}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td>{}</td><td>{:.6}</td><td>{:.6}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            link(&id, r.sensors, id.clone()),
             r.lat,
             r.lon,
             r.signals,
             r.sensors,
             thousands(r.lo),
-            r.bound
-                .map(|b| thousands(b.round() as usize))
-                .unwrap_or_else(|| "-".into()),
+            bound(r.bound_given),
+            bound(r.bound),
             escape(&r.gains),
-            id = escape(&r.junction),
         );
     }
     table.push_str("</table>");

@@ -88,6 +88,10 @@ pub struct Ctx<'a> {
     pub limit_bytes: u64,
     /// Write report.html (and its coverage clouds and maps) beside the result files.
     pub reports: bool,
+    /// With `reports`: the coverage clouds (coverage.ply, coverage.pcd) and the report's 3D
+    /// views, most of a report's bytes (a site's 90 MB against 0.3 MB without them). A city
+    /// plan turns them off unless asked (`--clouds`).
+    pub clouds: bool,
 }
 
 impl<'a> Ctx<'a> {
@@ -97,6 +101,7 @@ impl<'a> Ctx<'a> {
             observer,
             limit_bytes: 4 << 30,
             reports: true,
+            clouds: true,
         }
     }
 }

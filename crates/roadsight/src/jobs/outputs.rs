@@ -1103,8 +1103,13 @@ pub struct CityRow {
     pub sensors: usize,
     /// LO of those sensors.
     pub lo: usize,
-    /// No as many sensors there reach more than this (none for GA and CMA-ES sites).
+    /// The site's bound, as its `site.json` states it: no placement of its most sensors
+    /// (`--sensors-per-site`) there reaches more LO (none for GA and CMA-ES sites).
     pub bound: Option<f64>,
+    /// The bound at the count the city gives it: no as many sensors there reach more (0 for a
+    /// site given none; none for GA and CMA-ES sites). The city's bound is the largest sum of
+    /// these over every split of the budget.
+    pub bound_given: Option<f64>,
     /// The LO each added sensor gains, in order, `;`-separated.
     pub gains: String,
 }

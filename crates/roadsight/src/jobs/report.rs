@@ -727,14 +727,19 @@ pub fn write_and_say(
     if !ctx.reports {
         return Ok(String::new());
     }
-    let files = write(out, sc, space, rep)?;
+    let files = write(out, sc, space, rep, ctx.clouds)?;
     let (geojson, note) = if sc.origin.is_some() {
         ("sensors.geojson/.csv", "")
     } else {
         ("sensors.csv", NO_GEOJSON)
     };
+    let clouds = if ctx.clouds {
+        "coverage.ply/.pcd, "
+    } else {
+        ""
+    };
     Ok(format!(
-        "wrote {} ({} more files: maps, coverage.ply/.pcd, {geojson}, ROS 2 transforms)\n{note}",
+        "wrote {} ({} more files: maps, {clouds}{geojson}, ROS 2 transforms)\n{note}",
         out.join("report.html").display(),
         files.len() - 1
     ))
@@ -745,12 +750,14 @@ pub fn write_and_say(
 pub const NO_GEOJSON: &str = "note: no sensors.geojson: the scenario states no [site] origin, and GeoJSON is WGS84 (QGIS would read site metres as degrees). Add `[site] origin = { lat = .., lon = .. }` (the WGS84 point of the site frame's (0, 0)) to get it; sensors.csv holds the poses in site metres\n";
 
 /// Writes every file of the report into `out`, walking the sensors as the scenario's
-/// traversal and metric say; returns the files' names.
+/// traversal and metric say; returns the files' names. Without `clouds`, no coverage clouds
+/// and no 3D views (a light report: tables, maps, convergence, the sensors' files).
 pub fn write(
     out: &Path,
     sc: &Scenario,
     space: &OccupancySpace,
     rep: &Report<'_>,
+    clouds: bool,
 ) -> Result<Vec<String>> {
     let eval = Evaluator::new(space, sc.traversal, sc.metric);
     let pairs: Vec<(&Beams, crate::sensor::Pose)> =
@@ -782,8 +789,10 @@ pub fn write(
         results::coverage_map(space, &own, &poses[n..=n]).write_png(&out.join(&name))?;
         sensor_pngs.push(name);
     }
-    results::write_coverage_ply(&out.join("coverage.ply"), space, &counts)?;
-    results::write_coverage_pcd(&out.join("coverage.pcd"), space, &counts)?;
+    if clouds {
+        results::write_coverage_ply(&out.join("coverage.ply"), space, &counts)?;
+        results::write_coverage_pcd(&out.join("coverage.pcd"), space, &counts)?;
+    }
     let outs: Vec<SensorOut> = rep.sensors.iter().map(|(s, _)| s.clone()).collect();
     if let Some(origin) = sc.origin.as_ref() {
         let geo = results::sensors_geojson(&outs, origin);
@@ -818,12 +827,28 @@ pub fn write(
         );
     }
     let b64 = |b: &[u8]| base64::engine::general_purpose::STANDARD.encode(b);
-    let data = view_data(space, &counts, &rep.sensors).to_script();
+    // The 3D view: its section, and the viewer with its data (last, after the page's HTML).
+    let (view_html, view_script) = if clouds {
+        let data = view_data(space, &counts, &rep.sensors).to_script();
+        (
+            format!(
+                "<h2>3D view</h2><p>The map's weighted voxels, grey where no sensor reaches them and coloured by k where \
+                 sensors do; red markers: sensors, with their range. Drag to turn, wheel to zoom, right-drag to pan.</p>\
+                 <div id=\"view\"></div>{}\n",
+                legend(false)
+            ),
+            format!(
+                "<script>{VIEWER_JS}</script>\n<script>roadsightView(document.getElementById('view'), {data});</script>\n"
+            ),
+        )
+    } else {
+        (String::new(), String::new())
+    };
     let traffic = traffic_section(out, sc, space, &rep.sensors)?;
     let (traffic_html, frame_view) = match &traffic {
         Some((html, png, data)) => {
             file("traffic.png", png)?;
-            let view = if data.is_empty() {
+            let view = if data.is_empty() || !clouds {
                 String::new()
             } else {
                 format!(
@@ -858,14 +883,11 @@ pub fn write(
          {extra}\n{convergence}\n{traffic_html}\n\
          <h2>Coverage</h2><p>Top view, north up, {extent}: each column coloured by the most sensors that see any of its \
          voxels. One map per sensor: {sensor_pngs}.</p>{legend}<img alt=\"coverage map\" src=\"data:image/png;base64,{png}\">\n\
-         <h2>3D view</h2><p>The map's weighted voxels, grey where no sensor reaches them and coloured by k where \
-         sensors do; red markers: sensors, with their range. Drag to turn, wheel to zoom, right-drag to pan.</p>\
-         <div id=\"view\"></div>{legend_3d}\n\
-         <h2>Files</h2><p><code>coverage.ply</code> and <code>coverage.pcd</code> (CloudCompare: scalar field \
-         <code>count</code>; the PCD's float coordinates are relative to the offset in its header), {geojson}<code>sensors.csv</code>, \
+         {view_html}\
+         <h2>Files</h2><p>{cloud_files}{geojson}<code>sensors.csv</code>, \
          <code>static_transforms.launch.py</code> (<code>ros2 launch</code>) and <code>static_transforms.yaml</code>, \
          <code>result.json</code>.</p>\n\
-         <script>{viewer}</script>\n<script>roadsightView(document.getElementById('view'), {data});</script>\n{frame_view}\
+         {view_script}{frame_view}\
          <script>document.documentElement.setAttribute('data-rendered', 'yes');</script>\n\
          </body></html>\n",
         title = escape(&rep.title),
@@ -878,7 +900,12 @@ pub fn write(
         extra = rep.extra_html,
         sensor_pngs = sensor_pngs.join(", "),
         legend = legend(true),
-        legend_3d = legend(false),
+        cloud_files = if clouds {
+            "<code>coverage.ply</code> and <code>coverage.pcd</code> (CloudCompare: scalar field \
+             <code>count</code>; the PCD's float coordinates are relative to the offset in its header), "
+        } else {
+            ""
+        },
         geojson = if sc.origin.is_some() {
             "<code>sensors.geojson</code> (QGIS), "
         } else {
@@ -893,10 +920,11 @@ pub fn write(
             )
         },
         png = b64(&png),
-        viewer = VIEWER_JS,
     );
     file("report.html", html.as_bytes())?;
     written.extend(sensor_pngs);
-    written.extend(["coverage.ply".to_string(), "coverage.pcd".to_string()]);
+    if clouds {
+        written.extend(["coverage.ply".to_string(), "coverage.pcd".to_string()]);
+    }
     Ok(written)
 }
