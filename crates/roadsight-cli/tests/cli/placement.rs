@@ -248,13 +248,29 @@ fn compare_runs_the_methods_named_with_their_own_seeds() {
         .arg(&out)
         .arg(&s)
         .assert()
-        .success();
+        .success()
+        // Its estimate, before it starts.
+        .stderr(contains(
+            "compare: 16 GA runs and 2 of the other methods, about",
+        ));
     let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
     let rows: Vec<Vec<&str>> = csv
         .lines()
         .skip(1)
         .map(|l| l.split(',').collect())
         .collect();
+    // Small flags, a small GA: population 4 x 2 generations is below one round of the
+    // exhaustive 2-opt (220 poses here), so the sampled 2-opt (20 a generation) runs, and
+    // each run walks at most 4 + 2 x (4 + 20) poses.
+    let md = std::fs::read_to_string(out.join("compare.md")).unwrap();
+    assert!(
+        md.contains("2-opt sampled (20 neighbours a generation)"),
+        "{md}"
+    );
+    for r in rows.iter().filter(|r| r[0].starts_with("GA ")) {
+        let walked: usize = r[3].parse().unwrap();
+        assert!(walked <= 52, "{csv}");
+    }
     // 16 GA settings once each, exact over 2 seeds, no greedy.
     assert_eq!(
         rows.iter().filter(|r| r[0].starts_with("GA ")).count(),

@@ -518,6 +518,97 @@ impl CompareOpts {
     }
 }
 
+/// The 2-opt of the comparison's GA runs: the scenario's, except that a budget smaller than
+/// one round of the exhaustive 2-opt (its neighbourhood, 568 poses for the default sections)
+/// gets the sampled one (`two_opt_samples` neighbours a generation), so that a small run
+/// (`--population 10 --generations 3`) stays small; the table's note says which ran.
+fn small_two_opt(
+    sc: &Scenario,
+    eval: Evaluator<'_>,
+    ga: &crate::optimize::ga::GaParams,
+) -> Result<crate::optimize::ga::TwoOpt> {
+    use crate::optimize::ga::{TwoOpt, operators::two_opt_all};
+    let round = sc
+        .sequential_sensors(eval.space)?
+        .searched
+        .iter()
+        .map(|s| two_opt_all(0, &s.at).len())
+        .max()
+        .unwrap_or(0);
+    Ok(match ga.two_opt {
+        TwoOpt::Exhaustive if ga.population * ga.generations < round => TwoOpt::Sampled,
+        t => t,
+    })
+}
+
+/// What a comparison of LO will cost, said before it starts: its runs and walked poses (each GA
+/// run at most its nominal budget, population x generations per searched sensor, with its
+/// 2-opt capped there; the other methods the budget they get, the GA's nominal without
+/// `--budget`), and their time at the pace of `2 x threads` poses of the first searched
+/// sensor walked here now (a pose of the screen or a repeated one costs less: an upper mark).
+fn estimate(
+    sc: &Scenario,
+    eval: Evaluator<'_>,
+    opts: &CompareOpts,
+    ga: &crate::optimize::ga::GaParams,
+    (run_ga, placements): (bool, usize),
+    searched: usize,
+) -> Result<String> {
+    use rand::{RngExt, SeedableRng};
+    use rayon::prelude::*;
+    let nominal = ga.population * ga.generations * searched;
+    let ga_runs = if run_ga {
+        16 * opts.ga_seeds() as usize
+    } else {
+        0
+    };
+    let solvers = crate::optimize::registry::SOLVERS
+        .iter()
+        .filter(|e| e.name != "ga" && opts.runs(e.name))
+        .count()
+        + usize::from(opts.pose_searches().1);
+    let others = (placements + solvers) * opts.seeds as usize;
+    let poses = ga_runs * nominal + others * opts.budget.unwrap_or(nominal);
+    let sensors = sc.sequential_sensors(eval.space)?;
+    let Some(first) = sensors.searched.first() else {
+        return Ok(String::new());
+    };
+    let beams = Beams::new(first.model);
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(1);
+    let sample: Vec<Pose> = (0..10_000)
+        .map(|_| first.at.decode(rng.random::<u64>() & first.at.mask()))
+        .filter(|p| first.at.feasible(p) && eval.space.contains(p.position()))
+        .take(2 * rayon::current_num_threads())
+        .collect();
+    if sample.is_empty() {
+        return Ok(String::new());
+    }
+    let started = Instant::now();
+    sample.par_iter().for_each(|p| {
+        let _ = eval.cover(&beams, p);
+    });
+    let per_pose = started.elapsed().as_secs_f64() / sample.len() as f64;
+    let minutes = poses as f64 * per_pose / 60.0;
+    Ok(format!(
+        "compare: {} GA runs and {others} of the other methods, about {} walked poses; at {:.1} ms a pose here ({} timed on {} threads), {}",
+        ga_runs,
+        thousands(poses),
+        1000.0 * per_pose,
+        sample.len(),
+        rayon::current_num_threads(),
+        if minutes < 1.0 {
+            "under a minute".to_string()
+        } else if minutes < 120.0 {
+            format!("about {minutes:.0} minutes")
+        } else {
+            format!(
+                "about {:.1} hours (smaller: --population, --generations, --ga-seeds, --methods)",
+                minutes / 60.0
+            )
+        }
+    ))
+}
+
 /// How the lattice of greedy and exact was sized, for the compare note: per seed, its size as
 /// the scenario gives it (`None`: above max_candidates) and as run.
 fn lattice_note(sizes: &[Fitted]) -> String {
@@ -717,6 +808,14 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     let eval = Evaluator::new(&space, sc.traversal, sc.metric).with_traffic(users.as_ref());
     super::create_dir(out)?;
     let searched = searched_sensors(sc)?;
+    ctx.observer.note(&estimate(
+        sc,
+        eval,
+        opts,
+        ga,
+        (run_ga, methods.len()),
+        searched,
+    )?);
     let (ga_runs, mut rows, mut journal) = ga_rows(sc, eval, ga, run_ga, ga_seeds, journal, ctx)?;
     // Equal budgets: the placement methods may walk as many poses as a GA run did on average
     // (without GA runs, the GA's nominal budget).
@@ -793,7 +892,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
     })?;
     let (t, md, csv) = lo_tables(&rows);
     let note = format!(
-        "GA{}: population {}, {} generations per searched sensor ({} sensors){}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}){}, then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses; auto: the same budget, its lattice screened at half the azimuths (a screened pose counted at 0.6 of a full one) and fitted to half of it, {} diverse starts raced in half of the rest, then CMA-ES's joint stage from the two best finishers in the other half. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
+        "GA{}: population {}, {} generations per searched sensor ({} sensors){}, {}; greedy and exact: the [optimize] lattice shifted by each seed (1..={seeds}){}, then refined from up to 64 of its best selections, raced by successive halving within {} {} walked poses; auto: the same budget, its lattice screened at half the azimuths (a screened pose counted at 0.6 of a full one) and fitted to half of it, {} diverse starts raced in half of the rest, then CMA-ES's joint stage from the two best finishers in the other half. Spread: (best - worst) / best over the seeds. Proven gap: the largest over the seeds between the discrete answer and its bound over its own candidates (before refinement).\n",
         if run_ga { "" } else { " (not run)" },
         ga.population,
         ga.generations,
@@ -802,6 +901,15 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
             format!(", seeds 1..={ga_seeds}")
         } else {
             String::new()
+        },
+        match small_two_opt(sc, eval, ga)? {
+            crate::optimize::ga::TwoOpt::Exhaustive if ga.two_opt == crate::optimize::ga::TwoOpt::Exhaustive =>
+                "2-opt the paper's exhaustive descent, its walks counted in the run's population x generations and stopped there".to_string(),
+            crate::optimize::ga::TwoOpt::Sampled if ga.two_opt == crate::optimize::ga::TwoOpt::Exhaustive => format!(
+                "2-opt sampled ({} neighbours a generation): population x generations is below one round of the exhaustive 2-opt",
+                ga.two_opt_samples
+            ),
+            t => format!("2-opt {t:?} (the scenario's)").to_lowercase(),
         },
         lattice_note(&by_seed),
         whose,
@@ -1105,6 +1213,7 @@ fn ga_rows(
         .filter(|_| run_ga)
         .flat_map(|i| (1..=ga_seeds).map(move |s| (i, s)))
         .collect();
+    let two_opt = small_two_opt(sc, eval, ga)?;
     let pb = Stage::new(ctx.observer, "compare", Some(runs.len() as u64));
     let journal = std::sync::Mutex::new(journal);
     let lock = || {
@@ -1121,10 +1230,13 @@ fn ga_rows(
                 return Ok(r);
             }
             let started = Instant::now();
+            // The 2-opt's walks counted in the run's nominal budget, and capped there.
             let p = crate::optimize::ga::GaParams {
                 crossover: settings[i].0,
                 mutation: settings[i].1,
                 seed: s,
+                max_walks: Some(ga.population * ga.generations),
+                two_opt,
                 ..ga.clone()
             };
             let sensors = sc.sequential_sensors(eval.space)?;

@@ -62,6 +62,12 @@ pub struct GaParams {
     pub two_opt_samples: usize,
     /// Stop after this many generations without improvement (none by default).
     pub stall_generations: Option<usize>,
+    /// The 2-opt's walks counted in a budget: once the run has walked this many poses, the
+    /// 2-opt stops descending (the generations go on). None (the paper's, and the default):
+    /// no cap. `compare` sets it to the GA's nominal budget, population x generations, so that
+    /// small flags give a small run; at the paper's budget the descent walks less than that.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_walks: Option<usize>,
     /// The seed.
     pub seed: u64,
 }
@@ -76,6 +82,7 @@ impl Default for GaParams {
             two_opt: TwoOpt::Exhaustive,
             two_opt_samples: 20,
             stall_generations: None,
+            max_walks: None,
             seed: 1,
         }
     }
@@ -324,12 +331,19 @@ impl Problem<'_> {
                 }
             }
             TwoOpt::Exhaustive => {
+                let cap = params.max_walks.unwrap_or(usize::MAX);
+                let walked = std::cell::Cell::new(memo.evaluations);
                 let (n, n_lo) = operators::two_opt_descent(
                     *best,
                     *best_lo,
                     self.space,
                     |c| self.feasible(c),
-                    |cs| self.score(cs, memo),
+                    |cs| {
+                        let s = self.score(cs, memo);
+                        walked.set(memo.evaluations);
+                        s
+                    },
+                    || walked.get() < cap,
                 );
                 improved = n_lo > *best_lo;
                 (*best, *best_lo) = (n, n_lo);

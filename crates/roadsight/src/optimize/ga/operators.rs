@@ -116,17 +116,22 @@ pub fn two_opt_all(c: u64, space: &SearchSpace) -> Vec<u64> {
 /// Kim et al.'s 2-opt as a local search: from `start` (scored `start_score`), every feasible
 /// neighbour of [`two_opt_all`] is scored (`score` takes a batch and returns one score each),
 /// the best replaces the current chromosome when it scores higher (the first of equals, in
-/// the neighbourhood's order), and this repeats until no neighbour improves. Returns the local
-/// optimum and its score.
+/// the neighbourhood's order), and this repeats until no neighbour improves, or until `go_on`
+/// (asked before each round) says stop. Returns the local optimum (or the best so far) and its
+/// score.
 pub fn two_opt_descent(
     start: u64,
     start_score: usize,
     space: &SearchSpace,
     feasible: impl Fn(u64) -> bool,
     mut score: impl FnMut(&[u64]) -> Vec<usize>,
+    mut go_on: impl FnMut() -> bool,
 ) -> (u64, usize) {
     let (mut best, mut best_score) = (start, start_score);
     loop {
+        if !go_on() {
+            return (best, best_score);
+        }
         let neighbours: Vec<u64> = two_opt_all(best, space)
             .into_iter()
             .filter(|&c| feasible(c))
@@ -293,14 +298,21 @@ mod tests {
         for _ in 0..20 {
             let start = rng.random::<u64>() & s.mask() & !(1 << (s.sections[2].offset + 9));
             let mut batches = 0;
-            let (best, score) = two_opt_descent(start, value(start), &s, feasible, |cs| {
-                batches += 1;
-                assert!(
-                    cs.iter().all(|&c| feasible(c)),
-                    "an infeasible neighbour was scored"
-                );
-                cs.iter().map(|&c| value(c)).collect()
-            });
+            let (best, score) = two_opt_descent(
+                start,
+                value(start),
+                &s,
+                feasible,
+                |cs| {
+                    batches += 1;
+                    assert!(
+                        cs.iter().all(|&c| feasible(c)),
+                        "an infeasible neighbour was scored"
+                    );
+                    cs.iter().map(|&c| value(c)).collect()
+                },
+                || true,
+            );
             assert_eq!(score, value(best));
             assert!(score >= value(start));
             assert!(feasible(best));
