@@ -25,7 +25,9 @@ METHODS: List[str]
 # A city plan's defaults (roadsight.city.DEFAULTS), from the library's CityOpts.
 CITY_DEFAULTS: Dict[str, Any]
 #: Called as a run goes with the step (generation, epoch, run), the best value so far and the
-#: poses walked so far; returning ``False`` stops the run.
+#: poses walked so far; returning ``False`` stops the run. A callback that takes the keyword
+#: arguments ``sensor`` (the searched sensor, 0 for the first; or ``**kwargs``) also gets
+#: ``run_step`` and ``run_steps``: the whole run's step over every sensor and the joint stage.
 _ProgressCallback = Callable[[int, Optional[float], Optional[int]], Optional[bool]]
 
 @final

@@ -677,14 +677,40 @@ impl PySpace {
 /// waiting thread), by a callback that returns `False` or raises.
 struct PyObserver {
     progress: Option<Py<PyAny>>,
+    /// The callback takes the keyword arguments `sensor`, `run_step` and `run_steps` (it names
+    /// them, or has `**kwargs`): a three-argument callback keeps working.
+    keywords: bool,
     cancel: AtomicBool,
     failed: Mutex<Option<PyErr>>,
 }
 
+/// Whether `cb` takes the keyword argument `sensor` (by name, or through `**kwargs`).
+fn takes_keywords(py: Python<'_>, cb: &Py<PyAny>) -> bool {
+    let check = || -> PyResult<bool> {
+        let inspect = py.import("inspect")?;
+        let var_keyword = inspect.getattr("Parameter")?.getattr("VAR_KEYWORD")?;
+        let params = inspect
+            .call_method1("signature", (cb.bind(py),))?
+            .getattr("parameters")?;
+        for p in params.call_method0("values")?.try_iter()? {
+            let p = p?;
+            if p.getattr("kind")?.eq(&var_keyword)?
+                || p.getattr("name")?.extract::<String>()? == "sensor"
+            {
+                return Ok(true);
+            }
+        }
+        Ok(false)
+    };
+    check().unwrap_or(false)
+}
+
 impl PyObserver {
-    fn new(progress: Option<Py<PyAny>>) -> PyObserver {
+    fn new(py: Python<'_>, progress: Option<Py<PyAny>>) -> PyObserver {
+        let keywords = progress.as_ref().is_some_and(|cb| takes_keywords(py, cb));
         PyObserver {
             progress,
+            keywords,
             cancel: AtomicBool::new(false),
             failed: Mutex::new(None),
         }
@@ -717,14 +743,28 @@ impl Observer for PyObserver {
         if p.done || self.cancel.load(Ordering::SeqCst) {
             return;
         }
-        Python::attach(|py| match cb.call1(py, (p.step, p.best, p.evaluations)) {
-            Ok(r) => {
-                if r.bind(py).is_instance_of::<PyBool>() && !r.bind(py).is_truthy().unwrap_or(true)
-                {
-                    self.cancel.store(true, Ordering::SeqCst);
+        Python::attach(|py| {
+            let args = (p.step, p.best, p.evaluations);
+            let called = if self.keywords {
+                let kw = PyDict::new(py);
+                let set = kw
+                    .set_item("sensor", p.sensor)
+                    .and_then(|()| kw.set_item("run_step", p.run.map(|r| r.step)))
+                    .and_then(|()| kw.set_item("run_steps", p.run.map(|r| r.steps)));
+                set.and_then(|()| cb.call(py, args, Some(&kw)))
+            } else {
+                cb.call1(py, args)
+            };
+            match called {
+                Ok(r) => {
+                    if r.bind(py).is_instance_of::<PyBool>()
+                        && !r.bind(py).is_truthy().unwrap_or(true)
+                    {
+                        self.cancel.store(true, Ordering::SeqCst);
+                    }
                 }
+                Err(e) => self.fail(e),
             }
-            Err(e) => self.fail(e),
         });
     }
 
@@ -760,7 +800,7 @@ fn run_job(
     limit: u64,
     job: impl FnOnce(&Ctx<'_>) -> roadsight::Result<Output> + Send,
 ) -> PyResult<Output> {
-    let obs = PyObserver::new(progress);
+    let obs = PyObserver::new(py, progress);
     let mut interrupted: Option<PyErr> = None;
     let output = std::thread::scope(|scope| -> PyResult<roadsight::Result<Output>> {
         let (tx, rx) = std::sync::mpsc::channel();

@@ -49,6 +49,20 @@ def test_optimize_equals_the_command_line(small, cli, tmp_path, caplog):
     assert any("report.html" in r.getMessage() for r in caplog.records if r.name == "roadsight")
 
 
+def test_a_callback_with_keywords_gets_the_sensor_and_the_whole_runs_step(small, tmp_path):
+    seen = []
+
+    def progress(step, best, evaluations, *, sensor=None, run_step=None, run_steps=None):
+        seen.append((step, sensor, run_step, run_steps))
+
+    roadsight.Scenario.from_file(small).optimize(tmp_path / "kw", progress=progress, report=False)
+    assert seen and all(s == 0 for _, s, _, _ in seen)
+    runs = [(r, n) for _, _, r, n in seen]
+    assert all(r is not None and n is not None and r <= n for r, n in runs)
+    assert [r for r, _ in runs] == sorted(r for r, _ in runs)
+    assert runs[-1][0] == runs[-1][1], "the whole run's last step is its last"
+
+
 def test_optimize_overrides_are_the_command_lines_flags(small, cli, tmp_path):
     subprocess.run(
         [cli, "optimize", str(small), "--out", str(tmp_path / "cli"), "--quiet", "--seed", "4", "--population", "6", "--generations", "3", "--no-report"],

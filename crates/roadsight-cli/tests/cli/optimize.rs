@@ -618,6 +618,42 @@ fn cmaes_site() -> tempfile::TempDir {
     dir
 }
 
+/// Off a terminal (here stderr is a pipe) progress is plain lines: each stage's start and end,
+/// with the whole run's step over both sensors (40 each) and the joint stage (60 / 2); none
+/// with `--quiet`.
+#[test]
+fn progress_off_a_terminal_is_plain_lines_with_the_whole_runs_step() {
+    let dir = cmaes_site();
+    let s = dir.path().join("scenario.toml");
+    let out = roadsight()
+        .args(["optimize", "--no-report", "--out"])
+        .arg(dir.path().join("plain"))
+        .arg(&s)
+        .assert()
+        .success();
+    let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    for want in [
+        "roadsight: added (searched sensor 1): ",
+        "roadsight: second (searched sensor 2): 40/40 done",
+        "roadsight: joint: 30/30 done",
+        "(whole run 110/110",
+    ] {
+        assert!(err.contains(want), "no `{want}` in\n{err}");
+    }
+    assert!(
+        !err.contains('\r') && !err.contains("\x1b["),
+        "terminal codes in a log:\n{err}"
+    );
+    let quiet = roadsight()
+        .args(["optimize", "--quiet", "--no-report", "--out"])
+        .arg(dir.path().join("quiet"))
+        .arg(&s)
+        .assert()
+        .success();
+    let err = String::from_utf8_lossy(&quiet.get_output().stderr).to_string();
+    assert!(!err.contains("whole run"), "{err}");
+}
+
 #[test]
 fn cmaes_places_then_moves_all_together_and_resumes_from_either_stage() {
     let dir = cmaes_site();

@@ -784,6 +784,8 @@ pub fn merge(
         message: "",
         done: true,
         keep: false,
+        sensor: None,
+        run: None,
     });
     let proof = match (bound, run.gap) {
         (Some(b), Some(g)) => format!(

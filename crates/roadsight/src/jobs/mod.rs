@@ -59,6 +59,26 @@ pub struct Progress<'a> {
     pub done: bool,
     /// A front end that draws bars keeps this stage's bar on screen when it ends.
     pub keep: bool,
+    /// The searched sensor the stage places (0 for the first, in file order), where a job
+    /// places them one after another.
+    pub sensor: Option<usize>,
+    /// Where the whole run stands, where the job knows its stages (a placement's sensors one
+    /// after another, then its joint stage): steps done and in all over every stage, and the
+    /// seconds left at the run's pace so far.
+    pub run: Option<RunProgress>,
+}
+
+/// The whole run's progress, over all its stages.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunProgress {
+    /// Steps of the run done (every stage's steps before this one, and this one's).
+    pub step: u64,
+    /// Steps of the run in all.
+    pub steps: u64,
+    /// Seconds since the run began.
+    pub elapsed_s: f64,
+    /// Seconds left at the run's pace so far.
+    pub eta_s: Option<f64>,
 }
 
 /// What a job tells its caller while it runs. Every method has a default that does nothing, so
@@ -149,6 +169,10 @@ pub(crate) struct Stage<'a> {
     started: Instant,
     keep: bool,
     count: std::sync::atomic::AtomicU64,
+    sensor: Option<usize>,
+    /// The run this stage is a part of: when it began, the steps before this stage, and the
+    /// run's steps in all.
+    run: Option<(Instant, u64, u64)>,
 }
 
 impl<'a> Stage<'a> {
@@ -161,7 +185,22 @@ impl<'a> Stage<'a> {
             started: Instant::now(),
             keep: false,
             count: std::sync::atomic::AtomicU64::new(0),
+            sensor: None,
+            run: None,
         }
+    }
+
+    /// The stage places searched sensor `k` (0-based).
+    pub(crate) fn of_sensor(mut self, k: usize) -> Self {
+        self.sensor = Some(k);
+        self
+    }
+
+    /// The stage is a part of a run that began at `started`, after `before` of its `total`
+    /// steps.
+    pub(crate) fn in_run(mut self, started: Instant, before: u64, total: u64) -> Self {
+        self.run = Some((started, before, total));
+        self
     }
 
     /// The stage's bar stays on screen when it ends.
@@ -212,6 +251,16 @@ impl<'a> Stage<'a> {
         let eta_s = self.steps.and_then(|n| {
             (step > 0 && step <= n).then(|| elapsed_s / step as f64 * (n - step) as f64)
         });
+        let run = self.run.map(|(started, before, total)| {
+            let step = (before + step).min(total);
+            let elapsed_s = started.elapsed().as_secs_f64();
+            RunProgress {
+                step,
+                steps: total,
+                elapsed_s,
+                eta_s: (step > 0).then(|| elapsed_s / step as f64 * (total - step) as f64),
+            }
+        });
         self.observer.progress(&Progress {
             stage: &self.name,
             step,
@@ -223,6 +272,8 @@ impl<'a> Stage<'a> {
             message,
             done,
             keep: self.keep,
+            sensor: self.sensor,
+            run,
         });
     }
 }

@@ -375,6 +375,13 @@ fn place(
     };
     let joint_state = checkpoint.as_ref().and_then(|c| c.joint.clone());
     let sensors = sc.sequential_sensors(eval.space)?;
+    // The whole run: every searched sensor's steps, then the joint stage's.
+    let run_started = Instant::now();
+    let joint_steps = searcher.joint().map_or(0, |p| {
+        let n = labels.len().max(1);
+        p.joint_evaluations.unwrap_or(p.evaluations * n) / n
+    });
+    let run_steps = (steps * labels.len() + joint_steps) as u64;
     let outcome = sequential::place_resumable(
         &sensors,
         eval,
@@ -382,7 +389,10 @@ fn place(
         checkpoint,
         |k, g: &Generation, started: &Instant| {
             let stage = stages[k].get_or_insert_with(|| {
-                Stage::new(ctx.observer, &labels[k], Some(steps as u64)).kept()
+                Stage::new(ctx.observer, &labels[k], Some(steps as u64))
+                    .kept()
+                    .of_sensor(k)
+                    .in_run(run_started, (k * steps) as u64, run_steps)
             });
             step(stage, g, started);
             if at(g) >= steps {
@@ -411,7 +421,9 @@ fn place(
         placed.iter().filter_map(|s| s.ga.clone()).collect();
     // The joint stage's steps are its candidates: each walks every searched lidar.
     let budget = p.joint_evaluations.unwrap_or(p.evaluations * done.len()) / done.len().max(1);
-    let mut stage = Stage::new(ctx.observer, "joint", Some(budget as u64)).kept();
+    let mut stage = Stage::new(ctx.observer, "joint", Some(budget as u64))
+        .kept()
+        .in_run(run_started, (steps * labels.len()) as u64, run_steps);
     let outcome = sequential::joint(
         &sensors,
         eval,
