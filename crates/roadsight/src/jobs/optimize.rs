@@ -672,7 +672,13 @@ pub fn optimize(
             ),
             format!(
                 "{}{}; {} poses {} in {:.1} s",
-                searcher.describe(),
+                searcher.describe(
+                    &sc.sequential_sensors(&space)?
+                        .searched
+                        .iter()
+                        .map(|s| s.at.sections.len())
+                        .collect::<Vec<_>>()
+                ),
                 joint.as_ref().map_or(String::new(), |j| format!(
                     ", then joint: LO {} from the sequential {}",
                     thousands(j.lo),

@@ -87,7 +87,7 @@ impl PoseSolver for RandomSearch {
     fn continuous(&self) -> bool {
         true
     }
-    fn describe(&self) -> String {
+    fn describe(&self, _dims: &[usize]) -> String {
         format!(
             "random: {} poses drawn a sensor, seed {}",
             self.evaluations, self.seed

@@ -105,8 +105,10 @@ pub trait PoseSolver: Send + Sync {
     fn title(&self) -> &'static str {
         self.label()
     }
-    /// Its parameters in a sentence (`GA: population 100, 300 generations, ..., seed 1`).
-    fn describe(&self) -> String;
+    /// Its parameters in a sentence (`GA: population 100, 300 generations, ..., seed 1`), for
+    /// searched sensors of `dims` components each (a default that depends on them is given as
+    /// its value).
+    fn describe(&self, dims: &[usize]) -> String;
     /// What its evaluations count: `walked` (poses whose beams were walked) or `scored` (poses
     /// drawn, infeasible ones too).
     fn counted(&self) -> &'static str {
@@ -200,7 +202,7 @@ impl PoseSolver for GaParams {
     fn title(&self) -> &'static str {
         "Kim et al.'s GA"
     }
-    fn describe(&self) -> String {
+    fn describe(&self, _dims: &[usize]) -> String {
         format!(
             "GA: population {}, {} generations, crossover {}, mutation {}, seed {}",
             self.population, self.generations, self.crossover, self.mutation, self.seed
@@ -267,11 +269,23 @@ impl PoseSolver for PoseCmaes {
     fn label(&self) -> &'static str {
         "CMA-ES"
     }
-    fn describe(&self) -> String {
+    fn describe(&self, dims: &[usize]) -> String {
+        let population = match self.population {
+            Some(n) => n.to_string(),
+            None => {
+                // pycma's default, 4 + floor(3 ln n), of each sensor's n components.
+                let mut each: Vec<usize> = dims
+                    .iter()
+                    .map(|&n| crate::optimize::cmaes::default_population(n))
+                    .collect();
+                each.dedup();
+                let values: Vec<String> = each.iter().map(usize::to_string).collect();
+                format!("{} (4 + floor(3 ln n), n components)", values.join(", "))
+            }
+        };
         format!(
             "CMA-ES: population {}, sigma0 {}, restarts {}, {} evaluations a sensor, seed {}",
-            self.population
-                .map_or("4 + 3 ln n".to_string(), |n| n.to_string()),
+            population,
             self.sigma0,
             self.restarts.name(),
             self.evaluations,
