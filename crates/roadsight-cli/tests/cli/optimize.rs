@@ -672,6 +672,23 @@ fn cmaes_places_then_moves_all_together_and_resumes_from_either_stage() {
     let r = result_without_timing(&whole);
     assert_eq!(r["method"], "cmaes");
     assert_eq!(r["parameters"]["joint"], true);
+    // history.csv: each sensor's generations, then the joint stage's (no sensor index), its
+    // best rising to the answer.
+    let history = std::fs::read_to_string(whole.join("history.csv")).unwrap();
+    let joint: Vec<&str> = history
+        .lines()
+        .filter(|l| l.starts_with(",joint,"))
+        .collect();
+    assert!(joint.len() >= 2, "{history}");
+    let last_best: u64 = joint
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(3)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_eq!(last_best, r["lo"].as_u64().unwrap(), "{history}");
     let (lo, seq) = (
         r["lo"].as_u64().unwrap(),
         r["sequential_lo"].as_u64().unwrap(),
@@ -715,6 +732,11 @@ fn cmaes_places_then_moves_all_together_and_resumes_from_either_stage() {
         assert_eq!(
             result_without_timing(&part),
             r,
+            "stopped after {stop} generations"
+        );
+        assert_eq!(
+            std::fs::read_to_string(part.join("history.csv")).unwrap(),
+            history,
             "stopped after {stop} generations"
         );
     }

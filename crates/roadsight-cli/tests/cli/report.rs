@@ -421,14 +421,34 @@ fn each_report_kind_renders_readable_figures_without_console_errors() {
         assert!(svg.matches("text-anchor=\"end\"").count() >= 3, "{svg}");
         assert!(svg.contains(&format!(">{y_title}</text>")), "{svg}");
         assert_eq!(svg.contains("stroke-dasharray"), dashed, "{svg}");
-        // Both legends, with a swatch for every class.
+        // The 3D view's legend, with a swatch for every class; the coverage map's is in its
+        // PNG only (not drawn twice).
         assert!(
-            dom.contains("k = 0: a surface no sensor reaches"),
-            "top-view legend"
+            !dom.contains("k = 0: a surface no sensor reaches"),
+            "the top view's legend drawn in the page too"
         );
         assert!(
             dom.contains("k = 0: a map voxel no sensor reaches"),
             "3D legend"
+        );
+        // The y axis' title clear of its widest tick label.
+        let ticks: Vec<f64> = svg
+            .split("text-anchor=\"end\"")
+            .skip(1)
+            .filter_map(|t| t.split('>').nth(1)?.split('<').next())
+            .map(|t| t.chars().count() as f64)
+            .collect();
+        let widest = ticks.iter().copied().fold(0.0, f64::max);
+        let tick_x: f64 = svg
+            .split("text-anchor=\"end\"")
+            .next()
+            .and_then(|h| h.rsplit("<text x=\"").next())
+            .and_then(|t| t.split('"').next())
+            .and_then(|t| t.parse().ok())
+            .unwrap();
+        assert!(
+            tick_x - 7.5 * widest >= 22.0,
+            "ticks of {widest} characters end at {tick_x}: {svg}"
         );
         assert!(
             dom.contains("no map surface in the space there"),

@@ -374,6 +374,12 @@ fn place(
         );
     };
     let joint_state = checkpoint.as_ref().and_then(|c| c.joint.clone());
+    let joint_history = std::cell::RefCell::new(
+        checkpoint
+            .as_ref()
+            .map(|c| c.joint_history.clone())
+            .unwrap_or_default(),
+    );
     let sensors = sc.sequential_sensors(eval.space)?;
     // The whole run: every searched sensor's steps, then the joint stage's.
     let run_started = Instant::now();
@@ -430,12 +436,16 @@ fn place(
         &placed,
         p,
         joint_state,
-        |g, started| step(&mut stage, g, started),
+        |g, started| {
+            joint_history.borrow_mut().push(*g);
+            step(&mut stage, g, started);
+        },
         |st| {
             saver.save(&Checkpoint {
                 done: done.clone(),
                 current: None,
                 joint: Some(st.clone()),
+                joint_history: joint_history.borrow().clone(),
             })
         },
     )?;
@@ -451,7 +461,7 @@ fn place(
             {
                 s.pose = *pose;
             }
-            Ok(Ok((placed, Some(j))))
+            Ok(Ok((placed, Some((j, joint_history.into_inner())))))
         }
         Err((st, poses)) => {
             let mut so_far = placed;
@@ -464,8 +474,8 @@ fn place(
     }
 }
 
-/// A finished placement: every sensor, and the joint stage when it ran.
-type Finished = (Vec<Placed>, Option<pose_cmaes::Joint>);
+/// A finished placement: every sensor, and the joint stage with its generations when it ran.
+type Finished = (Vec<Placed>, Option<(pose_cmaes::Joint, Vec<Generation>)>);
 
 /// The best answer so far of a stopped placement.
 fn so_far_of(method: &str, so_far: &[Placed], lo: usize) -> SoFar {
@@ -604,6 +614,8 @@ pub fn optimize(
         Ok(placed) => placed,
         Err(so_far) => return Ok(stopped(sc, out, ctx.observer, so_far)),
     };
+    let (joint, joint_history) = joint.unzip();
+    let joint_history = joint_history.unwrap_or_default();
     // The `lo` fields keep the static LO (or surface) whatever the metric.
     let lo_eval = Evaluator::new(&space, sc.traversal, sc.metric.static_part());
     let r = sequential::evaluate(lo_eval, &sc.sequential_sensors(&space)?, &placed);
@@ -651,12 +663,15 @@ pub fn optimize(
         elapsed_s,
     };
     crate::fsutil::write_file(&out.join("result.json"), to_json_file(&result)?.as_bytes())?;
-    write_csv(&out.join("history.csv"), &history_rows(&placed))?;
+    write_csv(
+        &out.join("history.csv"),
+        &history_rows(&placed, &joint_history),
+    )?;
     // The run is complete: its checkpoint has served.
     let _ = std::fs::remove_file(out.join(CHECKPOINT));
     let name = metric_title(sc.metric);
     let t = placed_table(&placed, &r, by, name);
-    let rep = ga_report(
+    let mut rep = ga_report(
         sc,
         &placed,
         &r,
@@ -697,6 +712,15 @@ pub fn optimize(
         ],
         name,
     );
+    if !joint_history.is_empty() {
+        rep.series.push((
+            JOINT.to_string(),
+            joint_history
+                .iter()
+                .map(|g| (g.best_lo as f64, g.mean_lo))
+                .collect(),
+        ));
+    }
     let said = super::report::write_and_say(ctx, out, sc, &space, &rep)?;
     let summary = format!(
         "{}\nall together: {name} {} ({:.2} % of {} voxels){}; {} poses walked in {:.1} s (seed {})\n{}wrote {} and {}\n{said}",
@@ -723,23 +747,31 @@ pub fn optimize(
     done(&summary, Outcome::Pose(Box::new(result)))
 }
 
-/// The searched sensors' convergence, a row per generation (or CMA-ES generation).
-fn history_rows(placed: &[Placed]) -> Vec<HistoryRow> {
+/// The searched sensors' convergence, a row per generation (or CMA-ES generation), then the
+/// joint stage's (`sensor` empty, label `joint`: all searched sensors together).
+fn history_rows(placed: &[Placed], joint: &[Generation]) -> Vec<HistoryRow> {
+    let row = |sensor: Option<usize>, label: &str, g: &Generation| HistoryRow {
+        sensor,
+        label: label.to_string(),
+        generation: g.generation,
+        best_lo: g.best_lo,
+        mean_lo: round_to(g.mean_lo, 1),
+        evaluations: g.evaluations,
+    };
     placed
         .iter()
         .filter_map(|s| s.ga.as_ref().map(|ga| (s, ga)))
         .flat_map(|(s, ga)| {
-            ga.history.iter().map(|g| HistoryRow {
-                sensor: s.index,
-                label: s.label.clone(),
-                generation: g.generation,
-                best_lo: g.best_lo,
-                mean_lo: round_to(g.mean_lo, 1),
-                evaluations: g.evaluations,
-            })
+            ga.history
+                .iter()
+                .map(move |g| row(Some(s.index), &s.label, g))
         })
+        .chain(joint.iter().map(|g| row(None, JOINT, g)))
         .collect()
 }
+
+/// The joint stage's name in history.csv and the convergence plot.
+const JOINT: &str = "joint";
 
 /// The table of a sequential placement: each sensor, how it was placed (`by` the solver's
 /// label, or fixed), its pose, its value (`name`) alone, its gain and its poses walked.

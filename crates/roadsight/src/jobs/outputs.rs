@@ -854,8 +854,9 @@ pub struct SweepRow {
 /// A row of `history.csv` of a GA run: one generation of one searched sensor.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 pub struct HistoryRow {
-    /// The sensor's index in the scenario's `[[sensors]]` (from 0).
-    pub sensor: usize,
+    /// The sensor's index in the scenario's `[[sensors]]` (from 0); empty for the joint stage
+    /// (label `joint`), which moves all searched sensors together.
+    pub sensor: Option<usize>,
     /// Its label.
     pub label: String,
     /// The generation (0: the initial population).

@@ -97,41 +97,24 @@ fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// The legends beside the coverage map (`top`) and the 3D view: a bordered swatch for every
-/// class.
-fn legend(top: bool) -> String {
+/// The 3D view's legend: a bordered swatch for every class. (The coverage map carries its own,
+/// drawn into the PNG, so that it travels with the file.)
+fn legend() -> String {
     let hex = |c: [u8; 3]| format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2]);
-    let mut classes = vec![if top {
-        (
-            hex([140, 20, 20]),
-            "k = 0: a surface no sensor reaches (blind spot)",
-        )
-    } else {
+    let classes = [
         (
             hex(results::k_colour(0)),
             "k = 0: a map voxel no sensor reaches",
-        )
-    }];
-    classes.extend([
+        ),
         (hex(results::k_colour(1)), "k = 1: seen by one sensor"),
         (hex(results::k_colour(2)), "k = 2"),
         (hex(results::k_colour(3)), "k = 3"),
         (hex(results::k_colour(4)), "k = 4 or more"),
-    ]);
-    if top {
-        classes.extend([
-            (
-                "#ffffff".to_string(),
-                "no map surface in the space there (open ground outside the map, a roof above the space's top)",
-            ),
-            ("#000000".to_string(), "a sensor"),
-        ]);
-    } else {
-        classes.push((
+        (
             "#d01010".to_string(),
             "a sensor (sphere) and its range (ring)",
-        ));
-    }
+        ),
+    ];
     let mut s = String::from("<ul style=\"list-style:none;padding:0;font-size:14px\">");
     for (colour, what) in classes {
         let _ = write!(
@@ -171,7 +154,7 @@ fn tick_label(v: f64, step: f64) -> String {
 fn convergence_svg(series: &[(String, Vec<(f64, f64)>)], axes: [&str; 2]) -> String {
     let [x_name, y_name] = axes;
     let two_lines = series.iter().any(|s| s.1.iter().any(|p| p.0 != p.1));
-    let (w, left, right, top, plot_h) = (760.0, 78.0, 20.0, 14.0, 250.0);
+    let (w, right, top, plot_h) = (760.0, 20.0, 14.0, 250.0);
     let legend_top = top + plot_h + 52.0;
     let h = legend_top + 18.0 * series.len() as f64 + 8.0;
     let n = series.iter().map(|s| s.1.len()).max().unwrap_or(0);
@@ -192,6 +175,15 @@ fn convergence_svg(series: &[(String, Vec<(f64, f64)>)], axes: [&str; 2]) -> Str
     }
     let step = nice_step(lo, hi, 5.0);
     let (lo, hi) = ((lo / step).floor() * step, (hi / step).ceil() * step);
+    // The left margin holds the widest tick label (7.5 px a character at 13 px) beside the
+    // axis name, so that "2,260,000" does not run into "LO".
+    let widest = (0..)
+        .map(|k| lo + k as f64 * step)
+        .take_while(|v| *v <= hi + step * 1e-6)
+        .map(|v| tick_label(v, step).chars().count())
+        .max()
+        .unwrap_or(1);
+    let left = (34.0 + 7.5 * widest as f64).max(60.0);
     let bottom = top + plot_h;
     let last = (n.max(2) - 1) as f64;
     let x = |i: f64| left + (w - left - right) * i / last;
@@ -835,7 +827,7 @@ pub fn write(
                 "<h2>3D view</h2><p>The map's weighted voxels, grey where no sensor reaches them and coloured by k where \
                  sensors do; red markers: sensors, with their range. Drag to turn, wheel to zoom, right-drag to pan.</p>\
                  <div id=\"view\"></div>{}\n",
-                legend(false)
+                legend()
             ),
             format!(
                 "<script>{VIEWER_JS}</script>\n<script>roadsightView(document.getElementById('view'), {data});</script>\n"
@@ -882,7 +874,7 @@ pub fn write(
          rotation R<sub>z</sub>(yaw) R<sub>y</sub>(pitch) R<sub>x</sub>(roll).</p>\n\
          {extra}\n{convergence}\n{traffic_html}\n\
          <h2>Coverage</h2><p>Top view, north up, {extent}: each column coloured by the most sensors that see any of its \
-         voxels. One map per sensor: {sensor_pngs}.</p>{legend}<img alt=\"coverage map\" src=\"data:image/png;base64,{png}\">\n\
+         voxels (white: no map surface in the space there, open ground outside the map or a roof above the space's top). One map per sensor: {sensor_pngs}.</p><img alt=\"coverage map\" src=\"data:image/png;base64,{png}\">\n\
          {view_html}\
          <h2>Files</h2><p>{cloud_files}{geojson}<code>sensors.csv</code>, \
          <code>static_transforms.launch.py</code> (<code>ros2 launch</code>) and <code>static_transforms.yaml</code>, \
@@ -899,7 +891,6 @@ pub fn write(
         value = escape(rep.value_name),
         extra = rep.extra_html,
         sensor_pngs = sensor_pngs.join(", "),
-        legend = legend(true),
         cloud_files = if clouds {
             "<code>coverage.ply</code> and <code>coverage.pcd</code> (CloudCompare: scalar field \
              <code>count</code>; the PCD's float coordinates are relative to the offset in its header), "

@@ -87,6 +87,9 @@ pub struct Checkpoint {
     /// The state of the joint stage, once every searched sensor is placed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint: Option<CmaesState>,
+    /// The joint stage's generations so far (for history.csv and the convergence plot).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub joint_history: Vec<Generation>,
 }
 
 /// How a resumable placement ended.
@@ -164,6 +167,7 @@ pub fn place_resumable(
         done: Vec::new(),
         current: None,
         joint: None,
+        joint_history: Vec::new(),
     });
     if state.done.len() > searched.len()
         || (state.done.len() == searched.len() && state.current.is_some())
@@ -215,6 +219,7 @@ pub fn place_resumable(
                         state: s,
                     }),
                     joint: None,
+                    joint_history: Vec::new(),
                 };
                 let solved = solver.solve(
                     &problem,
