@@ -141,6 +141,40 @@ fn a_plan_writes_every_output_and_renders() {
     assert!(dom.contains("sites/j25413711/report/report.html"));
 }
 
+/// A `--polygon` area is drawn as its polygon, not its bounding box; a `--bbox` as its box.
+#[test]
+fn city_html_draws_the_area_as_given() {
+    let dir = tempfile::tempdir().unwrap();
+    let poly = dir.path().join("area.geojson");
+    std::fs::write(
+        &poly,
+        r#"{"type":"Polygon","coordinates":[[[24.9395,60.1700],[24.9428,60.1700],[24.9428,60.1707],[24.9410,60.1710],[24.9395,60.1707],[24.9395,60.1700]]]}"#,
+    )
+    .unwrap();
+    let out = dir.path().join("poly");
+    roadsight()
+        .args(["city", "plan"])
+        .arg(extract())
+        .args(["--site-radius", "30", "--no-report", "--polygon"])
+        .arg(&poly)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .success();
+    let html = read(&out.join("city.html"));
+    assert_eq!(html.matches("<polygon class=\"area\"").count(), 1, "{html}");
+    let ring = html
+        .split("<polygon class=\"area\" points=\"")
+        .nth(1)
+        .unwrap();
+    assert_eq!(ring.split('"').next().unwrap().split(' ').count(), 6);
+    assert!(!html.contains("<rect class=\"area\""));
+    let boxed = dir.path().join("box");
+    plan(&boxed, &["--no-report"]).success();
+    let html = read(&boxed.join("city.html"));
+    assert!(html.contains("<rect class=\"area\"") && !html.contains("<polygon class=\"area\""));
+}
+
 /// `--no-report` writes no site reports; `--clouds` the full ones; a merge with a smaller
 /// budget rewrites them for the sensors it gives.
 #[test]

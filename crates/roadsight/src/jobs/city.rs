@@ -118,6 +118,10 @@ pub struct CityPlan {
     pub osm: PathBuf,
     /// The area's `[min_lon, min_lat, max_lon, max_lat]`.
     pub area_bounds: [f64; 4],
+    /// The area's polygons (`[lon, lat]` rings, each polygon's outline first), when it was
+    /// given as `--polygon`; empty for a `--bbox`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub area_polygons: Vec<Vec<Vec<[f64; 2]>>>,
     /// Signals closer than this are one junction, metres.
     pub radius_m: f64,
     /// Half the side of each site's square, metres.
@@ -301,6 +305,10 @@ fn prepare_parsed(opts: &CityOpts, out: &Path, osm: &Osm) -> Result<CityPlan> {
         version: env!("CARGO_PKG_VERSION").into(),
         osm: opts.osm.clone(),
         area_bounds: opts.area.bounds(),
+        area_polygons: match &opts.area {
+            city::Area::Polygons(p) => p.clone(),
+            city::Area::BBox(_) => Vec::new(),
+        },
         radius_m: opts.radius_m,
         site_radius_m: opts.site_radius_m,
         spacing_m: opts.spacing_m,
@@ -1006,14 +1014,31 @@ fn html(
             path.join(" ")
         );
     }
-    let (x0, y0) = xy(a, d);
-    let (x1, y1) = xy(c, b);
-    let _ = write!(
-        svg,
-        "<rect x=\"{x0:.1}\" y=\"{y0:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"none\" stroke=\"#555\" stroke-dasharray=\"6 4\"/>",
-        x1 - x0,
-        y1 - y0
-    );
+    // The area as given: its polygons' rings, or the box.
+    if plan.area_polygons.is_empty() {
+        let (x0, y0) = xy(a, d);
+        let (x1, y1) = xy(c, b);
+        let _ = write!(
+            svg,
+            "<rect class=\"area\" x=\"{x0:.1}\" y=\"{y0:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"none\" stroke=\"#555\" stroke-dasharray=\"6 4\"/>",
+            x1 - x0,
+            y1 - y0
+        );
+    }
+    for ring in plan.area_polygons.iter().flatten() {
+        let points: Vec<String> = ring
+            .iter()
+            .map(|p| {
+                let (x, y) = xy(p[0], p[1]);
+                format!("{x:.1},{y:.1}")
+            })
+            .collect();
+        let _ = write!(
+            svg,
+            "<polygon class=\"area\" points=\"{}\" fill=\"none\" stroke=\"#555\" stroke-dasharray=\"6 4\"/>",
+            points.join(" ")
+        );
+    }
     let los: Vec<usize> = run.sites.iter().map(|r| r.lo).collect();
     let (min, max) = (
         los.iter().copied().min().unwrap_or(0) as f64,
@@ -1065,20 +1090,20 @@ fn html(
     }
     table.push_str("</table>");
     let legend = format!(
-        "<div class=\"legend\"><span style=\"background:linear-gradient(to right,{},{},{},{},{})\"></span> LO of a site's sensors, {} to {}; red dots: the sensors</div>",
+        "<div class=\"legend\">LO of a site's sensors: {min_lo}<span style=\"background:linear-gradient(to right,{},{},{},{},{})\"></span>{max_lo}; red dots: the sensors</div>",
         ramp(0.0),
         ramp(0.25),
         ramp(0.5),
         ramp(0.75),
         ramp(1.0),
-        thousands(min as usize),
-        thousands(max as usize)
+        min_lo = thousands(min as usize),
+        max_lo = thousands(max as usize)
     );
     format!(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>roadsight city plan</title>\
          <style>body{{font:14px sans-serif;margin:16px;color:#222}}table{{border-collapse:collapse;margin-top:12px}}\
          td,th{{border:1px solid #ccc;padding:2px 8px;text-align:right}}td:first-child{{text-align:left}}\
-         .legend span{{display:inline-block;width:160px;height:12px;vertical-align:middle;border:1px solid #888}}</style></head>\
+         .legend{{font-size:15px;margin:10px 0}}.legend span{{display:inline-block;width:420px;height:22px;vertical-align:middle;border:1px solid #888;margin:0 8px}}</style></head>\
          <body><h1>City plan: {n}, {k}</h1>\
          <p>LO {total} in all; {proof}{budget}. Roads: OpenStreetMap, (c) OpenStreetMap contributors, ODbL 1.0.</p>\
          {svg}{legend}{table}</body></html>\n",
