@@ -149,6 +149,10 @@ pub enum Command {
         /// GeoJSON, CSV or ROS 2 transforms (for batch runs).
         #[arg(long)]
         no_report: bool,
+        /// Override the scenario's metric (`road_users_seen` or `traffic_entropy` place for the
+        /// scenario's `[traffic]`, as `roadsight traffic` writes it).
+        #[arg(long, value_enum)]
+        metric: Option<Metric>,
     },
     /// Run the GA over a grid of crossover and mutation probabilities (the paper's Tables 3
     /// and 4), in parallel over settings.

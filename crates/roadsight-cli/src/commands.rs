@@ -137,6 +137,7 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             solver,
             time_limit,
             no_report,
+            metric,
         } => {
             let out = match (out, &resume) {
                 (Some(o), Some(Some(r))) if o != *r => {
@@ -158,7 +159,10 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
                 }
             };
             ctx.reports = !no_report;
-            let sc = Scenario::from_file(&scenario)?;
+            let mut sc = Scenario::from_file(&scenario)?;
+            if let Some(m) = metric {
+                sc.set_metric(m)?;
+            }
             let opts = OptimizeOpts {
                 method,
                 seed,

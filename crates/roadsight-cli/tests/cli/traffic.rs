@@ -103,6 +103,17 @@ fn optimizing_for_road_users_sees_more_of_them_than_the_fixed_sensor_alone() {
         .success();
     let g = result(&ga);
     assert!(g["traffic"]["road_users"]["seen"].as_u64().unwrap() > fixed_alone);
+    // `--metric` overrides the scenario's, as `evaluate --metric` does: the same scenario
+    // placed for LO.
+    let lo = dir.path().join("lo");
+    roadsight()
+        .args(["optimize", "--no-report", "--quiet", "--evaluations", "60"])
+        .args(["--metric", "lo", "--out"])
+        .arg(&lo)
+        .arg(traffic_example())
+        .assert()
+        .success();
+    assert_eq!(result(&lo)["metric"], "lo");
 }
 
 #[test]

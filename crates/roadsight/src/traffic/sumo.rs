@@ -5,8 +5,9 @@
 //!
 //! SUMO is found through `SUMO_HOME` (its `bin/` and `tools/`), else on `PATH` (`netconvert`,
 //! `sumo`), with `randomTrips.py` in `$SUMO_HOME/tools`, Debian's `/usr/share/sumo/tools`, or the
-//! `sumo` package of the `python3` on `PATH` (the PyPI wheel `eclipse-sumo`). When it is missing
-//! the error names the install command.
+//! `sumo` package (the PyPI wheel `eclipse-sumo`) of the `python3` beside the `sumo` found (the
+//! wheel's virtualenv), else on `PATH`; that Python runs `randomTrips.py`. When it is missing the
+//! error names the install command.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -56,7 +57,11 @@ impl Sumo {
         };
         let netconvert = program("netconvert").ok_or_else(|| missing("`netconvert`"))?;
         let sumo = program("sumo").ok_or_else(|| missing("`sumo`"))?;
-        let python = on_path("python3")
+        // The Python beside the `sumo` found (the PyPI wheel's virtualenv), else on PATH.
+        let beside = |name: &str| sumo.parent().map(|d| d.join(name)).filter(|p| p.is_file());
+        let python = beside("python3")
+            .or_else(|| beside("python"))
+            .or_else(|| on_path("python3"))
             .or_else(|| on_path("python"))
             .ok_or_else(|| missing("`python3`, which runs SUMO's randomTrips.py,"))?;
         let mut tools: Vec<PathBuf> = Vec::new();
