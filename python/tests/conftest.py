@@ -27,12 +27,15 @@ def without_timings(value):
 
 @pytest.fixture(scope="session")
 def cli():
-    """The `roadsight` command line: $ROADSIGHT_CLI, else the workspace's release build (built
-    here when missing)."""
+    """The `roadsight` command line: $ROADSIGHT_CLI, else the workspace's release build in
+    $CARGO_TARGET_DIR (default ROOT/target), built here when missing."""
     given = os.environ.get("ROADSIGHT_CLI")
     if given:
         return given
-    exe = ROOT / "target" / "release" / "roadsight"
+    target = Path(os.environ.get("CARGO_TARGET_DIR") or ROOT / "target")
+    if not target.is_absolute():
+        target = ROOT / target
+    exe = target / "release" / "roadsight"
     if not exe.exists():
         cargo = shutil.which("cargo")
         assert cargo, "the tests compare with the command line: install Rust (rustup) or set ROADSIGHT_CLI"

@@ -28,6 +28,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         eprint!("{summary}");
         print!("{}", to_json_file(&result)?);
     }
+    // The folder was for this example only: its files are gone, the JSON above is what they held.
     std::fs::remove_dir_all(&out)?;
+    eprintln!("(removed {}: this example keeps no files)", out.display());
     Ok(())
 }
