@@ -841,7 +841,11 @@ fn site_reports(out: &Path, sites: &[SiteRun], counts: &[usize], ctx: &Ctx<'_>) 
         if rep.exists() {
             std::fs::remove_dir_all(&rep).map_err(|e| Error::write(&rep, e))?;
         }
-        if !ctx.reports || k == 0 {
+        if !ctx.reports {
+            continue;
+        }
+        if k == 0 {
+            stage.inc(&format!("{}: no sensor, no report", s.junction.id));
             continue;
         }
         let mut sc = Scenario::from_file(&dir.join("scenario.toml"))?;
