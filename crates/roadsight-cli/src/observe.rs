@@ -45,7 +45,8 @@ impl Bars {
             .unwrap_or_else(std::sync::PoisonError::into_inner);
         let new_stage = last.0 != p.stage;
         let due = last.1.elapsed() >= PLAIN_EVERY;
-        if !(new_stage && !p.done || due && !p.done || p.done && p.keep) {
+        let print = if p.done { p.keep } else { new_stage || due };
+        if !print {
             return;
         }
         *last = (p.stage.to_string(), Instant::now());

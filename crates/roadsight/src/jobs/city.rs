@@ -848,7 +848,7 @@ fn site_reports(out: &Path, sites: &[SiteRun], counts: &[usize], ctx: &Ctx<'_>) 
             stage.inc(&format!("{}: no sensor, no report", s.junction.id));
             continue;
         }
-        let mut sc = Scenario::from_file(&dir.join("scenario.toml"))?;
+        let mut sc = Scenario::from_file(dir.join("scenario.toml"))?;
         sc.sensors = s.sensors[..k]
             .iter()
             .map(|x| {
@@ -985,6 +985,17 @@ fn html(
     let inside = |lon: f64, lat: f64| {
         lon >= a - 2.0 * margin && lon <= c + 2.0 * margin && lat >= b - margin && lat <= d + margin
     };
+    // `[lon, lat]` positions as an SVG `points` list.
+    let points = |pts: &[[f64; 2]]| {
+        let xy: Vec<String> = pts
+            .iter()
+            .map(|p| {
+                let (x, y) = xy(p[0], p[1]);
+                format!("{x:.1},{y:.1}")
+            })
+            .collect();
+        xy.join(" ")
+    };
     let mut svg = String::new();
     let _ = write!(
         svg,
@@ -1005,17 +1016,10 @@ fn html(
         if !pts.iter().any(|p| inside(p[0], p[1])) {
             continue;
         }
-        let path: Vec<String> = pts
-            .iter()
-            .map(|p| {
-                let (x, y) = xy(p[0], p[1]);
-                format!("{x:.1},{y:.1}")
-            })
-            .collect();
         let _ = write!(
             svg,
             "<polyline points=\"{}\" fill=\"none\" stroke=\"#9a9a9a\" stroke-width=\"{width}\" stroke-linecap=\"round\"/>",
-            path.join(" ")
+            points(&pts)
         );
     }
     // The area as given: its polygons' rings, or the box.
@@ -1030,17 +1034,10 @@ fn html(
         );
     }
     for ring in plan.area_polygons.iter().flatten() {
-        let points: Vec<String> = ring
-            .iter()
-            .map(|p| {
-                let (x, y) = xy(p[0], p[1]);
-                format!("{x:.1},{y:.1}")
-            })
-            .collect();
         let _ = write!(
             svg,
             "<polygon class=\"area\" points=\"{}\" fill=\"none\" stroke=\"#555\" stroke-dasharray=\"6 4\"/>",
-            points.join(" ")
+            points(ring)
         );
     }
     let los: Vec<usize> = run.sites.iter().map(|r| r.lo).collect();
