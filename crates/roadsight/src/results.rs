@@ -116,8 +116,9 @@ pub fn write_coverage_ply(path: &Path, space: &OccupancySpace, counts: &[u8]) ->
 const PCD_F32_M: f64 = 8_192.0;
 
 /// The origin of a coverage PCD's coordinates: none (`[0, 0, 0]`, the site frame itself) when
-/// every coordinate lies within [`PCD_F32_M`] of zero, else the space's lower corner rounded
-/// down to whole metres (as CloudCompare's global shift, which PCL and Open3D do not have).
+/// every coordinate lies within 8,192 m of zero (`F 4` keeps a millimetre there), else the
+/// space's lower corner rounded down to whole metres (as CloudCompare's global shift, which
+/// PCL and Open3D do not have).
 pub fn pcd_offset(space: &OccupancySpace) -> [f64; 3] {
     let spec = space.spec();
     let near = (0..3).all(|i| spec.min[i].abs() <= PCD_F32_M && spec.max[i].abs() <= PCD_F32_M);
