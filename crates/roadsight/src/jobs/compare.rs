@@ -518,16 +518,18 @@ impl CompareOpts {
     }
 }
 
-/// The 2-opt of the comparison's GA runs: the scenario's, except that a budget smaller than
-/// one round of the exhaustive 2-opt (its neighbourhood, 568 poses for the default sections)
-/// gets the sampled one (`two_opt_samples` neighbours a generation), so that a small run
-/// (`--population 10 --generations 3`) stays small; the table's note says which ran.
-fn small_two_opt(
+/// The comparison's GA: the scenario's (`base`), its 2-opt's walks counted in the run's
+/// nominal budget and capped there (population x generations), and a budget smaller than one
+/// round of the exhaustive 2-opt (its neighbourhood, 568 poses for the default sections) given
+/// the sampled one (`two_opt_samples` neighbours a generation), so that a small run
+/// (`--population 10 --generations 3`) stays small. Also the table note's words for its 2-opt.
+fn compare_ga(
     sc: &Scenario,
     eval: Evaluator<'_>,
-    ga: &crate::optimize::ga::GaParams,
-) -> Result<crate::optimize::ga::TwoOpt> {
-    use crate::optimize::ga::{TwoOpt, operators::two_opt_all};
+    base: &crate::optimize::ga::GaParams,
+) -> Result<(crate::optimize::ga::GaParams, String)> {
+    use crate::optimize::ga::{GaParams, TwoOpt, operators::two_opt_all};
+    let nominal = base.population * base.generations;
     let round = sc
         .sequential_sensors(eval.space)?
         .searched
@@ -535,10 +537,26 @@ fn small_two_opt(
         .map(|s| two_opt_all(0, &s.at).len())
         .max()
         .unwrap_or(0);
-    Ok(match ga.two_opt {
-        TwoOpt::Exhaustive if ga.population * ga.generations < round => TwoOpt::Sampled,
-        t => t,
-    })
+    let (two_opt, words) = match base.two_opt {
+        TwoOpt::Exhaustive if nominal < round => (
+            TwoOpt::Sampled,
+            format!(
+                "2-opt sampled ({} neighbours a generation): population x generations is below one round of the exhaustive 2-opt",
+                base.two_opt_samples
+            ),
+        ),
+        TwoOpt::Exhaustive => (
+            TwoOpt::Exhaustive,
+            "2-opt the paper's exhaustive descent, its walks counted in the run's population x generations and stopped there".to_string(),
+        ),
+        t => (t, format!("2-opt {t:?} (the scenario's)").to_lowercase()),
+    };
+    let ga = GaParams {
+        two_opt,
+        max_walks: Some(nominal),
+        ..base.clone()
+    };
+    Ok((ga, words))
 }
 
 /// What a comparison of LO will cost, said before it starts: its runs and walked poses (each GA
@@ -803,9 +821,11 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         return compare_ground(sc, &space, out, opts, picked, journal, ctx);
     }
     let (run_ga, methods) = picked;
-    let ga = &super::optimize::params(sc, None, opts.population, opts.generations)?;
     let users = super::traffic::load(sc, &space)?;
     let eval = Evaluator::new(&space, sc.traversal, sc.metric).with_traffic(users.as_ref());
+    let base = super::optimize::params(sc, None, opts.population, opts.generations)?;
+    let (ga, two_opt_words) = compare_ga(sc, eval, &base)?;
+    let ga = &ga;
     super::create_dir(out)?;
     let searched = searched_sensors(sc)?;
     ctx.observer.note(&estimate(
@@ -902,15 +922,7 @@ pub fn compare(sc: &Scenario, out: &Path, opts: &CompareOpts, ctx: &Ctx<'_>) -> 
         } else {
             String::new()
         },
-        match small_two_opt(sc, eval, ga)? {
-            crate::optimize::ga::TwoOpt::Exhaustive if ga.two_opt == crate::optimize::ga::TwoOpt::Exhaustive =>
-                "2-opt the paper's exhaustive descent, its walks counted in the run's population x generations and stopped there".to_string(),
-            crate::optimize::ga::TwoOpt::Sampled if ga.two_opt == crate::optimize::ga::TwoOpt::Exhaustive => format!(
-                "2-opt sampled ({} neighbours a generation): population x generations is below one round of the exhaustive 2-opt",
-                ga.two_opt_samples
-            ),
-            t => format!("2-opt {t:?} (the scenario's)").to_lowercase(),
-        },
+        two_opt_words,
         lattice_note(&by_seed),
         whose,
         thousands(budget),
@@ -1213,7 +1225,6 @@ fn ga_rows(
         .filter(|_| run_ga)
         .flat_map(|i| (1..=ga_seeds).map(move |s| (i, s)))
         .collect();
-    let two_opt = small_two_opt(sc, eval, ga)?;
     let pb = Stage::new(ctx.observer, "compare", Some(runs.len() as u64));
     let journal = std::sync::Mutex::new(journal);
     let lock = || {
@@ -1230,13 +1241,10 @@ fn ga_rows(
                 return Ok(r);
             }
             let started = Instant::now();
-            // The 2-opt's walks counted in the run's nominal budget, and capped there.
             let p = crate::optimize::ga::GaParams {
                 crossover: settings[i].0,
                 mutation: settings[i].1,
                 seed: s,
-                max_walks: Some(ga.population * ga.generations),
-                two_opt,
                 ..ga.clone()
             };
             let sensors = sc.sequential_sensors(eval.space)?;

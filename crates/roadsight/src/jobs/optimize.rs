@@ -381,7 +381,8 @@ fn place(
             .unwrap_or_default(),
     );
     let sensors = sc.sequential_sensors(eval.space)?;
-    // The whole run: every searched sensor's steps, then the joint stage's.
+    // The whole run: every searched sensor's steps, then the joint stage's, whose steps are
+    // its candidates (each walks every searched lidar).
     let run_started = Instant::now();
     let joint_steps = searcher.joint().map_or(0, |p| {
         let n = labels.len().max(1);
@@ -425,9 +426,7 @@ fn place(
     };
     let done: Vec<crate::optimize::ga::GaResult> =
         placed.iter().filter_map(|s| s.ga.clone()).collect();
-    // The joint stage's steps are its candidates: each walks every searched lidar.
-    let budget = p.joint_evaluations.unwrap_or(p.evaluations * done.len()) / done.len().max(1);
-    let mut stage = Stage::new(ctx.observer, "joint", Some(budget as u64))
+    let mut stage = Stage::new(ctx.observer, "joint", Some(joint_steps as u64))
         .kept()
         .in_run(run_started, (steps * labels.len()) as u64, run_steps);
     let outcome = sequential::joint(
@@ -452,7 +451,7 @@ fn place(
     saver.finish()?;
     match outcome {
         Ok(j) => {
-            stage.done(budget as u64);
+            stage.done(joint_steps as u64);
             let mut placed = placed;
             for (s, pose) in placed
                 .iter_mut()
@@ -618,7 +617,8 @@ pub fn optimize(
     let joint_history = joint_history.unwrap_or_default();
     // The `lo` fields keep the static LO (or surface) whatever the metric.
     let lo_eval = Evaluator::new(&space, sc.traversal, sc.metric.static_part());
-    let r = sequential::evaluate(lo_eval, &sc.sequential_sensors(&space)?, &placed);
+    let sensors = sc.sequential_sensors(&space)?;
+    let r = sequential::evaluate(lo_eval, &sensors, &placed);
     let beams: Vec<Beams> = placed
         .iter()
         .map(|s| Beams::new(&sc.sensors[s.index].model))
@@ -688,7 +688,7 @@ pub fn optimize(
             format!(
                 "{}{}; {} poses {} in {:.1} s",
                 searcher.describe(
-                    &sc.sequential_sensors(&space)?
+                    &sensors
                         .searched
                         .iter()
                         .map(|s| s.at.sections.len())
