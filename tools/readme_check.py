@@ -14,8 +14,16 @@ its top). A block is left out when an HTML comment just above it says so:
 `--long` runs the long blocks too. A command exits 0 unless its line ends with the comment
 `# exits N`. After each command, every `--out DIR` it names must exist and hold a file, and
 every path it reads (an `examples/...` file, or a name with a map, scenario or data extension
-that is not an output) must exist. The prose's numbers are not checked here; BENCHMARKS.md says
-where each comes from. Exits 1 naming every command that failed, 2 on bad arguments.
+that is not an output) must exist. Comment lines just below a command state what it shows,
+and are checked too:
+
+    # prints: 56 junctions        its output (stdout and stderr) holds this text, runs of
+                                  spaces in either counting as one
+    # writes: city/city.html      this file exists after it ran (relative to the copy)
+
+so a number the prose gives beside a block is one the block's command prints (the prose's
+timings are the exception: BENCHMARKS.md says where each comes from). Exits 1 naming every
+command that failed, 2 on bad arguments.
 """
 
 import argparse
@@ -31,6 +39,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 MARK = re.compile(r"<!--\s*readme-check:\s*(long|skip)\b[^>]*-->")
 EXITS = re.compile(r"#\s*exits\s+(\d+)\s*$")
+STATES = re.compile(r"^#\s*(prints|writes):\s*(.+?)\s*$")
 READS = (".toml", ".laz", ".las", ".pcd", ".ply", ".xyz", ".pbf", ".osm", ".json", ".csv", ".obj", ".glb", ".gltf", ".geojson")
 
 
@@ -55,20 +64,42 @@ def blocks(readme: str):
 
 
 def commands(body):
-    """The block's commands: continuations joined, comment lines and blank lines left out."""
+    """The block's commands as (command, {"prints": [...], "writes": [...]}): continuations
+    joined, blank lines and other comment lines left out."""
     out, cur = [], ""
     for line in body:
         s = line.rstrip()
+        state = STATES.match(s.strip())
+        if not cur and state and out:
+            out[-1][1][state.group(1)].append(state.group(2))
+            continue
         if not cur and (not s.strip() or s.strip().startswith("#")):
             continue
         if s.endswith("\\"):
             cur += s[:-1] + " "
             continue
-        out.append((cur + s).strip())
+        out.append(((cur + s).strip(), {"prints": [], "writes": []}))
         cur = ""
     if cur:
-        out.append(cur.strip())
+        out.append((cur.strip(), {"prints": [], "writes": []}))
     return out
+
+
+def squeeze(text: str) -> str:
+    return re.sub(r"[ \t]+", " ", text)
+
+
+def check_states(states, output: str, work: Path):
+    """What the command's output or files lack of what the README says it shows."""
+    problems = []
+    shown = squeeze(output)
+    for want in states["prints"]:
+        if squeeze(want) not in shown:
+            problems.append(f"the README says it prints \"{want}\"; it did not")
+    for path in states["writes"]:
+        if not (work / path).exists():
+            problems.append(f"the README says it writes {path}; it did not")
+    return problems
 
 
 def words(cmd: str):
@@ -99,18 +130,23 @@ def check_files(cmd: str, work: Path, written: set):
     return problems
 
 
-def main() -> int:
+def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--roadsight", default=str(ROOT / "target" / "debug" / "roadsight"))
     ap.add_argument("--long", action="store_true", help="run the blocks marked long too")
     ap.add_argument("--keep", help="run in this (new) folder and keep it")
     ap.add_argument("--timeout", type=float, default=900.0, help="seconds a command may take")
-    a = ap.parse_args()
+    ap.add_argument("--readme", default=str(ROOT / "README.md"), help="the Markdown file whose commands are run (README.md)")
+    a = ap.parse_args(argv)
     exe = Path(a.roadsight).resolve()
     if not exe.is_file():
         print(f"readme_check: {exe}: no such program; build it (cargo build -p roadsight-cli) or give --roadsight", file=sys.stderr)
         return 2
-    readme = (ROOT / "README.md").read_text()
+    try:
+        readme = Path(a.readme).read_text()
+    except OSError as e:
+        print(f"readme_check: --readme {a.readme}: {e.strerror}", file=sys.stderr)
+        return 2
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(a.keep).resolve() if a.keep else Path(tmp) / "clone"
         if work.exists():
@@ -122,30 +158,32 @@ def main() -> int:
         env = dict(os.environ, PATH=f"{exe.parent}{os.pathsep}{os.environ.get('PATH', '')}")
         failed, ran, left = [], 0, 0
         written: set = set()
+        name = Path(a.readme).name
         for start, mark, cmds in blocks(readme):
             if mark == "skip" or (mark == "long" and not a.long):
                 left += len(cmds)
-                print(f"README.md:{start}: {len(cmds)} command(s) left out ({mark})")
+                print(f"{name}:{start}: {len(cmds)} command(s) left out ({mark})")
                 continue
-            for cmd in cmds:
+            for cmd, states in cmds:
                 want = int(EXITS.search(cmd).group(1)) if EXITS.search(cmd) else 0
                 t = time.monotonic()
                 try:
                     r = subprocess.run(["bash", "-o", "pipefail", "-c", cmd], cwd=work, env=env, capture_output=True, text=True, timeout=a.timeout)
-                    code, err = r.returncode, r.stderr
+                    code, out, err = r.returncode, r.stdout, r.stderr
                 except subprocess.TimeoutExpired:
-                    code, err = None, f"timed out after {a.timeout:.0f} s"
+                    code, out, err = None, "", f"timed out after {a.timeout:.0f} s"
                 secs = time.monotonic() - t
                 ran += 1
                 problems = [] if code == want else [f"exited {code}, the README says {want}: {err.strip()[-800:]}"]
                 if code == want:
                     problems += check_files(cmd, work, written)
+                    problems += check_states(states, out + "\n" + err, work)
                 status = "ok" if not problems else "FAILED"
-                print(f"README.md:{start}: {status} ({secs:.1f} s) {cmd}")
+                print(f"{name}:{start}: {status} ({secs:.1f} s) {cmd}")
                 for p in problems:
                     print(f"    {p}")
                 if problems:
-                    failed.append(f"README.md:{start}: {cmd}")
+                    failed.append(f"{name}:{start}: {cmd}")
         print(f"{ran} commands run, {left} left out, {len(failed)} failed")
         for f in failed:
             print(f"failed: {f}", file=sys.stderr)
