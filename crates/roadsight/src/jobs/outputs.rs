@@ -258,10 +258,18 @@ pub struct EsRun {
     pub stalled: bool,
     /// The sensors in the order they were added.
     pub sensors: Vec<EsSensorOut>,
-    /// The paper's relative sensor coverage.
+    /// The paper's relative sensor coverage: the sensors' mean field-of-view area over
+    /// `flat_fov_m2`.
     pub relative_coverage: f64,
+    /// The largest field of view of one sensor of the model on a flat, empty ground (its
+    /// mount height, over its pitch range), m^2.
+    pub flat_fov_m2: f64,
+    /// The pitch that largest field of view is reached at, degrees.
+    pub flat_fov_pitch_deg: f64,
     /// The mean of each sensor's coverage over a flat ground at its own pose.
     pub relative_coverage_per_pose: f64,
+    /// What the criteria could not measure, in words (a sensor without a field of view).
+    pub warnings: Vec<String>,
     /// Mast positions (site x, y).
     pub masts: Vec<[f64; 2]>,
     /// Masts per sensor.
@@ -299,8 +307,16 @@ pub struct EsSensorOut {
     pub coverage_after: f64,
     /// Its covered ground over a flat ground's at its pose.
     pub relative_coverage: f64,
-    /// Its field of view's outline on the ground (site x, y).
+    /// Its field of view's outline on the ground (site x, y): the largest ring.
     pub fov_outline: Vec<[f64; 2]>,
+    /// Its field of view's area (every piece), m^2.
+    pub fov_m2: f64,
+    /// The centroid its `f_sc` was measured from (site x, y).
+    pub fov_centroid: [f64; 2],
+    /// The median density score chi(i) over the target cells it covers.
+    pub chi_median: f64,
+    /// The share of those cells whose chi(i) is at its cap (0 without one).
+    pub chi_at_cap: f64,
 }
 
 /// `result.json` of `roadsight optimize --method greedy|exact|auto` on an LO scenario.

@@ -433,7 +433,7 @@ pub fn robustness_ground(
     let beams = Beams::new(model);
     let chi = model.detection_threshold_per_m2.unwrap_or(es.chi_per_m2);
     let pairs: Vec<(&Beams, Pose)> = sensors.iter().map(|s| (&beams, s.pose)).collect();
-    let sets = placement::ground_items(space, &grid, chi, &pairs, |_| {});
+    let sets = placement::ground_items(space, &grid, chi, es.coverage_test, &pairs, |_| {});
     let labels: Vec<String> = (1..=sensors.len()).map(|i| format!("sensor {i}")).collect();
     Ok(RobustnessOut::new(&robustness(&sets), &labels))
 }
@@ -793,6 +793,7 @@ fn ground_cast(
             space,
             &grid,
             chis[g],
+            es.coverage_test,
             &pairs,
             |d| pb.step((base + d) as u64, None, None, "candidates"),
         ));
@@ -831,7 +832,7 @@ fn refine_ground(
     let cover = |i: usize, q: &Pose| -> RoaringBitmap {
         let g = chosen[i].0;
         let covered = ground_hits(space, &groups[g].beams, &mounted(g, q), &cast.grid)
-            .covered(&cast.grid, cast.chi_height[g].0);
+            .covered(&cast.grid, cast.chi_height[g].0, es.coverage_test);
         (0..covered.len())
             .filter(|&c| covered[c] && cast.grid.target[c])
             .map(|c| c as u32)

@@ -116,25 +116,42 @@ pub struct GroundHits {
 }
 
 impl GroundHits {
-    /// The cells whose density reaches `chi` hits per square metre.
-    pub fn covered(&self, grid: &GroundGrid, chi: f64) -> Vec<bool> {
-        let need = chi * grid.cell_m * grid.cell_m;
-        self.counts
-            .iter()
-            .map(|&n| n as f64 >= need - 1e-9)
-            .collect()
+    /// The cells this sensor covers by `test`: those whose centre lies inside its field of
+    /// view ([`CoverageTest::Alpha`]), or whose hit density reaches `chi` hits per square metre
+    /// ([`CoverageTest::Density`]).
+    pub fn covered(&self, grid: &GroundGrid, chi: f64, test: CoverageTest) -> Vec<bool> {
+        match test {
+            CoverageTest::Density => {
+                let need = chi * grid.cell_m * grid.cell_m;
+                self.counts
+                    .iter()
+                    .map(|&n| n as f64 >= need - 1e-9)
+                    .collect()
+            }
+            CoverageTest::Alpha => self.fov(grid).cells_of(grid),
+        }
     }
 
-    /// The covered target area in square metres.
-    pub fn covered_target_m2(&self, grid: &GroundGrid, chi: f64) -> f64 {
-        let covered = self.covered(grid, chi);
-        let n = covered
-            .iter()
-            .zip(&grid.target)
-            .filter(|(c, t)| **c && **t)
-            .count();
-        n as f64 * grid.cell_m * grid.cell_m
+    /// Its field of view: the alpha shape of its hits with alpha [`FOV_ALPHA_CELLS`] cells
+    /// of `grid`.
+    pub fn fov(&self, grid: &GroundGrid) -> Fov {
+        Fov::of(&self.points, FOV_ALPHA_CELLS * grid.cell_m)
     }
+
+    /// The covered target area in square metres, by `test`.
+    pub fn covered_target_m2(&self, grid: &GroundGrid, chi: f64, test: CoverageTest) -> f64 {
+        target_m2(grid, &self.covered(grid, chi, test))
+    }
+}
+
+/// The area of the target cells marked in `covered`, in square metres.
+pub fn target_m2(grid: &GroundGrid, covered: &[bool]) -> f64 {
+    let n = covered
+        .iter()
+        .zip(&grid.target)
+        .filter(|(c, t)| **c && **t)
+        .count();
+    n as f64 * grid.cell_m * grid.cell_m
 }
 
 /// Casts `beams` from `pose` through `space` and counts their ground-projected hits in `grid`.
@@ -189,111 +206,238 @@ pub fn ground_hits_with(
     GroundHits { counts, points }
 }
 
-/// The alpha shape (Edelsbrunner) of `points`: the edges `pq` no longer than `2 alpha` for which
-/// one of the two circles of radius `alpha` through `p` and `q` holds no other point, chained
-/// into closed rings, the largest area first. Points are first merged onto a lattice of `alpha / 2`, which
-/// keeps the outline to within `alpha / 4` and the work small.
-pub fn alpha_shape(points: &[[f64; 2]], alpha: f64) -> Vec<Vec<[f64; 2]>> {
-    use std::collections::HashMap;
-    if !(alpha.is_finite() && alpha > 0.0) || points.len() < 3 {
-        return Vec::new();
+/// The alpha of the field-of-view outline, in target cells (AutoSCOOP gives none: three cells
+/// bridge the gaps between neighbouring rays of the shipped models at their far edge).
+pub const FOV_ALPHA_CELLS: f64 = 3.0;
+
+/// How a target cell counts as covered by one sensor (`[objective] coverage_test`).
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    Default,
+    PartialEq,
+    Eq,
+    serde::Serialize,
+    serde::Deserialize,
+    schemars::JsonSchema,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum CoverageTest {
+    /// The paper's: the cell's centre lies inside the sensor's field of view, the alpha shape
+    /// of its ground hits ([`Fov`], alpha [`FOV_ALPHA_CELLS`] cells), gaps between rays
+    /// included.
+    #[default]
+    Alpha,
+    /// The cell's own hit density reaches the detection threshold chi (hits per m^2).
+    Density,
+}
+
+/// A sensor's field of view on the ground: the alpha shape (Edelsbrunner) of its ground hits,
+/// as the triangles of their Delaunay triangulation whose circumradius is at most alpha (the
+/// alpha complex). Hits are first merged onto a lattice of `alpha / 2`, which keeps the outline
+/// to within `alpha / 4` and the work small. Its area, centroid, outline and the cells it
+/// holds are exact for any shape: several pieces, holes and pinched corners included.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Fov {
+    points: Vec<[f64; 2]>,
+    /// Counter-clockwise triangles, indices into `points`.
+    triangles: Vec<[usize; 3]>,
+}
+
+fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+}
+
+impl Fov {
+    /// The field of view of ground hits `points` (site x, y) with `alpha` in metres; empty
+    /// for fewer than three points, collinear points or an `alpha` that is not positive.
+    pub fn of(points: &[[f64; 2]], alpha: f64) -> Fov {
+        use std::collections::HashMap;
+        if !(alpha.is_finite() && alpha > 0.0) || points.len() < 3 {
+            return Fov::default();
+        }
+        let q = alpha / 2.0;
+        let mut seen: HashMap<(i64, i64), ()> = HashMap::new();
+        let mut merged: Vec<[f64; 2]> = Vec::new();
+        for p in points {
+            let key = ((p[0] / q).round() as i64, (p[1] / q).round() as i64);
+            if seen.insert(key, ()).is_none() {
+                merged.push([key.0 as f64 * q, key.1 as f64 * q]);
+            }
+        }
+        if merged.len() < 3 {
+            return Fov::default();
+        }
+        let input: Vec<delaunator::Point> = merged
+            .iter()
+            .map(|p| delaunator::Point { x: p[0], y: p[1] })
+            .collect();
+        let t = delaunator::triangulate(&input);
+        let mut triangles = Vec::new();
+        for tri in t.triangles.chunks_exact(3) {
+            let (a, b, c) = (merged[tri[0]], merged[tri[1]], merged[tri[2]]);
+            let area2 = cross(a, b, c);
+            if area2.abs() < 1e-12 * q * q {
+                continue;
+            }
+            // Circumradius = |ab| |bc| |ca| / (4 area).
+            let d = |u: [f64; 2], v: [f64; 2]| ((u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2)).sqrt();
+            let r = d(a, b) * d(b, c) * d(c, a) / (2.0 * area2.abs());
+            if r <= alpha * (1.0 + 1e-9) {
+                triangles.push(if area2 > 0.0 {
+                    [tri[0], tri[1], tri[2]]
+                } else {
+                    [tri[0], tri[2], tri[1]]
+                });
+            }
+        }
+        Fov {
+            points: merged,
+            triangles,
+        }
     }
-    // Merge near-duplicates on a lattice of alpha / 2.
-    let q = alpha / 2.0;
-    let mut seen: HashMap<(i64, i64), usize> = HashMap::new();
-    let mut pts: Vec<[f64; 2]> = Vec::new();
-    for p in points {
-        let key = ((p[0] / q).round() as i64, (p[1] / q).round() as i64);
-        seen.entry(key).or_insert_with(|| {
-            pts.push([key.0 as f64 * q, key.1 as f64 * q]);
-            pts.len() - 1
-        });
+
+    /// Whether it holds no area.
+    pub fn is_empty(&self) -> bool {
+        self.triangles.is_empty()
     }
-    // A spatial hash of cells of 2 alpha.
-    let c = 2.0 * alpha;
-    let cell = |p: &[f64; 2]| ((p[0] / c).floor() as i64, (p[1] / c).floor() as i64);
-    let mut hash: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
-    for (i, p) in pts.iter().enumerate() {
-        hash.entry(cell(p)).or_default().push(i);
+
+    fn corners(&self, t: &[usize; 3]) -> [[f64; 2]; 3] {
+        [self.points[t[0]], self.points[t[1]], self.points[t[2]]]
     }
-    let near = |p: &[f64; 2]| {
-        let (cx, cy) = cell(p);
-        (-1..=1).flat_map(move |dx| (-1..=1).map(move |dy| (cx + dx, cy + dy)))
-    };
-    let eps = 1e-9 * alpha;
-    let mut edges: Vec<(usize, usize)> = Vec::new();
-    for (i, p) in pts.iter().enumerate() {
-        for key in near(p) {
-            let Some(list) = hash.get(&key) else { continue };
-            for &j in list {
-                if j <= i {
-                    continue;
-                }
-                let r = pts[j];
-                let (dx, dy) = (r[0] - p[0], r[1] - p[1]);
-                let d2 = dx * dx + dy * dy;
-                if d2 > c * c || d2 == 0.0 {
-                    continue;
-                }
-                let h = (alpha * alpha - d2 / 4.0).max(0.0).sqrt();
-                let d = d2.sqrt();
-                let m = [(p[0] + r[0]) / 2.0, (p[1] + r[1]) / 2.0];
-                for sign in [1.0, -1.0] {
-                    let centre = [m[0] - sign * h * dy / d, m[1] + sign * h * dx / d];
-                    let empty = near(&centre).all(|k| {
-                        hash.get(&k).is_none_or(|l| {
-                            l.iter().all(|&n| {
-                                n == i || n == j || {
-                                    let (ex, ey) = (pts[n][0] - centre[0], pts[n][1] - centre[1]);
-                                    ex * ex + ey * ey >= alpha * alpha - eps
-                                }
-                            })
-                        })
-                    });
-                    if empty {
-                        edges.push((i, j));
-                        break;
+
+    /// Its area in square metres.
+    pub fn area_m2(&self) -> f64 {
+        self.triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = self.corners(t);
+                cross(a, b, c) / 2.0
+            })
+            .sum()
+    }
+
+    /// The centroid of its area (site x, y); `None` when it is empty.
+    pub fn centroid(&self) -> Option<[f64; 2]> {
+        let (mut w, mut x, mut y) = (0.0, 0.0, 0.0);
+        for t in &self.triangles {
+            let [a, b, c] = self.corners(t);
+            let area = cross(a, b, c) / 2.0;
+            w += area;
+            x += area * (a[0] + b[0] + c[0]) / 3.0;
+            y += area * (a[1] + b[1] + c[1]) / 3.0;
+        }
+        (w > 0.0).then(|| [x / w, y / w])
+    }
+
+    /// Calls `mark(i, j)` for every cell `(i, j)` of the lattice of `cell_m` from `origin`,
+    /// `dims` cells along x and y, whose centre lies inside (on an edge counts; a cell may be
+    /// marked more than once).
+    pub fn cells(
+        &self,
+        origin: [f64; 2],
+        cell_m: f64,
+        dims: [usize; 2],
+        mut mark: impl FnMut(usize, usize),
+    ) {
+        let eps = 1e-9 * cell_m;
+        for t in &self.triangles {
+            let [a, b, c] = self.corners(t);
+            let lo = |k: usize| a[k].min(b[k]).min(c[k]);
+            let hi = |k: usize| a[k].max(b[k]).max(c[k]);
+            let first = |k: usize| (((lo(k) - origin[k]) / cell_m - 0.5).ceil().max(0.0)) as usize;
+            let last = |k: usize| {
+                let v = ((hi(k) - origin[k]) / cell_m - 0.5).floor();
+                if v < 0.0 { None } else { Some((v as usize).min(dims[k].saturating_sub(1))) }
+            };
+            let (Some(ix), Some(jx)) = (last(0), last(1)) else {
+                continue;
+            };
+            for j in first(1)..=jx {
+                let y = origin[1] + (j as f64 + 0.5) * cell_m;
+                for i in first(0)..=ix {
+                    let p = [origin[0] + (i as f64 + 0.5) * cell_m, y];
+                    if cross(a, b, p) >= -eps && cross(b, c, p) >= -eps && cross(c, a, p) >= -eps {
+                        mark(i, j);
                     }
                 }
             }
         }
     }
-    // Chain the boundary edges into rings.
-    let mut adj: HashMap<usize, Vec<usize>> = HashMap::new();
-    for &(a, b) in &edges {
-        adj.entry(a).or_default().push(b);
-        adj.entry(b).or_default().push(a);
+
+    /// The cells of `grid` whose centre lies inside.
+    pub fn cells_of(&self, grid: &GroundGrid) -> Vec<bool> {
+        let mut inside = vec![false; grid.dims[0] * grid.dims[1]];
+        self.cells(grid.origin, grid.cell_m, grid.dims, |i, j| {
+            inside[i + grid.dims[0] * j] = true;
+        });
+        inside
     }
-    let mut used: std::collections::HashSet<(usize, usize)> = std::collections::HashSet::new();
-    let mut rings = Vec::new();
-    let mut starts: Vec<usize> = adj.keys().copied().collect();
-    starts.sort_unstable();
-    for start in starts {
-        for &next in &adj[&start] {
-            if used.contains(&(start.min(next), start.max(next))) {
+
+    /// Its outline: the closed rings of its boundary (outer rings counter-clockwise, holes
+    /// clockwise, the first point not repeated), the largest area first. At a corner where two
+    /// pieces touch, each ring keeps to its own piece.
+    pub fn outline(&self) -> Vec<Vec<[f64; 2]>> {
+        use std::collections::{HashMap, HashSet};
+        let directed: HashSet<(usize, usize)> = self
+            .triangles
+            .iter()
+            .flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])])
+            .collect();
+        let mut from: HashMap<usize, Vec<usize>> = HashMap::new();
+        let mut boundary: Vec<(usize, usize)> = directed
+            .iter()
+            .filter(|(a, b)| !directed.contains(&(*b, *a)))
+            .copied()
+            .collect();
+        boundary.sort_unstable();
+        for &(a, b) in &boundary {
+            from.entry(a).or_default().push(b);
+        }
+        let angle = |o: usize, p: usize| {
+            let (o, p) = (self.points[o], self.points[p]);
+            (p[1] - o[1]).atan2(p[0] - o[0])
+        };
+        let mut used: HashSet<(usize, usize)> = HashSet::new();
+        let mut rings = Vec::new();
+        for &(a0, b0) in &boundary {
+            if used.contains(&(a0, b0)) {
                 continue;
             }
-            let mut ring = vec![pts[start]];
-            let (mut prev, mut cur) = (start, next);
-            used.insert((start.min(next), start.max(next)));
-            while cur != start && ring.len() <= edges.len() {
-                ring.push(pts[cur]);
-                let Some(&n) = adj[&cur]
+            let mut ring = vec![self.points[a0]];
+            let (mut a, mut b) = (a0, b0);
+            used.insert((a, b));
+            while b != a0 {
+                ring.push(self.points[b]);
+                // The interior lies left of a -> b: at b, the next edge is the first one met
+                // turning clockwise from the way back to a.
+                let back = angle(b, a);
+                let next = from[&b]
                     .iter()
-                    .find(|&&n| n != prev && !used.contains(&(cur.min(n), cur.max(n))))
-                else {
-                    break;
-                };
-                used.insert((cur.min(n), cur.max(n)));
-                (prev, cur) = (cur, n);
+                    .filter(|&&c| !used.contains(&(b, c)))
+                    .map(|&c| {
+                        let turn = (back - angle(b, c)).rem_euclid(std::f64::consts::TAU);
+                        (if turn <= 1e-12 { std::f64::consts::TAU } else { turn }, c)
+                    })
+                    .min_by(|x, y| x.0.total_cmp(&y.0));
+                let Some((_, c)) = next else { break };
+                used.insert((b, c));
+                (a, b) = (b, c);
             }
-            if cur == start && ring.len() >= 3 {
+            if b == a0 && ring.len() >= 3 {
                 rings.push(ring);
             }
         }
+        rings.sort_by(|a, b| ring_area(b).total_cmp(&ring_area(a)));
+        rings
     }
-    rings.sort_by(|a, b| ring_area(b).total_cmp(&ring_area(a)));
-    rings
+}
+
+/// The alpha shape of `points`: the outline of their [`Fov`] with this `alpha`, its rings the
+/// largest area first.
+pub fn alpha_shape(points: &[[f64; 2]], alpha: f64) -> Vec<Vec<[f64; 2]>> {
+    Fov::of(points, alpha).outline()
 }
 
 /// The area enclosed by a ring (shoelace formula), in square metres.
@@ -490,13 +634,19 @@ mod tests {
             .sum();
         // About 2,700 hits per m^2: a threshold of 4 per m^2 (one hit in a 0.1 m cell) covers
         // the footprint; its boundary cells, partly covered, make the difference.
-        let area = hits.covered_target_m2(&grid, 4.0);
+        let area = hits.covered_target_m2(&grid, 4.0, CoverageTest::Density);
         assert!(
             (area - analytic).abs() / analytic < 0.05,
             "{area} vs {analytic}"
         );
         // A threshold above any cell's density covers nothing.
-        assert_eq!(hits.covered_target_m2(&grid, 1e6), 0.0);
+        assert_eq!(hits.covered_target_m2(&grid, 1e6, CoverageTest::Density), 0.0);
+        // The alpha test, whatever the threshold: the footprint's outline.
+        let inside = hits.covered_target_m2(&grid, 1e6, CoverageTest::Alpha);
+        assert!(
+            (inside - analytic).abs() / analytic < 0.05,
+            "{inside} vs {analytic}"
+        );
     }
 
     #[test]
@@ -527,6 +677,82 @@ mod tests {
             ring_area(&rings[0])
         );
         assert!(alpha_shape(&pts[..2], 1.0).is_empty());
+    }
+
+    /// A lattice of `step` over [x0, x1] x [y0, y1].
+    fn lattice(x0: f64, x1: f64, y0: f64, y1: f64, step: f64) -> Vec<[f64; 2]> {
+        let (nx, ny) = (((x1 - x0) / step).round() as i64, ((y1 - y0) / step).round() as i64);
+        (0..=nx)
+            .flat_map(|i| (0..=ny).map(move |j| [x0 + i as f64 * step, y0 + j as f64 * step]))
+            .collect()
+    }
+
+    #[test]
+    fn the_alpha_test_covers_the_cells_inside_a_hand_made_outline() {
+        // A 10 x 10 m square of hits every 0.5 m: its field of view is the square, and the
+        // cells of a 1 m grid over [-2, 12] whose centre is inside are its 100.
+        let square = lattice(0.0, 10.0, 0.0, 10.0, 0.5);
+        let fov = Fov::of(&square, 1.0);
+        assert!((fov.area_m2() - 100.0).abs() < 1e-9, "{}", fov.area_m2());
+        let c = fov.centroid().unwrap();
+        assert!((c[0] - 5.0).abs() < 1e-9 && (c[1] - 5.0).abs() < 1e-9, "{c:?}");
+        let grid = GroundGrid::from_polygons(
+            &[vec![[-2.0, -2.0], [12.0, -2.0], [12.0, 12.0], [-2.0, 12.0]]],
+            1.0,
+        )
+        .unwrap();
+        let inside = fov.cells_of(&grid);
+        assert_eq!(inside.iter().filter(|c| **c).count(), 100);
+        assert!(inside[2 + 14 * 2] && !inside[1 + 14 * 2], "the square's first cell is (2, 2)");
+        // Hits every 1.5 m over a 9 x 9 m square, one per cell at most: the density test (2
+        // hits per m^2) covers nothing, the alpha test (alpha 3 cells, so no hit moves onto
+        // the lattice of alpha / 2) the 81 cells of the square between the rays.
+        let sparse = lattice(0.0, 9.0, 0.0, 9.0, 1.5);
+        let mut counts = vec![0u32; 14 * 14];
+        for p in &sparse {
+            if let Some(c) = grid.cell_of(p[0], p[1]) {
+                counts[c] += 1;
+            }
+        }
+        let hits = GroundHits {
+            counts,
+            points: sparse,
+        };
+        let n = |test| hits.covered(&grid, 2.0, test).iter().filter(|c| **c).count();
+        assert_eq!(n(CoverageTest::Density), 0);
+        assert_eq!(n(CoverageTest::Alpha), 81);
+        assert_eq!(hits.covered_target_m2(&grid, 2.0, CoverageTest::Alpha), 81.0);
+    }
+
+    #[test]
+    fn an_outline_keeps_each_piece_where_two_touch_at_a_corner() {
+        // Two triangles meeting at (0, 0), a bow tie: the triangles across its waist have a
+        // circumradius of 2.5 > alpha 2, its wings 1.25. Two rings of 2 m^2, not one figure of
+        // eight (which the earlier edge chaining could leave open, dropping the outline).
+        let tie = [[0.0, 0.0], [-2.0, 1.0], [-2.0, -1.0], [2.0, 1.0], [2.0, -1.0]];
+        let fov = Fov::of(&tie, 2.0);
+        let rings = fov.outline();
+        assert_eq!(rings.len(), 2, "{rings:?}");
+        for r in &rings {
+            assert_eq!(r.len(), 3, "{r:?}");
+            assert!((ring_area(r) - 2.0).abs() < 1e-9, "{}", ring_area(r));
+        }
+        assert!((fov.area_m2() - 4.0).abs() < 1e-9);
+        // A ring with a hole: a square frame 1 m wide around a 4 x 4 m hole.
+        let frame: Vec<[f64; 2]> = lattice(0.0, 6.0, 0.0, 6.0, 0.5)
+            .into_iter()
+            .filter(|p| p[0] <= 1.0 || p[0] >= 5.0 || p[1] <= 1.0 || p[1] >= 5.0)
+            .collect();
+        // Each of the hole's four corners gets the lattice's half-cell triangle across it (as
+        // the L's notch above): 20 + 4 x 0.125 m^2, the hole 16 - 0.5.
+        let fov = Fov::of(&frame, 0.5);
+        assert!((fov.area_m2() - 20.5).abs() < 1e-9, "{}", fov.area_m2());
+        let rings = fov.outline();
+        assert_eq!(rings.len(), 2);
+        assert!((ring_area(&rings[0]) - 36.0).abs() < 1e-9, "{}", ring_area(&rings[0]));
+        assert!((ring_area(&rings[1]) - 15.5).abs() < 1e-9, "{}", ring_area(&rings[1]));
+        // Collinear hits hold no area.
+        assert!(Fov::of(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0]], 1.0).is_empty());
     }
 
     #[test]

@@ -102,7 +102,7 @@ use rayon::prelude::*;
 use crate::grid::OccupancySpace;
 use crate::objective::Beams;
 use crate::objective::coverage::{
-    GroundGrid, GroundHits, alpha_shape, ground_hits, inside, ring_area,
+    CoverageTest, Fov, GroundGrid, GroundHits, ground_hits, inside, target_m2,
 };
 use crate::sensor::Pose;
 use crate::{Error, Result};
@@ -126,11 +126,17 @@ pub struct EsParams {
     /// The mutation widths shrink by this factor every epoch: sigma(t) = sigma(0) decay^t
     /// (1 keeps them fixed).
     pub sigma_decay: f64,
-    /// The paper's fitness scores a covered cell by its hit density over `chi`, at most this
-    /// (1 scores every covered cell 1).
+    /// How a target cell counts as covered by one sensor: inside its field of view (the
+    /// paper's) or by its own hit density.
+    pub coverage_test: CoverageTest,
+    /// How the paper's fitness scores a covered cell's hit density, chi(i).
+    pub chi_score: ChiScore,
+    /// `chi_score = "capped"`: the density score's cap (1 scores every covered cell 1).
     pub chi_cap: f64,
-    /// How the paper's fitness weighs the hits outside the target.
+    /// How the paper's fitness weighs the ground outside the target.
     pub tau: Tau,
+    /// Which centroid of the new view `f_sc` measures from.
+    pub centroid: Centroid,
     /// What `f_sc` measures the new view's centroid against.
     pub seamless: Seamless,
     /// An ES run's epoch limit.
@@ -198,8 +204,11 @@ impl Default for EsParams {
             convergence: Convergence::Relative,
             epsilon: 0.2,
             sigma_decay: 0.9,
+            coverage_test: CoverageTest::Alpha,
+            chi_score: ChiScore::Log,
             chi_cap: 2.0,
-            tau: Tau::Mean,
+            tau: Tau::Grid,
+            centroid: Centroid::Area,
             seamless: Seamless::Sensor,
             max_epochs: 100,
             goal: 0.97,
@@ -245,9 +254,11 @@ pub enum EsFitness {
 )]
 #[serde(rename_all = "lowercase")]
 pub enum EsSelection {
-    /// The paper's: all `mu` individuals mutated once and the `lambda` best once more; the
-    /// `mu` best of those `mu + lambda` offspring survive.
+    /// The paper's: all `mu` individuals mutated once and a random `lambda` of them once more;
+    /// the `mu` best of those `mu + lambda` offspring survive.
     Paper,
+    /// As `Paper`, but the `lambda` best mutated again (the earlier reading).
+    Best,
     /// The earlier reading: `mu` offspring of random parents among the `lambda` best.
     Truncation,
 }
@@ -271,14 +282,41 @@ pub enum Convergence {
 )]
 #[serde(rename_all = "lowercase")]
 pub enum Tau {
-    /// The mean of tau over all rays: at most one cell's worth.
+    /// The paper's: tau summed over the grid points the sensor covers outside the target.
+    Grid,
+    /// The mean of tau over all rays: at most one cell's worth (the earlier reading).
     Mean,
     /// The sum of tau over the hits outside, each hit counted as the share of a cell at the
     /// detection threshold that it would be inside.
     Sum,
 }
 
-/// What `f_sc` measures the centroid of a new view's ground hits against (module docs).
+/// How the paper's fitness scores a covered cell's hit density (module docs).
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum ChiScore {
+    /// `log2(1 + n / n_chi)`: 1 at the threshold, 0 for a cell no ray reached, higher for
+    /// denser cells without a cap, and concave, so spreading hits over more cells scores more.
+    Log,
+    /// `min(n / n_chi, chi_cap)` (the earlier reading).
+    Capped,
+}
+
+/// Which centroid of a new view `f_sc` measures (module docs).
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum Centroid {
+    /// The paper's: the centroid of the field of view's area.
+    Area,
+    /// The centroid of the view's ground hits, weighted by their density (the earlier reading).
+    Hits,
+}
+
+/// What `f_sc` measures the centroid of a new view against (module docs).
 #[derive(
     Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
 )]
@@ -362,8 +400,33 @@ impl EsParams {
             1.0,
             1e9
         );
-        if let Some(w) = word(o, "objective", "tau", &["mean", "sum"])? {
-            p.tau = if w == "mean" { Tau::Mean } else { Tau::Sum };
+        if let Some(w) = word(o, "objective", "tau", &["grid", "mean", "sum"])? {
+            p.tau = match w.as_str() {
+                "grid" => Tau::Grid,
+                "mean" => Tau::Mean,
+                _ => Tau::Sum,
+            };
+        }
+        if let Some(w) = word(o, "objective", "coverage_test", &["alpha", "density"])? {
+            p.coverage_test = if w == "alpha" {
+                CoverageTest::Alpha
+            } else {
+                CoverageTest::Density
+            };
+        }
+        if let Some(w) = word(o, "objective", "chi_score", &["log", "capped"])? {
+            p.chi_score = if w == "log" {
+                ChiScore::Log
+            } else {
+                ChiScore::Capped
+            };
+        }
+        if let Some(w) = word(o, "objective", "centroid", &["area", "hits"])? {
+            p.centroid = if w == "area" {
+                Centroid::Area
+            } else {
+                Centroid::Hits
+            };
         }
         if let Some(w) = word(o, "objective", "seamless", &["sensor", "fov"])? {
             p.seamless = if w == "sensor" {
@@ -374,11 +437,11 @@ impl EsParams {
         }
         set!(o, "objective", "theta_ds_m", theta_ds_m, 1e-9, 1e6);
         set!(o, "objective", "theta_sc_m", theta_sc_m, 1e-9, 1e6);
-        if let Some(w) = word(z, "optimize", "selection", &["paper", "truncation"])? {
-            p.selection = if w == "paper" {
-                EsSelection::Paper
-            } else {
-                EsSelection::Truncation
+        if let Some(w) = word(z, "optimize", "selection", &["paper", "best", "truncation"])? {
+            p.selection = match w.as_str() {
+                "paper" => EsSelection::Paper,
+                "best" => EsSelection::Best,
+                _ => EsSelection::Truncation,
             };
         }
         if let Some(w) = word(z, "optimize", "convergence", &["relative", "absolute"])? {
@@ -437,7 +500,7 @@ impl EsParams {
     /// `mu + lambda` (paper's selection) or `mu` (truncation) an epoch.
     pub fn walked(&self, epochs: usize) -> usize {
         let per_epoch = match self.selection {
-            EsSelection::Paper => self.mu + self.lambda.min(self.mu),
+            EsSelection::Paper | EsSelection::Best => self.mu + self.lambda.min(self.mu),
             EsSelection::Truncation => self.mu,
         };
         if epochs == 0 {
@@ -487,9 +550,20 @@ pub struct EsSensor {
     /// The outline of its field of view on the ground: the ring of largest area of the alpha
     /// shape of its ground hits, with alpha three target cells (site x, y).
     pub fov_outline: Vec<[f64; 2]>,
-    /// The centroid of its ground hits (site x, y).
+    /// The area of its field of view (every piece of the alpha shape), in m^2.
+    #[serde(default)]
+    pub fov_m2: f64,
+    /// The centroid `f_sc` measured from when it was placed (site x, y): its field of view's
+    /// area centroid (`centroid = "area"`), else its ground hits'.
     #[serde(default)]
     pub fov_centroid: [f64; 2],
+    /// The median of chi(i) over the target cells it covers (0 when it covers none).
+    #[serde(default)]
+    pub chi_median: f64,
+    /// The share of the target cells it covers whose chi(i) is at its cap (`chi_score =
+    /// "capped"`; 0 for the uncapped `"log"`).
+    #[serde(default)]
+    pub chi_at_cap: f64,
     /// The ground area of the grid it covers on the site over what the same sensor covers over
     /// a flat, empty ground at its local ground height (AutoSCOOP's relative sensor coverage).
     pub relative_coverage: f64,
@@ -515,9 +589,13 @@ pub struct EsResult {
     /// The mean epochs per sensor.
     pub epochs_per_sensor: f64,
     /// The paper's relative sensor coverage: the mean area of the sensors' fields of view
-    /// (their alpha shapes) on the site over the field of view of the model on a flat, empty
-    /// ground at its mount height and the middle of its pitch range.
+    /// (their alpha shapes) on the site over the maximum field of view of one sensor of the
+    /// model on a flat, empty ground (at its mount height, over its pitch range).
     pub relative_coverage: f64,
+    /// That maximum field of view on flat ground, in m^2, and the pitch it is reached at.
+    pub flat_fov_m2: f64,
+    /// The pitch of [`EsResult::flat_fov_m2`], in degrees.
+    pub flat_fov_pitch_deg: f64,
     /// The mean over the sensors of each one's [`EsSensor::relative_coverage`] (against a flat
     /// ground at its own pose).
     pub relative_coverage_per_pose: f64,
@@ -526,6 +604,154 @@ pub struct EsResult {
     /// Whether it stopped short of the goal because the best new sensor added no target cell
     /// (not for the goal or `max_sensors`).
     pub stalled: bool,
+    /// What the criteria could not measure (a sensor without a field of view), in words.
+    pub warnings: Vec<String>,
+}
+
+/// What one pose sees on the ground, as the fitness needs it.
+#[derive(Clone)]
+struct View {
+    hits: GroundHits,
+    fov: Fov,
+    /// The grid cells it covers (by the coverage test).
+    covered: Vec<bool>,
+    /// tau over the ground outside the target (by the `tau` reading).
+    tau: f64,
+    /// The centroid `f_sc` measures from.
+    centroid: Option<[f64; 2]>,
+}
+
+/// tau per grid point of the paper's `tau = "grid"`: a lattice of the target grid's cells
+/// around it, `margin` cells on each side (where tau falls under 1e-13, 8 theta), holding
+/// exp(-d^2 / 2 theta^2) for a cell outside the target, d its centre's distance to the nearest
+/// target cell centre, and 0 for a target cell.
+struct TauField {
+    origin: [f64; 2],
+    dims: [usize; 2],
+    margin: usize,
+    weight: Vec<f64>,
+}
+
+/// The most cells the field of `tau = "grid"` holds; beyond it the margin shrinks.
+const TAU_FIELD_CELLS: usize = 40_000_000;
+
+impl TauField {
+    fn new(grid: &GroundGrid, theta_m: f64) -> TauField {
+        let mut margin = (8.0 * theta_m / grid.cell_m).ceil() as usize;
+        while margin > 0
+            && (grid.dims[0] + 2 * margin).saturating_mul(grid.dims[1] + 2 * margin)
+                > TAU_FIELD_CELLS
+        {
+            margin /= 2;
+        }
+        let dims = [grid.dims[0] + 2 * margin, grid.dims[1] + 2 * margin];
+        let origin = [
+            grid.origin[0] - margin as f64 * grid.cell_m,
+            grid.origin[1] - margin as f64 * grid.cell_m,
+        ];
+        let mut is_target = vec![false; dims[0] * dims[1]];
+        for j in 0..grid.dims[1] {
+            for i in 0..grid.dims[0] {
+                is_target[(i + margin) + dims[0] * (j + margin)] =
+                    grid.target[i + grid.dims[0] * j];
+            }
+        }
+        let d2 = squared_distance_transform(&is_target, dims);
+        let s = grid.cell_m * grid.cell_m / (2.0 * theta_m * theta_m);
+        let weight = d2
+            .iter()
+            .zip(&is_target)
+            .map(|(&d, &t)| if t { 0.0 } else { (-d * s).exp() })
+            .collect();
+        TauField {
+            origin,
+            dims,
+            margin,
+            weight,
+        }
+    }
+
+    fn cell_of(&self, x: f64, y: f64, cell_m: f64) -> Option<usize> {
+        let i = ((x - self.origin[0]) / cell_m).floor();
+        let j = ((y - self.origin[1]) / cell_m).floor();
+        (i >= 0.0 && j >= 0.0 && i < self.dims[0] as f64 && j < self.dims[1] as f64)
+            .then(|| i as usize + self.dims[0] * j as usize)
+    }
+}
+
+/// The squared distance, in cells, from each cell of a `dims` lattice to the nearest cell set
+/// in `on` (Felzenszwalb and Huttenlocher's exact transform, one axis after the other);
+/// infinity everywhere when none is set.
+fn squared_distance_transform(on: &[bool], dims: [usize; 2]) -> Vec<f64> {
+    fn pass(f: &[f64], out: &mut [f64]) {
+        // The lower envelope of the parabolas (q - v)^2 + f(v) over the finite f(v).
+        let n = f.len();
+        let mut v = vec![0usize; n];
+        let mut z = vec![0.0f64; n + 1];
+        let mut top: Option<usize> = None;
+        for q in 0..n {
+            if !f[q].is_finite() {
+                continue;
+            }
+            let Some(mut k) = top else {
+                v[0] = q;
+                z[0] = f64::NEG_INFINITY;
+                z[1] = f64::INFINITY;
+                top = Some(0);
+                continue;
+            };
+            let s = loop {
+                let p = v[k];
+                let s = ((f[q] + (q * q) as f64) - (f[p] + (p * p) as f64))
+                    / (2.0 * (q as f64 - p as f64));
+                // z[0] is minus infinity: k never goes below 0.
+                if s <= z[k] {
+                    k -= 1;
+                } else {
+                    break s;
+                }
+            };
+            k += 1;
+            v[k] = q;
+            z[k] = s;
+            z[k + 1] = f64::INFINITY;
+            top = Some(k);
+        }
+        if top.is_none() {
+            out.fill(f64::INFINITY);
+            return;
+        }
+        let mut k = 0usize;
+        for (q, o) in out.iter_mut().enumerate() {
+            while z[k + 1] < q as f64 {
+                k += 1;
+            }
+            let d = q as f64 - v[k] as f64;
+            *o = d * d + f[v[k]];
+        }
+    }
+    let [w, h] = dims;
+    let mut rows = vec![f64::INFINITY; w * h];
+    let mut f = vec![0.0; w.max(h)];
+    let mut out = vec![0.0; w.max(h)];
+    for j in 0..h {
+        for i in 0..w {
+            f[i] = if on[i + w * j] { 0.0 } else { f64::INFINITY };
+        }
+        pass(&f[..w], &mut out[..w]);
+        rows[w * j..w * (j + 1)].copy_from_slice(&out[..w]);
+    }
+    let mut d2 = vec![0.0; w * h];
+    for i in 0..w {
+        for j in 0..h {
+            f[j] = rows[i + w * j];
+        }
+        pass(&f[..h], &mut out[..h]);
+        for j in 0..h {
+            d2[i + w * j] = out[j];
+        }
+    }
+    d2
 }
 
 /// What AutoSCOOP places and where.
@@ -643,56 +869,150 @@ impl Problem<'_> {
         Individual { x, y, pitch, yaw }
     }
 
-    /// `f_s` of a sensor at `pose` whose hits are `hits`, beside the placed sensors.
+    /// Hits per cell at the detection threshold (at least a tiny positive count).
+    fn need(&self, p: &EsParams) -> f64 {
+        let chi = self.chi_per_m2.unwrap_or(p.chi_per_m2);
+        (chi * self.grid.cell_m * self.grid.cell_m).max(1e-12)
+    }
+
+    /// chi(i) of a covered cell with `n` hits (module docs).
+    fn chi_of(&self, n: u32, p: &EsParams) -> f64 {
+        let r = n as f64 / self.need(p);
+        match p.chi_score {
+            ChiScore::Log => (1.0 + r).log2(),
+            ChiScore::Capped => r.min(p.chi_cap),
+        }
+    }
+
+    /// What a sensor at `pose` sees: its ground hits, field of view, the grid cells it covers
+    /// by the coverage test, tau over the ground outside the target and the centroid `f_sc`
+    /// measures from. `field` is tau's lattice, for `tau = "grid"` in the paper's fitness.
+    fn view(&self, pose: &Pose, p: &EsParams, field: Option<&TauField>) -> View {
+        let g = self.grid;
+        let hits = ground_hits(self.space, self.beams, pose, g);
+        let fov = hits.fov(g);
+        let need = self.need(p);
+        let alpha = p.coverage_test == CoverageTest::Alpha;
+        let tau_reading = if p.fitness == EsFitness::Paper {
+            p.tau
+        } else {
+            Tau::Mean
+        };
+        // The field's cells inside the field of view (the alpha test over tau's lattice).
+        let field = field.filter(|_| tau_reading == Tau::Grid);
+        let in_fov = match field {
+            Some(f) if alpha => {
+                let mut m = vec![false; f.dims[0] * f.dims[1]];
+                fov.cells(f.origin, g.cell_m, f.dims, |i, j| m[i + f.dims[0] * j] = true);
+                Some(m)
+            }
+            _ => None,
+        };
+        let covered = match (&in_fov, field) {
+            (Some(m), Some(f)) => {
+                let mut c = vec![false; g.dims[0] * g.dims[1]];
+                for j in 0..g.dims[1] {
+                    for i in 0..g.dims[0] {
+                        c[i + g.dims[0] * j] = m[(i + f.margin) + f.dims[0] * (j + f.margin)];
+                    }
+                }
+                c
+            }
+            _ if alpha => fov.cells_of(g),
+            _ => hits.covered(
+                g,
+                self.chi_per_m2.unwrap_or(p.chi_per_m2),
+                CoverageTest::Density,
+            ),
+        };
+        let tau = match (tau_reading, field) {
+            (Tau::Grid, Some(f)) => match &in_fov {
+                Some(m) => m
+                    .iter()
+                    .zip(&f.weight)
+                    .filter(|(m, _)| **m)
+                    .map(|(_, w)| w)
+                    .sum(),
+                None => {
+                    let mut counts = vec![0u32; f.weight.len()];
+                    for h in &hits.points {
+                        if let Some(c) = f.cell_of(h[0], h[1], g.cell_m) {
+                            counts[c] += 1;
+                        }
+                    }
+                    counts
+                        .iter()
+                        .zip(&f.weight)
+                        .filter(|(n, _)| **n as f64 >= need - 1e-9)
+                        .map(|(_, w)| w)
+                        .sum()
+                }
+            },
+            (Tau::Grid, None) => 0.0,
+            (Tau::Mean | Tau::Sum, _) => {
+                let mut sum = 0.0;
+                for h in &hits.points {
+                    let inside_target = g.cell_of(h[0], h[1]).is_some_and(|c| g.target[c]);
+                    if !inside_target {
+                        // Beyond 8 theta, tau is under 1e-13: not searched.
+                        let d = distance_to_target(g, *h, 8.0 * p.theta_m);
+                        sum += (-d * d / (2.0 * p.theta_m * p.theta_m)).exp();
+                    }
+                }
+                if tau_reading == Tau::Sum {
+                    sum / need
+                } else {
+                    sum / self.beams.dirs.len().max(1) as f64
+                }
+            }
+        };
+        let centroid = match p.centroid {
+            Centroid::Area => fov.centroid(),
+            Centroid::Hits => hits_centroid(&hits.points),
+        };
+        View {
+            hits,
+            fov,
+            covered,
+            tau,
+            centroid,
+        }
+    }
+
+    /// `f_s` of a sensor at `pose` that sees `view`, beside the placed sensors.
     fn fitness(
         &self,
-        hits: &GroundHits,
+        view: &View,
         pose: &Pose,
         covered: &[bool],
         placed: &[EsSensor],
         p: &EsParams,
     ) -> f64 {
-        let chi = self.chi_per_m2.unwrap_or(p.chi_per_m2);
         let g = self.grid;
-        let need = (chi * g.cell_m * g.cell_m).max(1e-12);
         let paper = p.fitness == EsFitness::Paper;
         // Cells: a new one scores chi(i) (paper) or 1, one covered already zeta.
         let (mut fresh, mut again) = (0.0, 0.0);
-        for (c, &n) in hits.counts.iter().enumerate() {
-            if !g.target[c] || (n as f64) < need - 1e-9 {
+        for (c, &n) in view.hits.counts.iter().enumerate() {
+            if !g.target[c] || !view.covered[c] {
                 continue;
             }
             if covered[c] {
                 again += p.zeta;
             } else if paper {
-                fresh += (n as f64 / need).min(p.chi_cap);
+                fresh += self.chi_of(n, p);
             } else {
                 fresh += 1.0;
             }
         }
-        let mut f_ca = fresh + again;
-        // Hits outside the target: tau, towards the target.
-        let mut tau = 0.0;
-        for h in &hits.points {
-            let inside_target = g.cell_of(h[0], h[1]).is_some_and(|c| g.target[c]);
-            if !inside_target {
-                // Beyond 8 theta, tau is under 1e-13: not searched.
-                let d = distance_to_target(g, *h, 8.0 * p.theta_m);
-                tau += (-d * d / (2.0 * p.theta_m * p.theta_m)).exp();
-            }
-        }
-        f_ca += if paper && p.tau == Tau::Sum {
-            tau / need
-        } else {
-            tau / self.beams.dirs.len().max(1) as f64
-        };
+        // The ground outside the target: tau, towards it.
+        let f_ca = fresh + again + view.tau;
         if placed.is_empty() {
             return p.w_ca * f_ca;
         }
         let kernel = |d2: f64, theta: f64| (-d2 / (2.0 * theta * theta)).exp();
         let dist2 = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
         let d2 = |s: &EsSensor, q: [f64; 2]| dist2([s.pose.x, s.pose.y], q);
-        let centroid = hits_centroid(&hits.points);
+        let centroid = view.centroid;
         let at = [pose.x, pose.y];
         if paper {
             // Eqs. 3 and 4: each kernel averaged over the z placed sensors, scaled by f_ca (a
@@ -739,10 +1059,11 @@ impl Problem<'_> {
     fn cmaes_sensor(
         &self,
         p: &EsParams,
+        field: Option<&TauField>,
         covered: &[bool],
         placed: &[EsSensor],
         rng: &mut Pcg64,
-    ) -> Result<(Option<(f64, Individual, GroundHits)>, usize)> {
+    ) -> Result<(Option<(f64, Individual, View)>, usize)> {
         use crate::optimize::cmaes::{self, CmaesOutcome, CmaesParams, Restarts, reflect01};
         let (lo, hi) = self.areas_box();
         let [pl, ph] = self.pitch_range_deg.unwrap_or(p.pitch_range_deg);
@@ -772,8 +1093,8 @@ impl Problem<'_> {
                         return 1e12 + d;
                     }
                     let pose = self.pose(&ind, p);
-                    let hits = ground_hits(self.space, self.beams, &pose, self.grid);
-                    -self.fitness(&hits, &pose, covered, placed, p)
+                    let view = self.view(&pose, p, field);
+                    -self.fitness(&view, &pose, covered, placed, p)
                 })
                 .collect()
         };
@@ -800,62 +1121,100 @@ impl Problem<'_> {
             return Ok((None, r.history.len()));
         }
         let pose = self.pose(&ind, p);
-        let hits = ground_hits(self.space, self.beams, &pose, self.grid);
-        Ok((Some((-r.f, ind, hits)), r.history.len()))
+        let view = self.view(&pose, p, field);
+        Ok((Some((-r.f, ind, view)), r.history.len()))
     }
 
     fn evaluate(
         &self,
         pop: &[Individual],
+        field: Option<&TauField>,
         covered: &[bool],
         placed: &[EsSensor],
         p: &EsParams,
-    ) -> Vec<(f64, GroundHits)> {
+    ) -> Vec<(f64, View)> {
         pop.par_iter()
             .map(|i| {
                 let pose = self.pose(i, p);
-                let hits = ground_hits(self.space, self.beams, &pose, self.grid);
-                (self.fitness(&hits, &pose, covered, placed, p), hits)
+                let view = self.view(&pose, p, field);
+                (self.fitness(&view, &pose, covered, placed, p), view)
             })
             .collect()
     }
 
-    /// The area of the model's field of view (the alpha shape of its ground hits) on a flat,
-    /// empty ground, mounted at its height over the ground at the middle of the target grid,
-    /// pitched at the middle of its limits: the paper's one reference for relative coverage.
-    fn flat_reference_fov_m2(&self, p: &EsParams) -> Result<f64> {
+    /// The largest field of view of one sensor of the model on a flat, empty ground, mounted
+    /// at its height over the ground at the middle of the target grid: its area (the alpha
+    /// shape of its ground hits) at every whole degree of its pitch range and at both limits,
+    /// the largest kept (the paper's one reference for relative coverage). Returns the area
+    /// in m^2 and its pitch.
+    fn flat_reference_fov_m2(&self, p: &EsParams) -> Result<(f64, f64)> {
         let g = self.grid;
         let (cx, cy) = (
             g.origin[0] + g.dims[0] as f64 * g.cell_m / 2.0,
             g.origin[1] + g.dims[1] as f64 * g.cell_m / 2.0,
         );
         let [pl, ph] = self.pitch_range_deg.unwrap_or(p.pitch_range_deg);
-        let ind = Individual {
-            x: cx,
-            y: cy,
-            pitch: (pl + ph) / 2.0,
-            yaw: 0.0,
+        let mut pitches: Vec<f64> = (pl.ceil() as i64..=ph.floor() as i64)
+            .map(|d| d as f64)
+            .collect();
+        pitches.extend([pl, ph]);
+        let pose = |pitch: f64| {
+            self.pose(
+                &Individual {
+                    x: cx,
+                    y: cy,
+                    pitch,
+                    yaw: 0.0,
+                },
+                p,
+            )
         };
-        let pose = self.pose(&ind, p);
-        let flat = self.flat_ground(&pose)?;
-        let hits = ground_hits(&flat, self.beams, &pose, self.grid);
-        Ok(alpha_shape(&hits.points, 3.0 * g.cell_m)
-            .first()
-            .map_or(0.0, |r| ring_area(r)))
+        let flat = self.flat_ground(&pose(pl))?;
+        let best = pitches
+            .par_iter()
+            .map(|&pitch| {
+                let hits = ground_hits(&flat, self.beams, &pose(pitch), g);
+                (hits.fov(g).area_m2(), pitch)
+            })
+            .collect::<Vec<_>>()
+            .into_iter()
+            .fold((0.0, pl), |a, b| if b.0 > a.0 { b } else { a });
+        Ok(best)
     }
 
     /// Covered grid area on the site over covered grid area on a flat empty ground at the
     /// sensor's local ground height.
-    fn relative_coverage(&self, hits: &GroundHits, pose: &Pose, chi: f64) -> Result<f64> {
+    fn relative_coverage(&self, view: &View, pose: &Pose, p: &EsParams) -> Result<f64> {
+        let chi = self.chi_per_m2.unwrap_or(p.chi_per_m2);
         let flat = self.flat_ground(pose)?;
         let on_flat = ground_hits(&flat, self.beams, pose, self.grid);
-        let area = |h: &GroundHits| h.covered(self.grid, chi).iter().filter(|c| **c).count() as f64;
-        let flat_area = area(&on_flat);
+        let count = |c: &[bool]| c.iter().filter(|c| **c).count() as f64;
+        let flat_area = count(&on_flat.covered(self.grid, chi, p.coverage_test));
         Ok(if flat_area > 0.0 {
-            area(hits) / flat_area
+            count(&view.covered) / flat_area
         } else {
             0.0
         })
+    }
+
+    /// The median of chi(i) over the target cells `view` covers, and the share of them at the
+    /// cap of `chi_score = "capped"` (0 for `"log"`, which has none).
+    fn chi_stats(&self, view: &View, p: &EsParams) -> (f64, f64) {
+        let mut chis: Vec<f64> = (0..view.covered.len())
+            .filter(|&c| view.covered[c] && self.grid.target[c])
+            .map(|c| self.chi_of(view.hits.counts[c], p))
+            .collect();
+        if chis.is_empty() {
+            return (0.0, 0.0);
+        }
+        chis.sort_by(f64::total_cmp);
+        let at_cap = match p.chi_score {
+            ChiScore::Log => 0.0,
+            ChiScore::Capped => {
+                chis.iter().filter(|&&c| c >= p.chi_cap - 1e-12).count() as f64 / chis.len() as f64
+            }
+        };
+        (chis[chis.len() / 2], at_cap)
     }
 
     /// The site's space emptied but for one layer of ground at the local ground height under
@@ -915,9 +1274,11 @@ impl Problem<'_> {
                 "the target polygons hold no cell centre; use smaller cells or larger polygons",
             ));
         }
-        let chi = self.chi_per_m2.unwrap_or(p.chi_per_m2);
         let cells = self.grid.target.len();
         let (mut rng, mut covered, mut placed, mut current) = start(p, resume, cells)?;
+        let field = (p.fitness == EsFitness::Paper && p.tau == Tau::Grid)
+            .then(|| TauField::new(self.grid, p.theta_m));
+        let field = field.as_ref();
         let fraction = |covered: &[bool]| {
             covered
                 .iter()
@@ -948,7 +1309,7 @@ impl Problem<'_> {
                         return Ok(None);
                     }
                 }
-                self.cmaes_sensor(p, &covered, &placed, &mut rng)?
+                self.cmaes_sensor(p, field, &covered, &placed, &mut rng)?
             } else {
                 let (mut pop, best_so_far, mut epochs) = match current.take() {
                     Some(state) => state,
@@ -962,14 +1323,14 @@ impl Problem<'_> {
                         (pop, None, 0)
                     }
                 };
-                let mut scored = self.evaluate(&pop, &covered, &placed, p);
+                let mut scored = self.evaluate(&pop, field, &covered, &placed, p);
                 // The best so far, its hits walked again (the checkpoint keeps its pose only).
-                let mut best: Option<(f64, Individual, GroundHits)> = match best_so_far {
+                let mut best: Option<(f64, Individual, View)> = match best_so_far {
                     None => None,
                     Some((f, ind)) => self
-                        .evaluate(&[ind], &covered, &placed, p)
+                        .evaluate(&[ind], field, &covered, &placed, p)
                         .pop()
-                        .map(|(_, hits)| (f, ind, hits)),
+                        .map(|(_, view)| (f, ind, view)),
                 };
                 let mut skip_checkpoint = resumed;
                 loop {
@@ -1002,14 +1363,14 @@ impl Problem<'_> {
                         break;
                     }
                     pop = self.offspring(p, &pop, &order, epochs, &mut rng);
-                    scored = self.evaluate(&pop, &covered, &placed, p);
+                    scored = self.evaluate(&pop, field, &covered, &placed, p);
                 }
                 (best, epochs)
             };
-            let Some((fitness, ind, hits)) = best else {
+            let Some((fitness, ind, view)) = best else {
                 break;
             };
-            let mine = hits.covered(self.grid, chi);
+            let mine = &view.covered;
             let adds = mine
                 .iter()
                 .zip(&covered)
@@ -1020,26 +1381,25 @@ impl Problem<'_> {
                 // either.
                 break;
             }
-            for (c, m) in covered.iter_mut().zip(&mine) {
+            let (chi_median, chi_at_cap) = self.chi_stats(&view, p);
+            for (c, m) in covered.iter_mut().zip(mine) {
                 *c |= *m;
             }
+            let pose = self.pose(&ind, p);
             placed.push(EsSensor {
-                pose: self.pose(&ind, p),
+                pose,
                 fitness,
-                covered_m2: hits.covered_target_m2(self.grid, chi),
+                covered_m2: target_m2(self.grid, &view.covered),
                 epochs,
                 mast: 0,
                 coverage_after: fraction(&covered),
-                relative_coverage: 0.0,
-                fov_centroid: hits_centroid(&hits.points).unwrap_or([ind.x, ind.y]),
-                fov_outline: alpha_shape(&hits.points, 3.0 * self.grid.cell_m)
-                    .into_iter()
-                    .next()
-                    .unwrap_or_default(),
+                relative_coverage: self.relative_coverage(&view, &pose, p)?,
+                fov_centroid: view.centroid.unwrap_or([ind.x, ind.y]),
+                fov_m2: view.fov.area_m2(),
+                fov_outline: view.fov.outline().into_iter().next().unwrap_or_default(),
+                chi_median,
+                chi_at_cap,
             });
-            let last = placed.len() - 1;
-            placed[last].relative_coverage =
-                self.relative_coverage(&hits, &placed[last].pose, chi)?;
             progress(placed.len(), fraction(&covered));
         }
         self.finish(p, placed, fraction(&covered)).map(Some)
@@ -1058,12 +1418,27 @@ impl Problem<'_> {
         let union_m2 = covered * n_target as f64 * cell_m2;
         let sum_m2: f64 = placed.iter().map(|s| s.covered_m2).sum();
         let n = placed.len().max(1) as f64;
-        let reference_m2 = self.flat_reference_fov_m2(p)?;
-        let fov_m2 = placed
+        let (reference_m2, reference_pitch) = self.flat_reference_fov_m2(p)?;
+        let fov_m2 = placed.iter().map(|s| s.fov_m2).sum::<f64>() / n;
+        let mut warnings: Vec<String> = placed
             .iter()
-            .map(|s| ring_area(&s.fov_outline))
-            .sum::<f64>()
-            / n;
+            .enumerate()
+            .filter(|(_, s)| s.fov_m2 <= 0.0)
+            .map(|(i, s)| {
+                format!(
+                    "sensor {} (x {:.2}, y {:.2}, pitch {:.1}): its ground hits hold no field of view (fewer than three, or all in a line); it counts as 0 m^2 in relative_coverage",
+                    i + 1,
+                    s.pose.x,
+                    s.pose.y,
+                    s.pose.pitch_deg
+                )
+            })
+            .collect();
+        if reference_m2 <= 0.0 && !placed.is_empty() {
+            warnings.push(
+                "the model has no field of view on flat ground at its mount height over its pitch range (its rays miss the ground): relative_coverage is 0".to_string(),
+            );
+        }
         Ok(EsResult {
             coverage: covered,
             cluster_ratio: masts.len() as f64 / n,
@@ -1075,6 +1450,9 @@ impl Problem<'_> {
             } else {
                 0.0
             },
+            flat_fov_m2: reference_m2,
+            flat_fov_pitch_deg: reference_pitch,
+            warnings,
             relative_coverage_per_pose: placed.iter().map(|s| s.relative_coverage).sum::<f64>() / n,
             target_cells: n_target,
             stalled: covered < p.goal && placed.len() < p.max_sensors,
@@ -1106,20 +1484,41 @@ impl Problem<'_> {
                     })
                     .collect()
             }
-            EsSelection::Paper => {
+            EsSelection::Paper | EsSelection::Best => {
                 // The survivors: the mu best of the offspring (the whole population when it
                 // holds no more than mu).
                 let survivors = &order[..order.len().min(p.mu)];
                 let parents: Vec<Individual> = survivors.iter().map(|&i| pop[i]).collect();
-                let again = p.lambda.min(parents.len());
-                parents
+                let again = again(p, parents.len(), rng);
+                let mut next: Vec<Individual> = parents
                     .iter()
-                    .chain(&parents[..again])
                     .map(|parent| self.mutate(parent, rng, p, sigma))
-                    .collect()
+                    .collect();
+                for &k in &again {
+                    next.push(self.mutate(&parents[k], rng, p, sigma));
+                }
+                next
             }
         }
     }
+}
+
+/// Which of the `n` survivors (ranked best first) are mutated a second time: a random
+/// `lambda` of them, drawn without replacement from `rng` in the order drawn (the paper's
+/// selection), or the `lambda` best (`selection = "best"`).
+fn again(p: &EsParams, n: usize, rng: &mut Pcg64) -> Vec<usize> {
+    let k = p.lambda.min(n);
+    if p.selection == EsSelection::Best {
+        return (0..k).collect();
+    }
+    // A partial Fisher-Yates shuffle: the first k of a uniform permutation.
+    let mut idx: Vec<usize> = (0..n).collect();
+    for i in 0..k {
+        let j = rng.random_range(i..n);
+        idx.swap(i, j);
+    }
+    idx.truncate(k);
+    idx
 }
 
 /// Whether an epoch's `fitness` (best first) has converged: by the paper's absolute rule, the
@@ -1362,6 +1761,173 @@ mod tests {
                 assert!((-180.0..180.0).contains(&ind.yaw));
             }
         }
+    }
+
+    #[test]
+    fn tau_per_grid_point_on_a_hand_computed_grid() {
+        // A target of two 1 m cells, (0..2) x (0..1); theta 1 m, so 8 cells of margin.
+        let grid =
+            GroundGrid::from_polygons(&[vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]], 1.0)
+                .unwrap();
+        assert_eq!(grid.target, vec![true, true]);
+        let f = TauField::new(&grid, 1.0);
+        assert_eq!((f.margin, f.dims), (8, [18, 17]));
+        let w = |x: f64, y: f64| f.weight[f.cell_of(x, y, 1.0).unwrap()];
+        // Target cells score 0; the cell right of them 1 m from (1.5, 0.5), the one above and
+        // right sqrt 2, the one two above and left of (0.5, 0.5) sqrt 5.
+        assert_eq!(w(0.5, 0.5), 0.0);
+        assert!((w(2.5, 0.5) - (-0.5f64).exp()).abs() < 1e-12);
+        assert!((w(2.5, 1.5) - (-1.0f64).exp()).abs() < 1e-12);
+        assert!((w(-0.5, 2.5) - (-2.5f64).exp()).abs() < 1e-12);
+        // The distance transform against the brute force, everywhere.
+        for j in 0..f.dims[1] {
+            for i in 0..f.dims[0] {
+                let c = [f.origin[0] + i as f64 + 0.5, f.origin[1] + j as f64 + 0.5];
+                let d2 = [[0.5, 0.5], [1.5, 0.5]]
+                    .iter()
+                    .map(|t: &[f64; 2]| (t[0] - c[0]).powi(2) + (t[1] - c[1]).powi(2))
+                    .fold(f64::INFINITY, f64::min);
+                let in_target = c[1] > 0.0 && c[1] < 1.0 && c[0] > 0.0 && c[0] < 2.0;
+                let want = if in_target { 0.0 } else { (-d2 / 2.0).exp() };
+                assert!((f.weight[i + f.dims[0] * j] - want).abs() < 1e-12, "({i}, {j})");
+            }
+        }
+        // A field of view over (2..4) x (0..2): its cells (2.5|3.5, 0.5|1.5) are outside the
+        // target, at squared distances 1, 2, 4, 5: tau is the sum of their four weights.
+        let fov = Fov::of(
+            &[[2.0, 0.0], [4.0, 0.0], [4.0, 2.0], [2.0, 2.0], [3.0, 1.0]],
+            2.0,
+        );
+        // (Each of those centres lies on an edge of two of its triangles: marked twice, counted
+        // once.)
+        let mut marked = vec![false; f.weight.len()];
+        fov.cells(f.origin, 1.0, f.dims, |i, j| marked[i + f.dims[0] * j] = true);
+        let tau: f64 = marked.iter().zip(&f.weight).filter(|(m, _)| **m).map(|(_, w)| w).sum();
+        let want: f64 = [1.0f64, 2.0, 4.0, 5.0].iter().map(|d2| (-d2 / 2.0).exp()).sum();
+        assert!((tau - want).abs() < 1e-12, "{tau} vs {want}");
+    }
+
+    /// A flat 40 x 40 m space, a camera model and a target grid, for the fitness tests.
+    fn small_problem() -> (OccupancySpace, Beams, GroundGrid) {
+        use crate::grid::SpaceSpec;
+        let space = OccupancySpace::empty(SpaceSpec {
+            min: [0.0, 0.0, 0.0],
+            max: [40.0, 40.0, 4.0],
+            voxel_m: 0.5,
+        })
+        .unwrap();
+        let text = "name='c'\nkind='camera'\nrange_m=10\nhorizontal_fov_deg=60\nvertical_fov_deg=40\nsample_rays=16\n";
+        let beams = Beams::new(
+            &crate::sensor::SensorModel::from_toml_str(text, std::path::Path::new("c.toml"))
+                .unwrap(),
+        );
+        let grid = GroundGrid::from_polygons(
+            &[vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]]],
+            1.0,
+        )
+        .unwrap();
+        (space, beams, grid)
+    }
+
+    #[test]
+    fn f_sc_measures_from_the_centroid_of_the_fov_area() {
+        let (space, beams, grid) = small_problem();
+        let areas = vec![vec![[0.0, 0.0], [40.0, 0.0], [40.0, 40.0], [0.0, 40.0]]];
+        let ground = |_: f64, _: f64| 0.0;
+        let problem = Problem {
+            space: &space,
+            ground_z: &ground,
+            grid: &grid,
+            sensor_areas: &areas,
+            beams: &beams,
+            mount_height_m: None,
+            pitch_range_deg: None,
+            chi_per_m2: Some(1.0),
+        };
+        // A hand-made field of view: the triangle (0, 0), (3, 0), (0, 3), whose area's
+        // centroid is (1, 1); its hits crowd one corner, so their centroid is elsewhere.
+        let points = vec![[0.0, 0.0], [3.0, 0.0], [0.0, 3.0], [2.9, 0.1], [2.9, 0.05], [2.8, 0.1]];
+        let fov = Fov::of(&points, 3.0);
+        assert_eq!(fov.centroid(), Some([1.0, 1.0]));
+        let mut counts = vec![0u32; 16];
+        for p in &points {
+            counts[grid.cell_of(p[0], p[1]).unwrap()] += 1;
+        }
+        let covered = fov.cells_of(&grid);
+        let view = View {
+            hits: GroundHits { counts, points },
+            covered: covered.clone(),
+            tau: 0.0,
+            centroid: fov.centroid(),
+            fov,
+        };
+        // One placed sensor standing on the centroid: f_sc's kernel is 1, so f_sc = f_ca; one
+        // 10 m away scales it by exp(-1/2).
+        let placed_at = |x: f64, y: f64| EsSensor {
+            pose: Pose { x, y, z: 7.0, roll_deg: 0.0, pitch_deg: 40.0, yaw_deg: 0.0 },
+            fitness: 1.0,
+            covered_m2: 1.0,
+            epochs: 1,
+            mast: 0,
+            coverage_after: 0.1,
+            fov_outline: Vec::new(),
+            fov_m2: 1.0,
+            fov_centroid: [x, y],
+            chi_median: 1.0,
+            chi_at_cap: 0.0,
+            relative_coverage: 1.0,
+        };
+        let p = EsParams::default();
+        let none = vec![false; 16];
+        let pose = Pose { x: 30.0, y: 30.0, z: 7.0, roll_deg: 0.0, pitch_deg: 40.0, yaw_deg: 0.0 };
+        let f_ca = problem.fitness(&view, &pose, &none, &[], &p);
+        // chi(i) = log2(1 + n): the cells the triangle holds, each by its hits.
+        let want: f64 = (0..16)
+            .filter(|&c| covered[c])
+            .map(|c| (1.0 + view.hits.counts[c] as f64).log2())
+            .sum();
+        assert!((f_ca - want).abs() < 1e-12, "{f_ca} vs {want}");
+        let f_ds = |s: &EsSensor| (-((s.pose.x - 30.0f64).powi(2) + (s.pose.y - 30.0f64).powi(2)) / 200.0).exp();
+        let on = placed_at(1.0, 1.0);
+        let got = problem.fitness(&view, &pose, &none, std::slice::from_ref(&on), &p);
+        let want = f_ca + 0.5 * f_ca * f_ds(&on) + 2.5 * f_ca;
+        assert!((got - want).abs() < 1e-9, "{got} vs {want}");
+        let off = placed_at(11.0, 1.0);
+        let got = problem.fitness(&view, &pose, &none, std::slice::from_ref(&off), &p);
+        let want = f_ca + 0.5 * f_ca * f_ds(&off) + 2.5 * f_ca * (-0.5f64).exp();
+        assert!((got - want).abs() < 1e-9, "{got} vs {want}");
+        // The earlier reading measures from the hits' centroid, not (1, 1).
+        let hits_c = hits_centroid(&view.hits.points).unwrap();
+        assert!((hits_c[0] - 1.93).abs() < 0.01, "{hits_c:?}");
+    }
+
+    #[test]
+    fn the_random_lambda_is_seeded_and_drawn_without_replacement() {
+        let p = EsParams::default();
+        let draw = |seed: u64| again(&p, 40, &mut Pcg64::seed_from_u64(seed));
+        let a = draw(7);
+        assert_eq!(a, draw(7), "the same seed, the same lambda");
+        assert_ne!(a, draw(8));
+        assert_eq!(a.len(), 20);
+        let mut sorted = a.clone();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(sorted.len(), 20, "distinct: {a:?}");
+        assert!(a.iter().all(|&k| k < 40));
+        assert_ne!(sorted, (0..20).collect::<Vec<_>>(), "not the best 20");
+        // Over many epochs every survivor is drawn about lambda / mu = half of the time.
+        let mut rng = Pcg64::seed_from_u64(1);
+        let mut times = [0usize; 40];
+        for _ in 0..4000 {
+            for k in again(&p, 40, &mut rng) {
+                times[k] += 1;
+            }
+        }
+        assert!(times.iter().all(|&t| (1800..2200).contains(&t)), "{times:?}");
+        // `selection = "best"`: the lambda best; fewer survivors than lambda: all of them.
+        let best = EsParams { selection: EsSelection::Best, ..EsParams::default() };
+        assert_eq!(again(&best, 40, &mut rng), (0..20).collect::<Vec<_>>());
+        assert_eq!(again(&p, 5, &mut rng).len(), 5);
     }
 
     #[test]

@@ -178,12 +178,13 @@ pub fn lo_items(
         .collect()
 }
 
-/// The target cells each candidate covers (its own hits reach `chi` per square metre there),
-/// as in AutoSCOOP.
+/// The target cells each candidate covers by `test` (inside its field of view, or where its
+/// own hits reach `chi` per square metre), as in AutoSCOOP.
 pub fn ground_items(
     space: &OccupancySpace,
     grid: &GroundGrid,
     chi: f64,
+    test: crate::objective::coverage::CoverageTest,
     candidates: &[(&Beams, Pose)],
     progress: impl Fn(usize) + Sync,
 ) -> Vec<RoaringBitmap> {
@@ -192,7 +193,7 @@ pub fn ground_items(
         .par_iter()
         .map(|(beams, pose)| {
             let hits = ground_hits(space, beams, pose, grid);
-            let covered = hits.covered(grid, chi);
+            let covered = hits.covered(grid, chi, test);
             let items: RoaringBitmap = (0..covered.len())
                 .filter(|&c| covered[c] && grid.target[c])
                 .map(|c| c as u32)
