@@ -155,16 +155,20 @@ fn generate_is_deterministic_and_demo_runs() {
     );
     let v = json_of(roadsight().args(["demo", "--json"]));
     let cases = v["cases"].as_array().unwrap();
-    assert_eq!(cases.len(), 4);
+    assert_eq!(cases.len(), 5);
+    assert_eq!(cases[0]["case"], "1 x VLS-128 (placed by the GA)");
+    assert_eq!(cases[1]["case"], "1 x VLS-128 at the reference pose (extra)");
     assert_eq!(v["site"], "helsinki");
     let lo: Vec<u64> = cases.iter().map(|c| c["lo"].as_u64().unwrap()).collect();
     assert!(
-        lo[2] > lo[1] && lo[3] > lo[2],
+        lo[3] > lo[2] && lo[4] > lo[3],
         "adding Pandar40Ps must add LO: {lo:?}"
     );
     assert_eq!(v["grid"], serde_json::json!([400, 400, 64]));
-    // The paper's finding holds here too: two Pandar40P see more than one VLS-128.
-    assert!(lo[2] > lo[0], "{lo:?}");
+    // The GA places the VLS-128 better than the reference pose, and the paper's finding holds
+    // here too, like with like: two Pandar40P see more than one VLS-128 placed by the same GA.
+    assert!(lo[0] > lo[1], "{lo:?}");
+    assert!(lo[3] > lo[0], "{lo:?}");
     assert!(
         v["autoscoop"]["coverage"].as_f64().unwrap() >= 0.97,
         "{}",

@@ -91,7 +91,8 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
         ));
     }
     let eval = Evaluator::new(&space, opt.traversal, opt.metric);
-    let vls = Beams::new(&sensor::preset("vls128")?);
+    let vls_model = sensor::preset("vls128")?;
+    let vls = Beams::new(&vls_model);
     let reference = f[0].pose;
     // The GA places the added lidars (Kim et al.'s Table 3).
     let mut params =
@@ -100,19 +101,40 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
     // At the demo's small budget the paper's exhaustive 2-opt would walk most of the poses
     // (about 10,700 against 600); the demo samples it, as it says.
     params.two_opt = crate::optimize::ga::TwoOpt::Sampled;
-    let placed = crate::optimize::sequential::place(
-        &opt.sequential_sensors(eval.space)?,
-        eval,
-        &params,
-        |_, _, _| {},
-    )?;
+    let sensors = opt.sequential_sensors(eval.space)?;
+    let placed = crate::optimize::sequential::place(&sensors, eval, &params, |_, _, _| {})?;
+    // The single VLS-128 as the paper has it (S1): placed by the same GA at the same budget,
+    // alone, over the first added lidar's search space.
+    let vls_placed = {
+        let first = sensors.searched.first().ok_or_else(|| {
+            Error::Input("the Helsinki Kim scenario must hold a searched sensor".into())
+        })?;
+        let alone = crate::optimize::sequential::Sensors {
+            fixed: Vec::new(),
+            searched: vec![crate::optimize::sequential::Slot {
+                index: first.index,
+                label: "VLS-128 (GA)",
+                model: &vls_model,
+                at: first.at.clone(),
+            }],
+        };
+        crate::optimize::sequential::place(&alone, eval, &params, |_, _, _| {})?
+    };
+    let vls_pose = vls_placed
+        .first()
+        .map(|p| p.pose)
+        .ok_or_else(|| Error::Input("the GA placed no VLS-128".into()))?;
     let ga_beams: Vec<Beams> = placed
         .iter()
         .map(|p| Beams::new(&opt.sensors[p.index].model))
         .collect();
     let mut cases: Vec<(String, Vec<(&Beams, Pose)>)> = vec![
         (
-            "1 x VLS-128 at the reference pose".into(),
+            "1 x VLS-128 (placed by the GA)".into(),
+            vec![(&vls, vls_pose)],
+        ),
+        (
+            "1 x VLS-128 at the reference pose (extra)".into(),
             vec![(&vls, reference)],
         ),
         (
@@ -136,6 +158,7 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
         cases,
         evaluations: placed
             .iter()
+            .chain(&vls_placed)
             .filter_map(|p| p.ga.as_ref())
             .map(|g| g.evaluations)
             .sum(),
@@ -187,10 +210,9 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
                 .collect(),
         },
     };
-    let poses = f
-        .iter()
-        .map(|s| (&s.label, &s.pose))
-        .take(1)
+    let vls_label = "VLS-128 (GA)".to_string();
+    let poses = std::iter::once((&vls_label, &vls_pose))
+        .chain(f.iter().map(|s| (&s.label, &s.pose)).take(1))
         .chain(placed.iter().skip(1).map(|p| (&p.label, &p.pose)));
     let mut s = kim.text(&opt, &space, poses);
     s += &autoscoop_text(&autoscoop);
@@ -282,6 +304,7 @@ impl Kim<'_> {
         }
         s += &format!(
             "\nthe GA ran with population {DEMO_POPULATION} and {DEMO_GENERATIONS} generations per added lidar \
+             (the VLS-128 alone, as the paper's S1, then each Pandar40P beside the fixed reference) \
              and 20 sampled 2-opt pairs a generation ({} poses walked; the paper's budget is \
              100 x 300 with 2-opt to a local optimum: `roadsight optimize examples/helsinki/kim.toml --out DIR`)\n",
             self.evaluations

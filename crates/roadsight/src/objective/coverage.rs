@@ -4,9 +4,11 @@
 //! Each ray is walked through the occupancy space to its first hit (the exact walk, in packets
 //! of 8 rays on CPUs with AVX2 or AVX-512, with the same hits and distances); the hit
 //! point (where the ray enters the hit voxel) is projected vertically onto the ground plane, and
-//! counted in the cell of the ground grid under it. A target cell is **covered** when its hit
+//! counted in the cell of the ground grid under it. The sensor's **field of view** is the alpha
+//! shape of those points ([`Fov`]). A target cell is **covered** ([`CoverageTest`]) when its
+//! centre lies inside the field of view (the paper's test, the default), or when its hit
 //! density, hits / cell area, reaches the detection threshold `chi` (hits per square metre).
-//! Rays that meet nothing, or hit outside the ground grid, count for no cell.
+//! Rays that meet nothing count for no cell.
 //!
 //! # Units
 //! Metres in the site frame; densities in hits per square metre.

@@ -8,43 +8,56 @@
 //! **How this reads the paper.** Each element as published, and where the paper is silent the
 //! choice made here, with its key (defaults in [`EsParams`]).
 //!
-//! **Coverage test.** A target cell is covered by a sensor when its hit density reaches the
-//! detection threshold `chi` (hits per m^2; the model's, else `objective.chi_per_m2`). *Choice:*
-//! the paper counts a cell inside the alpha shape of the field of view; here the alpha shape
-//! (alpha three cells) is computed and exported for every placed sensor, but coverage stays the
-//! density test, the one greedy and exact covers use, so that the three methods' covers and
-//! overlap factors compare; an alpha shape also counts cells in the gaps between rays that no
-//! ray reached.
+//! **Field of view and coverage test.** A sensor's field of view v_s is the alpha shape of its
+//! ground hits ([`Fov`]: the Delaunay triangles of circumradius at most alpha, alpha three
+//! target cells, [`crate::objective::coverage::FOV_ALPHA_CELLS`]); its area, centroid, outline
+//! and cells hold for any shape. `coverage_test = "alpha"` (the default, the paper's): a target
+//! cell is covered by a sensor when its centre lies inside v_s, gaps between rays included.
+//! `coverage_test = "density"` (the earlier reading): when the cell's own hit density reaches
+//! the detection threshold `chi` (hits per m^2; the model's, else `objective.chi_per_m2`).
+//! Greedy, exact and `auto` covers use the same test, so the methods' covers and overlap
+//! factors compare.
 //!
 //! **Fitness** of a new sensor `s` beside the `z` sensors already placed, `fitness = "paper"`
 //! (the default):
 //! - `f_ca`: over the target cells `s` covers, chi(i) for a cell no placed sensor
-//!   covers and `zeta` for one already covered, plus the term of the hits outside the target,
-//!   tau(j) = exp(-d^2 / 2 theta^2), d the hit's distance to the nearest target cell centre.
-//!   - chi(i) "scores areas with a high point cloud density higher": the cell's hit density
-//!     over the detection threshold, 1 at the threshold. *Choice:* capped at `chi_cap` (2), since
-//!     an unbounded density rewards the steepest view, whose hits all land in a few cells under
-//!     the mast; with the cap, the fitness over the covered area spans the 1.6 to 9.2 of the
-//!     paper's Table III (the three factors below up to 4, chi up to 2).
+//!   covers and `zeta` for one already covered, plus tau over the ground outside the target.
+//!   - chi(i) "scores areas with a high point cloud density higher". *Choice* (the paper gives
+//!     no formula): `chi_score = "log"`, log2(1 + n / n_chi), n the cell's hits and n_chi the
+//!     threshold's hits in a cell (chi times its area): 1 at the threshold, 0 for a cell in a
+//!     gap between rays, higher for denser cells without a cap. It is concave, so the same hits
+//!     spread over more cells score more than piled under the mast (x log2(1 + N / x) grows
+//!     with x): the steepest view does not win by density alone. On the shipped cameras its
+//!     median over the covered cells is 2.2 to 3.6 (BENCHMARKS.md), within the 1.6 to 9.2
+//!     per covered m^2 of the paper's Table III with the factors below. `chi_score =
+//!     "capped"` is the earlier min(n / n_chi, `chi_cap`), at its cap (2) in about 98 % of the
+//!     covered cells of the shipped cameras, so it scored little but the cell count.
 //!   - zeta (the paper: "penalizing covering same areas with several sensors"): a penalty, at
 //!     most 0. *Choice:* -0.25 (the paper gives no value): a re-covered cell costs a quarter of a
 //!     new one at the threshold, so a duplicate of a placed view scores below a view of fresh
 //!     ground. Near the goal a view that reaches the last gaps may re-cover so many cells that
 //!     it scores below one that covers nothing: the run then stops short of the goal, and says
 //!     so (a sensor that adds no cell is not placed).
-//!   - tau "sums over the h points outside the target". *Choice:* `tau = "mean"` (the default)
-//!     averages tau over all rays, at most one cell's worth: a camera fires 30,800 rays onto a few
-//!     hundred cells, so the sum counted per hit (`tau = "sum"`, each hit the share of a cell at
-//!     the threshold that it would be inside) outweighs the target itself and pulls views onto
-//!     the kerb beside it.
+//!   - tau (the paper: over "each grid point h within the sensor coverage and outside b_t"):
+//!     `tau = "grid"` (the default) sums exp(-d^2 / 2 theta^2) over the cells of the target's
+//!     lattice that `s` covers (by the coverage test) outside the target, d the cell centre's
+//!     distance to the nearest target cell centre (an exact distance transform over the target
+//!     grid and a margin of 8 theta, beyond which tau is under 1e-13). A covered cell at the
+//!     target's edge is worth about one at the threshold inside it, so a view is pulled
+//!     towards the target. `tau = "mean"` (the earlier reading) averages tau over all rays, at
+//!     most one cell's worth; `tau = "sum"` sums it per hit outside, each hit the share of a
+//!     cell at the threshold.
 //! - `f_ds` (Eq. 3) = (f_ca / z) sum_k exp(-d_k^2 / 2 theta_ds^2), d_k the distance from `s` to
 //!   placed sensor k: near ones share masts.
 //! - `f_sc` (Eq. 4) = (f_ca / z) sum_k exp(-c_k^2 / 2 theta_sc^2), c_k the distance from the
-//!   centroid of `s`'s ground hits to placed sensor k: "for seamless coverage", a view that
-//!   continues next to the placed ones (*choice*, the design notes' reading; `seamless = "fov"`
-//!   measures c_k to the centroid of sensor k's ground hits instead). theta_ds and theta_sc are
-//!   10 m (`theta_ds_m`, `theta_sc_m`; the paper gives no value). The paper: "the dependence in (3) and (4) on f_ca is for
-//!   prioritization"; a negative (penalised) f_ca scales them by 0.
+//!   centroid of `s`'s field of view to placed sensor k: "for seamless coverage", a view that
+//!   continues next to the placed ones. The paper measures from the "centroid of gravity of the
+//!   FoV area": `centroid = "area"` (the default) is the centroid of v_s's area; `centroid =
+//!   "hits"` the density-weighted centroid of the ground hits (the earlier reading, 6 to 14 m
+//!   from the mast, which made f_sc a second "stay near" term). `seamless = "fov"` measures
+//!   c_k to sensor k's own centroid instead of its position. theta_ds and theta_sc are 10 m
+//!   (`theta_ds_m`, `theta_sc_m`; the paper gives no value). The paper: "the dependence in (3)
+//!   and (4) on f_ca is for prioritization"; a negative (penalised) f_ca scales them by 0.
 //! - `f_s = w_ca f_ca` for the first sensor, `w_ca f_ca + w_ds f_ds + w_sc f_sc` after it
 //!   (w_ca 1, w_ds 0.5, w_sc 2.5; theta_ds = theta_sc = 10 m).
 //!
@@ -54,17 +67,18 @@
 //! nearest placed sensor, added unscaled (tie-breakers of at most 1 and 2.5).
 //!
 //! **Evolution strategy.** A population of `mu` individuals drawn uniformly in the sensor areas
-//! and pitch limits. Each epoch, `selection = "paper"` (the paper "mutates the n_mu = 40 and the
-//! n_lambda = 20 and keeps the k best"): every one of the `mu` individuals is mutated once and the
-//! `lambda` best once more, and the `mu` best of those `mu + lambda` offspring are the next
-//! population (comma selection: parents do not survive; the best individual ever seen is kept
-//! apart as the answer). `selection = "truncation"` is the earlier reading: `mu` offspring of
-//! random parents among the `lambda` best. A mutation is Gaussian with widths
-//! sigma(t) = sigma(0) `sigma_decay`^t (`sigma_xy_m`, `sigma_pitch_deg`, `sigma_yaw_deg`; *choice:*
-//! the paper writes sigma(t) but gives no schedule; 0.9 an epoch shrinks them tenfold in 22
-//! epochs); a step that would leave every sensor area is halved until it stays inside (the
-//! parent's position after 8 halvings), pitch is clamped to its limits: the width saturates at
-//! the borders.
+//! and pitch limits. Each epoch, `selection = "paper"` (the paper "mutates the n_mu = 40 and a
+//! random n_lambda = 20 and keeps the k best"): every one of the `mu` individuals is mutated once
+//! and a random `lambda` of them (drawn without replacement from the run's seeded generator)
+//! once more, and the `mu` best of those `mu + lambda` offspring are the next population (comma
+//! selection: parents do not survive; the best individual ever seen is kept apart as the
+//! answer). `selection = "best"` mutates the `lambda` best again (the earlier reading: stronger
+//! exploitation); `selection = "truncation"` makes `mu` offspring of random parents among the
+//! `lambda` best. A mutation is Gaussian with widths sigma(t) = sigma(0) `sigma_decay`^t
+//! (`sigma_xy_m`, `sigma_pitch_deg`, `sigma_yaw_deg`; *choice:* the paper writes sigma(t) but
+//! gives no schedule; 0.9 an epoch shrinks them tenfold in 22 epochs); a step that would leave
+//! every sensor area is halved until it stays inside (the parent's position after 8 halvings),
+//! pitch is clamped to its limits: the width saturates at the borders.
 //!
 //! **Convergence.** The paper: "The convergence depends on the individuals with the best and
 //! worst fitness values" (epsilon 0.2; 26.96 epochs a sensor on average). *Choice:*
@@ -85,12 +99,12 @@
 //! **Criteria** (the paper's definitions, [`EsResult`]): the overlap factor is the sum of the
 //! sensors' covered target areas over the whole target area (`overlap_of_covered` divides by the
 //! covered union instead); the relative sensor coverage is the mean area of the sensors' fields
-//! of view over the field of view of the model on a flat, empty ground (at its mount height and
-//! mid pitch), and `relative_coverage_per_pose` each sensor's covered ground over the same
-//! sensor's on a flat ground at its own pose; the cluster ratio is masts per sensor.
-//!
-//! **Field of view.** Each placed sensor's outline on the ground is the alpha shape of its
-//! ground hits with alpha three target cells ([`crate::objective::coverage::alpha_shape`]).
+//! of view over the *maximum* coverage of one sensor on flat terrain: the largest field of view
+//! of the model on a flat, empty ground at its mount height, at every whole degree of its
+//! pitch range and both limits (`flat_fov_m2`, `flat_fov_pitch_deg`), within the same space.
+//! A sensor whose hits hold no field of view counts as 0 m^2 and is named in `warnings`.
+//! `relative_coverage_per_pose` is the mean of each sensor's covered cells over the same
+//! sensor's on flat ground at its own pose. The cluster ratio is masts per sensor.
 //!
 //! **Masts.** Sensors within `mast_radius_m` of each other, transitively (single linkage), share
 //! a mast at their centroid.

@@ -273,3 +273,43 @@ fn the_zeta_penalty_keeps_the_second_camera_off_the_first_ones_cells() {
     assert!((r.overlap_of_covered - sum / (r.coverage * target_m2)).abs() < 1e-12);
     assert!(r.overlap_factor <= r.overlap_of_covered);
 }
+
+#[test]
+fn a_camera_at_31_degrees_has_a_field_of_view_even_behind_a_wall() {
+    // The AutoSCOOP camera at its lowest pitch: its far rays graze the ground, so their hits
+    // thin out; a wall 20 m ahead cuts the view. Its field of view is one piece with an
+    // outline, whose area the outline encloses, and it covers the cells in front of the wall.
+    let mut space = flat();
+    let [_, d, h] = space.dims();
+    for y in 0..d {
+        for z in 0..h {
+            space.set_weighted([75, y, z]); // x = 20 m
+        }
+    }
+    let model = roadsight::sensor::preset("autoscoop-camera").unwrap();
+    let beams = Beams::new(&model);
+    let grid = GroundGrid::from_polygons(
+        &[vec![[-10.0, -20.0], [70.0, -20.0], [70.0, 20.0], [-10.0, 20.0]]],
+        1.0,
+    )
+    .unwrap();
+    let pose = roadsight::sensor::Pose {
+        x: 0.0,
+        y: 0.0,
+        z: 7.4,
+        roll_deg: 0.0,
+        pitch_deg: 31.0,
+        yaw_deg: 0.0,
+    };
+    let hits = roadsight::objective::coverage::ground_hits(&space, &beams, &pose, &grid);
+    let fov = hits.fov(&grid);
+    let rings = fov.outline();
+    assert!(!rings.is_empty(), "no outline at 31 degrees");
+    let outline = roadsight::objective::coverage::ring_area(&rings[0]);
+    assert!(fov.area_m2() > 300.0, "{}", fov.area_m2());
+    assert!((outline - fov.area_m2()).abs() < 0.05 * fov.area_m2(), "{outline} vs {}", fov.area_m2());
+    // Nothing beyond the wall (its foot at x = 20 m, the hits on it projected there).
+    assert!(rings[0].iter().all(|p| p[0] <= 20.5), "{:?}", rings[0]);
+    let c = fov.centroid().unwrap();
+    assert!(c[0] > 5.0 && c[0] < 20.0 && c[1].abs() < 2.0, "{c:?}");
+}
