@@ -157,7 +157,10 @@ fn generate_is_deterministic_and_demo_runs() {
     let cases = v["cases"].as_array().unwrap();
     assert_eq!(cases.len(), 5);
     assert_eq!(cases[0]["case"], "1 x VLS-128 (placed by the GA)");
-    assert_eq!(cases[1]["case"], "1 x VLS-128 at the reference pose (extra)");
+    assert_eq!(
+        cases[1]["case"],
+        "1 x VLS-128 at the reference pose (extra)"
+    );
     assert_eq!(v["site"], "helsinki");
     let lo: Vec<u64> = cases.iter().map(|c| c["lo"].as_u64().unwrap()).collect();
     assert!(

@@ -831,8 +831,11 @@ fn refine_ground(
     };
     let cover = |i: usize, q: &Pose| -> RoaringBitmap {
         let g = chosen[i].0;
-        let covered = ground_hits(space, &groups[g].beams, &mounted(g, q), &cast.grid)
-            .covered(&cast.grid, cast.chi_height[g].0, es.coverage_test);
+        let covered = ground_hits(space, &groups[g].beams, &mounted(g, q), &cast.grid).covered(
+            &cast.grid,
+            cast.chi_height[g].0,
+            es.coverage_test,
+        );
         (0..covered.len())
             .filter(|&c| covered[c] && cast.grid.target[c])
             .map(|c| c as u32)

@@ -284,7 +284,8 @@ impl Fov {
                 continue;
             }
             // Circumradius = |ab| |bc| |ca| / (4 area).
-            let d = |u: [f64; 2], v: [f64; 2]| ((u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2)).sqrt();
+            let d =
+                |u: [f64; 2], v: [f64; 2]| ((u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2)).sqrt();
             let r = d(a, b) * d(b, c) * d(c, a) / (2.0 * area2.abs());
             if r <= alpha * (1.0 + 1e-9) {
                 triangles.push(if area2 > 0.0 {
@@ -351,7 +352,11 @@ impl Fov {
             let first = |k: usize| (((lo(k) - origin[k]) / cell_m - 0.5).ceil().max(0.0)) as usize;
             let last = |k: usize| {
                 let v = ((hi(k) - origin[k]) / cell_m - 0.5).floor();
-                if v < 0.0 { None } else { Some((v as usize).min(dims[k].saturating_sub(1))) }
+                if v < 0.0 {
+                    None
+                } else {
+                    Some((v as usize).min(dims[k].saturating_sub(1)))
+                }
             };
             let (Some(ix), Some(jx)) = (last(0), last(1)) else {
                 continue;
@@ -420,7 +425,14 @@ impl Fov {
                     .filter(|&&c| !used.contains(&(b, c)))
                     .map(|&c| {
                         let turn = (back - angle(b, c)).rem_euclid(std::f64::consts::TAU);
-                        (if turn <= 1e-12 { std::f64::consts::TAU } else { turn }, c)
+                        (
+                            if turn <= 1e-12 {
+                                std::f64::consts::TAU
+                            } else {
+                                turn
+                            },
+                            c,
+                        )
                     })
                     .min_by(|x, y| x.0.total_cmp(&y.0));
                 let Some((_, c)) = next else { break };
@@ -642,7 +654,10 @@ mod tests {
             "{area} vs {analytic}"
         );
         // A threshold above any cell's density covers nothing.
-        assert_eq!(hits.covered_target_m2(&grid, 1e6, CoverageTest::Density), 0.0);
+        assert_eq!(
+            hits.covered_target_m2(&grid, 1e6, CoverageTest::Density),
+            0.0
+        );
         // The alpha test, whatever the threshold: the footprint's outline.
         let inside = hits.covered_target_m2(&grid, 1e6, CoverageTest::Alpha);
         assert!(
@@ -683,7 +698,10 @@ mod tests {
 
     /// A lattice of `step` over [x0, x1] x [y0, y1].
     fn lattice(x0: f64, x1: f64, y0: f64, y1: f64, step: f64) -> Vec<[f64; 2]> {
-        let (nx, ny) = (((x1 - x0) / step).round() as i64, ((y1 - y0) / step).round() as i64);
+        let (nx, ny) = (
+            ((x1 - x0) / step).round() as i64,
+            ((y1 - y0) / step).round() as i64,
+        );
         (0..=nx)
             .flat_map(|i| (0..=ny).map(move |j| [x0 + i as f64 * step, y0 + j as f64 * step]))
             .collect()
@@ -697,7 +715,10 @@ mod tests {
         let fov = Fov::of(&square, 1.0);
         assert!((fov.area_m2() - 100.0).abs() < 1e-9, "{}", fov.area_m2());
         let c = fov.centroid().unwrap();
-        assert!((c[0] - 5.0).abs() < 1e-9 && (c[1] - 5.0).abs() < 1e-9, "{c:?}");
+        assert!(
+            (c[0] - 5.0).abs() < 1e-9 && (c[1] - 5.0).abs() < 1e-9,
+            "{c:?}"
+        );
         let grid = GroundGrid::from_polygons(
             &[vec![[-2.0, -2.0], [12.0, -2.0], [12.0, 12.0], [-2.0, 12.0]]],
             1.0,
@@ -705,7 +726,10 @@ mod tests {
         .unwrap();
         let inside = fov.cells_of(&grid);
         assert_eq!(inside.iter().filter(|c| **c).count(), 100);
-        assert!(inside[2 + 14 * 2] && !inside[1 + 14 * 2], "the square's first cell is (2, 2)");
+        assert!(
+            inside[2 + 14 * 2] && !inside[1 + 14 * 2],
+            "the square's first cell is (2, 2)"
+        );
         // Hits every 1.5 m over a 9 x 9 m square, one per cell at most: the density test (2
         // hits per m^2) covers nothing, the alpha test (alpha 3 cells, so no hit moves onto
         // the lattice of alpha / 2) the 81 cells of the square between the rays.
@@ -720,10 +744,18 @@ mod tests {
             counts,
             points: sparse,
         };
-        let n = |test| hits.covered(&grid, 2.0, test).iter().filter(|c| **c).count();
+        let n = |test| {
+            hits.covered(&grid, 2.0, test)
+                .iter()
+                .filter(|c| **c)
+                .count()
+        };
         assert_eq!(n(CoverageTest::Density), 0);
         assert_eq!(n(CoverageTest::Alpha), 81);
-        assert_eq!(hits.covered_target_m2(&grid, 2.0, CoverageTest::Alpha), 81.0);
+        assert_eq!(
+            hits.covered_target_m2(&grid, 2.0, CoverageTest::Alpha),
+            81.0
+        );
     }
 
     #[test]
@@ -731,7 +763,13 @@ mod tests {
         // Two triangles meeting at (0, 0), a bow tie: the triangles across its waist have a
         // circumradius of 2.5 > alpha 2, its wings 1.25. Two rings of 2 m^2, not one figure of
         // eight (which the earlier edge chaining could leave open, dropping the outline).
-        let tie = [[0.0, 0.0], [-2.0, 1.0], [-2.0, -1.0], [2.0, 1.0], [2.0, -1.0]];
+        let tie = [
+            [0.0, 0.0],
+            [-2.0, 1.0],
+            [-2.0, -1.0],
+            [2.0, 1.0],
+            [2.0, -1.0],
+        ];
         let fov = Fov::of(&tie, 2.0);
         let rings = fov.outline();
         assert_eq!(rings.len(), 2, "{rings:?}");
@@ -751,8 +789,16 @@ mod tests {
         assert!((fov.area_m2() - 20.5).abs() < 1e-9, "{}", fov.area_m2());
         let rings = fov.outline();
         assert_eq!(rings.len(), 2);
-        assert!((ring_area(&rings[0]) - 36.0).abs() < 1e-9, "{}", ring_area(&rings[0]));
-        assert!((ring_area(&rings[1]) - 15.5).abs() < 1e-9, "{}", ring_area(&rings[1]));
+        assert!(
+            (ring_area(&rings[0]) - 36.0).abs() < 1e-9,
+            "{}",
+            ring_area(&rings[0])
+        );
+        assert!(
+            (ring_area(&rings[1]) - 15.5).abs() < 1e-9,
+            "{}",
+            ring_area(&rings[1])
+        );
         // Collinear hits hold no area.
         assert!(Fov::of(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0]], 1.0).is_empty());
     }

@@ -917,7 +917,9 @@ impl Problem<'_> {
         let in_fov = match field {
             Some(f) if alpha => {
                 let mut m = vec![false; f.dims[0] * f.dims[1]];
-                fov.cells(f.origin, g.cell_m, f.dims, |i, j| m[i + f.dims[0] * j] = true);
+                fov.cells(f.origin, g.cell_m, f.dims, |i, j| {
+                    m[i + f.dims[0] * j] = true
+                });
                 Some(m)
             }
             _ => None,
@@ -1803,7 +1805,10 @@ mod tests {
                     .fold(f64::INFINITY, f64::min);
                 let in_target = c[1] > 0.0 && c[1] < 1.0 && c[0] > 0.0 && c[0] < 2.0;
                 let want = if in_target { 0.0 } else { (-d2 / 2.0).exp() };
-                assert!((f.weight[i + f.dims[0] * j] - want).abs() < 1e-12, "({i}, {j})");
+                assert!(
+                    (f.weight[i + f.dims[0] * j] - want).abs() < 1e-12,
+                    "({i}, {j})"
+                );
             }
         }
         // A field of view over (2..4) x (0..2): its cells (2.5|3.5, 0.5|1.5) are outside the
@@ -1815,9 +1820,19 @@ mod tests {
         // (Each of those centres lies on an edge of two of its triangles: marked twice, counted
         // once.)
         let mut marked = vec![false; f.weight.len()];
-        fov.cells(f.origin, 1.0, f.dims, |i, j| marked[i + f.dims[0] * j] = true);
-        let tau: f64 = marked.iter().zip(&f.weight).filter(|(m, _)| **m).map(|(_, w)| w).sum();
-        let want: f64 = [1.0f64, 2.0, 4.0, 5.0].iter().map(|d2| (-d2 / 2.0).exp()).sum();
+        fov.cells(f.origin, 1.0, f.dims, |i, j| {
+            marked[i + f.dims[0] * j] = true
+        });
+        let tau: f64 = marked
+            .iter()
+            .zip(&f.weight)
+            .filter(|(m, _)| **m)
+            .map(|(_, w)| w)
+            .sum();
+        let want: f64 = [1.0f64, 2.0, 4.0, 5.0]
+            .iter()
+            .map(|d2| (-d2 / 2.0).exp())
+            .sum();
         assert!((tau - want).abs() < 1e-12, "{tau} vs {want}");
     }
 
@@ -1835,11 +1850,9 @@ mod tests {
             &crate::sensor::SensorModel::from_toml_str(text, std::path::Path::new("c.toml"))
                 .unwrap(),
         );
-        let grid = GroundGrid::from_polygons(
-            &[vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]]],
-            1.0,
-        )
-        .unwrap();
+        let grid =
+            GroundGrid::from_polygons(&[vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]]], 1.0)
+                .unwrap();
         (space, beams, grid)
     }
 
@@ -1860,7 +1873,14 @@ mod tests {
         };
         // A hand-made field of view: the triangle (0, 0), (3, 0), (0, 3), whose area's
         // centroid is (1, 1); its hits crowd one corner, so their centroid is elsewhere.
-        let points = vec![[0.0, 0.0], [3.0, 0.0], [0.0, 3.0], [2.9, 0.1], [2.9, 0.05], [2.8, 0.1]];
+        let points = vec![
+            [0.0, 0.0],
+            [3.0, 0.0],
+            [0.0, 3.0],
+            [2.9, 0.1],
+            [2.9, 0.05],
+            [2.8, 0.1],
+        ];
         let fov = Fov::of(&points, 3.0);
         assert_eq!(fov.centroid(), Some([1.0, 1.0]));
         let mut counts = vec![0u32; 16];
@@ -1878,7 +1898,14 @@ mod tests {
         // One placed sensor standing on the centroid: f_sc's kernel is 1, so f_sc = f_ca; one
         // 10 m away scales it by exp(-1/2).
         let placed_at = |x: f64, y: f64| EsSensor {
-            pose: Pose { x, y, z: 7.0, roll_deg: 0.0, pitch_deg: 40.0, yaw_deg: 0.0 },
+            pose: Pose {
+                x,
+                y,
+                z: 7.0,
+                roll_deg: 0.0,
+                pitch_deg: 40.0,
+                yaw_deg: 0.0,
+            },
             fitness: 1.0,
             covered_m2: 1.0,
             epochs: 1,
@@ -1893,7 +1920,14 @@ mod tests {
         };
         let p = EsParams::default();
         let none = vec![false; 16];
-        let pose = Pose { x: 30.0, y: 30.0, z: 7.0, roll_deg: 0.0, pitch_deg: 40.0, yaw_deg: 0.0 };
+        let pose = Pose {
+            x: 30.0,
+            y: 30.0,
+            z: 7.0,
+            roll_deg: 0.0,
+            pitch_deg: 40.0,
+            yaw_deg: 0.0,
+        };
         let f_ca = problem.fitness(&view, &pose, &none, &[], &p);
         // chi(i) = log2(1 + n): the cells the triangle holds, each by its hits.
         let want: f64 = (0..16)
@@ -1901,7 +1935,9 @@ mod tests {
             .map(|c| (1.0 + view.hits.counts[c] as f64).log2())
             .sum();
         assert!((f_ca - want).abs() < 1e-12, "{f_ca} vs {want}");
-        let f_ds = |s: &EsSensor| (-((s.pose.x - 30.0f64).powi(2) + (s.pose.y - 30.0f64).powi(2)) / 200.0).exp();
+        let f_ds = |s: &EsSensor| {
+            (-((s.pose.x - 30.0f64).powi(2) + (s.pose.y - 30.0f64).powi(2)) / 200.0).exp()
+        };
         let on = placed_at(1.0, 1.0);
         let got = problem.fitness(&view, &pose, &none, std::slice::from_ref(&on), &p);
         let want = f_ca + 0.5 * f_ca * f_ds(&on) + 2.5 * f_ca;
@@ -1937,9 +1973,15 @@ mod tests {
                 times[k] += 1;
             }
         }
-        assert!(times.iter().all(|&t| (1800..2200).contains(&t)), "{times:?}");
+        assert!(
+            times.iter().all(|&t| (1800..2200).contains(&t)),
+            "{times:?}"
+        );
         // `selection = "best"`: the lambda best; fewer survivors than lambda: all of them.
-        let best = EsParams { selection: EsSelection::Best, ..EsParams::default() };
+        let best = EsParams {
+            selection: EsSelection::Best,
+            ..EsParams::default()
+        };
         assert_eq!(again(&best, 40, &mut rng), (0..20).collect::<Vec<_>>());
         assert_eq!(again(&p, 5, &mut rng).len(), 5);
     }

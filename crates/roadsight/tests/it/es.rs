@@ -289,7 +289,12 @@ fn a_camera_at_31_degrees_has_a_field_of_view_even_behind_a_wall() {
     let model = roadsight::sensor::preset("autoscoop-camera").unwrap();
     let beams = Beams::new(&model);
     let grid = GroundGrid::from_polygons(
-        &[vec![[-10.0, -20.0], [70.0, -20.0], [70.0, 20.0], [-10.0, 20.0]]],
+        &[vec![
+            [-10.0, -20.0],
+            [70.0, -20.0],
+            [70.0, 20.0],
+            [-10.0, 20.0],
+        ]],
         1.0,
     )
     .unwrap();
@@ -307,7 +312,11 @@ fn a_camera_at_31_degrees_has_a_field_of_view_even_behind_a_wall() {
     assert!(!rings.is_empty(), "no outline at 31 degrees");
     let outline = roadsight::objective::coverage::ring_area(&rings[0]);
     assert!(fov.area_m2() > 300.0, "{}", fov.area_m2());
-    assert!((outline - fov.area_m2()).abs() < 0.05 * fov.area_m2(), "{outline} vs {}", fov.area_m2());
+    assert!(
+        (outline - fov.area_m2()).abs() < 0.05 * fov.area_m2(),
+        "{outline} vs {}",
+        fov.area_m2()
+    );
     // Nothing beyond the wall (its foot at x = 20 m, the hits on it projected there).
     assert!(rings[0].iter().all(|p| p[0] <= 20.5), "{:?}", rings[0]);
     let c = fov.centroid().unwrap();
