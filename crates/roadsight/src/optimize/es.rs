@@ -28,7 +28,7 @@
 //!     gap between rays, higher for denser cells without a cap. It is concave, so the same hits
 //!     spread over more cells score more than piled under the mast (x log2(1 + N / x) grows
 //!     with x): the steepest view does not win by density alone. On the shipped cameras its
-//!     median over the covered cells is 2.2 to 3.6 (BENCHMARKS.md), within the 1.6 to 9.2
+//!     median over the covered cells is 1.5 to 3.6 (BENCHMARKS.md), about the 1.6 to 9.2
 //!     per covered m^2 of the paper's Table III with the factors below. `chi_score =
 //!     "capped"` is the earlier min(n / n_chi, `chi_cap`), at its cap (2) in about 98 % of the
 //!     covered cells of the shipped cameras, so it scored little but the cell count.
