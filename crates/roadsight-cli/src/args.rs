@@ -174,6 +174,11 @@ pub enum Command {
         /// Generations (overrides `[optimize] generations`).
         #[arg(long)]
         generations: Option<usize>,
+        /// Also place one lidar of this preset model alone by each
+        /// run's GA, over the first searched sensor's space: Kim et al.'s single VLS-128
+        /// (`--single vls128`), like with like.
+        #[arg(long)]
+        single: Option<String>,
         /// The output folder: sweep.csv, sweep.md.
         #[arg(long)]
         out: PathBuf,

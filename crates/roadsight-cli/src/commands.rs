@@ -189,11 +189,19 @@ fn job(command: Command, ctx: &mut Ctx<'_>, bars: &Bars) -> Result<Output> {
             seeds,
             population,
             generations,
+            single,
             out,
         } => {
             let sc = Scenario::from_file(&scenario)?;
             let p = jobs::optimize::params(&sc, None, population, generations)?;
-            jobs::optimize::sweep(&sc, &out, &p, &crossover, &mutation, seeds, ctx)?
+            let single = single.map(|m| roadsight::sensor::preset(&m)).transpose()?;
+            let grid = jobs::optimize::SweepGrid {
+                crossover: &crossover,
+                mutation: &mutation,
+                seeds,
+                single: single.as_ref(),
+            };
+            jobs::optimize::sweep(&sc, &out, &p, &grid, ctx)?
         }
         Command::Compare {
             scenario,

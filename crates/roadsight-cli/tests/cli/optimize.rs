@@ -97,6 +97,57 @@ fn sweep_writes_the_papers_table_layout() {
     let md = std::fs::read_to_string(out.join("sweep.md")).unwrap();
     assert!(md.contains("| crossover | mutation | mean LO | max LO |"));
     assert!(md.contains("Max LO by crossover (rows) and mutation (columns)"));
+    assert!(csv.lines().next().unwrap().ends_with("placed_poses,single_lo,single_lo_percent,single_pose"));
+    assert!(!md.contains("vls128"), "no --single, no lone column");
+}
+
+#[test]
+fn sweep_single_places_one_vls128_by_the_same_ga() {
+    // Kim et al.'s single VLS-128, like with like: each run also places one alone by its GA
+    // (the sampled 2-opt, to keep the test short).
+    let dir = ga_site();
+    let s = dir.path().join("scenario.toml");
+    let text = std::fs::read_to_string(&s).unwrap();
+    assert!(text.contains("[optimize]\n"));
+    std::fs::write(&s, text.replace("[optimize]\n", "[optimize]\ntwo_opt = \"sampled\"\n")).unwrap();
+    let out = dir.path().join("sweep");
+    let run = |out: &std::path::Path| {
+        roadsight()
+            .args(["sweep", "--crossover", "0.3", "--mutation", "0.1", "--seeds", "2"])
+            .args(["--single", "vls128", "--out"])
+            .arg(out)
+            .arg(dir.path().join("scenario.toml"))
+            .assert()
+            .success();
+    };
+    run(&out);
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    // A row: ...,"placed poses",single_lo,single_lo_percent,"single pose".
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), 2);
+    for r in &rows {
+        let quoted: Vec<&str> = r.split('"').collect();
+        assert_eq!(quoted.len(), 5, "{r}");
+        let lone: Vec<&str> = quoted[2].trim_matches(',').split(',').collect();
+        let lo: u64 = lone[0].parse().unwrap();
+        let pct: f64 = lone[1].parse().unwrap();
+        assert!(lo > 0 && pct > 0.0 && pct < 100.0, "{r}");
+        assert!(quoted[3].starts_with('('), "{r}");
+    }
+    let md = std::fs::read_to_string(out.join("sweep.md")).unwrap();
+    assert!(md.contains("| 1 x vls128 mean LO | 1 x vls128 max LO |"), "{md}");
+    // Seeded: the same lone placements again.
+    let again = dir.path().join("again");
+    run(&again);
+    assert_eq!(std::fs::read_to_string(again.join("sweep.csv")).unwrap(), csv);
+    // A model that is not a preset is refused by name.
+    let bad = roadsight()
+        .args(["sweep", "--crossover", "0.3", "--mutation", "0.1", "--single", "vls129", "--out"])
+        .arg(dir.path().join("bad"))
+        .arg(dir.path().join("scenario.toml"))
+        .assert()
+        .code(2);
+    assert!(String::from_utf8_lossy(&bad.get_output().stderr).contains("vls129"));
 }
 
 #[test]

@@ -105,25 +105,14 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
     let placed = crate::optimize::sequential::place(&sensors, eval, &params, |_, _, _| {})?;
     // The single VLS-128 as the paper has it (S1): placed by the same GA at the same budget,
     // alone, over the first added lidar's search space.
-    let vls_placed = {
-        let first = sensors.searched.first().ok_or_else(|| {
-            Error::Input("the Helsinki Kim scenario must hold a searched sensor".into())
-        })?;
-        let alone = crate::optimize::sequential::Sensors {
-            fixed: Vec::new(),
-            searched: vec![crate::optimize::sequential::Slot {
-                index: first.index,
-                label: "VLS-128 (GA)",
-                model: &vls_model,
-                at: first.at.clone(),
-            }],
-        };
-        crate::optimize::sequential::place(&alone, eval, &params, |_, _, _| {})?
-    };
-    let vls_pose = vls_placed
-        .first()
-        .map(|p| p.pose)
-        .ok_or_else(|| Error::Input("the GA placed no VLS-128".into()))?;
+    let vls_placed = crate::optimize::sequential::place_alone(
+        &sensors,
+        &vls_model,
+        "VLS-128 (GA)",
+        eval,
+        &params,
+    )?;
+    let vls_pose = vls_placed.pose;
     let ga_beams: Vec<Beams> = placed
         .iter()
         .map(|p| Beams::new(&opt.sensors[p.index].model))
@@ -158,7 +147,7 @@ pub fn demo(out: Option<&Path>, ctx: &Ctx<'_>) -> Result<Output> {
         cases,
         evaluations: placed
             .iter()
-            .chain(&vls_placed)
+            .chain(std::iter::once(&vls_placed))
             .filter_map(|p| p.ga.as_ref())
             .map(|g| g.evaluations)
             .sum(),

@@ -851,13 +851,28 @@ pub fn ga_report<'a>(
     }
 }
 
-/// One run of a sweep: its setting and seed, what it placed and their LO together.
+/// One run of a sweep: its setting and seed, what it placed and their LO together, and the
+/// lone lidar placed by the same GA (`--single`) with its LO.
 struct SweepRun {
     crossover: f64,
     mutation: f64,
     seed: u64,
     placed: Vec<Placed>,
     evaluation: Evaluation,
+    single: Option<(Placed, usize)>,
+}
+
+/// The grid of a sweep: every crossover x mutation x seed (`1..=seeds`), and `single`, a model
+/// placed alone by each run's GA too (Kim et al.'s single VLS-128, like with like).
+pub struct SweepGrid<'a> {
+    /// Crossover probabilities.
+    pub crossover: &'a [f64],
+    /// Mutation probabilities.
+    pub mutation: &'a [f64],
+    /// Seeds per setting.
+    pub seeds: u64,
+    /// The model placed alone by the same GA over the first searched sensor's space.
+    pub single: Option<&'a crate::sensor::SensorModel>,
 }
 
 impl SweepRun {
@@ -868,7 +883,8 @@ impl SweepRun {
 }
 
 /// `roadsight sweep`: the GA over every crossover x mutation x seed (Kim et al.'s Tables 3 and
-/// 4); writes `sweep.csv`, `sweep.md` and the best run's report into `out`.
+/// 4); writes `sweep.csv`, `sweep.md` and the best run's report into `out`. With
+/// `grid.single`, each run also places that model alone by the same GA and budget.
 ///
 /// # Errors
 /// Bad input (a probability outside 0..1, no seed, the scenario), or a file that cannot be
@@ -877,11 +893,15 @@ pub fn sweep(
     sc: &Scenario,
     out: &Path,
     base: &GaParams,
-    crossover: &[f64],
-    mutation: &[f64],
-    seeds: u64,
+    grid: &SweepGrid<'_>,
     ctx: &Ctx<'_>,
 ) -> Result<Output> {
+    let SweepGrid {
+        crossover,
+        mutation,
+        seeds,
+        single,
+    } = *grid;
     let limit = ctx.limit_bytes;
     for &v in crossover.iter().chain(mutation) {
         if !(0.0..=1.0).contains(&v) {
@@ -918,6 +938,15 @@ pub fn sweep(
             let sensors = sc.sequential_sensors(eval.space)?;
             let placed = sequential::place(&sensors, eval, &p, |_, _, _| {})?;
             let r = sequential::evaluate(eval, &sensors, &placed);
+            let single = match single {
+                Some(model) => {
+                    let label = format!("1 x {}", model.name);
+                    let one = sequential::place_alone(&sensors, model, &label, eval, &p)?;
+                    let lo = eval.evaluate(&[(&Beams::new(model), one.pose)]).total;
+                    Some((one, lo))
+                }
+                None => None,
+            };
             stage.inc("runs");
             Ok(SweepRun {
                 crossover: c,
@@ -925,6 +954,7 @@ pub fn sweep(
                 seed: s,
                 placed,
                 evaluation: r,
+                single,
             })
         })
         .collect::<Result<_>>()?;
@@ -945,10 +975,19 @@ pub fn sweep(
                 .map(|g| g.evaluations)
                 .sum(),
             placed_poses: placed_poses(&r.placed, ";"),
+            single_lo: r.single.as_ref().map(|s| s.1),
+            single_lo_percent: r
+                .single
+                .as_ref()
+                .map(|s| round_to(percent(s.1, &space), 4)),
+            single_pose: r
+                .single
+                .as_ref()
+                .map(|s| placed_poses(std::slice::from_ref(&s.0), ";")),
         })
         .collect();
     write_csv(&out.join("sweep.csv"), &rows)?;
-    let (md, table) = sweep_tables(sc, &space, base, crossover, mutation, seeds, &results);
+    let (md, table) = sweep_tables(sc, &space, base, grid, &results);
     crate::fsutil::write_file(&out.join("sweep.md"), md.as_bytes())?;
     let best = results
         .iter()
@@ -1001,17 +1040,25 @@ fn sweep_tables(
     sc: &Scenario,
     space: &OccupancySpace,
     base: &GaParams,
-    crossover: &[f64],
-    mutation: &[f64],
-    seeds: u64,
+    grid: &SweepGrid<'_>,
     results: &[SweepRun],
 ) -> (String, Table) {
+    let (crossover, mutation, seeds) = (grid.crossover, grid.mutation, grid.seeds);
+    // The lone lidar's columns (`--single`): its mean and max LO over the seeds.
+    let single = grid.single.map(|m| format!("1 x {}", m.name));
+    let (single_head, single_rule) = match &single {
+        Some(name) => (
+            format!(" {name} mean LO | {name} max LO |"),
+            " ---: | ---: |".to_string(),
+        ),
+        None => (String::new(), String::new()),
+    };
     // The paper's Table 3 layout: one row per setting, mean and max LO over the seeds and the
     // best placement; then Table 4: max LO by crossover (rows) and mutation (columns).
     let mut md = format!(
         "# GA sweep: {}\n\n{} seeds per setting, population {}, {} generations, metric {}, {} voxels\n\n\
-         | crossover | mutation | mean LO | max LO | max %LO | best placement (x, y, z, roll, pitch, yaw) |\n\
-         | ---: | ---: | ---: | ---: | ---: | --- |\n",
+         | crossover | mutation | mean LO | max LO | max %LO |{single_head} best placement (x, y, z, roll, pitch, yaw) |\n\
+         | ---: | ---: | ---: | ---: | ---: |{single_rule} --- |\n",
         sc.path.display(),
         seeds,
         base.population,
@@ -1019,8 +1066,15 @@ fn sweep_tables(
         sc.metric.name(),
         space.voxel_count()
     );
-    let mut table = Table::new(&["crossover", "mutation", "mean LO", "max LO", "max %LO"]);
-    let mut grid = vec![vec![0usize; mutation.len()]; crossover.len()];
+    let mut head = vec!["crossover", "mutation", "mean LO", "max LO", "max %LO"];
+    let single_cols = single
+        .as_ref()
+        .map(|name| [format!("{name} mean"), format!("{name} max")]);
+    if let Some(cols) = &single_cols {
+        head.extend(cols.iter().map(String::as_str));
+    }
+    let mut table = Table::new(&head);
+    let mut max_lo = vec![vec![0usize; mutation.len()]; crossover.len()];
     for (ci, &c) in crossover.iter().enumerate() {
         for (mi, &m) in mutation.iter().enumerate() {
             let set: Vec<&SweepRun> = results
@@ -1031,21 +1085,36 @@ fn sweep_tables(
             let Some(best) = set.iter().max_by_key(|r| r.lo()) else {
                 continue;
             };
-            grid[ci][mi] = best.lo();
-
+            max_lo[ci][mi] = best.lo();
+            let lone: Vec<usize> = set.iter().filter_map(|r| r.single.as_ref().map(|s| s.1)).collect();
+            let lone_stats = (!lone.is_empty()).then(|| {
+                (
+                    lone.iter().sum::<usize>() as f64 / lone.len() as f64,
+                    lone.iter().copied().max().unwrap_or(0),
+                )
+            });
+            let lone_md = lone_stats
+                .map(|(mean, max)| format!(" {mean:.0} | {max} |"))
+                .unwrap_or_default();
+            let lone_cells =
+                lone_stats.map(|(mean, max)| (thousands(mean as usize), thousands(max)));
             md += &format!(
-                "| {c} | {m} | {mean:.0} | {} | {:.3} | {} |\n",
+                "| {c} | {m} | {mean:.0} | {} | {:.3} |{lone_md} {} |\n",
                 best.lo(),
                 percent(best.lo(), space),
                 placed_poses(&best.placed, " ")
             );
-            table.row(vec![
+            let mut row = vec![
                 c.to_string(),
                 m.to_string(),
                 thousands(mean as usize),
                 thousands(best.lo()),
                 format!("{:.3}", percent(best.lo(), space)),
-            ]);
+            ];
+            if let Some((mean, max)) = lone_cells {
+                row.extend([mean, max]);
+            }
+            table.row(row);
         }
     }
     md += "\nMax LO by crossover (rows) and mutation (columns):\n\n| crossover |";
@@ -1059,7 +1128,7 @@ fn sweep_tables(
     md += "\n";
     for (ci, c) in crossover.iter().enumerate() {
         md += &format!("| {c} |");
-        for v in &grid[ci] {
+        for v in &max_lo[ci] {
             md += &format!(" {v} |");
         }
         md += "\n";

@@ -865,6 +865,12 @@ pub struct SweepRow {
     pub evaluations: usize,
     /// The placed poses, `(x, y, z, roll, pitch, yaw)` joined by `;`.
     pub placed_poses: String,
+    /// With `--single MODEL`: the LO of one MODEL placed alone by the same GA.
+    pub single_lo: Option<usize>,
+    /// `single_lo` as a percentage of the space's voxels (4 decimals).
+    pub single_lo_percent: Option<f64>,
+    /// Its pose, `(x, y, z, roll, pitch, yaw)`.
+    pub single_pose: Option<String>,
 }
 
 /// A row of `history.csv` of a GA run: one generation of one searched sensor.

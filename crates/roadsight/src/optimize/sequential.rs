@@ -128,6 +128,39 @@ pub fn place(
     }
 }
 
+/// One lidar of `model` placed alone by the GA over the search space of the first searched
+/// sensor of `sensors`, beside none: Kim et al.'s single VLS-128 (S1), placed by the same GA
+/// and budget as the Pandar40Ps so that the comparison is like with like.
+///
+/// # Errors
+/// [`Error::Input`] when `sensors` searches none; as [`place`].
+pub fn place_alone(
+    sensors: &Sensors<'_>,
+    model: &SensorModel,
+    label: &str,
+    evaluator: Evaluator<'_>,
+    params: &GaParams,
+) -> Result<Placed> {
+    let first = sensors.searched.first().ok_or_else(|| {
+        crate::Error::Input(format!(
+            "placing one {} alone needs a sensor with a `search` space to take it from",
+            model.name
+        ))
+    })?;
+    let alone = Sensors {
+        fixed: Vec::new(),
+        searched: vec![Slot {
+            index: first.index,
+            label,
+            model,
+            at: first.at.clone(),
+        }],
+    };
+    place(&alone, evaluator, params, |_, _, _| {})?
+        .pop()
+        .ok_or_else(|| crate::Error::Input(format!("the GA placed no {}", model.name)))
+}
+
 /// As [`place`], with any solver, from a checkpoint when `resume` has one; after every step
 /// `checkpoint` receives where the placement stands and returns whether to go on. A placement
 /// resumed from a checkpoint gives exactly the result of one that never stopped.
