@@ -97,7 +97,12 @@ fn sweep_writes_the_papers_table_layout() {
     let md = std::fs::read_to_string(out.join("sweep.md")).unwrap();
     assert!(md.contains("| crossover | mutation | mean LO | max LO |"));
     assert!(md.contains("Max LO by crossover (rows) and mutation (columns)"));
-    assert!(csv.lines().next().unwrap().ends_with("placed_poses,single_lo,single_lo_percent,single_pose"));
+    assert!(
+        csv.lines()
+            .next()
+            .unwrap()
+            .ends_with("placed_poses,single_lo,single_lo_percent,single_pose")
+    );
     assert!(!md.contains("vls128"), "no --single, no lone column");
 }
 
@@ -109,11 +114,23 @@ fn sweep_single_places_one_vls128_by_the_same_ga() {
     let s = dir.path().join("scenario.toml");
     let text = std::fs::read_to_string(&s).unwrap();
     assert!(text.contains("[optimize]\n"));
-    std::fs::write(&s, text.replace("[optimize]\n", "[optimize]\ntwo_opt = \"sampled\"\n")).unwrap();
+    std::fs::write(
+        &s,
+        text.replace("[optimize]\n", "[optimize]\ntwo_opt = \"sampled\"\n"),
+    )
+    .unwrap();
     let out = dir.path().join("sweep");
     let run = |out: &std::path::Path| {
         roadsight()
-            .args(["sweep", "--crossover", "0.3", "--mutation", "0.1", "--seeds", "2"])
+            .args([
+                "sweep",
+                "--crossover",
+                "0.3",
+                "--mutation",
+                "0.1",
+                "--seeds",
+                "2",
+            ])
             .args(["--single", "vls128", "--out"])
             .arg(out)
             .arg(dir.path().join("scenario.toml"))
@@ -135,14 +152,29 @@ fn sweep_single_places_one_vls128_by_the_same_ga() {
         assert!(quoted[3].starts_with('('), "{r}");
     }
     let md = std::fs::read_to_string(out.join("sweep.md")).unwrap();
-    assert!(md.contains("| 1 x vls128 mean LO | 1 x vls128 max LO |"), "{md}");
+    assert!(
+        md.contains("| 1 x vls128 mean LO | 1 x vls128 max LO |"),
+        "{md}"
+    );
     // Seeded: the same lone placements again.
     let again = dir.path().join("again");
     run(&again);
-    assert_eq!(std::fs::read_to_string(again.join("sweep.csv")).unwrap(), csv);
+    assert_eq!(
+        std::fs::read_to_string(again.join("sweep.csv")).unwrap(),
+        csv
+    );
     // A model that is not a preset is refused by name.
     let bad = roadsight()
-        .args(["sweep", "--crossover", "0.3", "--mutation", "0.1", "--single", "vls129", "--out"])
+        .args([
+            "sweep",
+            "--crossover",
+            "0.3",
+            "--mutation",
+            "0.1",
+            "--single",
+            "vls129",
+            "--out",
+        ])
         .arg(dir.path().join("bad"))
         .arg(dir.path().join("scenario.toml"))
         .assert()

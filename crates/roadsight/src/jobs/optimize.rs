@@ -976,10 +976,7 @@ pub fn sweep(
                 .sum(),
             placed_poses: placed_poses(&r.placed, ";"),
             single_lo: r.single.as_ref().map(|s| s.1),
-            single_lo_percent: r
-                .single
-                .as_ref()
-                .map(|s| round_to(percent(s.1, &space), 4)),
+            single_lo_percent: r.single.as_ref().map(|s| round_to(percent(s.1, &space), 4)),
             single_pose: r
                 .single
                 .as_ref()
@@ -1086,7 +1083,10 @@ fn sweep_tables(
                 continue;
             };
             max_lo[ci][mi] = best.lo();
-            let lone: Vec<usize> = set.iter().filter_map(|r| r.single.as_ref().map(|s| s.1)).collect();
+            let lone: Vec<usize> = set
+                .iter()
+                .filter_map(|r| r.single.as_ref().map(|s| s.1))
+                .collect();
             let lone_stats = (!lone.is_empty()).then(|| {
                 (
                     lone.iter().sum::<usize>() as f64 / lone.len() as f64,

@@ -399,12 +399,8 @@ impl EsParams {
                 EsFitness::Threshold
             };
         }
-        if let Some(w) = word(z, "optimize", "inner_search", &["es", "cmaes"])? {
-            p.inner_search = if w == "es" {
-                InnerSearch::Es
-            } else {
-                InnerSearch::Cmaes
-            };
+        if let Some(v) = choice(z, "optimize", "inner_search", &["es", "cmaes"])? {
+            p.inner_search = v;
         }
         set!(
             z,
@@ -414,56 +410,28 @@ impl EsParams {
             1.0,
             1e9
         );
-        if let Some(w) = word(o, "objective", "tau", &["grid", "mean", "sum"])? {
-            p.tau = match w.as_str() {
-                "grid" => Tau::Grid,
-                "mean" => Tau::Mean,
-                _ => Tau::Sum,
-            };
+        if let Some(v) = choice(o, "objective", "tau", &["grid", "mean", "sum"])? {
+            p.tau = v;
         }
-        if let Some(w) = word(o, "objective", "coverage_test", &["alpha", "density"])? {
-            p.coverage_test = if w == "alpha" {
-                CoverageTest::Alpha
-            } else {
-                CoverageTest::Density
-            };
+        if let Some(v) = choice(o, "objective", "coverage_test", &["alpha", "density"])? {
+            p.coverage_test = v;
         }
-        if let Some(w) = word(o, "objective", "chi_score", &["log", "capped"])? {
-            p.chi_score = if w == "log" {
-                ChiScore::Log
-            } else {
-                ChiScore::Capped
-            };
+        if let Some(v) = choice(o, "objective", "chi_score", &["log", "capped"])? {
+            p.chi_score = v;
         }
-        if let Some(w) = word(o, "objective", "centroid", &["area", "hits"])? {
-            p.centroid = if w == "area" {
-                Centroid::Area
-            } else {
-                Centroid::Hits
-            };
+        if let Some(v) = choice(o, "objective", "centroid", &["area", "hits"])? {
+            p.centroid = v;
         }
-        if let Some(w) = word(o, "objective", "seamless", &["sensor", "fov"])? {
-            p.seamless = if w == "sensor" {
-                Seamless::Sensor
-            } else {
-                Seamless::Fov
-            };
+        if let Some(v) = choice(o, "objective", "seamless", &["sensor", "fov"])? {
+            p.seamless = v;
         }
         set!(o, "objective", "theta_ds_m", theta_ds_m, 1e-9, 1e6);
         set!(o, "objective", "theta_sc_m", theta_sc_m, 1e-9, 1e6);
-        if let Some(w) = word(z, "optimize", "selection", &["paper", "best", "truncation"])? {
-            p.selection = match w.as_str() {
-                "paper" => EsSelection::Paper,
-                "best" => EsSelection::Best,
-                _ => EsSelection::Truncation,
-            };
+        if let Some(v) = choice(z, "optimize", "selection", &["paper", "best", "truncation"])? {
+            p.selection = v;
         }
-        if let Some(w) = word(z, "optimize", "convergence", &["relative", "absolute"])? {
-            p.convergence = if w == "relative" {
-                Convergence::Relative
-            } else {
-                Convergence::Absolute
-            };
+        if let Some(v) = choice(z, "optimize", "convergence", &["relative", "absolute"])? {
+            p.convergence = v;
         }
         set!(o, "objective", "zeta", zeta, -1e6, 1.0);
         if p.fitness == EsFitness::Paper && p.zeta > 0.0 {
@@ -523,6 +491,25 @@ impl EsParams {
             self.mu + (epochs - 1) * per_epoch
         }
     }
+}
+
+/// The key `k` of `table` (`t`) as the enum `T` whose variants are the words `allowed` (their
+/// serde names); `None` when the table leaves it out.
+fn choice<T: serde::de::DeserializeOwned>(
+    t: Option<&toml::Table>,
+    table: &str,
+    k: &str,
+    allowed: &[&str],
+) -> Result<Option<T>> {
+    use serde::de::IntoDeserializer;
+    let Some(w) = word(t, table, k, allowed)? else {
+        return Ok(None);
+    };
+    let de: serde::de::value::StrDeserializer<'_, serde::de::value::Error> =
+        w.as_str().into_deserializer();
+    T::deserialize(de)
+        .map(Some)
+        .map_err(|e| Error::field(format!("{table}.{k}"), e.to_string()))
 }
 
 /// The word `k` of `table` (`t`), one of `allowed`; `None` when the table leaves it out.
@@ -1984,6 +1971,48 @@ mod tests {
         };
         assert_eq!(again(&best, 40, &mut rng), (0..20).collect::<Vec<_>>());
         assert_eq!(again(&p, 5, &mut rng).len(), 5);
+    }
+
+    #[test]
+    fn each_reading_is_a_key_and_a_wrong_word_is_refused_by_name() {
+        let t = |s: &str| s.parse::<toml::Table>().unwrap();
+        let earlier = t(
+            "coverage_test = \"density\"\nchi_score = \"capped\"\ntau = \"mean\"\ncentroid = \"hits\"\nseamless = \"fov\"",
+        );
+        let opt = t("selection = \"best\"\nconvergence = \"absolute\"\ninner_search = \"cmaes\"");
+        let p = EsParams::from_tables(Some(&earlier), Some(&opt)).unwrap();
+        assert_eq!(
+            (p.coverage_test, p.chi_score, p.tau, p.centroid, p.seamless),
+            (
+                CoverageTest::Density,
+                ChiScore::Capped,
+                Tau::Mean,
+                Centroid::Hits,
+                Seamless::Fov
+            )
+        );
+        assert_eq!(
+            (p.selection, p.convergence, p.inner_search),
+            (EsSelection::Best, Convergence::Absolute, InnerSearch::Cmaes)
+        );
+        let d = EsParams::default();
+        assert_eq!(
+            (d.coverage_test, d.chi_score, d.tau, d.centroid, d.selection),
+            (
+                CoverageTest::Alpha,
+                ChiScore::Log,
+                Tau::Grid,
+                Centroid::Area,
+                EsSelection::Paper
+            )
+        );
+        let e = EsParams::from_tables(Some(&t("tau = \"grids\"")), None).unwrap_err();
+        assert!(
+            e.to_string().contains("objective.tau") && e.to_string().contains("\"grid\""),
+            "{e}"
+        );
+        let e = EsParams::from_tables(Some(&t("coverage_test = 1")), None).unwrap_err();
+        assert!(e.to_string().contains("objective.coverage_test"), "{e}");
     }
 
     #[test]
