@@ -1706,21 +1706,7 @@ mod tests {
 
     #[test]
     fn mutants_never_leave_the_sensor_areas_or_pitch_limits() {
-        use crate::grid::SpaceSpec;
-        let space = OccupancySpace::empty(SpaceSpec {
-            min: [0.0, 0.0, 0.0],
-            max: [40.0, 40.0, 4.0],
-            voxel_m: 0.5,
-        })
-        .unwrap();
-        let text = "name='c'\nkind='camera'\nrange_m=10\nhorizontal_fov_deg=60\nvertical_fov_deg=40\nsample_rays=16\n";
-        let beams = Beams::new(
-            &crate::sensor::SensorModel::from_toml_str(text, std::path::Path::new("c.toml"))
-                .unwrap(),
-        );
-        let grid =
-            GroundGrid::from_polygons(&[vec![[10.0, 10.0], [30.0, 10.0], [30.0, 30.0]]], 1.0)
-                .unwrap();
+        let (space, beams, grid) = small_problem(vec![[10.0, 10.0], [30.0, 10.0], [30.0, 30.0]]);
         // An L-shaped area and a small square apart from it.
         let areas = vec![
             vec![
@@ -1823,8 +1809,8 @@ mod tests {
         assert!((tau - want).abs() < 1e-12, "{tau} vs {want}");
     }
 
-    /// A flat 40 x 40 m space, a camera model and a target grid, for the fitness tests.
-    fn small_problem() -> (OccupancySpace, Beams, GroundGrid) {
+    /// An empty 40 x 40 m space, a small camera model and the grid of `target`.
+    fn small_problem(target: Vec<[f64; 2]>) -> (OccupancySpace, Beams, GroundGrid) {
         use crate::grid::SpaceSpec;
         let space = OccupancySpace::empty(SpaceSpec {
             min: [0.0, 0.0, 0.0],
@@ -1837,15 +1823,14 @@ mod tests {
             &crate::sensor::SensorModel::from_toml_str(text, std::path::Path::new("c.toml"))
                 .unwrap(),
         );
-        let grid =
-            GroundGrid::from_polygons(&[vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]]], 1.0)
-                .unwrap();
+        let grid = GroundGrid::from_polygons(&[target], 1.0).unwrap();
         (space, beams, grid)
     }
 
     #[test]
     fn f_sc_measures_from_the_centroid_of_the_fov_area() {
-        let (space, beams, grid) = small_problem();
+        let (space, beams, grid) =
+            small_problem(vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]]);
         let areas = vec![vec![[0.0, 0.0], [40.0, 0.0], [40.0, 40.0], [0.0, 40.0]]];
         let ground = |_: f64, _: f64| 0.0;
         let problem = Problem {
