@@ -420,7 +420,9 @@ impl Fov {
                 // The interior lies left of a -> b: at b, the next edge is the first one met
                 // turning clockwise from the way back to a.
                 let back = angle(b, a);
-                let next = from[&b]
+                // Every vertex of the boundary has as many edges out as in.
+                let Some(outs) = from.get(&b) else { break };
+                let next = outs
                     .iter()
                     .filter(|&&c| !used.contains(&(b, c)))
                     .map(|&c| {
