@@ -255,16 +255,15 @@ impl Fov {
     /// The field of view of ground hits `points` (site x, y) with `alpha` in metres; empty
     /// for fewer than three points, collinear points or an `alpha` that is not positive.
     pub fn of(points: &[[f64; 2]], alpha: f64) -> Fov {
-        use std::collections::HashMap;
         if !(alpha.is_finite() && alpha > 0.0) || points.len() < 3 {
             return Fov::default();
         }
         let q = alpha / 2.0;
-        let mut seen: HashMap<(i64, i64), ()> = HashMap::new();
+        let mut seen: std::collections::HashSet<(i64, i64)> = std::collections::HashSet::new();
         let mut merged: Vec<[f64; 2]> = Vec::new();
         for p in points {
             let key = ((p[0] / q).round() as i64, (p[1] / q).round() as i64);
-            if seen.insert(key, ()).is_none() {
+            if seen.insert(key) {
                 merged.push([key.0 as f64 * q, key.1 as f64 * q]);
             }
         }

@@ -622,13 +622,12 @@ struct View {
     centroid: Option<[f64; 2]>,
 }
 
-/// tau per grid point of the paper's `tau = "grid"`: a lattice of the target grid's cells
-/// around it, `margin` cells on each side (where tau falls under 1e-13, 8 theta), holding
-/// exp(-d^2 / 2 theta^2) for a cell outside the target, d its centre's distance to the nearest
-/// target cell centre, and 0 for a target cell.
+/// tau per grid point of the paper's `tau = "grid"`: the target grid widened by `margin` cells
+/// on each side (where tau falls under 1e-13, 8 theta), its target cells those of the target
+/// grid, and per cell exp(-d^2 / 2 theta^2) for a cell outside the target, d its centre's
+/// distance to the nearest target cell centre, and 0 for a target cell.
 struct TauField {
-    origin: [f64; 2],
-    dims: [usize; 2],
+    grid: GroundGrid,
     margin: usize,
     weight: Vec<f64>,
 }
@@ -650,33 +649,41 @@ impl TauField {
             grid.origin[0] - margin as f64 * grid.cell_m,
             grid.origin[1] - margin as f64 * grid.cell_m,
         ];
-        let mut is_target = vec![false; dims[0] * dims[1]];
+        let mut target = vec![false; dims[0] * dims[1]];
         for j in 0..grid.dims[1] {
             for i in 0..grid.dims[0] {
-                is_target[(i + margin) + dims[0] * (j + margin)] =
-                    grid.target[i + grid.dims[0] * j];
+                target[(i + margin) + dims[0] * (j + margin)] = grid.target[i + grid.dims[0] * j];
             }
         }
-        let d2 = squared_distance_transform(&is_target, dims);
+        let d2 = squared_distance_transform(&target, dims);
         let s = grid.cell_m * grid.cell_m / (2.0 * theta_m * theta_m);
         let weight = d2
             .iter()
-            .zip(&is_target)
+            .zip(&target)
             .map(|(&d, &t)| if t { 0.0 } else { (-d * s).exp() })
             .collect();
         TauField {
-            origin,
-            dims,
+            grid: GroundGrid {
+                origin,
+                cell_m: grid.cell_m,
+                dims,
+                target,
+            },
             margin,
             weight,
         }
     }
 
-    fn cell_of(&self, x: f64, y: f64, cell_m: f64) -> Option<usize> {
-        let i = ((x - self.origin[0]) / cell_m).floor();
-        let j = ((y - self.origin[1]) / cell_m).floor();
-        (i >= 0.0 && j >= 0.0 && i < self.dims[0] as f64 && j < self.dims[1] as f64)
-            .then(|| i as usize + self.dims[0] * j as usize)
+    /// The cells of the target grid `g` among the field's cells `on`.
+    fn inner(&self, on: &[bool], g: &GroundGrid) -> Vec<bool> {
+        let w = self.grid.dims[0];
+        let mut c = vec![false; g.dims[0] * g.dims[1]];
+        for j in 0..g.dims[1] {
+            for i in 0..g.dims[0] {
+                c[i + g.dims[0] * j] = on[(i + self.margin) + w * (j + self.margin)];
+            }
+        }
+        c
     }
 }
 
@@ -887,72 +894,44 @@ impl Problem<'_> {
 
     /// What a sensor at `pose` sees: its ground hits, field of view, the grid cells it covers
     /// by the coverage test, tau over the ground outside the target and the centroid `f_sc`
-    /// measures from. `field` is tau's lattice, for `tau = "grid"` in the paper's fitness.
+    /// measures from. `field` is tau's lattice, there exactly for `tau = "grid"` in the paper's
+    /// fitness (else tau is the earlier readings', per hit).
     fn view(&self, pose: &Pose, p: &EsParams, field: Option<&TauField>) -> View {
         let g = self.grid;
         let hits = ground_hits(self.space, self.beams, pose, g);
         let fov = hits.fov(g);
         let need = self.need(p);
         let alpha = p.coverage_test == CoverageTest::Alpha;
-        let tau_reading = if p.fitness == EsFitness::Paper {
-            p.tau
-        } else {
-            Tau::Mean
-        };
-        // The field's cells inside the field of view (the alpha test over tau's lattice).
-        let field = field.filter(|_| tau_reading == Tau::Grid);
-        let in_fov = match field {
-            Some(f) if alpha => {
-                let mut m = vec![false; f.dims[0] * f.dims[1]];
-                fov.cells(f.origin, g.cell_m, f.dims, |i, j| {
-                    m[i + f.dims[0] * j] = true
-                });
-                Some(m)
-            }
-            _ => None,
-        };
-        let covered = match (&in_fov, field) {
-            (Some(m), Some(f)) => {
-                let mut c = vec![false; g.dims[0] * g.dims[1]];
-                for j in 0..g.dims[1] {
-                    for i in 0..g.dims[0] {
-                        c[i + g.dims[0] * j] = m[(i + f.margin) + f.dims[0] * (j + f.margin)];
+        let chi = self.chi_per_m2.unwrap_or(p.chi_per_m2);
+        // tau per grid point: the field's cells the view covers by the coverage test.
+        let on_field = field.map(|f| {
+            let on = if alpha {
+                fov.cells_of(&f.grid)
+            } else {
+                let mut counts = vec![0u32; f.weight.len()];
+                for h in &hits.points {
+                    if let Some(c) = f.grid.cell_of(h[0], h[1]) {
+                        counts[c] += 1;
                     }
                 }
-                c
-            }
+                counts.iter().map(|&n| n as f64 >= need - 1e-9).collect()
+            };
+            (f, on)
+        });
+        let covered = match &on_field {
+            Some((f, on)) if alpha => f.inner(on, g),
             _ if alpha => fov.cells_of(g),
-            _ => hits.covered(
-                g,
-                self.chi_per_m2.unwrap_or(p.chi_per_m2),
-                CoverageTest::Density,
-            ),
+            _ => hits.covered(g, chi, CoverageTest::Density),
         };
-        let tau = match (tau_reading, field) {
-            (Tau::Grid, Some(f)) => match &in_fov {
-                Some(m) => m
-                    .iter()
-                    .zip(&f.weight)
-                    .filter(|(m, _)| **m)
-                    .map(|(_, w)| w)
-                    .sum(),
-                None => {
-                    let mut counts = vec![0u32; f.weight.len()];
-                    for h in &hits.points {
-                        if let Some(c) = f.cell_of(h[0], h[1], g.cell_m) {
-                            counts[c] += 1;
-                        }
-                    }
-                    counts
-                        .iter()
-                        .zip(&f.weight)
-                        .filter(|(n, _)| **n as f64 >= need - 1e-9)
-                        .map(|(_, w)| w)
-                        .sum()
-                }
-            },
-            (Tau::Grid, None) => 0.0,
-            (Tau::Mean | Tau::Sum, _) => {
+        let tau = match &on_field {
+            Some((f, on)) => on
+                .iter()
+                .zip(&f.weight)
+                .filter(|(c, _)| **c)
+                .map(|(_, w)| w)
+                .sum(),
+            // The earlier readings, per hit outside the target.
+            None => {
                 let mut sum = 0.0;
                 for h in &hits.points {
                     let inside_target = g.cell_of(h[0], h[1]).is_some_and(|c| g.target[c]);
@@ -962,7 +941,7 @@ impl Problem<'_> {
                         sum += (-d * d / (2.0 * p.theta_m * p.theta_m)).exp();
                     }
                 }
-                if tau_reading == Tau::Sum {
+                if p.fitness == EsFitness::Paper && p.tau == Tau::Sum {
                     sum / need
                 } else {
                     sum / self.beams.dirs.len().max(1) as f64
@@ -1760,8 +1739,8 @@ mod tests {
                 .unwrap();
         assert_eq!(grid.target, vec![true, true]);
         let f = TauField::new(&grid, 1.0);
-        assert_eq!((f.margin, f.dims), (8, [18, 17]));
-        let w = |x: f64, y: f64| f.weight[f.cell_of(x, y, 1.0).unwrap()];
+        assert_eq!((f.margin, f.grid.dims), (8, [18, 17]));
+        let w = |x: f64, y: f64| f.weight[f.grid.cell_of(x, y).unwrap()];
         // Target cells score 0; the cell right of them 1 m from (1.5, 0.5), the one above and
         // right sqrt 2, the one two above and left of (0.5, 0.5) sqrt 5.
         assert_eq!(w(0.5, 0.5), 0.0);
@@ -1769,19 +1748,20 @@ mod tests {
         assert!((w(2.5, 1.5) - (-1.0f64).exp()).abs() < 1e-12);
         assert!((w(-0.5, 2.5) - (-2.5f64).exp()).abs() < 1e-12);
         // The distance transform against the brute force, everywhere.
-        for j in 0..f.dims[1] {
-            for i in 0..f.dims[0] {
-                let c = [f.origin[0] + i as f64 + 0.5, f.origin[1] + j as f64 + 0.5];
+        let [fw, fh] = f.grid.dims;
+        for j in 0..fh {
+            for i in 0..fw {
+                let c = [
+                    f.grid.origin[0] + i as f64 + 0.5,
+                    f.grid.origin[1] + j as f64 + 0.5,
+                ];
                 let d2 = [[0.5, 0.5], [1.5, 0.5]]
                     .iter()
                     .map(|t: &[f64; 2]| (t[0] - c[0]).powi(2) + (t[1] - c[1]).powi(2))
                     .fold(f64::INFINITY, f64::min);
                 let in_target = c[1] > 0.0 && c[1] < 1.0 && c[0] > 0.0 && c[0] < 2.0;
                 let want = if in_target { 0.0 } else { (-d2 / 2.0).exp() };
-                assert!(
-                    (f.weight[i + f.dims[0] * j] - want).abs() < 1e-12,
-                    "({i}, {j})"
-                );
+                assert!((f.weight[i + fw * j] - want).abs() < 1e-12, "({i}, {j})");
             }
         }
         // A field of view over (2..4) x (0..2): its cells (2.5|3.5, 0.5|1.5) are outside the
@@ -1792,10 +1772,7 @@ mod tests {
         );
         // (Each of those centres lies on an edge of two of its triangles: marked twice, counted
         // once.)
-        let mut marked = vec![false; f.weight.len()];
-        fov.cells(f.origin, 1.0, f.dims, |i, j| {
-            marked[i + f.dims[0] * j] = true
-        });
+        let marked = fov.cells_of(&f.grid);
         let tau: f64 = marked
             .iter()
             .zip(&f.weight)
