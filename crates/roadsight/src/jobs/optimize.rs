@@ -942,7 +942,8 @@ pub fn sweep(
                 Some(model) => {
                     let label = format!("1 x {}", model.name);
                     let one = sequential::place_alone(&sensors, model, &label, eval, &p)?;
-                    let lo = eval.evaluate(&[(&Beams::new(model), one.pose)]).total;
+                    // Placed beside none: its GA's LO is its LO alone.
+                    let lo = one.ga.as_ref().map_or(0, |g| g.lo);
                     Some((one, lo))
                 }
                 None => None,

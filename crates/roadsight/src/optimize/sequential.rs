@@ -142,7 +142,7 @@ pub fn place_alone(
     params: &GaParams,
 ) -> Result<Placed> {
     let first = sensors.searched.first().ok_or_else(|| {
-        crate::Error::Input(format!(
+        Error::Input(format!(
             "placing one {} alone needs a sensor with a `search` space to take it from",
             model.name
         ))
@@ -158,7 +158,7 @@ pub fn place_alone(
     };
     place(&alone, evaluator, params, |_, _, _| {})?
         .pop()
-        .ok_or_else(|| crate::Error::Input(format!("the GA placed no {}", model.name)))
+        .ok_or_else(|| Error::Input(format!("the GA placed no {}", model.name)))
 }
 
 /// As [`place`], with any solver, from a checkpoint when `resume` has one; after every step
